@@ -1,0 +1,7 @@
+// @bonework/skeleton: the framework-free rig model. See docs/ARCHITECTURE.md.
+export * from './rig/transform';
+export type * from './rig/skeleton.types';
+export type * from './skin/skin.types';
+export type * from './mesh/mesh.types';
+export type * from './animation/clip.types';
+export type * from './document';
