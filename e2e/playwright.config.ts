@@ -8,6 +8,9 @@ const executablePath = existsSync(systemChromium) ? systemChromium : undefined;
 
 export const EDITOR_PORT = 5183;
 export const HARNESS_PORT = 5184;
+/** The built app (`npm run build` → dist/) served by a plain static server under a sub-path. */
+export const STATIC_PORT = 5185;
+export const STATIC_BASE = '/some/sub/path/';
 
 export default defineConfig({
   testDir: './tests',
@@ -47,6 +50,13 @@ export default defineConfig({
       port: HARNESS_PORT,
       reuseExistingServer: !process.env.CI,
       timeout: 120_000,
+    },
+    {
+      command: `node scripts/serve-static.mjs dist --base ${STATIC_BASE} --port ${STATIC_PORT}`,
+      cwd: '..',
+      url: `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`,
+      reuseExistingServer: !process.env.CI,
+      timeout: 30_000,
     },
   ],
 });
