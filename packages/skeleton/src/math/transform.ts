@@ -1,0 +1,43 @@
+// Conversions between plain-data transforms and gl-matrix matrices, for edit-time code (not per frame).
+// Edit-time math runs in Float64Array so that repeated edits do not pile up float32 rounding.
+import { mat4, quat } from 'gl-matrix';
+import type { Transform, Quat, Vec3 } from '../rig/transform';
+
+/** A column-major 4x4 matrix in doubles. */
+export function createMat4(): Float64Array {
+  const m = new Float64Array(16);
+  mat4.identity(m);
+  return m;
+}
+
+/** Matrix of a local TRS transform: T · R · S (glTF order). */
+export function transformToMatrix<M extends Float64Array | Float32Array>(t: Transform, out: M): M {
+  mat4.fromRotationTranslationScale(out, t.rotation, t.translation, t.scale);
+  return out;
+}
+
+const scratchRotation = new Float64Array(9);
+const scratchQuat = new Float64Array(4);
+
+/**
+ * TRS of a matrix. Exact for matrices without shear; with shear (a non-uniform scale above a rotated
+ * child) the rotation is that of the normalized columns. A negative determinant (a mirror) becomes a
+ * negative x scale, so that the rotation stays a proper rotation.
+ */
+export function matrixToTransform(m: ArrayLike<number>): Transform {
+  let sx = Math.hypot(m[0], m[1], m[2]);
+  const sy = Math.hypot(m[4], m[5], m[6]);
+  const sz = Math.hypot(m[8], m[9], m[10]);
+  if (mat4.determinant(m as Float64Array) < 0) sx = -sx;
+  const r = scratchRotation;
+  r[0] = m[0] / sx; r[1] = m[1] / sx; r[2] = m[2] / sx;
+  r[3] = m[4] / sy; r[4] = m[5] / sy; r[5] = m[6] / sy;
+  r[6] = m[8] / sz; r[7] = m[9] / sz; r[8] = m[10] / sz;
+  const q = quat.fromMat3(scratchQuat, r);
+  quat.normalize(q, q);
+  return {
+    translation: [m[12], m[13], m[14]] as Vec3,
+    rotation: [q[0], q[1], q[2], q[3]] as Quat,
+    scale: [sx, sy, sz] as Vec3,
+  };
+}

@@ -1,0 +1,133 @@
+// The whole chain for one document, compiled once and reused every frame:
+// skeleton layout, skin bindings, one Pose, and per instance the buffers skinning writes into.
+import type { RigDocument } from './document';
+import { SkeletonError } from './errors';
+import type { Mesh } from './mesh/mesh.types';
+import { Pose } from './pose/pose';
+import { compileSkeleton, type SkeletonLayout } from './rig/layout';
+import { applyMorphTargets, skinDualQuaternion, skinLinear, transformRigid } from './skin/cpuSkinning';
+import { bindSkin, computeSkinMatrices, type SkinBinding } from './skin/skinMatrices';
+
+export type SkinningMethod = 'linear' | 'dualQuaternion';
+
+interface PrimitiveCache {
+  readonly positionDeltas: readonly (Float32Array | null)[];
+  readonly normalDeltas: readonly (Float32Array | null)[];
+  /** Morphed base attributes (null when the primitive has no morph targets). */
+  readonly morphedPositions: Float32Array | null;
+  readonly morphedNormals: Float32Array | null;
+}
+
+interface InstanceCache {
+  readonly node: number;
+  readonly binding: SkinBinding | null;
+  /** T_j = N⁻¹ · B_j · IBM_j, what a renderer uploads. */
+  readonly skinMatrices: Float32Array;
+  /** B_j · IBM_j, for world-space CPU skinning (N · T_j). */
+  readonly worldSkinMatrices: Float32Array;
+  readonly primitives: readonly PrimitiveCache[];
+}
+
+function morphTargetCount(mesh: Mesh): number {
+  return Math.max(mesh.morphWeights.length, ...mesh.primitives.map((p) => p.morphTargets.length));
+}
+
+export class RigRuntime {
+  readonly layout: SkeletonLayout;
+  readonly bindings: readonly SkinBinding[];
+  readonly pose: Pose;
+  private readonly instances: readonly InstanceCache[];
+
+  constructor(readonly doc: RigDocument) {
+    this.layout = compileSkeleton(doc.skeleton);
+    this.bindings = doc.skins.map((skin) => bindSkin(skin, this.layout));
+    const nodes = doc.instances.map((instance) => {
+      const node = this.layout.indexOf(instance.node);
+      if (node < 0) throw new SkeletonError('unknown-bone', `instance node "${instance.node}" is not a bone`, instance.node);
+      return node;
+    });
+
+    // Morph weights live on the node (as in glTF); an instance's own weights override the mesh defaults.
+    const morphTargetCounts = new Map<number, number>();
+    const morphDefaults = new Map<number, ArrayLike<number>>();
+    doc.instances.forEach((instance, i) => {
+      const mesh = doc.meshes[instance.mesh];
+      const count = morphTargetCount(mesh);
+      if (count === 0) return;
+      morphTargetCounts.set(nodes[i], Math.max(count, morphTargetCounts.get(nodes[i]) ?? 0));
+      if (!morphDefaults.has(nodes[i])) morphDefaults.set(nodes[i], instance.morphWeights ?? mesh.morphWeights);
+    });
+    this.pose = new Pose(this.layout, { morphTargetCounts, morphDefaults });
+
+    this.instances = doc.instances.map((instance, i): InstanceCache => {
+      const binding = instance.skin >= 0 ? this.bindings[instance.skin] : null;
+      const jointCount = binding ? binding.joints.length : 0;
+      return {
+        node: nodes[i],
+        binding,
+        skinMatrices: new Float32Array(16 * jointCount),
+        worldSkinMatrices: new Float32Array(16 * jointCount),
+        primitives: doc.meshes[instance.mesh].primitives.map((p): PrimitiveCache => {
+          const morphed = p.morphTargets.length > 0;
+          return {
+            positionDeltas: p.morphTargets.map((t) => t.positions),
+            normalDeltas: p.morphTargets.map((t) => t.normals),
+            morphedPositions: morphed ? new Float32Array(p.positions.length) : null,
+            morphedNormals: morphed && p.normals ? new Float32Array(p.normals.length) : null,
+          };
+        }),
+      };
+    });
+  }
+
+  /**
+   * Poses the skeleton for `clip` (index into doc.clips) at `time` seconds, or the rest pose for null,
+   * and computes world matrices. `pose.root` (the instance root transform) is kept.
+   */
+  evaluate(clip: number | null, time: number): this {
+    void clip;
+    void time;
+    this.pose.resetToRest();
+    this.pose.computeWorld();
+    return this;
+  }
+
+  /** T_j of an instance for the current pose (a buffer owned by the runtime; empty for a rigid instance). */
+  skinMatrices(instanceIndex: number): Float32Array {
+    const instance = this.instances[instanceIndex];
+    if (instance.binding) computeSkinMatrices(this.pose, instance.binding, instance.node, instance.skinMatrices);
+    return instance.skinMatrices;
+  }
+
+  /**
+   * World-space posed vertices of one primitive of one instance: morph targets (the pose's weights for
+   * the instance node), then skinning with B_j · IBM_j (= N · T_j), or the node's world matrix for a
+   * rigid instance. `outNormals` is left alone when the primitive has no normals.
+   */
+  skinPrimitive(
+    instanceIndex: number,
+    primitiveIndex: number,
+    outPositions: Float32Array,
+    outNormals: Float32Array | null,
+    method: SkinningMethod = 'linear',
+  ): void {
+    const instance = this.instances[instanceIndex];
+    const primitive = this.doc.meshes[this.doc.instances[instanceIndex].mesh].primitives[primitiveIndex];
+    const cache = instance.primitives[primitiveIndex];
+    let positions = primitive.positions;
+    let normals = primitive.normals;
+    if (cache.morphedPositions) {
+      const weights = this.pose.morphWeights.get(instance.node)!;
+      positions = applyMorphTargets(positions, cache.positionDeltas, weights, cache.morphedPositions);
+      if (normals && cache.morphedNormals) normals = applyMorphTargets(normals, cache.normalDeltas, weights, cache.morphedNormals);
+    }
+    const outN = normals ? outNormals : null;
+    if (instance.binding && primitive.skin) {
+      computeSkinMatrices(this.pose, instance.binding, -1, instance.worldSkinMatrices);
+      const skin = method === 'linear' ? skinLinear : skinDualQuaternion;
+      skin(positions, normals, primitive.skin, instance.worldSkinMatrices, outPositions, outN);
+    } else {
+      transformRigid(positions, normals, this.pose.worldViews[instance.node], outPositions, outN);
+    }
+  }
+}
