@@ -1,0 +1,10 @@
+// Keyframe animation: clips, glTF interpolation, sampling into a Pose, the compact form, a player.
+export type * from './clip.types';
+export * from './errors';
+export { createClip, validateTrack, trackComponents, lastKeyTime } from './clip';
+export { KeyCursor } from './keyCursor';
+export { TrackSampler } from './trackSampler';
+export { compileClip, sampleClip, prepareMorphWeights } from './binding';
+export type { ClipBinding, BoundTrack, UnresolvedTrack, PoseChannels } from './binding';
+export { clipFromCompact, clipToCompact } from './compact';
+export type { CompactClip, CompactBone, CompactChannel, CompactKey, CompactEulerRotation, CompactOptions } from './compact';
