@@ -1,5 +1,6 @@
 // The whole chain for one document, compiled once and reused every frame:
 // skeleton layout, skin bindings, one Pose, and per instance the buffers skinning writes into.
+import { compileClip, sampleClip, type ClipBinding } from './animation';
 import type { RigDocument } from './document';
 import { SkeletonError } from './errors';
 import type { Mesh } from './mesh/mesh.types';
@@ -37,6 +38,8 @@ export class RigRuntime {
   readonly bindings: readonly SkinBinding[];
   readonly pose: Pose;
   private readonly instances: readonly InstanceCache[];
+  /** Compiled on first use, one per document clip. */
+  private readonly clipBindings: (ClipBinding | undefined)[];
 
   constructor(readonly doc: RigDocument) {
     this.layout = compileSkeleton(doc.skeleton);
@@ -58,6 +61,7 @@ export class RigRuntime {
       if (!morphDefaults.has(nodes[i])) morphDefaults.set(nodes[i], instance.morphWeights ?? mesh.morphWeights);
     });
     this.pose = new Pose(this.layout, { morphTargetCounts, morphDefaults });
+    this.clipBindings = doc.clips.map(() => undefined);
 
     this.instances = doc.instances.map((instance, i): InstanceCache => {
       const binding = instance.skin >= 0 ? this.bindings[instance.skin] : null;
@@ -85,11 +89,16 @@ export class RigRuntime {
    * and computes world matrices. `pose.root` (the instance root transform) is kept.
    */
   evaluate(clip: number | null, time: number): this {
-    void clip;
-    void time;
     this.pose.resetToRest();
+    if (clip !== null) sampleClip(this.clipBinding(clip), time, this.pose);
     this.pose.computeWorld();
     return this;
+  }
+
+  /** The document clip compiled for this runtime's skeleton. */
+  clipBinding(clip: number): ClipBinding {
+    if (!(clip >= 0 && clip < this.doc.clips.length)) throw new RangeError(`no clip ${clip} (the document has ${this.doc.clips.length})`);
+    return (this.clipBindings[clip] ??= compileClip(this.doc.clips[clip], this.layout));
   }
 
   /** T_j of an instance for the current pose (a buffer owned by the runtime; empty for a rigid instance). */
