@@ -1,0 +1,108 @@
+import type { Document, Node, Primitive as GltfPrimitive } from '@gltf-transform/core';
+import type { Clip, Image, Material, MeshInstance, RigDocument, Scene, Skin } from '@bonework/skeleton';
+import type { GltfSource } from '../source';
+import { mapNodes, uniqueNames } from './nodes';
+import { importMesh, type MeshMapping } from './meshes';
+import { importAnimation } from './animations';
+import { importSkin } from './skins';
+import { importImage, importMaterial } from './materials';
+
+export interface ImportResult {
+  readonly document: RigDocument;
+  readonly source: GltfSource;
+  /** Things in the file the model does not carry (they are still written back on export), one line each. */
+  readonly warnings: readonly string[];
+}
+
+/** A glTF-Transform Document → the Bonework model, with the mapping export needs. */
+export function convertDocument(gltf: Document, name: string): ImportResult {
+  const warnings: string[] = [];
+  const warn = (message: string) => warnings.push(message);
+  const root = gltf.getRoot();
+
+  const nodes = root.listNodes();
+  const { skeleton, nodeOfBone, boneOfNode } = mapNodes(nodes);
+  const nodeIndex = indexMap(nodes);
+  const boneName = (node: Node) => skeleton.bones[boneOfNode[nodeIndex.get(node)!]].name;
+
+  const textures = root.listTextures();
+  const textureIndex = indexMap(textures);
+  const images: Image[] = textures.map(importImage);
+  const gltfMaterials = root.listMaterials();
+  const materialIndex = indexMap(gltfMaterials);
+  const materials: Material[] = gltfMaterials.map((m) => importMaterial(m, textureIndex));
+
+  const skinIndex = indexMap(root.listSkins());
+  const skins: Skin[] = root.listSkins().map((skin, i) => importSkin(skin, i, boneName, warn));
+
+  const meshIndex = indexMap(root.listMeshes());
+  const meshContext = {
+    materialIndex: (p: GltfPrimitive) => {
+      const material = p.getMaterial();
+      return material ? materialIndex.get(material)! : -1;
+    },
+    warn,
+  };
+  const meshMappings: MeshMapping[] = root.listMeshes().map((mesh, i) => importMesh(mesh, i, meshContext));
+
+  const instances: MeshInstance[] = [];
+  for (const bone of nodeOfBone) {
+    const node = nodes[bone];
+    const mesh = node.getMesh();
+    if (!mesh) continue;
+    const skin = node.getSkin();
+    const weights = node.getWeights();
+    instances.push({
+      node: boneName(node),
+      mesh: meshIndex.get(mesh)!,
+      skin: skin ? skinIndex.get(skin)! : -1,
+      morphWeights: weights.length > 0 ? [...weights] : null,
+    });
+  }
+
+  const animations = root.listAnimations();
+  const animationNames = animations.map((a) => a.getName());
+  const clipNames = uniqueNames(animationNames, 'animation');
+  const channelsOf: number[][] = [];
+  const clips: Clip[] = animations.map((animation, i) => {
+    const clip = importAnimation(animation, i, clipNames[i], { boneName, warn });
+    channelsOf.push(clip.channels);
+    return clip.clip;
+  });
+
+  const scenes: Scene[] = root.listScenes().map((scene) => ({
+    name: scene.getName(),
+    roots: scene.listChildren().map(boneName),
+  }));
+  const defaultScene = root.getDefaultScene();
+  const scene = defaultScene ? root.listScenes().indexOf(defaultScene) : scenes.length > 0 ? 0 : -1;
+
+  const document: RigDocument = {
+    name,
+    skeleton,
+    skins,
+    meshes: meshMappings.map((m) => m.mesh),
+    instances,
+    materials,
+    images,
+    clips,
+    scenes,
+    scene,
+  };
+  const source: GltfSource = {
+    gltf,
+    imported: document,
+    nodeOfBone,
+    nodeNames: nodes.map((node) => node.getName()),
+    primitiveOf: meshMappings.map((m) => m.primitiveOf),
+    channelsOf,
+    animationNames,
+  };
+  return { document, source, warnings };
+}
+
+function indexMap<T>(items: readonly T[]): Map<T, number> {
+  const map = new Map<T, number>();
+  items.forEach((item, index) => map.set(item, index));
+  return map;
+}

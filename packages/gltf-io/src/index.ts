@@ -1,0 +1,9 @@
+// @bonework/gltf-io: glTF/GLB ↔ the Bonework rig model, on glTF-Transform. Browser-safe (no fs);
+// Node file helpers are in ./node.ts. See README.md.
+export { importGltf, type ImportOptions } from './import/importGltf';
+export type { ImportResult } from './import/convert';
+export type { GltfInput } from './read';
+export type { GltfSource } from './source';
+export type { ResourceLookup } from './resources';
+export { openGltf, type GltfFile } from './lazy';
+export { GltfError, isGltfError, type GltfErrorCode } from './errors';

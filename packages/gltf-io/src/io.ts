@@ -1,0 +1,31 @@
+import { PlatformIO, Logger, Verbosity } from '@gltf-transform/core';
+import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
+
+/**
+ * An I/O for glTF-Transform that never touches the network or the file system: bytes in, bytes out.
+ * ALL_EXTENSIONS are registered so that extensions glTF-Transform understands survive a round trip.
+ */
+class MemoryIO extends PlatformIO {
+  protected override async readURI(uri: string): Promise<never> {
+    // Resources are resolved by gltf-io before glTF-Transform sees the JSON (see read.ts).
+    throw new Error(`unresolved resource "${uri}"`);
+  }
+  protected override resolve(base: string, path: string): string {
+    return base ? `${base}/${path}` : path;
+  }
+  protected override dirname(uri: string): string {
+    const slash = uri.lastIndexOf('/');
+    return slash < 0 ? '' : uri.slice(0, slash);
+  }
+}
+
+let shared: MemoryIO | null = null;
+
+/** The one shared, silent, extension-aware glTF-Transform I/O. */
+export function gltfIO(): PlatformIO {
+  if (!shared) {
+    shared = new MemoryIO();
+    shared.setLogger(new Logger(Verbosity.SILENT)).registerExtensions(ALL_EXTENSIONS);
+  }
+  return shared;
+}
