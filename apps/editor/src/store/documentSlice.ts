@@ -1,0 +1,87 @@
+// The document slice: the edited state, the glTF source gltf-io keeps for export, and the files it came from.
+import type { StateCreator } from 'zustand';
+import type { RigDocument } from '@bonework/skeleton';
+import type { Command } from '../commands/command';
+import { editStateOf, emptyDocument, type EditState } from '../model/editState';
+import type { FileSet } from '../model/fileSet';
+import { EMPTY_HISTORY, record } from './history';
+import type { EditorStore } from './store';
+
+export interface DocumentSlice {
+  readonly edit: EditState;
+  /** What gltf-io returned with the document (opaque here), handed back to it on export; null for a new document. */
+  readonly source: unknown;
+  /** The files last opened: "Revert to saved" reopens them. */
+  readonly origin: FileSet | null;
+  /** Counts every change of `edit` (edits, undo, redo, loads). */
+  readonly revision: number;
+  /** `revision` when the document was last opened or exported: anything newer is unsaved. */
+  readonly savedRevision: number;
+
+  /** Replaces the document (opened, restored or new); clears the history and the selection. */
+  load(rig: RigDocument | EditState, source: unknown, origin: FileSet | null, options?: { unsaved?: boolean }): void;
+  /** Runs a command as one undo step; a refused edit shows its message and changes nothing. Returns success. */
+  run(command: Command): boolean;
+  markSaved(): void;
+  isDirty(): boolean;
+}
+
+export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlice> = (set, get) => ({
+  edit: editStateOf(emptyDocument()),
+  source: null,
+  origin: null,
+  revision: 0,
+  savedRevision: 0,
+
+  load: (doc, source, origin, { unsaved = false } = {}) => {
+    const edit = 'rig' in doc ? doc : editStateOf(doc);
+    const revision = get().revision + 1;
+    set({
+      edit,
+      source,
+      origin,
+      revision,
+      savedRevision: unsaved ? -1 : revision,
+      history: EMPTY_HISTORY,
+      selection: [],
+      active: null,
+      playback: { clip: edit.rig.clips.length ? 0 : null, time: 0, playing: edit.rig.clips.length > 0 },
+      error: null,
+    });
+  },
+
+  run: (command) => {
+    const before = get().edit;
+    let after: EditState;
+    try {
+      after = command.apply(before);
+    } catch (e) {
+      set({ error: e instanceof Error ? e.message : String(e) });
+      return false;
+    }
+    if (after === before) return true;
+    set({
+      edit: after,
+      history: record(get().history, { label: command.label, before, after }),
+      revision: get().revision + 1,
+      status: command.label,
+      error: null,
+      ...selectionWithin(get(), after),
+    });
+    return true;
+  },
+
+  markSaved: () => set({ savedRevision: get().revision }),
+  isDirty: () => get().revision !== get().savedRevision,
+});
+
+/** The selection without bones that no longer exist (after a delete or an undo). */
+export function selectionWithin(
+  ui: { readonly selection: readonly string[]; readonly active: string | null },
+  state: EditState,
+): { selection: readonly string[]; active: string | null } {
+  const names = new Set(state.rig.skeleton.bones.map((b) => b.name));
+  const selection = ui.selection.filter((b) => names.has(b));
+  const active = ui.active !== null && names.has(ui.active) ? ui.active : (selection[selection.length - 1] ?? null);
+  return selection.length === ui.selection.length && active === ui.active ? { selection: ui.selection, active } : { selection, active };
+}

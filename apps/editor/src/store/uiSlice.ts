@@ -1,0 +1,106 @@
+// UI state: what the user looks at and has selected. Never part of the document or its history.
+import type { StateCreator } from 'zustand';
+import type { EditorStore } from './store';
+
+export type Mode = 'object' | 'edit' | 'pose' | 'weight-paint';
+export const MODES: readonly { id: Mode; label: string }[] = [
+  { id: 'object', label: 'Object' },
+  { id: 'edit', label: 'Edit' },
+  { id: 'pose', label: 'Pose' },
+  { id: 'weight-paint', label: 'Weight Paint' },
+];
+
+export interface ViewOptions {
+  readonly skinning: 'linear' | 'dual-quaternion';
+  readonly bonesVisible: boolean;
+  readonly xray: boolean;
+  readonly boneStyle: 'octahedral' | 'stick';
+  readonly wireframe: boolean;
+  readonly flatShading: boolean;
+  readonly grid: boolean;
+}
+
+export interface Playback {
+  /** Index into the document's clips, or null for none (rest pose plus hand-set pose). */
+  readonly clip: number | null;
+  readonly time: number;
+  readonly playing: boolean;
+}
+
+export type Panel = 'about' | 'shortcuts' | null;
+
+export interface UiSlice {
+  readonly selection: readonly string[];
+  /** The bone the properties panel shows; the last one clicked. */
+  readonly active: string | null;
+  readonly mode: Mode;
+  readonly view: ViewOptions;
+  readonly playback: Playback;
+  readonly panel: Panel;
+  /** The error banner (role="alert"), e.g. a GltfError message. */
+  readonly error: string | null;
+  /** The last thing that happened, for the status bar. */
+  readonly status: string;
+  /** 0..1 while a file loads, null otherwise. */
+  readonly progress: number | null;
+  /** Counted up to ask the viewport to frame the selection (F) or everything (Home). */
+  readonly frameRequest: { readonly kind: 'selected' | 'all'; readonly serial: number };
+
+  select(bones: readonly string[], active?: string | null): void;
+  toggleSelect(bone: string): void;
+  selectAll(): void;
+  setMode(mode: Mode): void;
+  setView(patch: Partial<ViewOptions>): void;
+  setPlayback(patch: Partial<Playback>): void;
+  togglePlay(): void;
+  openPanel(panel: Panel): void;
+  showError(message: string | null): void;
+  setStatus(status: string): void;
+  setProgress(progress: number | null): void;
+  requestFrame(kind: 'selected' | 'all'): void;
+}
+
+export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, get) => ({
+  selection: [],
+  active: null,
+  mode: 'object',
+  view: {
+    skinning: 'linear',
+    bonesVisible: true,
+    xray: true,
+    boneStyle: 'octahedral',
+    wireframe: false,
+    flatShading: false,
+    grid: true,
+  },
+  playback: { clip: null, time: 0, playing: false },
+  panel: null,
+  error: null,
+  status: 'Ready',
+  progress: null,
+  frameRequest: { kind: 'all', serial: 0 },
+
+  select: (bones, active = bones[bones.length - 1] ?? null) => set({ selection: [...bones], active }),
+  toggleSelect: (bone) => {
+    const { selection } = get();
+    const next = selection.includes(bone) ? selection.filter((b) => b !== bone) : [...selection, bone];
+    set({ selection: next, active: next.includes(bone) ? bone : (next[next.length - 1] ?? null) });
+  },
+  selectAll: () => {
+    const bones = get().edit.rig.skeleton.bones.map((b) => b.name);
+    set({ selection: bones, active: get().active ?? bones[0] ?? null });
+  },
+  setMode: (mode) => set({ mode, status: `${MODES.find((m) => m.id === mode)!.label} mode` }),
+  setView: (patch) => set({ view: { ...get().view, ...patch } }),
+  setPlayback: (patch) => set({ playback: { ...get().playback, ...patch } }),
+  togglePlay: () => {
+    const { playback, edit } = get();
+    if (playback.clip === null && edit.rig.clips.length === 0) return;
+    set({ playback: { ...playback, clip: playback.clip ?? 0, playing: !playback.playing } });
+  },
+  openPanel: (panel) => set({ panel }),
+  showError: (error) => set({ error }),
+  setStatus: (status) => set({ status }),
+  setProgress: (progress) => set({ progress }),
+  requestFrame: (kind) => set({ frameRequest: { kind, serial: get().frameRequest.serial + 1 } }),
+});

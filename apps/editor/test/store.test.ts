@@ -1,0 +1,89 @@
+import { describe, expect, it } from 'vitest';
+import { renameBoneCommand, deleteBoneCommand } from '../src/commands/boneCommands';
+import { editStateOf } from '../src/model/editState';
+import { record, redo, undo, EMPTY_HISTORY } from '../src/store/history';
+import { createEditorStore } from '../src/store/store';
+import { makeRig } from './fixtures';
+
+describe('history', () => {
+  it('undo returns the state before, redo the state after, and a new edit clears redo', () => {
+    const a = editStateOf(makeRig());
+    const b = { ...a, pose: {} };
+    const c = { ...a, pose: {} };
+    let h = record(EMPTY_HISTORY, { label: 'ab', before: a, after: b });
+    h = record(h, { label: 'bc', before: b, after: c });
+    const u = undo(h)!;
+    expect(u.state).toBe(b);
+    const r = redo(u.history)!;
+    expect(r.state).toBe(c);
+    expect(record(u.history, { label: 'bx', before: b, after: a }).future).toHaveLength(0);
+    expect(undo(EMPTY_HISTORY)).toBeNull();
+    expect(redo(h)).toBeNull();
+  });
+
+  it('keeps at most the limit of steps, dropping the oldest', () => {
+    const a = editStateOf(makeRig());
+    let h = EMPTY_HISTORY;
+    for (let i = 0; i < 5; i++) h = record(h, { label: `step ${i}`, before: a, after: a }, 3);
+    expect(h.past.map((e) => e.label)).toEqual(['step 2', 'step 3', 'step 4']);
+  });
+});
+
+describe('editor store', () => {
+  it('runs a command as one undo step; undo and redo swap documents and track unsaved changes', () => {
+    const store = createEditorStore();
+    store.getState().load(makeRig(), null, null);
+    const opened = store.getState().edit;
+    expect(store.getState().isDirty()).toBe(false);
+
+    expect(store.getState().run(renameBoneCommand('Spine', 'Chest'))).toBe(true);
+    expect(store.getState().edit.rig.skeleton.bones[3].name).toBe('Chest');
+    expect(store.getState().isDirty()).toBe(true);
+    expect(store.getState().history.past).toHaveLength(1);
+
+    store.getState().undo();
+    expect(store.getState().edit).toBe(opened);
+    store.getState().redo();
+    expect(store.getState().edit.rig.skeleton.bones[3].name).toBe('Chest');
+    store.getState().markSaved();
+    expect(store.getState().isDirty()).toBe(false);
+  });
+
+  it('a refused command shows its message and leaves document and history as they were', () => {
+    const store = createEditorStore();
+    store.getState().load(makeRig(), null, null);
+    const before = store.getState().edit;
+    expect(store.getState().run(renameBoneCommand('Spine', 'Head'))).toBe(false);
+    expect(store.getState().run(deleteBoneCommand('Body'))).toBe(false);
+    expect(store.getState().edit).toBe(before);
+    expect(store.getState().history.past).toHaveLength(0);
+    expect(store.getState().error).toMatch(/Body/);
+  });
+
+  it('drops deleted bones from the selection, and loading a document clears history and selection', () => {
+    const store = createEditorStore();
+    store.getState().load(makeRig(), null, null);
+    store.getState().select(['Head', 'Spine']);
+    store.getState().run(deleteBoneCommand('Spine'));
+    expect(store.getState().selection).toEqual(['Head']);
+    expect(store.getState().active).toBe('Head');
+    store.getState().load(makeRig(), null, null);
+    expect(store.getState().selection).toEqual([]);
+    expect(store.getState().history.past).toHaveLength(0);
+    // A document with clips starts playing its first one.
+    expect(store.getState().playback).toMatchObject({ clip: 0, playing: true });
+  });
+
+  it('UI state changes never touch the document or the history', () => {
+    const store = createEditorStore();
+    store.getState().load(makeRig(), null, null);
+    const before = store.getState().edit;
+    store.getState().setMode('pose');
+    store.getState().selectAll();
+    store.getState().setView({ wireframe: true });
+    store.getState().togglePlay();
+    expect(store.getState().edit).toBe(before);
+    expect(store.getState().history.past).toHaveLength(0);
+    expect(store.getState().selection).toHaveLength(6);
+  });
+});
