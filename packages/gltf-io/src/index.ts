@@ -7,3 +7,5 @@ export type { GltfSource } from './source';
 export type { ResourceLookup } from './resources';
 export { openGltf, type GltfFile } from './lazy';
 export { GltfError, isGltfError, type GltfErrorCode } from './errors';
+export { exportGltf, type ExportOptions, type ExportResult } from './export/exportGltf';
+export { validateWithKhronos, type KhronosReport } from './validate';

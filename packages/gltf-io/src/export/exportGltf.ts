@@ -1,0 +1,52 @@
+import type { RigDocument } from '@bonework/skeleton';
+import { unpartition } from '@gltf-transform/functions';
+import { Format } from '@gltf-transform/core';
+import { gltfIO } from '../io';
+import type { GltfSource } from '../source';
+import { writeBack } from './writeBack';
+
+export interface ExportOptions {
+  readonly format?: 'glb' | 'gltf';
+  /** 4 (default: the rest is dropped and the weights renormalized) or 8 (JOINTS_1/WEIGHTS_1). */
+  readonly maxInfluences?: 4 | 8;
+  /** File name stem for `.gltf` output and its `.bin` (default "model"). */
+  readonly basename?: string;
+}
+
+export type ExportResult =
+  | { readonly format: 'glb'; readonly glb: Uint8Array; readonly warnings: readonly string[] }
+  | {
+      readonly format: 'gltf';
+      /** `<basename>.gltf`, its `.bin` and images, by file name. */
+      readonly files: ReadonlyMap<string, Uint8Array>;
+      readonly warnings: readonly string[];
+    };
+
+/**
+ * The (edited) model → GLB or `.gltf` + files. With the source importGltf returned, everything the model
+ * does not carry is written back as it was read; what could not be kept is listed in `warnings`.
+ */
+export async function exportGltf(
+  document: RigDocument,
+  source: GltfSource | null,
+  options: ExportOptions = {},
+): Promise<ExportResult> {
+  const warnings: string[] = [];
+  const gltf = writeBack(document, source, {
+    maxInfluences: options.maxInfluences ?? 4,
+    warn: (message) => warnings.push(message),
+  });
+  gltf.getRoot().getAsset().generator = 'Bonework gltf-io (glTF-Transform)';
+  const io = gltfIO();
+  if ((options.format ?? 'glb') === 'glb') {
+    if (gltf.getRoot().listBuffers().length > 1) await gltf.transform(unpartition());
+    for (const buffer of gltf.getRoot().listBuffers()) buffer.setURI('');
+    return { format: 'glb', glb: await io.writeBinary(gltf), warnings };
+  }
+  const basename = options.basename ?? 'model';
+  const { json, resources } = await io.writeJSON(gltf, { format: Format.GLTF, basename });
+  const files = new Map<string, Uint8Array>();
+  files.set(`${basename}.gltf`, new TextEncoder().encode(JSON.stringify(json, null, 2)));
+  for (const [uri, bytes] of Object.entries(resources)) files.set(uri, bytes);
+  return { format: 'gltf', files, warnings };
+}

@@ -1,0 +1,303 @@
+import {
+  Document,
+  type Accessor,
+  type Animation,
+  type Material as GltfMaterial,
+  type Mesh as GltfMesh,
+  type Node,
+  type Primitive as GltfPrimitive,
+  type Texture,
+} from '@gltf-transform/core';
+import { cloneDocument } from '@gltf-transform/functions';
+import { limitInfluences, type Clip, type Primitive, type RigDocument } from '@bonework/skeleton';
+import type { GltfSource } from '../source';
+import { AccessorWriter, disposeUnused } from './accessors';
+
+export interface WriteOptions {
+  readonly maxInfluences: 4 | 8;
+  readonly warn: (message: string) => void;
+}
+
+/**
+ * Writes the edited model into a copy of the glTF-Transform Document it came from (or into a new one).
+ * Model element i corresponds to file element i; an element the editor did not replace (same object as
+ * imported) keeps its glTF data exactly, so materials, textures, cameras, extras and extensions stay.
+ */
+export function writeBack(doc: RigDocument, source: GltfSource | null, options: WriteOptions): Document {
+  const gltf = source ? cloneDocument(source.gltf) : new Document();
+  const context = new WriteContext(gltf, doc, source, options);
+  context.writeNodes();
+  context.writeScenes();
+  context.writeImagesAndMaterials();
+  context.writeSkins();
+  context.writeMeshes();
+  context.writeInstances();
+  context.writeClips();
+  disposeUnused(context.replaced);
+  return gltf;
+}
+
+class WriteContext {
+  readonly root;
+  readonly accessors: AccessorWriter;
+  readonly imported: RigDocument | null;
+  /** Node of every bone of the edited skeleton, by bone index. */
+  boneNodes: Node[] = [];
+  textures: Texture[] = [];
+  materials: GltfMaterial[] = [];
+  meshes: GltfMesh[] = [];
+  /** Accessors detached by the write-back, disposed at the end when nothing else uses them. */
+  readonly replaced: (Accessor | null)[] = [];
+
+  constructor(
+    readonly gltf: Document,
+    readonly doc: RigDocument,
+    readonly source: GltfSource | null,
+    readonly options: WriteOptions,
+  ) {
+    this.root = gltf.getRoot();
+    this.accessors = new AccessorWriter(gltf);
+    this.imported = source?.imported ?? null;
+  }
+
+  /** Bones → nodes, matched by name with the imported bones; the file's original names come back. */
+  writeNodes(): void {
+    const fileNodes = this.root.listNodes();
+    const byName = new Map<string, number>();
+    this.imported?.skeleton.bones.forEach((bone, i) => byName.set(bone.name, this.source!.nodeOfBone[i]));
+    const used = new Set<Node>();
+    this.boneNodes = this.doc.skeleton.bones.map((bone) => {
+      const fileIndex = byName.get(bone.name);
+      const node = fileIndex === undefined ? this.gltf.createNode() : fileNodes[fileIndex];
+      used.add(node);
+      // A name made unique on import goes back to the file's (possibly empty or repeated) name.
+      node.setName(fileIndex === undefined ? bone.name : this.source!.nodeNames[fileIndex]);
+      node.setTranslation([...bone.rest.translation]).setRotation([...bone.rest.rotation]).setScale([...bone.rest.scale]);
+      return node;
+    });
+    for (const node of fileNodes) if (!used.has(node)) node.dispose();
+    for (const node of this.boneNodes) for (const child of node.listChildren()) node.removeChild(child);
+    this.doc.skeleton.bones.forEach((bone, i) => {
+      if (bone.parent >= 0) this.boneNodes[bone.parent].addChild(this.boneNodes[i]);
+    });
+  }
+
+  writeScenes(): void {
+    const fileScenes = this.root.listScenes();
+    const boneIndex = new Map(this.doc.skeleton.bones.map((bone, i) => [bone.name, i]));
+    const scenes = this.doc.scenes.map((scene, i) => {
+      const target = fileScenes[i] ?? this.gltf.createScene();
+      for (const child of target.listChildren()) target.removeChild(child);
+      target.setName(scene.name);
+      for (const name of scene.roots) {
+        const bone = boneIndex.get(name);
+        if (bone === undefined || this.doc.skeleton.bones[bone].parent >= 0) {
+          this.options.warn(`scene "${scene.name}": "${name}" is not a root bone; left out`);
+          continue;
+        }
+        target.addChild(this.boneNodes[bone]);
+      }
+      return target;
+    });
+    fileScenes.slice(scenes.length).forEach((scene) => scene.dispose());
+    const keepNoDefault = this.source && !this.source.gltf.getRoot().getDefaultScene() && this.doc.scene === this.imported!.scene;
+    this.root.setDefaultScene(keepNoDefault ? null : (scenes[this.doc.scene] ?? null));
+  }
+
+  writeImagesAndMaterials(): void {
+    const fileTextures = this.root.listTextures();
+    this.textures = this.doc.images.map((image, i) => {
+      const texture = fileTextures[i] ?? this.gltf.createTexture();
+      if (image === this.imported?.images[i]) return texture;
+      return texture.setName(image.name).setMimeType(image.mimeType).setImage(image.data.slice());
+    });
+    fileTextures.slice(this.textures.length).forEach((texture) => texture.dispose());
+
+    const fileMaterials = this.root.listMaterials();
+    this.materials = this.doc.materials.map((material, i) => {
+      const target = fileMaterials[i] ?? this.gltf.createMaterial();
+      if (material === this.imported?.materials[i]) return target;
+      return target
+        .setName(material.name)
+        .setBaseColorFactor([...material.baseColorFactor])
+        .setBaseColorTexture(this.textures[material.baseColorTexture] ?? null)
+        .setDoubleSided(material.doubleSided);
+    });
+    fileMaterials.slice(this.materials.length).forEach((material) => material.dispose());
+  }
+
+  writeSkins(): void {
+    const fileSkins = this.root.listSkins();
+    const boneIndex = new Map(this.doc.skeleton.bones.map((bone, i) => [bone.name, i]));
+    const node = (name: string) => this.boneNodes[boneIndex.get(name)!];
+    const skins = this.doc.skins.map((skin, i) => {
+      const target = fileSkins[i] ?? this.gltf.createSkin();
+      const missing = skin.joints.filter((joint) => !boneIndex.has(joint));
+      if (missing.length > 0) throw new RangeError(`skin "${skin.name}": joints ${missing.join(', ')} are not bones`);
+      for (const joint of target.listJoints()) target.removeJoint(joint);
+      for (const joint of skin.joints) target.addJoint(node(joint));
+      target.setSkeleton(skin.skeletonRoot && boneIndex.has(skin.skeletonRoot) ? node(skin.skeletonRoot) : null);
+      if (skin !== this.imported?.skins[i] || !target.getInverseBindMatrices()) {
+        this.replaced.push(target.getInverseBindMatrices());
+        target.setName(skin.name).setInverseBindMatrices(this.accessors.floats(skin.inverseBindMatrices, 'MAT4'));
+      }
+      return target;
+    });
+    fileSkins.slice(skins.length).forEach((skin) => skin.dispose());
+  }
+
+  writeMeshes(): void {
+    const fileMeshes = this.root.listMeshes();
+    this.meshes = this.doc.meshes.map((mesh, i) => {
+      const target = fileMeshes[i] ?? this.gltf.createMesh();
+      const importedMesh = this.imported?.meshes[i];
+      const primitiveOf = importedMesh ? this.source!.primitiveOf[i] : [];
+      const filePrimitives = target.listPrimitives();
+      const keep = new Set<GltfPrimitive>(filePrimitives.filter((_, p) => !primitiveOf.includes(p)));
+      mesh.primitives.forEach((primitive, k) => {
+        const existing = k < primitiveOf.length ? filePrimitives[primitiveOf[k]] : null;
+        const where = `mesh "${mesh.name}" primitive ${k}`;
+        keep.add(this.writePrimitive(target, existing, primitive, primitive === importedMesh?.primitives[k], where));
+      });
+      for (const primitive of filePrimitives) if (!keep.has(primitive)) target.removePrimitive(primitive);
+      if (mesh !== importedMesh) target.setName(mesh.name).setWeights([...mesh.morphWeights]);
+      return target;
+    });
+    fileMeshes.slice(this.meshes.length).forEach((mesh) => mesh.dispose());
+  }
+
+  private writePrimitive(
+    mesh: GltfMesh,
+    existing: GltfPrimitive | null,
+    primitive: Primitive,
+    untouched: boolean,
+    where: string,
+  ): GltfPrimitive {
+    const tooMany = primitive.skin !== null && primitive.skin.influences > this.options.maxInfluences;
+    if (existing && untouched && !tooMany) return existing;
+    const target = existing ?? this.gltf.createPrimitive();
+    if (!existing) mesh.addPrimitive(target);
+    if (!untouched || !existing) this.writeGeometry(target, primitive, where);
+    this.writeSkinWeights(target, primitive, where);
+    return target;
+  }
+
+  private writeGeometry(target: GltfPrimitive, primitive: Primitive, where: string): void {
+    const set = (semantic: string, accessor: Accessor | null) => {
+      this.replaced.push(target.getAttribute(semantic));
+      target.setAttribute(semantic, accessor);
+    };
+    for (const semantic of target.listSemantics()) {
+      const attribute = target.getAttribute(semantic)!;
+      if (attribute.getCount() !== primitive.vertexCount && !/^(JOINTS|WEIGHTS)_/.test(semantic)) {
+        this.options.warn(`${where}: ${semantic} has ${attribute.getCount()} vertices, the edit ${primitive.vertexCount}; dropped`);
+        set(semantic, null);
+      }
+    }
+    set('POSITION', this.accessors.floats(primitive.positions, 'VEC3'));
+    set('NORMAL', primitive.normals ? this.accessors.floats(primitive.normals, 'VEC3') : null);
+    set('TEXCOORD_0', primitive.uvs ? this.accessors.floats(primitive.uvs, 'VEC2') : null);
+    this.replaced.push(target.getIndices());
+    target.setIndices(primitive.indices ? this.accessors.indices(primitive.indices, primitive.vertexCount) : null);
+    target.setMode(4);
+    target.setMaterial(this.materials[primitive.material] ?? null);
+    for (const old of target.listTargets()) {
+      target.removeTarget(old);
+      this.replaced.push(...old.listAttributes());
+      old.dispose();
+    }
+    for (const morph of primitive.morphTargets) {
+      const t = this.gltf.createPrimitiveTarget();
+      if (morph.positions) t.setAttribute('POSITION', this.accessors.floats(morph.positions, 'VEC3'));
+      if (morph.normals) t.setAttribute('NORMAL', this.accessors.floats(morph.normals, 'VEC3'));
+      target.addTarget(t);
+    }
+  }
+
+  /** JOINTS_0/WEIGHTS_0, and _1 when 8 influences are kept; above the limit, the largest ones, renormalized. */
+  private writeSkinWeights(target: GltfPrimitive, primitive: Primitive, where: string): void {
+    for (const semantic of ['JOINTS_0', 'WEIGHTS_0', 'JOINTS_1', 'WEIGHTS_1']) {
+      this.replaced.push(target.getAttribute(semantic));
+      target.setAttribute(semantic, null);
+    }
+    let skin = primitive.skin;
+    if (!skin) return;
+    if (skin.influences > this.options.maxInfluences) {
+      this.options.warn(`${where}: ${skin.influences} influences limited to ${this.options.maxInfluences} and renormalized`);
+      skin = limitInfluences(skin, this.options.maxInfluences);
+    }
+    const sets: (0 | 1)[] = skin.influences === 8 ? [0, 1] : [0];
+    for (const set of sets) {
+      const { joints, weights } = this.accessors.skinSet(skin, set);
+      target.setAttribute(`JOINTS_${set}`, joints).setAttribute(`WEIGHTS_${set}`, weights);
+    }
+  }
+
+  /** Mesh, skin and morph weights of every node, from the document's instances. */
+  writeInstances(): void {
+    const boneIndex = new Map(this.doc.skeleton.bones.map((bone, i) => [bone.name, i]));
+    const skins = this.root.listSkins();
+    for (const node of this.boneNodes) node.setMesh(null).setSkin(null).setWeights([]);
+    for (const instance of this.doc.instances) {
+      const node = this.boneNodes[boneIndex.get(instance.node) ?? -1];
+      if (!node) throw new RangeError(`mesh instance on "${instance.node}", which is not a bone`);
+      node.setMesh(this.meshes[instance.mesh]).setSkin(instance.skin >= 0 ? skins[instance.skin] : null);
+      node.setWeights(instance.morphWeights ? [...instance.morphWeights] : []);
+    }
+  }
+
+  writeClips(): void {
+    const fileAnimations = this.root.listAnimations();
+    const animations = this.doc.clips.map((clip, i) => {
+      const importedClip = this.imported?.clips[i];
+      const target = fileAnimations[i] ?? this.gltf.createAnimation();
+      if (clip === importedClip) return target;
+      const channels = target.listChannels();
+      const ours = importedClip ? this.source!.channelsOf[i].map((c) => channels[c]) : [];
+      for (const channel of ours) {
+        const sampler = channel.getSampler();
+        channel.dispose();
+        if (sampler) {
+          this.replaced.push(sampler.getInput(), sampler.getOutput());
+          sampler.dispose();
+        }
+      }
+      const fileName = importedClip && clip.name === importedClip.name ? this.source!.animationNames[i] : clip.name;
+      this.writeTracks(target.setName(fileName), clip);
+      return target;
+    });
+    fileAnimations.slice(animations.length).forEach((animation) => animation.dispose());
+    // A channel whose node the editor removed cannot be written.
+    for (const animation of animations) {
+      for (const channel of animation.listChannels()) {
+        if (channel.getTargetNode()) continue;
+        this.options.warn(`clip "${animation.getName()}": a ${channel.getTargetPath()} channel lost its node; dropped`);
+        channel.getSampler()?.dispose();
+        channel.dispose();
+      }
+    }
+  }
+
+  private writeTracks(animation: Animation, clip: Clip): void {
+    const boneIndex = new Map(this.doc.skeleton.bones.map((bone, i) => [bone.name, i]));
+    const components = { translation: 'VEC3', rotation: 'VEC4', scale: 'VEC3', weights: 'SCALAR' } as const;
+    for (const track of clip.tracks) {
+      const bone = boneIndex.get(track.target);
+      if (bone === undefined) {
+        this.options.warn(`clip "${clip.name}": track on "${track.target}", which is not a bone; dropped`);
+        continue;
+      }
+      const sampler = this.gltf
+        .createAnimationSampler()
+        .setInterpolation(track.interpolation)
+        .setInput(this.accessors.floats(track.times, 'SCALAR'))
+        .setOutput(this.accessors.floats(track.values, components[track.path]));
+      const channel = this.gltf
+        .createAnimationChannel()
+        .setTargetNode(this.boneNodes[bone])
+        .setTargetPath(track.path)
+        .setSampler(sampler);
+      animation.addSampler(sampler).addChannel(channel);
+    }
+  }
+}
