@@ -1,0 +1,112 @@
+/**
+ * Structural preflight for untrusted glTF input: run before glTF-Transform parses anything, it turns every
+ * defect that would make a loader crash, hang or allocate absurdly into a GltfError naming the part.
+ *
+ * Errors: broken containers, JSON, references, byte ranges, hierarchy, skins, animations, required extensions.
+ * Left to the importer to fix: weights that do not sum to 1, IBM accessors with more matrices than joints.
+ */
+import { GltfError } from '../errors';
+import { type ResourceLookup } from '../resources';
+import { checkAccessors } from './accessors';
+import { checkAnimations } from './animations';
+import { checkBufferViews, checkImages, resolveBuffers } from './buffers';
+import { checkExtensionReferences, checkRequiredExtensions, SUPPORTED_EXTENSIONS } from './extensions';
+import { looksLikeGlb, parseJsonBytes, preflightGlb } from './glb';
+import { checkHierarchy } from './hierarchy';
+import { arrayAt, describe, fail, isObject, objectAt, type Json } from './json';
+import { checkCameras, checkMaterials, checkMeshes, checkNodes, checkScenes, checkSkins, checkTextures } from './references';
+import { checkSkinnedPrimitives } from './skinning';
+
+export { preflightGlb, looksLikeGlb } from './glb';
+export { SUPPORTED_EXTENSIONS } from './extensions';
+
+export interface PreflightOptions {
+  /** Extensions the importer reads; `extensionsRequired` outside it is an error. Default: SUPPORTED_EXTENSIONS. */
+  readonly supportedExtensions?: ReadonlySet<string>;
+}
+
+const COLLECTIONS = [
+  'accessors', 'animations', 'buffers', 'bufferViews', 'cameras', 'images', 'materials',
+  'meshes', 'nodes', 'samplers', 'scenes', 'skins', 'textures',
+] as const;
+
+/** Loaders copy accessors out of their buffers: allow generous slack over the file, never orders of magnitude. */
+const BUDGET_SLACK_BYTES = 64 * 2 ** 20;
+const BUDGET_FACTOR = 16;
+
+/**
+ * Checks a parsed glTF JSON document and the bytes it refers to. `bin` is the GLB BIN chunk (or null),
+ * `resources` the external files. Throws a GltfError on the first defect.
+ */
+export function preflightJson(json: unknown, resources: ResourceLookup, bin: Uint8Array | null, options: PreflightOptions = {}): void {
+  const root = checkShape(json);
+  checkRequiredExtensions(root, options.supportedExtensions ?? SUPPORTED_EXTENSIONS);
+  const buffers = resolveBuffers(root, resources, bin);
+  checkBufferViews(root);
+  checkImages(root, resources);
+  const bufferBytes = (root.buffers as Json[] | undefined)?.reduce((sum, b) => sum + (b.byteLength as number), 0) ?? 0;
+  const accessors = checkAccessors(root, buffers, BUDGET_SLACK_BYTES + BUDGET_FACTOR * bufferBytes);
+  checkMaterials(root);
+  checkTextures(root);
+  checkCameras(root);
+  checkMeshes(root, accessors);
+  checkNodes(root);
+  checkSkins(root, accessors);
+  checkScenes(root);
+  checkHierarchy(root);
+  checkExtensionReferences(root);
+  checkSkinnedPrimitives(root, accessors, buffers);
+  checkAnimations(root, accessors, buffers);
+}
+
+export type PreflightInput =
+  | Uint8Array
+  | { readonly json: unknown; readonly resources?: ResourceLookup; readonly bin?: Uint8Array | null };
+
+/**
+ * Convenience over both steps. `input` is GLB bytes, .gltf bytes (JSON text, resolved against `resources`),
+ * or already parsed JSON with its resources. Returns the parsed JSON and the BIN chunk.
+ */
+export function preflight(input: PreflightInput, resources: ResourceLookup = new Map(), options: PreflightOptions = {}): { json: unknown; bin: Uint8Array | null } {
+  if (input instanceof Uint8Array) {
+    if (looksLikeGlb(input) || !startsLikeJson(input)) {
+      const { json, bin } = preflightGlb(input);
+      preflightJson(json, resources, bin, options);
+      return { json, bin };
+    }
+    const json = parseJsonBytes(input);
+    preflightJson(json, resources, null, options);
+    return { json, bin: null };
+  }
+  const bin = input.bin ?? null;
+  preflightJson(input.json, input.resources ?? resources, bin, options);
+  return { json: input.json, bin };
+}
+
+/** A .gltf file starts with `{` after optional whitespace or a UTF-8 BOM. */
+function startsLikeJson(bytes: Uint8Array): boolean {
+  let i = bytes[0] === 0xef && bytes[1] === 0xbb && bytes[2] === 0xbf ? 3 : 0;
+  while (i < bytes.length && (bytes[i] === 0x20 || bytes[i] === 0x0a || bytes[i] === 0x0d || bytes[i] === 0x09)) i++;
+  return bytes[i] === 0x7b;
+}
+
+/** The top level: an object, glTF 2.0, collections that are arrays of objects, extension lists of strings. */
+function checkShape(json: unknown): Json {
+  if (!isObject(json)) throw new GltfError('bad-json', '', `glTF JSON root must be an object, is ${describe(json)}`);
+  const asset = objectAt(json.asset, 'asset');
+  if (typeof asset.version !== 'string') fail('bad-version', 'asset.version', `must be a string, is ${describe(asset.version)}`);
+  if (asset.version !== '2.0') fail('bad-version', 'asset.version', `is "${asset.version}", not "2.0"`);
+  if (asset.minVersion !== undefined && asset.minVersion !== '2.0') fail('bad-version', 'asset.minVersion', `is ${describe(asset.minVersion)}, not "2.0"`);
+  for (const key of COLLECTIONS) {
+    if (json[key] === undefined) continue;
+    arrayAt(json[key], key).forEach((item, i) => objectAt(item, `${key}[${i}]`));
+  }
+  for (const key of ['extensionsUsed', 'extensionsRequired']) {
+    if (json[key] === undefined) continue;
+    arrayAt(json[key], key).forEach((name, i) => {
+      if (typeof name !== 'string') fail('invalid', `${key}[${i}]`, `must be an extension name, is ${describe(name)}`);
+    });
+  }
+  if (json.extensions !== undefined) objectAt(json.extensions, 'extensions');
+  return json;
+}

@@ -1,0 +1,171 @@
+// Every index between top-level objects names an object that exists, and the objects a loader dereferences
+// have the shape it expects.
+import type { AccessorLayout } from './accessors';
+import { arrayAt, describe, fail, indexAt, isObject, list, numberAt, numbersAt, objectAt, oneOf, optIndex, reqIndex, type Json } from './json';
+
+export function checkMeshes(root: Json, accessors: readonly AccessorLayout[]): void {
+  const materialCount = list(root, 'materials').length;
+  list(root, 'meshes').forEach((mesh, m) => {
+    const path = `meshes[${m}]`;
+    const primitives = arrayAt(mesh.primitives, `${path}.primitives`);
+    if (primitives.length === 0) fail('invalid', `${path}.primitives`, 'is empty');
+    numbersAt(mesh, 'weights', path);
+    primitives.forEach((value, p) => {
+      const at = `${path}.primitives[${p}]`;
+      const primitive = objectAt(value, at);
+      const vertexCount = checkAttributes(primitive.attributes, accessors, `${at}.attributes`, undefined);
+      if (primitive.indices !== undefined) {
+        const a = indexAt(primitive.indices, accessors.length, `${at}.indices`, 'accessors');
+        const layout = accessors[a];
+        if (layout.type !== 'SCALAR' || ![5121, 5123, 5125].includes(layout.componentType)) {
+          fail('invalid', `${at}.indices`, `accessors[${a}] is ${layout.type} of componentType ${layout.componentType}, not unsigned integer scalars`);
+        }
+      }
+      optIndex(primitive, 'material', materialCount, at, 'materials');
+      oneOf(primitive, 'mode', [0, 1, 2, 3, 4, 5, 6], at);
+      if (primitive.targets !== undefined) {
+        const targets = arrayAt(primitive.targets, `${at}.targets`);
+        targets.forEach((target, t) => checkAttributes(target, accessors, `${at}.targets[${t}]`, vertexCount));
+        if (Array.isArray(mesh.weights) && mesh.weights.length !== targets.length) {
+          fail('count-mismatch', `${path}.weights`, `has ${mesh.weights.length} weights for ${targets.length} morph targets`);
+        }
+      }
+    });
+  });
+}
+
+/** Checks an attribute (or morph target) map; all its accessors must have the same count, which it returns. */
+function checkAttributes(value: unknown, accessors: readonly AccessorLayout[], path: string, expected: number | undefined): number | undefined {
+  const attributes = objectAt(value, path);
+  let count = expected;
+  let first = '';
+  for (const [name, index] of Object.entries(attributes)) {
+    const at = `${path}.${name}`;
+    const a = indexAt(index, accessors.length, at, 'accessors');
+    const n = accessors[a].count;
+    if (count === undefined) {
+      count = n;
+      first = name;
+    } else if (n !== count) {
+      fail('count-mismatch', at, `has ${n} elements but ${first || 'POSITION'} has ${count}`);
+    }
+  }
+  return count;
+}
+
+export function checkMaterials(root: Json): void {
+  const textureCount = list(root, 'textures').length;
+  list(root, 'materials').forEach((material, m) => {
+    const path = `materials[${m}]`;
+    if (material.pbrMetallicRoughness !== undefined) objectAt(material.pbrMetallicRoughness, `${path}.pbrMetallicRoughness`);
+    checkTextureInfos(material, textureCount, path, 0);
+  });
+}
+
+/**
+ * Texture references sit in `…Texture` objects, in the core material and in material extensions alike
+ * (clearcoatTexture, sheenColorTexture, diffuseTexture, …): each `index` must name a texture.
+ */
+function checkTextureInfos(obj: Json, textureCount: number, path: string, depth: number): void {
+  if (depth > 4) return; // textureInfo objects sit at most materials[i].extensions.EXT.someTexture deep
+  for (const [key, value] of Object.entries(obj)) {
+    if (!isObject(value) || key === 'extras') continue;
+    const at = `${path}.${key}`;
+    if (key.endsWith('Texture')) {
+      reqIndex(value, 'index', textureCount, at, 'textures');
+      if (value.texCoord !== undefined && !(Number.isInteger(value.texCoord) && (value.texCoord as number) >= 0)) {
+        fail('invalid', `${at}.texCoord`, `must be an integer ≥ 0, is ${describe(value.texCoord)}`);
+      }
+    } else {
+      checkTextureInfos(value, textureCount, at, depth + 1);
+    }
+  }
+}
+
+export function checkTextures(root: Json): void {
+  const imageCount = list(root, 'images').length;
+  const samplerCount = list(root, 'samplers').length;
+  list(root, 'textures').forEach((texture, t) => {
+    const path = `textures[${t}]`;
+    optIndex(texture, 'source', imageCount, path, 'images');
+    optIndex(texture, 'sampler', samplerCount, path, 'samplers');
+    // KHR_texture_basisu, EXT_texture_webp, EXT_texture_avif carry their own image source.
+    if (isObject(texture.extensions)) {
+      for (const [name, ext] of Object.entries(texture.extensions)) {
+        if (isObject(ext)) optIndex(ext, 'source', imageCount, `${path}.extensions.${name}`, 'images');
+      }
+    }
+  });
+}
+
+export function checkCameras(root: Json): void {
+  list(root, 'cameras').forEach((camera, c) => {
+    const path = `cameras[${c}]`;
+    const type = oneOf(camera, 'type', ['perspective', 'orthographic'], path);
+    if (type === undefined) fail('invalid', `${path}.type`, 'is required');
+    const at = `${path}.${type}`;
+    const projection = objectAt(camera[type], at);
+    if (type === 'perspective') {
+      numberAt(projection, 'yfov', at, true);
+      numberAt(projection, 'znear', at, true);
+      numberAt(projection, 'zfar', at, false);
+      numberAt(projection, 'aspectRatio', at, false);
+    } else {
+      for (const key of ['xmag', 'ymag', 'zfar', 'znear']) numberAt(projection, key, at, true);
+    }
+  });
+}
+
+export function checkNodes(root: Json): void {
+  const nodeCount = list(root, 'nodes').length;
+  const counts = { meshes: list(root, 'meshes').length, skins: list(root, 'skins').length, cameras: list(root, 'cameras').length };
+  list(root, 'nodes').forEach((node, n) => {
+    const path = `nodes[${n}]`;
+    if (node.children !== undefined) {
+      arrayAt(node.children, `${path}.children`).forEach((child, i) => indexAt(child, nodeCount, `${path}.children[${i}]`, 'nodes'));
+    }
+    optIndex(node, 'mesh', counts.meshes, path, 'meshes');
+    optIndex(node, 'skin', counts.skins, path, 'skins');
+    optIndex(node, 'camera', counts.cameras, path, 'cameras');
+    numbersAt(node, 'matrix', path, 16);
+    numbersAt(node, 'translation', path, 3);
+    numbersAt(node, 'rotation', path, 4);
+    numbersAt(node, 'scale', path, 3);
+    numbersAt(node, 'weights', path);
+  });
+}
+
+export function checkSkins(root: Json, accessors: readonly AccessorLayout[]): void {
+  const nodeCount = list(root, 'nodes').length;
+  list(root, 'skins').forEach((skin, s) => {
+    const path = `skins[${s}]`;
+    const joints = arrayAt(skin.joints, `${path}.joints`);
+    if (joints.length === 0) fail('invalid', `${path}.joints`, 'is empty');
+    const seen = new Set<number>();
+    joints.forEach((joint, j) => {
+      const node = indexAt(joint, nodeCount, `${path}.joints[${j}]`, 'nodes');
+      if (seen.has(node)) fail('bad-reference', `${path}.joints[${j}]`, `repeats nodes[${node}]`);
+      seen.add(node);
+    });
+    optIndex(skin, 'skeleton', nodeCount, path, 'nodes');
+    const ibm = optIndex(skin, 'inverseBindMatrices', accessors.length, path, 'accessors');
+    if (ibm !== undefined) {
+      const layout = accessors[ibm];
+      const at = `${path}.inverseBindMatrices`;
+      if (layout.type !== 'MAT4' || layout.componentType !== 5126) fail('invalid', at, `accessors[${ibm}] is ${layout.type} of componentType ${layout.componentType}, not float MAT4`);
+      if (layout.count < joints.length) fail('count-mismatch', at, `accessors[${ibm}] has ${layout.count} matrices for ${joints.length} joints`);
+    }
+  });
+}
+
+export function checkScenes(root: Json): void {
+  const nodeCount = list(root, 'nodes').length;
+  const scenes = list(root, 'scenes');
+  scenes.forEach((scene, s) => {
+    const path = `scenes[${s}]`;
+    if (scene.nodes !== undefined) {
+      arrayAt(scene.nodes, `${path}.nodes`).forEach((node, i) => indexAt(node, nodeCount, `${path}.nodes[${i}]`, 'nodes'));
+    }
+  });
+  if (root.scene !== undefined) indexAt(root.scene, scenes.length, 'scene', 'scenes');
+}
