@@ -58,3 +58,10 @@ export function maxAbsDiff(a: ArrayLike<number>, b: ArrayLike<number>, offsetA =
 export function worldOfName(s: Skeleton, name: string): Float64Array {
   return referenceWorld(s, s.bones.findIndex((b) => b.name === name));
 }
+
+/** Inverse in doubles; throws for a singular matrix (gl-matrix returns null). */
+export function inverse64(m: ArrayLike<number>): Float64Array {
+  const out = identity64();
+  if (!mat4.invert(out, m as Float64Array)) throw new Error('singular matrix');
+  return out;
+}

@@ -13,7 +13,7 @@ import {
   type SkinWeights,
   type Transform,
 } from '../src/index';
-import { identity64, maxAbsDiff, random, randomTransform, referenceWorld } from './fixtures';
+import { identity64, inverse64, maxAbsDiff, random, randomTransform, referenceWorld } from './fixtures';
 
 /** The skeleton whose rest is the pose's current local TRS, so the reference walk gives the posed world. */
 function skeletonOfPose(s: Skeleton, pose: Pose): Skeleton {
@@ -150,7 +150,7 @@ describe('Pose', () => {
     skinLinear(positions, null, w, T, out, null);
 
     // Reference: Σ w_k (N⁻¹ · B_j · IBM_j) p, matrix by matrix with gl-matrix, in doubles.
-    const inverseN = mat4.invert(identity64(), referenceWorld(posed, meshNode, pose.root));
+    const inverseN = inverse64(referenceWorld(posed, meshNode, pose.root));
     const p = vec3.create();
     for (let v = 0; v < vertexCount; v += 7) {
       const expected = [0, 0, 0];

@@ -16,7 +16,7 @@ import {
   validateWeights,
   type SkinWeights,
 } from '../src/index';
-import { identity64, maxAbsDiff, random, randomTransform } from './fixtures';
+import { identity64, inverse64, maxAbsDiff, random, randomTransform } from './fixtures';
 
 const w4 = (joints: number[], weights: number[]): SkinWeights => ({
   influences: 4,
@@ -123,14 +123,14 @@ describe('skin matrices', () => {
     const N = pose.worldMatrix(meshNode);
     expect(maxAbsDiff(N, identity64())).toBeGreaterThan(0.1);
     binding.joints.forEach((bone, j) => {
-      const expected = mat4.multiply(identity64(), mat4.invert(identity64(), N), pose.worldMatrix(bone));
+      const expected = mat4.multiply(identity64(), inverse64(N), pose.worldMatrix(bone));
       mat4.multiply(expected, expected, skin.inverseBindMatrices.subarray(16 * j, 16 * j + 16));
       expect(maxAbsDiff(T, expected, 16 * j, 0, 16)).toBeLessThan(1e-4);
       // Drawn under N, a rest-bound vertex lands where the posed bone carries it.
       const p = vec3.fromValues(0.3, -0.2, 0.5);
       const world = vec3.transformMat4(vec3.create(), vec3.transformMat4(vec3.create(), p, T.subarray(16 * j, 16 * j + 16)), N);
       const rest = restWorldMatrices(s).subarray(16 * bone, 16 * bone + 16);
-      const local = vec3.transformMat4(vec3.create(), p, mat4.invert(mat4.create(), rest));
+      const local = vec3.transformMat4(vec3.create(), p, inverse64(rest));
       expect(maxAbsDiff(world, vec3.transformMat4(vec3.create(), local, pose.worldMatrix(bone)))).toBeLessThan(1e-4);
     });
   });
@@ -142,7 +142,7 @@ describe('skin matrices', () => {
     pose.computeWorld();
     const meshNode = layout.indexOf('body');
     const T = computeSkinMatrices(pose, binding, meshNode);
-    const expected = mat4.multiply(identity64(), mat4.invert(identity64(), pose.worldMatrix(meshNode)), pose.root);
+    const expected = mat4.multiply(identity64(), inverse64(pose.worldMatrix(meshNode)), pose.root);
     for (let j = 0; j < 3; j++) expect(maxAbsDiff(T, expected, 16 * j, 0, 16)).toBeLessThan(1e-4);
   });
 
