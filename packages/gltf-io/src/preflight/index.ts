@@ -49,7 +49,7 @@ export function preflightJson(json: unknown, resources: ResourceLookup, bin: Uin
   checkMaterials(root);
   checkTextures(root);
   checkCameras(root);
-  checkMeshes(root, accessors);
+  checkMeshes(root, accessors, buffers);
   checkNodes(root);
   checkSkins(root, accessors);
   checkScenes(root);

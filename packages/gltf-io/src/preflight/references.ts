@@ -1,9 +1,10 @@
 // Every index between top-level objects names an object that exists, and the objects a loader dereferences
 // have the shape it expects.
-import type { AccessorLayout } from './accessors';
+import { readAccessor, type AccessorLayout } from './accessors';
+import type { BufferData } from './buffers';
 import { arrayAt, describe, fail, indexAt, isObject, list, numberAt, numbersAt, objectAt, oneOf, optIndex, reqIndex, type Json } from './json';
 
-export function checkMeshes(root: Json, accessors: readonly AccessorLayout[]): void {
+export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], buffers: BufferData): void {
   const materialCount = list(root, 'materials').length;
   list(root, 'meshes').forEach((mesh, m) => {
     const path = `meshes[${m}]`;
@@ -20,6 +21,7 @@ export function checkMeshes(root: Json, accessors: readonly AccessorLayout[]): v
         if (layout.type !== 'SCALAR' || ![5121, 5123, 5125].includes(layout.componentType)) {
           fail('invalid', `${at}.indices`, `accessors[${a}] is ${layout.type} of componentType ${layout.componentType}, not unsigned integer scalars`);
         }
+        if (vertexCount !== undefined) checkIndexValues(layout, buffers, vertexCount, `${at}.indices`);
       }
       optIndex(primitive, 'material', materialCount, at, 'materials');
       oneOf(primitive, 'mode', [0, 1, 2, 3, 4, 5, 6], at);
@@ -32,6 +34,15 @@ export function checkMeshes(root: Json, accessors: readonly AccessorLayout[]): v
       }
     });
   });
+}
+
+/** Every vertex index of a primitive names a vertex: importers index attribute arrays with them. */
+function checkIndexValues(layout: AccessorLayout, buffers: BufferData, vertexCount: number, path: string): void {
+  const indices = readAccessor(layout, buffers);
+  if (!indices) return;
+  for (let i = 0; i < indices.length; i++) {
+    if (indices[i] >= vertexCount) fail('out-of-bounds', path, `index ${indices[i]} at position ${i} is not below the vertex count ${vertexCount}`);
+  }
 }
 
 /** Checks an attribute (or morph target) map; all its accessors must have the same count, which it returns. */
