@@ -1,0 +1,33 @@
+import { basename, extname } from 'node:path';
+import { exportGltf } from '../../export/exportGltf';
+import { importGltfFile, writeExport } from '../../node';
+import { parseArgs, UsageError, type Command } from '../args';
+
+export const convert: Command = {
+  name: 'convert',
+  summary: 'import into the Bonework model and export again (.glb or .gltf by OUT)',
+  usage: `rig convert IN OUT [--max-influences 4|8]
+
+Imports IN into the Bonework rig model and exports it to OUT: a .glb, or a .gltf with its .bin (and images)
+beside it. Up to --max-influences joint influences per vertex are kept (default 4, renormalized).
+What could not be kept is printed as a warning.`,
+  async run(argv, output) {
+    const { positional, options } = parseArgs(argv, ['max-influences'], []);
+    if (positional.length !== 2) throw new UsageError('convert needs IN and OUT');
+    const [input, out] = positional;
+    const format = extname(out).toLowerCase() === '.gltf' ? 'gltf' : extname(out).toLowerCase() === '.glb' ? 'glb' : null;
+    if (!format) throw new UsageError(`OUT must end in .glb or .gltf: ${out}`);
+    const max = options.get('max-influences') ?? '4';
+    if (max !== '4' && max !== '8') throw new UsageError('--max-influences must be 4 or 8');
+    const { document, source, warnings } = await importGltfFile(input);
+    const result = await exportGltf(document, source, {
+      format,
+      maxInfluences: max === '8' ? 8 : 4,
+      basename: basename(out, extname(out)),
+    });
+    for (const warning of [...warnings, ...result.warnings]) output.err(`warning: ${warning}`);
+    const written = await writeExport(result, out);
+    output.out(`wrote ${written.join(', ')}`);
+    return 0;
+  },
+};

@@ -1,0 +1,56 @@
+import { readFile } from 'node:fs/promises';
+import { basename, extname } from 'node:path';
+import { validateWeights } from '@bonework/skeleton';
+import { importGltfFile, readGltfInput } from '../../node';
+import { validateWithKhronos, type KhronosReport } from '../../validate';
+import { parseArgs, UsageError, type Command } from '../args';
+
+export const validate: Command = {
+  name: 'validate',
+  summary: "Bonework's checks and the Khronos glTF validator's summary",
+  usage: `rig validate FILE
+
+Runs Bonework's checks (structure, references, skins and weights, the import into the rig model) and the
+Khronos glTF validator, prints a summary, and exits with 1 when either finds an error.`,
+  async run(argv, output) {
+    const { positional } = parseArgs(argv, [], []);
+    if (positional.length !== 1) throw new UsageError('validate needs exactly one FILE');
+    const path = positional[0];
+    let ownErrors = 0;
+    try {
+      const { document, warnings } = await importGltfFile(path);
+      for (const warning of warnings) output.out(`bonework warning: ${warning}`);
+      document.instances.forEach((instance) => {
+        if (instance.skin < 0) return;
+        const jointCount = document.skins[instance.skin].joints.length;
+        document.meshes[instance.mesh].primitives.forEach((primitive, p) => {
+          if (!primitive.skin) return;
+          try {
+            validateWeights(primitive.skin, jointCount);
+          } catch (error) {
+            ownErrors++;
+            output.out(`bonework error: node "${instance.node}" mesh ${instance.mesh} primitive ${p}: ${(error as Error).message}`);
+          }
+        });
+      });
+    } catch (error) {
+      ownErrors++;
+      output.out(`bonework error: ${(error as Error).message}`);
+    }
+    output.out(`bonework: ${ownErrors} error(s)`);
+    const khronos = await runKhronos(path);
+    for (const message of khronos.messages) output.out(`khronos: ${message}`);
+    output.out(`khronos: ${khronos.errors} error(s), ${khronos.warnings} warning(s), ${khronos.infos} info(s), ${khronos.hints} hint(s)`);
+    return ownErrors > 0 || khronos.errors > 0 ? 1 : 0;
+  },
+};
+
+async function runKhronos(path: string): Promise<KhronosReport> {
+  if (extname(path).toLowerCase() !== '.gltf') return validateWithKhronos(new Uint8Array(await readFile(path)));
+  const input = await readGltfInput(path);
+  const files = new Map<string, Uint8Array>();
+  if (!(input instanceof Uint8Array) && input.resources instanceof Map) for (const [k, v] of input.resources) files.set(k, v);
+  const main = basename(path);
+  files.set(main, new Uint8Array(await readFile(path)));
+  return validateWithKhronos({ files, main });
+}
