@@ -11,3 +11,6 @@ export type { CompactClip, CompactBone, CompactChannel, CompactKey, CompactEuler
 export { blendPoses, copyPose } from './blend';
 export { Player } from './player';
 export type { PlayMode } from './player';
+// Clip files live with the other file formats in serialize/; exported here with the rest of the clip API.
+export { CLIP_FORMAT, CLIP_VERSION, clipToJson, clipFromJson, stringifyClip, parseClip } from '../serialize/clip';
+export type { ClipFile, TrackJson } from '../serialize/clip';
