@@ -1,5 +1,6 @@
 // The document slice: the edited state, the glTF source gltf-io keeps for export, and the files it came from.
 import type { StateCreator } from 'zustand';
+import type { GltfSource } from '@bonework/gltf-io';
 import type { RigDocument } from '@bonework/skeleton';
 import type { Command } from '../commands/command';
 import { editStateOf, emptyDocument, type EditState } from '../model/editState';
@@ -9,8 +10,8 @@ import type { EditorStore } from './store';
 
 export interface DocumentSlice {
   readonly edit: EditState;
-  /** What gltf-io returned with the document (opaque here), handed back to it on export; null for a new document. */
-  readonly source: unknown;
+  /** What gltf-io returned with the document, handed back to it on export; null for a new document. */
+  readonly source: GltfSource | null;
   /** The files last opened: "Revert to saved" reopens them. */
   readonly origin: FileSet | null;
   /** Counts every change of `edit` (edits, undo, redo, loads). */
@@ -19,7 +20,7 @@ export interface DocumentSlice {
   readonly savedRevision: number;
 
   /** Replaces the document (opened, restored or new); clears the history and the selection. */
-  load(rig: RigDocument | EditState, source: unknown, origin: FileSet | null, options?: { unsaved?: boolean }): void;
+  load(rig: RigDocument | EditState, source: GltfSource | null, origin: FileSet | null, options?: { unsaved?: boolean }): void;
   /** Runs a command as one undo step; a refused edit shows its message and changes nothing. Returns success. */
   run(command: Command): boolean;
   markSaved(): void;

@@ -1,5 +1,6 @@
 // UI state: what the user looks at and has selected. Never part of the document or its history.
 import type { StateCreator } from 'zustand';
+import type { Transform } from '@bonework/skeleton';
 import type { EditorStore } from './store';
 
 export type Mode = 'object' | 'edit' | 'pose' | 'weight-paint';
@@ -29,6 +30,21 @@ export interface Playback {
 
 export type Panel = 'about' | 'shortcuts' | null;
 
+/** A question that must be answered before something unsaved is lost (shown as a modal dialog). */
+export interface Confirmation {
+  readonly title: string;
+  readonly message: string;
+  /** The name of the button that goes ahead, e.g. "Discard changes". */
+  readonly confirmLabel: string;
+}
+
+/** A pose being dragged with G/R/S: shown live, committed as one command, or dropped with Esc. */
+export interface PoseDrag {
+  readonly bone: string;
+  readonly kind: 'grab' | 'rotate' | 'scale';
+  readonly transform: Transform;
+}
+
 export interface UiSlice {
   readonly selection: readonly string[];
   /** The bone the properties panel shows; the last one clicked. */
@@ -45,6 +61,12 @@ export interface UiSlice {
   readonly progress: number | null;
   /** Counted up to ask the viewport to frame the selection (F) or everything (Home). */
   readonly frameRequest: { readonly kind: 'selected' | 'all'; readonly serial: number };
+  readonly confirmation: Confirmation | null;
+  /** The bone whose name is being edited in the outliner. */
+  readonly renaming: string | null;
+  readonly poseDrag: PoseDrag | null;
+  /** The last autosave: written, failed, or none yet. */
+  readonly autosave: 'none' | 'saved' | 'failed';
 
   select(bones: readonly string[], active?: string | null): void;
   toggleSelect(bone: string): void;
@@ -58,7 +80,16 @@ export interface UiSlice {
   setStatus(status: string): void;
   setProgress(progress: number | null): void;
   requestFrame(kind: 'selected' | 'all'): void;
+  /** Shows the confirmation dialog; resolves true when the user goes ahead. */
+  confirm(question: Confirmation): Promise<boolean>;
+  answer(ok: boolean): void;
+  setRenaming(bone: string | null): void;
+  setPoseDrag(drag: PoseDrag | null): void;
+  setAutosave(state: 'none' | 'saved' | 'failed'): void;
 }
+
+// The pending confirmation's resolver: a function, so it stays out of the (plain-data) state.
+let answerPending: ((ok: boolean) => void) | null = null;
 
 export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, get) => ({
   selection: [],
@@ -103,4 +134,22 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
   setStatus: (status) => set({ status }),
   setProgress: (progress) => set({ progress }),
   requestFrame: (kind) => set({ frameRequest: { kind, serial: get().frameRequest.serial + 1 } }),
+  confirmation: null,
+  renaming: null,
+  poseDrag: null,
+  confirm: (question) => {
+    answerPending?.(false);
+    set({ confirmation: question });
+    return new Promise<boolean>((resolve) => (answerPending = resolve));
+  },
+  answer: (ok) => {
+    const resolve = answerPending;
+    answerPending = null;
+    set({ confirmation: null });
+    resolve?.(ok);
+  },
+  setRenaming: (renaming) => set({ renaming }),
+  setPoseDrag: (poseDrag) => set({ poseDrag }),
+  autosave: 'none',
+  setAutosave: (autosave) => set({ autosave }),
 });

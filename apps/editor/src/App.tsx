@@ -1,0 +1,90 @@
+import { useEffect, useState } from 'react';
+import { openFiles } from './files/fileActions';
+import { handleShortcut } from './keyboard/shortcuts';
+import { ConfirmDialog, ErrorBanner, LoadingProgress, PanelDialogs } from './panels/Dialogs';
+import { Outliner } from './panels/Outliner';
+import { Properties } from './panels/Properties';
+import { StatusBar } from './panels/StatusBar';
+import { Timeline } from './panels/Timeline';
+import { Toolbar } from './panels/Toolbar';
+import { ViewOptions } from './panels/ViewOptions';
+import { Viewport } from './viewport/Viewport';
+
+/** Drag-and-drop of files anywhere on the window: a .glb, or a .gltf with its .bin and images. */
+function useFileDrop(): boolean {
+  const [over, setOver] = useState(false);
+  useEffect(() => {
+    let depth = 0;
+    const hasFiles = (e: DragEvent) => e.dataTransfer?.types.includes('Files') ?? false;
+    const enter = (e: DragEvent) => {
+      if (!hasFiles(e)) return;
+      depth++;
+      setOver(true);
+    };
+    const leave = (e: DragEvent) => {
+      if (!hasFiles(e)) return;
+      depth = Math.max(0, depth - 1);
+      if (depth === 0) setOver(false);
+    };
+    const overHandler = (e: DragEvent) => {
+      if (!hasFiles(e)) return;
+      e.preventDefault();
+      e.dataTransfer!.dropEffect = 'copy';
+    };
+    const drop = (e: DragEvent) => {
+      if (!hasFiles(e)) return;
+      e.preventDefault();
+      depth = 0;
+      setOver(false);
+      void openFiles([...(e.dataTransfer?.files ?? [])]);
+    };
+    window.addEventListener('dragenter', enter);
+    window.addEventListener('dragleave', leave);
+    window.addEventListener('dragover', overHandler);
+    window.addEventListener('drop', drop);
+    return () => {
+      window.removeEventListener('dragenter', enter);
+      window.removeEventListener('dragleave', leave);
+      window.removeEventListener('dragover', overHandler);
+      window.removeEventListener('drop', drop);
+    };
+  }, []);
+  return over;
+}
+
+export function App() {
+  const dropping = useFileDrop();
+  useEffect(() => {
+    const onKey = (e: KeyboardEvent) => {
+      if (handleShortcut(e)) e.preventDefault();
+    };
+    window.addEventListener('keydown', onKey);
+    return () => window.removeEventListener('keydown', onKey);
+  }, []);
+
+  return (
+    <div className="app">
+      <h1 className="visually-hidden">Bonework</h1>
+      <Toolbar />
+      <ErrorBanner />
+      <main className="workspace">
+        <Outliner />
+        <div className="center" id="viewport-panel" role="tabpanel" aria-label="Viewport area">
+          <ViewOptions />
+          <Viewport />
+        </div>
+        <Properties />
+      </main>
+      <Timeline />
+      <StatusBar />
+      <LoadingProgress />
+      {dropping && (
+        <div className="drop-overlay" aria-hidden="true">
+          Drop a .glb, or a .gltf with its .bin and images
+        </div>
+      )}
+      <ConfirmDialog />
+      <PanelDialogs />
+    </div>
+  );
+}

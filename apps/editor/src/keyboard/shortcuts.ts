@@ -1,0 +1,111 @@
+// Keyboard shortcuts, as Blender users know them. The list drives both the handler and the help panel.
+import { deleteBoneCommand } from '../commands/boneCommands';
+import type { Command } from '../commands/command';
+import type { EditState } from '../model/editState';
+import { editorStore } from '../store/store';
+import { viewportBridge } from '../viewport/viewportBridge';
+
+export interface Shortcut {
+  /** As shown in the help panel. */
+  readonly keys: string;
+  readonly action: string;
+}
+
+export const SHORTCUTS: readonly Shortcut[] = [
+  { keys: 'G', action: 'Grab (move) the active bone — Pose mode; click or Enter confirms, Esc cancels' },
+  { keys: 'R', action: 'Rotate the active bone — Pose mode' },
+  { keys: 'S', action: 'Scale the active bone — Pose mode' },
+  { keys: 'X / Delete', action: 'Delete the selected bones (children move up to the parent)' },
+  { keys: 'Tab', action: 'Toggle Edit / Object mode (with the viewport focused)' },
+  { keys: 'Ctrl+Tab', action: 'Toggle Pose / Object mode' },
+  { keys: 'A', action: 'Select all bones' },
+  { keys: 'Alt+A', action: 'Select none' },
+  { keys: 'F', action: 'Frame the selection' },
+  { keys: 'Home', action: 'Frame everything' },
+  { keys: 'Space', action: 'Play / pause the clip' },
+  { keys: 'F2', action: 'Rename the active bone' },
+  { keys: 'Ctrl+Z', action: 'Undo' },
+  { keys: 'Ctrl+Shift+Z / Ctrl+Y', action: 'Redo' },
+  { keys: '?', action: 'Show this list' },
+  { keys: 'Esc', action: 'Close a dialog, cancel a drag' },
+];
+
+/** Several bones deleted as one undo step. */
+function deleteBones(names: readonly string[]): Command {
+  return {
+    label: names.length === 1 ? `Delete "${names[0]}"` : `Delete ${names.length} bones`,
+    apply: (state: EditState) => names.reduce((s, name) => deleteBoneCommand(name).apply(s), state),
+  };
+}
+
+function isTextInput(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  if (target.isContentEditable || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement) return true;
+  return target instanceof HTMLInputElement && !['checkbox', 'radio', 'button', 'range', 'file'].includes(target.type);
+}
+
+/** Handles a keydown on the window; returns true when it was a shortcut. */
+export function handleShortcut(e: KeyboardEvent): boolean {
+  const s = editorStore.getState();
+  if (s.confirmation || e.defaultPrevented) return false;
+  if (s.panel) {
+    if (e.key === 'Escape') s.openPanel(null);
+    return e.key === 'Escape';
+  }
+  if (isTextInput(e.target)) return false;
+  const ctrl = e.ctrlKey || e.metaKey;
+  const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
+
+  if (ctrl && key === 'z') return (e.shiftKey ? s.redo() : s.undo(), true);
+  if (ctrl && key === 'y') return (s.redo(), true);
+  if (key === 'Tab') {
+    // Tab keeps moving the focus through the page except on the viewport (or nothing focused).
+    const onCanvas = e.target instanceof HTMLCanvasElement || e.target === document.body;
+    if (!onCanvas && !ctrl) return false;
+    if (ctrl) s.setMode(s.mode === 'pose' ? 'object' : 'pose');
+    else s.setMode(s.mode === 'edit' ? 'object' : 'edit');
+    return true;
+  }
+  if (ctrl || (e.altKey && key !== 'a')) return false;
+  const onButton = e.target instanceof HTMLButtonElement || e.target instanceof HTMLAnchorElement;
+
+  switch (key) {
+    case '?':
+      s.openPanel('shortcuts');
+      return true;
+    case 'g':
+      viewportBridge.startPoseDrag('grab');
+      return true;
+    case 'r':
+      viewportBridge.startPoseDrag('rotate');
+      return true;
+    case 's':
+      viewportBridge.startPoseDrag('scale');
+      return true;
+    case 'x':
+    case 'Delete':
+      if (s.selection.length) s.run(deleteBones(s.selection));
+      return true;
+    case 'a':
+      if (e.altKey) s.select([]);
+      else s.selectAll();
+      return true;
+    case 'f':
+      s.requestFrame('selected');
+      return true;
+    case 'Home':
+      s.requestFrame('all');
+      return true;
+    case ' ':
+      if (onButton) return false; // Space presses the focused button
+      s.togglePlay();
+      return true;
+    case 'F2':
+      if (s.active) s.setRenaming(s.active);
+      return true;
+    case 'Escape':
+      if (s.error) s.showError(null);
+      return true;
+  }
+  return false;
+}

@@ -1,0 +1,37 @@
+import { useEffect, useState } from 'react';
+
+interface Props {
+  readonly label: string;
+  readonly value: number;
+  readonly step?: number;
+  /** Called once per finished edit (Enter or leaving the field), never while typing. */
+  onCommit(value: number): void;
+}
+
+const format = (v: number) => String(Math.round(v * 1e4) / 1e4);
+
+/** A numeric field that commits on Enter or blur, so that each edit is one undo step. */
+export function NumberField({ label, value, step = 0.1, onCommit }: Props) {
+  const [text, setText] = useState(format(value));
+  useEffect(() => setText(format(value)), [value]);
+  const commit = () => {
+    const v = Number(text);
+    if (text.trim() === '' || !Number.isFinite(v)) return setText(format(value));
+    if (format(v) !== format(value)) onCommit(v);
+  };
+  return (
+    <input
+      className="number"
+      type="number"
+      step={step}
+      aria-label={label}
+      value={text}
+      onChange={(e) => setText(e.currentTarget.value)}
+      onBlur={commit}
+      onKeyDown={(e) => {
+        if (e.key === 'Enter') commit();
+        if (e.key === 'Escape') setText(format(value));
+      }}
+    />
+  );
+}
