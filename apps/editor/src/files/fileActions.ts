@@ -1,0 +1,133 @@
+// File actions of the toolbar and the drop target: open, new, revert, export, and the first start.
+// Anything that would drop unsaved changes asks first.
+import { emptyDocument } from '../model/editState';
+import type { FileSet, NamedBytes } from '../model/fileSet';
+import { editorStore } from '../store/store';
+import { loadSession } from './autosave';
+import { exportFiles, importErrorMessage, importFileSet, readFiles, type ExportFormat } from './gltfFiles';
+
+const store = editorStore;
+
+/** The sample opened on first start (public/models/Fox.glb), relative to the page so any sub-path works. */
+export const SAMPLE_URL = 'models/Fox.glb';
+
+async function confirmDiscard(action: string): Promise<boolean> {
+  const s = store.getState();
+  if (!s.isDirty()) return true;
+  return s.confirm({
+    title: 'Discard unsaved changes?',
+    message: `"${s.edit.rig.name}" has changes that were not exported. ${action} will discard them.`,
+    confirmLabel: 'Discard changes',
+  });
+}
+
+/** Yields to the browser so that the progress bar is painted before a long synchronous step. */
+const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+
+/** Opens a file set; on a bad file the banner shows gltf-io's message and the open document stays. */
+async function openSet(set: FileSet): Promise<boolean> {
+  const s = store.getState();
+  s.setProgress(0.6);
+  s.setStatus(`Opening ${set.name}…`);
+  await nextFrame();
+  try {
+    const result = await importFileSet(set);
+    store.getState().load(result.document, result.source, set);
+    store.getState().setStatus(
+      `Opened ${set.name}` + (result.warnings.length ? ` (${result.warnings.length} warning${result.warnings.length > 1 ? 's' : ''}: ${result.warnings[0]})` : ''),
+    );
+    store.getState().requestFrame('all');
+    return true;
+  } catch (error) {
+    const main = set.files.find((f) => /\.(glb|gltf)$/i.test(f.name))?.name ?? set.name;
+    store.getState().showError(importErrorMessage(error, main));
+    store.getState().setStatus(`Could not open ${main}`);
+    return false;
+  } finally {
+    store.getState().setProgress(null);
+  }
+}
+
+/** "Import" / "Open…" / drop: a .glb, or a .gltf with its .bin and images. */
+export async function openFiles(files: readonly File[]): Promise<boolean> {
+  if (files.length === 0) return false;
+  if (!(await confirmDiscard('Opening another file'))) return false;
+  store.getState().setProgress(0);
+  let set: FileSet;
+  try {
+    set = await readFiles(files, (f) => store.getState().setProgress(0.5 * f));
+  } catch (error) {
+    store.getState().setProgress(null);
+    store.getState().showError(`Could not read the files: ${(error as Error).message}`);
+    return false;
+  }
+  return openSet(set);
+}
+
+export async function newDocument(): Promise<void> {
+  if (!(await confirmDiscard('Starting a new document'))) return;
+  store.getState().load(emptyDocument(), null, null);
+  store.getState().setStatus('New document');
+}
+
+export async function revertToSaved(): Promise<void> {
+  const { origin } = store.getState();
+  if (!origin) {
+    store.getState().setStatus('Nothing to revert to: the document was not opened from a file');
+    return;
+  }
+  if (!(await confirmDiscard('Reverting'))) return;
+  await openSet(origin);
+}
+
+export async function exportDocument(format: ExportFormat): Promise<void> {
+  const s = store.getState();
+  try {
+    const { files, warnings } = await exportFiles(s.edit.rig, s.source, format);
+    for (const file of files) download(file);
+    store.getState().markSaved();
+    store.getState().setStatus(`Exported ${files.map((f) => f.name).join(', ')}` + (warnings.length ? ` (${warnings[0]})` : ''));
+  } catch (error) {
+    store.getState().showError(`Export failed: ${error instanceof Error ? error.message : String(error)}`);
+  }
+}
+
+function download(file: NamedBytes): void {
+  const type = file.name.endsWith('.glb') ? 'model/gltf-binary' : file.name.endsWith('.gltf') ? 'model/gltf+json' : 'application/octet-stream';
+  const url = URL.createObjectURL(new Blob([file.bytes as Uint8Array<ArrayBuffer>], { type }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = file.name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+/** First start opens the sample; a reload (or a crash) restores the autosaved session instead. */
+export async function startSession(): Promise<void> {
+  const saved = await loadSession();
+  if (saved) {
+    let source = null;
+    if (saved.origin) {
+      try {
+        source = (await importFileSet(saved.origin)).source;
+      } catch {
+        source = null; // export then writes the document without the file's extras
+      }
+    }
+    store.getState().load(saved.edit, source, saved.origin, { unsaved: saved.dirty });
+    store.getState().setStatus(`Restored ${saved.edit.rig.name}`);
+    return;
+  }
+  store.getState().setProgress(0);
+  try {
+    const response = await fetch(new URL(SAMPLE_URL, document.baseURI));
+    if (!response.ok) throw new Error(`HTTP ${response.status}`);
+    const bytes = new Uint8Array(await response.arrayBuffer());
+    await openSet({ name: 'Fox', files: [{ name: 'Fox.glb', bytes }] });
+  } catch (error) {
+    store.getState().setProgress(null);
+    store.getState().showError(`Could not load the sample model: ${(error as Error).message}`);
+  }
+}

@@ -1,0 +1,66 @@
+// The one place the editor talks to @bonework/gltf-io: file sets in, downloads out.
+import { exportGltf, importGltf, isGltfError, type GltfSource, type ImportResult } from '@bonework/gltf-io';
+import type { RigDocument } from '@bonework/skeleton';
+import { documentNameOf, type FileSet, type NamedBytes } from '../model/fileSet';
+
+/** A .glb, or a .gltf with the files it refers to (matched by file name). */
+export async function importFileSet(set: FileSet): Promise<ImportResult> {
+  const main = set.files.find((f) => /\.glb$/i.test(f.name)) ?? set.files.find((f) => /\.gltf$/i.test(f.name));
+  if (!main) throw new NoModelError(set.files.map((f) => f.name));
+  if (/\.glb$/i.test(main.name)) return importGltf(main.bytes, { name: set.name });
+  const resources = new Map<string, Uint8Array>();
+  for (const f of set.files) if (f !== main) resources.set(baseName(f.name), f.bytes);
+  return importGltf({ json: new TextDecoder().decode(main.bytes), resources }, { name: set.name });
+}
+
+/** The user gave no .glb or .gltf. */
+export class NoModelError extends Error {
+  override readonly name = 'NoModelError';
+  constructor(readonly fileNames: readonly string[]) {
+    super(`No .glb or .gltf file among ${fileNames.map((n) => `"${n}"`).join(', ') || 'the files given'}`);
+  }
+}
+
+/** The message to show for a failed import: gltf-io's one-line message naming the part of the file. */
+export function importErrorMessage(error: unknown, fileName: string): string {
+  if (isGltfError(error)) return `${fileName}: ${error.message}`;
+  if (error instanceof NoModelError) return error.message;
+  return `${fileName}: ${error instanceof Error ? error.message : String(error)}`;
+}
+
+export type ExportFormat = 'glb' | 'gltf';
+
+/** Files to download for the document: `<name>.glb`, or `<name>.gltf` with its .bin and images. */
+export async function exportFiles(
+  rig: RigDocument,
+  source: GltfSource | null,
+  format: ExportFormat,
+): Promise<{ files: NamedBytes[]; warnings: readonly string[] }> {
+  const basename = safeFileName(rig.name);
+  const result = await exportGltf(rig, source, { format, basename });
+  const files = result.format === 'glb'
+    ? [{ name: `${basename}.glb`, bytes: result.glb }]
+    : [...result.files].map(([name, bytes]) => ({ name, bytes }));
+  return { files, warnings: result.warnings };
+}
+
+export function safeFileName(name: string): string {
+  return name.replace(/[\\/:*?"<>|]+/g, '_').trim() || 'model';
+}
+
+function baseName(path: string): string {
+  return path.replace(/^.*[\\/]/, '');
+}
+
+/** Reads browser File objects into a FileSet, reporting progress (0..1) by bytes read. */
+export async function readFiles(files: readonly File[], onProgress: (fraction: number) => void): Promise<FileSet> {
+  const total = files.reduce((sum, f) => sum + f.size, 0) || 1;
+  let done = 0;
+  const read: NamedBytes[] = [];
+  for (const file of files) {
+    read.push({ name: file.name, bytes: new Uint8Array(await file.arrayBuffer()) });
+    done += file.size;
+    onProgress(done / total);
+  }
+  return { name: documentNameOf(read.map((f) => f.name)), files: read };
+}
