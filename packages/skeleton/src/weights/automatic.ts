@@ -1,0 +1,297 @@
+// Automatic weights by bone heat (Baran & Popović 2007, as Blender's heat_bone_weighting does it), made
+// robust: welded seams, degenerate triangles skipped, parts no bone can see still weighted, never a failure.
+import type { SkinWeights } from '../mesh/mesh.types';
+import { buildTriangleBvh, segmentCrossesMesh, type TriangleBvh } from './bvh';
+import type { CsrMatrix } from './csr';
+import { CancelledError } from './errors';
+import { createTopInfluences, finishInfluences, offerInfluence } from './influences';
+import { boundingDiagonal, checkBindInput } from './input';
+import { cotangentLaplacian } from './laplacian';
+import { createPcgWorkspace, IncompleteCholesky, inverseDiagonal, solvePcg, type Preconditioner } from './pcg';
+import { BoneRegion } from './region';
+import { closestOnSegment, packSegments } from './segments';
+import { weldByPosition } from './weld';
+import type { AutomaticWeightsOptions, BindInput } from './weights.types';
+
+/** Bones within this relative distance of the nearest share a vertex's heat (Blender's DISTANCE_EPSILON). */
+const TIE_EPSILON = 1e-4;
+/** At most this many bones share one vertex's heat. */
+const MAX_TIES = 8;
+/** Visibility is tried for the nearest few bones only: a bone farther than these is no right answer anyway. */
+const MAX_VISIBILITY_CANDIDATES = 8;
+/** Distances are clamped below to this fraction of the mesh size, so heat stays finite on a bone. */
+const MIN_DISTANCE = 1e-4;
+/** Solution values below this are not offered as influences (pruning removes far more anyway). */
+const OFFER_THRESHOLD = 1e-3;
+const MAX_ITERATIONS = 4000;
+/** Each bone's system is solved where its weight can exceed about exp(-radius): see {@link BoneRegion}. */
+const DEFAULT_REGION_RADIUS = 8;
+
+/**
+ * Bone-heat weights. Per welded vertex v, heat H_v = k / d² from the k nearest bones that it can see
+ * (k > 1 only for ties), then per bone j the symmetric positive definite system
+ *   (K + A·H) w_j = A·H·p_j,
+ * K the clamped cotangent stiffness matrix, A the vertex areas, p_j(v) = 1/k where j is one of v's heat
+ * bones. It is solved by conjugate gradients with an incomplete Cholesky preconditioner built once (the
+ * matrix is the same for all bones), starting from the nearest-bone indicator.
+ * Robustness: a connected part in which no vertex sees a bone takes its heat without the visibility test;
+ * a vertex left without weight gets its nearest bone; weights are clamped to ≥ 0, pruned below
+ * `minWeight`, limited to the 4 largest and renormalized.
+ */
+export function computeAutomaticWeights(input: BindInput, options: AutomaticWeightsOptions = {}): SkinWeights {
+  const vertexCount = checkBindInput(input);
+  const boneCount = input.bones.length;
+  const scale = boundingDiagonal(input.positions) || 1;
+  const mesh = weldByPosition(input.positions, input.indices, options.weldEpsilon ?? 1e-6 * scale);
+  const n = mesh.count;
+  const positions = mesh.positions;
+  const laplacian = cotangentLaplacian(positions, n, mesh.triangles);
+  const { stiffness, diagonal, areas, triangles } = laplacian;
+  const normals = vertexNormals(positions, n, triangles);
+  const bvh = buildTriangleBvh(positions, triangles);
+  const segments = packSegments(input.bones);
+  const heat = new HeatSources(n, boneCount);
+  const scratch = new Float64Array(boneCount);
+  const stamp = new Int32Array(boneCount).fill(-1);
+  const nearest = new Uint16Array(n);
+  const minDistance = MIN_DISTANCE * scale;
+
+  for (let v = 0; v < n; v++) {
+    nearest[v] = assignHeat(v, positions, normals, segments, bvh, heat, scratch, stamp, minDistance, true);
+  }
+
+  // A part in which no vertex sees any bone (an eye inside the head, a button under the coat) takes its
+  // heat by distance alone, so its system is positive definite and it is weighted like the body around it.
+  const component = components(stiffness);
+  const componentHeated = new Uint8Array(n);
+  for (let v = 0; v < n; v++) if (heat.count[v] > 0) componentHeated[component[v]] = 1;
+  for (let v = 0; v < n; v++) {
+    if (!componentHeated[component[v]]) assignHeat(v, positions, normals, segments, bvh, heat, scratch, stamp, minDistance, false);
+  }
+
+  // System matrix: K + diag(A·H). A vertex with neither edges nor area (only in degenerate triangles)
+  // gets the row w = p: its nearest bone.
+  const rhsScale = new Float64Array(n);
+  const system: CsrMatrix = { ...stiffness, val: stiffness.val.slice() };
+  for (let v = 0; v < n; v++) {
+    const ah = areas[v] * heat.strength[v];
+    const d = diagonal[v];
+    if (system.val[d] + ah > 0) {
+      system.val[d] += ah;
+      rhsScale[v] = ah;
+    } else {
+      system.val[d] = 1;
+      rhsScale[v] = 1;
+    }
+  }
+  const inverseLength = new Float64Array(n);
+  for (let v = 0; v < n; v++) inverseLength[v] = Math.sqrt(heat.strength[v]);
+  const region = new BoneRegion(system, positions, inverseLength);
+  const incomplete = new IncompleteCholesky(n, system.val.length);
+  const invDiagonal = new Float64Array(n);
+  let regionSize = 0;
+  const jacobi: Preconditioner = {
+    apply(r, z) {
+      for (let i = 0; i < regionSize; i++) z[i] = r[i] * invDiagonal[i];
+    },
+  };
+  const workspace = createPcgWorkspace(n);
+  const b = new Float64Array(n);
+  const x = new Float64Array(n);
+  const top = createTopInfluences(n);
+  const seeds = heat.seedsByBone(nearest);
+  const signal = options.signal;
+  const radius = options.regionRadius ?? DEFAULT_REGION_RADIUS;
+  const pcgOptions = {
+    tolerance: options.tolerance ?? 1e-5,
+    maxIterations: MAX_ITERATIONS,
+    shouldStop: signal ? () => signal.aborted : undefined,
+  };
+
+  for (let j = 0; j < boneCount; j++) {
+    if (signal?.aborted) throw new CancelledError(j);
+    const first = seeds.start[j], seedCount = seeds.start[j + 1] - first;
+    region.grow(seeds.vertex.subarray(first, first + seedCount), seedCount, radius);
+    const sub = region.submatrix();
+    regionSize = sub.n;
+    inverseDiagonal(sub, invDiagonal);
+    const preconditioner = incomplete.factor(sub) ? incomplete : jacobi;
+    b.fill(0, 0, regionSize);
+    x.fill(0, 0, regionSize);
+    for (let k = first; k < first + seedCount; k++) {
+      const v = seeds.vertex[k], i = region.localIndex(v);
+      // Start from the nearest-bone indicator: the bone's share where it heats, 1 where an unheated vertex is nearest to it.
+      x[i] = seeds.share[k];
+      b[i] = heat.count[v] > 0 ? rhsScale[v] * seeds.share[k] : 0;
+    }
+    const result = solvePcg(sub, b, x, preconditioner, invDiagonal, workspace, pcgOptions);
+    if (result.stopped) throw new CancelledError(j);
+    for (let i = 0; i < regionSize; i++) if (x[i] > OFFER_THRESHOLD) offerInfluence(top, region.vertices[i], j, x[i]);
+    options.onProgress?.(j, boneCount);
+  }
+  return finishInfluences(top, mesh.remap, vertexCount, options.minWeight ?? 0.01, nearest);
+}
+
+/** Per vertex, the bones it takes heat from (up to MAX_TIES), and its heat strength H. */
+class HeatSources {
+  readonly count: Uint8Array;
+  readonly bones: Uint16Array;
+  readonly strength: Float64Array;
+  constructor(
+    readonly n: number,
+    readonly boneCount: number,
+  ) {
+    this.count = new Uint8Array(n);
+    this.bones = new Uint16Array(MAX_TIES * n);
+    this.strength = new Float64Array(n);
+  }
+
+  /**
+   * Per bone, in CSR form, the vertices its solve starts from: those taking heat from it (share 1/k),
+   * and vertices without heat whose nearest bone it is (share 1).
+   */
+  seedsByBone(nearest: Uint16Array): { start: Int32Array; vertex: Int32Array; share: Float64Array } {
+    const { n, boneCount, count, bones } = this;
+    const start = new Int32Array(boneCount + 1);
+    for (let v = 0; v < n; v++) {
+      if (count[v] === 0) start[nearest[v] + 1]++;
+      for (let k = 0; k < count[v]; k++) start[bones[MAX_TIES * v + k] + 1]++;
+    }
+    for (let j = 0; j < boneCount; j++) start[j + 1] += start[j];
+    const fill = start.slice(0, boneCount);
+    const vertex = new Int32Array(start[boneCount]);
+    const share = new Float64Array(start[boneCount]);
+    for (let v = 0; v < n; v++) {
+      if (count[v] === 0) {
+        const p = fill[nearest[v]]++;
+        vertex[p] = v;
+        share[p] = 1;
+      }
+      for (let k = 0; k < count[v]; k++) {
+        const p = fill[bones[MAX_TIES * v + k]]++;
+        vertex[p] = v;
+        share[p] = 1 / count[v];
+      }
+    }
+    return { start, vertex, share };
+  }
+}
+
+const closest = new Float64Array(3);
+
+/**
+ * Blender's heat_source_distance: the distance to the bone, lengthened when the vertex normal points
+ * towards the bone rather than away from it (so the inner side of an arm does not take the chest bone).
+ */
+function effectiveDistance(v: number, j: number, positions: Float64Array, normals: Float64Array, segments: Float64Array): number {
+  const px = positions[3 * v], py = positions[3 * v + 1], pz = positions[3 * v + 2];
+  const d = closestOnSegment(segments, j, px, py, pz, closest);
+  if (d === 0) return 0;
+  const cosine = ((px - closest[0]) * normals[3 * v] + (py - closest[1]) * normals[3 * v + 1] + (pz - closest[2]) * normals[3 * v + 2]) / d;
+  return d / Math.max(0.05, 0.5 * (cosine + 1.001));
+}
+
+function visible(v: number, j: number, positions: Float64Array, segments: Float64Array, bvh: TriangleBvh): boolean {
+  const px = positions[3 * v], py = positions[3 * v + 1], pz = positions[3 * v + 2];
+  if (closestOnSegment(segments, j, px, py, pz, closest) === 0) return true;
+  return !segmentCrossesMesh(bvh, px, py, pz, closest[0] - px, closest[1] - py, closest[2] - pz, v);
+}
+
+/**
+ * Sets vertex v's heat: the nearest bone it can see (by effective distance), with any bone equally near
+ * and also visible. Without `useVisibility` the nearest bones count whether seen or not.
+ * Returns the nearest bone regardless of visibility (the last-resort fallback).
+ */
+function assignHeat(
+  v: number,
+  positions: Float64Array,
+  normals: Float64Array,
+  segments: Float64Array,
+  bvh: TriangleBvh,
+  heat: HeatSources,
+  distances: Float64Array,
+  stamp: Int32Array,
+  minDistance: number,
+  useVisibility: boolean,
+): number {
+  const boneCount = distances.length;
+  let nearest = 0;
+  for (let j = 0; j < boneCount; j++) {
+    distances[j] = effectiveDistance(v, j, positions, normals, segments);
+    if (distances[j] < distances[nearest]) nearest = j;
+  }
+  heat.count[v] = 0;
+  heat.strength[v] = 0;
+  // Try bones nearest first until one is visible; `stamp` marks those already tried for this vertex.
+  let best = -1;
+  const tries = Math.min(boneCount, useVisibility ? MAX_VISIBILITY_CANDIDATES : 1);
+  for (let t = 0; t < tries && best < 0; t++) {
+    let j = -1;
+    for (let k = 0; k < boneCount; k++) if (stamp[k] !== v && (j < 0 || distances[k] < distances[j])) j = k;
+    stamp[j] = v;
+    if (!useVisibility || visible(v, j, positions, segments, bvh)) best = j;
+  }
+  if (best < 0) {
+    stamp.fill(-1);
+    return nearest;
+  }
+  const limit = distances[best] * (1 + TIE_EPSILON);
+  const o = MAX_TIES * v;
+  let count = 0;
+  heat.bones[o + count++] = best;
+  for (let j = 0; j < boneCount && count < MAX_TIES; j++) {
+    if (j === best || distances[j] > limit) continue;
+    if (stamp[j] === v) continue; // tried before `best`, so hidden
+    if (!useVisibility || visible(v, j, positions, segments, bvh)) heat.bones[o + count++] = j;
+  }
+  stamp.fill(-1);
+  const d = Math.max(distances[best], minDistance);
+  heat.count[v] = count;
+  heat.strength[v] = count / (d * d);
+  return nearest;
+}
+
+/** Area-weighted vertex normals (zero for a vertex without triangles). */
+function vertexNormals(positions: Float64Array, n: number, triangles: Uint32Array): Float64Array {
+  const normals = new Float64Array(3 * n);
+  for (let f = 0; f < triangles.length; f += 3) {
+    const a = 3 * triangles[f], b = 3 * triangles[f + 1], c = 3 * triangles[f + 2];
+    const ux = positions[b] - positions[a], uy = positions[b + 1] - positions[a + 1], uz = positions[b + 2] - positions[a + 2];
+    const wx = positions[c] - positions[a], wy = positions[c + 1] - positions[a + 1], wz = positions[c + 2] - positions[a + 2];
+    const nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+    for (const i of [a, b, c]) {
+      normals[i] += nx;
+      normals[i + 1] += ny;
+      normals[i + 2] += nz;
+    }
+  }
+  for (let v = 0; v < n; v++) {
+    const len = Math.hypot(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]);
+    if (len > 0) for (let k = 0; k < 3; k++) normals[3 * v + k] /= len;
+  }
+  return normals;
+}
+
+/** Connected parts of the matrix graph (off-diagonals < 0, i.e. edges of positive weight), by union-find. */
+function components(matrix: CsrMatrix): Int32Array {
+  const parent = new Int32Array(matrix.n);
+  for (let v = 0; v < matrix.n; v++) parent[v] = v;
+  const find = (v: number): number => {
+    while (parent[v] !== v) {
+      parent[v] = parent[parent[v]];
+      v = parent[v];
+    }
+    return v;
+  };
+  for (let r = 0; r < matrix.n; r++) {
+    for (let k = matrix.rowPtr[r]; k < matrix.rowPtr[r + 1]; k++) {
+      const c = matrix.col[k];
+      if (c > r && matrix.val[k] < 0) {
+        const a = find(r), b = find(c);
+        if (a !== b) parent[a < b ? b : a] = a < b ? a : b;
+      }
+    }
+  }
+  for (let v = 0; v < matrix.n; v++) parent[v] = find(v);
+  return parent;
+}

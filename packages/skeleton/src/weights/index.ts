@@ -1,0 +1,21 @@
+// Binds: automatic (bone heat), nearest bone and empty weights, as pure functions over typed arrays.
+export type { BoneSegment, BindInput, CancelSignal, AutomaticWeightsOptions } from './weights.types';
+export { CancelledError, WeightsInputError, type WeightsInputErrorCode } from './errors';
+export { boneSegmentsFromSkeleton, type BoneSegmentOptions } from './segments';
+export { weldByPosition, type WeldedMesh } from './weld';
+export { cotangentLaplacian, type MeshLaplacian } from './laplacian';
+export { multiplyCsr, csrFromDense, type CsrMatrix } from './csr';
+export {
+  solvePcg,
+  createPcgWorkspace,
+  incompleteCholesky,
+  jacobiPreconditioner,
+  inverseDiagonal,
+  type Preconditioner,
+  type PcgWorkspace,
+  type PcgOptions,
+  type PcgResult,
+} from './pcg';
+export { computeAutomaticWeights } from './automatic';
+export { computeNearestBoneWeights, type NearestBoneOptions } from './nearest';
+export { emptyWeights } from './empty';
