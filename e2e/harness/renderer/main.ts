@@ -1,0 +1,216 @@
+// The renderer test page: drives @bonework/renderer with real (gltf-io) or synthetic documents and exposes
+// `window.harness` for e2e/tests/renderer.spec.ts.
+import { importGltf } from '@bonework/gltf-io';
+import { RigRuntime, type RigDocument } from '@bonework/skeleton';
+import { DEFAULT_VIEW, Renderer, type MeshHit, type ViewState } from '@bonework/renderer';
+import { quat } from 'gl-matrix';
+import { cylinder, rigidBox, type CylinderOptions } from './synthetic';
+import { iou, rasterizeSilhouette } from './raster';
+
+const canvas = document.getElementById('viewport') as HTMLCanvasElement;
+const renderer = new Renderer(canvas, { preserveDrawingBuffer: true, antialias: false });
+let doc: RigDocument | null = null;
+let runtime: RigRuntime | null = null;
+let view: ViewState = { ...DEFAULT_VIEW };
+
+export interface DocumentInfo {
+  readonly bones: number;
+  readonly joints: number;
+  readonly vertices: number;
+  readonly clips: { name: string; duration: number }[];
+}
+
+function use(next: RigDocument): DocumentInfo {
+  doc = next;
+  runtime = new RigRuntime(next);
+  renderer.setDocument(next);
+  runtime.evaluate(null, 0);
+  renderer.camera.frameAll(next, runtime);
+  return {
+    bones: next.skeleton.bones.length,
+    joints: next.skins.reduce((n, s) => n + s.joints.length, 0),
+    vertices: next.meshes.reduce((n, m) => n + m.primitives.reduce((k, p) => k + p.vertexCount, 0), 0),
+    clips: next.clips.map((c) => ({ name: c.name, duration: c.duration })),
+  };
+}
+
+function need(): { doc: RigDocument; runtime: RigRuntime } {
+  if (!doc || !runtime) throw new Error('no document loaded');
+  return { doc, runtime };
+}
+
+function readMask(): Uint8Array {
+  const gl = renderer.gl;
+  const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+  const pixels = new Uint8Array(4 * w * h);
+  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+  const mask = new Uint8Array(w * h);
+  for (let i = 0; i < w * h; i++) mask[i] = pixels[4 * i] > 127 ? 1 : 0;
+  return mask;
+}
+
+function cpuMask(method: 'linear' | 'dualQuaternion'): Uint8Array {
+  const { doc, runtime } = need();
+  const gl = renderer.gl;
+  const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+  const mask = new Uint8Array(w * h);
+  doc.instances.forEach((instance, i) => {
+    doc.meshes[instance.mesh].primitives.forEach((primitive, p) => {
+      const positions = new Float32Array(3 * primitive.vertexCount);
+      runtime.skinPrimitive(i, p, positions, null, method);
+      rasterizeSilhouette(positions, primitive.indices, renderer.camera.viewProjection, w, h, mask);
+    });
+  });
+  return mask;
+}
+
+const harness = {
+  async loadModel(url: string): Promise<DocumentInfo> {
+    const bytes = new Uint8Array(await (await fetch(url)).arrayBuffer());
+    const { document } = await importGltf(bytes);
+    const info = use(document);
+    await renderer.whenReady();
+    return info;
+  },
+  loadCylinder(options: CylinderOptions = {}): DocumentInfo {
+    return use(cylinder(options));
+  },
+  loadBox(): DocumentInfo {
+    return use(rigidBox());
+  },
+  /** Rest pose (clip null) or a clip at a time; keeps the camera. */
+  pose(clip: number | null, time: number): void {
+    need().runtime.evaluate(clip, time);
+  },
+  /** Turns bone `name` by `degrees` about `axis` on top of its current local rotation, then recomputes world matrices. */
+  rotateBone(name: string, axis: [number, number, number], degrees: number): void {
+    const { runtime } = need();
+    const i = runtime.layout.indexOf(name);
+    if (i < 0) throw new Error(`no bone ${name}`);
+    const r = runtime.pose.rotations.subarray(4 * i, 4 * i + 4);
+    const turn = quat.setAxisAngle(quat.create(), axis, (degrees * Math.PI) / 180);
+    quat.multiply(r, r, turn);
+    runtime.pose.computeWorld();
+  },
+  setMorphWeights(weights: number[]): void {
+    const { runtime } = need();
+    for (const w of runtime.pose.morphWeights.values()) w.set(weights.slice(0, w.length));
+  },
+  frame(): void {
+    const { doc, runtime } = need();
+    renderer.camera.frameAll(doc, runtime);
+  },
+  setCamera(c: { yaw?: number; pitch?: number; distance?: number; target?: [number, number, number] }): void {
+    const cam = renderer.camera;
+    if (c.yaw !== undefined) cam.yaw = c.yaw;
+    if (c.pitch !== undefined) cam.pitch = c.pitch;
+    if (c.distance !== undefined) cam.distance = c.distance;
+    if (c.target) (cam.target as Float32Array).set(c.target);
+    cam.update();
+  },
+  render(partial: Partial<ViewState> = {}): void {
+    view = { ...DEFAULT_VIEW, ...partial };
+    renderer.render(need().runtime, view);
+  },
+  /** The GPU silhouette (LBS or DQS) against CPU skinning rasterized in JS. */
+  silhouetteIoU(method: 'linear' | 'dualQuaternion' = 'linear'): { iou: number; a: number; b: number } {
+    renderer.render(need().runtime, { ...DEFAULT_VIEW, silhouette: true, skinning: method === 'linear' ? 'linear' : 'dual-quaternion' });
+    const gpu = readMask();
+    return iou(gpu, cpuMask(method));
+  },
+  /** Silhouette pixels covered by exactly one of two skinning methods. */
+  skinningDifference(): { differing: number; covered: number } {
+    const { runtime } = need();
+    renderer.render(runtime, { ...DEFAULT_VIEW, silhouette: true, skinning: 'linear' });
+    const a = readMask();
+    renderer.render(runtime, { ...DEFAULT_VIEW, silhouette: true, skinning: 'dual-quaternion' });
+    const b = readMask();
+    let differing = 0, covered = 0;
+    for (let i = 0; i < a.length; i++) {
+      if (a[i] !== b[i]) differing++;
+      if (a[i] || b[i]) covered++;
+    }
+    return { differing, covered };
+  },
+  /** All RGBA pixels of the last frame (bottom-left origin), as a plain array of a hash-friendly size. */
+  pixels(): number[] {
+    const gl = renderer.gl;
+    const out = new Uint8Array(4 * gl.drawingBufferWidth * gl.drawingBufferHeight);
+    gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, out);
+    return Array.from(out);
+  },
+  /** Number of pixels that differ between two renders with views a and b. */
+  changedPixels(before: number[]): number {
+    const after = harness.pixels();
+    let changed = 0;
+    for (let i = 0; i < after.length; i += 4) {
+      if (after[i] !== before[i] || after[i + 1] !== before[i + 1] || after[i + 2] !== before[i + 2]) changed++;
+    }
+    return changed;
+  },
+  /** RGBA at canvas CSS pixel (x, y) of the last frame. */
+  pixelAt(x: number, y: number): number[] {
+    const gl = renderer.gl;
+    const dpr = gl.drawingBufferWidth / (canvas.clientWidth || gl.drawingBufferWidth);
+    const out = new Uint8Array(4);
+    gl.readPixels(Math.floor(x * dpr), gl.drawingBufferHeight - 1 - Math.floor(y * dpr), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, out);
+    return Array.from(out);
+  },
+  /** Canvas CSS position of posed vertex v of instance i, primitive p, and its eye distance. */
+  projectVertex(instance: number, primitive: number, v: number): { x: number; y: number } {
+    const { doc, runtime } = need();
+    const prim = doc.meshes[doc.instances[instance].mesh].primitives[primitive];
+    const positions = new Float32Array(3 * prim.vertexCount);
+    runtime.skinPrimitive(instance, primitive, positions, null);
+    return harness.project([positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]]);
+  },
+  project(p: [number, number, number]): { x: number; y: number } {
+    const m = renderer.camera.viewProjection;
+    const w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
+    const x = (m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12]) / w;
+    const y = (m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13]) / w;
+    return { x: ((x + 1) / 2) * canvas.clientWidth, y: ((1 - y) / 2) * canvas.clientHeight };
+  },
+  skinWeightsOf(instance: number, primitive: number, bone: string): number[] {
+    const { doc } = need();
+    const inst = doc.instances[instance];
+    const skin = doc.skins[inst.skin];
+    const j = skin.joints.indexOf(bone);
+    const w = doc.meshes[inst.mesh].primitives[primitive].skin!;
+    const out: number[] = [];
+    for (let v = 0; v < w.weights.length / w.influences; v++) {
+      let sum = 0;
+      for (let k = 0; k < w.influences; k++) if (w.joints[v * w.influences + k] === j) sum += w.weights[v * w.influences + k];
+      out.push(sum);
+    }
+    return out;
+  },
+  pick(x: number, y: number): MeshHit | null {
+    return renderer.pick(x, y, need().runtime);
+  },
+  pickBone(x: number, y: number): string | null {
+    return renderer.pickBone(x, y, need().runtime);
+  },
+  /** Loses and restores the WebGL context, then draws again. */
+  async loseContext(): Promise<void> {
+    const ext = renderer.gl.getExtension('WEBGL_lose_context');
+    if (!ext) throw new Error('WEBGL_lose_context unavailable');
+    const restored = new Promise<void>((resolve) => canvas.addEventListener('webglcontextrestored', () => resolve(), { once: true }));
+    ext.loseContext();
+    await new Promise((r) => setTimeout(r, 50));
+    ext.restoreContext();
+    await restored;
+  },
+  glError(): number {
+    return renderer.gl.getError();
+  },
+};
+
+declare global {
+  interface Window {
+    harness: typeof harness;
+  }
+}
+window.harness = harness;
+(window as unknown as { renderer: Renderer }).renderer = renderer;
+document.title = 'renderer harness ready';

@@ -1,0 +1,132 @@
+// GPU copy of one primitive: vertex buffers, triangle and edge index buffers, morph target texture.
+import * as twgl from 'twgl.js';
+import type { Primitive } from '@bonework/skeleton';
+import { MORPH_TEXTURE_WIDTH } from './meshShader';
+
+export class PrimitiveGpu {
+  readonly triangles: twgl.VertexArrayInfo;
+  /** Unique edges as a line list, for the wireframe overlay. */
+  readonly edges: twgl.VertexArrayInfo;
+  readonly morphTexture: WebGLTexture | null;
+  readonly morphCount: number;
+  readonly influences: 0 | 4 | 8;
+  private readonly jointBuffer: WebGLBuffer | null;
+  private readonly weightBuffer: WebGLBuffer | null;
+  private readonly buffers: WebGLBuffer[] = [];
+
+  constructor(
+    private readonly gl: WebGL2RenderingContext,
+    program: twgl.ProgramInfo,
+    primitive: Primitive,
+  ) {
+    const n = primitive.vertexCount;
+    const skin = primitive.skin;
+    this.influences = skin ? skin.influences : 0;
+    const arrays: twgl.Arrays = {
+      a_position: { numComponents: 3, data: primitive.positions },
+    };
+    // Missing attributes use the constant values set once per context (see Renderer.setConstantAttributes).
+    if (primitive.normals) arrays.a_normal = { numComponents: 3, data: primitive.normals };
+    if (primitive.uvs) arrays.a_uv = { numComponents: 2, data: primitive.uvs };
+    this.jointBuffer = null;
+    this.weightBuffer = null;
+    if (skin) {
+      const stride = skin.influences;
+      this.jointBuffer = this.makeBuffer(skin.joints);
+      this.weightBuffer = this.makeBuffer(skin.weights);
+      const joints = { buffer: this.jointBuffer, numComponents: 4, type: gl.UNSIGNED_SHORT, stride: 2 * stride };
+      const weights = { buffer: this.weightBuffer, numComponents: 4, type: gl.FLOAT, stride: 4 * stride };
+      arrays.a_joints0 = { ...joints, offset: 0 };
+      arrays.a_weights0 = { ...weights, offset: 0 };
+      if (stride === 8) {
+        arrays.a_joints1 = { ...joints, offset: 8 };
+        arrays.a_weights1 = { ...weights, offset: 16 };
+      }
+    }
+    const triangleIndices = primitive.indices ?? sequence(n);
+    const triangleInfo = twgl.createBufferInfoFromArrays(gl, { ...arrays, indices: triangleIndices });
+    this.triangles = twgl.createVertexArrayInfo(gl, program, triangleInfo);
+    const edgeInfo = twgl.createBufferInfoFromArrays(gl, { indices: uniqueEdges(triangleIndices) }, { ...triangleInfo, indices: undefined });
+    this.edges = twgl.createVertexArrayInfo(gl, program, edgeInfo);
+    for (const info of [triangleInfo, edgeInfo]) {
+      if (info.indices) this.buffers.push(info.indices);
+      for (const attrib of Object.values(info.attribs ?? {})) if (attrib.buffer) this.buffers.push(attrib.buffer);
+    }
+
+    this.morphCount = primitive.morphTargets.length;
+    this.morphTexture = this.morphCount ? this.uploadMorphTargets(primitive) : null;
+  }
+
+  private makeBuffer(data: ArrayBufferView): WebGLBuffer {
+    const gl = this.gl;
+    const buffer = gl.createBuffer()!;
+    gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+    gl.bufferData(gl.ARRAY_BUFFER, data, gl.DYNAMIC_DRAW);
+    this.buffers.push(buffer);
+    return buffer;
+  }
+
+  /** Layer 2t holds target t's position deltas, 2t+1 its normal deltas (zero when absent); texel = vertex. */
+  private uploadMorphTargets(primitive: Primitive): WebGLTexture {
+    const gl = this.gl;
+    const n = primitive.vertexCount;
+    const rows = Math.max(1, Math.ceil(n / MORPH_TEXTURE_WIDTH));
+    const texture = gl.createTexture()!;
+    gl.bindTexture(gl.TEXTURE_2D_ARRAY, texture);
+    gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, gl.RGBA32F, MORPH_TEXTURE_WIDTH, rows, 2 * this.morphCount);
+    gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    const layer = new Float32Array(MORPH_TEXTURE_WIDTH * rows * 4);
+    primitive.morphTargets.forEach((target, t) => {
+      [target.positions, target.normals].forEach((deltas, k) => {
+        layer.fill(0);
+        if (deltas) for (let v = 0; v < n; v++) layer.set(deltas.subarray(3 * v, 3 * v + 3), 4 * v);
+        gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, 2 * t + k, MORPH_TEXTURE_WIDTH, rows, 1, gl.RGBA, gl.FLOAT, layer);
+      });
+    });
+    return texture;
+  }
+
+  /** Re-uploads the joints and weights of vertices [first, first + count) from `primitive.skin`. */
+  updateSkinWeights(primitive: Primitive, first: number, count: number): void {
+    const gl = this.gl;
+    const skin = primitive.skin;
+    if (!skin || !this.jointBuffer || !this.weightBuffer) return;
+    const k = skin.influences;
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.jointBuffer);
+    gl.bufferSubData(gl.ARRAY_BUFFER, first * k * 2, skin.joints, first * k, count * k);
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.weightBuffer);
+    gl.bufferSubData(gl.ARRAY_BUFFER, first * k * 4, skin.weights, first * k, count * k);
+  }
+
+  dispose(): void {
+    const gl = this.gl;
+    gl.deleteVertexArray(this.triangles.vertexArrayObject ?? null);
+    gl.deleteVertexArray(this.edges.vertexArrayObject ?? null);
+    for (const buffer of new Set(this.buffers)) gl.deleteBuffer(buffer);
+    if (this.morphTexture) gl.deleteTexture(this.morphTexture);
+  }
+}
+
+function sequence(n: number): Uint32Array {
+  const out = new Uint32Array(n - (n % 3));
+  for (let i = 0; i < out.length; i++) out[i] = i;
+  return out;
+}
+
+/** Each triangle edge once, as pairs of vertex indices. */
+export function uniqueEdges(indices: Uint32Array): Uint32Array {
+  const seen = new Set<number>();
+  const out: number[] = [];
+  for (let t = 0; t + 2 < indices.length; t += 3) {
+    for (let e = 0; e < 3; e++) {
+      const a = indices[t + e], b = indices[t + ((e + 1) % 3)];
+      const lo = Math.min(a, b), hi = Math.max(a, b);
+      const key = lo * 0x100000000 + hi;
+      if (seen.has(key)) continue;
+      seen.add(key);
+      out.push(lo, hi);
+    }
+  }
+  return new Uint32Array(out);
+}

@@ -1,0 +1,574 @@
+// The viewport renderer: draws a RigDocument posed by a RigRuntime into a WebGL2 canvas.
+import * as twgl from 'twgl.js';
+import { mat3, mat4, vec3 } from 'gl-matrix';
+import type { RigDocument } from '@bonework/skeleton';
+import { OrbitCamera } from './camera';
+import { documentBounds } from './bounds';
+import { createBoneLayout, updateBoneSegments, type BoneLayout } from './boneLayout';
+import { DUAL_QUATERNION_FLOATS, matricesToDualQuaternions } from './gpu/dualQuaternion';
+import { SkinTexture } from './gpu/skinTexture';
+import { PrimitiveGpu } from './gpu/primitiveGpu';
+import { InstancedShape } from './gpu/boneGpu';
+import { octahedron, sphere, stick } from './gpu/shapes';
+import { meshFragmentShader, meshVertexShader, MAX_MORPH_TARGETS, ShadeMode, SkinMode } from './gpu/meshShader';
+import { boneFragmentShader, boneVertexShader, lineFragmentShader, lineVertexShader } from './gpu/overlayShaders';
+import { MeshPicker } from './picking/meshPicker';
+import { createRay, distanceToSegment2d, projectToCanvas, rayFromCanvas } from './picking/ray';
+import type { MeshHit, RigRuntimeLike, ViewSkinningMethod, ViewState } from './types';
+
+export interface RendererOptions {
+  /** Keep the drawn frame readable after compositing (tests, screenshots). */
+  readonly preserveDrawingBuffer?: boolean;
+  /** Multisampled edges; on by default. */
+  readonly antialias?: boolean;
+}
+
+export class RendererError extends Error {
+  override readonly name = 'RendererError';
+  constructor(
+    readonly code: 'no-webgl2' | 'shader',
+    message: string,
+  ) {
+    super(message);
+  }
+}
+
+/** GPU state of one skinned instance. */
+interface InstanceGpu {
+  readonly node: number;
+  readonly jointCount: number;
+  readonly matrices: SkinTexture | null;
+  readonly dualQuaternions: SkinTexture | null;
+  readonly dqScratch: Float32Array;
+  readonly jointIndex: ReadonlyMap<string, number>;
+}
+
+interface Gpu {
+  readonly mesh: twgl.ProgramInfo;
+  readonly line: twgl.ProgramInfo;
+  readonly bone: twgl.ProgramInfo;
+  readonly grid: twgl.VertexArrayInfo;
+  readonly gridVertexCount: number;
+  readonly octahedra: InstancedShape;
+  readonly sticks: InstancedShape;
+  readonly spheres: InstancedShape;
+  readonly white: WebGLTexture;
+  readonly emptyJoints: WebGLTexture;
+  readonly emptyMorphs: WebGLTexture;
+}
+
+interface DocumentGpu {
+  /** [mesh][primitive] */
+  readonly primitives: PrimitiveGpu[][];
+  readonly instances: InstanceGpu[];
+  /** GL texture per document image, null until decoded (or when decoding failed). */
+  readonly textures: (WebGLTexture | null)[];
+}
+
+const GRID_HALF_LINES = 10;
+const BONE_COLOR = [0.62, 0.62, 0.66] as const;
+const SELECTED_COLOR = [0.36, 0.62, 1.0] as const;
+const ACTIVE_COLOR = [1.0, 0.72, 0.3] as const;
+const BONE_PICK_PIXELS = 10;
+
+export class Renderer {
+  readonly camera = new OrbitCamera();
+  readonly gl: WebGL2RenderingContext;
+  private gpu: Gpu | null = null;
+  private doc: RigDocument | null = null;
+  private docGpu: DocumentGpu | null = null;
+  /** Decoded images, kept so a restored context can re-upload them without decoding again. */
+  private bitmaps: (ImageBitmap | null)[] = [];
+  private imagesReady: Promise<void> = Promise.resolve();
+  private boneLayout: BoneLayout | null = null;
+  private picker: MeshPicker | null = null;
+  private nodeIndex = new Map<string, number>();
+  private sceneRadius = 1;
+  private gridSpacing = 1;
+  private contextLost = false;
+  private selectedSource: readonly string[] | null = null;
+  private selected = new Set<string>();
+  private readonly ray = createRay();
+  private readonly scratchModel = new Float32Array(16);
+  private readonly scratchNormal = mat3.create();
+  private readonly scratchBone = new Float32Array(16);
+  private readonly scratchVec = vec3.create();
+  private readonly scratch2d = new Float64Array(4);
+  private readonly meshUniforms: Record<string, unknown> = {
+    u_morphWeights: new Float32Array(MAX_MORPH_TARGETS),
+  };
+  private readonly listeners: [string, EventListener][] = [];
+  /** Skinning method per instance of the last frame, so picking hits the surface that was drawn. */
+  private drawnMethods: ('linear' | 'dualQuaternion')[] = [];
+
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    options: RendererOptions = {},
+  ) {
+    const gl = canvas.getContext('webgl2', {
+      preserveDrawingBuffer: options.preserveDrawingBuffer ?? false,
+      antialias: options.antialias ?? true,
+      premultipliedAlpha: false,
+      alpha: false,
+    });
+    if (!gl) throw new RendererError('no-webgl2', 'WebGL2 is not available in this browser');
+    this.gl = gl;
+    const lost = (event: Event) => {
+      event.preventDefault(); // allows the browser to restore the context
+      this.contextLost = true;
+      this.gpu = null;
+      this.docGpu = null;
+    };
+    const restored = () => {
+      this.contextLost = false;
+      this.createGpu();
+      if (this.doc) this.uploadDocument(this.doc);
+    };
+    this.listen('webglcontextlost', lost);
+    this.listen('webglcontextrestored', restored);
+    this.createGpu();
+    this.resize();
+  }
+
+  private listen(type: string, listener: EventListener): void {
+    this.canvas.addEventListener(type, listener);
+    this.listeners.push([type, listener]);
+  }
+
+  private program(vs: string, fs: string): twgl.ProgramInfo {
+    let log = '';
+    const info = twgl.createProgramInfo(this.gl, [vs, fs], (message: string) => (log += message));
+    if (!info) throw new RendererError('shader', `shader failed to compile: ${log}`);
+    return info;
+  }
+
+  /** Programs and document-independent buffers; again after a context restore. */
+  private createGpu(): void {
+    const gl = this.gl;
+    const mesh = this.program(meshVertexShader, meshFragmentShader);
+    const line = this.program(lineVertexShader, lineFragmentShader);
+    const bone = this.program(boneVertexShader, boneFragmentShader);
+    const grid = gridLines();
+    const gridInfo = twgl.createBufferInfoFromArrays(gl, {
+      a_position: { numComponents: 3, data: grid.positions },
+      a_color: { numComponents: 4, data: grid.colors },
+    });
+    const floatTexture = (target: number) => {
+      const texture = gl.createTexture()!;
+      gl.bindTexture(target, texture);
+      if (target === gl.TEXTURE_2D) gl.texStorage2D(target, 1, gl.RGBA32F, 1, 1);
+      else gl.texStorage3D(target, 1, gl.RGBA32F, 1, 1, 2);
+      gl.texParameteri(target, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      gl.texParameteri(target, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      return texture;
+    };
+    this.gpu = {
+      mesh,
+      line,
+      bone,
+      grid: twgl.createVertexArrayInfo(gl, line, gridInfo),
+      gridVertexCount: grid.positions.length / 3,
+      octahedra: new InstancedShape(gl, bone, octahedron(), 64),
+      sticks: new InstancedShape(gl, bone, stick(), 64),
+      spheres: new InstancedShape(gl, bone, sphere(2), 128),
+      white: twgl.createTexture(gl, { src: [255, 255, 255, 255], width: 1, height: 1, minMag: gl.NEAREST }),
+      emptyJoints: floatTexture(gl.TEXTURE_2D),
+      emptyMorphs: floatTexture(gl.TEXTURE_2D_ARRAY),
+    };
+    // Attributes a primitive lacks read these constants (context state, not VAO state).
+    const attrib = (name: string) => gl.getAttribLocation(mesh.program, name);
+    for (const name of ['a_joints0', 'a_joints1']) {
+      const loc = attrib(name);
+      if (loc >= 0) gl.vertexAttribI4ui(loc, 0, 0, 0, 0);
+    }
+    for (const name of ['a_weights0', 'a_weights1', 'a_normal']) {
+      const loc = attrib(name);
+      if (loc >= 0) gl.vertexAttrib4f(loc, 0, 0, 0, 0);
+    }
+    const uv = attrib('a_uv');
+    if (uv >= 0) gl.vertexAttrib4f(uv, 0, 0, 0, 0);
+  }
+
+  /** Uploads geometry, skins, materials and textures of `doc` (replacing the previous document). */
+  setDocument(doc: RigDocument): void {
+    this.releaseDocument();
+    this.doc = doc;
+    this.nodeIndex = new Map(doc.skeleton.bones.map((b, i) => [b.name, i]));
+    this.boneLayout = createBoneLayout(doc);
+    this.picker = new MeshPicker(doc);
+    this.drawnMethods = doc.instances.map(() => 'linear');
+    const bounds = documentBounds(doc);
+    this.sceneRadius = Math.max(1e-3, 0.5 * Math.hypot(bounds.max[0] - bounds.min[0], bounds.max[1] - bounds.min[1], bounds.max[2] - bounds.min[2]));
+    // Grid lines at a power of ten, about a fifth of the model's size apart.
+    this.gridSpacing = Math.pow(10, Math.round(Math.log10(this.sceneRadius / 2.5)));
+    this.bitmaps = doc.images.map(() => null);
+    this.imagesReady = Promise.all(
+      doc.images.map(async (image, i) => {
+        try {
+          const blob = new Blob([image.data as Uint8Array<ArrayBuffer>], { type: image.mimeType });
+          const bitmap = await createImageBitmap(blob, { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
+          if (this.doc !== doc) return bitmap.close();
+          this.bitmaps[i] = bitmap;
+          if (this.docGpu) this.docGpu.textures[i] = this.imageTexture(bitmap);
+        } catch {
+          // An undecodable image draws as white (the material factor alone).
+        }
+      }),
+    ).then(() => undefined);
+    this.uploadDocument(doc);
+  }
+
+  /** Resolves when every image of the current document is decoded and uploaded. */
+  whenReady(): Promise<void> {
+    return this.imagesReady;
+  }
+
+  private uploadDocument(doc: RigDocument): void {
+    if (!this.gpu || this.contextLost) return;
+    const gl = this.gl;
+    const program = this.gpu.mesh;
+    const primitives = doc.meshes.map((mesh) => mesh.primitives.map((p) => new PrimitiveGpu(gl, program, p)));
+    const instances = doc.instances.map((instance): InstanceGpu => {
+      const skin = instance.skin >= 0 ? doc.skins[instance.skin] : null;
+      const jointCount = skin ? skin.joints.length : 0;
+      return {
+        node: this.nodeIndex.get(instance.node) ?? -1,
+        jointCount,
+        matrices: skin ? new SkinTexture(gl, 4 * jointCount) : null,
+        dualQuaternions: skin ? new SkinTexture(gl, (DUAL_QUATERNION_FLOATS / 4) * jointCount) : null,
+        dqScratch: new Float32Array(DUAL_QUATERNION_FLOATS * jointCount),
+        jointIndex: new Map(skin ? skin.joints.map((name, j) => [name, j]) : []),
+      };
+    });
+    const textures = this.bitmaps.map((bitmap) => (bitmap ? this.imageTexture(bitmap) : null));
+    this.docGpu = { primitives, instances, textures };
+  }
+
+  private imageTexture(bitmap: ImageBitmap): WebGLTexture {
+    const gl = this.gl;
+    const texture = gl.createTexture()!;
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, gl.RGBA, gl.UNSIGNED_BYTE, bitmap);
+    gl.generateMipmap(gl.TEXTURE_2D);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    return texture;
+  }
+
+  private releaseDocument(): void {
+    const d = this.docGpu;
+    if (d && !this.contextLost) {
+      d.primitives.flat().forEach((p) => p.dispose());
+      d.instances.forEach((i) => (i.matrices?.dispose(), i.dualQuaternions?.dispose()));
+      d.textures.forEach((t) => t && this.gl.deleteTexture(t));
+    }
+    this.bitmaps.forEach((b) => b?.close());
+    this.bitmaps = [];
+    this.docGpu = null;
+  }
+
+  /** Re-uploads the skin weights of vertices [firstVertex, firstVertex + vertexCount) after painting. */
+  updateSkinWeights(meshIndex: number, primitiveIndex: number, firstVertex = 0, vertexCount?: number): void {
+    const primitive = this.doc?.meshes[meshIndex]?.primitives[primitiveIndex];
+    const gpu = this.docGpu?.primitives[meshIndex]?.[primitiveIndex];
+    this.picker?.invalidate();
+    if (!primitive || !gpu) return;
+    const count = vertexCount ?? primitive.vertexCount - firstVertex;
+    if ((primitive.skin?.influences ?? 0) !== gpu.influences) {
+      // Influence count changed (4 ↔ 8, or a skin appeared): the vertex layout changes, so re-create.
+      gpu.dispose();
+      this.docGpu!.primitives[meshIndex][primitiveIndex] = new PrimitiveGpu(this.gl, this.gpu!.mesh, primitive);
+      return;
+    }
+    gpu.updateSkinWeights(primitive, firstVertex, count);
+  }
+
+  /** Matches the drawing buffer to the canvas's CSS size × devicePixelRatio. */
+  resize(): void {
+    const dpr = typeof devicePixelRatio === 'number' ? devicePixelRatio : 1;
+    const width = Math.max(1, Math.round((this.canvas.clientWidth || this.canvas.width / dpr) * dpr));
+    const height = Math.max(1, Math.round((this.canvas.clientHeight || this.canvas.height / dpr) * dpr));
+    if (this.canvas.width !== width) this.canvas.width = width;
+    if (this.canvas.height !== height) this.canvas.height = height;
+    this.syncAspect();
+  }
+
+  private syncAspect(): void {
+    const aspect = this.gl.drawingBufferWidth / Math.max(1, this.gl.drawingBufferHeight);
+    if (aspect !== this.camera.aspect) {
+      this.camera.aspect = aspect;
+      this.camera.update();
+    }
+  }
+
+  private method(view: ViewState, mesh: number): ViewSkinningMethod {
+    return typeof view.skinning === 'string' ? view.skinning : (view.skinning[mesh] ?? 'linear');
+  }
+
+  /** Draws one frame of `runtime`'s current pose. */
+  render(runtime: RigRuntimeLike, view: ViewState): void {
+    const gpu = this.gpu;
+    if (!gpu || this.contextLost || this.gl.isContextLost()) return;
+    const gl = this.gl;
+    this.syncAspect();
+    const camera = this.camera;
+    gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+    const silhouette = view.silhouette ?? false;
+    const bg = silhouette ? [0, 0, 0, 1] : (view.background ?? [0.23, 0.23, 0.25, 1]);
+    gl.clearColor(bg[0], bg[1], bg[2], bg[3]);
+    gl.clearDepth(1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.LEQUAL);
+    gl.disable(gl.CULL_FACE);
+    gl.disable(gl.BLEND);
+
+    if (view.grid && !silhouette) this.drawGrid(gpu);
+    if (this.doc && this.docGpu) this.drawMeshes(gpu, this.doc, this.docGpu, runtime, view, silhouette);
+    if (view.bones.visible && !silhouette && this.boneLayout) this.drawBones(gpu, runtime, view);
+    gl.bindVertexArray(null);
+  }
+
+  private drawGrid(gpu: Gpu): void {
+    const gl = this.gl;
+    gl.useProgram(gpu.line.program);
+    const s = this.gridSpacing;
+    mat4.fromScaling(this.scratchModel, [s, s, s]);
+    twgl.setUniforms(gpu.line, { u_viewProjection: this.camera.viewProjection, u_model: this.scratchModel });
+    gl.bindVertexArray(gpu.grid.vertexArrayObject!);
+    gl.drawArrays(gl.LINES, 0, gpu.gridVertexCount);
+  }
+
+  private drawMeshes(gpu: Gpu, doc: RigDocument, docGpu: DocumentGpu, runtime: RigRuntimeLike, view: ViewState, silhouette: boolean): void {
+    const gl = this.gl;
+    const world = runtime.pose.world;
+    const u = this.meshUniforms;
+    const morphWeights = u.u_morphWeights as Float32Array;
+    gl.useProgram(gpu.mesh.program);
+    u.u_viewProjection = this.camera.viewProjection;
+    u.u_eye = this.camera.eye;
+    u.u_flat = view.flatShading;
+    u.u_wireColor = [0.05, 0.05, 0.06, 1];
+    const wire = view.wireframe && !silhouette;
+    if (wire) {
+      // Push filled faces back a little so the edges drawn over them win the depth test.
+      gl.enable(gl.POLYGON_OFFSET_FILL);
+      gl.polygonOffset(1, 1);
+    }
+    doc.instances.forEach((instance, i) => {
+      const inst = docGpu.instances[i];
+      const mesh = doc.meshes[instance.mesh];
+      if (!mesh) return;
+      const node = inst.node;
+      if (node >= 0) this.scratchModel.set(world.subarray(16 * node, 16 * node + 16));
+      else mat4.identity(this.scratchModel);
+      mat3.normalFromMat4(this.scratchNormal, this.scratchModel);
+      u.u_model = this.scratchModel;
+      u.u_normalMatrix = this.scratchNormal;
+
+      let skinMode = SkinMode.None;
+      u.u_joints = gpu.emptyJoints;
+      if (inst.matrices && inst.dualQuaternions && runtime.skinMatrices) {
+        const matrices = runtime.skinMatrices(i);
+        const dq = this.method(view, instance.mesh) === 'dual-quaternion';
+        this.drawnMethods[i] = dq ? 'dualQuaternion' : 'linear';
+        if (dq) {
+          matricesToDualQuaternions(matrices, inst.jointCount, inst.dqScratch);
+          inst.dualQuaternions.upload(inst.dqScratch);
+          u.u_joints = inst.dualQuaternions.texture;
+          skinMode = SkinMode.DualQuaternion;
+        } else {
+          inst.matrices.upload(matrices.length === 16 * inst.jointCount ? matrices : matrices.subarray(0, 16 * inst.jointCount));
+          u.u_joints = inst.matrices.texture;
+          skinMode = SkinMode.Linear;
+        }
+      }
+      const weights = view.weights;
+      u.u_weightJoint = weights.mode === 'bone' ? (inst.jointIndex.get(weights.bone) ?? -1) : -1;
+      const mode = silhouette ? ShadeMode.Silhouette
+        : weights.mode === 'bone' ? ShadeMode.WeightHeat
+        : weights.mode === 'all' && skinMode !== SkinMode.None ? ShadeMode.WeightAll
+        : ShadeMode.Lit;
+
+      // Morph weights: the pose's for this node, else the instance's, else the mesh defaults.
+      const posed = node >= 0 ? runtime.pose.morphWeights.get(node) : undefined;
+      const fallback = instance.morphWeights ?? mesh.morphWeights;
+      morphWeights.fill(0);
+      for (let t = 0; t < Math.min(MAX_MORPH_TARGETS, mesh.morphWeights.length); t++) morphWeights[t] = posed ? posed[t] : (fallback[t] ?? 0);
+
+      mesh.primitives.forEach((primitive, p) => {
+        const prim = docGpu.primitives[instance.mesh][p];
+        const material = primitive.material >= 0 ? doc.materials[primitive.material] : undefined;
+        const texture = material && material.baseColorTexture >= 0 ? docGpu.textures[material.baseColorTexture] : null;
+        u.u_skinMode = prim.influences ? skinMode : SkinMode.None;
+        u.u_influences = prim.influences;
+        u.u_morphCount = Math.min(MAX_MORPH_TARGETS, prim.morphCount);
+        u.u_morphs = prim.morphTexture ?? gpu.emptyMorphs;
+        u.u_baseColor = material ? material.baseColorFactor : [0.8, 0.8, 0.8, 1];
+        u.u_baseTexture = texture ?? gpu.white;
+        u.u_hasTexture = !!texture;
+        u.u_flat = view.flatShading || !primitive.normals;
+        u.u_mode = prim.influences ? mode : mode === ShadeMode.WeightAll ? ShadeMode.Lit : mode;
+        twgl.setUniforms(gpu.mesh, u);
+        gl.bindVertexArray(prim.triangles.vertexArrayObject!);
+        twgl.drawBufferInfo(gl, prim.triangles, gl.TRIANGLES);
+        if (wire) {
+          u.u_mode = ShadeMode.Wire;
+          twgl.setUniforms(gpu.mesh, { u_mode: ShadeMode.Wire });
+          gl.bindVertexArray(prim.edges.vertexArrayObject!);
+          twgl.drawBufferInfo(gl, prim.edges, gl.LINES);
+        }
+      });
+    });
+    gl.disable(gl.POLYGON_OFFSET_FILL);
+  }
+
+  private boneColor(name: string, active: string | null): readonly [number, number, number] {
+    if (name === active) return ACTIVE_COLOR;
+    return this.selected.has(name) ? SELECTED_COLOR : BONE_COLOR;
+  }
+
+  private drawBones(gpu: Gpu, runtime: RigRuntimeLike, view: ViewState): void {
+    const gl = this.gl;
+    const layout = this.boneLayout!;
+    const bones = this.doc!.skeleton.bones;
+    if (view.bones.selected !== this.selectedSource) {
+      this.selectedSource = view.bones.selected;
+      this.selected = new Set(view.bones.selected);
+    }
+    const world = runtime.pose.world;
+    updateBoneSegments(layout, world, this.sceneRadius * 0.1);
+    const shapes = view.bones.style === 'stick' ? gpu.sticks : gpu.octahedra;
+    const m = this.scratchBone;
+    const x = this.scratchVec;
+    let sphereCount = 0;
+    const { heads, tails } = layout;
+    for (let s = 0; s < layout.bones.length; s++) {
+      const b = layout.bones[s];
+      const hx = heads[3 * s], hy = heads[3 * s + 1], hz = heads[3 * s + 2];
+      const dx = tails[3 * s] - hx, dy = tails[3 * s + 1] - hy, dz = tails[3 * s + 2] - hz;
+      const length = Math.hypot(dx, dy, dz) || 1e-6;
+      const ux = dx / length, uy = dy / length, uz = dz / length;
+      // Side axis: the bone's own X (its roll), made perpendicular to the head→tail direction.
+      const w = 16 * b;
+      vec3.set(x, world[w], world[w + 1], world[w + 2]);
+      let d = x[0] * ux + x[1] * uy + x[2] * uz;
+      vec3.set(x, x[0] - d * ux, x[1] - d * uy, x[2] - d * uz);
+      if (vec3.length(x) < 1e-6) vec3.set(x, Math.abs(ux) < 0.9 ? 1 : 0, Math.abs(ux) < 0.9 ? 0 : 1, 0), (d = x[0] * ux + x[1] * uy), vec3.set(x, x[0] - d * ux, x[1] - d * uy, x[2] - d * uz);
+      vec3.normalize(x, x);
+      const zx = x[1] * uz - x[2] * uy, zy = x[2] * ux - x[0] * uz, zz = x[0] * uy - x[1] * ux;
+      m[0] = x[0] * length; m[1] = x[1] * length; m[2] = x[2] * length; m[3] = 0;
+      m[4] = dx; m[5] = dy; m[6] = dz; m[7] = 0;
+      m[8] = zx * length; m[9] = zy * length; m[10] = zz * length; m[11] = 0;
+      m[12] = hx; m[13] = hy; m[14] = hz; m[15] = 1;
+      const [r, g, bl] = this.boneColor(bones[b].name, view.bones.active);
+      shapes.set(s, m, r, g, bl, 1);
+      // Joint spheres at the head, and at the tail of bones without a drawn child.
+      const radius = 0.07 * length;
+      for (let end = 0; end < (layout.tailChild[s] === -1 ? 2 : 1); end++) {
+        m.fill(0);
+        m[0] = m[5] = m[10] = radius;
+        m[15] = 1;
+        m[12] = end ? tails[3 * s] : hx;
+        m[13] = end ? tails[3 * s + 1] : hy;
+        m[14] = end ? tails[3 * s + 2] : hz;
+        gpu.spheres.set(sphereCount++, m, r, g, bl, 1);
+      }
+    }
+    if (view.bones.xray) {
+      // Bones over the mesh: forget the mesh depth, and let the mesh show through a little.
+      gl.clear(gl.DEPTH_BUFFER_BIT);
+      gl.enable(gl.BLEND);
+      gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+    }
+    gl.useProgram(gpu.bone.program);
+    const v = this.camera.view;
+    twgl.setUniforms(gpu.bone, {
+      u_viewProjection: this.camera.viewProjection,
+      u_viewDir: [v[2], v[6], v[10]],
+      u_alpha: view.bones.xray ? 0.7 : 1,
+    });
+    shapes.draw(layout.bones.length);
+    gpu.spheres.draw(sphereCount);
+    gl.disable(gl.BLEND);
+  }
+
+  private cssSize(): [number, number] {
+    const dpr = typeof devicePixelRatio === 'number' ? devicePixelRatio : 1;
+    return [this.canvas.clientWidth || this.canvas.width / dpr, this.canvas.clientHeight || this.canvas.height / dpr];
+  }
+
+  /** The posed mesh under canvas point (x, y) in CSS pixels, or null. */
+  pick(x: number, y: number, runtime: RigRuntimeLike): MeshHit | null {
+    if (!this.picker) return null;
+    this.syncAspect();
+    const [width, height] = this.cssSize();
+    const ray = rayFromCanvas(this.camera.inverseViewProjection, x, y, width, height, this.ray);
+    // Perspective rays all pass through the eye: start there so `distance` is the distance from the camera.
+    ray.origin.set(this.camera.eye);
+    return this.picker.pick(ray, runtime, this.drawnMethods);
+  }
+
+  /** The drawn bone whose projected head–tail segment passes nearest (within 10 CSS pixels) to (x, y). */
+  pickBone(x: number, y: number, runtime: RigRuntimeLike): string | null {
+    const layout = this.boneLayout;
+    if (!layout || !this.doc) return null;
+    this.syncAspect();
+    updateBoneSegments(layout, runtime.pose.world, this.sceneRadius * 0.1);
+    const [width, height] = this.cssSize();
+    const vp = this.camera.viewProjection;
+    const p = this.scratch2d;
+    const q = this.scratch2d.subarray(2);
+    let best = -1;
+    let bestDistance = BONE_PICK_PIXELS;
+    const { heads, tails } = layout;
+    for (let s = 0; s < layout.bones.length; s++) {
+      if (!projectToCanvas(vp, heads[3 * s], heads[3 * s + 1], heads[3 * s + 2], width, height, p)) continue;
+      if (!projectToCanvas(vp, tails[3 * s], tails[3 * s + 1], tails[3 * s + 2], width, height, q)) continue;
+      const d = distanceToSegment2d(x, y, p[0], p[1], q[0], q[1]);
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = s;
+      }
+    }
+    return best >= 0 ? this.doc.skeleton.bones[layout.bones[best]].name : null;
+  }
+
+  dispose(): void {
+    this.releaseDocument();
+    for (const [type, listener] of this.listeners) this.canvas.removeEventListener(type, listener);
+    const gpu = this.gpu;
+    if (gpu && !this.contextLost) {
+      const gl = this.gl;
+      [gpu.mesh, gpu.line, gpu.bone].forEach((p) => gl.deleteProgram(p.program));
+      [gpu.octahedra, gpu.sticks, gpu.spheres].forEach((s) => s.dispose());
+      gl.deleteVertexArray(gpu.grid.vertexArrayObject ?? null);
+      [gpu.white, gpu.emptyJoints, gpu.emptyMorphs].forEach((t) => gl.deleteTexture(t));
+    }
+    this.gpu = null;
+    this.doc = null;
+    this.picker = null;
+  }
+}
+
+/**
+ * Grid lines on the ground (y = 0) with unit spacing; the centre lines are the X (red) and Z (blue) axes.
+ * Each line is cut into unit segments: long lines that pass behind the camera were dropped whole by
+ * SwiftShader's line clipping.
+ */
+function gridLines(): { positions: Float32Array; colors: Float32Array } {
+  const positions: number[] = [];
+  const colors: number[] = [];
+  const n = GRID_HALF_LINES;
+  const grey = [0.36, 0.36, 0.38, 1];
+  for (let i = -n; i <= n; i++) {
+    const alongZ = i === 0 ? [0.25, 0.45, 0.95, 1] : grey; // line along Z at x = i
+    const alongX = i === 0 ? [0.9, 0.3, 0.3, 1] : grey; // line along X at z = i
+    for (let k = -n; k < n; k++) {
+      positions.push(i, 0, k, i, 0, k + 1, k, 0, i, k + 1, 0, i);
+      colors.push(...alongZ, ...alongZ, ...alongX, ...alongX);
+    }
+  }
+  return { positions: new Float32Array(positions), colors: new Float32Array(colors) };
+}

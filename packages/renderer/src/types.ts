@@ -1,0 +1,79 @@
+import type { Vec3 } from '@bonework/skeleton';
+
+/** Named apart from @bonework/skeleton's SkinningMethod ('dualQuaternion'); the viewport spells it 'dual-quaternion'. */
+export type ViewSkinningMethod = 'linear' | 'dual-quaternion';
+
+/** What the viewport shows; plain data so the editor can keep it in its store. */
+export interface ViewState {
+  /** One method for every mesh, or per mesh index (meshes not named use linear). */
+  readonly skinning: ViewSkinningMethod | Readonly<Record<number, ViewSkinningMethod>>;
+  readonly weights: { readonly mode: 'off' } | { readonly mode: 'bone'; readonly bone: string } | { readonly mode: 'all' };
+  readonly bones: {
+    readonly visible: boolean;
+    /** Bones drawn over the mesh (depth cleared before the bone pass). */
+    readonly xray: boolean;
+    readonly style: 'octahedral' | 'stick';
+    readonly selected: readonly string[];
+    readonly active: string | null;
+  };
+  readonly wireframe: boolean;
+  readonly flatShading: boolean;
+  readonly grid: boolean;
+  /**
+   * Addition for tests and thumbnails: draw every mesh flat white and unlit on black, nothing else
+   * (no grid, bones, wireframe), so the canvas holds the exact silhouette.
+   */
+  readonly silhouette?: boolean;
+  /** Addition: clear colour (linear RGBA 0..1); a dark grey by default. */
+  readonly background?: readonly [number, number, number, number];
+}
+
+export const DEFAULT_VIEW: ViewState = {
+  skinning: 'linear',
+  weights: { mode: 'off' },
+  bones: { visible: true, xray: false, style: 'octahedral', selected: [], active: null },
+  wireframe: false,
+  flatShading: false,
+  grid: true,
+};
+
+/** A ray hit on the posed mesh. */
+export interface MeshHit {
+  /** Index into RigDocument.instances. */
+  readonly instance: number;
+  readonly primitive: number;
+  readonly triangle: number;
+  /** Weights of the triangle's three vertices at the hit point (they sum to 1). */
+  readonly barycentric: [number, number, number];
+  /** World-space entry point. */
+  readonly point: Vec3;
+  /** The vertex of the hit triangle closest to the point (a vertex index of the primitive). */
+  readonly nearestVertex: number;
+  /** Where the ray leaves the mesh again: the next back-facing hit of the same instance, or null. */
+  readonly exitPoint: Vec3 | null;
+  /** Distance along the ray from the camera to the point, in world units. */
+  readonly distance: number;
+}
+
+/**
+ * The part of @bonework/skeleton's `RigRuntime` the renderer reads. Declared structurally so the
+ * renderer stays decoupled from how the runtime is built (and tests can pass a runtime of their own).
+ */
+export interface RigRuntimeLike {
+  readonly pose: {
+    /** World matrices, 16 floats per bone, in skeleton bone order. */
+    readonly world: Float32Array;
+    /** Morph weights per mesh node (bone index). */
+    readonly morphWeights: ReadonlyMap<number, Float32Array>;
+  };
+  /** Skin matrices T_j = N⁻¹·B_j·IBM_j of a skinned instance, 16 floats per joint. */
+  skinMatrices(instanceIndex: number): Float32Array;
+  /** World-space posed vertices of one primitive (morphs, skinning or rigid attachment). */
+  skinPrimitive(
+    instanceIndex: number,
+    primitiveIndex: number,
+    outPositions: Float32Array,
+    outNormals: Float32Array | null,
+    method?: 'linear' | 'dualQuaternion',
+  ): void;
+}
