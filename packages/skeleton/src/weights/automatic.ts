@@ -217,7 +217,10 @@ function assignHeat(
   const boneCount = distances.length;
   let nearest = 0;
   for (let j = 0; j < boneCount; j++) {
-    distances[j] = effectiveDistance(v, j, positions, normals, segments);
+    // Without visibility (a hidden part) the normal says little about which bone carries the part.
+    distances[j] = useVisibility
+      ? effectiveDistance(v, j, positions, normals, segments)
+      : closestOnSegment(segments, j, positions[3 * v], positions[3 * v + 1], positions[3 * v + 2], closest);
     if (distances[j] < distances[nearest]) nearest = j;
   }
   heat.count[v] = 0;
