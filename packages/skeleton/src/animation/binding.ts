@@ -79,7 +79,9 @@ export function sampleClip(binding: ClipBinding, time: number, pose: PoseChannel
   if (pose.layout !== binding.layout) {
     throw new AnimationError('layout-mismatch', `clip "${binding.clip.name}" was compiled for another skeleton`);
   }
-  for (const { bone, path, sampler } of binding.tracks) {
+  const tracks = binding.tracks;
+  for (let i = 0; i < tracks.length; i++) {
+    const { bone, path, sampler } = tracks[i];
     switch (path) {
       case 'translation':
         sampler.sample(time, pose.translations, 3 * bone);

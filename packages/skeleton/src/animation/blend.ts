@@ -1,10 +1,6 @@
 // Blending two poses of one skeleton, bone by bone; the crossfade of the player is built on it.
-import { quat } from 'gl-matrix';
 import type { PoseChannels } from './binding';
-
-const qa = new Float64Array(4);
-const qb = new Float64Array(4);
-const qOut = new Float64Array(4);
+import { slerpBetween } from './interpolate';
 
 /**
  * out = blend of a and b with `weight` of b (0 gives a, 1 gives b): translations, scales and morph
@@ -16,12 +12,7 @@ export function blendPoses(a: PoseChannels, b: PoseChannels, weight: number, out
   lerpArray(a.translations, b.translations, weight, out.translations);
   lerpArray(a.scales, b.scales, weight, out.scales);
   const ra = a.rotations, rb = b.rotations, ro = out.rotations;
-  for (let o = 0; o < ro.length; o += 4) {
-    qa[0] = ra[o]; qa[1] = ra[o + 1]; qa[2] = ra[o + 2]; qa[3] = ra[o + 3];
-    qb[0] = rb[o]; qb[1] = rb[o + 1]; qb[2] = rb[o + 2]; qb[3] = rb[o + 3];
-    quat.slerp(qOut, qa, qb, weight); // negates b when a·b < 0: the shorter arc
-    ro[o] = qOut[0]; ro[o + 1] = qOut[1]; ro[o + 2] = qOut[2]; ro[o + 3] = qOut[3];
-  }
+  for (let o = 0; o < ro.length; o += 4) slerpBetween(ra, o, rb, o, weight, ro, o); // along the shorter arc
   if (out.morphWeights.size > 0) blendMorphWeights(a, b, weight, out);
 }
 

@@ -1,10 +1,5 @@
 // Interpolation between two keys, exactly as glTF 2.0 (Appendix C) defines it. Pure functions over
 // typed arrays: they read key values at float offsets and write `out` from `o` on, allocating nothing.
-import { quat } from 'gl-matrix';
-
-const qa = new Float64Array(4);
-const qb = new Float64Array(4);
-const qOut = new Float64Array(4);
 
 /** STEP, and the clamped ends of every mode: the key value at `from`. */
 export function copyValue(values: Float32Array, from: number, components: number, out: Float32Array, o: number): void {
@@ -18,14 +13,39 @@ export function lerpValues(
   for (let i = 0; i < components; i++) out[o + i] = values[a + i] + (values[b + i] - values[a + i]) * u;
 }
 
-/** LINEAR for rotations: spherical interpolation along the shorter arc (b is negated when a·b < 0). */
+/**
+ * LINEAR for rotations: spherical interpolation along the shorter arc (b is negated when a·b < 0),
+ * glTF's slerp. Written out rather than calling gl-matrix's quat.slerp (the same formula) so that
+ * the keys are read in place, without copying them into 4-element arrays first.
+ */
 export function slerpValues(values: Float32Array, a: number, b: number, u: number, out: Float32Array, o: number): void {
-  for (let i = 0; i < 4; i++) {
-    qa[i] = values[a + i];
-    qb[i] = values[b + i];
+  slerpBetween(values, a, values, b, u, out, o);
+}
+
+/** Shortest-arc slerp from the quaternion at x[a..a+3] to the one at y[b..b+3], into out[o..o+3]. */
+export function slerpBetween(
+  x: Float32Array, a: number, y: Float32Array, b: number, u: number, out: Float32Array, o: number,
+): void {
+  const ax = x[a], ay = x[a + 1], az = x[a + 2], aw = x[a + 3];
+  let bx = y[b], by = y[b + 1], bz = y[b + 2], bw = y[b + 3];
+  let cos = ax * bx + ay * by + az * bz + aw * bw;
+  if (cos < 0) {
+    cos = -cos;
+    bx = -bx; by = -by; bz = -bz; bw = -bw;
   }
-  quat.slerp(qOut, qa, qb, u); // gl-matrix takes the shorter arc itself
-  for (let i = 0; i < 4; i++) out[o + i] = qOut[i];
+  let sa = 1 - u;
+  let sb = u;
+  // Nearly equal keys: the sine weights tend to the linear ones (and 0/0 must be avoided).
+  if (cos < 1 - 1e-6) {
+    const angle = Math.acos(cos);
+    const sin = Math.sqrt(1 - cos * cos);
+    sa = Math.sin(sa * angle) / sin;
+    sb = Math.sin(sb * angle) / sin;
+  }
+  out[o] = sa * ax + sb * bx;
+  out[o + 1] = sa * ay + sb * by;
+  out[o + 2] = sa * az + sb * bz;
+  out[o + 3] = sa * aw + sb * bw;
 }
 
 /**

@@ -1,7 +1,28 @@
-import type { Interpolation, Track } from './clip.types';
+import type { Track } from './clip.types';
 import { trackComponents } from './clip';
 import { KeyCursor } from './keyCursor';
 import { copyValue, hermiteValues, lerpValues, normalizeQuatAt, slerpValues } from './interpolate';
+
+/** How a sampler blends two keys, decided once per track. */
+const enum Mode {
+  Step,
+  Lerp,
+  Slerp,
+  Cubic,
+  CubicRotation,
+}
+
+function modeOf(track: Track): Mode {
+  const rotation = track.path === 'rotation';
+  switch (track.interpolation) {
+    case 'STEP':
+      return Mode.Step;
+    case 'LINEAR':
+      return rotation ? Mode.Slerp : Mode.Lerp;
+    case 'CUBICSPLINE':
+      return rotation ? Mode.CubicRotation : Mode.Cubic;
+  }
+}
 
 /**
  * Samples one track at any time: finds the keys (through a cursor that makes sequential sampling
@@ -13,8 +34,7 @@ export class TrackSampler {
   readonly components: number;
   private readonly times: Float32Array;
   private readonly values: Float32Array;
-  private readonly interpolation: Interpolation;
-  private readonly isRotation: boolean;
+  private readonly mode: Mode;
   private readonly cursor: KeyCursor;
   /** Floats per stored key: components, or 3 × components for CUBICSPLINE (in, value, out). */
   private readonly keyStride: number;
@@ -25,8 +45,7 @@ export class TrackSampler {
     this.components = trackComponents(track);
     this.times = track.times;
     this.values = track.values;
-    this.interpolation = track.interpolation;
-    this.isRotation = track.path === 'rotation';
+    this.mode = modeOf(track);
     this.cursor = new KeyCursor(track.times);
     const cubic = track.interpolation === 'CUBICSPLINE';
     this.keyStride = cubic ? 3 * this.components : this.components;
@@ -35,21 +54,28 @@ export class TrackSampler {
 
   /** Writes the value at `time` (seconds) to out[offset .. offset + components). */
   sample(time: number, out: Float32Array, offset: number): void {
-    const { times, values, components, keyStride, valueOffset } = this;
+    const { times, values, components, keyStride, mode } = this;
     const k = this.cursor.seek(time);
-    if (k < 0 || k === times.length - 1 || this.interpolation === 'STEP') {
-      copyValue(values, Math.max(k, 0) * keyStride + valueOffset, components, out, offset);
+    if (k < 0 || k === times.length - 1 || mode === Mode.Step) {
+      copyValue(values, (k < 0 ? 0 : k) * keyStride + this.valueOffset, components, out, offset);
       return;
     }
     const dt = times[k + 1] - times[k];
     const u = (time - times[k]) / dt;
-    if (this.interpolation === 'CUBICSPLINE') {
-      hermiteValues(values, k, components, u, dt, out, offset);
-      if (this.isRotation) normalizeQuatAt(out, offset);
-    } else if (this.isRotation) {
-      slerpValues(values, k * keyStride, (k + 1) * keyStride, u, out, offset);
-    } else {
-      lerpValues(values, k * keyStride, (k + 1) * keyStride, components, u, out, offset);
+    switch (mode) {
+      case Mode.Lerp:
+        lerpValues(values, k * keyStride, (k + 1) * keyStride, components, u, out, offset);
+        break;
+      case Mode.Slerp:
+        slerpValues(values, k * keyStride, (k + 1) * keyStride, u, out, offset);
+        break;
+      case Mode.Cubic:
+        hermiteValues(values, k, components, u, dt, out, offset);
+        break;
+      case Mode.CubicRotation:
+        hermiteValues(values, k, components, u, dt, out, offset);
+        normalizeQuatAt(out, offset);
+        break;
     }
   }
 }
