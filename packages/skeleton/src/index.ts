@@ -15,3 +15,4 @@ export * from './skin/skin';
 export * from './serialize/skeleton';
 export * from './serialize/skin';
 export * from './animation';
+export * from './weights';
