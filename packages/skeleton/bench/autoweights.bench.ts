@@ -96,3 +96,130 @@ export const benchmarks: Benchmark[] = [
   speedBench('autoweights.synthetic-20k', 32, 124, '≤ 1500 ms'),
   speedBench('autoweights.synthetic-100k', 64, 311, '≤ 6000 ms'),
 ];
+
+// ---- Quality against artist weights -------------------------------------------------------------
+
+interface SkinnedSample {
+  input: BindInput;
+  /** Artist weights as a dense vertex × joint table. */
+  artist: Float32Array;
+  jointCount: number;
+}
+
+/** Positions, triangles, rest skeleton (from the inverse bind matrices) and artist weights of each skinned primitive. */
+async function loadSkinned(file: string): Promise<SkinnedSample[]> {
+  const { NodeIO } = await import('@gltf-transform/core');
+  const { mat4 } = await import('gl-matrix');
+  const document = await new NodeIO().read(file);
+  const root = document.getRoot();
+  const samples: SkinnedSample[] = [];
+  for (const node of root.listNodes()) {
+    const skin = node.getSkin();
+    const mesh = node.getMesh();
+    if (!skin || !mesh) continue;
+    const joints = skin.listJoints();
+    const ibm = skin.getInverseBindMatrices()?.getArray();
+    const bind = new Float64Array(16 * joints.length);
+    const m = new Float64Array(16);
+    joints.forEach((_, j) => {
+      if (ibm) m.set(ibm.subarray(16 * j, 16 * j + 16));
+      else mat4.identity(m);
+      mat4.invert(bind.subarray(16 * j, 16 * j + 16), m);
+    });
+    const parents = joints.map((joint) => {
+      for (let p = joint.getParentNode(); p; p = p.getParentNode()) {
+        const index = joints.indexOf(p);
+        if (index >= 0) return index;
+      }
+      return -1;
+    });
+    const bones = boneSegmentsFromSkeleton(bind, parents, joints.map((j) => j.getName()));
+    for (const primitive of mesh.listPrimitives()) {
+      const position = primitive.getAttribute('POSITION');
+      const jointsAttr = primitive.getAttribute('JOINTS_0');
+      const weightsAttr = primitive.getAttribute('WEIGHTS_0');
+      if (!position || !jointsAttr || !weightsAttr) continue;
+      const n = position.getCount();
+      const positions = new Float32Array(3 * n);
+      const artist = new Float32Array(n * joints.length);
+      const p: number[] = [0, 0, 0], jv: number[] = [0, 0, 0, 0], wv: number[] = [0, 0, 0, 0];
+      for (let v = 0; v < n; v++) {
+        position.getElement(v, p);
+        positions.set(p, 3 * v);
+        jointsAttr.getElement(v, jv);
+        weightsAttr.getElement(v, wv);
+        const sum = wv.reduce((a, b) => a + b, 0) || 1;
+        for (let k = 0; k < 4; k++) artist[v * joints.length + jv[k]] += wv[k] / sum;
+      }
+      const indexAccessor = primitive.getIndices();
+      const indices = indexAccessor ? Uint32Array.from(indexAccessor.getArray()!) : null;
+      samples.push({ input: { positions, indices, bones }, artist, jointCount: joints.length });
+    }
+  }
+  return samples;
+}
+
+/** Mean ½·L1 distance per vertex to the artist weights, and the share of vertices whose strongest joint matches. */
+function compare(sample: SkinnedSample, ours: SkinWeights): { error: number; match: number } {
+  const J = sample.jointCount;
+  const n = sample.input.positions.length / 3;
+  const row = new Float32Array(J);
+  let error = 0, match = 0;
+  for (let v = 0; v < n; v++) {
+    row.fill(0);
+    for (let k = 0; k < ours.influences; k++) row[ours.joints[ours.influences * v + k]] += ours.weights[ours.influences * v + k];
+    let l1 = 0, bestOurs = 0, bestArtist = 0;
+    for (let j = 0; j < J; j++) {
+      const a = sample.artist[v * J + j];
+      l1 += Math.abs(row[j] - a);
+      if (row[j] > row[bestOurs]) bestOurs = j;
+      if (a > sample.artist[v * J + bestArtist]) bestArtist = j;
+    }
+    error += 0.5 * l1;
+    if (bestOurs === bestArtist) match++;
+  }
+  return { error: error / n, match: match / n };
+}
+
+const assets = resolve(import.meta.dirname, '../../../../shared/assets/gltf');
+
+function qualityBench(model: string, file: string): Benchmark {
+  return {
+    name: `autoweights.quality.${model}`,
+    async run(): Promise<BenchResult> {
+      const path = resolve(assets, file);
+      if (!existsSync(path)) throw new Error(`missing sample ${path}`);
+      const samples = await loadSkinned(path);
+      let ours = 0, nearest = 0, oursMatch = 0, nearestMatch = 0, vertices = 0, ms = 0;
+      for (const sample of samples) {
+        const n = sample.input.positions.length / 3;
+        const t0 = performance.now();
+        const auto = compare(sample, computeAutomaticWeights(sample.input));
+        ms += performance.now() - t0;
+        const near = compare(sample, computeNearestBoneWeights(sample.input));
+        ours += auto.error * n;
+        oursMatch += auto.match * n;
+        nearest += near.error * n;
+        nearestMatch += near.match * n;
+        vertices += n;
+      }
+      return {
+        ours: ours / vertices,
+        peer: nearest / vertices,
+        unit: '½L1',
+        higherIsBetter: false,
+        note:
+          `mean weight error vs artist; peer = nearest-bone baseline (Blender comes later); strongest bone matches ` +
+          `${((100 * oursMatch) / vertices).toFixed(1)}% ours vs ${((100 * nearestMatch) / vertices).toFixed(1)}% nearest; ` +
+          `${vertices} vertices, bind ${ms.toFixed(0)} ms`,
+      };
+    },
+  };
+}
+
+benchmarks.push(
+  qualityBench('CesiumMan', 'CesiumMan/glTF-Binary/CesiumMan.glb'),
+  qualityBench('Fox', 'Fox/glTF-Binary/Fox.glb'),
+  qualityBench('RiggedFigure', 'RiggedFigure/glTF-Binary/RiggedFigure.glb'),
+  qualityBench('BrainStem', 'BrainStem/glTF-Binary/BrainStem.glb'),
+);

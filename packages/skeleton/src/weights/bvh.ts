@@ -21,11 +21,16 @@ export interface TriangleBvh {
 /** Builds the hierarchy by splitting at the middle of the centroids' longest axis (median when that fails). */
 export function buildTriangleBvh(positions: Float64Array, triangles: Uint32Array): TriangleBvh {
   const t = triangles.length / 3;
+  // Per triangle: its bounds (min xyz, max xyz) and centroid.
+  const box = new Float64Array(6 * t);
   const centroid = new Float64Array(3 * t);
   for (let f = 0; f < t; f++) {
+    const a = 3 * triangles[3 * f], b = 3 * triangles[3 * f + 1], c = 3 * triangles[3 * f + 2];
     for (let axis = 0; axis < 3; axis++) {
-      centroid[3 * f + axis] =
-        (positions[3 * triangles[3 * f] + axis] + positions[3 * triangles[3 * f + 1] + axis] + positions[3 * triangles[3 * f + 2] + axis]) / 3;
+      const x = positions[a + axis], y = positions[b + axis], z = positions[c + axis];
+      box[6 * f + axis] = Math.min(x, y, z);
+      box[6 * f + 3 + axis] = Math.max(x, y, z);
+      centroid[3 * f + axis] = (x + y + z) / 3;
     }
   }
   const order = new Int32Array(t);
@@ -46,17 +51,13 @@ export function buildTriangleBvh(positions: Float64Array, triangles: Uint32Array
     let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
     let cMinX = Infinity, cMinY = Infinity, cMinZ = Infinity, cMaxX = -Infinity, cMaxY = -Infinity, cMaxZ = -Infinity;
     for (let i = s; i < s + c; i++) {
-      const f = order[i];
-      for (let k = 0; k < 3; k++) {
-        const v = 3 * triangles[3 * f + k];
-        const x = positions[v], y = positions[v + 1], z = positions[v + 2];
-        if (x < minX) minX = x;
-        if (x > maxX) maxX = x;
-        if (y < minY) minY = y;
-        if (y > maxY) maxY = y;
-        if (z < minZ) minZ = z;
-        if (z > maxZ) maxZ = z;
-      }
+      const f = order[i], o = 6 * f;
+      if (box[o] < minX) minX = box[o];
+      if (box[o + 1] < minY) minY = box[o + 1];
+      if (box[o + 2] < minZ) minZ = box[o + 2];
+      if (box[o + 3] > maxX) maxX = box[o + 3];
+      if (box[o + 4] > maxY) maxY = box[o + 4];
+      if (box[o + 5] > maxZ) maxZ = box[o + 5];
       const x = centroid[3 * f], y = centroid[3 * f + 1], z = centroid[3 * f + 2];
       if (x < cMinX) cMinX = x;
       if (x > cMaxX) cMaxX = x;

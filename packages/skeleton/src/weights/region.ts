@@ -23,17 +23,27 @@ export class BoneRegion {
   private touchedCount = 0;
   private readonly heapVertex: Int32Array;
   private readonly heapKey: Float64Array;
+  /** Per matrix entry: the edge's length in screening lengths (averaged over its two ends). */
+  private readonly edgeCost: Float64Array;
   private readonly rowPtr: Int32Array;
   private readonly col: Int32Array;
   private readonly val: Float64Array;
 
   constructor(
     private readonly matrix: CsrMatrix,
-    private readonly positions: Float64Array,
+    positions: Float64Array,
     /** 1/d per vertex: √H (0 where a vertex takes no heat). */
-    private readonly inverseLength: Float64Array,
+    inverseLength: Float64Array,
   ) {
     const n = matrix.n, nnz = matrix.val.length;
+    this.edgeCost = new Float64Array(nnz);
+    for (let v = 0; v < n; v++) {
+      for (let k = matrix.rowPtr[v]; k < matrix.rowPtr[v + 1]; k++) {
+        const u = matrix.col[k];
+        const dx = positions[3 * u] - positions[3 * v], dy = positions[3 * u + 1] - positions[3 * v + 1], dz = positions[3 * u + 2] - positions[3 * v + 2];
+        this.edgeCost[k] = 0.5 * Math.sqrt(dx * dx + dy * dy + dz * dz) * (inverseLength[v] + inverseLength[u]);
+      }
+    }
     this.vertices = new Int32Array(n);
     this.local = new Int32Array(n).fill(-1);
     this.distance = new Float64Array(n).fill(Infinity);
@@ -47,7 +57,7 @@ export class BoneRegion {
 
   /** Grows the region from `seeds` (count of them used) out to `radius`; then `vertices[0..count)` holds it. */
   grow(seeds: ArrayLike<number>, seedCount: number, radius: number): void {
-    const { distance, touched, heapVertex, heapKey, positions, inverseLength } = this;
+    const { distance, touched, heapVertex, heapKey, edgeCost } = this;
     const { rowPtr, col } = this.matrix;
     for (let i = 0; i < this.touchedCount; i++) {
       distance[touched[i]] = Infinity;
@@ -90,13 +100,9 @@ export class BoneRegion {
       heapKey[i] = lastKey;
       heapVertex[i] = lastVertex;
       if (key > distance[v]) continue; // stale entry
-      const px = positions[3 * v], py = positions[3 * v + 1], pz = positions[3 * v + 2];
-      const iv = inverseLength[v];
       for (let k = rowPtr[v], end = rowPtr[v + 1]; k < end; k++) {
         const u = col[k];
-        if (u === v) continue;
-        const length = Math.hypot(positions[3 * u] - px, positions[3 * u + 1] - py, positions[3 * u + 2] - pz);
-        const next = key + 0.5 * length * (iv + inverseLength[u]);
+        const next = key + edgeCost[k];
         if (next <= radius && next < distance[u]) {
           if (distance[u] === Infinity) touched[this.touchedCount++] = u;
           distance[u] = next;

@@ -14,7 +14,8 @@ export interface BoneSegmentOptions {
 
 /**
  * Segments of a skeleton at rest. `restWorldMatrices` holds 16 floats (column-major) per bone, in the
- * mesh's space (for a skinned glTF mesh: the inverse bind matrices, inverted); `parents[i] < i` or -1.
+ * mesh's space (for a skinned glTF mesh: the inverse bind matrices, inverted); `parents[i]` is the index
+ * of bone i's parent or -1 (any order: glTF skins need not list parents first).
  * Head = the bone's origin; tail = the origin of its first child that does not sit on the head, or for a
  * leaf an extension along the bone's +Y axis (glTF bones from Blender point along +Y).
  * The result keeps bone order, so a joint index is an index into it (minus excluded non-deforming bones).
@@ -40,7 +41,7 @@ export function boneSegmentsFromSkeleton(
     if (options.deforming && options.deforming[i] === false) continue;
     const head = heads[i];
     let tail: Vec3 | null = null;
-    for (let c = i + 1; c < count && !tail; c++) {
+    for (let c = 0; c < count && !tail; c++) {
       if (parents[c] === i && distance(heads[c], head) > coincident) tail = heads[c];
     }
     if (!tail) {
@@ -99,5 +100,6 @@ export function closestOnSegment(
   out[0] = cx;
   out[1] = cy;
   out[2] = cz;
-  return Math.hypot(px - cx, py - cy, pz - cz);
+  const ex = px - cx, ey = py - cy, ez = pz - cz;
+  return Math.sqrt(ex * ex + ey * ey + ez * ez); // not Math.hypot: this is the hot loop of every bind
 }
