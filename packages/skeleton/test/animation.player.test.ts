@@ -103,6 +103,19 @@ describe('Player', () => {
     expect(armX(p.pose)).toBe(0);
     expect(armAngle(p.pose)).toBeCloseTo(45, 4);
   });
+
+  it('crossfades morph weights too, toward zero when the new clip has none', () => {
+    const smile = clipFromCompact('Smile', { Hips: { weights: [[0, [1, 0.5]], [1, [1, 0.5]]] } });
+    const p = player(smile).play();
+    p.update(0.1);
+    const weights = p.pose.morphWeights.get(0)!;
+    expect(Array.from(weights)).toEqual([1, 0.5]);
+    p.crossfade(compileClip(slide, layout), 1);
+    p.update(0.5);
+    expect(Array.from(weights)).toEqual([0.5, 0.25]);
+    p.update(0.5);
+    expect(Array.from(weights)).toEqual([0, 0]);
+  });
 });
 
 describe('blendPoses', () => {

@@ -45,6 +45,8 @@ export class Player {
   private running = false;
   private scratchFrom: PoseChannels;
   private scratchTo: PoseChannels;
+  /** Morph weight arrays this player added to the pose: Pose.resetToRest does not know them, we zero them. */
+  private readonly addedMorphWeights: Float32Array[] = [];
 
   constructor(readonly pose: Pose, clip: ClipBinding | null = null) {
     this.scratchFrom = emptyChannels(pose);
@@ -106,8 +108,7 @@ export class Player {
     this.setClip(to);
     this.layer!.time = this.wrap(to, startTime);
     if (from && duration > 0 && from.binding !== to) {
-      prepareMorphWeights(from.binding, this.pose);
-      this.ensureScratch();
+      this.prepareMorphWeights(from.binding);
       this.fadingOut = from;
       this.fadeElapsed = 0;
       this.fadeDuration = duration;
@@ -133,8 +134,9 @@ export class Player {
 
   /** Writes the pose for the current play heads (update and setTime do it for you). */
   evaluate(): this {
-    const { pose, layer, fadingOut } = this;
+    const { pose, layer, fadingOut, addedMorphWeights } = this;
     pose.resetToRest();
+    for (let i = 0; i < addedMorphWeights.length; i++) addedMorphWeights[i].fill(0);
     if (!layer) return this;
     if (!fadingOut) {
       sampleClip(layer.binding, layer.time, pose);
@@ -153,10 +155,17 @@ export class Player {
     if (binding.layout !== this.pose.layout) {
       throw new AnimationError('layout-mismatch', `clip "${binding.clip.name}" was compiled for another skeleton than the pose's`);
     }
-    prepareMorphWeights(binding, this.pose);
-    this.ensureScratch();
+    this.prepareMorphWeights(binding);
     this.layer = { binding, time: this.speed < 0 ? binding.clip.duration : 0 };
     this.fadingOut = null;
+  }
+
+  /** Gives the pose (and the scratch poses) the morph weight arrays the clip animates. */
+  private prepareMorphWeights(binding: ClipBinding): void {
+    const before = new Set(this.pose.morphWeights.keys());
+    prepareMorphWeights(binding, this.pose);
+    for (const [bone, weights] of this.pose.morphWeights) if (!before.has(bone)) this.addedMorphWeights.push(weights);
+    this.ensureScratch();
   }
 
   /** The scratch poses need a morph weight array wherever the pose has one. */
