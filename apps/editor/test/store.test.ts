@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { renameBoneCommand, deleteBoneCommand } from '../src/commands/boneCommands';
-import { editStateOf } from '../src/model/editState';
+import { editStateOf, emptyDocument } from '../src/model/editState';
 import { record, redo, undo, EMPTY_HISTORY } from '../src/store/history';
 import { createEditorStore } from '../src/store/store';
 import { makeRig } from './fixtures';
@@ -72,6 +72,15 @@ describe('editor store', () => {
     expect(store.getState().history.past).toHaveLength(0);
     // A document with clips starts playing its first one.
     expect(store.getState().playback).toMatchObject({ clip: 0, playing: true });
+  });
+
+  it('"New" forgets the origin but keeps the last opened files for "Revert to saved"', () => {
+    const store = createEditorStore();
+    const files = { name: 'Fixture', files: [{ name: 'Fixture.glb', bytes: new Uint8Array([1, 2, 3]) }] };
+    store.getState().load(makeRig(), null, files);
+    store.getState().load(emptyDocument(), null, null);
+    expect(store.getState().origin).toBeNull();
+    expect(store.getState().lastOpened).toBe(files);
   });
 
   it('UI state changes never touch the document or the history', () => {

@@ -13,6 +13,8 @@ export interface SavedSession {
   readonly edit: EditState;
   /** The files the document was opened from (for export and "Revert to saved"), null for a new document. */
   readonly origin: FileSet | null;
+  /** What "Revert to saved" reopens. */
+  readonly lastOpened: FileSet | null;
   /** Whether it had changes not yet exported when it was saved. */
   readonly dirty: boolean;
 }
@@ -65,7 +67,7 @@ export function startAutosave(store: StoreApi<EditorStore>, onSaved: (ok: boolea
   const write = () => {
     timer = null;
     const s = store.getState();
-    const session: SavedSession = { edit: s.edit, origin: s.origin, dirty: s.isDirty() };
+    const session: SavedSession = { edit: s.edit, origin: s.origin, lastOpened: s.lastOpened, dirty: s.isDirty() };
     writing = writing.then(() => saveSession(session).then(() => onSaved(true), () => onSaved(false)));
     return writing;
   };
@@ -77,7 +79,7 @@ export function startAutosave(store: StoreApi<EditorStore>, onSaved: (ok: boolea
     }, DEBOUNCE_MS);
   };
   const unsubscribe = store.subscribe((s, prev) => {
-    if (s.edit !== prev.edit || s.origin !== prev.origin || s.savedRevision !== prev.savedRevision) schedule();
+    if (s.edit !== prev.edit || s.origin !== prev.origin || s.lastOpened !== prev.lastOpened || s.savedRevision !== prev.savedRevision) schedule();
   });
   // Write what is pending when the page goes away.
   const onHide = () => {

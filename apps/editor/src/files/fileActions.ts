@@ -71,7 +71,7 @@ export async function newDocument(): Promise<void> {
 }
 
 export async function revertToSaved(): Promise<void> {
-  const { origin } = store.getState();
+  const origin = store.getState().lastOpened;
   if (!origin) {
     store.getState().setStatus('Nothing to revert to: the document was not opened from a file');
     return;
@@ -116,7 +116,7 @@ export async function startSession(): Promise<void> {
         source = null; // export then writes the document without the file's extras
       }
     }
-    store.getState().load(saved.edit, source, saved.origin, { unsaved: saved.dirty });
+    store.getState().load(saved.edit, source, saved.origin, { unsaved: saved.dirty, lastOpened: saved.lastOpened ?? saved.origin });
     store.getState().setStatus(`Restored ${saved.edit.rig.name}`);
     return;
   }

@@ -15,7 +15,7 @@ export function Toolbar() {
   const redoLabel = useEditor((s) => s.history.future[0]?.label);
   const undo = useEditor((s) => s.undo);
   const redo = useEditor((s) => s.redo);
-  const canRevert = useEditor((s) => s.origin !== null);
+  const canRevert = useEditor((s) => s.lastOpened !== null);
   const openPanel = useEditor((s) => s.openPanel);
   const openInput = useRef<HTMLInputElement>(null);
 

@@ -12,15 +12,17 @@ export interface DocumentSlice {
   readonly edit: EditState;
   /** What gltf-io returned with the document, handed back to it on export; null for a new document. */
   readonly source: GltfSource | null;
-  /** The files last opened: "Revert to saved" reopens them. */
+  /** The files this document was opened from (their glTF source is `source`); null for a new document. */
   readonly origin: FileSet | null;
+  /** The files last opened, kept across "New": "Revert to saved" reopens them. */
+  readonly lastOpened: FileSet | null;
   /** Counts every change of `edit` (edits, undo, redo, loads). */
   readonly revision: number;
   /** `revision` when the document was last opened or exported: anything newer is unsaved. */
   readonly savedRevision: number;
 
   /** Replaces the document (opened, restored or new); clears the history and the selection. */
-  load(rig: RigDocument | EditState, source: GltfSource | null, origin: FileSet | null, options?: { unsaved?: boolean }): void;
+  load(rig: RigDocument | EditState, source: GltfSource | null, origin: FileSet | null, options?: { unsaved?: boolean; lastOpened?: FileSet | null }): void;
   /** Runs a command as one undo step; a refused edit shows its message and changes nothing. Returns success. */
   run(command: Command): boolean;
   markSaved(): void;
@@ -31,16 +33,18 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
   edit: editStateOf(emptyDocument()),
   source: null,
   origin: null,
+  lastOpened: null,
   revision: 0,
   savedRevision: 0,
 
-  load: (doc, source, origin, { unsaved = false } = {}) => {
+  load: (doc, source, origin, { unsaved = false, lastOpened = origin ?? get().lastOpened } = {}) => {
     const edit = 'rig' in doc ? doc : editStateOf(doc);
     const revision = get().revision + 1;
     set({
       edit,
       source,
       origin,
+      lastOpened,
       revision,
       savedRevision: unsaved ? -1 : revision,
       history: EMPTY_HISTORY,

@@ -1,0 +1,180 @@
+// The editor as a user drives it: by role and name.
+import { test, expect } from '@playwright/test';
+import { EDITOR_PORT, STATIC_BASE, STATIC_PORT } from '../playwright.config';
+import { asset, exportAs, nodeCount, openEditor, validate, viewportPixels } from './editorHelpers';
+
+const EDITOR = `http://localhost:${EDITOR_PORT}/`;
+
+test('starts with the Fox sample drawn and animated', async ({ page }) => {
+  await openEditor(page, EDITOR);
+  await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
+  const first = await viewportPixels(page);
+  expect(first.colours).toBeGreaterThan(50);
+  expect(first.nonBackground).toBeGreaterThan(1000);
+  await page.waitForTimeout(600);
+  const later = await viewportPixels(page);
+  expect(later.checksum).not.toBe(first.checksum);
+  // Paused, the picture holds still.
+  await page.getByRole('button', { name: 'Pause' }).click();
+  await page.waitForTimeout(200);
+  const paused = await viewportPixels(page);
+  await page.waitForTimeout(400);
+  expect((await viewportPixels(page)).checksum).toBe(paused.checksum);
+});
+
+const MODELS = [
+  { label: 'RiggedFigure (GLB)', files: ['RiggedFigure/glTF-Binary/RiggedFigure.glb'], name: 'RiggedFigure' },
+  {
+    label: 'CesiumMan (.gltf + .bin + texture)',
+    files: ['CesiumMan/glTF/CesiumMan.gltf', 'CesiumMan/glTF/CesiumMan_data.bin', 'CesiumMan/glTF/CesiumMan_img0.jpg'],
+    name: 'CesiumMan',
+  },
+  { label: 'BrainStem (GLB, 59 primitives)', files: ['BrainStem/glTF-Binary/BrainStem.glb'], name: 'BrainStem' },
+];
+
+test('imports three sample models, exports each as a valid GLB that imports again', async ({ page }) => {
+  test.setTimeout(240_000);
+  await openEditor(page, EDITOR);
+  const importInput = page.getByLabel('Import', { exact: true });
+  for (const model of MODELS) {
+    await test.step(model.label, async () => {
+      await importInput.setInputFiles(model.files.map(asset));
+      await expect(page.getByRole('status').filter({ hasText: `Opened ${model.name}` })).toBeVisible();
+      await expect(page.getByRole('alert')).toHaveCount(0);
+      const nodes = await nodeCount(page);
+      expect(nodes).toBeGreaterThan(2);
+
+      const glb = await exportAs(page, 'Export GLB');
+      expect(glb.name).toBe(`${model.name}.glb`);
+      const report = await validate(glb.bytes);
+      expect(report.messages).toEqual([]);
+      expect(report.errors).toBe(0);
+
+      await page.getByRole('button', { name: 'New' }).click(); // exported: nothing unsaved, so no question
+      await expect(page.getByRole('treeitem')).toHaveCount(0);
+      await importInput.setInputFiles({ name: glb.name, mimeType: 'model/gltf-binary', buffer: glb.bytes });
+      await expect(page.getByRole('status').filter({ hasText: `Opened ${model.name}` })).toBeVisible();
+      await expect(page.getByRole('alert')).toHaveCount(0);
+      expect(await nodeCount(page)).toBe(nodes);
+    });
+  }
+});
+
+test('a broken file shows the error and leaves the open document as it was', async ({ page }) => {
+  await openEditor(page, EDITOR);
+  const fox = asset('Fox/glTF-Binary/Fox.glb');
+  const before = await nodeCount(page);
+  const importInput = page.getByLabel('Import', { exact: true });
+  await importInput.setInputFiles({ name: 'Truncated.glb', mimeType: 'model/gltf-binary', buffer: fox.buffer.subarray(0, 4000) });
+  const alert = page.getByRole('alert');
+  await expect(alert).toBeVisible();
+  await expect(alert).toContainText('Truncated.glb');
+  await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toBeVisible();
+  expect(await nodeCount(page)).toBe(before);
+  // Not JSON at all.
+  await importInput.setInputFiles({ name: 'Garbage.gltf', mimeType: 'model/gltf+json', buffer: Buffer.from('{ not json') });
+  await expect(alert).toContainText('Garbage.gltf');
+  await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toBeVisible();
+  expect(await nodeCount(page)).toBe(before);
+});
+
+test('rename a bone, undo, redo, and find the rename after a reload', async ({ page }) => {
+  await openEditor(page, EDITOR);
+  await page.getByRole('treeitem', { name: 'b_Tail01_012' }).dblclick();
+  const field = page.getByRole('textbox', { name: 'New name' });
+  await field.fill('Tail_Base');
+  await field.press('Enter');
+  await expect(page.getByRole('treeitem', { name: 'Tail_Base' })).toBeVisible();
+  await expect(page.getByRole('treeitem', { name: 'b_Tail01_012' })).toHaveCount(0);
+
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.getByRole('treeitem', { name: 'b_Tail01_012' })).toBeVisible();
+  await expect(page.getByRole('treeitem', { name: 'Tail_Base' })).toHaveCount(0);
+  await page.getByRole('button', { name: 'Redo' }).click();
+  await expect(page.getByRole('treeitem', { name: 'Tail_Base' })).toBeVisible();
+
+  await page.evaluate(() => (window as unknown as { bonework: { flushAutosave(): Promise<void> } }).bonework.flushAutosave());
+  await page.reload();
+  await page.waitForFunction(() => 'bonework' in window);
+  await expect(page.getByRole('treeitem', { name: 'Tail_Base' })).toBeVisible();
+  await expect(page.getByRole('treeitem', { name: 'b_Tail01_012' })).toHaveCount(0);
+});
+
+test('keyboard: X deletes, Ctrl+Z undoes, ? lists the shortcuts; New asks before losing work', async ({ page }) => {
+  await openEditor(page, EDITOR);
+  const tail1 = page.getByRole('treeitem', { name: 'b_Tail01_012' });
+  await page.getByRole('treeitem', { name: 'b_Tail02_013' }).click();
+  await page.getByRole('application', { name: 'Viewport' }).focus();
+  await page.keyboard.press('x');
+  await expect(page.getByRole('treeitem', { name: 'b_Tail02_013' })).toHaveCount(0);
+  // The child moved up to the deleted bone's parent.
+  const childLevel = String(Number(await tail1.getAttribute('aria-level')) + 1);
+  await expect(page.getByRole('treeitem', { name: 'b_Tail03_014' })).toHaveAttribute('aria-level', childLevel);
+  await page.keyboard.press('Control+z');
+  await expect(page.getByRole('treeitem', { name: 'b_Tail02_013' })).toBeVisible();
+  await page.keyboard.press('Control+Shift+z');
+  await expect(page.getByRole('treeitem', { name: 'b_Tail02_013' })).toHaveCount(0);
+
+  await page.keyboard.press('?');
+  const help = page.getByRole('dialog', { name: 'Keyboard shortcuts' });
+  await expect(help).toBeVisible();
+  await expect(help).toContainText('Ctrl+Z');
+  await page.keyboard.press('Escape');
+  await expect(help).toHaveCount(0);
+
+  await page.getByRole('button', { name: 'New' }).click();
+  const confirm = page.getByRole('dialog', { name: 'Discard unsaved changes?' });
+  await expect(confirm).toBeVisible();
+  await confirm.getByRole('button', { name: 'Cancel' }).click();
+  await expect(confirm).toHaveCount(0);
+  await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toBeVisible();
+  await page.getByRole('button', { name: 'New' }).click();
+  await page.getByRole('dialog').getByRole('button', { name: 'Discard changes' }).click();
+  await expect(page.getByRole('treeitem')).toHaveCount(0);
+  // Revert to saved brings back the last opened file, as it was opened.
+  await page.getByRole('button', { name: 'Revert to saved' }).click();
+  await expect(page.getByRole('treeitem', { name: 'b_Tail02_013' })).toBeVisible();
+});
+
+test('properties: a rest field edit is one undo step; in Pose mode G drags a bone, Esc cancels, Enter confirms', async ({ page }) => {
+  await openEditor(page, EDITOR);
+  await page.getByRole('button', { name: 'Pause' }).click();
+  await page.getByRole('treeitem', { name: 'b_Neck_04' }).click();
+  const rotX = page.getByRole('spinbutton', { name: 'Rest rotation X' });
+  const original = await rotX.inputValue();
+  await rotX.fill('45');
+  await rotX.press('Enter');
+  await expect(rotX).toHaveValue('45');
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(rotX).toHaveValue(original);
+  await expect(page.getByRole('button', { name: 'Undo' })).toBeDisabled();
+
+  await page.getByRole('tab', { name: 'Pose' }).click();
+  await expect(page.getByRole('tab', { name: 'Pose' })).toHaveAttribute('aria-selected', 'true');
+  const viewport = page.getByRole('application', { name: 'Viewport' });
+  const box = (await viewport.boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await viewport.focus();
+  const before = await viewportPixels(page);
+  await page.keyboard.press('g');
+  await page.mouse.move(box.x + box.width / 2 + 80, box.y + box.height / 2 - 40, { steps: 4 });
+  await expect.poll(async () => (await viewportPixels(page)).checksum).not.toBe(before.checksum);
+  await page.keyboard.press('Escape');
+  await expect.poll(async () => (await viewportPixels(page)).checksum).toBe(before.checksum);
+  await expect(page.getByRole('button', { name: 'Undo' })).toBeDisabled();
+
+  await page.keyboard.press('g');
+  await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2, { steps: 4 });
+  await page.keyboard.press('Enter');
+  await expect(page.getByRole('button', { name: 'Undo' })).toBeEnabled();
+  const restX = await page.getByRole('spinbutton', { name: 'Rest location X' }).inputValue();
+  await expect(page.getByRole('spinbutton', { name: 'Pose location X' })).not.toHaveValue(restX);
+  await expect(page.getByRole('button', { name: 'Clear pose' })).toBeVisible();
+});
+
+test('the built static folder works served under a sub-path', async ({ page }) => {
+  await openEditor(page, `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`);
+  await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toBeVisible();
+  expect((await viewportPixels(page)).nonBackground).toBeGreaterThan(1000);
+});

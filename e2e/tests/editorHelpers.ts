@@ -1,0 +1,76 @@
+// Helpers for the editor end-to-end tests: start the app, read the viewport, handle files.
+import { expect, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import validator from 'gltf-validator';
+
+/** Sample models, beside the repo as in CI: ../shared/assets/gltf. */
+export const ASSETS = fileURLToPath(new URL('../../../shared/assets/gltf/', import.meta.url));
+
+export function asset(path: string): { name: string; mimeType: string; buffer: Buffer } {
+  const name = path.replace(/^.*\//, '');
+  const mimeType = name.endsWith('.glb')
+    ? 'model/gltf-binary'
+    : name.endsWith('.gltf')
+      ? 'model/gltf+json'
+      : name.endsWith('.jpg')
+        ? 'image/jpeg'
+        : name.endsWith('.png')
+          ? 'image/png'
+          : 'application/octet-stream';
+  return { name, mimeType, buffer: readFileSync(ASSETS + path) };
+}
+
+/** Opens the editor on a fresh session and waits until the document is loaded and a frame is drawn. */
+export async function openEditor(page: Page, url: string): Promise<void> {
+  await page.goto(url);
+  await page.waitForFunction(() => 'bonework' in window);
+  await expect(page.getByRole('application', { name: 'Viewport' })).toHaveAttribute('data-frames', /^[1-9]/);
+}
+
+/** Distinct colours and a checksum of the viewport's pixels (read through a 2D canvas in the page). */
+export async function viewportPixels(page: Page): Promise<{ colours: number; checksum: number; nonBackground: number }> {
+  return page.getByRole('application', { name: 'Viewport' }).evaluate((canvas: HTMLCanvasElement) => {
+    const w = 256, h = 160;
+    const c = document.createElement('canvas');
+    c.width = w;
+    c.height = h;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(canvas, 0, 0, w, h);
+    const data = ctx.getImageData(0, 0, w, h).data;
+    const colours = new Set<number>();
+    let checksum = 0;
+    let nonBackground = 0;
+    const bg = [data[0], data[1], data[2]];
+    for (let i = 0; i < data.length; i += 4) {
+      const rgb = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
+      colours.add(rgb);
+      checksum = (checksum * 31 + rgb) >>> 0;
+      if (Math.abs(data[i] - bg[0]) + Math.abs(data[i + 1] - bg[1]) + Math.abs(data[i + 2] - bg[2]) > 24) nonBackground++;
+    }
+    return { colours: colours.size, checksum, nonBackground };
+  });
+}
+
+/** Clicks an export button and returns the downloaded file. */
+export async function exportAs(page: Page, button: 'Export GLB' | 'Export glTF'): Promise<{ name: string; bytes: Buffer }> {
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: button }).click();
+  const file = await download;
+  const path = await file.path();
+  return { name: file.suggestedFilename(), bytes: readFileSync(path!) };
+}
+
+export async function validate(bytes: Uint8Array): Promise<{ errors: number; messages: string[] }> {
+  const report = await validator.validateBytes(new Uint8Array(bytes));
+  const messages = (report.issues.messages as { severity: number; code: string; message: string; pointer?: string }[])
+    .filter((m) => m.severity === 0)
+    .map((m) => `${m.code} ${m.pointer ?? ''}: ${m.message}`);
+  return { errors: report.issues.numErrors, messages };
+}
+
+/** "N nodes" from the status bar. */
+export async function nodeCount(page: Page): Promise<number> {
+  const text = await page.locator('.statusbar').innerText();
+  return Number(/(\d+) nodes/.exec(text)?.[1] ?? NaN);
+}
