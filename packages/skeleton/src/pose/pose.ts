@@ -27,7 +27,9 @@ export class Pose {
   /** Morph weights per node carrying a morphable mesh. */
   readonly morphWeights: Map<number, Float32Array>;
 
-  private readonly morphDefaults: Map<number, Float32Array>;
+  // Parallel lists rather than a Map walk, so that resetToRest allocates no iterator entries.
+  private readonly morphRest: Float32Array[] = [];
+  private readonly morphLive: Float32Array[] = [];
   private readonly local = new Float64Array(16);
   private readonly t = new Float64Array(3);
   private readonly r = new Float64Array(4);
@@ -46,15 +48,16 @@ export class Pose {
     this.world = new Float32Array(16 * n);
     this.worldViews = Array.from({ length: n }, (_, i) => this.world.subarray(16 * i, 16 * i + 16));
     this.morphWeights = new Map();
-    this.morphDefaults = new Map();
     const nodes = new Set([...(options.morphTargetCounts?.keys() ?? []), ...(options.morphDefaults?.keys() ?? [])]);
     for (const node of nodes) {
       const defaults = options.morphDefaults?.get(node);
       const count = options.morphTargetCounts?.get(node) ?? defaults?.length ?? 0;
       const rest = new Float32Array(count);
       if (defaults) for (let i = 0; i < Math.min(count, defaults.length); i++) rest[i] = defaults[i];
-      this.morphDefaults.set(node, rest);
-      this.morphWeights.set(node, new Float32Array(count));
+      const live = new Float32Array(count);
+      this.morphRest.push(rest);
+      this.morphLive.push(live);
+      this.morphWeights.set(node, live);
     }
     this.resetToRest().computeWorld();
   }
@@ -64,7 +67,7 @@ export class Pose {
     this.translations.set(this.layout.restTranslations);
     this.rotations.set(this.layout.restRotations);
     this.scales.set(this.layout.restScales);
-    for (const [node, rest] of this.morphDefaults) this.morphWeights.get(node)!.set(rest);
+    for (let i = 0; i < this.morphRest.length; i++) this.morphLive[i].set(this.morphRest[i]);
     return this;
   }
 

@@ -133,7 +133,8 @@ const dq = new Float64Array(8);
  * as dual quaternions. It is exact for one influence whatever the scale, and pure DQS when the skin
  * matrices are rigid. A mirrored skin matrix (negative determinant) is not supported by DQS.
  */
-function prepareDualQuaternions(skinMatrices: Float32Array): Float64Array {
+function prepareDualQuaternions(skinMatrices: Float32Array): boolean {
+  let stretched = false;
   const count = skinMatrices.length >> 4;
   if (jointScratch.length < count * JOINT_STRIDE) jointScratch = new Float64Array(count * JOINT_STRIDE);
   for (let j = 0; j < count; j++) {
@@ -149,8 +150,9 @@ function prepareDualQuaternions(skinMatrices: Float32Array): Float64Array {
     const o = j * JOINT_STRIDE;
     jointScratch.set(dq, o);
     jointScratch.set(linear3, o + 8);
+    for (let k = 0; k < 9; k++) stretched ||= Math.abs(linear3[k] - (k % 4 === 0 ? 1 : 0)) > 1e-6;
   }
-  return jointScratch;
+  return stretched;
 }
 
 /**
@@ -167,7 +169,9 @@ export function skinDualQuaternion(
   outPositions: Float32Array,
   outNormals: Float32Array | null,
 ): void {
-  const D = prepareDualQuaternions(skinMatrices);
+  // Rigid skin matrices (the usual case) skip the stretch blend; the branch is the same for every vertex.
+  const stretched = prepareDualQuaternions(skinMatrices);
+  const D = jointScratch;
   const n = positions.length / 3;
   const inf = weights.influences;
   const J = weights.joints;
@@ -187,10 +191,13 @@ export function skinDualQuaternion(
       const wq = D[j] * fx + D[j + 1] * fy + D[j + 2] * fz + D[j + 3] * fw < 0 ? -w : w;
       rx += wq * D[j]; ry += wq * D[j + 1]; rz += wq * D[j + 2]; rw += wq * D[j + 3];
       dx += wq * D[j + 4]; dy += wq * D[j + 5]; dz += wq * D[j + 6]; dw += wq * D[j + 7];
-      s0 += w * D[j + 8]; s1 += w * D[j + 9]; s2 += w * D[j + 10];
-      s3 += w * D[j + 11]; s4 += w * D[j + 12]; s5 += w * D[j + 13];
-      s6 += w * D[j + 14]; s7 += w * D[j + 15]; s8 += w * D[j + 16];
+      if (stretched) {
+        s0 += w * D[j + 8]; s1 += w * D[j + 9]; s2 += w * D[j + 10];
+        s3 += w * D[j + 11]; s4 += w * D[j + 12]; s5 += w * D[j + 13];
+        s6 += w * D[j + 14]; s7 += w * D[j + 15]; s8 += w * D[j + 16];
+      }
     }
+    if (!stretched) s0 = s4 = s8 = 1;
     const len = Math.sqrt(rx * rx + ry * ry + rz * rz + rw * rw);
     const inv = len > 0 ? 1 / len : 0;
     rx *= inv; ry *= inv; rz *= inv; rw *= inv;

@@ -1,0 +1,355 @@
+// Per frame: pose evaluation (clip sampling + world matrices) and CPU skinning of every vertex.
+// Ours: RigRuntime.evaluate + skinPrimitive (LBS, positions). Peer, in the same run: three.js
+// AnimationMixer.update + updateMatrixWorld + SkinnedMesh.getVertexPosition over all vertices
+// (getVertexPosition reads bone.matrixWorld directly, so skeleton.update() is not needed).
+//
+// Allocation check (skinning.alloc.*): with no GC between two readings, the growth of
+// process.memoryUsage().heapUsed over many frames bounds what a frame allocates. A PerformanceObserver
+// counts GCs during the loop; if one ran, the reading is discarded and the loop retried shorter.
+import { readFileSync, existsSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { PerformanceObserver } from 'node:perf_hooks';
+import { quat, vec3 } from 'gl-matrix';
+import * as THREE from 'three';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import type { Benchmark, BenchResult } from '../../../scripts/bench-types';
+import { importGltf } from '../../gltf-io/src/index';
+import {
+  createSkeleton,
+  restWorldMatrices,
+  RigRuntime,
+  skinFromRest,
+  type Clip,
+  type RigDocument,
+  type SkinningMethod,
+  type Track,
+} from '../src/index';
+
+const ASSETS = resolve(import.meta.dirname, '../../..', '../shared/assets/gltf');
+const FRAME = 1 / 60;
+
+/**
+ * Frames per CPU second of `frame` (process.cpuUsage, user + system), after a warm-up, over at least
+ * `ms` of wall time. CPU time rather than wall time because the machine is shared: another process
+ * taking the core would otherwise count against whichever side happened to run then.
+ */
+function framesPerSecond(frame: (i: number) => void, ms = 1500): number {
+  let i = 0;
+  const warmUp = performance.now() + 300;
+  while (performance.now() < warmUp) frame(i++);
+  const start = performance.now();
+  const cpu = process.cpuUsage();
+  let frames = 0;
+  while (performance.now() - start < ms) {
+    frame(i++);
+    frames++;
+  }
+  const used = process.cpuUsage(cpu);
+  return frames / ((used.user + used.system) / 1e6);
+}
+
+// ---- ours -----------------------------------------------------------------------------------
+
+interface OursCase {
+  readonly vertices: number;
+  frame(i: number): void;
+}
+
+function oursCase(doc: RigDocument, clip: number, method: SkinningMethod = 'linear'): OursCase {
+  const runtime = new RigRuntime(doc);
+  const duration = doc.clips[clip].duration || 1;
+  const jobs: { instance: number; primitive: number; out: Float32Array }[] = [];
+  doc.instances.forEach((instance, i) => {
+    doc.meshes[instance.mesh].primitives.forEach((p, k) => jobs.push({ instance: i, primitive: k, out: new Float32Array(3 * p.vertexCount) }));
+  });
+  return {
+    vertices: jobs.reduce((sum, j) => sum + j.out.length / 3, 0),
+    frame(i) {
+      runtime.evaluate(clip, (i * FRAME) % duration);
+      for (let j = 0; j < jobs.length; j++) runtime.skinPrimitive(jobs[j].instance, jobs[j].primitive, jobs[j].out, null, method);
+    },
+  };
+}
+
+function gcCounter(): { readonly count: () => Promise<number>; stop(): void } {
+  let count = 0;
+  const observer = new PerformanceObserver((list) => (count += list.getEntries().length));
+  observer.observe({ entryTypes: ['gc'] });
+  return {
+    count: async () => {
+      await new Promise((r) => setTimeout(r, 10)); // GC entries are delivered asynchronously
+      return count;
+    },
+    stop: () => observer.disconnect(),
+  };
+}
+
+/**
+ * Bytes allocated per frame in the steady state: after a warm-up long enough for the JIT to settle,
+ * the smallest heap growth per frame over three GC-free windows (see the header comment).
+ */
+async function bytesPerFrame(c: OursCase): Promise<number> {
+  let i = 0;
+  const warmUp = performance.now() + 1500;
+  while (performance.now() < warmUp) c.frame(i++);
+  let best = Infinity;
+  for (let window = 0, frames = 400; window < 3 && frames >= 25; ) {
+    const gc = gcCounter();
+    const before = await gc.count();
+    const heapBefore = process.memoryUsage().heapUsed;
+    for (let k = 0; k < frames; k++) c.frame(i++);
+    const heapAfter = process.memoryUsage().heapUsed;
+    const after = await gc.count();
+    gc.stop();
+    if (after !== before) {
+      frames = Math.floor(frames / 2); // a GC ran: the reading means nothing, try a shorter window
+      continue;
+    }
+    best = Math.min(best, Math.max(0, heapAfter - heapBefore) / frames);
+    window++;
+  }
+  if (best === Infinity) throw new Error('a GC ran in every measuring window');
+  return best;
+}
+
+// ---- peer: three.js -------------------------------------------------------------------------
+
+interface PeerCase {
+  readonly vertices: number;
+  frame(): void;
+}
+
+function peerCase(root: THREE.Object3D, clip: THREE.AnimationClip): PeerCase {
+  const meshes: THREE.SkinnedMesh[] = [];
+  root.traverse((o) => {
+    if ((o as THREE.SkinnedMesh).isSkinnedMesh) meshes.push(o as THREE.SkinnedMesh);
+  });
+  const mixer = new THREE.AnimationMixer(root);
+  mixer.clipAction(clip).play();
+  const target = new THREE.Vector3();
+  return {
+    vertices: meshes.reduce((sum, m) => sum + m.geometry.attributes.position.count, 0),
+    frame() {
+      mixer.update(FRAME);
+      root.updateMatrixWorld(true);
+      for (const mesh of meshes) {
+        const count = mesh.geometry.attributes.position.count;
+        for (let v = 0; v < count; v++) mesh.getVertexPosition(v, target);
+      }
+    },
+  };
+}
+
+/** GLTFLoader in Node cannot decode images: drop textures from the GLB before parsing. */
+function withoutTextures(glb: Uint8Array): ArrayBuffer {
+  const view = new DataView(glb.buffer, glb.byteOffset, glb.byteLength);
+  const jsonLength = view.getUint32(12, true);
+  const json = JSON.parse(new TextDecoder().decode(glb.subarray(20, 20 + jsonLength)));
+  delete json.images;
+  delete json.textures;
+  delete json.samplers;
+  for (const m of json.materials ?? []) {
+    delete m.normalTexture;
+    delete m.occlusionTexture;
+    delete m.emissiveTexture;
+    delete m.pbrMetallicRoughness?.baseColorTexture;
+    delete m.pbrMetallicRoughness?.metallicRoughnessTexture;
+  }
+  const text = new TextEncoder().encode(JSON.stringify(json).padEnd(Math.ceil(JSON.stringify(json).length / 4) * 4, ' '));
+  const bin = glb.subarray(20 + jsonLength);
+  const out = new Uint8Array(20 + text.length + bin.length);
+  const outView = new DataView(out.buffer);
+  out.set(glb.subarray(0, 12));
+  outView.setUint32(8, out.length, true);
+  outView.setUint32(12, text.length, true);
+  outView.setUint32(16, 0x4e4f534a, true); // "JSON"
+  out.set(text, 20);
+  out.set(bin, 20 + text.length);
+  return out.buffer;
+}
+
+// ---- cases ----------------------------------------------------------------------------------
+
+interface Case {
+  readonly label: string;
+  ours(method?: SkinningMethod): Promise<OursCase>;
+  peer(): Promise<PeerCase>;
+}
+
+function modelCase(model: string): Case {
+  const file = resolve(ASSETS, model, 'glTF-Binary', `${model}.glb`);
+  const bytes = () => {
+    if (!existsSync(file)) throw new Error(`missing ${file}`);
+    return new Uint8Array(readFileSync(file));
+  };
+  return {
+    label: model,
+    async ours(method) {
+      const { document } = await importGltf(bytes());
+      return oursCase(document, 0, method);
+    },
+    async peer() {
+      const gltf = await new GLTFLoader().parseAsync(withoutTextures(bytes()), '');
+      return peerCase(gltf.scene, gltf.animations[0]);
+    },
+  };
+}
+
+/** 100 bones in a branching tree, 100k vertices with 4 influences, every bone animated (5 keys, 2 s). */
+function syntheticDocument(): RigDocument {
+  let seed = 1;
+  const rand = () => ((seed = (seed * 16807) % 2147483647) - 1) / 2147483646;
+  const boneCount = 100;
+  const vertexCount = 100_000;
+  const skeleton = createSkeleton(
+    Array.from({ length: boneCount }, (_, i) => ({
+      name: `bone${i}`,
+      parent: i === 0 ? null : `bone${i % 10 === 0 ? 0 : i - 1}`,
+      rest: {
+        translation: i === 0 ? [0, 0, 0] : [0.05 * (rand() - 0.5), 0.1, 0.05 * (rand() - 0.5)],
+        rotation: [0, 0, 0, 1],
+        scale: [1, 1, 1],
+      },
+    })),
+  );
+  const names = skeleton.bones.map((b) => b.name);
+  const rest = restWorldMatrices(skeleton);
+  const positions = new Float32Array(3 * vertexCount);
+  const normals = new Float32Array(3 * vertexCount);
+  const joints = new Uint16Array(4 * vertexCount);
+  const weights = new Float32Array(4 * vertexCount);
+  const p = vec3.create();
+  for (let v = 0; v < vertexCount; v++) {
+    const home = Math.floor(rand() * boneCount);
+    vec3.transformMat4(p, [0.05 * (rand() - 0.5), 0.1 * rand(), 0.05 * (rand() - 0.5)], rest.subarray(16 * home, 16 * home + 16));
+    positions.set(p, 3 * v);
+    normals.set(vec3.normalize(p, [rand() - 0.5, rand() - 0.5, rand() - 0.5]), 3 * v);
+    const parent = skeleton.bones[home].parent;
+    const near = [home, parent < 0 ? home : parent, Math.min(home + 1, boneCount - 1), Math.floor(rand() * boneCount)];
+    const w = [0.55 + rand(), rand() * 0.5, rand() * 0.3, rand() * 0.1];
+    const sum = w[0] + w[1] + w[2] + w[3];
+    for (let k = 0; k < 4; k++) {
+      joints[4 * v + k] = near[k];
+      weights[4 * v + k] = w[k] / sum;
+    }
+  }
+  const times = Float32Array.of(0, 0.5, 1, 1.5, 2);
+  const tracks: Track[] = names.map((name) => {
+    const values = new Float32Array(4 * times.length);
+    for (let k = 0; k < times.length; k++) {
+      const axis = vec3.normalize(vec3.create(), [rand() - 0.5, rand() - 0.5, rand() - 0.5]);
+      values.set(quat.setAxisAngle(quat.create(), axis, k === 0 || k === 4 ? 0 : (rand() - 0.5) * 0.6), 4 * k);
+    }
+    return { target: name, path: 'rotation', interpolation: 'LINEAR', times, values };
+  });
+  const clip: Clip = { name: 'wave', duration: 2, tracks };
+  return {
+    name: 'synthetic',
+    skeleton,
+    skins: [skinFromRest(skeleton, 'skin', names)],
+    meshes: [
+      {
+        name: 'blob',
+        primitives: [
+          { vertexCount, positions, normals, uvs: null, indices: null, skin: { influences: 4, joints, weights }, morphTargets: [], material: -1 },
+        ],
+        morphWeights: [],
+      },
+    ],
+    instances: [{ node: 'bone0', mesh: 0, skin: 0, morphWeights: null }],
+    materials: [],
+    images: [],
+    clips: [clip],
+    scenes: [{ name: 'scene', roots: ['bone0'] }],
+    scene: 0,
+  };
+}
+
+/** The same synthetic rig rebuilt as a three.js scene, from the same arrays. */
+function syntheticThree(doc: RigDocument): { root: THREE.Object3D; clip: THREE.AnimationClip } {
+  const bones = doc.skeleton.bones.map((b) => {
+    const bone = new THREE.Bone();
+    bone.name = b.name;
+    bone.position.fromArray(b.rest.translation);
+    bone.quaternion.fromArray(b.rest.rotation);
+    bone.scale.fromArray(b.rest.scale);
+    return bone;
+  });
+  doc.skeleton.bones.forEach((b, i) => b.parent >= 0 && bones[b.parent].add(bones[i]));
+  const primitive = doc.meshes[0].primitives[0];
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(primitive.positions, 3));
+  geometry.setAttribute('skinIndex', new THREE.BufferAttribute(primitive.skin!.joints, 4));
+  geometry.setAttribute('skinWeight', new THREE.BufferAttribute(primitive.skin!.weights, 4));
+  const mesh = new THREE.SkinnedMesh(geometry, new THREE.MeshBasicMaterial());
+  const ibm = doc.skins[0].inverseBindMatrices;
+  const inverses = bones.map((_, j) => new THREE.Matrix4().fromArray(ibm, 16 * j));
+  const root = new THREE.Group();
+  root.add(bones[0], mesh);
+  mesh.bind(new THREE.Skeleton(bones, inverses), new THREE.Matrix4());
+  const tracks = doc.clips[0].tracks.map((t) => new THREE.QuaternionKeyframeTrack(`${t.target}.quaternion`, Array.from(t.times), Array.from(t.values)));
+  return { root, clip: new THREE.AnimationClip('wave', doc.clips[0].duration, tracks) };
+}
+
+let synthetic: RigDocument | null = null;
+const syntheticCase: Case = {
+  label: 'synthetic-100k',
+  async ours(method) {
+    synthetic ??= syntheticDocument();
+    return oursCase(synthetic, 0, method);
+  },
+  async peer() {
+    synthetic ??= syntheticDocument();
+    const { root, clip } = syntheticThree(synthetic);
+    return peerCase(root, clip);
+  },
+};
+
+async function lbs(c: Case): Promise<BenchResult> {
+  const ours = await c.ours();
+  const peer = await c.peer();
+  if (ours.vertices !== peer.vertices) throw new Error(`vertex counts differ: ours ${ours.vertices}, three.js ${peer.vertices}`);
+  const oursRate = framesPerSecond(ours.frame) * ours.vertices;
+  const peerRate = framesPerSecond(() => peer.frame()) * peer.vertices;
+  return {
+    ours: oursRate,
+    peer: peerRate,
+    unit: 'vertices/s',
+    higherIsBetter: true,
+    note: `${ours.vertices} vertices; peer three.js AnimationMixer + getVertexPosition; target ≥ 10×`,
+  };
+}
+
+export const benchmarks: Benchmark[] = [
+  ...[syntheticCase, modelCase('CesiumMan'), modelCase('Fox'), modelCase('BrainStem')].map(
+    (c): Benchmark => ({ name: `skinning.lbs.${c.label.toLowerCase()}`, run: () => lbs(c) }),
+  ),
+  {
+    name: 'skinning.dqs.synthetic-100k',
+    async run() {
+      const dqs = await syntheticCase.ours('dualQuaternion');
+      const peer = await syntheticCase.peer();
+      return {
+        ours: framesPerSecond(dqs.frame) * dqs.vertices,
+        peer: framesPerSecond(() => peer.frame()) * peer.vertices,
+        unit: 'vertices/s',
+        higherIsBetter: true,
+        note: 'our DQS; three.js has no DQS, so the peer is its LBS',
+      };
+    },
+  },
+  ...[syntheticCase, modelCase('CesiumMan'), modelCase('BrainStem')].map(
+    (c): Benchmark => ({
+      name: `skinning.alloc.${c.label.toLowerCase()}`,
+      async run() {
+        return {
+          ours: await bytesPerFrame(await c.ours()),
+          peer: null,
+          unit: 'B/frame',
+          higherIsBetter: false,
+          note: 'steady-state heapUsed growth per frame, pose evaluation (clip sampling) + LBS',
+        };
+      },
+    }),
+  ),
+];
