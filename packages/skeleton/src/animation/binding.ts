@@ -73,7 +73,7 @@ export function prepareMorphWeights(binding: ClipBinding, pose: PoseChannels): v
 /**
  * Writes the clip's values at `time` (seconds, clamped to the keys) into the pose's local TRS and
  * morph weights. Bones and channels the clip does not animate are left as they are, so reset the
- * pose to rest first when the clip should stand alone. Allocates nothing once the pose is prepared.
+ * pose to rest first when the clip should stand alone. Creates no objects or arrays once the pose is prepared.
  */
 export function sampleClip(binding: ClipBinding, time: number, pose: PoseChannels): void {
   if (pose.layout !== binding.layout) {

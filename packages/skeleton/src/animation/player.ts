@@ -30,8 +30,8 @@ function emptyChannels(like: PoseChannels): PoseChannels {
  * Writes the animation of its current clip into one pose every `update(dt)`: each update resets
  * the pose to rest and samples the clip at the play head, so bones the clip leaves alone stay at
  * rest. During a crossfade the old clip keeps playing and its pose is blended into the new one's.
- * Bindings are stateful (their key cursors), so give every player its own. Allocates nothing per
- * update; `play` with a new clip and `crossfade` may allocate (setup).
+ * Bindings are stateful (their key cursors), so give every player its own. An update creates no
+ * objects or arrays; `play` with a new clip and `crossfade` may (setup).
  */
 export class Player {
   /** Seconds of clip time per second of `update` time; negative plays backwards. */
@@ -43,8 +43,8 @@ export class Player {
   private fadeElapsed = 0;
   private fadeDuration = 0;
   private running = false;
-  private scratchFrom: PoseChannels;
-  private scratchTo: PoseChannels;
+  private readonly scratchFrom: PoseChannels;
+  private readonly scratchTo: PoseChannels;
   /** Morph weight arrays this player added to the pose: Pose.resetToRest does not know them, we zero them. */
   private readonly addedMorphWeights: Float32Array[] = [];
 
