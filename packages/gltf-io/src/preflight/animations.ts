@@ -3,15 +3,18 @@
 import { readAccessor, type AccessorLayout } from './accessors';
 import type { BufferData } from './buffers';
 import { arrayAt, describe, fail, indexAt, list, objectAt, oneOf, reqIndex, type Json } from './json';
+import { morphTargetCount } from './references';
 
 const PATHS = ['translation', 'rotation', 'scale', 'weights'] as const;
 const INTERPOLATIONS = ['LINEAR', 'STEP', 'CUBICSPLINE'] as const;
 const OUTPUT_TYPE: Readonly<Record<string, string>> = { translation: 'VEC3', rotation: 'VEC4', scale: 'VEC3', weights: 'SCALAR' };
+const NORMALIZED_INTS = [5120, 5121, 5122, 5123];
 
 export function checkAnimations(root: Json, accessors: readonly AccessorLayout[], buffers: BufferData): void {
   const nodes = list(root, 'nodes');
   const meshes = list(root, 'meshes');
   const checkedInputs = new Set<number>();
+  const quantized = ((root.extensionsUsed as string[] | undefined) ?? []).includes('KHR_mesh_quantization');
   list(root, 'animations').forEach((animation, a) => {
     const path = `animations[${a}]`;
     const samplers = arrayAt(animation.samplers, `${path}.samplers`).map((value, s) => {
@@ -42,11 +45,16 @@ export function checkAnimations(root: Json, accessors: readonly AccessorLayout[]
       if (outputLayout.type !== OUTPUT_TYPE[targetPath]) {
         fail('bad-animation', outAt, `is ${outputLayout.type} but ${at} animates ${targetPath}, which needs ${OUTPUT_TYPE[targetPath]}`);
       }
+      // Rotations and weights may be stored as normalized integers; everything else is float (spec 3.11).
+      const floatOnly = (targetPath === 'translation' || targetPath === 'scale') && !quantized;
+      const componentOk = outputLayout.componentType === 5126 || (!floatOnly && NORMALIZED_INTS.includes(outputLayout.componentType) && (outputLayout.normalized || quantized));
+      if (!componentOk) fail('bad-animation', outAt, `${targetPath} outputs must be float${floatOnly ? '' : ' or normalized integers'}, are componentType ${outputLayout.componentType}${outputLayout.normalized ? ' normalized' : ''}`);
       let perKey = interpolation === 'CUBICSPLINE' ? 3 : 1;
       let what = interpolation === 'CUBICSPLINE' ? ' × 3 (CUBICSPLINE)' : '';
       if (targetPath === 'weights') {
-        const targets = morphTargetCount(node === undefined ? undefined : nodes[node], meshes);
-        if (targets === undefined) return; // no mesh to count targets on: nothing to compare with
+        const mesh = node === undefined ? undefined : nodes[node].mesh;
+        if (mesh === undefined) return; // no mesh to count targets on: nothing to compare with
+        const targets = morphTargetCount(meshes[mesh as number]);
         perKey *= targets;
         what += ` × ${targets} morph targets`;
       }
@@ -68,10 +76,4 @@ function checkTimes(layout: AccessorLayout, buffers: BufferData, path: string, i
     if (!Number.isFinite(times[i])) fail('bad-animation', path, `keyframe ${i} has time ${describe(times[i])}`);
     if (i > 0 && times[i] < times[i - 1]) fail('bad-animation', path, `keyframe ${i} at ${times[i]} s comes before keyframe ${i - 1} at ${times[i - 1]} s`);
   }
-}
-
-function morphTargetCount(node: Json | undefined, meshes: Json[]): number | undefined {
-  if (!node || node.mesh === undefined) return undefined;
-  const primitive = (meshes[node.mesh as number].primitives as Json[])[0];
-  return Array.isArray(primitive.targets) ? primitive.targets.length : 0;
 }

@@ -52,8 +52,7 @@ export function preflightJson(json: unknown, resources: ResourceLookup, bin: Uin
   checkMeshes(root, accessors, buffers);
   checkNodes(root);
   checkSkins(root, accessors);
-  checkScenes(root);
-  checkHierarchy(root);
+  checkScenes(root, checkHierarchy(root));
   checkExtensionReferences(root);
   checkSkinnedPrimitives(root, accessors, buffers);
   checkAnimations(root, accessors, buffers);
@@ -99,7 +98,10 @@ function checkShape(json: unknown): Json {
   if (asset.minVersion !== undefined && asset.minVersion !== '2.0') fail('bad-version', 'asset.minVersion', `is ${describe(asset.minVersion)}, not "2.0"`);
   for (const key of COLLECTIONS) {
     if (json[key] === undefined) continue;
-    arrayAt(json[key], key).forEach((item, i) => objectAt(item, `${key}[${i}]`));
+    arrayAt(json[key], key).forEach((item, i) => {
+      const name = objectAt(item, `${key}[${i}]`).name;
+      if (name !== undefined && typeof name !== 'string') fail('invalid', `${key}[${i}].name`, `must be a string, is ${describe(name)}`);
+    });
   }
   for (const key of ['extensionsUsed', 'extensionsRequired']) {
     if (json[key] === undefined) continue;

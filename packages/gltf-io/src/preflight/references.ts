@@ -11,6 +11,7 @@ export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], bu
     const primitives = arrayAt(mesh.primitives, `${path}.primitives`);
     if (primitives.length === 0) fail('invalid', `${path}.primitives`, 'is empty');
     numbersAt(mesh, 'weights', path);
+    let targetCount: number | undefined;
     primitives.forEach((value, p) => {
       const at = `${path}.primitives[${p}]`;
       const primitive = objectAt(value, at);
@@ -23,11 +24,15 @@ export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], bu
         }
         if (vertexCount !== undefined) checkIndexValues(layout, buffers, vertexCount, `${at}.indices`);
       }
+      if (primitive.targets === undefined && (targetCount ?? 0) > 0) fail('count-mismatch', `${at}.targets`, `is missing but primitives[0] has ${targetCount} morph targets`);
+      targetCount ??= primitive.targets === undefined ? 0 : undefined;
       optIndex(primitive, 'material', materialCount, at, 'materials');
       oneOf(primitive, 'mode', [0, 1, 2, 3, 4, 5, 6], at);
       if (primitive.targets !== undefined) {
         const targets = arrayAt(primitive.targets, `${at}.targets`);
         targets.forEach((target, t) => checkAttributes(target, accessors, `${at}.targets[${t}]`, vertexCount));
+        targetCount ??= targets.length;
+        if (targets.length !== targetCount) fail('count-mismatch', `${at}.targets`, `has ${targets.length} morph targets but primitives[0] has ${targetCount}`);
         if (Array.isArray(mesh.weights) && mesh.weights.length !== targets.length) {
           fail('count-mismatch', `${path}.weights`, `has ${mesh.weights.length} weights for ${targets.length} morph targets`);
         }
@@ -45,14 +50,27 @@ function checkIndexValues(layout: AccessorLayout, buffers: BufferData, vertexCou
   }
 }
 
+/** Accessor types of the standard vertex attributes (spec 3.7.2.1); morph targets carry VEC3 deltas. */
+const ATTRIBUTE_TYPES: readonly [RegExp, readonly string[]][] = [
+  [/^(POSITION|NORMAL)$/, ['VEC3']],
+  [/^TANGENT$/, ['VEC4']],
+  [/^TEXCOORD_\d+$/, ['VEC2']],
+  [/^COLOR_\d+$/, ['VEC3', 'VEC4']],
+  [/^(JOINTS|WEIGHTS)_\d+$/, ['VEC4']],
+];
+const TARGET_TYPES: readonly [RegExp, readonly string[]][] = [[/^(POSITION|NORMAL|TANGENT)$/, ['VEC3']]];
+
 /** Checks an attribute (or morph target) map; all its accessors must have the same count, which it returns. */
 function checkAttributes(value: unknown, accessors: readonly AccessorLayout[], path: string, expected: number | undefined): number | undefined {
   const attributes = objectAt(value, path);
+  const types = expected === undefined ? ATTRIBUTE_TYPES : TARGET_TYPES;
   let count = expected;
   let first = '';
   for (const [name, index] of Object.entries(attributes)) {
     const at = `${path}.${name}`;
     const a = indexAt(index, accessors.length, at, 'accessors');
+    const allowed = types.find(([pattern]) => pattern.test(name))?.[1];
+    if (allowed && !allowed.includes(accessors[a].type)) fail('invalid', at, `accessors[${a}] is ${accessors[a].type}, not ${allowed.join(' or ')}`);
     const n = accessors[a].count;
     if (count === undefined) {
       count = n;
@@ -65,11 +83,33 @@ function checkAttributes(value: unknown, accessors: readonly AccessorLayout[], p
 }
 
 export function checkMaterials(root: Json): void {
-  const textureCount = list(root, 'textures').length;
+  const sourced = texturesWithSource(root);
   list(root, 'materials').forEach((material, m) => {
     const path = `materials[${m}]`;
-    if (material.pbrMetallicRoughness !== undefined) objectAt(material.pbrMetallicRoughness, `${path}.pbrMetallicRoughness`);
-    checkTextureInfos(material, textureCount, path, 0);
+    oneOf(material, 'alphaMode', ['OPAQUE', 'MASK', 'BLEND'], path);
+    numberAt(material, 'alphaCutoff', path, false);
+    if (material.doubleSided !== undefined && typeof material.doubleSided !== 'boolean') fail('invalid', `${path}.doubleSided`, `must be a boolean, is ${describe(material.doubleSided)}`);
+    numbersAt(material, 'emissiveFactor', path, 3);
+    if (material.pbrMetallicRoughness !== undefined) {
+      const pbr = objectAt(material.pbrMetallicRoughness, `${path}.pbrMetallicRoughness`);
+      numbersAt(pbr, 'baseColorFactor', `${path}.pbrMetallicRoughness`, 4);
+      numberAt(pbr, 'metallicFactor', `${path}.pbrMetallicRoughness`, false);
+      numberAt(pbr, 'roughnessFactor', `${path}.pbrMetallicRoughness`, false);
+    }
+    checkTextureInfos(material, sourced, path, 0);
+  });
+}
+
+/** Extensions that give a texture its image instead of `source`, when they are in `extensionsUsed`. */
+const SOURCE_EXTENSIONS = ['KHR_texture_basisu', 'EXT_texture_webp', 'EXT_texture_avif'];
+
+/** Per texture: whether it has an image for a loader to attach (a material naming one without crashes loaders). */
+function texturesWithSource(root: Json): boolean[] {
+  const used = new Set((root.extensionsUsed as string[] | undefined) ?? []);
+  return list(root, 'textures').map((texture) => {
+    if (texture.source !== undefined) return true;
+    const extensions = isObject(texture.extensions) ? texture.extensions : {};
+    return SOURCE_EXTENSIONS.some((name) => used.has(name) && isObject(extensions[name]) && extensions[name].source !== undefined);
   });
 }
 
@@ -77,18 +117,19 @@ export function checkMaterials(root: Json): void {
  * Texture references sit in `…Texture` objects, in the core material and in material extensions alike
  * (clearcoatTexture, sheenColorTexture, diffuseTexture, …): each `index` must name a texture.
  */
-function checkTextureInfos(obj: Json, textureCount: number, path: string, depth: number): void {
+function checkTextureInfos(obj: Json, sourced: readonly boolean[], path: string, depth: number): void {
   if (depth > 4) return; // textureInfo objects sit at most materials[i].extensions.EXT.someTexture deep
   for (const [key, value] of Object.entries(obj)) {
     if (!isObject(value) || key === 'extras') continue;
     const at = `${path}.${key}`;
     if (key.endsWith('Texture')) {
-      reqIndex(value, 'index', textureCount, at, 'textures');
+      const t = reqIndex(value, 'index', sourced.length, at, 'textures');
+      if (!sourced[t]) fail('bad-reference', `${at}.index`, `names textures[${t}], which has no image source`);
       if (value.texCoord !== undefined && !(Number.isInteger(value.texCoord) && (value.texCoord as number) >= 0)) {
         fail('invalid', `${at}.texCoord`, `must be an integer ≥ 0, is ${describe(value.texCoord)}`);
       }
     } else {
-      checkTextureInfos(value, textureCount, at, depth + 1);
+      checkTextureInfos(value, sourced, at, depth + 1);
     }
   }
 }
@@ -141,9 +182,20 @@ export function checkNodes(root: Json): void {
     numbersAt(node, 'matrix', path, 16);
     numbersAt(node, 'translation', path, 3);
     numbersAt(node, 'rotation', path, 4);
+    if (Array.isArray(node.rotation) && node.rotation.every((q) => q === 0)) fail('invalid', `${path}.rotation`, 'is the zero quaternion');
     numbersAt(node, 'scale', path, 3);
     numbersAt(node, 'weights', path);
+    if (Array.isArray(node.weights) && node.mesh !== undefined) {
+      const targets = morphTargetCount(list(root, 'meshes')[node.mesh as number]);
+      if (node.weights.length !== targets) fail('count-mismatch', `${path}.weights`, `has ${node.weights.length} weights for ${targets} morph targets of meshes[${node.mesh}]`);
+    }
   });
+}
+
+/** Morph targets of a mesh (checked by checkMeshes to be the same in every primitive). */
+export function morphTargetCount(mesh: Json): number {
+  const targets = (mesh.primitives as Json[])[0].targets;
+  return Array.isArray(targets) ? targets.length : 0;
 }
 
 export function checkSkins(root: Json, accessors: readonly AccessorLayout[]): void {
@@ -169,14 +221,21 @@ export function checkSkins(root: Json, accessors: readonly AccessorLayout[]): vo
   });
 }
 
-export function checkScenes(root: Json): void {
+/** Scenes list root nodes, each once. `parent` comes from checkHierarchy. */
+export function checkScenes(root: Json, parent: Int32Array): void {
   const nodeCount = list(root, 'nodes').length;
   const scenes = list(root, 'scenes');
   scenes.forEach((scene, s) => {
     const path = `scenes[${s}]`;
-    if (scene.nodes !== undefined) {
-      arrayAt(scene.nodes, `${path}.nodes`).forEach((node, i) => indexAt(node, nodeCount, `${path}.nodes[${i}]`, 'nodes'));
-    }
+    if (scene.nodes === undefined) return;
+    const seen = new Set<number>();
+    arrayAt(scene.nodes, `${path}.nodes`).forEach((value, i) => {
+      const at = `${path}.nodes[${i}]`;
+      const node = indexAt(value, nodeCount, at, 'nodes');
+      if (parent[node] !== -1) fail('multiple-parents', at, `nodes[${node}] is a child of nodes[${parent[node]}], not a root`);
+      if (seen.has(node)) fail('multiple-parents', at, `lists nodes[${node}] a second time`);
+      seen.add(node);
+    });
   });
   if (root.scene !== undefined) indexAt(root.scene, scenes.length, 'scene', 'scenes');
 }
