@@ -7,7 +7,8 @@ import { quat } from 'gl-matrix';
 import { cylinder, rigidBox, type CylinderOptions } from './synthetic';
 import { iou, rasterizeSilhouette } from './raster';
 
-const canvas = document.getElementById('viewport') as HTMLCanvasElement;
+// A hot-updated copy of this module (see the end) must not take the canvas: it gets a detached one.
+const canvas = window.harness ? document.createElement('canvas') : (document.getElementById('viewport') as HTMLCanvasElement);
 const renderer = new Renderer(canvas, { preserveDrawingBuffer: true, antialias: false });
 let doc: RigDocument | null = null;
 let runtime: RigRuntime | null = null;
@@ -211,6 +212,11 @@ declare global {
     harness: typeof harness;
   }
 }
-window.harness = harness;
-(window as unknown as { renderer: Renderer }).renderer = renderer;
-document.title = 'renderer harness ready';
+// The first instance stays: when other packages change during a test run, Vite hot-updates this module
+// (accepted below, ignored) instead of reloading the page under the test.
+if (!window.harness) {
+  window.harness = harness;
+  (window as unknown as { renderer: Renderer }).renderer = renderer; // for debugging from the console
+  document.title = 'renderer harness ready';
+}
+import.meta.hot?.accept(() => {});

@@ -1,0 +1,225 @@
+// The renderer in real Chromium (SwiftShader), through e2e/harness/renderer.html: GPU skinning against the
+// skeleton package's CPU skinning, bone counts, LBS vs DQS, heat-map colours, picking, context restore.
+import { test, expect, type Page } from '@playwright/test';
+import { HARNESS_PORT } from '../playwright.config';
+
+test.describe.configure({ mode: 'serial' });
+
+let page: Page;
+
+test.beforeAll(async ({ browser }) => {
+  page = await browser.newPage({ viewport: { width: 400, height: 300 } });
+  page.on('pageerror', (e) => console.error('page error:', e.message));
+  await page.goto(`http://localhost:${HARNESS_PORT}/renderer.html`);
+  await page.waitForFunction(() => document.title === 'renderer harness ready', null, { timeout: 90_000 });
+});
+
+test.afterAll(async () => {
+  await page.close();
+});
+
+const models = [
+  { name: 'RiggedSimple', url: '/assets/RiggedSimple/glTF-Binary/RiggedSimple.glb', times: [0.4, 1.2, 2.0] },
+  { name: 'CesiumMan', url: '/assets/CesiumMan/glTF-Binary/CesiumMan.glb', times: [0.3, 1.0, 1.7] },
+  { name: 'Fox', url: '/assets/Fox/glTF-Binary/Fox.glb', times: [0.2, 0.5, 0.9] },
+];
+
+for (const model of models) {
+  test(`${model.name}: GPU silhouette matches CPU-skinned positions (IoU ≥ 0.99) at ${model.times.length} times`, async () => {
+    const results = await page.evaluate(async ({ url, times }) => {
+      const info = await window.harness.loadModel(url);
+      return times.map((t) => {
+        window.harness.pose(0, Math.min(t, info.clips[0].duration));
+        window.harness.frame();
+        return window.harness.silhouetteIoU('linear');
+      });
+    }, model);
+    for (const r of results) {
+      expect(r.a).toBeGreaterThan(1500); // the model covers a real part of the 256×256 canvas
+      expect(r.iou).toBeGreaterThanOrEqual(0.99);
+    }
+    expect(await page.evaluate(() => window.harness.glError())).toBe(0);
+  });
+}
+
+test('a 1,000-bone rig draws, deforms when its bones turn, and matches CPU skinning', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    const info = h.loadCylinder({ bones: 1000, rings: 500, segments: 12 });
+    h.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 4.5 });
+    h.render({ grid: false, bones: { visible: false, xray: false, style: 'octahedral', selected: [], active: null } });
+    const rest = h.pixels();
+    const restIoU = h.silhouetteIoU('linear');
+    for (let b = 1; b < 1000; b++) h.rotateBone(`B${b}`, [0, 0, 1], 0.25);
+    h.render({ grid: false, bones: { visible: false, xray: false, style: 'octahedral', selected: [], active: null } });
+    const changed = h.changedPixels(rest);
+    return { info, changed, restIoU, bentIoU: h.silhouetteIoU('linear'), bentDq: h.silhouetteIoU('dualQuaternion'), error: h.glError() };
+  });
+  expect(r.info.joints).toBe(1000);
+  expect(r.restIoU.iou).toBeGreaterThanOrEqual(0.99);
+  expect(r.changed).toBeGreaterThan(3000);
+  // Joints 256 and above live in later rows of the joint texture: the curl only matches if they are read right.
+  expect(r.bentIoU.iou).toBeGreaterThanOrEqual(0.99);
+  expect(r.bentDq.iou).toBeGreaterThanOrEqual(0.99);
+  expect(r.error).toBe(0);
+});
+
+test('8 influences (two JOINTS/WEIGHTS sets) skin like the CPU, LBS and DQS', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    h.loadCylinder({ bones: 12, influences: 8 });
+    for (let b = 1; b < 12; b++) h.rotateBone(`B${b}`, [0, 0, 1], 9);
+    h.frame();
+    return { lbs: h.silhouetteIoU('linear'), dqs: h.silhouetteIoU('dualQuaternion') };
+  });
+  expect(r.lbs.iou).toBeGreaterThanOrEqual(0.99);
+  expect(r.dqs.iou).toBeGreaterThanOrEqual(0.99);
+});
+
+test('8 morph targets deform on the GPU as on the CPU', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    h.loadCylinder({ bones: 2, morphTargets: 8 });
+    h.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 4 });
+    const none = h.silhouetteIoU('linear');
+    h.setMorphWeights([1, 0, 1, 0.5, 0, 1, 0, 1]);
+    h.rotateBone('B1', [0, 0, 1], 30);
+    const some = h.silhouetteIoU('linear');
+    return { none, some };
+  });
+  expect(r.none.iou).toBeGreaterThanOrEqual(0.99);
+  expect(r.some.iou).toBeGreaterThanOrEqual(0.99);
+  expect(r.some.a).toBeGreaterThan(r.none.a * 1.05); // bands pushed out 20% cover more pixels
+});
+
+test('DQS and LBS differ visibly at a strongly bent joint and agree on a rigid one', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    h.loadCylinder({ bones: 2, blend: 0.8 });
+    h.rotateBone('B1', [0, 0, 1], 120);
+    h.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 4 });
+    const bent = h.skinningDifference();
+    const bentDq = h.silhouetteIoU('dualQuaternion');
+    // Hard weights (each vertex follows one bone): a rigid joint, where both methods are the same motion.
+    h.loadCylinder({ bones: 2, blend: 0 });
+    h.rotateBone('B1', [0, 0, 1], 120);
+    h.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 4 });
+    return { bent, bentDq, rigid: h.skinningDifference() };
+  });
+  // LBS collapses the elbow (candy-wrapper/volume loss); DQS keeps it round.
+  expect(r.bent.differing / r.bent.covered).toBeGreaterThan(0.02);
+  expect(r.bentDq.iou).toBeGreaterThanOrEqual(0.99);
+  expect(r.rigid.differing / r.rigid.covered).toBeLessThan(0.002);
+});
+
+test('the heat-map shows weight 1 red, weight 0 its own dark colour, small weights blue', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    h.loadCylinder({ bones: 2, blend: 0.8, rings: 64 });
+    h.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 4 });
+    const weights = h.skinWeightsOf(0, 0, 'B1');
+    // Front-facing side vertices (the ring vertex facing +Z is every 24th, starting at 0).
+    const front = weights.map((w, v) => ({ w, v })).filter(({ v }) => v % 24 === 0 && v < 24 * 65);
+    const pick = (test: (w: number) => boolean) => front.filter(({ w }) => test(w))[2] ?? front.find(({ w }) => test(w));
+    const one = pick((w) => w === 1)!, zero = pick((w) => w === 0)!;
+    const small = front.find(({ w }) => w > 0.02 && w < 0.12)!;
+    h.render({ grid: false, weights: { mode: 'bone', bone: 'B1' }, bones: { visible: false, xray: false, style: 'octahedral', selected: [], active: null } });
+    const at = (v: number) => {
+      const p = h.projectVertex(0, 0, v);
+      return h.pixelAt(p.x, p.y);
+    };
+    return { one: at(one.v), zero: at(zero.v), small: at(small.v), smallWeight: small.w };
+  });
+  const [r1, g1, b1] = r.one;
+  expect(r1).toBeGreaterThan(150);
+  expect(g1).toBeLessThan(60);
+  expect(b1).toBeLessThan(60);
+  const [r0, g0, b0] = r.zero;
+  expect(Math.max(r0, g0, b0)).toBeLessThan(80); // dark
+  expect(b0).toBeGreaterThan(r0); // and bluish grey
+  const [rs, gs, bs] = r.small;
+  expect(bs).toBeGreaterThan(150); // a small weight is saturated blue, far from the zero colour
+  expect(bs - b0).toBeGreaterThan(90);
+  expect(rs).toBeLessThan(60);
+  expect(gs).toBeLessThan(150);
+});
+
+test('picking returns the expected triangle, barycentrics, nearest vertex and exit point', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    h.loadBox(); // unit box centred on (0, 1, 0); face +Z is triangles 0 (below its diagonal) and 1
+    h.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 5 });
+    h.render({});
+    const right = h.project([0.3, 0.9, 0.5]);
+    const left = h.project([-0.3, 1.1, 0.5]);
+    const a = h.pick(right.x, right.y);
+    const b = h.pick(left.x, left.y);
+    const miss = h.pick(5, 5);
+    // Turn the bone carrying the box by 45° about Y: the ray through the centre now meets an edge-on corner.
+    h.rotateBone('Arm', [0, 1, 0], 45);
+    const size = { w: document.querySelector('canvas')!.clientWidth, h: document.querySelector('canvas')!.clientHeight };
+    const centre = h.pick(size.w / 2, size.h / 2);
+    return { a, b, miss, centre };
+  });
+  expect(r.miss).toBeNull();
+  expect(r.a).not.toBeNull();
+  const a = r.a!;
+  expect(a.instance).toBe(0);
+  expect(a.triangle).toBe(0);
+  expect(a.point[0]).toBeCloseTo(0.3, 3);
+  expect(a.point[1]).toBeCloseTo(0.9, 3);
+  expect(a.point[2]).toBeCloseTo(0.5, 3);
+  expect(a.exitPoint![2]).toBeCloseTo(-0.5, 2);
+  expect(a.barycentric.reduce((s, x) => s + x, 0)).toBeCloseTo(1, 6);
+  expect(a.nearestVertex).toBe(1); // corner (0.5, -0.5) of the face
+  expect(a.distance).toBeCloseTo(Math.hypot(0.3, -0.1, 4.5), 3);
+  expect(r.b!.triangle).toBe(1);
+  expect(r.b!.nearestVertex).toBe(3); // corner (-0.5, 0.5)
+  // Posed: the centre ray meets the vertical edge at z = √½ and leaves through the opposite edge.
+  expect(r.centre!.point[2]).toBeCloseTo(Math.SQRT1_2, 2);
+  expect(r.centre!.exitPoint![2]).toBeCloseTo(-Math.SQRT1_2, 2);
+});
+
+test('picking a bent limb gives the exit point on its far side, and bones pick by screen distance', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    h.loadCylinder({ bones: 2 });
+    h.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 4 });
+    h.render({});
+    const p = h.project([0, 0.5, 0]);
+    const hit = h.pick(p.x, p.y);
+    const upper = h.project([0, 1.5, 0]);
+    const lower = h.project([0.02, 0.4, 0]);
+    return { hit, upper: h.pickBone(upper.x, upper.y), lower: h.pickBone(lower.x, lower.y), none: h.pickBone(3, 3) };
+  });
+  const hit = r.hit!;
+  expect(hit.point[2]).toBeGreaterThan(0.24);
+  expect(hit.exitPoint![2]).toBeLessThan(-0.24);
+  // Both on the ray from the eye (0, 1, 4) through (0, 0.5, 0): x = 0, y = 0.5 + z / 8.
+  for (const q of [hit.point, hit.exitPoint!]) {
+    expect(q[0]).toBeCloseTo(0, 2);
+    expect(q[1]).toBeCloseTo(0.5 + q[2] / 8, 2);
+  }
+  // The midpoint of entry and exit is inside the limb, on its axis: where a joint would go.
+  expect((hit.point[2] + hit.exitPoint![2]) / 2).toBeCloseTo(0, 2);
+  expect(r.upper).toBe('B1');
+  expect(r.lower).toBe('B0');
+  expect(r.none).toBeNull();
+});
+
+test('a lost WebGL context is restored with the document re-uploaded', async () => {
+  const r = await page.evaluate(async () => {
+    const h = window.harness;
+    await h.loadModel('/assets/CesiumMan/glTF-Binary/CesiumMan.glb');
+    h.pose(0, 0.5);
+    h.frame();
+    const view = { bones: { visible: true, xray: true, style: 'octahedral' as const, selected: [], active: null } };
+    h.render(view);
+    const before = h.pixels();
+    await h.loseContext();
+    h.render(view);
+    return { changed: h.changedPixels(before), total: before.length / 4, error: h.glError() };
+  });
+  expect(r.error).toBe(0);
+  expect(r.changed / r.total).toBeLessThan(0.001);
+});
