@@ -44,17 +44,34 @@ function transaction<T>(mode: IDBTransactionMode, run: (store: IDBObjectStore) =
   );
 }
 
+// Two records: the document (rewritten after every edit) and the files it came from (rewritten only when
+// another file is opened, so that editing a large model does not copy its file bytes again and again).
+interface DocumentRecord {
+  readonly edit: EditState;
+  readonly dirty: boolean;
+}
+interface FilesRecord {
+  readonly origin: FileSet | null;
+  readonly lastOpened: FileSet | null;
+}
+
 export async function loadSession(): Promise<SavedSession | null> {
   try {
-    const session = await transaction<SavedSession>('readonly', (s) => s.get('current') as IDBRequest<SavedSession>);
-    return session ?? null;
+    const doc = await transaction<DocumentRecord>('readonly', (s) => s.get('document') as IDBRequest<DocumentRecord>);
+    if (!doc) return null;
+    const files = await transaction<FilesRecord>('readonly', (s) => s.get('files') as IDBRequest<FilesRecord>);
+    return { edit: doc.edit, dirty: doc.dirty, origin: files?.origin ?? null, lastOpened: files?.lastOpened ?? null };
   } catch {
     return null;
   }
 }
 
-export function saveSession(session: SavedSession): Promise<unknown> {
-  return transaction('readwrite', (s) => s.put(session, 'current'));
+/** Writes the document, and the files when `withFiles`, in one transaction. */
+export function saveSession(session: SavedSession, withFiles = true): Promise<unknown> {
+  return transaction('readwrite', (s) => {
+    if (withFiles) s.put({ origin: session.origin, lastOpened: session.lastOpened } satisfies FilesRecord, 'files');
+    s.put({ edit: session.edit, dirty: session.dirty } satisfies DocumentRecord, 'document');
+  });
 }
 
 /**
@@ -64,11 +81,14 @@ export function saveSession(session: SavedSession): Promise<unknown> {
 export function startAutosave(store: StoreApi<EditorStore>, onSaved: (ok: boolean) => void): { flush(): Promise<void>; stop(): void } {
   let timer: ReturnType<typeof setTimeout> | null = null;
   let writing: Promise<void> = Promise.resolve();
+  let filesWritten: { origin: FileSet | null; lastOpened: FileSet | null } | null = null;
   const write = () => {
     timer = null;
     const s = store.getState();
     const session: SavedSession = { edit: s.edit, origin: s.origin, lastOpened: s.lastOpened, dirty: s.isDirty() };
-    writing = writing.then(() => saveSession(session).then(() => onSaved(true), () => onSaved(false)));
+    const withFiles = filesWritten?.origin !== s.origin || filesWritten?.lastOpened !== s.lastOpened;
+    filesWritten = { origin: s.origin, lastOpened: s.lastOpened };
+    writing = writing.then(() => saveSession(session, withFiles).then(() => onSaved(true), () => onSaved(false)));
     return writing;
   };
   const schedule = () => {
