@@ -19,13 +19,19 @@ interface PrimitiveCache {
   readonly morphedNormals: Float32Array | null;
 }
 
+/** B_j · IBM_j of one skin, for world-space CPU skinning (N · T_j); shared by the instances of the skin. */
+interface WorldSkinCache {
+  readonly matrices: Float32Array;
+  /** pose.version the matrices were computed for (-1: never). */
+  version: number;
+}
+
 interface InstanceCache {
   readonly node: number;
   readonly binding: SkinBinding | null;
+  readonly worldSkin: WorldSkinCache | null;
   /** T_j = N⁻¹ · B_j · IBM_j, what a renderer uploads. */
   readonly skinMatrices: Float32Array;
-  /** B_j · IBM_j, for world-space CPU skinning (N · T_j). */
-  readonly worldSkinMatrices: Float32Array;
   readonly primitives: readonly PrimitiveCache[];
 }
 
@@ -62,6 +68,7 @@ export class RigRuntime {
     });
     this.pose = new Pose(this.layout, { morphTargetCounts, morphDefaults });
     this.clipBindings = doc.clips.map(() => undefined);
+    const worldSkins = this.bindings.map((b): WorldSkinCache => ({ matrices: new Float32Array(16 * b.joints.length), version: -1 }));
 
     this.instances = doc.instances.map((instance, i): InstanceCache => {
       const binding = instance.skin >= 0 ? this.bindings[instance.skin] : null;
@@ -69,8 +76,8 @@ export class RigRuntime {
       return {
         node: nodes[i],
         binding,
+        worldSkin: instance.skin >= 0 ? worldSkins[instance.skin] : null,
         skinMatrices: new Float32Array(16 * jointCount),
-        worldSkinMatrices: new Float32Array(16 * jointCount),
         primitives: doc.meshes[instance.mesh].primitives.map((p): PrimitiveCache => {
           const morphed = p.morphTargets.length > 0;
           return {
@@ -131,10 +138,14 @@ export class RigRuntime {
       if (normals && cache.morphedNormals) normals = applyMorphTargets(normals, cache.normalDeltas, weights, cache.morphedNormals);
     }
     const outN = normals ? outNormals : null;
-    if (instance.binding && primitive.skin) {
-      computeSkinMatrices(this.pose, instance.binding, -1, instance.worldSkinMatrices);
+    if (instance.binding && instance.worldSkin && primitive.skin) {
+      const worldSkin = instance.worldSkin;
+      if (worldSkin.version !== this.pose.version) {
+        computeSkinMatrices(this.pose, instance.binding, -1, worldSkin.matrices);
+        worldSkin.version = this.pose.version;
+      }
       const skin = method === 'linear' ? skinLinear : skinDualQuaternion;
-      skin(positions, normals, primitive.skin, instance.worldSkinMatrices, outPositions, outN);
+      skin(positions, normals, primitive.skin, worldSkin.matrices, outPositions, outN);
     } else {
       transformRigid(positions, normals, this.pose.worldViews[instance.node], outPositions, outN);
     }

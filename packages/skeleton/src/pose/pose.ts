@@ -24,6 +24,8 @@ export class Pose {
   readonly world: Float32Array;
   /** Per-bone views into `world`, created once so that gl-matrix can write into them without allocating. */
   readonly worldViews: readonly Float32Array[];
+  /** Counts computeWorld calls, so that caches of world-derived data (skin matrices) know when to refresh. */
+  version = 0;
   /** Morph weights per node carrying a morphable mesh. */
   readonly morphWeights: Map<number, Float32Array>;
 
@@ -83,6 +85,7 @@ export class Pose {
       const parent = parents[i];
       mat4.multiply(worldViews[i], parent < 0 ? root : worldViews[parent], local);
     }
+    this.version++;
     return this;
   }
 
