@@ -4,13 +4,19 @@
  */
 export type ResourceLookup = ((uri: string) => Uint8Array | undefined) | ReadonlyMap<string, Uint8Array>;
 
-/** The bytes for a relative URI as written in the glTF JSON, trying it verbatim and percent-decoded. */
+/**
+ * The bytes for a relative URI as written in the glTF JSON, trying it verbatim, percent-decoded, and both
+ * without a leading `./` (files dropped in a browser are keyed by their plain names).
+ */
 export function lookupResource(resources: ResourceLookup, uri: string): Uint8Array | undefined {
   const get = typeof resources === 'function' ? resources : (key: string) => resources.get(key);
-  const direct = get(uri);
-  if (direct) return direct;
   const decoded = safeDecodeURIComponent(uri);
-  return decoded !== null && decoded !== uri ? get(decoded) : undefined;
+  const keys = decoded !== null && decoded !== uri ? [uri, decoded] : [uri];
+  for (const key of keys) {
+    const bytes = get(key) ?? (key.startsWith('./') ? get(key.slice(2)) : undefined);
+    if (bytes) return bytes;
+  }
+  return undefined;
 }
 
 export function isDataUri(uri: string): boolean {

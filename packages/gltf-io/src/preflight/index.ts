@@ -44,7 +44,7 @@ export function preflightJson(json: unknown, resources: ResourceLookup, bin: Uin
   const buffers = resolveBuffers(root, resources, bin);
   checkBufferViews(root);
   checkImages(root, resources);
-  const bufferBytes = (root.buffers as Json[] | undefined)?.reduce((sum, b) => sum + (b.byteLength as number), 0) ?? 0;
+  const bufferBytes = buffers.reduce((sum, data) => sum + (data?.length ?? 0), 0);
   const accessors = checkAccessors(root, buffers, BUDGET_SLACK_BYTES + BUDGET_FACTOR * bufferBytes);
   checkMaterials(root);
   checkTextures(root);
