@@ -173,6 +173,35 @@ test('properties: a rest field edit is one undo step; in Pose mode G drags a bon
   await expect(page.getByRole('button', { name: 'Clear pose' })).toBeVisible();
 });
 
+test('drag a bone onto another in the outliner to reparent it; undo puts it back', async ({ page }) => {
+  await openEditor(page, EDITOR);
+  const tail3 = page.getByRole('treeitem', { name: 'b_Tail03_014' });
+  const hip = page.getByRole('treeitem', { name: 'b_Hip_01' });
+  const levelBefore = await tail3.getAttribute('aria-level');
+  await tail3.dragTo(hip);
+  const hipLevel = Number(await hip.getAttribute('aria-level'));
+  await expect(tail3).toHaveAttribute('aria-level', String(hipLevel + 1));
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(tail3).toHaveAttribute('aria-level', levelBefore!);
+});
+
+test('a .glb dropped on the window opens', async ({ page }) => {
+  await openEditor(page, EDITOR);
+  const glb = asset('RiggedSimple/glTF-Binary/RiggedSimple.glb');
+  const dataTransfer = await page.evaluateHandle(
+    ({ bytes, name }) => {
+      const transfer = new DataTransfer();
+      transfer.items.add(new File([new Uint8Array(bytes)], name, { type: 'model/gltf-binary' }));
+      return transfer;
+    },
+    { bytes: [...glb.buffer], name: glb.name },
+  );
+  await page.dispatchEvent('.workspace', 'dragenter', { dataTransfer });
+  await page.dispatchEvent('.workspace', 'drop', { dataTransfer });
+  await expect(page.getByRole('status').filter({ hasText: 'Opened RiggedSimple' })).toBeVisible();
+  await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toHaveCount(0);
+});
+
 test('the built static folder works served under a sub-path', async ({ page }) => {
   await openEditor(page, `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`);
   await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toBeVisible();

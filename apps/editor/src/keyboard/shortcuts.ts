@@ -17,7 +17,6 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { keys: 'S', action: 'Scale the active bone — Pose mode' },
   { keys: 'X / Delete', action: 'Delete the selected bones (children move up to the parent)' },
   { keys: 'Tab', action: 'Toggle Edit / Object mode (with the viewport focused)' },
-  { keys: 'Ctrl+Tab', action: 'Toggle Pose / Object mode' },
   { keys: 'A', action: 'Select all bones' },
   { keys: 'Alt+A', action: 'Select none' },
   { keys: 'F', action: 'Frame the selection' },
@@ -61,9 +60,8 @@ export function handleShortcut(e: KeyboardEvent): boolean {
   if (key === 'Tab') {
     // Tab keeps moving the focus through the page except on the viewport (or nothing focused).
     const onCanvas = e.target instanceof HTMLCanvasElement || e.target === document.body;
-    if (!onCanvas && !ctrl) return false;
-    if (ctrl) s.setMode(s.mode === 'pose' ? 'object' : 'pose');
-    else s.setMode(s.mode === 'edit' ? 'object' : 'edit');
+    if (!onCanvas || ctrl) return false;
+    s.setMode(s.mode === 'edit' ? 'object' : 'edit');
     return true;
   }
   if (ctrl || (e.altKey && key !== 'a')) return false;

@@ -121,6 +121,7 @@ export function Properties() {
             onChange={(t) => run(setBoneRestCommand(bone.name, t, mode === 'edit'))}
           />
           <p className="hint">{mode === 'edit' ? 'Edit mode: the mesh keeps its shape (rebind).' : 'The mesh follows the rest pose; in Edit mode it keeps its shape.'}</p>
+          <p className="hint">Pose: set by hand in Pose mode (G/R/S or these fields); it never changes the rest or the bind.</p>
           <TransformFields title="Pose" transform={pose[bone.name] ?? bone.rest} onChange={(t) => run(setBonePoseCommand(bone.name, t))} />
           {pose[bone.name] && (
             <button type="button" onClick={() => run(setBonePoseCommand(bone.name, null, `Clear pose of "${bone.name}"`))}>

@@ -192,7 +192,7 @@ export function Viewport() {
     // Modal G/R/S in Pose mode: the mouse drives the transform, click or Enter confirms, Esc or right-click cancels.
     const startPoseDrag = (kind: PoseDragKind) => {
       const s = editorStore.getState();
-      if (s.mode !== 'pose') return s.setStatus('Grab, rotate and scale work in Pose mode (Ctrl+Tab or the Pose tab)');
+      if (s.mode !== 'pose') return s.setStatus('Grab, rotate and scale work in Pose mode: choose the Pose tab');
       if (!s.active || !runtime || !rig || s.poseDrag) return;
       const i = runtime.layout.indexOf(s.active);
       if (i < 0) return;
