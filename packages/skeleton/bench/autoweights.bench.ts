@@ -133,28 +133,39 @@ async function loadSkinned(file: string): Promise<SkinnedSample[]> {
       }
       return -1;
     });
-    const bones = boneSegmentsFromSkeleton(bind, parents, joints.map((j) => j.getName()));
+    // All primitives of the mesh as one bind input, as Blender joins them into one object.
+    const positions: number[] = [];
+    const indices: number[] = [];
+    const artist: number[] = [];
     for (const primitive of mesh.listPrimitives()) {
       const position = primitive.getAttribute('POSITION');
       const jointsAttr = primitive.getAttribute('JOINTS_0');
       const weightsAttr = primitive.getAttribute('WEIGHTS_0');
       if (!position || !jointsAttr || !weightsAttr) continue;
+      const base = positions.length / 3;
       const n = position.getCount();
-      const positions = new Float32Array(3 * n);
-      const artist = new Float32Array(n * joints.length);
       const p: number[] = [0, 0, 0], jv: number[] = [0, 0, 0, 0], wv: number[] = [0, 0, 0, 0];
       for (let v = 0; v < n; v++) {
         position.getElement(v, p);
-        positions.set(p, 3 * v);
+        positions.push(...p);
         jointsAttr.getElement(v, jv);
         weightsAttr.getElement(v, wv);
+        const row = new Array(joints.length).fill(0);
         const sum = wv.reduce((a, b) => a + b, 0) || 1;
-        for (let k = 0; k < 4; k++) artist[v * joints.length + jv[k]] += wv[k] / sum;
+        for (let k = 0; k < 4; k++) row[jv[k]] += wv[k] / sum;
+        artist.push(...row);
       }
-      const indexAccessor = primitive.getIndices();
-      const indices = indexAccessor ? Uint32Array.from(indexAccessor.getArray()!) : null;
-      samples.push({ input: { positions, indices, bones }, artist, jointCount: joints.length });
+      const primitiveIndices = primitive.getIndices()?.getArray();
+      if (primitiveIndices) for (const i of primitiveIndices) indices.push(base + i);
+      else for (let i = 0; i < n; i++) indices.push(base + i);
     }
+    const meshPositions = Float32Array.from(positions);
+    const bones = boneSegmentsFromSkeleton(bind, parents, joints.map((j) => j.getName()), { fitLeavesTo: meshPositions });
+    samples.push({
+      input: { positions: meshPositions, indices: Uint32Array.from(indices), bones },
+      artist: Float32Array.from(artist),
+      jointCount: joints.length,
+    });
   }
   return samples;
 }

@@ -390,6 +390,22 @@ describe('boneSegmentsFromSkeleton', () => {
     expect(s[3].tail[1]).toBeCloseTo(1, 12);
   });
 
+  it('points a leaf into the mesh part around its joint when given the mesh', () => {
+    // A "head" of points centred 0.2 above the head joint (0, 1.5, 0): the leaf should end near its top.
+    const points: number[] = [];
+    for (let i = 0; i < 50; i++) {
+      const t = (2 * Math.PI * i) / 50;
+      points.push(0.1 * Math.cos(t), 1.5 + 0.2 + 0.15 * Math.sin(t), 0.1 * Math.sin(3 * t));
+    }
+    const rotated = [...matrices.slice(0, 32), ...[1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1.5, 0, 1], ...matrices.slice(48)];
+    const plain = boneSegmentsFromSkeleton(rotated, parents, names);
+    expect(plain[2].tail[2]).toBeCloseTo(0.25, 12); // +Y of this head bone points along world +Z
+    const fitted = boneSegmentsFromSkeleton(rotated, parents, names, { fitLeavesTo: Float32Array.from(points) });
+    expect(fitted[2].tail[0]).toBeCloseTo(0, 5);
+    expect(fitted[2].tail[1]).toBeCloseTo(1.9, 5);
+    expect(fitted[1].tail).toEqual(plain[1].tail); // bones with children are not changed
+  });
+
   it('leaves out non-deforming bones and honours a given leaf length', () => {
     const s = boneSegmentsFromSkeleton(matrices, parents, names, { deforming: [false, true, true, true], leafLength: 0.1 });
     expect(s.map((b) => b.name)).toEqual(['spine', 'head', 'arm']);

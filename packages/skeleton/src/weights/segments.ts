@@ -10,6 +10,13 @@ export interface BoneSegmentOptions {
   leafLength?: number;
   /** `deforming[i] === false` leaves bone i out of the result (it still ends its parent's segment). */
   deforming?: readonly boolean[];
+  /**
+   * The mesh (xyz per vertex, mesh space). When given, a leaf points into the part of the mesh around it
+   * instead of along +Y, which only Blender-made rigs honour: its tail goes to twice the centroid of the
+   * vertices nearer to its joint than to any other joint (a head bone then ends near the crown, a hand
+   * near the finger tips). A leaf with no such vertices keeps the +Y rule.
+   */
+  fitLeavesTo?: Float32Array;
 }
 
 /**
@@ -44,6 +51,7 @@ export function boneSegmentsFromSkeleton(
     for (let c = 0; c < count && !tail; c++) {
       if (parents[c] === i && distance(heads[c], head) > coincident) tail = heads[c];
     }
+    if (!tail && options.fitLeavesTo) tail = fitLeaf(i, heads, options.fitLeavesTo);
     if (!tail) {
       const o = 16 * i;
       let dir: Vec3 = [restWorldMatrices[o + 4], restWorldMatrices[o + 5], restWorldMatrices[o + 6]];
@@ -58,6 +66,33 @@ export function boneSegmentsFromSkeleton(
     segments.push({ name: names[i], head: [...head], tail: [...tail] });
   }
   return segments;
+}
+
+/** Tail of leaf i: head + 2·(centroid of the vertices whose nearest joint is i − head), or null. */
+function fitLeaf(i: number, heads: readonly Vec3[], positions: Float32Array): Vec3 | null {
+  let sx = 0, sy = 0, sz = 0, count = 0;
+  for (let v = 0; v + 2 < positions.length; v += 3) {
+    const x = positions[v], y = positions[v + 1], z = positions[v + 2];
+    let nearest = -1, best = Infinity;
+    for (let j = 0; j < heads.length; j++) {
+      const dx = x - heads[j][0], dy = y - heads[j][1], dz = z - heads[j][2];
+      const d = dx * dx + dy * dy + dz * dz;
+      if (d < best) {
+        best = d;
+        nearest = j;
+      }
+    }
+    if (nearest === i) {
+      sx += x;
+      sy += y;
+      sz += z;
+      count++;
+    }
+  }
+  if (count === 0) return null;
+  const head = heads[i];
+  const tail: Vec3 = [2 * sx / count - head[0], 2 * sy / count - head[1], 2 * sz / count - head[2]];
+  return distance(tail, head) > 0 ? tail : null;
 }
 
 function sub(a: Vec3, b: Vec3): Vec3 {
