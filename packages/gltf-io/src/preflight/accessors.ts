@@ -41,6 +41,7 @@ interface SparseLayout {
 export function checkAccessors(root: Json, buffers: BufferData, budget: number): AccessorLayout[] {
   const used = new Set((root.extensionsUsed as string[] | undefined) ?? []);
   const sizes: Record<number, number> = { ...COMPONENT_SIZE };
+  // Loaders need Float16Array for these (Node 20 has none); the extension check rejects them without it.
   if (used.has('KHR_accessor_float16')) sizes[FLOAT16] = 2;
   if (used.has('KHR_accessor_float64')) sizes[FLOAT64] = 8;
   const views = list(root, 'bufferViews');

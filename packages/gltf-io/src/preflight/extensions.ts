@@ -3,17 +3,33 @@
 import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
 import { arrayAt, fail, indexAt, isObject, list, objectAt, type Json } from './json';
 
-/** These decode geometry with a codec (draco3d, meshoptimizer) the importer must register explicitly. */
-const NEEDS_DECODER = new Set(['KHR_draco_mesh_compression', 'EXT_meshopt_compression']);
+/**
+ * Extensions glTF-Transform knows but cannot read here: Draco and meshopt decode with a codec (draco3d,
+ * meshoptimizer) the importer must register; float16 accessors need Float16Array, which Node 20 lacks.
+ */
+const NEEDS_RUNTIME = new Set([
+  'KHR_draco_mesh_compression',
+  'EXT_meshopt_compression',
+  ...(typeof (globalThis as { Float16Array?: unknown }).Float16Array === 'function' ? [] : ['KHR_accessor_float16']),
+]);
+
+const KNOWN_TO_GLTF_TRANSFORM: ReadonlySet<string> = new Set(ALL_EXTENSIONS.map((extension) => extension.EXTENSION_NAME));
 
 /** Extensions glTF-Transform reads without extra dependencies. */
-export const SUPPORTED_EXTENSIONS: ReadonlySet<string> = new Set(
-  ALL_EXTENSIONS.map((extension) => extension.EXTENSION_NAME).filter((name) => !NEEDS_DECODER.has(name)),
-);
+export const SUPPORTED_EXTENSIONS: ReadonlySet<string> = new Set([...KNOWN_TO_GLTF_TRANSFORM].filter((name) => !NEEDS_RUNTIME.has(name)));
 
+/**
+ * Required extensions must be supported. So must used ones that glTF-Transform knows: it runs their readers
+ * whenever they are listed in `extensionsUsed`, and without their codec those readers throw.
+ */
 export function checkRequiredExtensions(root: Json, supported: ReadonlySet<string>): void {
   (root.extensionsRequired as string[] | undefined)?.forEach((name, i) => {
     if (!supported.has(name)) fail('unsupported-extension', `extensionsRequired[${i}]`, `"${name}" is required but not supported`);
+  });
+  (root.extensionsUsed as string[] | undefined)?.forEach((name, i) => {
+    if (KNOWN_TO_GLTF_TRANSFORM.has(name) && !supported.has(name)) {
+      fail('unsupported-extension', `extensionsUsed[${i}]`, `"${name}" is used but cannot be read here (it needs a decoder or a runtime feature that is missing)`);
+    }
   });
 }
 
@@ -44,6 +60,10 @@ export function checkExtensionReferences(root: Json): void {
     });
   }
 
+  if (used.has('KHR_xmp_json_ld')) checkXmpPackets(root, rootExtensions);
+  if (used.has('EXT_structural_metadata')) checkStructuralMetadata(root, rootExtensions);
+  if (used.has('EXT_mesh_features')) checkMeshFeatures(root, rootExtensions);
+
   if (used.has('KHR_materials_variants')) {
     const variants = isObject(rootExtensions.KHR_materials_variants) ? rootExtensions.KHR_materials_variants.variants : undefined;
     const variantCount = variants === undefined ? 0 : arrayAt(variants, 'extensions.KHR_materials_variants.variants').length;
@@ -61,4 +81,103 @@ export function checkExtensionReferences(root: Json): void {
       });
     });
   }
+}
+
+const XMP = 'KHR_xmp_json_ld';
+
+/** KHR_xmp_json_ld: packets at the root, referenced by index from the asset and from any object. */
+function checkXmpPackets(root: Json, rootExtensions: Json): void {
+  const ext = rootExtensions[XMP] === undefined ? {} : objectAt(rootExtensions[XMP], `extensions.${XMP}`);
+  const packets = ext.packets === undefined ? [] : arrayAt(ext.packets, `extensions.${XMP}.packets`);
+  packets.forEach((packet, i) => objectAt(packet, `extensions.${XMP}.packets[${i}]`));
+  const checkRef = (obj: Json, path: string) => {
+    const ref = isObject(obj.extensions) ? obj.extensions[XMP] : undefined;
+    if (ref !== undefined) indexAt(objectAt(ref, `${path}.extensions.${XMP}`).packet, packets.length, `${path}.extensions.${XMP}.packet`, 'packets');
+  };
+  checkRef(root.asset as Json, 'asset');
+  for (const key of ['nodes', 'meshes', 'materials', 'textures', 'images', 'animations', 'scenes', 'skins', 'cameras', 'accessors']) {
+    list(root, key).forEach((obj, i) => checkRef(obj, `${key}[${i}]`));
+  }
+}
+
+const METADATA = 'EXT_structural_metadata';
+
+/** EXT_structural_metadata: the tables and textures glTF-Transform dereferences while reading. */
+function checkStructuralMetadata(root: Json, rootExtensions: Json): void {
+  const at = `extensions.${METADATA}`;
+  const ext = objectAt(rootExtensions[METADATA], at);
+  const viewCount = list(root, 'bufferViews').length;
+  const textureCount = list(root, 'textures').length;
+  if (ext.schema !== undefined) {
+    const schema = objectAt(ext.schema, `${at}.schema`);
+    for (const key of ['classes', 'enums']) {
+      if (schema[key] === undefined) continue;
+      for (const [name, def] of Object.entries(objectAt(schema[key], `${at}.schema.${key}`))) {
+        const item = objectAt(def, `${at}.schema.${key}.${name}`);
+        if (key === 'classes' && item.properties !== undefined) {
+          for (const [p, prop] of Object.entries(objectAt(item.properties, `${at}.schema.classes.${name}.properties`))) objectAt(prop, `${at}.schema.classes.${name}.properties.${p}`);
+        }
+        if (key === 'enums' && item.values !== undefined) {
+          arrayAt(item.values, `${at}.schema.enums.${name}.values`).forEach((v, i) => objectAt(v, `${at}.schema.enums.${name}.values[${i}]`));
+        }
+      }
+    }
+  }
+  const tables = optionalObjects(ext, 'propertyTables', at);
+  tables.forEach((table, t) => {
+    const path = `${at}.propertyTables[${t}]`;
+    for (const [name, def] of Object.entries(table.properties === undefined ? {} : objectAt(table.properties, `${path}.properties`))) {
+      const prop = objectAt(def, `${path}.properties.${name}`);
+      indexAt(prop.values, viewCount, `${path}.properties.${name}.values`, 'bufferViews');
+      for (const key of ['arrayOffsets', 'stringOffsets']) {
+        if (prop[key] !== undefined) indexAt(prop[key], viewCount, `${path}.properties.${name}.${key}`, 'bufferViews');
+      }
+    }
+  });
+  const textures = optionalObjects(ext, 'propertyTextures', at);
+  textures.forEach((texture, t) => {
+    const path = `${at}.propertyTextures[${t}]`;
+    for (const [name, def] of Object.entries(texture.properties === undefined ? {} : objectAt(texture.properties, `${path}.properties`))) {
+      indexAt(objectAt(def, `${path}.properties.${name}`).index, textureCount, `${path}.properties.${name}.index`, 'textures');
+    }
+  });
+  const attributes = optionalObjects(ext, 'propertyAttributes', at);
+  forEachPrimitiveExtension(root, METADATA, (prim, path) => {
+    for (const [key, count] of [['propertyTextures', textures.length], ['propertyAttributes', attributes.length]] as const) {
+      if (prim[key] === undefined) continue;
+      arrayAt(prim[key], `${path}.${key}`).forEach((v, i) => indexAt(v, count, `${path}.${key}[${i}]`, `${at}.${key}`));
+    }
+  });
+}
+
+/** EXT_mesh_features: feature ID textures need an image, property tables must exist. */
+function checkMeshFeatures(root: Json, rootExtensions: Json): void {
+  const textures = list(root, 'textures');
+  const metadata = isObject(rootExtensions[METADATA]) ? rootExtensions[METADATA] : {};
+  const tableCount = Array.isArray(metadata.propertyTables) ? metadata.propertyTables.length : 0;
+  forEachPrimitiveExtension(root, 'EXT_mesh_features', (ext, path) => {
+    optionalObjects(ext, 'featureIds', path).forEach((featureId, f) => {
+      const at = `${path}.featureIds[${f}]`;
+      if (featureId.texture !== undefined) {
+        const t = indexAt(objectAt(featureId.texture, `${at}.texture`).index, textures.length, `${at}.texture.index`, 'textures');
+        if (textures[t].source === undefined) fail('bad-reference', `${at}.texture.index`, `names textures[${t}], which has no image source`);
+      }
+      if (featureId.propertyTable !== undefined) indexAt(featureId.propertyTable, tableCount, `${at}.propertyTable`, `extensions.${METADATA}.propertyTables`);
+    });
+  });
+}
+
+function optionalObjects(obj: Json, key: string, path: string): Json[] {
+  if (obj[key] === undefined) return [];
+  return arrayAt(obj[key], `${path}.${key}`).map((item, i) => objectAt(item, `${path}.${key}[${i}]`));
+}
+
+function forEachPrimitiveExtension(root: Json, name: string, visit: (ext: Json, path: string) => void): void {
+  list(root, 'meshes').forEach((mesh, m) => {
+    (mesh.primitives as Json[]).forEach((primitive, p) => {
+      const ext = isObject(primitive.extensions) ? primitive.extensions[name] : undefined;
+      const path = `meshes[${m}].primitives[${p}].extensions.${name}`;
+      if (ext !== undefined) visit(objectAt(ext, path), path);
+    });
+  });
 }
