@@ -4,24 +4,40 @@ import { readAccessor, type AccessorLayout } from './accessors';
 import type { BufferData } from './buffers';
 import { fail, list, type Json } from './json';
 
+/** The largest joint index a primitive uses, and where, so each (mesh, skin) pair costs one comparison. */
+interface JointUse {
+  readonly max: number;
+  readonly vertex: number;
+  readonly attribute: string;
+}
+
 export function checkSkinnedPrimitives(root: Json, accessors: readonly AccessorLayout[], buffers: BufferData): void {
   const meshes = list(root, 'meshes');
   const skins = list(root, 'skins');
-  const checked = new Set<string>();
+  // Per mesh, per primitive: read once, however many nodes and skins use the mesh.
+  const jointUse = new Map<number, (JointUse | null)[]>();
   for (const node of list(root, 'nodes')) {
     if (node.mesh === undefined || node.skin === undefined) continue;
-    const key = `${node.mesh}/${node.skin}`;
-    if (checked.has(key)) continue;
-    checked.add(key);
+    const m = node.mesh as number;
+    let uses = jointUse.get(m);
+    if (!uses) {
+      uses = (meshes[m].primitives as Json[]).map((primitive, p) =>
+        checkPrimitive(primitive.attributes as Record<string, number>, accessors, buffers, `meshes[${m}].primitives[${p}].attributes`),
+      );
+      jointUse.set(m, uses);
+    }
     const jointCount = (skins[node.skin as number].joints as unknown[]).length;
-    const primitives = meshes[node.mesh as number].primitives as Json[];
-    primitives.forEach((primitive, p) => {
-      checkPrimitive(primitive.attributes as Record<string, number>, jointCount, node.skin as number, accessors, buffers, `meshes[${node.mesh}].primitives[${p}].attributes`);
-    });
+    for (const use of uses) {
+      if (use && use.max >= jointCount) {
+        fail('joint-out-of-range', use.attribute, `vertex ${use.vertex} names joint ${use.max} but skins[${node.skin}] has ${jointCount} joints`);
+      }
+    }
   }
 }
 
-function checkPrimitive(attributes: Record<string, number>, jointCount: number, skin: number, accessors: readonly AccessorLayout[], buffers: BufferData, path: string): void {
+/** Checks the weights of one primitive and returns its largest joint index (null without JOINTS_n data). */
+function checkPrimitive(attributes: Record<string, number>, accessors: readonly AccessorLayout[], buffers: BufferData, path: string): JointUse | null {
+  let use: JointUse | null = null;
   let weightSums: Float64Array | null = null;
   let firstWeights = '';
   for (let set = 0; attributes[`JOINTS_${set}`] !== undefined || attributes[`WEIGHTS_${set}`] !== undefined; set++) {
@@ -31,23 +47,19 @@ function checkPrimitive(attributes: Record<string, number>, jointCount: number, 
     if (attributes[weightsName] === undefined) fail('invalid', `${path}.${jointsName}`, `has no matching ${weightsName}`);
 
     const jointsLayout = accessors[attributes[jointsName]];
-    if (jointsLayout.type !== 'VEC4' || (jointsLayout.componentType !== 5121 && jointsLayout.componentType !== 5123) || jointsLayout.normalized) {
-      fail('invalid', `${path}.${jointsName}`, `must be VEC4 of unsigned bytes or shorts, is ${jointsLayout.type} of componentType ${jointsLayout.componentType}`);
+    if ((jointsLayout.componentType !== 5121 && jointsLayout.componentType !== 5123) || jointsLayout.normalized) {
+      fail('invalid', `${path}.${jointsName}`, `must be unsigned bytes or shorts, is componentType ${jointsLayout.componentType}${jointsLayout.normalized ? ' normalized' : ''}`);
     }
-    const weightsLayout = accessors[attributes[weightsName]];
-    if (weightsLayout.type !== 'VEC4') fail('invalid', `${path}.${weightsName}`, `must be VEC4, is ${weightsLayout.type}`);
-
     const joints = readAccessor(jointsLayout, buffers);
     if (joints) {
       for (let i = 0; i < joints.length; i++) {
-        if (joints[i] >= jointCount) {
-          fail('joint-out-of-range', `${path}.${jointsName}`, `vertex ${i >> 2} names joint ${joints[i]} but skins[${skin}] has ${jointCount} joints`);
-        }
+        if (joints[i] > (use?.max ?? -1)) use = { max: joints[i], vertex: i >> 2, attribute: `${path}.${jointsName}` };
       }
     }
-    const weights = readAccessor(weightsLayout, buffers);
+
+    const weights = readAccessor(accessors[attributes[weightsName]], buffers);
     if (!weights) continue;
-    weightSums ??= new Float64Array(weightsLayout.count);
+    weightSums ??= new Float64Array(weights.length >> 2);
     if (!firstWeights) firstWeights = weightsName;
     for (let i = 0; i < weights.length; i++) {
       const w = weights[i];
@@ -57,7 +69,9 @@ function checkPrimitive(attributes: Record<string, number>, jointCount: number, 
       weightSums[i >> 2] += w;
     }
   }
-  if (!weightSums) return;
-  const unbound = weightSums.indexOf(0);
-  if (unbound >= 0) fail('bad-weights', `${path}.${firstWeights}`, `vertex ${unbound} has all-zero weights`);
+  if (weightSums) {
+    const unbound = weightSums.indexOf(0);
+    if (unbound >= 0) fail('bad-weights', `${path}.${firstWeights}`, `vertex ${unbound} has all-zero weights`);
+  }
+  return use;
 }
