@@ -33,7 +33,7 @@ const MODELS = [
   { label: 'BrainStem (GLB, 59 primitives)', files: ['BrainStem/glTF-Binary/BrainStem.glb'], name: 'BrainStem' },
 ];
 
-test('imports three sample models, exports each as a valid GLB that imports again', async ({ page }) => {
+test('imports three sample models, exports each as a valid GLB (and .gltf) that imports again', async ({ page }) => {
   test.setTimeout(240_000);
   await openEditor(page, EDITOR);
   const importInput = page.getByLabel('Import', { exact: true });
@@ -50,6 +50,10 @@ test('imports three sample models, exports each as a valid GLB that imports agai
       const report = await validate(glb.bytes);
       expect(report.messages).toEqual([]);
       expect(report.errors).toBe(0);
+
+      const gltf = await exportAs(page, 'Export glTF');
+      expect(gltf.name).toBe(`${model.name}.gltf`);
+      expect((await validate(gltf.bytes)).messages).toEqual([]);
 
       await page.getByRole('button', { name: 'New' }).click(); // exported: nothing unsaved, so no question
       await expect(page.getByRole('treeitem')).toHaveCount(0);

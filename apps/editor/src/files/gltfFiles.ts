@@ -30,7 +30,10 @@ export function importErrorMessage(error: unknown, fileName: string): string {
 
 export type ExportFormat = 'glb' | 'gltf';
 
-/** Files to download for the document: `<name>.glb`, or `<name>.gltf` with its .bin and images. */
+/**
+ * The file to download for the document: `<name>.glb`, or one self-contained `<name>.gltf` whose buffers
+ * and images are embedded as `data:` URIs (one download instead of a .gltf, a .bin and images).
+ */
 export async function exportFiles(
   rig: RigDocument,
   source: GltfSource | null,
@@ -38,10 +41,34 @@ export async function exportFiles(
 ): Promise<{ files: NamedBytes[]; warnings: readonly string[] }> {
   const basename = safeFileName(rig.name);
   const result = await exportGltf(rig, source, { format, basename });
-  const files = result.format === 'glb'
-    ? [{ name: `${basename}.glb`, bytes: result.glb }]
-    : [...result.files].map(([name, bytes]) => ({ name, bytes }));
-  return { files, warnings: result.warnings };
+  if (result.format === 'glb') return { files: [{ name: `${basename}.glb`, bytes: result.glb }], warnings: result.warnings };
+  const json = embedResources(result.files, `${basename}.gltf`);
+  return { files: [{ name: `${basename}.gltf`, bytes: new TextEncoder().encode(JSON.stringify(json)) }], warnings: result.warnings };
+}
+
+/** The .gltf JSON with every buffer and image URI that names one of `files` replaced by a data: URI. */
+export function embedResources(files: ReadonlyMap<string, Uint8Array>, main: string): Record<string, unknown> {
+  const json = JSON.parse(new TextDecoder().decode(files.get(main))) as {
+    buffers?: { uri?: string }[];
+    images?: { uri?: string; mimeType?: string }[];
+  };
+  const embed = (uri: string | undefined, mimeType: string): string | undefined => {
+    const bytes = uri !== undefined ? (files.get(uri) ?? files.get(decodeURIComponent(uri))) : undefined;
+    return bytes ? `data:${mimeType};base64,${toBase64(bytes)}` : uri;
+  };
+  for (const buffer of json.buffers ?? []) buffer.uri = embed(buffer.uri, 'application/octet-stream');
+  for (const image of json.images ?? []) {
+    const type = image.mimeType ?? (/\.png$/i.test(image.uri ?? '') ? 'image/png' : 'image/jpeg');
+    image.uri = embed(image.uri, type);
+  }
+  return json as Record<string, unknown>;
+}
+
+function toBase64(bytes: Uint8Array): string {
+  let binary = '';
+  const CHUNK = 0x8000;
+  for (let i = 0; i < bytes.length; i += CHUNK) binary += String.fromCharCode(...bytes.subarray(i, i + CHUNK));
+  return btoa(binary);
 }
 
 export function safeFileName(name: string): string {

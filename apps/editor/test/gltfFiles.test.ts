@@ -1,0 +1,53 @@
+import { describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { isGltfError } from '@bonework/gltf-io';
+import { exportFiles, importFileSet, NoModelError } from '../src/files/gltfFiles';
+import { documentNameOf, type FileSet } from '../src/model/fileSet';
+
+const ASSETS = fileURLToPath(new URL('../../../../shared/assets/gltf/', import.meta.url));
+const file = (path: string) => ({ name: path.replace(/^.*\//, ''), bytes: new Uint8Array(readFileSync(ASSETS + path)) });
+
+describe('file sets', () => {
+  it('names the document after the .glb or .gltf among the files', () => {
+    expect(documentNameOf(['CesiumMan_data.bin', 'CesiumMan.gltf', 'img.jpg'])).toBe('CesiumMan');
+    expect(documentNameOf(['dir/Fox.glb'])).toBe('Fox');
+    expect(documentNameOf([])).toBe('Untitled');
+  });
+
+  it('imports a .gltf with its .bin and texture given as separate files', async () => {
+    const set: FileSet = {
+      name: 'CesiumMan',
+      files: [file('CesiumMan/glTF/CesiumMan_img0.jpg'), file('CesiumMan/glTF/CesiumMan.gltf'), file('CesiumMan/glTF/CesiumMan_data.bin')],
+    };
+    const { document } = await importFileSet(set);
+    expect(document.name).toBe('CesiumMan');
+    expect(document.skins[0].joints).toHaveLength(19);
+    expect(document.images).toHaveLength(1);
+  });
+
+  it('a .gltf without its .bin fails with a GltfError; no model file at all with NoModelError', async () => {
+    const error = await importFileSet({ name: 'CesiumMan', files: [file('CesiumMan/glTF/CesiumMan.gltf')] }).catch((e) => e);
+    expect(isGltfError(error)).toBe(true);
+    await expect(importFileSet({ name: 'x', files: [file('CesiumMan/glTF/CesiumMan_data.bin')] })).rejects.toThrow(NoModelError);
+  });
+
+  it('exports a self-contained .gltf (data: URIs) that imports again', async () => {
+    const set: FileSet = { name: 'RiggedSimple', files: [file('RiggedSimple/glTF/RiggedSimple.gltf'), file('RiggedSimple/glTF/RiggedSimple0.bin')] };
+    const { document, source } = await importFileSet(set);
+    const { files } = await exportFiles(document, source, 'gltf');
+    expect(files.map((f) => f.name)).toEqual(['RiggedSimple.gltf']);
+    const json = JSON.parse(new TextDecoder().decode(files[0].bytes));
+    expect(json.buffers.every((b: { uri: string }) => b.uri.startsWith('data:application/octet-stream;base64,'))).toBe(true);
+    const again = await importFileSet({ name: 'RiggedSimple', files });
+    expect(again.document.skeleton.bones.map((b) => b.name)).toEqual(document.skeleton.bones.map((b) => b.name));
+    expect(Array.from(again.document.meshes[0].primitives[0].positions)).toEqual(Array.from(document.meshes[0].primitives[0].positions));
+  });
+
+  it('exports a GLB named after the document', async () => {
+    const { document, source } = await importFileSet({ name: 'Fox', files: [file('Fox/glTF-Binary/Fox.glb')] });
+    const { files } = await exportFiles({ ...document, name: 'My fox: v2' }, source, 'glb');
+    expect(files[0].name).toBe('My fox_ v2.glb');
+    expect(new TextDecoder().decode(files[0].bytes.subarray(0, 4))).toBe('glTF');
+  });
+});
