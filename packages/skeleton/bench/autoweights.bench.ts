@@ -64,15 +64,19 @@ export function starfish(arms: number, bonesPerArm: number, around: number, ring
   return { positions: Float32Array.from(positions), indices: Uint32Array.from(indices), bones };
 }
 
-function timeBind(input: BindInput, repeats: number): number {
+/** Best wall-clock and CPU time (ms) of `repeats` binds after a warm-up. CPU time shows the cost when others share the machine. */
+function timeBind(input: BindInput, repeats: number): { wall: number; cpu: number } {
   computeAutomaticWeights(input); // warm-up (JIT)
-  let best = Infinity;
+  let wall = Infinity, cpu = Infinity;
   for (let i = 0; i < repeats; i++) {
     const t0 = performance.now();
+    const c0 = process.cpuUsage();
     computeAutomaticWeights(input);
-    best = Math.min(best, performance.now() - t0);
+    const c1 = process.cpuUsage(c0);
+    wall = Math.min(wall, performance.now() - t0);
+    cpu = Math.min(cpu, (c1.user + c1.system) / 1000);
   }
-  return best;
+  return { wall, cpu };
 }
 
 function speedBench(name: string, around: number, rings: number, target: string): Benchmark {
@@ -80,13 +84,13 @@ function speedBench(name: string, around: number, rings: number, target: string)
     name,
     run(): BenchResult {
       const input = starfish(5, 10, around, rings);
-      const ms = timeBind(input, 2);
+      const { wall, cpu } = timeBind(input, 2);
       return {
-        ours: ms,
+        ours: wall,
         peer: null,
         unit: 'ms',
         higherIsBetter: false,
-        note: `${input.positions.length / 3} vertices, ${input.bones.length} bones, best of 2; target ${target}`,
+        note: `${input.positions.length / 3} vertices, ${input.bones.length} bones, best of 2 (CPU ${cpu.toFixed(0)} ms); target ${target}`,
       };
     },
   };
@@ -233,4 +237,5 @@ benchmarks.push(
   qualityBench('Fox', 'Fox/glTF-Binary/Fox.glb'),
   qualityBench('RiggedFigure', 'RiggedFigure/glTF-Binary/RiggedFigure.glb'),
   qualityBench('BrainStem', 'BrainStem/glTF-Binary/BrainStem.glb'),
+  qualityBench('RiggedSimple', 'RiggedSimple/glTF-Binary/RiggedSimple.glb'),
 );

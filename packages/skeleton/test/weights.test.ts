@@ -215,6 +215,25 @@ describe('computeAutomaticWeights on awkward meshes', () => {
     expectValid(w, soup.length / 3, 2);
   });
 
+  it('never fails on random triangle soups, collapsed meshes or bones far away', () => {
+    let seed = 3;
+    const rand = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+    for (let trial = 0; trial < 6; trial++) {
+      const n = 30 + Math.floor(rand() * 60);
+      const positions = Float32Array.from({ length: 3 * n }, () => (trial === 5 ? 0.5 : rand()));
+      const indices = Uint32Array.from({ length: 3 * (2 * n) }, () => Math.floor(rand() * n));
+      const bones: BoneSegment[] = Array.from({ length: 1 + (trial % 4) }, (_, j) => ({
+        name: `b${j}`,
+        head: [rand() * 3 - 1, rand() * 3 - 1, rand() * 3 - 1] as Vec3,
+        tail: (j === 0 ? [0.5, 0.5, 0.5] : [rand() * 3, rand() * 3, rand() * 3]) as Vec3, // one zero-length
+      }));
+      if (trial === 4) bones[0] = { name: 'far', head: [100, 100, 100], tail: [100, 100, 100] };
+      const w = computeAutomaticWeights({ positions, indices, bones });
+      expectValid(w, n, bones.length);
+      expectValid(computeNearestBoneWeights({ positions, indices, bones }, { falloff: 0.1 }), n, bones.length);
+    }
+  });
+
   it('rejects malformed input with a typed error', () => {
     const mesh = input(tube());
     expect(() => computeAutomaticWeights({ ...mesh, bones: [] })).toThrow(WeightsInputError);
