@@ -82,16 +82,16 @@ export function preflight(input: PreflightInput, resources: ResourceLookup = new
   return { json: input.json, bin };
 }
 
-/** A .gltf file starts with `{` after optional whitespace or a UTF-8 BOM. */
+/** A .gltf file starts with `{` (or, broken, `[`) after optional whitespace or a UTF-8 BOM. */
 function startsLikeJson(bytes: Uint8Array): boolean {
   let i = bytes[0] === 0xef && bytes[1] === 0xbb && bytes[2] === 0xbf ? 3 : 0;
   while (i < bytes.length && (bytes[i] === 0x20 || bytes[i] === 0x0a || bytes[i] === 0x0d || bytes[i] === 0x09)) i++;
-  return bytes[i] === 0x7b;
+  return bytes[i] === 0x7b || bytes[i] === 0x5b;
 }
 
 /** The top level: an object, glTF 2.0, collections that are arrays of objects, extension lists of strings. */
 function checkShape(json: unknown): Json {
-  if (!isObject(json)) throw new GltfError('bad-json', '', `glTF JSON root must be an object, is ${describe(json)}`);
+  if (!isObject(json)) throw new GltfError('bad-json', 'json', `the root must be an object, is ${describe(json)}`);
   const asset = objectAt(json.asset, 'asset');
   if (typeof asset.version !== 'string') fail('bad-version', 'asset.version', `must be a string, is ${describe(asset.version)}`);
   if (asset.version !== '2.0') fail('bad-version', 'asset.version', `is "${asset.version}", not "2.0"`);
