@@ -193,7 +193,8 @@ export function Viewport() {
     const startPoseDrag = (kind: PoseDragKind) => {
       const s = editorStore.getState();
       if (s.mode !== 'pose') return s.setStatus('Grab, rotate and scale work in Pose mode: choose the Pose tab');
-      if (!s.active || !runtime || !rig || s.poseDrag) return;
+      if (!s.active) return s.setStatus('Select a bone first (click it in the outliner or the viewport)');
+      if (!runtime || !rig || s.poseDrag) return;
       const i = runtime.layout.indexOf(s.active);
       if (i < 0) return;
       const bone = s.active;
