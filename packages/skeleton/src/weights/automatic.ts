@@ -32,8 +32,9 @@ const DEFAULT_REGION_RADIUS = 8;
  * (k > 1 only for ties), then per bone j the symmetric positive definite system
  *   (K + A·H) w_j = A·H·p_j,
  * K the clamped cotangent stiffness matrix, A the vertex areas, p_j(v) = 1/k where j is one of v's heat
- * bones. It is solved by conjugate gradients with an incomplete Cholesky preconditioner built once (the
- * matrix is the same for all bones), starting from the nearest-bone indicator.
+ * bones. Each bone's system is restricted to the region its heat reaches (see {@link BoneRegion}) and
+ * solved there by conjugate gradients with an incomplete Cholesky preconditioner, starting from the
+ * nearest-bone indicator. Buffers are allocated once per bind, none per bone or iteration.
  * Robustness: a connected part in which no vertex sees a bone takes its heat without the visibility test;
  * a vertex left without weight gets its nearest bone; weights are clamped to ≥ 0, pruned below
  * `minWeight`, limited to the 4 largest and renormalized.

@@ -160,7 +160,7 @@ export function solvePcg(
   ws: PcgWorkspace,
   options: PcgOptions,
 ): PcgResult {
-  const n = a.n;
+  const { n, rowPtr, col, val } = a;
   const { r, z, p, q } = ws;
   const tolerance = options.tolerance;
   multiplyCsr(a, x, q);
@@ -180,9 +180,14 @@ export function solvePcg(
   let iteration = 0;
   while (iteration < options.maxIterations) {
     iteration++;
-    multiplyCsr(a, p, q);
+    // q = A p and p·q in one pass.
     let pq = 0;
-    for (let i = 0; i < n; i++) pq += p[i] * q[i];
+    for (let row = 0; row < n; row++) {
+      let sum = 0;
+      for (let k = rowPtr[row], end = rowPtr[row + 1]; k < end; k++) sum += val[k] * p[col[k]];
+      q[row] = sum;
+      pq += p[row] * sum;
+    }
     if (!(pq > 0)) break; // not positive definite along p, or exact convergence
     const alpha = rz / pq;
     residual = 0;
