@@ -32,6 +32,7 @@ async function openSet(set: FileSet): Promise<boolean> {
   await nextFrame();
   try {
     const result = await importFileSet(set);
+    performance.mark('bonework:imported');
     store.getState().load(result.document, result.source, set);
     store.getState().setStatus(
       `Opened ${set.name}` + (result.warnings.length ? ` (${result.warnings.length} warning${result.warnings.length > 1 ? 's' : ''}: ${result.warnings[0]})` : ''),
@@ -106,7 +107,11 @@ function download(file: NamedBytes): void {
 
 /** First start opens the sample; a reload (or a crash) restores the autosaved session instead. */
 export async function startSession(): Promise<void> {
+  // The sample is fetched while IndexedDB is asked (most starts that need it are first starts).
+  const sample = fetchSample();
+  sample.catch(() => undefined);
   const saved = await loadSession();
+  performance.mark('bonework:session-checked');
   if (saved) {
     let source = null;
     if (saved.origin) {
@@ -122,12 +127,17 @@ export async function startSession(): Promise<void> {
   }
   store.getState().setProgress(0);
   try {
-    const response = await fetch(new URL(SAMPLE_URL, document.baseURI));
-    if (!response.ok) throw new Error(`HTTP ${response.status}`);
-    const bytes = new Uint8Array(await response.arrayBuffer());
+    const bytes = await sample;
+    performance.mark('bonework:sample-fetched');
     await openSet({ name: 'Fox', files: [{ name: 'Fox.glb', bytes }] });
   } catch (error) {
     store.getState().setProgress(null);
     store.getState().showError(`Could not load the sample model: ${(error as Error).message}`);
   }
+}
+
+async function fetchSample(): Promise<Uint8Array> {
+  const response = await fetch(new URL(SAMPLE_URL, document.baseURI));
+  if (!response.ok) throw new Error(`HTTP ${response.status}`);
+  return new Uint8Array(await response.arrayBuffer());
 }
