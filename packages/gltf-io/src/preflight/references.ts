@@ -6,6 +6,8 @@ import { arrayAt, describe, fail, indexAt, isObject, list, numberAt, numbersAt, 
 
 export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], buffers: BufferData): void {
   const materialCount = list(root, 'materials').length;
+  // KHR_mesh_primitive_restart: the largest index value of strips, loops and fans restarts the primitive.
+  const restartIndices = ((root.extensionsUsed as string[] | undefined) ?? []).includes('KHR_mesh_primitive_restart');
   list(root, 'meshes').forEach((mesh, m) => {
     const path = `meshes[${m}]`;
     const primitives = arrayAt(mesh.primitives, `${path}.primitives`);
@@ -22,7 +24,8 @@ export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], bu
         if (layout.type !== 'SCALAR' || ![5121, 5123, 5125].includes(layout.componentType)) {
           fail('invalid', `${at}.indices`, `accessors[${a}] is ${layout.type} of componentType ${layout.componentType}, not unsigned integer scalars`);
         }
-        if (vertexCount !== undefined) checkIndexValues(layout, buffers, vertexCount, `${at}.indices`);
+        const restart = restartIndices && [2, 3, 5, 6].includes((primitive.mode as number | undefined) ?? 4) ? 2 ** (8 * layout.componentSize) - 1 : -1;
+        if (vertexCount !== undefined) checkIndexValues(layout, buffers, vertexCount, restart, `${at}.indices`);
       }
       if (primitive.targets === undefined && (targetCount ?? 0) > 0) fail('count-mismatch', `${at}.targets`, `is missing but primitives[0] has ${targetCount} morph targets`);
       targetCount ??= primitive.targets === undefined ? 0 : undefined;
@@ -42,11 +45,11 @@ export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], bu
 }
 
 /** Every vertex index of a primitive names a vertex: importers index attribute arrays with them. */
-function checkIndexValues(layout: AccessorLayout, buffers: BufferData, vertexCount: number, path: string): void {
+function checkIndexValues(layout: AccessorLayout, buffers: BufferData, vertexCount: number, restart: number, path: string): void {
   const indices = readAccessor(layout, buffers);
   if (!indices) return;
   for (let i = 0; i < indices.length; i++) {
-    if (indices[i] >= vertexCount) fail('out-of-bounds', path, `index ${indices[i]} at position ${i} is not below the vertex count ${vertexCount}`);
+    if (indices[i] >= vertexCount && indices[i] !== restart) fail('out-of-bounds', path, `index ${indices[i]} at position ${i} is not below the vertex count ${vertexCount}`);
   }
 }
 
