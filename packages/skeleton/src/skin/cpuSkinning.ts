@@ -5,6 +5,7 @@
 // temporary per vertex would cost more than the arithmetic itself.
 import { mat3, mat4, quat, quat2 } from 'gl-matrix';
 import type { SkinWeights } from '../mesh/mesh.types';
+import { WasmSkinner } from './wasm/wasmSkinner';
 
 /**
  * out = base + Σ weights[t] · targets[t], for one attribute (positions or normals).
@@ -28,11 +29,47 @@ export function applyMorphTargets(
 }
 
 /**
+ * When skinLinear runs the wasm kernel: a call copies the skin matrices (64 bytes per joint) into wasm
+ * memory, so a small primitive of a large skeleton stays in JS. Measured on Node 20 (x64): wasm wins
+ * from about 4 vertices with 10 joints and about 20 vertices with 1,000 joints, and is 4–6× faster
+ * from a few hundred vertices on (see skinning.bench.ts, skinning.kernel.*).
+ */
+export const WASM_MIN_VERTICES = 8;
+export const WASM_MAX_JOINTS_PER_VERTEX = 32;
+
+// Created on first use; null once it is known that this engine cannot run the kernel.
+let wasmSkinner: WasmSkinner | null | undefined;
+
+/** Which kernel skinLinear uses for a primitive of `vertexCount` vertices and `jointCount` skin matrices. */
+export function linearSkinningKernel(vertexCount: number, jointCount: number): 'wasm' | 'js' {
+  if (vertexCount < WASM_MIN_VERTICES || jointCount > WASM_MAX_JOINTS_PER_VERTEX * vertexCount) return 'js';
+  wasmSkinner ??= WasmSkinner.create();
+  return wasmSkinner ? 'wasm' : 'js';
+}
+
+/**
  * Linear blend skinning: p' = (Σ w_k · M_jk) · p, with the blended matrix accumulated per vertex.
  * Normals go through the same blended matrix's 3x3 part and are renormalized (exact for rotation and
  * uniform scale, the usual approximation otherwise). `skinMatrices` holds 16 floats per joint.
+ * Runs the WebAssembly SIMD kernel (wasm/lbsKernel.wat, in f32) where the engine has it and the
+ * primitive is large enough (linearSkinningKernel), else skinLinearJs; both give the same result to
+ * float rounding. The wasm path keeps a copy of each skin's joints and weights, keyed by the weights
+ * array: skin data is treated as immutable (every weight operation here returns new arrays).
  */
 export function skinLinear(
+  positions: Float32Array,
+  normals: Float32Array | null,
+  weights: SkinWeights,
+  skinMatrices: Float32Array,
+  outPositions: Float32Array,
+  outNormals: Float32Array | null,
+): void {
+  if (linearSkinningKernel(positions.length / 3, skinMatrices.length >> 4) === 'wasm' && wasmSkinner!.skinLinear(positions, normals, weights, skinMatrices, outPositions, outNormals)) return;
+  skinLinearJs(positions, normals, weights, skinMatrices, outPositions, outNormals);
+}
+
+/** The JS loop of skinLinear: the fallback where wasm SIMD is missing, and the reference in tests. */
+export function skinLinearJs(
   positions: Float32Array,
   normals: Float32Array | null,
   weights: SkinWeights,
