@@ -46,7 +46,11 @@ function transaction<T>(mode: IDBTransactionMode, run: (store: IDBObjectStore) =
 
 // Two records: the document (rewritten after every edit) and the files it came from (rewritten only when
 // another file is opened, so that editing a large model does not copy its file bytes again and again).
+/** Bumped when EditState changes shape: an older record is ignored rather than misread. */
+const RECORD_VERSION = 1;
+
 interface DocumentRecord {
+  readonly version: number;
   readonly edit: EditState;
   readonly dirty: boolean;
 }
@@ -58,7 +62,7 @@ interface FilesRecord {
 export async function loadSession(): Promise<SavedSession | null> {
   try {
     const doc = await transaction<DocumentRecord>('readonly', (s) => s.get('document') as IDBRequest<DocumentRecord>);
-    if (!doc) return null;
+    if (!doc || doc.version !== RECORD_VERSION) return null;
     const files = await transaction<FilesRecord>('readonly', (s) => s.get('files') as IDBRequest<FilesRecord>);
     return { edit: doc.edit, dirty: doc.dirty, origin: files?.origin ?? null, lastOpened: files?.lastOpened ?? null };
   } catch {
@@ -70,7 +74,7 @@ export async function loadSession(): Promise<SavedSession | null> {
 export function saveSession(session: SavedSession, withFiles = true): Promise<unknown> {
   return transaction('readwrite', (s) => {
     if (withFiles) s.put({ origin: session.origin, lastOpened: session.lastOpened } satisfies FilesRecord, 'files');
-    s.put({ edit: session.edit, dirty: session.dirty } satisfies DocumentRecord, 'document');
+    s.put({ version: RECORD_VERSION, edit: session.edit, dirty: session.dirty } satisfies DocumentRecord, 'document');
   });
 }
 
