@@ -234,6 +234,37 @@ describe('computeAutomaticWeights on awkward meshes', () => {
     }
   });
 
+  it('subdivides a coarse mesh so that a low-poly limb still blends at its joint', () => {
+    // Three rings (y = 0, 1, 2), joint just above the middle one: edges are 5× the distance to the bones.
+    const positions: number[] = [];
+    const indices: number[] = [];
+    const around = 8;
+    for (let r = 0; r <= 2; r++) {
+      for (let a = 0; a < around; a++) positions.push(0.2 * Math.cos((2 * Math.PI * a) / around), r, 0.2 * Math.sin((2 * Math.PI * a) / around));
+    }
+    for (let r = 0; r < 2; r++) {
+      for (let a = 0; a < around; a++) {
+        const i = r * around + a, j = r * around + ((a + 1) % around);
+        indices.push(i, i + around, j, j, i + around, j + around);
+      }
+    }
+    const bones: BoneSegment[] = [
+      { name: 'lower', head: [0, 0, 0], tail: [0, 1.05, 0] },
+      { name: 'upper', head: [0, 1.05, 0], tail: [0, 2, 0] },
+    ];
+    const bind = { positions: Float32Array.from(positions), indices: Uint32Array.from(indices), bones };
+    const refined = computeAutomaticWeights(bind);
+    const coarse = computeAutomaticWeights(bind, { refine: false });
+    expectValid(refined, 3 * around, 2);
+    for (let a = 0; a < around; a++) {
+      expect(weightOf(coarse, around + a, 0)).toBeGreaterThan(0.95); // nearly a hard split at the middle ring
+      expect(weightOf(refined, around + a, 0)).toBeGreaterThan(0.5);
+      expect(weightOf(refined, around + a, 0)).toBeLessThan(0.8);
+      expect(weightOf(refined, a, 0)).toBeGreaterThan(0.9);
+      expect(weightOf(refined, 2 * around + a, 1)).toBeGreaterThan(0.9);
+    }
+  });
+
   it('rejects malformed input with a typed error', () => {
     const mesh = input(tube());
     expect(() => computeAutomaticWeights({ ...mesh, bones: [] })).toThrow(WeightsInputError);

@@ -8,6 +8,7 @@ import { createTopInfluences, finishInfluences, offerInfluence } from './influen
 import { boundingDiagonal, checkBindInput } from './input';
 import { cotangentLaplacian } from './laplacian';
 import { createPcgWorkspace, IncompleteCholesky, inverseDiagonal, solvePcg, type Preconditioner } from './pcg';
+import { refineForHeat } from './refine';
 import { BoneRegion } from './region';
 import { closestOnSegment, packSegments } from './segments';
 import { weldByPosition } from './weld';
@@ -35,6 +36,7 @@ const DEFAULT_REGION_RADIUS = 8;
  * bones. Each bone's system is restricted to the region its heat reaches (see {@link BoneRegion}) and
  * solved there by conjugate gradients with an incomplete Cholesky preconditioner, starting from the
  * nearest-bone indicator. Buffers are allocated once per bind, none per bone or iteration.
+ * A coarse mesh is first subdivided (see {@link refineForHeat}), and the input's vertices read back.
  * Robustness: a connected part in which no vertex sees a bone takes its heat without the visibility test;
  * a vertex left without weight gets its nearest bone; weights are clamped to ≥ 0, pruned below
  * `minWeight`, limited to the 4 largest and renormalized.
@@ -44,13 +46,14 @@ export function computeAutomaticWeights(input: BindInput, options: AutomaticWeig
   const boneCount = input.bones.length;
   const scale = boundingDiagonal(input.positions) || 1;
   const mesh = weldByPosition(input.positions, input.indices, options.weldEpsilon ?? 1e-6 * scale);
-  const n = mesh.count;
-  const positions = mesh.positions;
-  const laplacian = cotangentLaplacian(positions, n, mesh.triangles);
+  const segments = packSegments(input.bones);
+  const refined = options.refine === false ? mesh : refineForHeat(mesh.positions, mesh.count, mesh.triangles, segments);
+  const n = refined.count;
+  const positions = refined.positions;
+  const laplacian = cotangentLaplacian(positions, n, refined.triangles);
   const { stiffness, diagonal, areas, triangles } = laplacian;
   const normals = vertexNormals(positions, n, triangles);
   const bvh = buildTriangleBvh(positions, triangles);
-  const segments = packSegments(input.bones);
   const heat = new HeatSources(n, boneCount);
   const scratch = new Float64Array(boneCount);
   const stamp = new Int32Array(boneCount).fill(-1);

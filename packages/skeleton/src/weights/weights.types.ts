@@ -41,4 +41,6 @@ export interface AutomaticWeightsOptions {
    * whole mesh per bone, as Blender does, at several times the cost.
    */
   regionRadius?: number;
+  /** Subdivide a mesh that is coarse next to its bones before solving (default true; see refineForHeat). */
+  refine?: boolean;
 }
