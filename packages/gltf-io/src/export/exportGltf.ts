@@ -1,6 +1,6 @@
 import type { RigDocument } from '@bonework/skeleton';
 import { unpartition } from '@gltf-transform/functions';
-import { Format } from '@gltf-transform/core';
+import { Format, type Document } from '@gltf-transform/core';
 import { gltfIO } from '../io';
 import type { GltfSource } from '../source';
 import { writeBack } from './writeBack';
@@ -26,6 +26,13 @@ export type ExportResult =
  * The (edited) model → GLB or `.gltf` + files. With the source importGltf returned, everything the model
  * does not carry is written back as it was read; what could not be kept is listed in `warnings`.
  */
+/** A buffer nothing reads from would be written with no bytes, which glTF forbids (byteLength ≥ 1). */
+export function dropUnusedBuffers(gltf: Document): void {
+  for (const buffer of gltf.getRoot().listBuffers()) {
+    if (buffer.listParents().every((parent) => parent.propertyType === 'Root')) buffer.dispose();
+  }
+}
+
 export async function exportGltf(
   document: RigDocument,
   source: GltfSource | null,
@@ -36,6 +43,7 @@ export async function exportGltf(
     maxInfluences: options.maxInfluences ?? 4,
     warn: (message) => warnings.push(message),
   });
+  dropUnusedBuffers(gltf);
   gltf.getRoot().getAsset().generator = 'Bonework gltf-io (glTF-Transform)';
   const io = gltfIO();
   if ((options.format ?? 'glb') === 'glb') {

@@ -75,7 +75,17 @@ class WriteContext {
       node.setTranslation([...bone.rest.translation]).setRotation([...bone.rest.rotation]).setScale([...bone.rest.scale]);
       return node;
     });
-    for (const node of fileNodes) if (!used.has(node)) node.dispose();
+    fileNodes.forEach((node, i) => {
+      if (used.has(node)) return;
+      // The editor removed this bone; say so when the node carried something the model does not show.
+      const carried = [
+        node.getCamera() && 'camera',
+        Object.keys(node.getExtras()).length > 0 && 'extras',
+        node.listExtensions().length > 0 && 'extensions',
+      ].filter(Boolean);
+      if (carried.length > 0) this.options.warn(`nodes[${i}] "${node.getName()}" was removed with its ${carried.join(', ')}`);
+      node.dispose();
+    });
     for (const node of this.boneNodes) for (const child of node.listChildren()) node.removeChild(child);
     this.doc.skeleton.bones.forEach((bone, i) => {
       if (bone.parent >= 0) this.boneNodes[bone.parent].addChild(this.boneNodes[i]);

@@ -16,8 +16,14 @@ export function importMaterial(material: GltfMaterial, textureIndex: ReadonlyMap
 /** A glTF-Transform texture is an image with its MIME type; the model shares the bytes (read-only). */
 export function importImage(texture: Texture): Image {
   return {
-    name: texture.getName() || texture.getURI(),
+    name: texture.getName(),
     mimeType: texture.getMimeType(),
-    data: texture.getImage() ?? new Uint8Array(0),
+    data: plainBytes(texture.getImage()),
   };
+}
+
+/** glTF-Transform decodes data: URIs into Node Buffers; the model holds plain Uint8Arrays everywhere. */
+function plainBytes(bytes: Uint8Array | null): Uint8Array {
+  if (!bytes) return new Uint8Array(0);
+  return bytes.constructor === Uint8Array ? bytes : new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength);
 }
