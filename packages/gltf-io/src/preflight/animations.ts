@@ -14,6 +14,7 @@ export function checkAnimations(root: Json, accessors: readonly AccessorLayout[]
   const nodes = list(root, 'nodes');
   const meshes = list(root, 'meshes');
   const checkedInputs = new Set<number>();
+  const checkedOutputs = new Set<number>();
   const quantized = ((root.extensionsUsed as string[] | undefined) ?? []).includes('KHR_mesh_quantization');
   list(root, 'animations').forEach((animation, a) => {
     const path = `animations[${a}]`;
@@ -58,12 +59,25 @@ export function checkAnimations(root: Json, accessors: readonly AccessorLayout[]
         perKey *= targets;
         what += ` × ${targets} morph targets`;
       }
+      if (!checkedOutputs.has(output)) {
+        checkFinite(outputLayout, buffers, outAt);
+        checkedOutputs.add(output);
+      }
       const keys = accessors[input].count;
       if (outputLayout.count !== keys * perKey) {
         fail('count-mismatch', outAt, `has ${outputLayout.count} elements but ${keys} keyframes${what} need ${keys * perKey}`);
       }
     });
   });
+}
+
+/** A NaN or infinite keyframe value would poison every pose sampled near it. */
+function checkFinite(layout: AccessorLayout, buffers: BufferData, path: string): void {
+  const values = readAccessor(layout, buffers);
+  if (!values) return;
+  for (let i = 0; i < values.length; i++) {
+    if (!Number.isFinite(values[i])) fail('bad-animation', path, `keyframe ${Math.floor(i / layout.components)} has the value ${values[i]}`);
+  }
 }
 
 function checkTimes(layout: AccessorLayout, buffers: BufferData, path: string, index: number): void {

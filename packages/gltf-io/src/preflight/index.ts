@@ -51,7 +51,7 @@ export function preflightJson(json: unknown, resources: ResourceLookup, bin: Uin
   checkCameras(root);
   checkMeshes(root, accessors, buffers);
   checkNodes(root);
-  checkSkins(root, accessors);
+  checkSkins(root, accessors, buffers);
   checkScenes(root, checkHierarchy(root));
   checkExtensionReferences(root);
   checkSkinnedPrimitives(root, accessors, buffers);

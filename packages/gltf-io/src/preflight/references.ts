@@ -201,7 +201,7 @@ export function morphTargetCount(mesh: Json): number {
   return Array.isArray(targets) ? targets.length : 0;
 }
 
-export function checkSkins(root: Json, accessors: readonly AccessorLayout[]): void {
+export function checkSkins(root: Json, accessors: readonly AccessorLayout[], buffers: BufferData): void {
   const nodeCount = list(root, 'nodes').length;
   list(root, 'skins').forEach((skin, s) => {
     const path = `skins[${s}]`;
@@ -220,6 +220,9 @@ export function checkSkins(root: Json, accessors: readonly AccessorLayout[]): vo
       const at = `${path}.inverseBindMatrices`;
       if (layout.type !== 'MAT4' || layout.componentType !== 5126) fail('invalid', at, `accessors[${ibm}] is ${layout.type} of componentType ${layout.componentType}, not float MAT4`);
       if (layout.count < joints.length) fail('count-mismatch', at, `accessors[${ibm}] has ${layout.count} matrices for ${joints.length} joints`);
+      const matrices = readAccessor(layout, buffers);
+      const bad = matrices ? matrices.findIndex((v) => !Number.isFinite(v)) : -1;
+      if (bad >= 0) fail('invalid', at, `matrix ${bad >> 4} has the value ${matrices![bad]}`);
     }
   });
 }
