@@ -19,20 +19,6 @@ export function multiplyCsr(a: CsrMatrix, x: Float64Array, y: Float64Array): voi
   }
 }
 
-/** Index of entry (r, r) in each row, or -1 where the row has none. */
-export function diagonalIndices(a: CsrMatrix): Int32Array {
-  const out = new Int32Array(a.n).fill(-1);
-  for (let r = 0; r < a.n; r++) {
-    for (let k = a.rowPtr[r]; k < a.rowPtr[r + 1]; k++) {
-      if (a.col[k] === r) {
-        out[r] = k;
-        break;
-      }
-    }
-  }
-  return out;
-}
-
 /** A CSR matrix from a dense row-major one (tests and small systems). */
 export function csrFromDense(dense: ArrayLike<number>, n: number): CsrMatrix {
   const rowPtr = new Int32Array(n + 1);
