@@ -6,7 +6,7 @@ import { describe, fail, indexAt, intAt, list, objectAt, oneOf, type Json } from
 const COMPONENT_SIZE: Readonly<Record<number, number>> = { 5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4 };
 const FLOAT16 = 5131; // KHR_accessor_float16
 const FLOAT64 = 5130; // KHR_accessor_float64
-export const COMPONENTS: Readonly<Record<string, number>> = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4, MAT2: 4, MAT3: 9, MAT4: 16 };
+const COMPONENTS: Readonly<Record<string, number>> = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4, MAT2: 4, MAT3: 9, MAT4: 16 };
 const INDEX_TYPES = [5121, 5123, 5125] as const;
 
 /** No glTF accessor has more elements than a signed 32-bit count; beyond that is a corrupt or hostile file. */

@@ -35,7 +35,7 @@ export function list(root: Json, key: string): Json[] {
   return (root[key] as Json[] | undefined) ?? [];
 }
 
-export function isIndex(value: unknown): value is number {
+function isIndex(value: unknown): value is number {
   return typeof value === 'number' && Number.isInteger(value) && value >= 0;
 }
 
