@@ -60,18 +60,31 @@ class WriteContext {
     this.imported = source?.imported ?? null;
   }
 
-  /** Bones → nodes, matched by name with the imported bones; the file's original names come back. */
+  /**
+   * Bones → nodes: matched by name with the imported bones, then a bone whose name is new takes the node of
+   * the imported bone at its index when that name is gone (a rename keeps the node, its camera and extras).
+   * Matched nodes get the file's original name back (names were made unique on import).
+   */
   writeNodes(): void {
     const fileNodes = this.root.listNodes();
+    const importedBones = this.imported?.skeleton.bones ?? [];
+    const bones = this.doc.skeleton.bones;
     const byName = new Map<string, number>();
-    this.imported?.skeleton.bones.forEach((bone, i) => byName.set(bone.name, this.source!.nodeOfBone[i]));
+    importedBones.forEach((bone, i) => byName.set(bone.name, i));
+    const names = new Set(bones.map((bone) => bone.name));
+    const importedOf = bones.map((bone, i) => {
+      const same = byName.get(bone.name);
+      if (same !== undefined) return same;
+      return i < importedBones.length && !names.has(importedBones[i].name) ? i : -1;
+    });
     const used = new Set<Node>();
-    this.boneNodes = this.doc.skeleton.bones.map((bone) => {
-      const fileIndex = byName.get(bone.name);
-      const node = fileIndex === undefined ? this.gltf.createNode() : fileNodes[fileIndex];
+    this.boneNodes = bones.map((bone, i) => {
+      const from = importedOf[i];
+      const fileIndex = from >= 0 ? this.source!.nodeOfBone[from] : -1;
+      const node = fileIndex >= 0 ? fileNodes[fileIndex] : this.gltf.createNode();
       used.add(node);
-      // A name made unique on import goes back to the file's (possibly empty or repeated) name.
-      node.setName(fileIndex === undefined ? bone.name : this.source!.nodeNames[fileIndex]);
+      const renamed = from < 0 || importedBones[from].name !== bone.name;
+      node.setName(renamed ? bone.name : this.source!.nodeNames[fileIndex]);
       node.setTranslation([...bone.rest.translation]).setRotation([...bone.rest.rotation]).setScale([...bone.rest.scale]);
       return node;
     });
