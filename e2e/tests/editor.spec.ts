@@ -1,7 +1,7 @@
 // The editor as a user drives it: by role and name.
 import { test, expect } from '@playwright/test';
 import { EDITOR_PORT, STATIC_BASE, STATIC_PORT } from '../playwright.config';
-import { asset, exportAs, nodeCount, openEditor, validate, viewportPixels } from './editorHelpers';
+import { asset, exportAs, nodeCount, openEditor, stablePixels, validate, viewportPixels } from './editorHelpers';
 
 const EDITOR = `http://localhost:${EDITOR_PORT}/`;
 
@@ -17,8 +17,7 @@ test('starts with the Fox sample drawn and animated', async ({ page }) => {
   expect(later.checksum).not.toBe(first.checksum);
   // Paused, the picture holds still.
   await page.getByRole('button', { name: 'Pause' }).click();
-  await page.waitForTimeout(200);
-  const paused = await viewportPixels(page);
+  const paused = await stablePixels(page);
   await page.waitForTimeout(400);
   expect((await viewportPixels(page)).checksum).toBe(paused.checksum);
 });
@@ -160,7 +159,7 @@ test('properties: a rest field edit is one undo step; in Pose mode G drags a bon
   const box = (await viewport.boundingBox())!;
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await viewport.focus();
-  const before = await viewportPixels(page);
+  const before = await stablePixels(page);
   await page.keyboard.press('g');
   await page.mouse.move(box.x + box.width / 2 + 80, box.y + box.height / 2 - 40, { steps: 4 });
   await expect.poll(async () => (await viewportPixels(page)).checksum).not.toBe(before.checksum);

@@ -52,6 +52,18 @@ export async function viewportPixels(page: Page): Promise<{ colours: number; che
   });
 }
 
+/** The viewport's pixels once they stop changing (textures decode asynchronously after a document change). */
+export async function stablePixels(page: Page): Promise<{ colours: number; checksum: number; nonBackground: number }> {
+  let last = await viewportPixels(page);
+  for (let i = 0; i < 40; i++) {
+    await page.waitForTimeout(250);
+    const now = await viewportPixels(page);
+    if (now.checksum === last.checksum) return now;
+    last = now;
+  }
+  throw new Error('the viewport never stopped changing');
+}
+
 /** Clicks an export button and returns the downloaded file. */
 export async function exportAs(page: Page, button: 'Export GLB' | 'Export glTF'): Promise<{ name: string; bytes: Buffer }> {
   const download = page.waitForEvent('download');

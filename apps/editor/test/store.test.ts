@@ -2,6 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { renameBoneCommand, deleteBoneCommand } from '../src/commands/boneCommands';
 import { editStateOf, emptyDocument } from '../src/model/editState';
 import { record, redo, undo, EMPTY_HISTORY } from '../src/store/history';
+import { setBonePoseIn } from '../src/commands/poseCommands';
+import { shownState } from '../src/store/documentSlice';
 import { createEditorStore } from '../src/store/store';
 import { makeRig } from './fixtures';
 
@@ -81,6 +83,28 @@ describe('editor store', () => {
     store.getState().load(emptyDocument(), null, null);
     expect(store.getState().origin).toBeNull();
     expect(store.getState().lastOpened).toBe(files);
+  });
+
+  it('a draft is shown while it lasts, then becomes one undo step or leaves no trace', () => {
+    const store = createEditorStore();
+    store.getState().load(makeRig(), null, null);
+    const opened = store.getState().edit;
+    const pose = { translation: [0, 0, 0] as [number, number, number], rotation: [0, 0, 0, 1] as [number, number, number, number], scale: [2, 2, 2] as [number, number, number] };
+    for (const scale of [1.5, 2]) store.getState().setDraft('Scale "Head"', setBonePoseIn(opened, 'Head', { ...pose, scale: [scale, scale, scale] }));
+    expect(shownState(store.getState()).pose.Head.scale).toEqual([2, 2, 2]);
+    expect(store.getState().edit).toBe(opened);
+    store.getState().undo(); // ignored while dragging
+    store.getState().cancelDraft();
+    expect(shownState(store.getState())).toBe(opened);
+    expect(store.getState().history.past).toHaveLength(0);
+
+    store.getState().setDraft('Scale "Head"', setBonePoseIn(opened, 'Head', pose));
+    store.getState().commitDraft();
+    expect(store.getState().draft).toBeNull();
+    expect(store.getState().edit.pose.Head.scale).toEqual([2, 2, 2]);
+    expect(store.getState().history.past.map((e) => e.label)).toEqual(['Scale "Head"']);
+    store.getState().undo();
+    expect(store.getState().edit).toBe(opened);
   });
 
   it('UI state changes never touch the document or the history', () => {

@@ -47,6 +47,7 @@ function isTextInput(target: EventTarget | null): boolean {
 export function handleShortcut(e: KeyboardEvent): boolean {
   const s = editorStore.getState();
   if (s.confirmation || e.defaultPrevented) return false;
+  if (s.draft) return true; // a modal drag owns the keyboard until it is confirmed or cancelled
   if (s.panel) {
     if (e.key === 'Escape') s.openPanel(null);
     return e.key === 'Escape';

@@ -5,6 +5,7 @@ import { boneIndex, type Mesh, type RigDocument, type Transform, type Vec3 } fro
 import { setBoneRestCommand } from '../commands/boneCommands';
 import { setBonePoseCommand } from '../commands/poseCommands';
 import { eulerDegreesToQuat, quatToEulerDegrees } from '../model/euler';
+import { shownState } from '../store/documentSlice';
 import { editorStore, useEditor } from '../store/store';
 import { NumberField } from './NumberField';
 
@@ -96,8 +97,8 @@ function MeshInfo({ rig, node }: { rig: RigDocument; node: string | null }) {
 }
 
 export function Properties() {
-  const rig = useEditor((s) => s.edit.rig);
-  const pose = useEditor((s) => s.edit.pose);
+  const rig = useEditor((s) => shownState(s).rig);
+  const pose = useEditor((s) => shownState(s).pose);
   const active = useEditor((s) => s.active);
   const mode = useEditor((s) => s.mode);
   const i = active ? boneIndex(rig.skeleton, active) : -1;

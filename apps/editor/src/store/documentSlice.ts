@@ -16,6 +16,11 @@ export interface DocumentSlice {
   readonly origin: FileSet | null;
   /** The files last opened, kept across "New": "Revert to saved" reopens them. */
   readonly lastOpened: FileSet | null;
+  /**
+   * An edit in progress (a G/R/S drag, a paint stroke): shown instead of `edit` while it lasts, then
+   * committed as one undo step or dropped. Never autosaved.
+   */
+  readonly draft: { readonly label: string; readonly state: EditState } | null;
   /** Counts every change of `edit` (edits, undo, redo, loads). */
   readonly revision: number;
   /** `revision` when the document was last opened or exported: anything newer is unsaved. */
@@ -25,15 +30,25 @@ export interface DocumentSlice {
   load(rig: RigDocument | EditState, source: GltfSource | null, origin: FileSet | null, options?: { unsaved?: boolean; lastOpened?: FileSet | null }): void;
   /** Runs a command as one undo step; a refused edit shows its message and changes nothing. Returns success. */
   run(command: Command): boolean;
+  /** Starts or updates the draft; `state` is derived from `edit` by the caller. */
+  setDraft(label: string, state: EditState): void;
+  /** The draft becomes one undo step (nothing happens without a draft). */
+  commitDraft(): void;
+  cancelDraft(): void;
   markSaved(): void;
   isDirty(): boolean;
 }
+
+/** What the user sees: the draft while one is in progress, else the edited state. */
+export const shownState = (s: { readonly draft: { readonly state: EditState } | null; readonly edit: EditState }): EditState =>
+  s.draft?.state ?? s.edit;
 
 export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlice> = (set, get) => ({
   edit: editStateOf(emptyDocument()),
   source: null,
   origin: null,
   lastOpened: null,
+  draft: null,
   revision: 0,
   savedRevision: 0,
 
@@ -48,6 +63,7 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
       revision,
       savedRevision: unsaved ? -1 : revision,
       history: EMPTY_HISTORY,
+      draft: null,
       selection: [],
       active: null,
       playback: { clip: edit.rig.clips.length ? 0 : null, time: 0, playing: edit.rig.clips.length > 0 },
@@ -75,6 +91,15 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
     });
     return true;
   },
+
+  setDraft: (label, state) => set({ draft: { label, state } }),
+  commitDraft: () => {
+    const draft = get().draft;
+    if (!draft) return;
+    set({ draft: null });
+    get().run({ label: draft.label, apply: () => draft.state });
+  },
+  cancelDraft: () => set({ draft: null }),
 
   markSaved: () => set({ savedRevision: get().revision }),
   isDirty: () => get().revision !== get().savedRevision,

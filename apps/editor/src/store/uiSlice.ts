@@ -1,6 +1,5 @@
 // UI state: what the user looks at and has selected. Never part of the document or its history.
 import type { StateCreator } from 'zustand';
-import type { Transform } from '@bonework/skeleton';
 import type { EditorStore } from './store';
 
 export type Mode = 'object' | 'edit' | 'pose' | 'weight-paint';
@@ -38,13 +37,6 @@ export interface Confirmation {
   readonly confirmLabel: string;
 }
 
-/** A pose being dragged with G/R/S: shown live, committed as one command, or dropped with Esc. */
-export interface PoseDrag {
-  readonly bone: string;
-  readonly kind: 'grab' | 'rotate' | 'scale';
-  readonly transform: Transform;
-}
-
 export interface UiSlice {
   readonly selection: readonly string[];
   /** The bone the properties panel shows; the last one clicked. */
@@ -64,7 +56,6 @@ export interface UiSlice {
   readonly confirmation: Confirmation | null;
   /** The bone whose name is being edited in the outliner. */
   readonly renaming: string | null;
-  readonly poseDrag: PoseDrag | null;
   /** The last autosave: written, failed, or none yet. */
   readonly autosave: 'none' | 'saved' | 'failed';
 
@@ -84,7 +75,6 @@ export interface UiSlice {
   confirm(question: Confirmation): Promise<boolean>;
   answer(ok: boolean): void;
   setRenaming(bone: string | null): void;
-  setPoseDrag(drag: PoseDrag | null): void;
   setAutosave(state: 'none' | 'saved' | 'failed'): void;
 }
 
@@ -136,7 +126,6 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
   requestFrame: (kind) => set({ frameRequest: { kind, serial: get().frameRequest.serial + 1 } }),
   confirmation: null,
   renaming: null,
-  poseDrag: null,
   confirm: (question) => {
     answerPending?.(false);
     set({ confirmation: question });
@@ -149,7 +138,6 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
     resolve?.(ok);
   },
   setRenaming: (renaming) => set({ renaming }),
-  setPoseDrag: (poseDrag) => set({ poseDrag }),
   autosave: 'none',
   setAutosave: (autosave) => set({ autosave }),
 });

@@ -4,7 +4,8 @@ import { useEffect, useRef, useState } from 'react';
 import { mat4, vec3 } from 'gl-matrix';
 import { attachCameraControls, Renderer, type ViewState } from '@bonework/renderer';
 import { RigRuntime, type RigDocument, type Transform } from '@bonework/skeleton';
-import { setBonePoseCommand } from '../commands/poseCommands';
+import { setBonePoseIn } from '../commands/poseCommands';
+import { shownState } from '../store/documentSlice';
 import { editorStore, type EditorStore } from '../store/store';
 import { dragTransform, type PoseDragKind } from './poseDrag';
 import { viewportBridge } from './viewportBridge';
@@ -98,8 +99,9 @@ export function Viewport() {
     function frame(now: number) {
       raf = 0;
       const s = editorStore.getState();
-      if (s.edit.rig !== rig) {
-        rig = s.edit.rig;
+      const shown = shownState(s);
+      if (shown.rig !== rig) {
+        rig = shown.rig;
         try {
           runtime = new RigRuntime(rig);
         } catch (error) {
@@ -123,8 +125,7 @@ export function Viewport() {
         lastNow = null;
       }
       runtime.evaluate(clip ? playback.clip : null, time);
-      applyPose(runtime, s.edit.pose);
-      if (s.poseDrag) applyPose(runtime, { [s.poseDrag.bone]: s.poseDrag.transform });
+      applyPose(runtime, shown.pose);
       runtime.pose.computeWorld();
 
       if (!framed || s.frameRequest.serial !== frameSerial) {
@@ -153,7 +154,7 @@ export function Viewport() {
         s.selection !== prev.selection ||
         s.active !== prev.active ||
         s.mode !== prev.mode ||
-        s.poseDrag !== prev.poseDrag ||
+        s.draft !== prev.draft ||
         s.frameRequest !== prev.frameRequest ||
         s.playback.clip !== prev.playback.clip ||
         s.playback.playing !== prev.playback.playing ||
@@ -194,7 +195,7 @@ export function Viewport() {
       const s = editorStore.getState();
       if (s.mode !== 'pose') return s.setStatus('Grab, rotate and scale work in Pose mode: choose the Pose tab');
       if (!s.active) return s.setStatus('Select a bone first (click it in the outliner or the viewport)');
-      if (!runtime || !rig || s.poseDrag) return;
+      if (!runtime || !rig || s.draft) return;
       const i = runtime.layout.indexOf(s.active);
       if (i < 0) return;
       const bone = s.active;
@@ -207,22 +208,25 @@ export function Viewport() {
       const basis = { view: cam.view, worldPerPixel: (2 * depth * Math.tan(cam.fov / 2)) / Math.max(1, canvas.clientHeight) };
       const origin = { ...mouse };
       const label = { grab: 'Grab', rotate: 'Rotate', scale: 'Scale' }[kind];
-      s.setPoseDrag({ bone, kind, transform: start });
+      const base = s.edit;
+      const title = `${label} "${bone}"`;
+      s.setDraft(title, setBonePoseIn(base, bone, start));
       s.setStatus(`${label} "${bone}": move the mouse; click or Enter to confirm, Esc to cancel`);
 
       const move = (e: PointerEvent) => {
         const transform = dragTransform(kind, start, parentWorld, basis, e.clientX - origin.x, e.clientY - origin.y);
-        editorStore.getState().setPoseDrag({ bone, kind, transform });
+        editorStore.getState().setDraft(title, setBonePoseIn(base, bone, transform));
       };
       const finish = (commit: boolean) => {
         window.removeEventListener('pointermove', move);
         window.removeEventListener('pointerdown', click, true);
         window.removeEventListener('keydown', key, true);
         const st = editorStore.getState();
-        const drag = st.poseDrag;
-        st.setPoseDrag(null);
-        if (commit && drag) st.run(setBonePoseCommand(bone, drag.transform, `${label} "${bone}"`));
-        else st.setStatus(`${label} cancelled`);
+        if (commit) st.commitDraft();
+        else {
+          st.cancelDraft();
+          st.setStatus(`${label} cancelled`);
+        }
       };
       const click = (e: PointerEvent) => {
         e.preventDefault();
