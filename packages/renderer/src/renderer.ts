@@ -10,7 +10,8 @@ import { SkinTexture } from './gpu/skinTexture';
 import { PrimitiveGpu } from './gpu/primitiveGpu';
 import { InstancedShape } from './gpu/boneGpu';
 import { octahedron, sphere, stick } from './gpu/shapes';
-import { meshFragmentShader, meshVertexShader, MAX_MORPH_TARGETS, ShadeMode, SkinMode } from './gpu/meshShader';
+import { MAX_MORPH_TARGETS, MESH_ATTRIBUTES, ShadeMode, SkinMode, type MeshVariant } from './gpu/meshShader';
+import { FULL_VARIANT, MeshPrograms } from './gpu/meshPrograms';
 import { boneFragmentShader, boneVertexShader, lineFragmentShader, lineVertexShader } from './gpu/overlayShaders';
 import { MeshPicker } from './picking/meshPicker';
 import { createRay, distanceToSegment2d, projectToCanvas, rayFromCanvas } from './picking/ray';
@@ -44,6 +45,8 @@ interface InstanceGpu {
 }
 
 interface Gpu {
+  readonly meshes: MeshPrograms;
+  /** The variant using every attribute: primitives' VAOs are made with it. */
   readonly mesh: twgl.ProgramInfo;
   readonly line: twgl.ProgramInfo;
   readonly bone: twgl.ProgramInfo;
@@ -70,6 +73,8 @@ const BONE_COLOR = [0.62, 0.62, 0.66] as const;
 const SELECTED_COLOR = [0.36, 0.62, 1.0] as const;
 const ACTIVE_COLOR = [1.0, 0.72, 0.3] as const;
 const BONE_PICK_PIXELS = 10;
+const DEFAULT_BASE_COLOR = [0.8, 0.8, 0.8, 1];
+const WIRE_COLOR = [0.05, 0.05, 0.06, 1];
 
 export class Renderer {
   readonly camera = new OrbitCamera();
@@ -98,6 +103,8 @@ export class Renderer {
     u_morphWeights: new Float32Array(MAX_MORPH_TARGETS),
   };
   private readonly listeners: [string, EventListener][] = [];
+  /** The shader variant of the primitive being drawn (reused, no allocation per draw). */
+  private readonly variant: { -readonly [K in keyof MeshVariant]: MeshVariant[K] } = { ...FULL_VARIANT };
   /** Skinning method per instance of the last frame, so picking hits the surface that was drawn. */
   private drawnMethods: ('linear' | 'dualQuaternion')[] = [];
 
@@ -145,7 +152,8 @@ export class Renderer {
   /** Programs and document-independent buffers; again after a context restore. */
   private createGpu(): void {
     const gl = this.gl;
-    const mesh = this.program(meshVertexShader, meshFragmentShader);
+    const meshes = new MeshPrograms(gl);
+    const mesh = meshes.get(FULL_VARIANT);
     const line = this.program(lineVertexShader, lineFragmentShader);
     const bone = this.program(boneVertexShader, boneFragmentShader);
     const grid = gridLines();
@@ -163,6 +171,7 @@ export class Renderer {
       return texture;
     };
     this.gpu = {
+      meshes,
       mesh,
       line,
       bone,
@@ -175,8 +184,9 @@ export class Renderer {
       emptyJoints: floatTexture(gl.TEXTURE_2D),
       emptyMorphs: floatTexture(gl.TEXTURE_2D_ARRAY),
     };
-    // Attributes a primitive lacks read these constants (context state, not VAO state).
-    const attrib = (name: string) => gl.getAttribLocation(mesh.program, name);
+    // Attributes a primitive lacks read these constants (context state, not VAO state); every variant
+    // binds the same locations.
+    const attrib = (name: string) => MESH_ATTRIBUTES.indexOf(name);
     for (const name of ['a_joints0', 'a_joints1']) {
       const loc = attrib(name);
       if (loc >= 0) gl.vertexAttribI4ui(loc, 0, 0, 0, 0);
@@ -345,11 +355,9 @@ export class Renderer {
     const world = runtime.pose.world;
     const u = this.meshUniforms;
     const morphWeights = u.u_morphWeights as Float32Array;
-    gl.useProgram(gpu.mesh.program);
     u.u_viewProjection = this.camera.viewProjection;
     u.u_eye = this.camera.eye;
-    u.u_flat = view.flatShading;
-    u.u_wireColor = [0.05, 0.05, 0.06, 1];
+    u.u_wireColor = WIRE_COLOR;
     const wire = view.wireframe && !silhouette;
     if (wire) {
       // Push filled faces back a little so the edges drawn over them win the depth test.
@@ -395,27 +403,34 @@ export class Renderer {
       const posed = node >= 0 ? runtime.pose.morphWeights.get(node) : undefined;
       const fallback = instance.morphWeights ?? mesh.morphWeights;
       morphWeights.fill(0);
-      for (let t = 0; t < Math.min(MAX_MORPH_TARGETS, mesh.morphWeights.length); t++) morphWeights[t] = posed ? posed[t] : (fallback[t] ?? 0);
+      const source = posed ?? fallback;
+      for (let t = 0; t < Math.min(MAX_MORPH_TARGETS, source.length); t++) morphWeights[t] = source[t];
 
       mesh.primitives.forEach((primitive, p) => {
         const prim = docGpu.primitives[instance.mesh][p];
         const material = primitive.material >= 0 ? doc.materials[primitive.material] : undefined;
         const texture = material && material.baseColorTexture >= 0 ? docGpu.textures[material.baseColorTexture] : null;
-        u.u_skinMode = prim.influences ? skinMode : SkinMode.None;
-        u.u_influences = prim.influences;
+        const variant = this.variant;
+        variant.skin = prim.influences ? skinMode : SkinMode.None;
+        variant.eight = prim.influences === 8;
+        variant.morph = prim.morphCount > 0;
+        variant.shade = !prim.influences && mode === ShadeMode.WeightAll ? ShadeMode.Lit : mode;
+        variant.flat = view.flatShading || !primitive.normals;
+        variant.texture = !!texture && variant.shade === ShadeMode.Lit;
         u.u_morphCount = Math.min(MAX_MORPH_TARGETS, prim.morphCount);
         u.u_morphs = prim.morphTexture ?? gpu.emptyMorphs;
-        u.u_baseColor = material ? material.baseColorFactor : [0.8, 0.8, 0.8, 1];
+        u.u_baseColor = material ? material.baseColorFactor : DEFAULT_BASE_COLOR;
         u.u_baseTexture = texture ?? gpu.white;
-        u.u_hasTexture = !!texture;
-        u.u_flat = view.flatShading || !primitive.normals;
-        u.u_mode = prim.influences ? mode : mode === ShadeMode.WeightAll ? ShadeMode.Lit : mode;
-        twgl.setUniforms(gpu.mesh, u);
+        const program = gpu.meshes.get(variant);
+        gl.useProgram(program.program);
+        twgl.setUniforms(program, u);
         gl.bindVertexArray(prim.triangles.vertexArrayObject!);
         twgl.drawBufferInfo(gl, prim.triangles, gl.TRIANGLES);
         if (wire) {
-          u.u_mode = ShadeMode.Wire;
-          twgl.setUniforms(gpu.mesh, { u_mode: ShadeMode.Wire });
+          variant.shade = ShadeMode.Wire;
+          const wireProgram = gpu.meshes.get(variant);
+          gl.useProgram(wireProgram.program);
+          twgl.setUniforms(wireProgram, u);
           gl.bindVertexArray(prim.edges.vertexArrayObject!);
           twgl.drawBufferInfo(gl, prim.edges, gl.LINES);
         }
@@ -541,7 +556,8 @@ export class Renderer {
     const gpu = this.gpu;
     if (gpu && !this.contextLost) {
       const gl = this.gl;
-      [gpu.mesh, gpu.line, gpu.bone].forEach((p) => gl.deleteProgram(p.program));
+      gpu.meshes.dispose();
+      [gpu.line, gpu.bone].forEach((p) => gl.deleteProgram(p.program));
       [gpu.octahedra, gpu.sticks, gpu.spheres].forEach((s) => s.dispose());
       gl.deleteVertexArray(gpu.grid.vertexArrayObject ?? null);
       [gpu.white, gpu.emptyJoints, gpu.emptyMorphs].forEach((t) => gl.deleteTexture(t));

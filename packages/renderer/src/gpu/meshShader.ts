@@ -1,8 +1,13 @@
 // The skinned-mesh program: morph targets, then linear or dual-quaternion skinning, then the node matrix.
+// One source, compiled into variants by #define (see MeshPrograms): SwiftShader, and GPUs generally, run
+// both sides of a branch on a uniform, so a variant per feature set is much faster than uniform switches.
 export const MAX_MORPH_TARGETS = 64;
+
+/** Fixed attribute locations, shared by every variant so one VAO per primitive serves them all. */
+export const MESH_ATTRIBUTES = ['a_position', 'a_normal', 'a_uv', 'a_joints0', 'a_weights0', 'a_joints1', 'a_weights1'];
 export const MORPH_TEXTURE_WIDTH = 1024;
 
-/** Fragment modes (u_mode). */
+/** Fragment variants (SHADE). */
 export const enum ShadeMode {
   Lit = 0,
   Silhouette = 1,
@@ -11,14 +16,14 @@ export const enum ShadeMode {
   Wire = 4,
 }
 
-/** Skinning modes (u_skinMode). */
+/** Skinning variants (SKIN_MODE). */
 export const enum SkinMode {
   None = 0,
   Linear = 1,
   DualQuaternion = 2,
 }
 
-export const meshVertexShader = /* glsl */ `#version 300 es
+export const meshVertexShader = /* glsl */ `
 precision highp float;
 precision highp int;
 precision highp sampler2D;
@@ -35,10 +40,8 @@ in vec4 a_weights1;
 uniform mat4 u_model;          // N: world matrix of the mesh's node
 uniform mat3 u_normalMatrix;   // inverse transpose of N
 uniform mat4 u_viewProjection;
-uniform int u_skinMode;
-uniform int u_influences;      // 4 or 8
 uniform sampler2D u_joints;    // matrices (4 texels each) or dual quaternion + stretch (5 texels each)
-uniform int u_morphCount;
+uniform int u_morphCount;       // SKIN_MODE 0 none, 1 linear, 2 dual quaternion; EIGHT: 8 influences; MORPH
 uniform float u_morphWeights[${MAX_MORPH_TARGETS}];
 uniform sampler2DArray u_morphs; // layer 2t: position deltas of target t, 2t+1: normal deltas
 uniform int u_weightJoint;     // joint whose weight the heat-map shows (-1: none)
@@ -102,6 +105,7 @@ float jointWeight(uvec4 joints, vec4 weights) {
 void main() {
   vec3 position = a_position;
   vec3 normal = a_normal;
+#if MORPH
   for (int t = 0; t < u_morphCount; t++) {
     float w = u_morphWeights[t];
     if (w == 0.0) continue;
@@ -110,41 +114,47 @@ void main() {
     texel.z += 1;
     normal += w * texelFetch(u_morphs, texel, 0).xyz;
   }
+#endif
 
-  v_weight = 0.0;
-  v_boneColor = vec3(0.0);
-  bool eight = u_influences == 8;
-  if (u_skinMode != 0) {
-    v_weight = jointWeight(a_joints0, a_weights0) + (eight ? jointWeight(a_joints1, a_weights1) : 0.0);
-    v_boneColor = boneColor(a_joints0.x) * a_weights0.x + boneColor(a_joints0.y) * a_weights0.y
-                + boneColor(a_joints0.z) * a_weights0.z + boneColor(a_joints0.w) * a_weights0.w;
-    if (eight) {
-      v_boneColor += boneColor(a_joints1.x) * a_weights1.x + boneColor(a_joints1.y) * a_weights1.y
-                   + boneColor(a_joints1.z) * a_weights1.z + boneColor(a_joints1.w) * a_weights1.w;
-    }
-  }
+#if SHADE == 2
+  v_weight = jointWeight(a_joints0, a_weights0);
+#if EIGHT
+  v_weight += jointWeight(a_joints1, a_weights1);
+#endif
+#elif SHADE == 3
+  v_boneColor = boneColor(a_joints0.x) * a_weights0.x + boneColor(a_joints0.y) * a_weights0.y
+              + boneColor(a_joints0.z) * a_weights0.z + boneColor(a_joints0.w) * a_weights0.w;
+#if EIGHT
+  v_boneColor += boneColor(a_joints1.x) * a_weights1.x + boneColor(a_joints1.y) * a_weights1.y
+               + boneColor(a_joints1.z) * a_weights1.z + boneColor(a_joints1.w) * a_weights1.w;
+#endif
+#endif
 
-  if (u_skinMode == 1) {
-    mat4 m = mat4(0.0);
-    accumulateLinear(a_joints0, a_weights0, m);
-    if (eight) accumulateLinear(a_joints1, a_weights1, m);
-    position = (m * vec4(position, 1.0)).xyz;
-    normal = mat3(m) * normal;
-  } else if (u_skinMode == 2) {
-    // Stretch (scale/shear) blended linearly and applied first, then the blended rigid motion.
-    vec4 pivot = jointTexel(int(a_joints0.x) * 5);
-    vec4 real = vec4(0.0);
-    vec4 dual = vec4(0.0);
-    mat3 stretch = mat3(0.0);
-    accumulateDual4(a_joints0, a_weights0, pivot, real, dual, stretch);
-    if (eight) accumulateDual4(a_joints1, a_weights1, pivot, real, dual, stretch);
-    float len = length(real);
-    real /= len;
-    dual /= len;
-    vec3 translation = 2.0 * (real.w * dual.xyz - dual.w * real.xyz + cross(real.xyz, dual.xyz));
-    position = rotate(real, stretch * position) + translation;
-    normal = rotate(real, stretch * normal);
-  }
+#if SKIN_MODE == 1
+  mat4 m = mat4(0.0);
+  accumulateLinear(a_joints0, a_weights0, m);
+#if EIGHT
+  accumulateLinear(a_joints1, a_weights1, m);
+#endif
+  position = (m * vec4(position, 1.0)).xyz;
+  normal = mat3(m) * normal;
+#elif SKIN_MODE == 2
+  // Stretch (scale/shear) blended linearly and applied first, then the blended rigid motion.
+  vec4 pivot = jointTexel(int(a_joints0.x) * 5);
+  vec4 real = vec4(0.0);
+  vec4 dual = vec4(0.0);
+  mat3 stretch = mat3(0.0);
+  accumulateDual4(a_joints0, a_weights0, pivot, real, dual, stretch);
+#if EIGHT
+  accumulateDual4(a_joints1, a_weights1, pivot, real, dual, stretch);
+#endif
+  float len = length(real);
+  real /= len;
+  dual /= len;
+  vec3 translation = 2.0 * (real.w * dual.xyz - dual.w * real.xyz + cross(real.xyz, dual.xyz));
+  position = rotate(real, stretch * position) + translation;
+  normal = rotate(real, stretch * normal);
+#endif
 
   vec4 world = u_model * vec4(position, 1.0);
   v_world = world.xyz;
@@ -154,7 +164,7 @@ void main() {
 }
 `;
 
-export const meshFragmentShader = /* glsl */ `#version 300 es
+export const meshFragmentShader = /* glsl */ `
 precision highp float;
 
 in vec3 v_world;
@@ -163,11 +173,9 @@ in vec2 v_uv;
 in float v_weight;
 in vec3 v_boneColor;
 
-uniform int u_mode;
+// SHADE (a ShadeMode), FLAT, TEXTURE
 uniform vec4 u_baseColor;
 uniform sampler2D u_baseTexture;
-uniform bool u_hasTexture;
-uniform bool u_flat;
 uniform vec3 u_eye;
 uniform vec4 u_wireColor;
 
@@ -186,29 +194,56 @@ vec3 heat(float w) {
 }
 
 void main() {
-  if (u_mode == 1) { outColor = vec4(1.0); return; }
-  if (u_mode == 4) { outColor = u_wireColor; return; }
-
-  vec3 n = u_flat ? cross(dFdx(v_world), dFdy(v_world)) : v_normal;
+#if SHADE == 1
+  outColor = vec4(1.0);
+#elif SHADE == 4
+  outColor = u_wireColor;
+#else
+#if FLAT
+  vec3 n = cross(dFdx(v_world), dFdy(v_world));
+#else
+  vec3 n = v_normal;
+#endif
   n = length(n) > 0.0 ? normalize(n) : vec3(0.0, 1.0, 0.0);
   vec3 toEye = normalize(u_eye - v_world);
   if (dot(n, toEye) < 0.0) n = -n; // two-sided lighting: inner faces stay lit
   // A head light slightly above the eye plus a sky fill: every visible face gets some light.
   vec3 lightDir = normalize(toEye + vec3(0.0, 0.35, 0.0));
   float diffuse = max(dot(n, lightDir), 0.0);
+#if SHADE == 2 || SHADE == 3
+#if SHADE == 2
+  vec3 c = heat(v_weight);
+#else
+  vec3 c = v_boneColor;
+#endif
+  outColor = vec4(c * (0.65 + 0.35 * diffuse), 1.0);
+#else
   float fill = 0.5 + 0.5 * n.y;
   vec3 h = normalize(lightDir + toEye);
   float specular = pow(max(dot(n, h), 0.0), 48.0) * 0.25;
-
-  if (u_mode == 2 || u_mode == 3) {
-    vec3 c = u_mode == 2 ? heat(v_weight) : v_boneColor;
-    outColor = vec4(c * (0.65 + 0.35 * diffuse), 1.0);
-    return;
-  }
-
   vec4 base = u_baseColor;
-  if (u_hasTexture) base *= texture(u_baseTexture, v_uv);
-  vec3 color = base.rgb * (0.18 * fill + 0.82 * diffuse) + vec3(specular);
-  outColor = vec4(color, 1.0);
+#if TEXTURE
+  base *= texture(u_baseTexture, v_uv);
+#endif
+  outColor = vec4(base.rgb * (0.18 * fill + 0.82 * diffuse) + vec3(specular), 1.0);
+#endif
+#endif
 }
 `;
+
+export interface MeshVariant {
+  readonly skin: SkinMode;
+  readonly eight: boolean;
+  readonly morph: boolean;
+  readonly shade: ShadeMode;
+  readonly flat: boolean;
+  readonly texture: boolean;
+}
+
+/** Vertex and fragment sources of one variant. */
+export function meshShaderSources(v: MeshVariant): [string, string] {
+  const defines =
+    `#version 300 es\n#define SKIN_MODE ${v.skin}\n#define EIGHT ${+v.eight}\n#define MORPH ${+v.morph}\n` +
+    `#define SHADE ${v.shade}\n#define FLAT ${+v.flat}\n#define TEXTURE ${+v.texture}\n`;
+  return [defines + meshVertexShader, defines + meshFragmentShader];
+}
