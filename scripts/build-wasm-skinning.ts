@@ -11,7 +11,7 @@ export const WAT_FILE = resolve(WASM_DIR, 'lbsKernel.wat');
 export const MODULE_FILE = resolve(WASM_DIR, 'lbsKernel.wasm.ts');
 
 /** The kernel's bytes, assembled by wabt (a devDependency) from the .wat source. */
-export async function assembleLbsKernel(): Promise<Uint8Array> {
+export async function assembleLbsKernel(): Promise<Uint8Array<ArrayBuffer>> {
   const { default: initWabt } = await import('wabt');
   const wabt = await initWabt();
   const module = wabt.parseWat('lbsKernel.wat', readFileSync(WAT_FILE, 'utf8'), { simd: true });

@@ -3,6 +3,11 @@
 // AnimationMixer.update + updateMatrixWorld + SkinnedMesh.getVertexPosition over all vertices
 // (getVertexPosition reads bone.matrixWorld directly, so skeleton.update() is not needed).
 //
+// skinning.lbs.* runs the production skinLinear (the wasm SIMD kernel where it is used, see
+// linearSkinningKernel). skinning.kernel.* times the skinning alone (no pose evaluation) on the
+// synthetic mesh, skinLinear against our own JS loop skinLinearJs, for 4 and 8 influences with and
+// without normals; the 8-influence skin adds a second set of 4 small weights to every vertex.
+//
 // Allocation check (skinning.alloc.*): with no GC between two readings, the growth of
 // process.memoryUsage().heapUsed over many frames bounds what a frame allocates. A PerformanceObserver
 // counts GCs during the loop; if one ran, the reading is discarded and the loop retried shorter.
@@ -22,6 +27,9 @@ import {
   type Clip,
   type RigDocument,
   type SkinningMethod,
+  type SkinWeights,
+  skinLinear,
+  skinLinearJs,
   type Track,
 } from '../src/index';
 
@@ -320,6 +328,50 @@ async function lbs(c: Case): Promise<BenchResult> {
   };
 }
 
+/** Skinning only, one variant: ours = skinLinear (wasm where used), peer = the JS loop skinLinearJs. */
+function kernelBenchmark(influences: 4 | 8, withNormals: boolean): Benchmark {
+  return {
+    name: `skinning.kernel.lbs${influences}${withNormals ? '-normals' : ''}.synthetic-100k`,
+    run() {
+      synthetic ??= syntheticDocument();
+      const primitive = synthetic.meshes[0].primitives[0];
+      const skin = influences === 4 ? primitive.skin! : eightInfluences(primitive.skin!);
+      const matrices = new RigRuntime(synthetic).evaluate(0, 0.5).skinMatrices(0);
+      const n = primitive.vertexCount;
+      const out = new Float32Array(3 * n);
+      const normals = withNormals ? primitive.normals : null;
+      const outNormals = withNormals ? new Float32Array(3 * n) : null;
+      return {
+        ours: framesPerSecond(() => skinLinear(primitive.positions, normals, skin, matrices, out, outNormals)) * n,
+        peer: framesPerSecond(() => skinLinearJs(primitive.positions, normals, skin, matrices, out, outNormals)) * n,
+        unit: 'vertices/s',
+        higherIsBetter: true,
+        note: `${n} vertices, skinning only; peer is our JS loop skinLinearJs (the fallback without wasm SIMD)`,
+      };
+    },
+  };
+}
+
+/** The 4-influence skin with a second set of 4 small weights per vertex on other joints, renormalized. */
+function eightInfluences(skin: SkinWeights): SkinWeights {
+  let seed = 7;
+  const rand = () => ((seed = (seed * 16807) % 2147483647) - 1) / 2147483646;
+  const n = skin.weights.length / 4;
+  const joints = new Uint16Array(8 * n);
+  const weights = new Float32Array(8 * n);
+  for (let v = 0; v < n; v++) {
+    let sum = 0;
+    for (let k = 0; k < 8; k++) {
+      const w = k < 4 ? skin.weights[4 * v + k] : 0.05 * rand();
+      joints[8 * v + k] = k < 4 ? skin.joints[4 * v + k] : Math.floor(rand() * 100);
+      weights[8 * v + k] = w;
+      sum += w;
+    }
+    for (let k = 0; k < 8; k++) weights[8 * v + k] /= sum;
+  }
+  return { influences: 8, joints, weights };
+}
+
 export const benchmarks: Benchmark[] = [
   ...[syntheticCase, modelCase('CesiumMan'), modelCase('Fox'), modelCase('BrainStem')].map(
     (c): Benchmark => ({ name: `skinning.lbs.${c.label.toLowerCase()}`, run: () => lbs(c) }),
@@ -338,6 +390,10 @@ export const benchmarks: Benchmark[] = [
       };
     },
   },
+  kernelBenchmark(4, false),
+  kernelBenchmark(4, true),
+  kernelBenchmark(8, false),
+  kernelBenchmark(8, true),
   ...[syntheticCase, modelCase('CesiumMan'), modelCase('BrainStem')].map(
     (c): Benchmark => ({
       name: `skinning.alloc.${c.label.toLowerCase()}`,

@@ -78,7 +78,7 @@ describe('wasm SIMD linear blend skinning', () => {
   for (const influences of [4, 8] as const) {
     for (const withNormals of [false, true]) {
       it(`agrees with the JS loop to 1e-5 on random skins: ${influences} influences, normals ${withNormals ? 'on' : 'off'}`, () => {
-        for (const [seed, vertexCount, jointCount] of [[1, 1, 3], [2, 37, 5], [3, 5000, 120]]) {
+        for (const [seed, vertexCount, jointCount] of [[1, 1, 3], [2, 6, 4], [3, 7, 4], [4, 37, 5], [5, 5000, 120]]) {
           const s = randomSkin(seed * 10 + influences, vertexCount, influences, jointCount);
           const js = skinWith('js', s, withNormals);
           const wasm = skinWith(skinner!, s, withNormals);
