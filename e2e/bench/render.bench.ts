@@ -1,0 +1,92 @@
+// Renderer frame times in headless Chromium (SwiftShader, the flags of e2e/playwright.config.ts):
+// Fox and BrainStem animated, and a 100k-vertex 200-bone synthetic rig, ours vs three.js in the same run.
+// SwiftShader rasterizes on the CPU, so these figures are dominated by it, not by a real GPU.
+import { chromium, type Browser } from '@playwright/test';
+import { createServer, type ViteDevServer } from 'vite';
+import { fileURLToPath } from 'node:url';
+import type { AddressInfo } from 'node:net';
+import config from '../playwright.config';
+import type { Benchmark, BenchResult } from '../../scripts/bench-types';
+
+const FRAMES = 40;
+
+interface Session {
+  readonly server: ViteDevServer;
+  readonly browser: Browser;
+  readonly base: string;
+}
+
+let session: Promise<Session> | null = null;
+
+/** The harness server and browser, started on first use and shared by the benchmarks of this file. */
+function open(): Promise<Session> {
+  session ??= (async () => {
+    const server = await createServer({
+      configFile: fileURLToPath(new URL('../harness/vite.config.ts', import.meta.url)),
+      server: { port: 0, strictPort: false },
+      // Pre-bundle what the bench page imports before any page asks: a dependency discovered mid-load
+      // makes Vite reload the page.
+      optimizeDeps: { entries: ['renderer-bench.html'], include: ['three', 'three/examples/jsm/loaders/GLTFLoader.js', 'twgl.js', 'gl-matrix', '@gltf-transform/core', '@gltf-transform/extensions', '@gltf-transform/functions'] },
+      logLevel: 'warn',
+    });
+    await server.listen();
+    const port = (server.httpServer!.address() as AddressInfo).port;
+    const browser = await chromium.launch(config.use?.launchOptions);
+    return { server, browser, base: `http://localhost:${port}` };
+  })();
+  return session;
+}
+
+/** Stops the server and browser after the last benchmark, so the bench process can exit. */
+async function close(): Promise<void> {
+  if (!session) return;
+  const { server, browser } = await session;
+  session = null;
+  await browser.close();
+  await server.close();
+}
+
+/** Mean frame time of one engine on one model, in a fresh page. */
+async function frameTime(engine: 'ours' | 'three', model: string): Promise<number> {
+  const { browser, base } = await open();
+  const page = await browser.newPage({ viewport: { width: 600, height: 600 } });
+  try {
+    // A first load may be cut short by Vite re-optimizing dependencies (it reloads the page): retry once.
+    for (let attempt = 0; ; attempt++) {
+      try {
+        await page.goto(`${base}/renderer-bench.html`, { waitUntil: 'networkidle' });
+        await page.waitForFunction(() => document.title === 'renderer bench ready', null, { timeout: 120_000 });
+        await page.evaluate(([e, m]) => window.bench.setup(e as 'ours' | 'three', m), [engine, model]);
+        break;
+      } catch (error) {
+        if (attempt > 0) throw error;
+      }
+    }
+    return await page.evaluate((frames) => window.bench.run(frames), FRAMES);
+  } finally {
+    await page.close();
+  }
+}
+
+function comparison(name: string, model: string, note: string): Benchmark {
+  return {
+    name,
+    async run(): Promise<BenchResult> {
+      try {
+        const ours = await frameTime('ours', model);
+        const peer = await frameTime('three', model);
+        return { ours, peer, unit: 'ms/frame', higherIsBetter: false, note };
+      } finally {
+        // Each benchmark may run alone (name filter), so each leaves nothing running; the next one restarts.
+        await close();
+      }
+    },
+  };
+}
+
+const size = '512×512, SwiftShader';
+export const benchmarks: Benchmark[] = [
+  comparison('render.fox', '/assets/Fox/glTF-Binary/Fox.glb', `Fox 1.7k verts animated, ${size}; peer three.js Lambert + AnimationMixer`),
+  comparison('render.brainstem', '/assets/BrainStem/glTF-Binary/BrainStem.glb', `BrainStem 34k verts 59 primitives, ${size}; peer three.js`),
+  comparison('render.synthetic-100k-200', 'synthetic', `100k verts 200 bones swaying, ${size}; peer three.js SkinnedMesh`),
+];
