@@ -207,6 +207,55 @@ test('picking a bent limb gives the exit point on its far side, and bones pick b
   expect(r.none).toBeNull();
 });
 
+test('a rigid mesh hanging under a bone follows it', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    h.loadBox();
+    h.setCamera({ yaw: 0.4, pitch: 0.3, target: [0, 1, 0], distance: 5 });
+    const rest = h.silhouetteIoU('linear');
+    h.render({ grid: false });
+    const before = h.pixels();
+    h.rotateBone('Arm', [0, 0, 1], 30);
+    h.rotateBone('Arm', [1, 0, 0], 20);
+    const turned = h.silhouetteIoU('linear');
+    h.render({ grid: false });
+    return { rest, turned, changed: h.changedPixels(before) };
+  });
+  expect(r.rest.iou).toBeGreaterThanOrEqual(0.99);
+  expect(r.turned.iou).toBeGreaterThanOrEqual(0.99);
+  expect(r.changed).toBeGreaterThan(300);
+});
+
+test('bones draw over the mesh in x-ray, the active bone highlighted; frame-selected fits a bone', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    h.loadCylinder({ bones: 2 });
+    h.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 4 });
+    const bones = (active: string | null, xray: boolean) => ({ visible: true, xray, style: 'octahedral' as const, selected: ['B0'], active });
+    // Sample the octahedron's widest point (10% along the bone) where it is nearest the viewer.
+    const upper = h.project([0, 1.1, 0.09]);
+    const lower = h.project([0, 0.1, 0.09]);
+    h.render({ grid: false, bones: bones('B1', true) });
+    const xray = { upper: h.pixelAt(upper.x, upper.y), lower: h.pixelAt(lower.x, lower.y) };
+    h.render({ grid: false, bones: bones('B1', false) });
+    const hidden = h.pixelAt(upper.x, upper.y);
+    const framed = h.frameBones(['B1']);
+    const head = h.project([0, 1, 0]), tail = h.project([0, 1.5, 0]); // a leaf: half its parent's length
+    return { xray, hidden, framed, head, tail };
+  });
+  const [ur, ug, ub] = r.xray.upper;
+  expect(ur).toBeGreaterThan(ub + 60); // active: orange
+  expect(ug).toBeGreaterThan(ub);
+  const [lr, , lb] = r.xray.lower;
+  expect(lb).toBeGreaterThan(lr + 40); // selected: blue
+  // Without x-ray the bone is inside the cylinder: the mesh's grey shows.
+  expect(Math.abs(r.hidden[0] - r.hidden[2])).toBeLessThan(30);
+  expect(r.framed).toBe(true);
+  // Framing B1 (from y = 1 to 1.5) puts it mid-canvas, filling a good part of the height.
+  expect(r.head.y - r.tail.y).toBeGreaterThan(100);
+  expect((r.head.y + r.tail.y) / 2).toBeCloseTo(128, -1);
+});
+
 test('a lost WebGL context is restored with the document re-uploaded', async () => {
   const r = await page.evaluate(async () => {
     const h = window.harness;

@@ -189,6 +189,9 @@ const harness = {
   pick(x: number, y: number): MeshHit | null {
     return renderer.pick(x, y, need().runtime);
   },
+  frameBones(names: string[]): boolean {
+    return renderer.frameBones(names, need().runtime);
+  },
   pickBone(x: number, y: number): string | null {
     return renderer.pickBone(x, y, need().runtime);
   },

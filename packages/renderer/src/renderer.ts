@@ -509,6 +509,31 @@ export class Renderer {
     gl.disable(gl.BLEND);
   }
 
+  /**
+   * Frames the named bones (head to tail, as drawn) in the current pose: the editor's frame-selected.
+   * Returns false (camera unchanged) when none of them is drawn.
+   */
+  frameBones(names: readonly string[], runtime: RigRuntimeLike): boolean {
+    const layout = this.boneLayout;
+    if (!layout || !this.doc) return false;
+    updateBoneSegments(layout, runtime.pose.world, this.sceneRadius * 0.1);
+    const wanted = new Set(names);
+    const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+    layout.bones.forEach((b, s) => {
+      if (!wanted.has(this.doc!.skeleton.bones[b].name)) return;
+      for (const points of [layout.heads, layout.tails]) {
+        for (let k = 0; k < 3; k++) {
+          min[k] = Math.min(min[k], points[3 * s + k]);
+          max[k] = Math.max(max[k], points[3 * s + k]);
+        }
+      }
+    });
+    if (!(min[0] <= max[0])) return false;
+    this.syncAspect();
+    this.camera.frameBounds(min, max);
+    return true;
+  }
+
   private cssSize(): [number, number] {
     const dpr = typeof devicePixelRatio === 'number' ? devicePixelRatio : 1;
     return [this.canvas.clientWidth || this.canvas.width / dpr, this.canvas.clientHeight || this.canvas.height / dpr];
