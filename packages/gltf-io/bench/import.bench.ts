@@ -1,0 +1,100 @@
+// Import of BrainStem.glb and Fox.glb into the Bonework model (preflight + glTF-Transform + mapping) against
+// three.js GLTFLoader.parse of the same bytes, in the same run. Lower is better; target ratio ≤ 1.0.
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import type { Benchmark, BenchResult } from '../../../scripts/bench-types';
+import { importGltf } from '../src/index';
+import { preflight } from '../src/preflight';
+import { gltfIO } from '../src/io';
+import { convertDocument } from '../src/import/convert';
+
+const ASSETS = fileURLToPath(new URL('../../../../shared/assets/gltf/', import.meta.url));
+const RUNS = 15;
+const WARMUP = 3;
+
+/**
+ * Medians of ours and the peer, run alternately (after a warm-up) so that both see the same load on a
+ * shared machine.
+ */
+async function medians(ours: () => Promise<unknown>, peer: () => Promise<unknown>): Promise<[number, number]> {
+  for (let i = 0; i < WARMUP; i++) {
+    await ours();
+    await peer();
+  }
+  const times: [number[], number[]] = [[], []];
+  for (let i = 0; i < RUNS; i++) {
+    for (const [k, run] of [ours, peer].entries()) {
+      const start = performance.now();
+      await run();
+      times[k].push(performance.now() - start);
+    }
+  }
+  const median = (t: number[]) => t.sort((a, b) => a - b)[t.length >> 1];
+  return [median(times[0]), median(times[1])];
+}
+
+/**
+ * three.js cannot decode images in Node; both sides get the file without its images so that the peer does
+ * the same work it does in a browser minus the image decode (which Bonework does not do at import either).
+ */
+function withoutImages(glb: Uint8Array): Uint8Array {
+  const view = new DataView(glb.buffer, glb.byteOffset, glb.byteLength);
+  const jsonLength = view.getUint32(12, true);
+  const json = JSON.parse(new TextDecoder().decode(glb.subarray(20, 20 + jsonLength)));
+  if (!json.images) return glb;
+  delete json.images;
+  delete json.textures;
+  delete json.samplers;
+  for (const material of json.materials ?? []) {
+    for (const key of Object.keys(material)) if (/Texture$/.test(key)) delete material[key];
+    for (const key of Object.keys(material.pbrMetallicRoughness ?? {})) if (/Texture$/.test(key)) delete material.pbrMetallicRoughness[key];
+  }
+  const text = new TextEncoder().encode(JSON.stringify(json));
+  const padded = Math.ceil(text.length / 4) * 4;
+  const rest = glb.subarray(20 + jsonLength);
+  const out = new Uint8Array(20 + padded + rest.length);
+  const outView = new DataView(out.buffer);
+  out.set(glb.subarray(0, 20));
+  out.fill(0x20, 20, 20 + padded);
+  out.set(text, 20);
+  out.set(rest, 20 + padded);
+  outView.setUint32(8, out.length, true);
+  outView.setUint32(12, padded, true);
+  return out;
+}
+
+/** Where our time goes: the preflight, glTF-Transform's parse, and the mapping to the rig model. */
+async function breakdown(bytes: Uint8Array): Promise<string> {
+  const [checks, parse] = await medians(
+    async () => preflight(bytes),
+    () => gltfIO().readBinary(bytes),
+  );
+  const gltf = await gltfIO().readBinary(bytes);
+  const [mapping] = await medians(async () => convertDocument(gltf, 'bench'), async () => {});
+  return `preflight ${checks.toFixed(1)} + glTF-Transform ${parse.toFixed(1)} + mapping ${mapping.toFixed(1)} ms`;
+}
+
+function importBench(model: string): Benchmark {
+  return {
+    name: `gltf-io.import.${model.toLowerCase()}`,
+    async run(): Promise<BenchResult> {
+      const bytes = withoutImages(new Uint8Array(readFileSync(`${ASSETS}${model}/glTF-Binary/${model}.glb`)));
+      const loader = new GLTFLoader();
+      const buffer = bytes.slice().buffer;
+      const [ours, peer] = await medians(
+        () => importGltf(bytes),
+        () => loader.parseAsync(buffer, ''),
+      );
+      return {
+        ours,
+        peer,
+        unit: 'ms',
+        higherIsBetter: false,
+        note: `${await breakdown(bytes)}; ${model}.glb (${(bytes.length / 1024).toFixed(0)} KiB, images stripped) median of ${RUNS}, alternating; peer: three.js GLTFLoader.parse; target ratio ≤ 1.0`,
+      };
+    },
+  };
+}
+
+export const benchmarks: Benchmark[] = [importBench('BrainStem'), importBench('Fox')];
