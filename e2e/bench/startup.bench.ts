@@ -14,7 +14,7 @@ const root = resolve(import.meta.dirname, '../..');
 const dist = join(root, 'dist');
 // Inside the repo's node_modules so that the peer's `three` import resolves; never committed.
 const peerDir = join(root, 'node_modules/.cache/bonework-startup-peer');
-const RUNS = 5;
+const RUNS = 7;
 
 const PEER_MAIN = `
 import * as THREE from 'three';
@@ -89,24 +89,28 @@ function serve(): Promise<{ server: Server; origin: string }> {
   return new Promise((ok) => server.listen(0, '127.0.0.1', () => ok({ server, origin: `http://127.0.0.1:${(server.address() as { port: number }).port}` })));
 }
 
-/** Median over fresh browser contexts (empty IndexedDB: the editor opens the sample) of navigation → first frame. */
-async function firstFrameMs(url: string): Promise<number> {
+/**
+ * Navigation → first frame for each URL, median over fresh browser contexts (empty IndexedDB: the editor
+ * opens the sample). The URLs take turns run by run, so that a change in machine load hits both alike.
+ */
+async function firstFrameMs(urls: readonly string[]): Promise<number[]> {
   const browser = await chromium.launch({
     executablePath: '/usr/bin/chromium',
     args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
   });
   try {
-    const times: number[] = [];
+    const times: number[][] = urls.map(() => []);
     for (let i = 0; i < RUNS; i++) {
-      const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
-      const page = await context.newPage();
-      await page.goto(url);
-      await page.waitForFunction(() => performance.getEntriesByName('bonework:first-frame').length > 0, null, { timeout: 60_000 });
-      times.push(await page.evaluate(() => performance.getEntriesByName('bonework:first-frame')[0].startTime));
-      await context.close();
+      for (const [k, url] of urls.entries()) {
+        const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+        const page = await context.newPage();
+        await page.goto(url);
+        await page.waitForFunction(() => performance.getEntriesByName('bonework:first-frame').length > 0, null, { timeout: 60_000 });
+        times[k].push(await page.evaluate(() => performance.getEntriesByName('bonework:first-frame')[0].startTime));
+        await context.close();
+      }
     }
-    times.sort((a, b) => a - b);
-    return times[Math.floor(times.length / 2)];
+    return times.map((t) => t.sort((a, b) => a - b)[Math.floor(t.length / 2)]);
   } finally {
     await browser.close();
   }
@@ -125,9 +129,8 @@ export const benchmarks: Benchmark[] = [
       await prepare();
       const { server, origin } = await serve();
       try {
-        const ours = await firstFrameMs(`${origin}/app/`);
-        const peer = await firstFrameMs(`${origin}/peer/`);
-        return { ours, peer, unit: 'ms', higherIsBetter: false, note: `navigation → first frame of Fox.glb, median of ${RUNS}, headless Chromium/SwiftShader; peer: three.js + GLTFLoader` };
+        const [ours, peer] = await firstFrameMs([`${origin}/app/`, `${origin}/peer/`]);
+        return { ours, peer, unit: 'ms', higherIsBetter: false, note: `navigation → first frame of Fox.glb, median of ${RUNS} interleaved runs, headless Chromium/SwiftShader; peer: three.js + GLTFLoader` };
       } finally {
         server.close();
       }

@@ -4,7 +4,7 @@ import { emptyDocument } from '../model/editState';
 import type { FileSet, NamedBytes } from '../model/fileSet';
 import { editorStore } from '../store/store';
 import { loadSession } from './autosave';
-import { exportFiles, importErrorMessage, importFileSet, readFiles, type ExportFormat } from './gltfFiles';
+import { exportFiles, importErrorMessage, importFileSet, loadGltfIo, readFiles, type ExportFormat } from './gltfFiles';
 
 const store = editorStore;
 
@@ -41,7 +41,7 @@ async function openSet(set: FileSet): Promise<boolean> {
     return true;
   } catch (error) {
     const main = set.files.find((f) => /\.(glb|gltf)$/i.test(f.name))?.name ?? set.name;
-    store.getState().showError(importErrorMessage(error, main));
+    store.getState().showError(await importErrorMessage(error, main));
     store.getState().setStatus(`Could not open ${main}`);
     return false;
   } finally {
@@ -107,7 +107,8 @@ function download(file: NamedBytes): void {
 
 /** First start opens the sample; a reload (or a crash) restores the autosaved session instead. */
 export async function startSession(): Promise<void> {
-  // The sample is fetched while IndexedDB is asked (most starts that need it are first starts).
+  // gltf-io and the sample load while IndexedDB is asked (most starts that need the sample are first starts).
+  void loadGltfIo();
   const sample = fetchSample();
   sample.catch(() => undefined);
   const saved = await loadSession();

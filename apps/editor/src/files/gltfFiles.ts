@@ -1,10 +1,19 @@
 // The one place the editor talks to @bonework/gltf-io: file sets in, downloads out.
-import { exportGltf, importGltf, isGltfError, type GltfSource, type ImportResult } from '@bonework/gltf-io';
+// gltf-io (with glTF-Transform) is loaded as its own chunk, so that the editor shell draws while it loads.
+import type { GltfSource, ImportResult } from '@bonework/gltf-io';
 import type { RigDocument } from '@bonework/skeleton';
 import { documentNameOf, type FileSet, type NamedBytes } from '../model/fileSet';
 
+let gltfIo: Promise<typeof import('@bonework/gltf-io')> | null = null;
+
+/** Starts loading gltf-io (once); every function here awaits it. */
+export function loadGltfIo(): Promise<typeof import('@bonework/gltf-io')> {
+  return (gltfIo ??= import('@bonework/gltf-io'));
+}
+
 /** A .glb, or a .gltf with the files it refers to (matched by file name). */
 export async function importFileSet(set: FileSet): Promise<ImportResult> {
+  const { importGltf } = await loadGltfIo();
   const main = set.files.find((f) => /\.glb$/i.test(f.name)) ?? set.files.find((f) => /\.gltf$/i.test(f.name));
   if (!main) throw new NoModelError(set.files.map((f) => f.name));
   if (/\.glb$/i.test(main.name)) return importGltf(main.bytes, { name: set.name });
@@ -22,7 +31,8 @@ export class NoModelError extends Error {
 }
 
 /** The message to show for a failed import: gltf-io's one-line message naming the part of the file. */
-export function importErrorMessage(error: unknown, fileName: string): string {
+export async function importErrorMessage(error: unknown, fileName: string): Promise<string> {
+  const { isGltfError } = await loadGltfIo();
   if (isGltfError(error)) return `${fileName}: ${error.message}`;
   if (error instanceof NoModelError) return error.message;
   return `${fileName}: ${error instanceof Error ? error.message : String(error)}`;
@@ -39,6 +49,7 @@ export async function exportFiles(
   source: GltfSource | null,
   format: ExportFormat,
 ): Promise<{ files: NamedBytes[]; warnings: readonly string[] }> {
+  const { exportGltf } = await loadGltfIo();
   const basename = safeFileName(rig.name);
   const result = await exportGltf(rig, source, { format, basename });
   if (result.format === 'glb') return { files: [{ name: `${basename}.glb`, bytes: result.glb }], warnings: result.warnings };
