@@ -207,6 +207,25 @@ test('picking a bent limb gives the exit point on its far side, and bones pick b
   expect(r.none).toBeNull();
 });
 
+test('painted weights re-upload: the GPU follows the edited weights, and picking too', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    h.loadCylinder({ bones: 2 });
+    h.rotateBone('B1', [0, 0, 1], 90);
+    h.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 5 });
+    const bent = h.silhouetteIoU('linear');
+    const top = h.project([0, 1.8, 0]);
+    const before = h.pick(top.x, top.y);
+    h.paintAll(0); // everything on the lower bone: the cylinder stands straight again
+    const painted = h.silhouetteIoU('linear');
+    return { bent, painted, before, after: h.pick(top.x, top.y) };
+  });
+  expect(r.bent.iou).toBeGreaterThanOrEqual(0.99);
+  expect(r.painted.iou).toBeGreaterThanOrEqual(0.99); // against the new runtime: a stale GPU copy would still be bent
+  expect(r.before).toBeNull(); // the bent upper half is not where the straight top was
+  expect(r.after).not.toBeNull();
+});
+
 test('a rigid mesh hanging under a bone follows it', async () => {
   const r = await page.evaluate(() => {
     const h = window.harness;

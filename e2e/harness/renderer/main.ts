@@ -189,6 +189,31 @@ const harness = {
   pick(x: number, y: number): MeshHit | null {
     return renderer.pick(x, y, need().runtime);
   },
+  /**
+   * Paints every vertex of instance 0's first primitive fully onto joint `joint`, as the editor would:
+   * new weight arrays in a new document (skin data is immutable), a new runtime, then the re-upload.
+   */
+  paintAll(joint: number): void {
+    const { doc: old, runtime: oldRuntime } = need();
+    const instance = old.instances[0];
+    const primitive = old.meshes[instance.mesh].primitives[0];
+    const skin = primitive.skin!;
+    const joints = new Uint16Array(skin.joints.length);
+    const weights = new Float32Array(skin.weights.length);
+    for (let v = 0; v < primitive.vertexCount; v++) {
+      joints[v * skin.influences] = joint;
+      weights[v * skin.influences] = 1;
+    }
+    const mesh = { ...old.meshes[instance.mesh], primitives: [{ ...primitive, skin: { ...skin, joints, weights } }, ...old.meshes[instance.mesh].primitives.slice(1)] };
+    doc = { ...old, meshes: old.meshes.map((m, i) => (i === instance.mesh ? mesh : m)) };
+    runtime = new RigRuntime(doc);
+    // Keep the pose.
+    runtime.pose.translations.set(oldRuntime.pose.translations);
+    runtime.pose.rotations.set(oldRuntime.pose.rotations);
+    runtime.pose.scales.set(oldRuntime.pose.scales);
+    runtime.pose.computeWorld();
+    renderer.updateSkinWeights(instance.mesh, 0, 0, primitive.vertexCount, doc);
+  },
   frameBones(names: string[]): boolean {
     return renderer.frameBones(names, need().runtime);
   },
@@ -219,7 +244,7 @@ declare global {
 // (accepted below, ignored) instead of reloading the page under the test.
 if (!window.harness) {
   window.harness = harness;
-  (window as unknown as { renderer: Renderer }).renderer = renderer; // for debugging from the console
+  Object.assign(window, { renderer, state: () => ({ doc, runtime }) }); // for debugging from the console
   document.title = 'renderer harness ready';
 }
 import.meta.hot?.accept(() => {});

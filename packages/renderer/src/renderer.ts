@@ -278,8 +278,17 @@ export class Renderer {
     this.docGpu = null;
   }
 
-  /** Re-uploads the skin weights of vertices [firstVertex, firstVertex + vertexCount) after painting. */
-  updateSkinWeights(meshIndex: number, primitiveIndex: number, firstVertex = 0, vertexCount?: number): void {
+  /**
+   * Re-uploads the skin weights of vertices [firstVertex, firstVertex + vertexCount) after painting.
+   * Weights edited in place are read from the retained document. When the edit produced a new document
+   * instead (new weight arrays, same meshes and primitives; @bonework/skeleton treats skin arrays as
+   * immutable and caches them by identity), pass it as `document`: it becomes the retained document.
+   */
+  updateSkinWeights(meshIndex: number, primitiveIndex: number, firstVertex = 0, vertexCount?: number, document?: RigDocument): void {
+    if (document && this.doc && document !== this.doc) {
+      this.doc = document;
+      this.picker?.setDocument(document);
+    }
     const primitive = this.doc?.meshes[meshIndex]?.primitives[primitiveIndex];
     const gpu = this.docGpu?.primitives[meshIndex]?.[primitiveIndex];
     this.picker?.invalidate();

@@ -23,12 +23,18 @@ export class MeshPicker {
   private readonly hit = createHit();
   private readonly exitHit = createHit();
 
-  constructor(private readonly doc: RigDocument) {
+  constructor(private doc: RigDocument) {
     doc.instances.forEach((instance, i) => {
       doc.meshes[instance.mesh]?.primitives.forEach((primitive, p) => {
         this.posed.push({ instance: i, primitive: p, positions: new Float32Array(3 * primitive.vertexCount), bvh: null });
       });
     });
+  }
+
+  /** Swaps in an edited document of the same structure (same meshes and primitives). */
+  setDocument(doc: RigDocument): void {
+    this.doc = doc;
+    this.dirty = true;
   }
 
   /** Forces a rebuild on the next pick (after the skin weights or geometry changed). */
