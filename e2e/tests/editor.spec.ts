@@ -104,7 +104,7 @@ test('rename a bone, undo, redo, and find the rename after a reload', async ({ p
   await expect(page.getByRole('treeitem', { name: 'b_Tail01_012' })).toHaveCount(0);
 });
 
-test('keyboard: X deletes, Ctrl+Z undoes, ? lists the shortcuts; New asks before losing work', async ({ page }) => {
+test('keyboard: X deletes, Ctrl+Z undoes, Tab/Space/A/Alt+A, ? lists the shortcuts; New asks before losing work', async ({ page }) => {
   await openEditor(page, EDITOR);
   const tail1 = page.getByRole('treeitem', { name: 'b_Tail01_012' });
   await page.getByRole('treeitem', { name: 'b_Tail02_013' }).click();
@@ -118,6 +118,20 @@ test('keyboard: X deletes, Ctrl+Z undoes, ? lists the shortcuts; New asks before
   await expect(page.getByRole('treeitem', { name: 'b_Tail02_013' })).toBeVisible();
   await page.keyboard.press('Control+Shift+z');
   await expect(page.getByRole('treeitem', { name: 'b_Tail02_013' })).toHaveCount(0);
+
+  // Tab on the viewport toggles Edit/Object, Space plays and pauses, A selects all, Alt+A none.
+  await page.keyboard.press('Tab');
+  await expect(page.getByRole('tab', { name: 'Edit' })).toHaveAttribute('aria-selected', 'true');
+  await page.keyboard.press('Tab');
+  await expect(page.getByRole('tab', { name: 'Object' })).toHaveAttribute('aria-selected', 'true');
+  await page.keyboard.press('Space');
+  await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
+  await page.keyboard.press('Space');
+  await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
+  await page.keyboard.press('a');
+  await expect(page.locator('[role="treeitem"][aria-selected="true"]')).toHaveCount(await nodeCount(page));
+  await page.keyboard.press('Alt+a');
+  await expect(page.locator('[role="treeitem"][aria-selected="true"]')).toHaveCount(0);
 
   await page.keyboard.press('?');
   const help = page.getByRole('dialog', { name: 'Keyboard shortcuts' });
