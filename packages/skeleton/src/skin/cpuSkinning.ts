@@ -29,13 +29,13 @@ export function applyMorphTargets(
 }
 
 /**
- * When skinLinear runs the wasm kernel: a call copies the skin matrices (64 bytes per joint) into wasm
- * memory, so a small primitive of a large skeleton stays in JS. Measured on Node 20 (x64): wasm wins
- * from about 4 vertices with 10 joints and about 20 vertices with 1,000 joints, and is 4–6× faster
- * from a few hundred vertices on (see skinning.bench.ts, skinning.kernel.*).
+ * When skinLinear runs the wasm kernel: a call copies and transposes the skin matrices (64 bytes per
+ * joint) in wasm memory, so a small primitive of a large skeleton stays in JS. Measured on Node 20
+ * (x64, 4 influences): wasm wins from about 4 vertices with 10 joints, 8 with 100 and 64 with 1,000,
+ * and is about 5× faster from a few hundred vertices on (skinning.bench.ts, skinning.kernel.*).
  */
 export const WASM_MIN_VERTICES = 8;
-export const WASM_MAX_JOINTS_PER_VERTEX = 32;
+export const WASM_MAX_JOINTS_PER_VERTEX = 16;
 
 // Created on first use; null once it is known that this engine cannot run the kernel.
 let wasmSkinner: WasmSkinner | null | undefined;

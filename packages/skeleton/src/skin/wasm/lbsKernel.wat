@@ -1,94 +1,126 @@
 ;; Linear blend skinning with 128-bit SIMD (f32x4), the kernel behind skinLinear (cpuSkinning.ts).
 ;; Assembled by scripts/build-wasm-skinning.ts into lbsKernel.wasm.ts; edit this file, not that one.
 ;;
-;; Per vertex the blended matrix M = Σ w_k · T_jk is accumulated as its four columns, one f32x4 each
-;; (lane 3 of a column is carried along and ignored), then p' = M · (x, y, z, 1) and, for normals,
-;; n' = M3x3 · n. The normals are made unit length afterwards in a second pass, four at a time: sqrt
-;; and division are the slow part, and one f32x4.sqrt and f32x4.div serve four vertices.
-;; Each vec3 is written as a 16-byte store at a 12-byte stride: the fourth lane lands on the next
-;; vertex's x, which the next iteration overwrites; the caller leaves 4 spare bytes after each output
-;; array. Influences come in groups of 4 (one group for 4 influences, two for 8); a group whose
-;; weights are all zero is skipped, which changes nothing in the sum and spares the second set of an
-;; 8-influence skin that mostly uses 4. A vertex whose weights are all zero gets M = 0 (position at
-;; the origin, zero normal), as in the JS loop.
+;; The skin matrices arrive column-major and are first transposed in place, so that a joint's three
+;; top rows are three f32x4 (the fourth row of an affine matrix is 0 0 0 1 and is not needed). Per
+;; vertex the blended rows R = Σ w_k · rows(T_jk) take 3 multiplies and 3 adds per influence; then
+;; p' = (R0·p, R1·p, R2·p) with p = (x, y, z, 1), three lane-wise products summed across lanes by
+;; shuffles, and for normals n' the same with (nx, ny, nz, 0). Normals are made unit length in a
+;; second pass four at a time: sqrt and division are the slow part, and one f32x4.sqrt and f32x4.div
+;; serve four vertices.
+;;
+;; Every vec3 is read and written 16 bytes at a time at a 12-byte stride: the fourth lane of a store
+;; lands on the next vertex's x, which the next iteration overwrites, and a load's fourth lane is
+;; replaced; the caller leaves 4 spare bytes after each vec3 array. Influences come in groups of 4
+;; (one group for 4 influences, two for 8); a group whose weights are all zero is skipped, which
+;; changes nothing in the sum and spares the second set of an 8-influence skin that mostly uses 4.
+;; A vertex whose weights are all zero gets R = 0 (position at the origin, zero normal), as in the
+;; JS loop.
 (module
   (memory (export "memory") 1)
 
-  ;; count vertices; groups = influences / 4. All other arguments are byte offsets into memory:
-  ;; mat: 16 f32 per joint, column-major; joints: u16 per influence; weights: f32 per influence;
-  ;; pos/nrm: 3 f32 per vertex in; outPos/outNrm: 3 f32 per vertex out. nrm = 0 skips normals.
+  ;; Transposes `joints` 4x4 matrices at byte offset `mat` in place (columns to rows).
+  (func $transpose (param $mat i32) (param $joints i32)
+    (local $a v128) (local $b v128) (local $c v128) (local $d v128) (local $lo v128) (local $hi v128) (local $lo2 v128) (local $hi2 v128)
+    (block $done
+      (loop $joint
+        (br_if $done (i32.eqz (local.get $joints)))
+        (local.set $a (v128.load offset=0 (local.get $mat)))
+        (local.set $b (v128.load offset=16 (local.get $mat)))
+        (local.set $c (v128.load offset=32 (local.get $mat)))
+        (local.set $d (v128.load offset=48 (local.get $mat)))
+        ;; lo = a0 b0 a1 b1, hi = a2 b2 a3 b3, lo2 = c0 d0 c1 d1, hi2 = c2 d2 c3 d3
+        (local.set $lo (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $a) (local.get $b)))
+        (local.set $hi (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $a) (local.get $b)))
+        (local.set $lo2 (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $c) (local.get $d)))
+        (local.set $hi2 (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $c) (local.get $d)))
+        (v128.store offset=0 (local.get $mat) (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23 (local.get $lo) (local.get $lo2)))
+        (v128.store offset=16 (local.get $mat) (i8x16.shuffle 8 9 10 11 12 13 14 15 24 25 26 27 28 29 30 31 (local.get $lo) (local.get $lo2)))
+        (v128.store offset=32 (local.get $mat) (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23 (local.get $hi) (local.get $hi2)))
+        (local.set $mat (i32.add (local.get $mat) (i32.const 64)))
+        (local.set $joints (i32.sub (local.get $joints) (i32.const 1)))
+        (br $joint))))
+
+  ;; count vertices; groups = influences / 4; jointCount skin matrices. The other arguments are byte
+  ;; offsets into memory: mat: 16 f32 per joint, column-major (transposed in place by this call);
+  ;; joints: u16 per influence; weights: f32 per influence; pos/nrm: 3 f32 per vertex in;
+  ;; outPos/outNrm: 3 f32 per vertex out. nrm = 0 skips normals.
   (func (export "skinLinear")
-    (param $count i32) (param $groups i32) (param $mat i32) (param $joints i32) (param $weights i32)
-    (param $pos i32) (param $nrm i32) (param $outPos i32) (param $outNrm i32)
-    (local $c0 v128) (local $c1 v128) (local $c2 v128) (local $c3 v128)
+    (param $count i32) (param $groups i32) (param $mat i32) (param $jointCount i32) (param $joints i32)
+    (param $weights i32) (param $pos i32) (param $nrm i32) (param $outPos i32) (param $outNrm i32)
+    (local $r0 v128) (local $r1 v128) (local $r2 v128)
     (local $w v128) (local $s v128) (local $m i32) (local $g i32) (local $firstNrm i32) (local $n i32)
+    (local $p v128) (local $d0 v128) (local $d1 v128) (local $d2 v128)
     (if (i32.eqz (local.get $count)) (then (return)))
+    (call $transpose (local.get $mat) (local.get $jointCount))
     (local.set $firstNrm (local.get $outNrm))
     (local.set $n (local.get $count))
     (loop $vertex
-      (local.set $c0 (v128.const i32x4 0 0 0 0))
-      (local.set $c1 (v128.const i32x4 0 0 0 0))
-      (local.set $c2 (v128.const i32x4 0 0 0 0))
-      (local.set $c3 (v128.const i32x4 0 0 0 0))
+      (local.set $r0 (v128.const i32x4 0 0 0 0))
+      (local.set $r1 (v128.const i32x4 0 0 0 0))
+      (local.set $r2 (v128.const i32x4 0 0 0 0))
       (local.set $g (local.get $groups))
       (loop $group
         (local.set $w (v128.load (local.get $weights)))
         (if (v128.any_true (local.get $w))
           (then
-            ;; influence 0
             (local.set $s (i8x16.shuffle 0 1 2 3 0 1 2 3 0 1 2 3 0 1 2 3 (local.get $w) (local.get $w)))
             (local.set $m (i32.add (local.get $mat) (i32.shl (i32.load16_u offset=0 (local.get $joints)) (i32.const 6))))
-            (local.set $c0 (f32x4.add (local.get $c0) (f32x4.mul (local.get $s) (v128.load offset=0 (local.get $m)))))
-            (local.set $c1 (f32x4.add (local.get $c1) (f32x4.mul (local.get $s) (v128.load offset=16 (local.get $m)))))
-            (local.set $c2 (f32x4.add (local.get $c2) (f32x4.mul (local.get $s) (v128.load offset=32 (local.get $m)))))
-            (local.set $c3 (f32x4.add (local.get $c3) (f32x4.mul (local.get $s) (v128.load offset=48 (local.get $m)))))
-            ;; influence 1
+            (local.set $r0 (f32x4.add (local.get $r0) (f32x4.mul (local.get $s) (v128.load offset=0 (local.get $m)))))
+            (local.set $r1 (f32x4.add (local.get $r1) (f32x4.mul (local.get $s) (v128.load offset=16 (local.get $m)))))
+            (local.set $r2 (f32x4.add (local.get $r2) (f32x4.mul (local.get $s) (v128.load offset=32 (local.get $m)))))
             (local.set $s (i8x16.shuffle 4 5 6 7 4 5 6 7 4 5 6 7 4 5 6 7 (local.get $w) (local.get $w)))
             (local.set $m (i32.add (local.get $mat) (i32.shl (i32.load16_u offset=2 (local.get $joints)) (i32.const 6))))
-            (local.set $c0 (f32x4.add (local.get $c0) (f32x4.mul (local.get $s) (v128.load offset=0 (local.get $m)))))
-            (local.set $c1 (f32x4.add (local.get $c1) (f32x4.mul (local.get $s) (v128.load offset=16 (local.get $m)))))
-            (local.set $c2 (f32x4.add (local.get $c2) (f32x4.mul (local.get $s) (v128.load offset=32 (local.get $m)))))
-            (local.set $c3 (f32x4.add (local.get $c3) (f32x4.mul (local.get $s) (v128.load offset=48 (local.get $m)))))
-            ;; influence 2
+            (local.set $r0 (f32x4.add (local.get $r0) (f32x4.mul (local.get $s) (v128.load offset=0 (local.get $m)))))
+            (local.set $r1 (f32x4.add (local.get $r1) (f32x4.mul (local.get $s) (v128.load offset=16 (local.get $m)))))
+            (local.set $r2 (f32x4.add (local.get $r2) (f32x4.mul (local.get $s) (v128.load offset=32 (local.get $m)))))
             (local.set $s (i8x16.shuffle 8 9 10 11 8 9 10 11 8 9 10 11 8 9 10 11 (local.get $w) (local.get $w)))
             (local.set $m (i32.add (local.get $mat) (i32.shl (i32.load16_u offset=4 (local.get $joints)) (i32.const 6))))
-            (local.set $c0 (f32x4.add (local.get $c0) (f32x4.mul (local.get $s) (v128.load offset=0 (local.get $m)))))
-            (local.set $c1 (f32x4.add (local.get $c1) (f32x4.mul (local.get $s) (v128.load offset=16 (local.get $m)))))
-            (local.set $c2 (f32x4.add (local.get $c2) (f32x4.mul (local.get $s) (v128.load offset=32 (local.get $m)))))
-            (local.set $c3 (f32x4.add (local.get $c3) (f32x4.mul (local.get $s) (v128.load offset=48 (local.get $m)))))
-            ;; influence 3
+            (local.set $r0 (f32x4.add (local.get $r0) (f32x4.mul (local.get $s) (v128.load offset=0 (local.get $m)))))
+            (local.set $r1 (f32x4.add (local.get $r1) (f32x4.mul (local.get $s) (v128.load offset=16 (local.get $m)))))
+            (local.set $r2 (f32x4.add (local.get $r2) (f32x4.mul (local.get $s) (v128.load offset=32 (local.get $m)))))
             (local.set $s (i8x16.shuffle 12 13 14 15 12 13 14 15 12 13 14 15 12 13 14 15 (local.get $w) (local.get $w)))
             (local.set $m (i32.add (local.get $mat) (i32.shl (i32.load16_u offset=6 (local.get $joints)) (i32.const 6))))
-            (local.set $c0 (f32x4.add (local.get $c0) (f32x4.mul (local.get $s) (v128.load offset=0 (local.get $m)))))
-            (local.set $c1 (f32x4.add (local.get $c1) (f32x4.mul (local.get $s) (v128.load offset=16 (local.get $m)))))
-            (local.set $c2 (f32x4.add (local.get $c2) (f32x4.mul (local.get $s) (v128.load offset=32 (local.get $m)))))
-            (local.set $c3 (f32x4.add (local.get $c3) (f32x4.mul (local.get $s) (v128.load offset=48 (local.get $m)))))))
+            (local.set $r0 (f32x4.add (local.get $r0) (f32x4.mul (local.get $s) (v128.load offset=0 (local.get $m)))))
+            (local.set $r1 (f32x4.add (local.get $r1) (f32x4.mul (local.get $s) (v128.load offset=16 (local.get $m)))))
+            (local.set $r2 (f32x4.add (local.get $r2) (f32x4.mul (local.get $s) (v128.load offset=32 (local.get $m)))))))
         (local.set $joints (i32.add (local.get $joints) (i32.const 8)))
         (local.set $weights (i32.add (local.get $weights) (i32.const 16)))
         (br_if $group (local.tee $g (i32.sub (local.get $g) (i32.const 1)))))
-
-      ;; p' = c0·x + c1·y + c2·z + c3
+      ;; p' = R · (x, y, z, 1): d_i = R_i * p lane-wise, then each d_i summed across its lanes
       (v128.store (local.get $outPos)
-        (f32x4.add
+        (block (result v128)
+          (local.set $p (f32x4.replace_lane 3 (v128.load (local.get $pos)) (f32.const 1)))
+          (local.set $d0 (f32x4.mul (local.get $r0) (local.get $p)))
+          (local.set $d1 (f32x4.mul (local.get $r1) (local.get $p)))
+          (local.set $d2 (f32x4.mul (local.get $r2) (local.get $p)))
+          ;; s = d0₀+d0₂, d1₀+d1₂, d0₁+d0₃, d1₁+d1₃; d2 = d2₀+d2₂, d2₁+d2₃, …
+          (local.set $s (f32x4.add
+            (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $d0) (local.get $d1))
+            (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $d0) (local.get $d1))))
+          (local.set $d2 (f32x4.add (local.get $d2) (i8x16.shuffle 8 9 10 11 12 13 14 15 0 1 2 3 4 5 6 7 (local.get $d2) (local.get $d2))))
+          ;; (s₀+s₂, s₁+s₃, d2₀+d2₁, ·)
           (f32x4.add
-            (f32x4.mul (local.get $c0) (f32x4.splat (f32.load offset=0 (local.get $pos))))
-            (f32x4.mul (local.get $c1) (f32x4.splat (f32.load offset=4 (local.get $pos)))))
-          (f32x4.add
-            (f32x4.mul (local.get $c2) (f32x4.splat (f32.load offset=8 (local.get $pos))))
-            (local.get $c3))))
-
+            (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 16 17 18 19 (local.get $s) (local.get $d2))
+            (i8x16.shuffle 8 9 10 11 12 13 14 15 20 21 22 23 20 21 22 23 (local.get $s) (local.get $d2)))))
       (if (local.get $nrm)
         (then
-          ;; n' = c0·nx + c1·ny + c2·nz (normalized by $normalize below)
+          ;; n' = R · (nx, ny, nz, 0), summed as above (normalized by $normalize after the loop)
           (v128.store (local.get $outNrm)
-            (f32x4.add
+            (block (result v128)
+              (local.set $p (f32x4.replace_lane 3 (v128.load (local.get $nrm)) (f32.const 0)))
+              (local.set $d0 (f32x4.mul (local.get $r0) (local.get $p)))
+              (local.set $d1 (f32x4.mul (local.get $r1) (local.get $p)))
+              (local.set $d2 (f32x4.mul (local.get $r2) (local.get $p)))
+              (local.set $s (f32x4.add
+                (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $d0) (local.get $d1))
+                (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $d0) (local.get $d1))))
+              (local.set $d2 (f32x4.add (local.get $d2) (i8x16.shuffle 8 9 10 11 12 13 14 15 0 1 2 3 4 5 6 7 (local.get $d2) (local.get $d2))))
               (f32x4.add
-                (f32x4.mul (local.get $c0) (f32x4.splat (f32.load offset=0 (local.get $nrm))))
-                (f32x4.mul (local.get $c1) (f32x4.splat (f32.load offset=4 (local.get $nrm)))))
-              (f32x4.mul (local.get $c2) (f32x4.splat (f32.load offset=8 (local.get $nrm))))))
+                (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 16 17 18 19 (local.get $s) (local.get $d2))
+                (i8x16.shuffle 8 9 10 11 12 13 14 15 20 21 22 23 20 21 22 23 (local.get $s) (local.get $d2)))))
           (local.set $nrm (i32.add (local.get $nrm) (i32.const 12)))
           (local.set $outNrm (i32.add (local.get $outNrm) (i32.const 12)))))
-
       (local.set $pos (i32.add (local.get $pos) (i32.const 12)))
       (local.set $outPos (i32.add (local.get $outPos) (i32.const 12)))
       (br_if $vertex (local.tee $count (i32.sub (local.get $count) (i32.const 1)))))
