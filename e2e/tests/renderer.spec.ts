@@ -275,6 +275,34 @@ test('bones draw over the mesh in x-ray, the active bone highlighted; frame-sele
   expect((r.head.y + r.tail.y) / 2).toBeCloseTo(128, -1);
 });
 
+test('mouse controls orbit, pan and zoom the camera', async () => {
+  await page.evaluate(() => {
+    window.harness.loadCylinder({ bones: 2 });
+    window.harness.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 4 });
+  });
+  const box = (await page.locator('canvas').boundingBox())!;
+  const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+  const start = await page.evaluate(() => window.harness.camera());
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  await page.mouse.move(cx + 40, cy + 20, { steps: 4 });
+  await page.mouse.up();
+  const orbited = await page.evaluate(() => window.harness.camera());
+  expect(orbited.yaw).toBeCloseTo(start.yaw - 0.4, 5);
+  expect(orbited.pitch).toBeCloseTo(start.pitch + 0.2, 5);
+  expect(orbited.target).toEqual(start.target);
+  await page.mouse.move(cx, cy);
+  await page.mouse.down({ button: 'right' });
+  await page.mouse.move(cx + 30, cy, { steps: 3 });
+  await page.mouse.up({ button: 'right' });
+  const panned = await page.evaluate(() => window.harness.camera());
+  expect(Math.hypot(...panned.target.map((t, i) => t - orbited.target[i]))).toBeGreaterThan(0.05);
+  expect(panned.yaw).toBe(orbited.yaw);
+  await page.mouse.wheel(0, 300);
+  await expect.poll(() => page.evaluate(() => window.harness.camera().distance)).toBeGreaterThan(panned.distance * 1.2);
+  expect((await page.evaluate(() => window.harness.camera())).changes).toBeGreaterThan(start.changes + 5);
+});
+
 test('a lost WebGL context is restored with the document re-uploaded', async () => {
   const r = await page.evaluate(async () => {
     const h = window.harness;
@@ -290,4 +318,29 @@ test('a lost WebGL context is restored with the document re-uploaded', async () 
   });
   expect(r.error).toBe(0);
   expect(r.changed / r.total).toBeLessThan(0.001);
+});
+
+test('follows devicePixelRatio and resizes: the silhouette and picking stay right in CSS pixels', async ({ browser }) => {
+  const hidpi = await browser.newPage({ viewport: { width: 400, height: 300 }, deviceScaleFactor: 2 });
+  try {
+    await hidpi.goto(`http://localhost:${HARNESS_PORT}/renderer.html`);
+    await hidpi.waitForFunction(() => document.title === 'renderer harness ready', null, { timeout: 90_000 });
+    const r = await hidpi.evaluate(() => {
+      const h = window.harness;
+      h.loadBox();
+      h.resizeCanvas(240, 160);
+      h.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 5 });
+      const size = h.camera();
+      const iou = h.silhouetteIoU('linear');
+      const p = h.project([0.3, 0.9, 0.5]);
+      return { size, iou, hit: h.pick(p.x, p.y) };
+    });
+    expect(r.size.bufferWidth).toBe(480);
+    expect(r.size.bufferHeight).toBe(320);
+    expect(r.iou.iou).toBeGreaterThanOrEqual(0.99);
+    expect(r.hit!.point[0]).toBeCloseTo(0.3, 3);
+    expect(r.hit!.point[1]).toBeCloseTo(0.9, 3);
+  } finally {
+    await hidpi.close();
+  }
 });

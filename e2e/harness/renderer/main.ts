@@ -2,7 +2,7 @@
 // `window.harness` for e2e/tests/renderer.spec.ts.
 import { importGltf } from '@bonework/gltf-io';
 import { RigRuntime, type RigDocument } from '@bonework/skeleton';
-import { DEFAULT_VIEW, Renderer, type MeshHit, type ViewState } from '@bonework/renderer';
+import { DEFAULT_VIEW, Renderer, attachCameraControls, type MeshHit, type ViewState } from '@bonework/renderer';
 import { quat } from 'gl-matrix';
 import { cylinder, rigidBox, type CylinderOptions } from './synthetic';
 import { iou, rasterizeSilhouette } from './raster';
@@ -13,6 +13,8 @@ const renderer = new Renderer(canvas, { preserveDrawingBuffer: true, antialias: 
 let doc: RigDocument | null = null;
 let runtime: RigRuntime | null = null;
 let view: ViewState = { ...DEFAULT_VIEW };
+let cameraChanges = 0;
+attachCameraControls(canvas, renderer, { onChange: () => cameraChanges++ });
 
 export interface DocumentInfo {
   readonly bones: number;
@@ -100,6 +102,16 @@ const harness = {
   frame(): void {
     const { doc, runtime } = need();
     renderer.camera.frameAll(doc, runtime);
+  },
+  camera(): { yaw: number; pitch: number; distance: number; target: number[]; changes: number; bufferWidth: number; bufferHeight: number } {
+    const c = renderer.camera;
+    return { yaw: c.yaw, pitch: c.pitch, distance: c.distance, target: Array.from(c.target), changes: cameraChanges, bufferWidth: canvas.width, bufferHeight: canvas.height };
+  },
+  /** Sets the canvas CSS size and lets the renderer follow (resize). */
+  resizeCanvas(width: number, height: number): void {
+    canvas.style.width = `${width}px`;
+    canvas.style.height = `${height}px`;
+    renderer.resize();
   },
   setCamera(c: { yaw?: number; pitch?: number; distance?: number; target?: [number, number, number] }): void {
     const cam = renderer.camera;
