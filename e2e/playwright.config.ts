@@ -38,14 +38,14 @@ export default defineConfig({
   },
   webServer: [
     {
-      command: `npx vite --port ${EDITOR_PORT} --strictPort`,
+      command: `npx vite --port ${EDITOR_PORT} --strictPort --bypass-lock`,
       cwd: '..',
       port: EDITOR_PORT,
       reuseExistingServer: !process.env.CI,
       timeout: 120_000,
     },
     {
-      command: `npx vite --config e2e/harness/vite.config.ts --port ${HARNESS_PORT} --strictPort`,
+      command: `npx vite --config e2e/harness/vite.config.ts --port ${HARNESS_PORT} --strictPort --bypass-lock`,
       cwd: '..',
       port: HARNESS_PORT,
       reuseExistingServer: !process.env.CI,
