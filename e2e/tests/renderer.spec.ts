@@ -144,6 +144,23 @@ test('the heat-map shows weight 1 red, weight 0 its own dark colour, small weigh
   expect(gs).toBeLessThan(150);
 });
 
+test('the heat-map shows a rigid mesh fully weighted to the bone that carries it', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    h.loadBox();
+    h.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 5 });
+    const bones = { visible: false, xray: false, style: 'octahedral' as const, selected: [], active: null };
+    const centre = h.project([0, 1, 0.5]);
+    h.render({ grid: false, bones, weights: { mode: 'bone', bone: 'Holder' } });
+    const carrier = h.pixelAt(centre.x, centre.y);
+    h.render({ grid: false, bones, weights: { mode: 'bone', bone: 'Arm' } });
+    return { carrier, other: h.pixelAt(centre.x, centre.y) };
+  });
+  expect(r.carrier[0]).toBeGreaterThan(150);
+  expect(r.carrier[2]).toBeLessThan(60);
+  expect(Math.max(...r.other.slice(0, 3))).toBeLessThan(80);
+});
+
 test('picking returns the expected triangle, barycentrics, nearest vertex and exit point', async () => {
   const r = await page.evaluate(() => {
     const h = window.harness;

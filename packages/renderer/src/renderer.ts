@@ -403,6 +403,8 @@ export class Renderer {
       }
       const weights = view.weights;
       u.u_weightJoint = weights.mode === 'bone' ? (inst.jointIndex.get(weights.bone) ?? -1) : -1;
+      // A rigid mesh moves with its node alone: all its weight is on that bone.
+      u.u_rigidWeight = weights.mode === 'bone' && node >= 0 && doc.skeleton.bones[node].name === weights.bone ? 1 : 0;
       const mode = silhouette ? ShadeMode.Silhouette
         : weights.mode === 'bone' ? ShadeMode.WeightHeat
         : weights.mode === 'all' && skinMode !== SkinMode.None ? ShadeMode.WeightAll

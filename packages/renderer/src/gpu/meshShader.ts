@@ -45,6 +45,7 @@ uniform int u_morphCount;       // SKIN_MODE 0 none, 1 linear, 2 dual quaternion
 uniform float u_morphWeights[${MAX_MORPH_TARGETS}];
 uniform sampler2DArray u_morphs; // layer 2t: position deltas of target t, 2t+1: normal deltas
 uniform int u_weightJoint;     // joint whose weight the heat-map shows (-1: none)
+uniform float u_rigidWeight;   // heat-map weight of an unskinned mesh: 1 under the shown bone, else 0
 
 out vec3 v_world;
 out vec3 v_normal;
@@ -116,7 +117,9 @@ void main() {
   }
 #endif
 
-#if SHADE == 2
+#if SHADE == 2 && SKIN_MODE == 0
+  v_weight = u_rigidWeight;
+#elif SHADE == 2
   v_weight = jointWeight(a_joints0, a_weights0);
 #if EIGHT
   v_weight += jointWeight(a_joints1, a_weights1);
