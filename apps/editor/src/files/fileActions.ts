@@ -34,6 +34,9 @@ async function openSet(set: FileSet): Promise<boolean> {
     const result = await importFileSet(set);
     performance.mark('bonework:imported');
     store.getState().load(result.document, result.source, set);
+    // A mesh without a skin needs bones first: start where they are built.
+    const rig = result.document;
+    if (rig.meshes.length > 0 && rig.skins.length === 0) store.getState().setMode('edit');
     store.getState().setStatus(
       `Opened ${set.name}` + (result.warnings.length ? ` (${result.warnings.length} warning${result.warnings.length > 1 ? 's' : ''}: ${result.warnings[0]})` : ''),
     );
@@ -46,6 +49,27 @@ async function openSet(set: FileSet): Promise<boolean> {
     return false;
   } finally {
     store.getState().setProgress(null);
+  }
+}
+
+/** The samples shipped in public/models, by what they show. */
+export const SAMPLES = {
+  fox: { label: 'Rigged sample (Fox)', url: SAMPLE_URL, name: 'Fox', file: 'Fox.glb' },
+  unrigged: { label: 'Unrigged sample', url: 'models/unrigged-humanoid.glb', name: 'unrigged-humanoid', file: 'unrigged-humanoid.glb' },
+} as const;
+
+/** "Open sample": fetches a shipped sample and opens it like a file. */
+export async function openSample(kind: keyof typeof SAMPLES): Promise<boolean> {
+  const sample = SAMPLES[kind];
+  if (!(await confirmDiscard('Opening a sample'))) return false;
+  try {
+    const response = await fetch(new URL(sample.url, document.baseURI));
+    if (!response.ok) throw new Error(`HTTP ${response.status}`);
+    const bytes = new Uint8Array(await response.arrayBuffer());
+    return openSet({ name: sample.name, files: [{ name: sample.file, bytes }] });
+  } catch (error) {
+    store.getState().showError(`Could not load the sample ${sample.file}: ${(error as Error).message}`);
+    return false;
   }
 }
 

@@ -1,5 +1,5 @@
 import { useRef } from 'react';
-import { exportDocument, newDocument, openFiles, revertToSaved } from '../files/fileActions';
+import { exportDocument, newDocument, openFiles, openSample, revertToSaved, SAMPLES } from '../files/fileActions';
 import { MODES } from '../store/uiSlice';
 import { useEditor } from '../store/store';
 
@@ -42,6 +42,21 @@ export function Toolbar() {
           Import
           <input type="file" multiple accept={MODEL_FILE_TYPES} aria-label="Import" onChange={(e) => onFiles(e.currentTarget)} />
         </label>
+        <select
+          aria-label="Open sample"
+          value=""
+          onChange={(e) => {
+            const kind = e.currentTarget.value as keyof typeof SAMPLES;
+            if (kind in SAMPLES) void openSample(kind);
+          }}
+        >
+          <option value="">Open sample…</option>
+          {(Object.keys(SAMPLES) as (keyof typeof SAMPLES)[]).map((k) => (
+            <option key={k} value={k}>
+              {SAMPLES[k].label}
+            </option>
+          ))}
+        </select>
         <button type="button" onClick={() => void revertToSaved()} disabled={!canRevert}>
           Revert to saved
         </button>
