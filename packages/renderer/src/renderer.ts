@@ -102,6 +102,7 @@ export class Renderer {
   private readonly meshUniforms: Record<string, unknown> = {
     u_morphWeights: new Float32Array(MAX_MORPH_TARGETS),
   };
+  private readonly boneUniforms = { u_viewProjection: this.camera.viewProjection, u_viewDir: vec3.create(), u_alpha: 1 };
   private readonly listeners: [string, EventListener][] = [];
   /** The shader variant of the primitive being drawn (reused, no allocation per draw). */
   private readonly variant: { -readonly [K in keyof MeshVariant]: MeshVariant[K] } = { ...FULL_VARIANT };
@@ -373,10 +374,11 @@ export class Renderer {
       gl.enable(gl.POLYGON_OFFSET_FILL);
       gl.polygonOffset(1, 1);
     }
-    doc.instances.forEach((instance, i) => {
+    for (let i = 0; i < doc.instances.length; i++) {
+      const instance = doc.instances[i];
       const inst = docGpu.instances[i];
       const mesh = doc.meshes[instance.mesh];
-      if (!mesh) return;
+      if (!mesh) continue;
       const node = inst.node;
       if (node >= 0) this.scratchModel.set(world.subarray(16 * node, 16 * node + 16));
       else mat4.identity(this.scratchModel);
@@ -417,7 +419,8 @@ export class Renderer {
       const source = posed ?? fallback;
       for (let t = 0; t < Math.min(MAX_MORPH_TARGETS, source.length); t++) morphWeights[t] = source[t];
 
-      mesh.primitives.forEach((primitive, p) => {
+      for (let p = 0; p < mesh.primitives.length; p++) {
+        const primitive = mesh.primitives[p];
         const prim = docGpu.primitives[instance.mesh][p];
         const material = primitive.material >= 0 ? doc.materials[primitive.material] : undefined;
         const texture = material && material.baseColorTexture >= 0 ? docGpu.textures[material.baseColorTexture] : null;
@@ -445,8 +448,8 @@ export class Renderer {
           gl.bindVertexArray(prim.edges.vertexArrayObject!);
           twgl.drawBufferInfo(gl, prim.edges, gl.LINES);
         }
-      });
-    });
+      }
+    }
     gl.disable(gl.POLYGON_OFFSET_FILL);
   }
 
@@ -510,11 +513,11 @@ export class Renderer {
     }
     gl.useProgram(gpu.bone.program);
     const v = this.camera.view;
-    twgl.setUniforms(gpu.bone, {
-      u_viewProjection: this.camera.viewProjection,
-      u_viewDir: [v[2], v[6], v[10]],
-      u_alpha: view.bones.xray ? 0.7 : 1,
-    });
+    const bu = this.boneUniforms;
+    bu.u_viewProjection = this.camera.viewProjection;
+    vec3.set(bu.u_viewDir, v[2], v[6], v[10]);
+    bu.u_alpha = view.bones.xray ? 0.7 : 1;
+    twgl.setUniforms(gpu.bone, bu);
     shapes.draw(layout.bones.length);
     gpu.spheres.draw(sphereCount);
     gl.disable(gl.BLEND);

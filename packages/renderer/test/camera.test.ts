@@ -91,3 +91,45 @@ describe('bone layout', () => {
     expect(layout.bones.length).toBe(skeleton.bones.length - 1);
   });
 });
+
+describe('documentBounds with a RigRuntime', () => {
+  it('bounds the posed mesh through RigRuntime.skinPrimitive (RigRuntime satisfies RigRuntimeLike)', async () => {
+    const { RigRuntime, skinFromRest } = await import('@bonework/skeleton');
+    const { documentBounds } = await import('../src/bounds');
+    const skeleton = createSkeleton([
+      { name: 'Root', parent: null, rest: at([0, 0, 0]) },
+      { name: 'Tip', parent: 'Root', rest: at([0, 1, 0]) },
+    ]);
+    // One triangle, its top vertex on Tip.
+    const doc: RigDocument = {
+      ...documentWith(skeleton, null, 'Root'),
+      skins: [skinFromRest(skeleton, 's', ['Root', 'Tip'])],
+      meshes: [{
+        name: 'tri',
+        morphWeights: [],
+        primitives: [{
+          vertexCount: 3,
+          positions: new Float32Array([-1, 0, 0, 1, 0, 0, 0, 2, 0]),
+          normals: null,
+          uvs: null,
+          indices: null,
+          skin: { influences: 4, joints: new Uint16Array([0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0]), weights: new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0]) },
+          morphTargets: [],
+          material: -1,
+        }],
+      }],
+      instances: [{ node: 'Root', mesh: 0, skin: 0, morphWeights: null }],
+    };
+    const runtime = new RigRuntime(doc);
+    runtime.evaluate(null, 0);
+    const tip = runtime.layout.indexOf('Tip');
+    runtime.pose.translations[3 * tip] = 3; // Tip moves to x = 3: the top vertex goes to (3, 2)
+    runtime.pose.translations[3 * tip + 1] = 0;
+    runtime.pose.computeWorld();
+    const rest = documentBounds(doc);
+    const posed = documentBounds(doc, runtime);
+    expect(Array.from(rest.max)).toEqual([1, 2, 0]);
+    expect(posed.max[0]).toBeCloseTo(3, 5);
+    expect(posed.max[1]).toBeCloseTo(1, 5);
+  });
+});
