@@ -16,3 +16,4 @@ export * from './serialize/skeleton';
 export * from './serialize/skin';
 export * from './animation';
 export * from './weights';
+export * from './templates';
