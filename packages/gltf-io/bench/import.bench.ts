@@ -1,4 +1,4 @@
-// Import of BrainStem.glb and Fox.glb into the Bonework model (preflight + glTF-Transform + mapping) against
+// Import of BrainStem.glb and Fox.glb into the Bonework model (preflight + direct read) against
 // three.js GLTFLoader.parse of the same bytes, in the same run. Lower is better; target ratio ≤ 1.0.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -6,8 +6,8 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import type { Benchmark, BenchResult } from '../../../scripts/bench-types';
 import { importGltf } from '../src/index';
 import { preflight } from '../src/preflight';
-import { gltfIO } from '../src/io';
-import { convertDocument } from '../src/import/convert';
+import { checkInput } from '../src/read';
+import { readDirectly } from '../src/import/direct';
 
 const ASSETS = fileURLToPath(new URL('../../../../shared/assets/gltf/', import.meta.url));
 const RUNS = 15;
@@ -64,15 +64,14 @@ function withoutImages(glb: Uint8Array): Uint8Array {
   return out;
 }
 
-/** Where our time goes: the preflight, glTF-Transform's parse, and the mapping to the rig model. */
+/** Where our time goes: the broken-file preflight, and the direct read into the rig model. */
 async function breakdown(bytes: Uint8Array): Promise<string> {
-  const [checks, parse] = await medians(
+  const checked = checkInput(bytes);
+  const [checks, reading] = await medians(
     async () => preflight(bytes),
-    () => gltfIO().readBinary(bytes),
+    async () => readDirectly(checked.json, checked.bin, checked.resources, 'bench'),
   );
-  const gltf = await gltfIO().readBinary(bytes);
-  const [mapping] = await medians(async () => convertDocument(gltf, 'bench'), async () => {});
-  return `preflight ${checks.toFixed(1)} + glTF-Transform ${parse.toFixed(1)} + mapping ${mapping.toFixed(1)} ms`;
+  return `preflight ${checks.toFixed(1)} + reading ${reading.toFixed(1)} ms`;
 }
 
 function importBench(model: string): Benchmark {

@@ -2,7 +2,7 @@ import type { Document, Material as GltfMaterial, Node, Primitive as GltfPrimiti
 import type { Clip, Mesh, Skeleton, Skin } from '@bonework/skeleton';
 import { GltfError } from './errors';
 import { readDocument, type GltfInput } from './read';
-import { mapNodes, uniqueNames, type NodeMapping } from './import/nodes';
+import { describeNodes, mapNodes, uniqueNames, type NodeMapping } from './import/nodes';
 import { importSkin } from './import/skins';
 import { importMesh } from './import/meshes';
 import { importAnimation } from './import/animations';
@@ -83,7 +83,7 @@ class LazyFile implements GltfFile {
   };
 
   private nodeMapping(): NodeMapping {
-    this.mapping ??= mapNodes(this.gltf.getRoot().listNodes());
+    this.mapping ??= mapNodes(describeNodes(this.gltf.getRoot().listNodes()));
     return this.mapping;
   }
 

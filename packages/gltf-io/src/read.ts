@@ -13,14 +13,31 @@ export type GltfInput = Uint8Array | { readonly json: unknown; readonly resource
 /** The key glTF-Transform uses for the GLB's binary chunk. */
 const GLB_BUFFER = '@glb.bin';
 
-/** Reads any GltfInput into a glTF-Transform Document, after the structural preflight. */
-export async function readDocument(input: GltfInput): Promise<Document> {
+/** An input the preflight passed: its JSON, the GLB binary chunk, and the files. */
+export interface CheckedInput {
+  readonly json: JSONDocument['json'];
+  readonly bin: Uint8Array | null;
+  readonly resources: ResourceLookup;
+}
+
+/** Runs the structural preflight on any GltfInput; a broken file throws a GltfError naming the part. */
+export function checkInput(input: GltfInput): CheckedInput {
   const resources = input instanceof Uint8Array ? new Map<string, Uint8Array>() : (input.resources ?? new Map());
   const checked =
     input instanceof Uint8Array
       ? preflight(input, resources)
       : preflight({ json: typeof input.json === 'string' ? parseJsonText(input.json) : input.json, resources });
-  const jsonDoc = withResources(checked.json as JSONDocument['json'], checked.bin, resources);
+  return { json: checked.json as JSONDocument['json'], bin: checked.bin, resources };
+}
+
+/** Reads any GltfInput into a glTF-Transform Document, after the structural preflight. */
+export async function readDocument(input: GltfInput): Promise<Document> {
+  return documentOf(checkInput(input));
+}
+
+/** A checked input as a glTF-Transform Document. Never fetches. */
+export async function documentOf({ json, bin, resources }: CheckedInput): Promise<Document> {
+  const jsonDoc = withResources(json, bin, resources);
   try {
     return await gltfIO().readJSON(jsonDoc);
   } catch (error) {

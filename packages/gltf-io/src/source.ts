@@ -6,10 +6,15 @@ import type { RigDocument } from '@bonework/skeleton';
  * (never modified: export works on a clone) and how the imported model maps onto it. Comparing the edited
  * model with `imported` by identity tells what the editor touched; everything else is written back as read.
  */
-export interface GltfSource {
-  readonly gltf: Document;
+export interface GltfSource extends SourceMapping {
+  /** The file as a glTF-Transform Document, parsed on first use (import itself does not need it). */
+  gltf(): Promise<Document>;
   /** The model exactly as importGltf returned it. */
   readonly imported: RigDocument;
+}
+
+/** How the imported model maps onto the file's lists. */
+export interface SourceMapping {
   /** Bone index (of `imported`) → glTF node index. */
   readonly nodeOfBone: readonly number[];
   /** glTF node index → the node's name in the file (before names were made unique). */

@@ -4,6 +4,9 @@ import { importGltfFile, readGltfInput } from '../src/node';
 import { sampleFiles, sampleFile, readJson } from './support/assets';
 import { accessor, buildGlb, triangle, Primitive } from './support/build';
 import { expectClose } from './support/compare';
+import { checkInput, documentOf } from '../src/read';
+import { canReadDirectly, readDirectly } from '../src/import/direct';
+import { convertDocument } from '../src/import/convert';
 
 describe('every sample model imports, in every variant', () => {
   it.each(sampleFiles().map((f) => [`${f.model} ${f.variant}`, f] as const))('%s', async (_, file) => {
@@ -26,6 +29,18 @@ describe('every sample model imports, in every variant', () => {
       if (names.every((n: string) => n && names.indexOf(n) === names.lastIndexOf(n))) expect(document.skins[s].joints).toEqual(names);
       expect(document.skins[s].inverseBindMatrices.length).toBe(16 * skin.joints.length);
     });
+  });
+
+  it('reads the same model directly as through glTF-Transform, for every sample', async () => {
+    for (const file of sampleFiles()) {
+      const checked = checkInput(await readGltfInput(file.path));
+      expect(canReadDirectly(checked.json), file.path).toBe(true);
+      const direct = readDirectly(checked.json, checked.bin, checked.resources, 'm');
+      const viaTransform = convertDocument(await documentOf(checked), 'm');
+      expect(direct.document, file.path).toEqual(viaTransform.document);
+      expect(direct.mapping, file.path).toEqual(viaTransform.mapping);
+      expect(direct.warnings, file.path).toEqual(viaTransform.warnings);
+    }
   });
 
   it('gives the same model from .glb, .gltf + .bin and embedded data: URIs', async () => {
@@ -150,7 +165,7 @@ describe('mapping', () => {
     // The lines survive an export (untouched primitives keep their glTF data).
     const out = await exportGltf(document, source);
     const again = await importGltf((out as { glb: Uint8Array }).glb);
-    expect(again.source.gltf.getRoot().listMeshes()[0].listPrimitives().map((p) => p.getMode())).toEqual([5, 6, 1, 4]);
+    expect((await again.source.gltf()).getRoot().listMeshes()[0].listPrimitives().map((p) => p.getMode())).toEqual([5, 6, 1, 4]);
   });
 
   it('reads sparse accessors and normalized integer animation outputs', async () => {
@@ -167,7 +182,7 @@ describe('mapping', () => {
       doc.createAnimation('turn').addSampler(sampler).addChannel(channel);
       doc.createScene().addChild(node);
     });
-    const json = (await importGltf(glb)).source.gltf; // parsed through glTF-Transform: sparse on disk
+    const json = await (await importGltf(glb)).source.gltf(); // parsed through glTF-Transform: sparse on disk
     expect(json.getRoot().listAccessors().some((a) => a.getSparse())).toBe(true);
     const { document } = await importGltf(glb);
     expect(Array.from(document.meshes[0].primitives[0].morphTargets[0].positions!)).toEqual([0, 0, 0, 0, 0, 0, 0, 0, 2]);

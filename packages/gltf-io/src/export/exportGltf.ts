@@ -39,7 +39,7 @@ export async function exportGltf(
   options: ExportOptions = {},
 ): Promise<ExportResult> {
   const warnings: string[] = [];
-  const gltf = writeBack(document, source, {
+  const gltf = await writeBack(document, source, {
     maxInfluences: options.maxInfluences ?? 4,
     warn: (message) => warnings.push(message),
   });

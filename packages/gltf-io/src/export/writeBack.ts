@@ -23,9 +23,10 @@ export interface WriteOptions {
  * Model element i corresponds to file element i; an element the editor did not replace (same object as
  * imported) keeps its glTF data exactly, so materials, textures, cameras, extras and extensions stay.
  */
-export function writeBack(doc: RigDocument, source: GltfSource | null, options: WriteOptions): Document {
-  const gltf = source ? cloneDocument(source.gltf) : new Document();
-  const context = new WriteContext(gltf, doc, source, options);
+export async function writeBack(doc: RigDocument, source: GltfSource | null, options: WriteOptions): Promise<Document> {
+  const original = source ? await source.gltf() : null;
+  const gltf = original ? cloneDocument(original) : new Document();
+  const context = new WriteContext(gltf, doc, source, options, !original?.getRoot().getDefaultScene());
   context.writeNodes();
   context.writeScenes();
   context.writeImagesAndMaterials();
@@ -54,6 +55,8 @@ class WriteContext {
     readonly doc: RigDocument,
     readonly source: GltfSource | null,
     readonly options: WriteOptions,
+    /** The file had no default scene (then none is written unless the editor chose one). */
+    readonly fileHadNoDefault: boolean,
   ) {
     this.root = gltf.getRoot();
     this.accessors = new AccessorWriter(gltf);
@@ -123,7 +126,7 @@ class WriteContext {
       return target;
     });
     fileScenes.slice(scenes.length).forEach((scene) => scene.dispose());
-    const keepNoDefault = this.source && !this.source.gltf.getRoot().getDefaultScene() && this.doc.scene === this.imported!.scene;
+    const keepNoDefault = this.source && this.fileHadNoDefault && this.doc.scene === this.imported!.scene;
     this.root.setDefaultScene(keepNoDefault ? null : (scenes[this.doc.scene] ?? null));
   }
 

@@ -1,7 +1,7 @@
 import type { Document, Node, Primitive as GltfPrimitive } from '@gltf-transform/core';
 import type { Clip, Image, Material, MeshInstance, RigDocument, Scene, Skin } from '@bonework/skeleton';
-import type { GltfSource } from '../source';
-import { mapNodes, uniqueNames } from './nodes';
+import type { GltfSource, SourceMapping } from '../source';
+import { describeNodes, mapNodes, uniqueNames } from './nodes';
 import { importMesh, type MeshMapping } from './meshes';
 import { importAnimation } from './animations';
 import { importSkin } from './skins';
@@ -14,14 +14,19 @@ export interface ImportResult {
   readonly warnings: readonly string[];
 }
 
+export type { SourceMapping };
+
 /** A glTF-Transform Document → the Bonework model, with the mapping export needs. */
-export function convertDocument(gltf: Document, name: string): ImportResult {
+export function convertDocument(
+  gltf: Document,
+  name: string,
+): { document: RigDocument; mapping: SourceMapping; warnings: string[] } {
   const warnings: string[] = [];
   const warn = (message: string) => warnings.push(message);
   const root = gltf.getRoot();
 
   const nodes = root.listNodes();
-  const { skeleton, nodeOfBone, boneOfNode } = mapNodes(nodes);
+  const { skeleton, nodeOfBone, boneOfNode } = mapNodes(describeNodes(nodes));
   const nodeIndex = indexMap(nodes);
   const boneName = (node: Node) => skeleton.bones[boneOfNode[nodeIndex.get(node)!]].name;
 
@@ -89,16 +94,14 @@ export function convertDocument(gltf: Document, name: string): ImportResult {
     scenes,
     scene,
   };
-  const source: GltfSource = {
-    gltf,
-    imported: document,
+  const mapping: SourceMapping = {
     nodeOfBone,
     nodeNames: nodes.map((node) => node.getName()),
     primitiveOf: meshMappings.map((m) => m.primitiveOf),
     channelsOf,
     animationNames,
   };
-  return { document, source, warnings };
+  return { document, mapping, warnings };
 }
 
 function indexMap<T>(items: readonly T[]): Map<T, number> {

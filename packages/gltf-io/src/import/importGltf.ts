@@ -1,5 +1,7 @@
-import { readDocument, type GltfInput } from '../read';
+import { checkInput, documentOf, type GltfInput } from '../read';
+import type { GltfSource } from '../source';
 import { convertDocument, type ImportResult } from './convert';
+import { canReadDirectly, readDirectly } from './direct';
 
 export interface ImportOptions {
   /** Name of the model (default: the glTF's first scene name, else "model"). */
@@ -8,10 +10,21 @@ export interface ImportOptions {
 
 /**
  * glTF or GLB → the Bonework model. Broken files give a GltfError naming the part; nothing is fetched.
- * The result keeps the glTF-Transform Document so that exportGltf writes back what the model does not carry.
+ * The result's source gives the glTF-Transform Document so that exportGltf writes back what the model does
+ * not carry. Files without data-changing extensions are read directly (the Document is parsed only when
+ * export needs it); the others through glTF-Transform.
  */
 export async function importGltf(input: GltfInput, options: ImportOptions = {}): Promise<ImportResult> {
-  const gltf = await readDocument(input);
-  const name = options.name ?? (gltf.getRoot().listScenes()[0]?.getName() || 'model');
-  return convertDocument(gltf, name);
+  const checked = checkInput(input);
+  const name = options.name ?? ((checked.json.scenes?.[0]?.name as string | undefined) || 'model');
+  if (canReadDirectly(checked.json)) {
+    const { document, mapping, warnings } = readDirectly(checked.json, checked.bin, checked.resources, name);
+    let gltf: ReturnType<GltfSource['gltf']> | null = null;
+    const source: GltfSource = { ...mapping, imported: document, gltf: () => (gltf ??= documentOf(checked)) };
+    return { document, source, warnings };
+  }
+  const gltf = await documentOf(checked);
+  const { document, mapping, warnings } = convertDocument(gltf, name);
+  const source: GltfSource = { ...mapping, imported: document, gltf: async () => gltf };
+  return { document, source, warnings };
 }

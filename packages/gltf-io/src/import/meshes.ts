@@ -1,6 +1,7 @@
 import { Primitive as GltfPrimitive, type Mesh as GltfMesh, type Accessor } from '@gltf-transform/core';
 import type { Mesh, MorphTarget, Primitive, SkinWeights } from '@bonework/skeleton';
 import { readFloats, readUint32 } from './accessors';
+import { toTriangleList } from './shared';
 
 export interface MeshMapping {
   readonly mesh: Mesh;
@@ -93,18 +94,4 @@ function readSkinWeights(primitive: GltfPrimitive, vertexCount: number): SkinWei
     }
   });
   return { influences, joints, weights };
-}
-
-/** Strips and fans as a triangle list, in the winding the glTF spec (3.7.2.1) defines for them. */
-function toTriangleList(indices: Uint32Array | null, vertexCount: number, mode: number): Uint32Array {
-  const count = indices ? indices.length : vertexCount;
-  const at = (i: number) => (indices ? indices[i] : i);
-  const triangles = Math.max(count - 2, 0);
-  const out = new Uint32Array(triangles * 3);
-  for (let i = 0; i < triangles; i++) {
-    if (mode === Mode.TRIANGLE_FAN) out.set([at(i + 1), at(i + 2), at(0)], i * 3);
-    else if (i % 2 === 0) out.set([at(i), at(i + 1), at(i + 2)], i * 3);
-    else out.set([at(i), at(i + 2), at(i + 1)], i * 3);
-  }
-  return out;
 }

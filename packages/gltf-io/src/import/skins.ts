@@ -1,6 +1,7 @@
 import type { Node, Skin as GltfSkin } from '@gltf-transform/core';
 import type { Skin } from '@bonework/skeleton';
 import { readFloats } from './accessors';
+import { identityMatrices } from './shared';
 
 /** A glTF skin: joints in file order, inverse bind matrices (identity when the accessor is missing). */
 export function importSkin(
@@ -16,10 +17,7 @@ export function importSkin(
     inverseBindMatrices = readFloats(accessor);
   } else {
     if (accessor) warn(`skins[${index}]: ${accessor.getCount()} inverse bind matrices for ${joints.length} joints; identity used`);
-    inverseBindMatrices = new Float32Array(16 * joints.length);
-    for (let j = 0; j < joints.length; j++) {
-      for (let k = 0; k < 4; k++) inverseBindMatrices[16 * j + 5 * k] = 1;
-    }
+    inverseBindMatrices = identityMatrices(joints.length);
   }
   const root = skin.getSkeleton();
   return { name: skin.getName(), joints, inverseBindMatrices, skeletonRoot: root ? boneName(root) : null };

@@ -1,0 +1,295 @@
+// A direct reader from the checked glTF JSON and its buffers into the rig model, without building a
+// glTF-Transform Document (which copies every accessor into a property graph and is slower than the whole
+// three.js parse). The Document is built only when export asks for it. It runs after the preflight, which
+// guarantees in-bounds accessors, valid references, and a hierarchy without cycles or second parents.
+// Files with extensions that change how data is read take the glTF-Transform path instead (see canReadDirectly).
+import { ImageUtils, MathUtils, FileUtils } from '@gltf-transform/core';
+import type { Clip, Image, Interpolation, Material, Mesh, MeshInstance, MorphTarget, Primitive, RigDocument, Scene, Skin, SkinWeights, Track, TrackPath } from '@bonework/skeleton';
+import { decodeDataUri, lookupResource, type ResourceLookup } from '../resources';
+import { mapNodes, uniqueNames, type NodeDescription } from './nodes';
+import { identityMatrices, toTriangleList } from './shared';
+import type { SourceMapping } from './convert';
+
+type Json = { [key: string]: any };
+
+/** Extensions that only add data the importer does not read; anything else takes the glTF-Transform path. */
+const HARMLESS = /^KHR_(materials_\w+|lights_punctual|texture_transform|xmp_json_ld|node_visibility)$/;
+
+export function canReadDirectly(json: Json): boolean {
+  return (json.extensionsUsed ?? []).every((name: string) => HARMLESS.test(name));
+}
+
+const COMPONENT_SIZE: Record<number, number> = { 5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4 };
+const COMPONENTS: Record<string, number> = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4, MAT2: 4, MAT3: 9, MAT4: 16 };
+const NORMALIZE: Record<number, number> = { 5120: 127, 5121: 255, 5122: 32767, 5123: 65535, 5125: 4294967295 };
+const PATHS = new Set(['translation', 'rotation', 'scale', 'weights']);
+const INTERPOLATIONS = new Set(['STEP', 'LINEAR', 'CUBICSPLINE']);
+
+export interface DirectResult {
+  readonly document: RigDocument;
+  readonly mapping: SourceMapping;
+  readonly warnings: string[];
+}
+
+export function readDirectly(json: Json, bin: Uint8Array | null, resources: ResourceLookup, name: string): DirectResult {
+  const reader = new AccessorReader(json, buffersOf(json, bin, resources));
+  const warnings: string[] = [];
+  const warn = (message: string) => warnings.push(message);
+  const nodes: Json[] = json.nodes ?? [];
+
+  const parentOf = new Array<number>(nodes.length).fill(-1);
+  nodes.forEach((node, i) => (node.children ?? []).forEach((child: number) => (parentOf[child] = i)));
+  const { skeleton, nodeOfBone, boneOfNode } = mapNodes(nodes.map((node, i): NodeDescription => {
+    if (node.matrix) {
+      const t: [number, number, number] = [0, 0, 0];
+      const r: [number, number, number, number] = [0, 0, 0, 1];
+      const s: [number, number, number] = [1, 1, 1];
+      MathUtils.decompose(node.matrix, t, r, s);
+      return { name: node.name ?? '', parent: parentOf[i], translation: t, rotation: r, scale: s };
+    }
+    return {
+      name: node.name ?? '',
+      parent: parentOf[i],
+      translation: node.translation ?? [0, 0, 0],
+      rotation: node.rotation ?? [0, 0, 0, 1],
+      scale: node.scale ?? [1, 1, 1],
+    };
+  }));
+  const boneName = (node: number) => skeleton.bones[boneOfNode[node]].name;
+
+  const images: Image[] = (json.images ?? []).map((image: Json) => readImage(json, image, reader, resources));
+  const materials: Material[] = (json.materials ?? []).map((m: Json): Material => {
+    const pbr = m.pbrMetallicRoughness ?? {};
+    const texture = pbr.baseColorTexture ? json.textures[pbr.baseColorTexture.index].source : undefined;
+    return {
+      name: m.name ?? '',
+      baseColorFactor: [...(pbr.baseColorFactor ?? [1, 1, 1, 1])] as Material['baseColorFactor'],
+      baseColorTexture: texture ?? -1,
+      doubleSided: m.doubleSided ?? false,
+    };
+  });
+  const skins: Skin[] = (json.skins ?? []).map((skin: Json, s: number): Skin => {
+    const joints: string[] = skin.joints.map(boneName);
+    const ibm = skin.inverseBindMatrices;
+    const valid = ibm !== undefined && json.accessors[ibm].count === joints.length;
+    if (ibm !== undefined && !valid) warn(`skins[${s}]: ${json.accessors[ibm].count} inverse bind matrices for ${joints.length} joints; identity used`);
+    return {
+      name: skin.name ?? '',
+      joints,
+      inverseBindMatrices: valid ? reader.floats(ibm) : identityMatrices(joints.length),
+      skeletonRoot: skin.skeleton !== undefined ? boneName(skin.skeleton) : null,
+    };
+  });
+
+  const primitiveOf: number[][] = [];
+  const meshes: Mesh[] = (json.meshes ?? []).map((mesh: Json, m: number): Mesh => {
+    const primitives: Primitive[] = [];
+    const mapped: number[] = [];
+    mesh.primitives.forEach((p: Json, k: number) => {
+      const where = `meshes[${m}].primitives[${k}]`;
+      const mode = p.mode ?? 4;
+      if (mode < 4) return warn(`${where}: mode ${mode} (points or lines) is not editable; it is kept unchanged on export`);
+      const a = p.attributes;
+      if (a.POSITION === undefined) return warn(`${where}: no POSITION; it is kept unchanged on export`);
+      if (a.JOINTS_2 !== undefined || a.WEIGHTS_2 !== undefined) warn(`${where}: more than 8 influences per vertex; only JOINTS_0/1 and WEIGHTS_0/1 are used`);
+      const vertexCount = json.accessors[a.POSITION].count;
+      let indices = p.indices !== undefined ? reader.uint32(p.indices) : null;
+      if (mode !== 4) indices = toTriangleList(indices, vertexCount, mode);
+      primitives.push({
+        vertexCount,
+        positions: reader.floats(a.POSITION),
+        normals: a.NORMAL !== undefined ? reader.floats(a.NORMAL) : null,
+        uvs: a.TEXCOORD_0 !== undefined ? reader.floats(a.TEXCOORD_0) : null,
+        indices,
+        skin: skinWeights(reader, a, vertexCount),
+        morphTargets: (p.targets ?? []).map((t: Json): MorphTarget => ({
+          positions: t.POSITION !== undefined ? reader.floats(t.POSITION) : null,
+          normals: t.NORMAL !== undefined ? reader.floats(t.NORMAL) : null,
+        })),
+        material: p.material ?? -1,
+      });
+      mapped.push(k);
+    });
+    primitiveOf.push(mapped);
+    const targets = primitives.reduce((n, p) => Math.max(n, p.morphTargets.length), 0);
+    const weights: number[] = mesh.weights ?? [];
+    return { name: mesh.name ?? '', primitives, morphWeights: Array.from({ length: targets }, (_, i) => weights[i] ?? 0) };
+  });
+
+  const instances: MeshInstance[] = [];
+  for (const nodeIndex of nodeOfBone) {
+    const node = nodes[nodeIndex];
+    if (node.mesh === undefined) continue;
+    instances.push({
+      node: boneName(nodeIndex),
+      mesh: node.mesh,
+      skin: node.skin ?? -1,
+      morphWeights: node.weights && node.weights.length > 0 ? [...node.weights] : null,
+    });
+  }
+
+  const animationNames: string[] = (json.animations ?? []).map((a: Json) => a.name ?? '');
+  const clipNames = uniqueNames(animationNames, 'animation');
+  const channelsOf: number[][] = [];
+  const clips: Clip[] = (json.animations ?? []).map((animation: Json, i: number): Clip => {
+    const tracks: Track[] = [];
+    const channels: number[] = [];
+    let duration = 0;
+    animation.channels.forEach((channel: Json, c: number) => {
+      const where = `animations[${i}].channels[${c}]`;
+      const path = channel.target.path;
+      const sampler = animation.samplers[channel.sampler];
+      if (channel.target.node === undefined || !PATHS.has(path)) {
+        return warn(`${where}: target "${path ?? 'none'}" is not a node transform or weights; kept unchanged on export`);
+      }
+      const interpolation = sampler.interpolation ?? 'LINEAR';
+      if (!INTERPOLATIONS.has(interpolation)) return warn(`${where}: interpolation ${interpolation} is unknown; kept unchanged on export`);
+      const times = reader.floats(sampler.input);
+      if (times.length > 0) duration = Math.max(duration, times[times.length - 1]);
+      channels.push(c);
+      tracks.push({
+        target: boneName(channel.target.node),
+        path: path as TrackPath,
+        interpolation: interpolation as Interpolation,
+        times,
+        values: reader.floats(sampler.output),
+      });
+    });
+    channelsOf.push(channels);
+    return { name: clipNames[i], duration, tracks };
+  });
+
+  const scenes: Scene[] = (json.scenes ?? []).map((scene: Json) => ({ name: scene.name ?? '', roots: (scene.nodes ?? []).map(boneName) }));
+  const scene = json.scene ?? (scenes.length > 0 ? 0 : -1);
+  const document: RigDocument = { name, skeleton, skins, meshes, instances, materials, images, clips, scenes, scene };
+  return {
+    document,
+    mapping: { nodeOfBone, nodeNames: nodes.map((n) => n.name ?? ''), primitiveOf, channelsOf, animationNames },
+    warnings,
+  };
+}
+
+function buffersOf(json: Json, bin: Uint8Array | null, resources: ResourceLookup): Uint8Array[] {
+  return (json.buffers ?? []).map((buffer: Json) => {
+    if (buffer.uri === undefined) return bin!;
+    if (/^data:/i.test(buffer.uri)) return decodeDataUri(buffer.uri)!;
+    return lookupResource(resources, buffer.uri)!;
+  });
+}
+
+function readImage(json: Json, image: Json, reader: AccessorReader, resources: ResourceLookup): Image {
+  let data: Uint8Array;
+  if (image.bufferView !== undefined) {
+    const view = json.bufferViews[image.bufferView];
+    const offset = view.byteOffset ?? 0;
+    data = reader.buffers[view.buffer].slice(offset, offset + view.byteLength);
+  } else {
+    data = /^data:/i.test(image.uri) ? decodeDataUri(image.uri)! : lookupResource(resources, image.uri)!;
+  }
+  const mimeType = image.mimeType ?? (image.uri ? ImageUtils.extensionToMimeType(FileUtils.extension(image.uri)) : '');
+  return { name: image.name ?? '', mimeType, data };
+}
+
+function skinWeights(reader: AccessorReader, a: Json, vertexCount: number): SkinWeights | null {
+  if (a.JOINTS_0 === undefined || a.WEIGHTS_0 === undefined) return null;
+  const sets: [number, number][] = [[a.JOINTS_0, a.WEIGHTS_0]];
+  if (a.JOINTS_1 !== undefined && a.WEIGHTS_1 !== undefined) sets.push([a.JOINTS_1, a.WEIGHTS_1]);
+  const influences = sets.length === 2 ? 8 : 4;
+  const joints = new Uint16Array(vertexCount * influences);
+  const weights = new Float32Array(vertexCount * influences);
+  sets.forEach(([j, w], set) => {
+    const js = reader.uint32(j);
+    const ws = reader.floats(w);
+    for (let v = 0; v < vertexCount; v++) {
+      for (let k = 0; k < 4; k++) {
+        joints[v * influences + set * 4 + k] = js[v * 4 + k];
+        weights[v * influences + set * 4 + k] = ws[v * 4 + k];
+      }
+    }
+  });
+  return { influences, joints, weights };
+}
+
+/** Reads accessors (strided, normalized, sparse) into fresh typed arrays. */
+class AccessorReader {
+  constructor(
+    private readonly json: Json,
+    readonly buffers: Uint8Array[],
+  ) {}
+
+  floats(index: number): Float32Array {
+    const accessor = this.json.accessors[index];
+    const out = new Float32Array(accessor.count * COMPONENTS[accessor.type]);
+    this.read(accessor, out);
+    if (accessor.normalized && accessor.componentType !== 5126) {
+      const scale = 1 / NORMALIZE[accessor.componentType];
+      for (let i = 0; i < out.length; i++) out[i] = Math.max(out[i] * scale, -1);
+    }
+    return out;
+  }
+
+  uint32(index: number): Uint32Array {
+    const accessor = this.json.accessors[index];
+    const out = new Uint32Array(accessor.count * COMPONENTS[accessor.type]);
+    this.read(accessor, out);
+    return out;
+  }
+
+  private read(accessor: Json, out: Float32Array | Uint32Array): void {
+    const n = COMPONENTS[accessor.type];
+    const type = accessor.componentType;
+    if (accessor.bufferView !== undefined) {
+      const view = this.json.bufferViews[accessor.bufferView];
+      const bytes = this.buffers[view.buffer];
+      const size = COMPONENT_SIZE[type];
+      const stride = view.byteStride ?? size * n;
+      const start = bytes.byteOffset + (view.byteOffset ?? 0) + (accessor.byteOffset ?? 0);
+      if (stride === size * n && start % size === 0) {
+        out.set(typedView(type, bytes.buffer, start, accessor.count * n));
+      } else {
+        const data = new DataView(bytes.buffer);
+        for (let i = 0; i < accessor.count; i++) {
+          for (let k = 0; k < n; k++) out[i * n + k] = component(data, type, start + i * stride + k * size);
+        }
+      }
+    }
+    const sparse = accessor.sparse;
+    if (sparse) {
+      const indices = this.plain(sparse.indices, sparse.indices.componentType, sparse.count);
+      const values = this.plain(sparse.values, type, sparse.count * n);
+      for (let i = 0; i < sparse.count; i++) for (let k = 0; k < n; k++) out[indices[i] * n + k] = values[i * n + k];
+    }
+  }
+
+  /** Tightly packed sparse indices or values. */
+  private plain(part: Json, type: number, length: number): ArrayLike<number> {
+    const view = this.json.bufferViews[part.bufferView];
+    const bytes = this.buffers[view.buffer];
+    const start = bytes.byteOffset + (view.byteOffset ?? 0) + (part.byteOffset ?? 0);
+    if (start % COMPONENT_SIZE[type] === 0) return typedView(type, bytes.buffer, start, length);
+    const data = new DataView(bytes.buffer);
+    return Array.from({ length }, (_, i) => component(data, type, start + i * COMPONENT_SIZE[type]));
+  }
+}
+
+function typedView(type: number, buffer: ArrayBufferLike, offset: number, length: number): ArrayLike<number> {
+  switch (type) {
+    case 5120: return new Int8Array(buffer, offset, length);
+    case 5121: return new Uint8Array(buffer, offset, length);
+    case 5122: return new Int16Array(buffer, offset, length);
+    case 5123: return new Uint16Array(buffer, offset, length);
+    case 5125: return new Uint32Array(buffer, offset, length);
+    default: return new Float32Array(buffer, offset, length);
+  }
+}
+
+function component(data: DataView, type: number, offset: number): number {
+  switch (type) {
+    case 5120: return data.getInt8(offset);
+    case 5121: return data.getUint8(offset);
+    case 5122: return data.getInt16(offset, true);
+    case 5123: return data.getUint16(offset, true);
+    case 5125: return data.getUint32(offset, true);
+    default: return data.getFloat32(offset, true);
+  }
+}
