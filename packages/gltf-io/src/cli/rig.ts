@@ -6,9 +6,10 @@ import { info } from './commands/info';
 import { validate } from './commands/validate';
 import { convert } from './commands/convert';
 import { pose } from './commands/pose';
+import { autoweights } from './autoweights';
 
-/** Commands by name; `autoweights` joins here in a later issue. */
-export const COMMANDS: readonly Command[] = [info, validate, convert, pose];
+/** Commands by name. */
+export const COMMANDS: readonly Command[] = [info, validate, convert, pose, autoweights];
 
 const HELP = `rig: Bonework's glTF tool
 
