@@ -14,3 +14,4 @@ export type { PlayMode } from './player';
 // Clip files live with the other file formats in serialize/; exported here with the rest of the clip API.
 export { CLIP_FORMAT, CLIP_VERSION, clipToJson, clipFromJson, stringifyClip, parseClip } from '../serialize/clip';
 export type { ClipFile, TrackJson } from '../serialize/clip';
+export * from './authoring';
