@@ -1,7 +1,8 @@
 import type { Document, Material as GltfMaterial, Node, Primitive as GltfPrimitive } from '@gltf-transform/core';
 import type { Clip, Mesh, Skeleton, Skin } from '@bonework/skeleton';
 import { GltfError } from './errors';
-import { readDocument, type GltfInput } from './read';
+import { checkInput, documentOf, type GltfInput } from './read';
+import { canReadDirectly, DirectFile } from './import/direct';
 import { describeNodes, mapNodes, uniqueNames, type NodeMapping } from './import/nodes';
 import { importSkin } from './import/skins';
 import { importMesh } from './import/meshes';
@@ -27,9 +28,51 @@ export interface GltfFile {
 }
 
 export async function openGltf(input: GltfInput): Promise<GltfFile> {
-  return new LazyFile(await readDocument(input));
+  const checked = checkInput(input);
+  if (canReadDirectly(checked.json)) return new DirectLazyFile(new DirectFile(checked.json, checked.bin, checked.resources));
+  return new LazyFile(await documentOf(checked));
 }
 
+/** Reads only the accessors of the asset asked for, straight from the file's buffers. */
+class DirectLazyFile implements GltfFile {
+  readonly nodes: readonly string[];
+  readonly skins: readonly string[];
+  readonly meshes: readonly string[];
+  readonly clips: readonly string[];
+  readonly warnings: string[] = [];
+  private readonly cache = new Map<string, unknown>();
+  private readonly warn = (message: string) => void this.warnings.push(message);
+
+  constructor(private readonly file: DirectFile) {
+    const json = file.json;
+    this.nodes = uniqueNames(file.nodes.map((node) => node.name ?? ''), 'node');
+    this.skins = (json.skins ?? []).map((skin: { name?: string }) => skin.name ?? '');
+    this.meshes = (json.meshes ?? []).map((mesh: { name?: string }) => mesh.name ?? '');
+    this.clips = file.clipNames();
+  }
+
+  skeleton(nameOrIndex: string | number): { skeleton: Skeleton; skin: Skin } {
+    const index = find('skins', this.skins, nameOrIndex);
+    return cached(this.cache, `skin ${index}`, () => ({ skeleton: this.file.skeleton().skeleton, skin: this.file.skin(index, this.warn) }));
+  }
+
+  mesh(nameOrIndex: string | number): Mesh {
+    const index = find('meshes', this.meshes, nameOrIndex);
+    return cached(this.cache, `mesh ${index}`, () => this.file.mesh(index, this.warn).mesh);
+  }
+
+  clip(nameOrIndex: string | number): Clip {
+    const index = find('animations', this.clips, nameOrIndex);
+    return cached(this.cache, `clip ${index}`, () => this.file.clip(index, this.clips[index], this.warn).clip);
+  }
+}
+
+function cached<T>(cache: Map<string, unknown>, key: string, make: () => T): T {
+  if (!cache.has(key)) cache.set(key, make());
+  return cache.get(key) as T;
+}
+
+/** The same, through glTF-Transform, for files whose extensions the direct reader leaves to it. */
 class LazyFile implements GltfFile {
   readonly nodes: readonly string[];
   readonly skins: readonly string[];
@@ -49,7 +92,7 @@ class LazyFile implements GltfFile {
 
   skeleton(nameOrIndex: string | number): { skeleton: Skeleton; skin: Skin } {
     const index = find('skins', this.skins, nameOrIndex);
-    return this.cached(`skin ${index}`, () => {
+    return cached(this.cache, `skin ${index}`, () => {
       const { skeleton } = this.nodeMapping();
       const skin = importSkin(this.gltf.getRoot().listSkins()[index], index, this.boneName, this.warn);
       return { skeleton, skin };
@@ -58,7 +101,7 @@ class LazyFile implements GltfFile {
 
   mesh(nameOrIndex: string | number): Mesh {
     const index = find('meshes', this.meshes, nameOrIndex);
-    return this.cached(`mesh ${index}`, () => {
+    return cached(this.cache, `mesh ${index}`, () => {
       const root = this.gltf.getRoot();
       const materials = root.listMaterials();
       const materialIndex = (p: GltfPrimitive) => materials.indexOf(p.getMaterial() as GltfMaterial);
@@ -68,7 +111,7 @@ class LazyFile implements GltfFile {
 
   clip(nameOrIndex: string | number): Clip {
     const index = find('animations', this.clips, nameOrIndex);
-    return this.cached(`clip ${index}`, () => {
+    return cached(this.cache, `clip ${index}`, () => {
       const animation = this.gltf.getRoot().listAnimations()[index];
       return importAnimation(animation, index, this.clips[index], { boneName: this.boneName, warn: this.warn }).clip;
     });
@@ -87,10 +130,6 @@ class LazyFile implements GltfFile {
     return this.mapping;
   }
 
-  private cached<T>(key: string, make: () => T): T {
-    if (!this.cache.has(key)) this.cache.set(key, make());
-    return this.cache.get(key) as T;
-  }
 }
 
 function find(kind: string, names: readonly string[], nameOrIndex: string | number): number {

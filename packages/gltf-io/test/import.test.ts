@@ -3,6 +3,7 @@ import { importGltf, openGltf, GltfError, exportGltf } from '../src/index';
 import { importGltfFile, readGltfInput } from '../src/node';
 import { sampleFiles, sampleFile, readJson } from './support/assets';
 import { accessor, buildGlb, triangle, Primitive } from './support/build';
+import { KHRMeshQuantization } from '@gltf-transform/extensions';
 import { expectClose } from './support/compare';
 import { checkInput, documentOf } from '../src/read';
 import { canReadDirectly, readDirectly } from '../src/import/direct';
@@ -250,6 +251,24 @@ describe('inputs', () => {
     expect([...resources.keys()].sort()).toEqual(['inverseBindMatrices.bin', 'skinAnimation.bin', 'skinGeometry.bin', 'skinningData.bin']);
     const { document } = await importGltf(input);
     expect(document.meshes[0].primitives[0].vertexCount).toBe(10);
+  });
+});
+
+describe('files with extensions that change how data is read', () => {
+  it('go through glTF-Transform, for import and for the lazy loader (KHR_mesh_quantization)', async () => {
+    const glb = await buildGlb((doc) => {
+      doc.createExtension(KHRMeshQuantization).setRequired(true);
+      const positions = accessor(doc, 'VEC3', new Int16Array([0, 0, 0, 32767, 0, 0, 0, -32767, 0])).setNormalized(true);
+      const prim = doc.createPrimitive().setAttribute('POSITION', positions);
+      doc.createScene().addChild(doc.createNode('q').setMesh(doc.createMesh('quantized').addPrimitive(prim)));
+    });
+    const checked = checkInput(glb);
+    expect(canReadDirectly(checked.json)).toBe(false);
+    const { document } = await importGltf(glb);
+    expect(Array.from(document.meshes[0].primitives[0].positions)).toEqual([0, 0, 0, 1, 0, 0, 0, -1, 0]);
+    const file = await openGltf(glb);
+    expect(file.mesh('quantized')).toEqual(document.meshes[0]);
+    expect(file.nodes).toEqual(['q']);
   });
 });
 

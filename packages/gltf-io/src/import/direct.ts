@@ -4,7 +4,9 @@
 // guarantees in-bounds accessors, valid references, and a hierarchy without cycles or second parents.
 // Files with extensions that change how data is read take the glTF-Transform path instead (see canReadDirectly).
 import { ImageUtils, MathUtils, FileUtils } from '@gltf-transform/core';
-import type { Clip, Image, Interpolation, Material, Mesh, MeshInstance, MorphTarget, Primitive, RigDocument, Scene, Skin, SkinWeights, Track, TrackPath } from '@bonework/skeleton';
+import type {
+  Clip, Image, Interpolation, Material, Mesh, MeshInstance, MorphTarget, Primitive, RigDocument, Scene, Skin, SkinWeights, Track, TrackPath,
+} from '@bonework/skeleton';
 import { decodeDataUri, lookupResource, type ResourceLookup } from '../resources';
 import { mapNodes, uniqueNames, type NodeDescription } from './nodes';
 import { identityMatrices, toTriangleList } from './shared';
@@ -31,112 +33,117 @@ export interface DirectResult {
   readonly warnings: string[];
 }
 
-export function readDirectly(json: Json, bin: Uint8Array | null, resources: ResourceLookup, name: string): DirectResult {
-  const reader = new AccessorReader(json, buffersOf(json, bin, resources));
-  const warnings: string[] = [];
-  const warn = (message: string) => warnings.push(message);
-  const nodes: Json[] = json.nodes ?? [];
+/** The checked file, ready for the per-asset readers below (each reads only the accessors it needs). */
+export class DirectFile {
+  readonly nodes: Json[];
+  readonly reader: AccessorReader;
+  private mapping: ReturnType<typeof mapNodes> | null = null;
 
-  const parentOf = new Array<number>(nodes.length).fill(-1);
-  nodes.forEach((node, i) => (node.children ?? []).forEach((child: number) => (parentOf[child] = i)));
-  const { skeleton, nodeOfBone, boneOfNode } = mapNodes(nodes.map((node, i): NodeDescription => {
-    if (node.matrix) {
-      const t: [number, number, number] = [0, 0, 0];
-      const r: [number, number, number, number] = [0, 0, 0, 1];
-      const s: [number, number, number] = [1, 1, 1];
-      MathUtils.decompose(node.matrix, t, r, s);
-      return { name: node.name ?? '', parent: parentOf[i], translation: t, rotation: r, scale: s };
-    }
-    return {
-      name: node.name ?? '',
-      parent: parentOf[i],
-      translation: node.translation ?? [0, 0, 0],
-      rotation: node.rotation ?? [0, 0, 0, 1],
-      scale: node.scale ?? [1, 1, 1],
-    };
-  }));
-  const boneName = (node: number) => skeleton.bones[boneOfNode[node]].name;
+  constructor(
+    readonly json: Json,
+    bin: Uint8Array | null,
+    readonly resources: ResourceLookup,
+  ) {
+    this.nodes = json.nodes ?? [];
+    this.reader = new AccessorReader(json, buffersOf(json, bin, resources));
+  }
 
-  const images: Image[] = (json.images ?? []).map((image: Json) => readImage(json, image, reader, resources));
-  const materials: Material[] = (json.materials ?? []).map((m: Json): Material => {
+  /** Every node as a bone, parents first (computed once). */
+  skeleton(): ReturnType<typeof mapNodes> {
+    this.mapping ??= mapNodes(this.nodes.map(describeNode(this.nodes)));
+    return this.mapping;
+  }
+
+  readonly boneName = (node: number): string => {
+    const { skeleton, boneOfNode } = this.skeleton();
+    return skeleton.bones[boneOfNode[node]].name;
+  };
+
+  image(index: number): Image {
+    return readImage(this.json, this.json.images[index], this.reader, this.resources);
+  }
+
+  material(index: number): Material {
+    const m = this.json.materials[index];
     const pbr = m.pbrMetallicRoughness ?? {};
-    const texture = pbr.baseColorTexture ? json.textures[pbr.baseColorTexture.index].source : undefined;
+    const texture = pbr.baseColorTexture ? this.json.textures[pbr.baseColorTexture.index].source : undefined;
     return {
       name: m.name ?? '',
       baseColorFactor: [...(pbr.baseColorFactor ?? [1, 1, 1, 1])] as Material['baseColorFactor'],
       baseColorTexture: texture ?? -1,
       doubleSided: m.doubleSided ?? false,
     };
-  });
-  const skins: Skin[] = (json.skins ?? []).map((skin: Json, s: number): Skin => {
-    const joints: string[] = skin.joints.map(boneName);
+  }
+
+  skin(index: number, warn: (message: string) => void): Skin {
+    const skin = this.json.skins[index];
+    const joints: string[] = skin.joints.map(this.boneName);
     const ibm = skin.inverseBindMatrices;
-    const valid = ibm !== undefined && json.accessors[ibm].count === joints.length;
-    if (ibm !== undefined && !valid) warn(`skins[${s}]: ${json.accessors[ibm].count} inverse bind matrices for ${joints.length} joints; identity used`);
+    const valid = ibm !== undefined && this.json.accessors[ibm].count === joints.length;
+    if (ibm !== undefined && !valid) warn(`skins[${index}]: ${this.json.accessors[ibm].count} inverse bind matrices for ${joints.length} joints; identity used`);
     return {
       name: skin.name ?? '',
       joints,
-      inverseBindMatrices: valid ? reader.floats(ibm) : identityMatrices(joints.length),
-      skeletonRoot: skin.skeleton !== undefined ? boneName(skin.skeleton) : null,
+      inverseBindMatrices: valid ? this.reader.floats(ibm) : identityMatrices(joints.length),
+      skeletonRoot: skin.skeleton !== undefined ? this.boneName(skin.skeleton) : null,
     };
-  });
+  }
 
-  const primitiveOf: number[][] = [];
-  const meshes: Mesh[] = (json.meshes ?? []).map((mesh: Json, m: number): Mesh => {
+  /** A mesh with its triangle primitives, and which glTF primitive each one is. */
+  mesh(index: number, warn: (message: string) => void): { mesh: Mesh; primitiveOf: number[] } {
+    const mesh = this.json.meshes[index];
     const primitives: Primitive[] = [];
-    const mapped: number[] = [];
+    const primitiveOf: number[] = [];
     mesh.primitives.forEach((p: Json, k: number) => {
-      const where = `meshes[${m}].primitives[${k}]`;
+      const where = `meshes[${index}].primitives[${k}]`;
       const mode = p.mode ?? 4;
       if (mode < 4) return warn(`${where}: mode ${mode} (points or lines) is not editable; it is kept unchanged on export`);
       const a = p.attributes;
       if (a.POSITION === undefined) return warn(`${where}: no POSITION; it is kept unchanged on export`);
       if (a.JOINTS_2 !== undefined || a.WEIGHTS_2 !== undefined) warn(`${where}: more than 8 influences per vertex; only JOINTS_0/1 and WEIGHTS_0/1 are used`);
-      const vertexCount = json.accessors[a.POSITION].count;
-      let indices = p.indices !== undefined ? reader.uint32(p.indices) : null;
-      if (mode !== 4) indices = toTriangleList(indices, vertexCount, mode);
-      primitives.push({
-        vertexCount,
-        positions: reader.floats(a.POSITION),
-        normals: a.NORMAL !== undefined ? reader.floats(a.NORMAL) : null,
-        uvs: a.TEXCOORD_0 !== undefined ? reader.floats(a.TEXCOORD_0) : null,
-        indices,
-        skin: skinWeights(reader, a, vertexCount),
-        morphTargets: (p.targets ?? []).map((t: Json): MorphTarget => ({
-          positions: t.POSITION !== undefined ? reader.floats(t.POSITION) : null,
-          normals: t.NORMAL !== undefined ? reader.floats(t.NORMAL) : null,
-        })),
-        material: p.material ?? -1,
-      });
-      mapped.push(k);
+      primitives.push(this.primitive(p, mode));
+      primitiveOf.push(k);
     });
-    primitiveOf.push(mapped);
     const targets = primitives.reduce((n, p) => Math.max(n, p.morphTargets.length), 0);
     const weights: number[] = mesh.weights ?? [];
-    return { name: mesh.name ?? '', primitives, morphWeights: Array.from({ length: targets }, (_, i) => weights[i] ?? 0) };
-  });
-
-  const instances: MeshInstance[] = [];
-  for (const nodeIndex of nodeOfBone) {
-    const node = nodes[nodeIndex];
-    if (node.mesh === undefined) continue;
-    instances.push({
-      node: boneName(nodeIndex),
-      mesh: node.mesh,
-      skin: node.skin ?? -1,
-      morphWeights: node.weights && node.weights.length > 0 ? [...node.weights] : null,
-    });
+    const morphWeights = Array.from({ length: targets }, (_, i) => weights[i] ?? 0);
+    return { mesh: { name: mesh.name ?? '', primitives, morphWeights }, primitiveOf };
   }
 
-  const animationNames: string[] = (json.animations ?? []).map((a: Json) => a.name ?? '');
-  const clipNames = uniqueNames(animationNames, 'animation');
-  const channelsOf: number[][] = [];
-  const clips: Clip[] = (json.animations ?? []).map((animation: Json, i: number): Clip => {
+  private primitive(p: Json, mode: number): Primitive {
+    const reader = this.reader;
+    const a = p.attributes;
+    const vertexCount = this.json.accessors[a.POSITION].count;
+    let indices = p.indices !== undefined ? reader.uint32(p.indices) : null;
+    if (mode !== 4) indices = toTriangleList(indices, vertexCount, mode);
+    return {
+      vertexCount,
+      positions: reader.floats(a.POSITION),
+      normals: a.NORMAL !== undefined ? reader.floats(a.NORMAL) : null,
+      uvs: a.TEXCOORD_0 !== undefined ? reader.floats(a.TEXCOORD_0) : null,
+      indices,
+      skin: skinWeights(reader, a, vertexCount),
+      morphTargets: (p.targets ?? []).map((t: Json): MorphTarget => ({
+        positions: t.POSITION !== undefined ? reader.floats(t.POSITION) : null,
+        normals: t.NORMAL !== undefined ? reader.floats(t.NORMAL) : null,
+      })),
+      material: p.material ?? -1,
+    };
+  }
+
+  /** Clip names: the file's, made unique (unnamed ones are `animation<i>`). */
+  clipNames(): string[] {
+    return uniqueNames((this.json.animations ?? []).map((a: Json) => a.name ?? ''), 'animation');
+  }
+
+  /** An animation as a clip, and which of its channels became tracks. */
+  clip(index: number, name: string, warn: (message: string) => void): { clip: Clip; channels: number[] } {
+    const animation = this.json.animations[index];
     const tracks: Track[] = [];
     const channels: number[] = [];
     let duration = 0;
     animation.channels.forEach((channel: Json, c: number) => {
-      const where = `animations[${i}].channels[${c}]`;
+      const where = `animations[${index}].channels[${c}]`;
       const path = channel.target.path;
       const sampler = animation.samplers[channel.sampler];
       if (channel.target.node === undefined || !PATHS.has(path)) {
@@ -144,28 +151,92 @@ export function readDirectly(json: Json, bin: Uint8Array | null, resources: Reso
       }
       const interpolation = sampler.interpolation ?? 'LINEAR';
       if (!INTERPOLATIONS.has(interpolation)) return warn(`${where}: interpolation ${interpolation} is unknown; kept unchanged on export`);
-      const times = reader.floats(sampler.input);
+      const times = this.reader.floats(sampler.input);
       if (times.length > 0) duration = Math.max(duration, times[times.length - 1]);
       channels.push(c);
       tracks.push({
-        target: boneName(channel.target.node),
+        target: this.boneName(channel.target.node),
         path: path as TrackPath,
         interpolation: interpolation as Interpolation,
         times,
-        values: reader.floats(sampler.output),
+        values: this.reader.floats(sampler.output),
       });
     });
-    channelsOf.push(channels);
-    return { name: clipNames[i], duration, tracks };
-  });
+    return { clip: { name, duration, tracks }, channels };
+  }
+}
 
-  const scenes: Scene[] = (json.scenes ?? []).map((scene: Json) => ({ name: scene.name ?? '', roots: (scene.nodes ?? []).map(boneName) }));
+/** The whole file as the rig model, with the mapping export needs. */
+export function readDirectly(json: Json, bin: Uint8Array | null, resources: ResourceLookup, name: string): DirectResult {
+  const file = new DirectFile(json, bin, resources);
+  const warnings: string[] = [];
+  const warn = (message: string) => void warnings.push(message);
+  const { skeleton, nodeOfBone } = file.skeleton();
+  const indices = (key: string) => Array.from({ length: (json[key] ?? []).length }, (_, i) => i);
+
+  const images = indices('images').map((i) => file.image(i));
+  const materials = indices('materials').map((i) => file.material(i));
+  const skins = indices('skins').map((i) => file.skin(i, warn));
+  const meshMappings = indices('meshes').map((i) => file.mesh(i, warn));
+
+  const instances: MeshInstance[] = [];
+  for (const nodeIndex of nodeOfBone) {
+    const node = file.nodes[nodeIndex];
+    if (node.mesh === undefined) continue;
+    instances.push({
+      node: file.boneName(nodeIndex),
+      mesh: node.mesh,
+      skin: node.skin ?? -1,
+      morphWeights: node.weights && node.weights.length > 0 ? [...node.weights] : null,
+    });
+  }
+
+  const clipNames = file.clipNames();
+  const clipMappings = indices('animations').map((i) => file.clip(i, clipNames[i], warn));
+  const scenes: Scene[] = (json.scenes ?? []).map((scene: Json) => ({ name: scene.name ?? '', roots: (scene.nodes ?? []).map(file.boneName) }));
   const scene = json.scene ?? (scenes.length > 0 ? 0 : -1);
-  const document: RigDocument = { name, skeleton, skins, meshes, instances, materials, images, clips, scenes, scene };
-  return {
-    document,
-    mapping: { nodeOfBone, nodeNames: nodes.map((n) => n.name ?? ''), primitiveOf, channelsOf, animationNames },
-    warnings,
+  const document: RigDocument = {
+    name,
+    skeleton,
+    skins,
+    meshes: meshMappings.map((m) => m.mesh),
+    instances,
+    materials,
+    images,
+    clips: clipMappings.map((c) => c.clip),
+    scenes,
+    scene,
+  };
+  const mapping: SourceMapping = {
+    nodeOfBone,
+    nodeNames: file.nodes.map((n) => n.name ?? ''),
+    primitiveOf: meshMappings.map((m) => m.primitiveOf),
+    channelsOf: clipMappings.map((c) => c.channels),
+    animationNames: (json.animations ?? []).map((a: Json) => a.name ?? ''),
+  };
+  return { document, mapping, warnings };
+}
+
+/** glTF node JSON → what the skeleton needs; a matrix is decomposed as glTF-Transform does it. */
+function describeNode(nodes: Json[]): (node: Json, index: number) => NodeDescription {
+  const parentOf = new Array<number>(nodes.length).fill(-1);
+  nodes.forEach((node, i) => (node.children ?? []).forEach((child: number) => (parentOf[child] = i)));
+  return (node, i) => {
+    const name = node.name ?? '';
+    if (!node.matrix) {
+      return {
+        name,
+        parent: parentOf[i],
+        translation: node.translation ?? [0, 0, 0],
+        rotation: node.rotation ?? [0, 0, 0, 1],
+        scale: node.scale ?? [1, 1, 1],
+      };
+    }
+    const translation: [number, number, number] = [0, 0, 0];
+    const rotation: [number, number, number, number] = [0, 0, 0, 1];
+    const scale: [number, number, number] = [1, 1, 1];
+    MathUtils.decompose(node.matrix, translation, rotation, scale);
+    return { name, parent: parentOf[i], translation, rotation, scale };
   };
 }
 
@@ -211,7 +282,7 @@ function skinWeights(reader: AccessorReader, a: Json, vertexCount: number): Skin
 }
 
 /** Reads accessors (strided, normalized, sparse) into fresh typed arrays. */
-class AccessorReader {
+export class AccessorReader {
   constructor(
     private readonly json: Json,
     readonly buffers: Uint8Array[],
