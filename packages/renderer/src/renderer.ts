@@ -484,7 +484,12 @@ export class Renderer {
       vec3.set(x, world[w], world[w + 1], world[w + 2]);
       let d = x[0] * ux + x[1] * uy + x[2] * uz;
       vec3.set(x, x[0] - d * ux, x[1] - d * uy, x[2] - d * uz);
-      if (vec3.length(x) < 1e-6) vec3.set(x, Math.abs(ux) < 0.9 ? 1 : 0, Math.abs(ux) < 0.9 ? 0 : 1, 0), (d = x[0] * ux + x[1] * uy), vec3.set(x, x[0] - d * ux, x[1] - d * uy, x[2] - d * uz);
+      if (vec3.length(x) < 1e-6) {
+        // The bone points along its own X: take world X (or Y when nearly parallel) instead.
+        const useX = Math.abs(ux) < 0.9;
+        d = useX ? ux : uy;
+        vec3.set(x, (useX ? 1 : 0) - d * ux, (useX ? 0 : 1) - d * uy, -d * uz);
+      }
       vec3.normalize(x, x);
       const zx = x[1] * uz - x[2] * uy, zy = x[2] * ux - x[0] * uz, zz = x[0] * uy - x[1] * ux;
       m[0] = x[0] * length; m[1] = x[1] * length; m[2] = x[2] * length; m[3] = 0;
