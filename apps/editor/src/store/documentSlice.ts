@@ -5,6 +5,7 @@ import type { RigDocument } from '@bonework/skeleton';
 import type { Command } from '../commands/command';
 import { editStateOf, emptyDocument, type EditState } from '../model/editState';
 import type { FileSet } from '../model/fileSet';
+import { withAutoKey } from '../timeline/autoKey';
 import { EMPTY_HISTORY, record } from './history';
 import type { EditorStore } from './store';
 
@@ -74,8 +75,10 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
   run: (command) => {
     const before = get().edit;
     let after: EditState;
+    let keyed: ReturnType<typeof withAutoKey>;
     try {
-      after = command.apply(before);
+      keyed = withAutoKey(before, command.apply(before), get().playback); // auto key: a pose change also keys its bones
+      after = keyed.edit;
     } catch (e) {
       set({ error: e instanceof Error ? e.message : String(e) });
       return false;
@@ -88,6 +91,7 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
       status: command.label,
       error: null,
       ...selectionWithin(get(), after),
+      ...(keyed.playback ? { playback: keyed.playback } : {}),
     });
     return true;
   },
