@@ -11,6 +11,7 @@ import { falloffAt, type Brush, type PaintSurface, type VertexFilter } from './b
 import { setJointWeight } from './edit';
 import { PaintError } from './errors';
 import { queryVertexGrid } from './grid';
+import { createSmoothScratch, smoothedVertex, storeVertex, type SmoothScratch } from './smooth';
 import type { PaintMirror } from './mirror';
 import { jointWeight, skinFromPaintable, writeVertex, type JointLocks, type PaintableWeights } from './paintable';
 
@@ -46,6 +47,11 @@ export interface PaintStroke {
   readonly stamp: Uint32Array;
   readonly changed: Int32Array;
   dabCount: number;
+  /** Smooth's new influences per op (limit slots each), grown on the first Smooth dab. */
+  smoothJoints: Uint16Array;
+  smoothWeights: Float32Array;
+  smoothCounts: Uint8Array;
+  readonly smoothScratch: SmoothScratch;
 }
 
 /** The vertices one dab changed: `vertices` (a view, valid until the next dab) and their index range. */
@@ -90,13 +96,18 @@ export function beginStroke(weights: PaintableWeights, settings: StrokeSettings)
     stamp: new Uint32Array(n),
     changed: new Int32Array(n),
     dabCount: 0,
+    smoothJoints: new Uint16Array(0),
+    smoothWeights: new Float32Array(0),
+    smoothCounts: new Uint8Array(0),
+    smoothScratch: createSmoothScratch(),
   };
 }
 
 /**
  * One dab of `brush` centred at `centre` (a point on `surface`): finds the vertices within the radius,
  * changes the active joint's weight on each (and on the mirrored twins), and writes the changed vertices
- * into `stroke.live`. All targets are computed before any weight changes, so Smooth is one Jacobi step.
+ * into `stroke.live`. All targets are computed before any weight changes, so Smooth is one Jacobi step
+ * (see smooth.ts: Smooth moves the vertex's whole weight vector, Draw only the active joint's weight).
  */
 export function dab(stroke: PaintStroke, surface: PaintSurface, brush: Brush, centre: ArrayLike<number>): DabResult {
   const { weights, settings, hits, hitDistance2, opVertex, opJoint, opTarget, stamp, changed } = stroke;
@@ -114,20 +125,34 @@ export function dab(stroke: PaintStroke, surface: PaintSurface, brush: Brush, ce
   const mirrorJoint = mirror ? mirror.joints[joint] : joint;
 
   // 1. Targets, from the weights before this dab.
+  const smooth = brush.tool === 'smooth';
+  if (smooth && stroke.smoothCounts.length < count * 2) growSmooth(stroke, count * 2);
   let ops = 0;
   for (let i = 0; i < count; i++) {
     const v = hits[i];
     if ((mask !== null && !mask[v]) || (accept !== null && !accept(v))) continue;
     const f = brush.strength * falloffAt(brush.falloff, Math.sqrt(hitDistance2[i]) * inverseRadius);
     if (!(f > 0)) continue;
+    const twin = mirror ? mirror.vertices[v] : -1;
+    if (smooth) {
+      // The whole weight vector is smoothed, so the twin needs no joint mapping.
+      opVertex[ops] = v;
+      stroke.smoothCounts[ops] = smoothedVertex(weights, v, adjacency!, f, locks, stroke.smoothScratch, stroke.smoothJoints, stroke.smoothWeights, ops * weights.limit);
+      ops++;
+      if (twin >= 0 && twin !== v) {
+        opVertex[ops] = twin;
+        stroke.smoothCounts[ops] = smoothedVertex(weights, twin, adjacency!, f, locks, stroke.smoothScratch, stroke.smoothJoints, stroke.smoothWeights, ops * weights.limit);
+        ops++;
+      }
+      continue;
+    }
     opVertex[ops] = v;
     opJoint[ops] = joint;
-    opTarget[ops++] = target(weights, surface, brush, v, joint, f);
-    const twin = mirror ? mirror.vertices[v] : -1;
+    opTarget[ops++] = target(weights, brush, v, joint, f);
     if (twin >= 0 && (twin !== v || mirrorJoint !== joint)) {
       opVertex[ops] = twin;
       opJoint[ops] = mirrorJoint;
-      opTarget[ops++] = target(weights, surface, brush, twin, mirrorJoint, f);
+      opTarget[ops++] = target(weights, brush, twin, mirrorJoint, f);
     }
   }
 
@@ -138,7 +163,10 @@ export function dab(stroke: PaintStroke, surface: PaintSurface, brush: Brush, ce
   let end = 0;
   for (let k = 0; k < ops; k++) {
     const v = opVertex[k];
-    if (!setJointWeight(weights, v, opJoint[k], opTarget[k], locks, autoNormalize) || stamp[v] === id) continue;
+    const changedNow = smooth
+      ? storeVertex(weights, v, stroke.smoothJoints, stroke.smoothWeights, k * weights.limit, stroke.smoothCounts[k])
+      : setJointWeight(weights, v, opJoint[k], opTarget[k], locks, autoNormalize);
+    if (!changedNow || stamp[v] === id) continue;
     stamp[v] = id;
     changed[changedCount++] = v;
     if (v < first) first = v;
@@ -153,21 +181,19 @@ export function dab(stroke: PaintStroke, surface: PaintSurface, brush: Brush, ce
   return { vertices: changed.subarray(0, changedCount), first, end };
 }
 
-/** The new weight of `joint` on v for a dab of strength×falloff `f`. */
-function target(weights: PaintableWeights, surface: PaintSurface, brush: Brush, v: number, joint: number, f: number): number {
+/** Draw's new weight of `joint` on v for a dab of strength × falloff `f`. */
+function target(weights: PaintableWeights, brush: Brush, v: number, joint: number, f: number): number {
   const current = jointWeight(weights, v, joint);
-  if (brush.tool === 'smooth') {
-    const { representative, offsets, neighbours } = surface.adjacency!;
-    const r = representative[v];
-    const start = offsets[r], stop = offsets[r + 1];
-    if (stop === start) return current;
-    let sum = 0;
-    for (let k = start; k < stop; k++) sum += jointWeight(weights, neighbours[k], joint);
-    return current + (sum / (stop - start) - current) * f;
-  }
   if (brush.blend === 'mix') return current + (brush.weight - current) * f;
   if (brush.blend === 'add') return current + brush.weight * f;
   return current - brush.weight * f;
+}
+
+function growSmooth(stroke: PaintStroke, ops: number): void {
+  const size = Math.min(Math.max(ops, 2 * stroke.smoothCounts.length), 2 * stroke.weights.vertexCount);
+  stroke.smoothJoints = new Uint16Array(size * stroke.weights.limit);
+  stroke.smoothWeights = new Float32Array(size * stroke.weights.limit);
+  stroke.smoothCounts = new Uint8Array(size);
 }
 
 /** Ends the stroke: the weights before it and after it, each in new arrays (one undo step). */

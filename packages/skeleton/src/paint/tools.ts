@@ -3,7 +3,8 @@
 import type { VertexAdjacency } from './adjacency';
 import { PaintError } from './errors';
 import type { PaintMirror } from './mirror';
-import type { JointLocks, PaintableWeights } from './paintable';
+import { clonePaintable, type JointLocks, type PaintableWeights } from './paintable';
+import { createSmoothScratch, smoothedVertex, storeVertex } from './smooth';
 
 const isLocked = (locks: JointLocks, joint: number): boolean => locks !== null && locks[joint] !== 0;
 
@@ -109,70 +110,25 @@ export function cleanWeights(p: PaintableWeights, threshold: number, locks: Join
 
 /**
  * Smooth all: `iterations` Jacobi steps of w ← (1 − factor)·w + factor·(mean of the neighbours' w) on
- * every joint at once; then per vertex the influence limit (smallest unlocked dropped) and the sum of 1.
- * Locked weights stay as they are.
+ * every vertex's whole weight vector (see smooth.ts), keeping the limit, the sum of 1 and locked weights.
  */
 export function smoothAll(p: PaintableWeights, adjacency: VertexAdjacency, iterations = 1, factor = 0.5, locks: JointLocks = null): number {
   if (adjacency.vertexCount !== p.vertexCount) {
     throw new PaintError('bad-length', `adjacency of ${adjacency.vertexCount} vertices for weights of ${p.vertexCount}`);
   }
-  const { limit } = p;
-  let jointCount = 0;
-  for (let k = 0; k < p.joints.length; k++) if (p.joints[k] >= jointCount) jointCount = p.joints[k] + 1;
-  const dense = new Float64Array(jointCount);
-  const touched = new Int32Array(jointCount);
-  const isTouched = new Uint8Array(jointCount);
-  const everChanged = new Uint8Array(p.vertexCount);
+  const scratch = createSmoothScratch();
+  const joints = new Uint16Array(p.limit);
+  const weights = new Float32Array(p.limit);
+  const changed = new Uint8Array(p.vertexCount);
+  let source = clonePaintable(p);
   for (let it = 0; it < iterations; it++) {
-    const srcCounts = p.counts.slice();
-    const srcJoints = p.joints.slice();
-    const srcWeights = p.weights.slice();
     for (let v = 0; v < p.vertexCount; v++) {
-      const r = adjacency.representative[v];
-      const start = adjacency.offsets[r], stop = adjacency.offsets[r + 1];
-      if (stop === start) continue;
-      let t = 0;
-      const add = (u: number, scale: number): void => {
-        for (let s = 0, o = u * limit; s < srcCounts[u]; s++) {
-          const j = srcJoints[o + s];
-          if (!isTouched[j]) {
-            isTouched[j] = 1;
-            touched[t++] = j;
-            dense[j] = 0;
-          }
-          dense[j] += srcWeights[o + s] * scale;
-        }
-      };
-      add(v, 1 - factor);
-      const share = factor / (stop - start);
-      for (let k = start; k < stop; k++) add(adjacency.neighbours[k], share);
-      // Locked joints keep their own weight; only those the vertex already has count.
-      for (let i = 0; i < t; i++) if (isLocked(locks, touched[i])) dense[touched[i]] = 0;
-      for (let s = 0, o = v * limit; s < srcCounts[v]; s++) {
-        if (isLocked(locks, srcJoints[o + s])) dense[srcJoints[o + s]] = srcWeights[o + s];
-      }
-      // Keep the `limit` largest (locked first, they must stay), then renormalize the unlocked.
-      const order = Array.from(touched.subarray(0, t)).filter((j) => dense[j] > 0);
-      order.sort((a, b) => Number(isLocked(locks, b)) - Number(isLocked(locks, a)) || dense[b] - dense[a] || a - b);
-      const o = v * limit;
-      const c = Math.min(order.length, limit);
-      let before = srcCounts[v] !== c;
-      for (let s = 0; s < c; s++) {
-        const w = Math.fround(dense[order[s]]);
-        if (!before && (p.joints[o + s] !== order[s] || p.weights[o + s] !== w)) before = true;
-        p.joints[o + s] = order[s];
-        p.weights[o + s] = w;
-      }
-      for (let s = c; s < limit; s++) p.weights[o + s] = 0;
-      p.counts[v] = c;
-      renormalize(p, v, locks);
-      if (before) everChanged[v] = 1;
-      for (let i = 0; i < t; i++) isTouched[touched[i]] = 0;
+      const count = smoothedVertex(source, v, adjacency, factor, locks, scratch, joints, weights, 0);
+      if (storeVertex(p, v, joints, weights, 0, count)) changed[v] = 1;
     }
+    if (it + 1 < iterations) source = clonePaintable(p);
   }
-  let changed = 0;
-  for (let v = 0; v < p.vertexCount; v++) changed += everChanged[v];
-  return changed;
+  return changed.reduce((sum, c) => sum + c, 0);
 }
 
 /**
