@@ -79,6 +79,21 @@ describe('CPU skinning', () => {
     }
   });
 
+  it('DQS blends the rotation of a non-uniformly scaled joint, and its stretch linearly', () => {
+    // J0 = identity, J1 = R(90° about z) · S(2, 0.5, 1): a 50/50 vertex turns by 45° after the averaged stretch.
+    const r90 = quat.setAxisAngle(quat.create(), [0, 0, 1], Math.PI / 2);
+    const matrices = new Float32Array(32);
+    mat4.identity(matrices.subarray(0, 16));
+    mat4.fromRotationTranslationScale(matrices.subarray(16, 32), r90, [0, 0, 0], [2, 0.5, 1]);
+    const w: SkinWeights = { influences: 4, joints: new Uint16Array([0, 1, 0, 0]), weights: new Float32Array([0.5, 0.5, 0, 0]) };
+    const p = new Float32Array([1, 1, 0]);
+    const out = new Float32Array(3);
+    skinDualQuaternion(p, null, w, matrices, out, null);
+    const stretched = vec3.fromValues((1 + 2) / 2, (1 + 0.5) / 2, 0);
+    const expected = vec3.transformQuat(vec3.create(), stretched, quat.setAxisAngle(quat.create(), [0, 0, 1], Math.PI / 4));
+    expect(maxAbsDiff(out, expected)).toBeLessThan(1e-5);
+  });
+
   it('at a 90° bend DQS keeps the tube radius where LBS collapses the elbow', () => {
     const radius = 0.2;
     const rings = 21; // ring 10 is at x = 0, the joint

@@ -17,6 +17,12 @@ export function transformToMatrix<M extends Float64Array | Float32Array>(t: Tran
 }
 
 const scratchRotation = new Float64Array(9);
+
+function determinant3(m: ArrayLike<number>): number {
+  return (
+    m[0] * (m[5] * m[10] - m[6] * m[9]) - m[4] * (m[1] * m[10] - m[2] * m[9]) + m[8] * (m[1] * m[6] - m[2] * m[5])
+  );
+}
 const scratchQuat = new Float64Array(4);
 
 /**
@@ -25,19 +31,31 @@ const scratchQuat = new Float64Array(4);
  * negative x scale, so that the rotation stays a proper rotation.
  */
 export function matrixToTransform(m: ArrayLike<number>): Transform {
+  const sx = rotationOfMatrix(scratchQuat, m);
+  const q = scratchQuat;
+  return {
+    translation: [m[12], m[13], m[14]] as Vec3,
+    rotation: [q[0], q[1], q[2], q[3]] as Quat,
+    scale: [sx, Math.hypot(m[4], m[5], m[6]), Math.hypot(m[8], m[9], m[10])] as Vec3,
+  };
+}
+
+/**
+ * The rotation of a matrix's upper 3x3 (its normalized columns) as a unit quaternion, written to `out`;
+ * returns the x scale (negative for a mirror, which is put on x so the rotation stays proper).
+ * gl-matrix 3.4's `mat4.getRotation` divides rows instead of columns by the scale, which is wrong
+ * under non-uniform scale, and allocates; this does neither. Safe per frame.
+ */
+export function rotationOfMatrix(out: Float64Array | Float32Array, m: ArrayLike<number>): number {
   let sx = Math.hypot(m[0], m[1], m[2]);
   const sy = Math.hypot(m[4], m[5], m[6]);
   const sz = Math.hypot(m[8], m[9], m[10]);
-  if (mat4.determinant(m as Float64Array) < 0) sx = -sx;
+  if (determinant3(m) < 0) sx = -sx;
   const r = scratchRotation;
   r[0] = m[0] / sx; r[1] = m[1] / sx; r[2] = m[2] / sx;
   r[3] = m[4] / sy; r[4] = m[5] / sy; r[5] = m[6] / sy;
   r[6] = m[8] / sz; r[7] = m[9] / sz; r[8] = m[10] / sz;
-  const q = quat.fromMat3(scratchQuat, r);
-  quat.normalize(q, q);
-  return {
-    translation: [m[12], m[13], m[14]] as Vec3,
-    rotation: [q[0], q[1], q[2], q[3]] as Quat,
-    scale: [sx, sy, sz] as Vec3,
-  };
+  quat.fromMat3(out, r);
+  quat.normalize(out, out);
+  return sx;
 }

@@ -5,6 +5,7 @@
 // temporary per vertex would cost more than the arithmetic itself.
 import { mat3, mat4, quat, quat2 } from 'gl-matrix';
 import type { SkinWeights } from '../mesh/mesh.types';
+import { rotationOfMatrix } from '../math/transform';
 import { WasmSkinner } from './wasm/wasmSkinner';
 
 /**
@@ -176,8 +177,7 @@ function prepareDualQuaternions(skinMatrices: Float32Array): boolean {
   if (jointScratch.length < count * JOINT_STRIDE) jointScratch = new Float64Array(count * JOINT_STRIDE);
   for (let j = 0; j < count; j++) {
     for (let k = 0; k < 16; k++) jointMatrix[k] = skinMatrices[16 * j + k];
-    mat4.getRotation(rotation, jointMatrix);
-    quat.normalize(rotation, rotation);
+    rotationOfMatrix(rotation, jointMatrix);
     mat4.getTranslation(translation, jointMatrix);
     quat2.fromRotationTranslation(dq, rotation, translation);
     mat3.fromQuat(rotation3, rotation);
