@@ -1,4 +1,3 @@
-import { validateBytes } from 'gltf-validator';
 
 export interface KhronosReport {
   readonly errors: number;
@@ -19,6 +18,8 @@ export async function validateWithKhronos(
   const bytes = input instanceof Uint8Array ? input : input.files.get(input.main);
   if (!bytes) throw new RangeError(`validateWithKhronos: no file "${(input as { main: string }).main}"`);
   const files = input instanceof Uint8Array ? new Map<string, Uint8Array>() : input.files;
+  // Loaded on first use: the validator is large, and the editor's bundle should not carry it unless asked.
+  const { validateBytes } = await import('gltf-validator');
   const report = await validateBytes(bytes, {
     maxIssues: 50,
     externalResourceFunction: async (uri: string) => {
