@@ -47,11 +47,18 @@ def main(argv):
         start = time.perf_counter()
         bpy.ops.object.parent_set(type="ARMATURE_AUTO")
         seconds += time.perf_counter() - start
-        meshes.append({"mesh": obj.name, "vertices": len(obj.data.vertices), "unweighted": unweighted(obj)})
+        meshes.append(dump_weights(obj))
 
-    bpy.ops.export_scene.gltf(filepath=target, export_format="GLB", export_animations=True, export_skins=True)
+    exported = True
+    try:
+        bpy.ops.export_scene.gltf(filepath=target, export_format="GLB", export_animations=True, export_skins=True)
+    except RuntimeError as error:
+        # Blender 3.4's exporter fails on a skinned mesh whose vertices all lost their weights
+        # (add_neutral_bones: 'NoneType' object has no attribute 'joints'); the report still has them.
+        print(f"glTF export failed: {error}", file=sys.stderr)
+        exported = False
     with open(report_path, "w") as out:
-        json.dump({"blender": bpy.app.version_string, "parentSetSeconds": seconds, "meshes": meshes}, out, indent=1)
+        json.dump({"blender": bpy.app.version_string, "parentSetSeconds": seconds, "exported": exported, "meshes": meshes}, out)
 
 
 def skin_armature(obj):
@@ -66,9 +73,30 @@ def skin_armature(obj):
     return None
 
 
-def unweighted(obj):
-    """Vertices with no vertex-group weight above zero: where bone heat "failed to find a solution"."""
-    return sum(1 for v in obj.data.vertices if not any(g.weight > 0 for g in v.groups))
+def dump_weights(obj):
+    """
+    The mesh's vertices and Blender's weights, read straight from the vertex groups: world positions at
+    rest converted back to glTF's Y-up (the importer maps glTF (x, y, z) to (x, -z, y)),
+    and per vertex [bone, weight, bone, weight, ...] over the groups with a weight above zero, the bones
+    by name. "unweighted" counts the vertices with none: where bone heat "failed to find a solution".
+    """
+    to_world = obj.matrix_world
+    names = [group.name for group in obj.vertex_groups]
+    bones = sorted(set(names))
+    bone_of_group = [bones.index(name) for name in names]
+    positions, weights = [], []
+    for vertex in obj.data.vertices:
+        x, y, z = to_world @ vertex.co
+        positions.extend((x, z, -y))
+        weights.append([item for g in vertex.groups if g.weight > 0 for item in (bone_of_group[g.group], g.weight)])
+    return {
+        "mesh": obj.name,
+        "vertices": len(obj.data.vertices),
+        "unweighted": sum(1 for w in weights if not w),
+        "bones": bones,
+        "positions": positions,
+        "weights": weights,
+    }
 
 
 main(sys.argv)
