@@ -75,6 +75,9 @@ function expectNormalized(p: PaintableWeights, tolerance = 1e-6): void {
     const sum = vertexWeightSum(p, v);
     if (Math.abs(sum - 1) > tolerance) throw new Error(`vertex ${v} sums to ${sum}`);
     expect(p.counts[v]).toBeLessThanOrEqual(p.limit);
+    const used = Array.from(p.joints.subarray(v * p.limit, v * p.limit + p.counts[v]));
+    if (new Set(used).size !== used.length) throw new Error(`vertex ${v} lists a joint twice: ${used}`);
+    for (let s = 0; s < p.counts[v]; s++) if (!(p.weights[v * p.limit + s] > 0)) throw new Error(`vertex ${v} keeps a zero slot`);
   }
 }
 
@@ -254,6 +257,33 @@ describe('brush dabs', () => {
       const degree = surface.adjacency!.offsets[u + 1] - surface.adjacency!.offsets[u];
       expect(jointWeight(p, u, 1)).toBeCloseTo((0.5 * 1) / degree, 6); // read the spike before it moved
     }
+    expect(jointWeight(p, 220, 0)).toBeCloseTo(0.5, 6); // the whole vector moves: the lone influence could fall
+    expectNormalized(p);
+  });
+
+  it('Smooth keeps locked weights, never adds a locked bone, and smooths the mirror twin', () => {
+    const p = paintableFromSkin(uniformSkin(N, [[0, 0.7], [3, 0.3]]));
+    const locks = new Uint8Array(JOINTS.length);
+    locks[3] = 1;
+    locks[4] = 1;
+    const v = 220 + 3; // x = 0.3, twin at x = −0.3
+    setVertexWeight(p, v, 1, 0.7, locks);
+    const w = v + 1; // inside the brush, bound to a locked bone alone
+    setVertexWeight(p, w, 4, 1);
+    const mirror = buildPaintMirror(mesh.positions, JOINTS);
+    const t = mirror.vertices[v];
+    setVertexWeight(p, t, 2, 0.7, locks);
+    const stroke = beginStroke(p, { joint: 1, locks, mirror });
+    for (let k = 0; k < 5; k++) dab(stroke, surface, brush({ tool: 'smooth', strength: 1, falloff: 'constant', radius: 0.12 }), [0.3, 0, 0]);
+    expect(jointWeight(p, v, 1)).toBeLessThan(0.3);
+    // The twin was smoothed too (the grid's diagonals are not mirror-symmetric, so not to the same value).
+    expect(jointWeight(p, t, 2)).toBeLessThan(0.3);
+    expect(vertexInfluences(p, w)).toEqual([{ joint: 4, weight: 1 }]);
+    for (let u = 0; u < N; u++) {
+      if (u === w) continue;
+      expect(jointWeight(p, u, 3)).toBeCloseTo(0.3, 7);
+      expect(jointWeight(p, u, 4)).toBe(0);
+    }
     expectNormalized(p);
   });
 
@@ -297,6 +327,12 @@ describe('auto-normalize, locks, limit, mirror', () => {
         radius: 0.1 + rnd() * 0.5,
       });
       for (let d = 0; d < 3; d++) dab(stroke, surface, b, [rnd() * 2 - 1, rnd() * 2 - 1, 0]);
+      // The GPU copy, updated only for the changed vertices, matches the weights everywhere.
+      if (k % 25 === 0) {
+        const now = skinFromPaintable(p);
+        expect(stroke.live.weights).toEqual(now.weights);
+        expect(stroke.live.joints).toEqual(now.joints);
+      }
     }
   }
 
@@ -336,6 +372,39 @@ describe('auto-normalize, locks, limit, mirror', () => {
     // A locked active bone is never painted.
     const s3 = beginStroke(r, { joint: 0, locks: all });
     expect(dab(s3, surface, brush({ strength: 1 }), [0, 0, 0]).vertices.length).toBe(0);
+  });
+
+  it('keeps a lone influence at 1 under Subtract with auto-normalize (nothing else can take the rest)', () => {
+    const p = paintableFromSkin(uniformSkin(N, [[1, 1]]));
+    const stroke = beginStroke(p, { joint: 1 });
+    const result = dab(stroke, surface, brush({ blend: 'subtract', strength: 1, falloff: 'constant' }), [0, 0, 0]);
+    expect(jointWeight(p, 220, 1)).toBe(1);
+    expect(result.vertices.length).toBe(0);
+  });
+
+  it('paints split seam copies of a vertex alike', () => {
+    // The grid with its middle column duplicated (vertices N.. are copies at the same positions).
+    const column = Array.from({ length: mesh.side }, (_, j) => j * mesh.side + 10);
+    const positions = new Float32Array(mesh.positions.length + 3 * column.length);
+    positions.set(mesh.positions);
+    column.forEach((v, k) => positions.set(mesh.positions.subarray(3 * v, 3 * v + 3), mesh.positions.length + 3 * k));
+    const indices = mesh.indices.slice();
+    for (let k = 0; k < indices.length; k += 3) {
+      // Triangles right of the middle column use the copies.
+      const right = [0, 1, 2].some((c) => mesh.positions[3 * indices[k + c]] > 1e-6);
+      if (right) for (let c = 0; c < 3; c++) if (column.includes(indices[k + c])) indices[k + c] = N + column.indexOf(indices[k + c]);
+    }
+    const seamSurface = buildPaintSurface(positions, indices);
+    const p = paintableFromSkin(uniformSkin(N + column.length, [[0, 1]]));
+    setVertexWeight(p, 220, 1, 1);
+    setVertexWeight(p, N + 10, 1, 1);
+    const stroke = beginStroke(p, { joint: 1 });
+    dab(stroke, seamSurface, brush({ tool: 'smooth', strength: 0.5, falloff: 'constant', radius: 0.15 }), [0, 0, 0]);
+    dab(stroke, seamSurface, brush({ blend: 'add', strength: 0.3, radius: 0.3 }), [0.05, 0.1, 0]);
+    column.forEach((v, k) => expect(jointWeight(p, N + k, 1)).toBe(jointWeight(p, v, 1)));
+    // Smoothing saw both sides of the seam: the centre's 6 neighbours span the seam.
+    expect(jointWeight(p, 221, 1)).toBeGreaterThan(0);
+    expect(jointWeight(p, 219, 1)).toBeGreaterThan(0);
   });
 
   it('without auto-normalize only the painted weight changes', () => {

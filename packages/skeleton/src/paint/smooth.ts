@@ -75,7 +75,15 @@ export function smoothedVertex(
     const scale = Math.max(0, 1 - lockedSum) / freeSum;
     for (let k = firstFree; k < n; k++) outWeights[offset + k] *= scale;
   }
-  return n;
+  // Drop what scaled to 0 (an unlocked weight beside locked ones that sum to 1).
+  let kept = 0;
+  for (let k = 0; k < n; k++) {
+    if (outWeights[offset + k] > 0) {
+      outJoints[offset + kept] = outJoints[offset + k];
+      outWeights[offset + kept++] = outWeights[offset + k];
+    }
+  }
+  return kept;
 }
 
 /** Adds u's weights × scale into the first t merged entries; returns the new entry count. */
