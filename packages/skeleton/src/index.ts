@@ -17,3 +17,4 @@ export * from './serialize/skin';
 export * from './animation';
 export * from './weights';
 export * from './templates';
+export * from './paint';
