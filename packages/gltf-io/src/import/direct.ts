@@ -263,22 +263,23 @@ function readImage(json: Json, image: Json, reader: AccessorReader, resources: R
 
 function skinWeights(reader: AccessorReader, a: Json, vertexCount: number): SkinWeights | null {
   if (a.JOINTS_0 === undefined || a.WEIGHTS_0 === undefined) return null;
-  const sets: [number, number][] = [[a.JOINTS_0, a.WEIGHTS_0]];
-  if (a.JOINTS_1 !== undefined && a.WEIGHTS_1 !== undefined) sets.push([a.JOINTS_1, a.WEIGHTS_1]);
-  const influences = sets.length === 2 ? 8 : 4;
-  const joints = new Uint16Array(vertexCount * influences);
-  const weights = new Float32Array(vertexCount * influences);
-  sets.forEach(([j, w], set) => {
-    const js = reader.uint32(j);
+  // Four influences are the file's layout already: read straight into the model's arrays.
+  if (a.JOINTS_1 === undefined || a.WEIGHTS_1 === undefined) {
+    return { influences: 4, joints: reader.uint16(a.JOINTS_0), weights: reader.floats(a.WEIGHTS_0) };
+  }
+  const joints = new Uint16Array(vertexCount * 8);
+  const weights = new Float32Array(vertexCount * 8);
+  [[a.JOINTS_0, a.WEIGHTS_0], [a.JOINTS_1, a.WEIGHTS_1]].forEach(([j, w], set) => {
+    const js = reader.uint16(j);
     const ws = reader.floats(w);
     for (let v = 0; v < vertexCount; v++) {
       for (let k = 0; k < 4; k++) {
-        joints[v * influences + set * 4 + k] = js[v * 4 + k];
-        weights[v * influences + set * 4 + k] = ws[v * 4 + k];
+        joints[v * 8 + set * 4 + k] = js[v * 4 + k];
+        weights[v * 8 + set * 4 + k] = ws[v * 4 + k];
       }
     }
   });
-  return { influences, joints, weights };
+  return { influences: 8, joints, weights };
 }
 
 /** Reads accessors (strided, normalized, sparse) into fresh typed arrays. */
@@ -306,7 +307,15 @@ export class AccessorReader {
     return out;
   }
 
-  private read(accessor: Json, out: Float32Array | Uint32Array): void {
+  /** Joint indices (unsigned bytes or shorts, the preflight checked). */
+  uint16(index: number): Uint16Array {
+    const accessor = this.json.accessors[index];
+    const out = new Uint16Array(accessor.count * COMPONENTS[accessor.type]);
+    this.read(accessor, out);
+    return out;
+  }
+
+  private read(accessor: Json, out: Float32Array | Uint32Array | Uint16Array): void {
     const n = COMPONENTS[accessor.type];
     const type = accessor.componentType;
     if (accessor.bufferView !== undefined) {

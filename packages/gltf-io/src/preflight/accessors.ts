@@ -152,28 +152,83 @@ function align4(n: number): number {
   return (n + 3) & ~3;
 }
 
+/** An accessor's values as `readAccessor` gives them: element-major, `count × components`. */
+export type AccessorValues = ArrayLike<number>;
+
 /**
- * All values of an accessor as float64, element-major (`count × components`), sparse substitution applied and
+ * All values of an accessor, element-major (`count × components`), sparse substitution applied and
  * normalized integers mapped to [0, 1] / [-1, 1]. Only called after checkAccessors, so every read is in bounds
- * and the array is bounded by the accessor budget. null when the bytes are not available (meshopt fallback).
+ * and any copy is bounded by the accessor budget. null when the bytes are not available (meshopt fallback).
+ *
+ * The common case (tightly packed, aligned, not normalized, not sparse) is a view of the file's bytes, not a
+ * copy: the checks only read, and BrainStem's preflight spent most of its time copying through a DataView.
  */
-export function readAccessor(layout: AccessorLayout, buffers: BufferData): Float64Array | null {
+export function readAccessor(layout: AccessorLayout, buffers: BufferData): AccessorValues | null {
   const { count, components, componentSize, componentType, normalized } = layout;
-  const out = new Float64Array(count * components);
+  const length = count * components;
+  const packed = components * componentSize;
   if (layout.byteOffset >= 0) {
     const data = buffers[layout.buffer];
     if (!data) return null;
-    const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
-    const columnRows = layout.type.startsWith('MAT') ? Math.sqrt(components) : components;
-    const columnBytes = layout.type.startsWith('MAT') ? align4(columnRows * componentSize) : components * componentSize;
-    for (let i = 0; i < count; i++) {
-      const element = layout.byteOffset + i * layout.byteStride;
-      for (let c = 0; c < components; c++) {
-        const offset = element + Math.floor(c / columnRows) * columnBytes + (c % columnRows) * componentSize;
-        out[i * components + c] = readComponent(view, offset, componentType, normalized);
+    const start = data.byteOffset + layout.byteOffset;
+    const viewable = componentType !== FLOAT16 && start % componentSize === 0;
+    if (viewable && !layout.sparse && !normalized && layout.byteStride === packed) {
+      return typedView(componentType, data.buffer, start, length);
+    }
+    if (viewable && layout.byteStride % componentSize === 0 && paddedElementSize(layout.type, componentSize) === packed) {
+      // Strided or normalized: one typed view over the whole range, copied element by element.
+      const stride = layout.byteStride / componentSize;
+      const source = typedView(componentType, data.buffer, start, (count - 1) * stride + components);
+      const out = new Float64Array(length);
+      const divisor = normalized ? NORMALIZE_DIVISOR[componentType] ?? 1 : 1;
+      for (let i = 0; i < count; i++) {
+        for (let c = 0; c < components; c++) out[i * components + c] = source[i * stride + c] / divisor;
       }
+      if (normalized && SIGNED.has(componentType)) for (let i = 0; i < length; i++) out[i] = Math.max(out[i], -1);
+      return applySparse(layout, buffers, out);
+    }
+    return applySparse(layout, buffers, readThroughDataView(layout, data));
+  }
+  return applySparse(layout, buffers, new Float64Array(length));
+}
+
+/** readComponent's normalization (uint32 and floats are read as they are). */
+const NORMALIZE_DIVISOR: Readonly<Record<number, number>> = { 5120: 127, 5121: 255, 5122: 32767, 5123: 65535 };
+const SIGNED = new Set([5120, 5122]);
+
+function typedView(componentType: number, buffer: ArrayBufferLike, byteOffset: number, length: number): AccessorValues {
+  switch (componentType) {
+    case 5120: return new Int8Array(buffer, byteOffset, length);
+    case 5121: return new Uint8Array(buffer, byteOffset, length);
+    case 5122: return new Int16Array(buffer, byteOffset, length);
+    case 5123: return new Uint16Array(buffer, byteOffset, length);
+    case 5125: return new Uint32Array(buffer, byteOffset, length);
+    case FLOAT64: return new Float64Array(buffer, byteOffset, length);
+    default: return new Float32Array(buffer, byteOffset, length);
+  }
+}
+
+/** Unaligned data, padded matrix columns, float16: component by component. */
+function readThroughDataView(layout: AccessorLayout, data: Uint8Array): Float64Array {
+  const { count, components, componentSize, componentType, normalized } = layout;
+  const out = new Float64Array(count * components);
+  const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
+  const matrix = layout.type.startsWith('MAT');
+  const columnRows = matrix ? Math.sqrt(components) : components;
+  const columnBytes = matrix ? align4(columnRows * componentSize) : components * componentSize;
+  for (let i = 0; i < count; i++) {
+    const element = layout.byteOffset + i * layout.byteStride;
+    for (let c = 0; c < components; c++) {
+      const offset = element + Math.floor(c / columnRows) * columnBytes + (c % columnRows) * componentSize;
+      out[i * components + c] = readComponent(view, offset, componentType, normalized);
     }
   }
+  return out;
+}
+
+/** Writes the sparse values over the base values (a copy, never the file's bytes). */
+function applySparse(layout: AccessorLayout, buffers: BufferData, out: Float64Array): Float64Array | null {
+  const { components, componentSize, componentType, normalized } = layout;
   const sparse = layout.sparse;
   if (sparse) {
     const indexData = buffers[sparse.indices.buffer];

@@ -221,8 +221,11 @@ export function checkSkins(root: Json, accessors: readonly AccessorLayout[], buf
       if (layout.type !== 'MAT4' || layout.componentType !== 5126) fail('invalid', at, `accessors[${ibm}] is ${layout.type} of componentType ${layout.componentType}, not float MAT4`);
       if (layout.count < joints.length) fail('count-mismatch', at, `accessors[${ibm}] has ${layout.count} matrices for ${joints.length} joints`);
       const matrices = readAccessor(layout, buffers);
-      const bad = matrices ? matrices.findIndex((v) => !Number.isFinite(v)) : -1;
-      if (bad >= 0) fail('invalid', at, `matrix ${bad >> 4} has the value ${matrices![bad]}`);
+      if (matrices) {
+        for (let i = 0; i < matrices.length; i++) {
+          if (!Number.isFinite(matrices[i])) fail('invalid', at, `matrix ${i >> 4} has the value ${matrices[i]}`);
+        }
+      }
     }
   });
 }

@@ -52,9 +52,15 @@ function checkPrimitive(attributes: Record<string, number>, accessors: readonly 
     }
     const joints = readAccessor(jointsLayout, buffers);
     if (joints) {
+      let max = use?.max ?? -1;
+      let at = -1;
       for (let i = 0; i < joints.length; i++) {
-        if (joints[i] > (use?.max ?? -1)) use = { max: joints[i], vertex: i >> 2, attribute: `${path}.${jointsName}` };
+        if (joints[i] > max) {
+          max = joints[i];
+          at = i;
+        }
       }
+      if (at >= 0) use = { max, vertex: at >> 2, attribute: `${path}.${jointsName}` };
     }
 
     const weights = readAccessor(accessors[attributes[weightsName]], buffers);
@@ -63,9 +69,12 @@ function checkPrimitive(attributes: Record<string, number>, accessors: readonly 
     if (!firstWeights) firstWeights = weightsName;
     for (let i = 0; i < weights.length; i++) {
       const w = weights[i];
-      if (Number.isNaN(w)) fail('bad-weights', `${path}.${weightsName}`, `vertex ${i >> 2} has a NaN weight`);
-      if (w < 0) fail('bad-weights', `${path}.${weightsName}`, `vertex ${i >> 2} has a negative weight (${w})`);
-      if (w === Infinity) fail('bad-weights', `${path}.${weightsName}`, `vertex ${i >> 2} has an infinite weight`);
+      // One comparison for the usual finite, non-negative weight; NaN fails it too.
+      if (!(w >= 0 && w !== Infinity)) {
+        if (Number.isNaN(w)) fail('bad-weights', `${path}.${weightsName}`, `vertex ${i >> 2} has a NaN weight`);
+        if (w < 0) fail('bad-weights', `${path}.${weightsName}`, `vertex ${i >> 2} has a negative weight (${w})`);
+        fail('bad-weights', `${path}.${weightsName}`, `vertex ${i >> 2} has an infinite weight`);
+      }
       weightSums[i >> 2] += w;
     }
   }
