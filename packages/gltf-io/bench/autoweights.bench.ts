@@ -233,7 +233,7 @@ function blenderWeightsAt(document: RigDocument, report: BlenderReport, position
     }
   });
   let matched = 0, total = 0;
-  const set: WeightSet = { skins: [], unweighted: [] };
+  const set = { skins: [] as SkinWeights[], unweighted: [] as Uint8Array[] };
   primitives.forEach((p, k) => {
     const n = p.data.vertexCount;
     const jointIndex = new Map(skins[k].joints.map((name, j) => [name, j]));

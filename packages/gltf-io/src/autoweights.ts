@@ -202,23 +202,23 @@ export function deformingJoints(bind: ArrayLike<number>, parents: readonly numbe
 }
 
 /**
- * Point in mesh by the parity of crossings along the three axes (majority vote, so that one ray through
- * a hole or an open seam does not decide). Brute force over the triangles: it runs for a few joints only.
+ * Whether a point is enclosed by the mesh: rays along ±x, ±y and ±z all hit it, but one (a hole, an open
+ * neck). Not the parity of crossings, which is wrong where closed parts overlap (a robot's hip inside its
+ * thigh and its pelvis). Brute force over the triangles: it runs for the few trunk joints only.
  */
 function insideMesh(point: readonly [number, number, number], mesh: Omit<BindInput, 'bones'>): boolean {
-  let votes = 0;
-  for (let axis = 0; axis < 3; axis++) if (crossings(point, axis, mesh) % 2 === 1) votes++;
-  return votes >= 2;
+  let escapes = 0;
+  for (let axis = 0; axis < 3; axis++) for (const sign of [1, -1]) if (!rayHitsMesh(point, axis, sign, mesh)) escapes++;
+  return escapes <= 1;
 }
 
-/** Triangles crossed by the ray from `point` along +axis (a slightly tilted axis, so it misses edges). */
-function crossings(point: readonly [number, number, number], axis: number, mesh: Omit<BindInput, 'bones'>): number {
+/** Whether the ray from `point` along ±axis (slightly tilted, so that it misses edges) hits a triangle. */
+function rayHitsMesh(point: readonly [number, number, number], axis: number, sign: number, mesh: Omit<BindInput, 'bones'>): boolean {
   const { positions, indices } = mesh;
-  const dir = [1e-3 * 1.13, 1e-3 * 0.71, 1e-3 * 0.37];
-  dir[axis] = 1;
+  const dir = [1.13e-3, 0.71e-3, 0.37e-3];
+  dir[axis] = sign;
   const [dx, dy, dz] = dir;
   const triangleCount = indices ? indices.length / 3 : positions.length / 9;
-  let hits = 0;
   for (let f = 0; f < triangleCount; f++) {
     const a = 3 * (indices ? indices[3 * f] : 3 * f);
     const b = 3 * (indices ? indices[3 * f + 1] : 3 * f + 1);
@@ -235,9 +235,9 @@ function crossings(point: readonly [number, number, number], axis: number, mesh:
     const qx = sy * e1z - sz * e1y, qy = sz * e1x - sx * e1z, qz = sx * e1y - sy * e1x;
     const v = (dx * qx + dy * qy + dz * qz) / det;
     if (v < 0 || u + v > 1) continue;
-    if ((e2x * qx + e2y * qy + e2z * qz) / det > 0) hits++;
+    if ((e2x * qx + e2y * qy + e2z * qz) / det > 0) return true;
   }
-  return hits;
+  return false;
 }
 
 function distance(a: readonly number[], b: readonly number[]): number {

@@ -47,7 +47,7 @@ describe.each(['RiggedSimple', 'CesiumMan'])('rig autoweights on %s', (model) =>
     const { code, out, err } = await rig('autoweights', input, output);
     expect(err).toBe('');
     expect(code).toBe(0);
-    expect(out).toMatch(/vertices, \d+ of \d+ joints/);
+    expect(out).toMatch(/vertices, (\d+) of \1 joints/); // every joint deforms: none is a placement helper
 
     const report = await validateWithKhronos(new Uint8Array(readFileSync(output)));
     expect(report.errors, report.messages.join('\n')).toBe(0);
@@ -138,6 +138,12 @@ describe('recomputeSkinWeights', () => {
     expect(result.document.skeleton).toBe(document.skeleton);
     expect(result.document.skins).toBe(document.skins);
     expect(result.document.meshes[0].primitives[0].positions).toBe(document.meshes[0].primitives[0].positions);
+  });
+
+  it("keeps BrainStem's hip joint, inside overlapping closed parts, deforming", async () => {
+    const { document } = await importGltfFile(sampleFile('BrainStem').path);
+    const result = recomputeSkinWeights(document, { method: 'nearest' });
+    expect(result.meshes.map((m) => m.nonDeforming)).toEqual([[]]);
   });
 
   it('--method nearest, --help and wrong usage', async () => {
