@@ -6,10 +6,12 @@ import { existsSync } from 'node:fs';
 const systemChromium = process.env.BONEWORK_CHROMIUM ?? '/usr/bin/chromium';
 const executablePath = existsSync(systemChromium) ? systemChromium : undefined;
 
-export const EDITOR_PORT = 5183;
-export const HARNESS_PORT = 5184;
+// BONEWORK_E2E_PORT moves all three servers (e.g. to run a second checkout's tests beside a dev server).
+const portBase = Number(process.env.BONEWORK_E2E_PORT ?? 5183);
+export const EDITOR_PORT = portBase;
+export const HARNESS_PORT = portBase + 1;
 /** The built app (`npm run build` → dist/) served by a plain static server under a sub-path. */
-export const STATIC_PORT = 5185;
+export const STATIC_PORT = portBase + 2;
 export const STATIC_BASE = '/some/sub/path/';
 
 export default defineConfig({
