@@ -10,6 +10,7 @@ import {
   buildPaintMirror,
   buildPaintSurface,
   dab,
+  endStroke,
   paintableFromSkin,
   reposeSurface,
   type Brush,
@@ -138,10 +139,24 @@ function repose(): BenchResult {
   return { ours: median(times.slice(10)), peer: null, unit: 'ms', higherIsBetter: false, note: `reposeSurface (grid rebuild), ${vertexCount} vertices, median of 50; no peer` };
 }
 
+/** Stroke start and end (copies of the document's skin for before/live/after, and the dab scratch). */
+function strokeEnds(): BenchResult {
+  const { skin, vertexCount } = setup();
+  const weights = paintableFromSkin(skin);
+  const times: number[] = [];
+  for (let k = 0; k < 60; k++) {
+    const start = performance.now();
+    endStroke(beginStroke(weights, { joint: 3 }, skin));
+    times.push(performance.now() - start);
+  }
+  return { ours: median(times.slice(10)), peer: null, unit: 'ms', higherIsBetter: false, note: `beginStroke + endStroke, ${vertexCount} vertices, median of 50; no peer` };
+}
+
 export const benchmarks: Benchmark[] = [
   { name: 'paint.dab.100k', run: () => run(draw, false) },
   { name: 'paint.dab.100k.mirror', run: () => run(draw, true) },
   { name: 'paint.dab.100k.smooth', run: () => run({ ...draw, tool: 'smooth', strength: 0.5 }, false) },
   { name: 'paint.grid.100k', run: repose },
+  { name: 'paint.stroke.100k', run: strokeEnds },
   { name: 'paint.dab.100k.large', run: () => run({ ...draw, blend: 'mix', weight: 0.5, radius: 0.5 }, false) },
 ];

@@ -510,6 +510,43 @@ describe('tools', () => {
 });
 
 describe('strokes', () => {
+  it('with the document’s skin, leave every vertex the stroke did not change byte-identical to it', () => {
+    // An 8-influence skin with odd slot orders and junk joints in zero slots.
+    const skin: SkinWeights = { influences: 8, joints: new Uint16Array(8 * N), weights: new Float32Array(8 * N) };
+    for (let v = 0; v < N; v++) {
+      skin.joints.set([7, 3, 5, 0, 6, 2, 1, 4], 8 * v);
+      skin.weights.set([0, 0.25, 0, 0.75, 0, 0, 0, 0], 8 * v);
+    }
+    const p = paintableFromSkin(skin);
+    const stroke = beginStroke(p, { joint: 1 }, skin);
+    const result = dab(stroke, surface, brush({ radius: 0.25 }), [0.3, 0.3, 0]);
+    const { before, after } = endStroke(stroke);
+    expect(before.weights).toEqual(skin.weights);
+    expect(before.joints).toEqual(skin.joints);
+    const changed = new Set(result.vertices);
+    expect(changed.size).toBeGreaterThan(5);
+    const now = skinFromPaintable(p);
+    for (let v = 0; v < N; v++) {
+      const got = [after.joints.subarray(8 * v, 8 * v + 8), after.weights.subarray(8 * v, 8 * v + 8)];
+      if (changed.has(v)) {
+        expect(Array.from(got[0].subarray(0, 4))).toEqual(Array.from(now.joints.subarray(4 * v, 4 * v + 4)));
+        expect(Array.from(got[1])).toEqual([...now.weights.subarray(4 * v, 4 * v + 4), 0, 0, 0, 0]);
+      } else {
+        expect(got[0]).toEqual(skin.joints.subarray(8 * v, 8 * v + 8));
+        expect(got[1]).toEqual(skin.weights.subarray(8 * v, 8 * v + 8));
+      }
+    }
+    // recordEdit likewise rewrites only what a tool changed.
+    const edit = recordEdit(p, (w) => setVertexWeight(w, 5, 6, 0.5), after);
+    for (let v = 0; v < N; v++) {
+      if (v === 5) continue;
+      expect(edit.after.weights.subarray(8 * v, 8 * v + 8)).toEqual(after.weights.subarray(8 * v, 8 * v + 8));
+    }
+    expect(edit.after.weights[8 * 5]).toBe(0.5);
+    expect(edit.after.joints[8 * 5]).toBe(6);
+    expect(() => beginStroke(p, { joint: 1 }, { influences: 4, joints: new Uint16Array(4), weights: new Float32Array(4) })).toThrow(PaintError);
+  });
+
   it('produce independent before/after arrays, live GPU arrays equal to the result, and leave the input alone', () => {
     const skin = uniformSkin(N, [[0, 1]]);
     const original = skin.weights.slice();

@@ -10,6 +10,7 @@ export {
   clonePaintable,
   jointWeight,
   vertexWeightSum,
+  copySkin,
   type PaintableWeights,
   type JointLocks,
 } from './paintable';

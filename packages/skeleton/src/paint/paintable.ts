@@ -146,3 +146,17 @@ export function vertexWeightSum(p: PaintableWeights, v: number): number {
 export function checkVertex(p: PaintableWeights, v: number): void {
   if (!(Number.isInteger(v) && v >= 0 && v < p.vertexCount)) throw new PaintError('bad-vertex', `vertex ${v} is not in 0..${p.vertexCount - 1}`);
 }
+
+export function copySkin(skin: SkinWeights): SkinWeights {
+  return { influences: skin.influences, joints: skin.joints.slice(), weights: skin.weights.slice() };
+}
+
+/** `skin` can take `weights`' vertices: same vertex count, at least `limit` slots per vertex. */
+export function checkSkin(weights: PaintableWeights, skin: SkinWeights): void {
+  if (skin.weights.length !== weights.vertexCount * skin.influences || skin.joints.length !== skin.weights.length) {
+    throw new PaintError('bad-length', `skin weights of ${skin.weights.length / skin.influences} vertices for paintable weights of ${weights.vertexCount}`);
+  }
+  if (skin.influences < weights.limit) {
+    throw new PaintError('bad-limit', `a skin of ${skin.influences} influences cannot hold the influence limit ${weights.limit}`);
+  }
+}

@@ -13,7 +13,7 @@ import { PaintError } from './errors';
 import { queryVertexGrid } from './grid';
 import { createSmoothScratch, smoothedVertex, storeVertex, type SmoothScratch } from './smooth';
 import type { PaintMirror } from './mirror';
-import { jointWeight, skinFromPaintable, writeVertex, type JointLocks, type PaintableWeights } from './paintable';
+import { checkSkin, copySkin, jointWeight, skinFromPaintable, writeVertex, type JointLocks, type PaintableWeights } from './paintable';
 
 export interface StrokeSettings {
   /** The active bone: an index into the skin's joints. */
@@ -70,15 +70,21 @@ export interface StrokeResult {
   readonly end: number;
 }
 
-export function beginStroke(weights: PaintableWeights, settings: StrokeSettings): PaintStroke {
+/**
+ * Starts a stroke on `weights`. Pass `current`, the document's present SkinWeights of the primitive, to
+ * keep every vertex the stroke does not change byte-identical to it (slot order, zero slots, a second
+ * influence set); without it, before/live/after are written from `weights` (largest influence first).
+ */
+export function beginStroke(weights: PaintableWeights, settings: StrokeSettings, current?: SkinWeights): PaintStroke {
   const n = weights.vertexCount;
+  if (current) checkSkin(weights, current);
   if (settings.mirror && settings.mirror.vertices.length !== n) {
     throw new PaintError('bad-length', `mirror table of ${settings.mirror.vertices.length} vertices for ${n}`);
   }
   return {
     weights,
-    before: skinFromPaintable(weights),
-    live: skinFromPaintable(weights),
+    before: current ? copySkin(current) : skinFromPaintable(weights),
+    live: current ? copySkin(current) : skinFromPaintable(weights),
     settings: {
       joint: settings.joint,
       locks: settings.locks ?? null,
@@ -122,7 +128,7 @@ export function dab(stroke: PaintStroke, surface: PaintSurface, brush: Brush, ce
   const radius = brush.radius;
   const count = radius > 0 ? queryVertexGrid(surface.grid, centre[0], centre[1], centre[2], radius, hits, hitDistance2) : 0;
   const inverseRadius = 1 / radius;
-  const mirrorJoint = mirror ? mirror.joints[joint] : joint;
+  const mirrorJoint = mirror && joint < mirror.joints.length ? mirror.joints[joint] : joint;
 
   // 1. Targets, from the weights before this dab.
   const smooth = brush.tool === 'smooth';
@@ -196,12 +202,15 @@ function growSmooth(stroke: PaintStroke, ops: number): void {
   stroke.smoothCounts = new Uint8Array(size);
 }
 
-/** Ends the stroke: the weights before it and after it, each in new arrays (one undo step). */
+/**
+ * Ends the stroke: the weights before it and after it, each in new arrays (one undo step); `after`
+ * differs from `before` only at the vertices the stroke changed.
+ */
 export function endStroke(stroke: PaintStroke): StrokeResult {
   const empty = stroke.first >= stroke.end;
   return {
     before: stroke.before,
-    after: skinFromPaintable(stroke.weights),
+    after: copySkin(stroke.live),
     first: empty ? 0 : stroke.first,
     end: empty ? 0 : stroke.end,
   };

@@ -154,7 +154,8 @@ export function mirrorWeights(
     const o = v * limit, ot = t * limit;
     let c = 0;
     for (let s = 0; s < p.counts[t]; s++) {
-      const j = mirror.joints[p.joints[ot + s]];
+      const source = p.joints[ot + s];
+      const j = source < mirror.joints.length ? mirror.joints[source] : source;
       let k = 0;
       while (k < c && p.joints[o + k] !== j) k++;
       if (k < c) p.weights[o + k] += p.weights[ot + s];
