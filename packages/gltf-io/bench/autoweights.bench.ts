@@ -359,15 +359,21 @@ function timeBench(model: string): Benchmark {
     async run(): Promise<BenchResult> {
       const e = await evaluate(model); // its bind warmed the JIT up
       const { document } = await importGltfFile(join(ASSETS, MODELS[model]));
-      const t0 = performance.now();
-      recomputeSkinWeights(document, { method: 'heat' });
-      const seconds = Math.min(e.oursSeconds, (performance.now() - t0) / 1000);
+      let seconds = e.oursSeconds, cpu = Infinity;
+      for (let run = 0; run < 2; run++) {
+        const t0 = performance.now();
+        const c0 = process.cpuUsage();
+        recomputeSkinWeights(document, { method: 'heat' });
+        const c1 = process.cpuUsage(c0);
+        seconds = Math.min(seconds, (performance.now() - t0) / 1000);
+        cpu = Math.min(cpu, (c1.user + c1.system) / 1e6);
+      }
       return {
         ours: seconds,
         peer: e.blenderSeconds,
         unit: 's',
         higherIsBetter: false,
-        note: `recomputeSkinWeights (heat, all meshes), best of 2; peer = Blender's parent_set(ARMATURE_AUTO) alone, timed inside Blender when its result was cached; ${e.vertices} vertices, ${e.joints} joints`,
+        note: `recomputeSkinWeights (heat, all meshes), best of 3 (CPU ${cpu.toFixed(2)} s: the machine is shared); peer = Blender's parent_set(ARMATURE_AUTO) alone, timed inside Blender when its result was cached; ${e.vertices} vertices, ${e.joints} joints`,
       };
     },
   };
