@@ -2,6 +2,7 @@
 import { deleteBoneCommand } from '../commands/boneCommands';
 import type { Command } from '../commands/command';
 import type { EditState } from '../model/editState';
+import { openInsertMenu, timelineArrow } from '../timeline/actions';
 import { editorStore } from '../store/store';
 import { viewportBridge } from '../viewport/viewportBridge';
 
@@ -22,6 +23,9 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { keys: 'F', action: 'Frame the selection' },
   { keys: 'Home', action: 'Frame everything' },
   { keys: 'Space', action: 'Play / pause the clip' },
+  { keys: 'I', action: 'Insert keyframe for the selected bones (menu: location, rotation, scale, all)' },
+  { keys: '← / →', action: 'Previous / next frame' },
+  { keys: '↓ / ↑', action: 'Previous / next key' },
   { keys: 'F2', action: 'Rename the active bone' },
   { keys: 'Ctrl+Z', action: 'Undo' },
   { keys: 'Ctrl+Shift+Z / Ctrl+Y', action: 'Redo' },
@@ -99,6 +103,14 @@ export function handleShortcut(e: KeyboardEvent): boolean {
       if (onButton) return false; // Space presses the focused button
       s.togglePlay();
       return true;
+    case 'i':
+      openInsertMenu();
+      return true;
+    case 'ArrowLeft':
+    case 'ArrowRight':
+    case 'ArrowUp':
+    case 'ArrowDown':
+      return timelineArrow(key, e.target);
     case 'F2':
       if (s.active) s.setRenaming(s.active);
       return true;

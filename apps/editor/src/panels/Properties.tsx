@@ -4,6 +4,7 @@ import { useMemo } from 'react';
 import { boneIndex, type Mesh, type RigDocument, type Transform, type Vec3 } from '@bonework/skeleton';
 import { setBoneRestCommand } from '../commands/boneCommands';
 import { setBonePoseCommand } from '../commands/poseCommands';
+import { clipPoseOf } from '../commands/keyCommands';
 import { eulerDegreesToQuat, quatToEulerDegrees } from '../model/euler';
 import { shownState } from '../store/documentSlice';
 import { editorStore, useEditor } from '../store/store';
@@ -101,6 +102,7 @@ export function Properties() {
   const pose = useEditor((s) => shownState(s).pose);
   const active = useEditor((s) => s.active);
   const mode = useEditor((s) => s.mode);
+  const playback = useEditor((s) => s.playback);
   const i = active ? boneIndex(rig.skeleton, active) : -1;
   const bone = i >= 0 ? rig.skeleton.bones[i] : null;
   const run = (command: Parameters<ReturnType<typeof editorStore.getState>['run']>[0]) => editorStore.getState().run(command);
@@ -123,7 +125,7 @@ export function Properties() {
           />
           <p className="hint">{mode === 'edit' ? 'Edit mode: the mesh keeps its shape (rebind).' : 'The mesh follows the rest pose; in Edit mode it keeps its shape.'}</p>
           <p className="hint">Pose: set by hand in Pose mode (G/R/S or these fields); it never changes the rest or the bind.</p>
-          <TransformFields title="Pose" transform={pose[bone.name] ?? bone.rest} onChange={(t) => run(setBonePoseCommand(bone.name, t))} />
+          <TransformFields title="Pose" transform={pose[bone.name] ?? clipPoseOf({ rig, pose }, playback.clip, playback.time, bone.name)} onChange={(t) => run(setBonePoseCommand(bone.name, t))} />
           {pose[bone.name] && (
             <button type="button" onClick={() => run(setBonePoseCommand(bone.name, null, `Clear pose of "${bone.name}"`))}>
               Clear pose

@@ -1,5 +1,5 @@
 // Playback time: the play range, looping or stopping at its end, and frame steps.
-import type { Clip } from '@bonework/skeleton';
+import type { Clip, RigDocument } from '@bonework/skeleton';
 import { timelineStore, type TimelineState } from './timelineStore';
 
 /** Seconds shown when a clip has no length yet (a new clip). */
@@ -26,3 +26,9 @@ export function advancePlayback(clip: Clip | undefined, time: number, dt: number
 
 /** Time snapped to the nearest frame. */
 export const snapToFrame = (time: number, fps: number) => Math.round(time * fps) / fps;
+
+/** True when two documents differ in their clips alone (a key edit): the viewport keeps its GPU copy then. */
+export function onlyClipsChanged(a: RigDocument | null, b: RigDocument): boolean {
+  if (!a || a === b) return false;
+  return (Object.keys(b) as (keyof RigDocument)[]).every((field) => field === 'clips' || a[field] === b[field]);
+}

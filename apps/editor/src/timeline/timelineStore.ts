@@ -21,6 +21,8 @@ export interface TimelineState {
   readonly expanded: readonly string[];
   readonly selectedKeys: readonly KeyId[];
   readonly clipboard: KeyClipboard | null;
+  /** The Insert keyframe menu is open. */
+  readonly insertMenu: boolean;
   set(patch: Partial<Omit<TimelineState, 'set'>>): void;
 }
 
@@ -32,6 +34,7 @@ export const timelineStore = createStore<TimelineState>()((set) => ({
   expanded: [],
   selectedKeys: [],
   clipboard: null,
+  insertMenu: false,
   set: (patch) => set(patch),
 }));
 

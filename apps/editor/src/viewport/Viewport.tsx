@@ -7,6 +7,7 @@ import { RigRuntime, type RigDocument, type Transform } from '@bonework/skeleton
 import { setBonePoseIn } from '../commands/poseCommands';
 import { shownState } from '../store/documentSlice';
 import { editorStore, type EditorStore } from '../store/store';
+import { advancePlayback, onlyClipsChanged } from '../timeline/playback';
 import { dragTransform, type PoseDragKind } from './poseDrag';
 import { viewportBridge } from './viewportBridge';
 
@@ -101,6 +102,7 @@ export function Viewport() {
       const s = editorStore.getState();
       const shown = shownState(s);
       if (shown.rig !== rig) {
+        const keyEdit = onlyClipsChanged(rig, shown.rig); // the GPU copy of the meshes stays
         rig = shown.rig;
         try {
           runtime = new RigRuntime(rig);
@@ -108,8 +110,10 @@ export function Viewport() {
           runtime = null;
           s.showError(`This document cannot be drawn: ${(error as Error).message}`);
         }
-        renderer.setDocument(rig);
-        void renderer.whenReady().then(schedule);
+        if (!keyEdit) {
+          renderer.setDocument(rig);
+          void renderer.whenReady().then(schedule);
+        }
       }
       if (!runtime) return;
 
@@ -119,8 +123,9 @@ export function Viewport() {
       if (playback.playing && clip) {
         const dt = lastNow === null ? 0 : Math.min(0.1, (now - lastNow) / 1000);
         lastNow = now;
-        time = clip.duration > 0 ? (time + dt) % clip.duration : 0;
-        s.setPlayback({ time });
+        const next = advancePlayback(clip, time, dt); // the timeline's play range and loop
+        time = next.time;
+        s.setPlayback(next);
       } else {
         lastNow = null;
       }
