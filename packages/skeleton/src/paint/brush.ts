@@ -7,7 +7,10 @@ export type Falloff = 'smooth' | 'linear' | 'constant';
 export type BlendMode = 'mix' | 'add' | 'subtract';
 
 export interface Brush {
-  /** Draw blends towards/by `weight`; Smooth pulls towards the neighbours' average. */
+  /**
+   * Draw changes the active joint's weight towards/by `weight`; Smooth pulls the vertex's whole weight
+   * vector towards its neighbours' mean (always renormalized, see smooth.ts).
+   */
   readonly tool: 'draw' | 'smooth';
   readonly blend: BlendMode;
   /** Draw's weight: the target of Mix, the amount of Add and Subtract (0..1). */
