@@ -1,0 +1,117 @@
+// The timeline as a user drives it: key a bone at 0 s and 1 s through the UI, scrub, export, and check
+// the exported animation with `rig pose` and three.js (GLTFLoader + AnimationMixer).
+import { test, expect, type Page } from '@playwright/test';
+import { execFile } from 'node:child_process';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { promisify } from 'node:util';
+import { EDITOR_PORT } from '../playwright.config';
+import { exportAs, openEditor, stablePixels } from './editorHelpers';
+import { loadThree, threePose } from '../../packages/gltf-io/test/support/three-oracle';
+
+const EDITOR = `http://localhost:${EDITOR_PORT}/`;
+const REPO = fileURLToPath(new URL('../../', import.meta.url));
+const BONE = 'b_Head_05';
+
+async function setField(page: Page, label: string, value: number): Promise<void> {
+  const field = page.getByLabel(label, { exact: true });
+  await field.fill(String(value));
+  await field.press('Enter');
+}
+
+async function insertKey(page: Page, channel: string): Promise<void> {
+  await page.getByRole('button', { name: 'Insert keyframe' }).click();
+  await page.getByRole('menuitem', { name: channel, exact: true }).click();
+}
+
+/** Drags the playhead to `time` seconds on the ruler (it snaps to frames). */
+async function scrubTo(page: Page, time: number): Promise<void> {
+  const ruler = page.getByRole('slider', { name: 'Playhead' });
+  const box = (await ruler.boundingBox())!;
+  const max = Number(await ruler.getAttribute('aria-valuemax'));
+  const y = box.y + box.height / 2;
+  await page.mouse.move(box.x + 4, y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.8, y, { steps: 4 });
+  await page.mouse.move(box.x + (time / max) * box.width, y, { steps: 4 });
+  await page.mouse.up();
+}
+
+interface PoseJson {
+  primitives: { node: number; primitive: number; count: number; positions: number[] }[];
+}
+
+test('keys a bone at 0 s and 1 s, scrubs to 0.5 s, exports a clip that rig pose and three.js play the same', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openEditor(page, EDITOR);
+  await page.getByRole('button', { name: 'New clip' }).click();
+  await expect(page.getByRole('combobox', { name: 'Clip' })).toHaveValue('3'); // after Fox's three clips
+  await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
+  await page.getByRole('textbox', { name: 'Clip name' }).fill('Nod');
+  await page.getByRole('textbox', { name: 'Clip name' }).press('Enter');
+  await expect(page.getByRole('combobox', { name: 'Clip' }).locator('option:checked')).toHaveText('Nod');
+
+  await page.getByRole('treeitem', { name: BONE }).click();
+  await setField(page, 'Pose rotation Z', 0);
+  await insertKey(page, 'Rotation');
+  await expect(page.getByRole('button', { name: `Key ${BONE} at 0.00 s` })).toBeVisible();
+
+  await setField(page, 'Current frame', 24);
+  await expect(page.getByRole('status', { name: 'Current time' }).or(page.getByLabel('Current time'))).toContainText('1.00 s');
+  await setField(page, 'Pose rotation Z', 90);
+  await insertKey(page, 'Rotation');
+  await page.getByRole('button', { name: `Expand ${BONE}` }).click();
+  await expect(page.getByRole('button', { name: `Key ${BONE} rotation at 1.00 s` })).toBeVisible();
+  await expect(page.getByRole('button', { name: `Key ${BONE} rotation at 0.00 s` })).toBeVisible();
+
+  // Scrub: the properties show the interpolated pose and the viewport draws it.
+  await scrubTo(page, 0);
+  await expect(page.getByLabel('Current time')).toContainText('0.00 s');
+  await expect(page.getByLabel('Pose rotation Z', { exact: true })).toHaveValue('0');
+  const atStart = await stablePixels(page);
+  await scrubTo(page, 0.5);
+  await expect(page.getByLabel('Current time')).toContainText('0.50 s');
+  await expect.poll(async () => Number(await page.getByLabel('Pose rotation Z', { exact: true }).inputValue())).toBeCloseTo(45, 2);
+  const halfway = await stablePixels(page);
+  expect(halfway.checksum).not.toBe(atStart.checksum);
+  // ↑ / ↓ jump between the keys.
+  await page.getByRole('slider', { name: 'Playhead' }).focus();
+  await page.keyboard.press('ArrowUp');
+  await expect(page.getByLabel('Current time')).toContainText('1.00 s');
+  await page.keyboard.press('ArrowDown');
+  await page.keyboard.press('ArrowDown');
+  await expect(page.getByLabel('Current time')).toContainText('0.00 s');
+
+  const glb = await exportAs(page, 'Export GLB');
+  const dir = mkdtempSync(join(tmpdir(), 'bonework-timeline-'));
+  try {
+    const file = join(dir, glb.name);
+    writeFileSync(file, glb.bytes);
+    const run = async (time: number) => {
+      const { stdout } = await promisify(execFile)('npm', ['run', '--silent', 'rig', '--', 'pose', file, '--clip', 'Nod', '--time', String(time)], { cwd: REPO, maxBuffer: 64 << 20 });
+      return JSON.parse(stdout) as PoseJson;
+    };
+    const [ours, start] = await Promise.all([run(0.5), run(0)]);
+    const model = await loadThree(file);
+    const clip = model.gltf.animations.find((a) => a.name === 'Nod')!;
+    expect(clip).toBeDefined();
+    const theirs = threePose(model, clip, 0.5);
+    expect(ours.primitives.map((p) => [p.node, p.primitive])).toEqual(theirs.map((p) => [p.node, p.primitive]));
+    const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+    ours.primitives.forEach((p) => p.positions.forEach((x, i) => ((min[i % 3] = Math.min(min[i % 3], x)), (max[i % 3] = Math.max(max[i % 3], x)))));
+    const diagonal = Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
+    let worst = 0, moved = 0;
+    ours.primitives.forEach((p, i) => {
+      for (let k = 0; k < p.positions.length; k++) {
+        worst = Math.max(worst, Math.abs(p.positions[k] - theirs[i].positions[k]));
+        moved = Math.max(moved, Math.abs(p.positions[k] - start.primitives[i].positions[k]));
+      }
+    });
+    expect(worst / diagonal).toBeLessThan(1e-4);
+    expect(moved / diagonal).toBeGreaterThan(1e-2); // the head did turn between 0 s and 0.5 s
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
