@@ -2,7 +2,7 @@ import type { Document, JSONDocument } from '@gltf-transform/core';
 import { gltfIO } from './io';
 import { GltfError } from './errors';
 import { lookupResource, isNetworkUri, type ResourceLookup } from './resources';
-import { preflight } from './preflight';
+import { preflight, preflightJson, SUPPORTED_EXTENSIONS, type MeshoptDecoderLike } from './preflight';
 
 /**
  * What importGltf accepts: GLB bytes, `.gltf` text bytes, or `.gltf` JSON (parsed, or as text) with the files
@@ -20,13 +20,19 @@ export interface CheckedInput {
   readonly resources: ResourceLookup;
 }
 
+const MESHOPT = 'EXT_meshopt_compression';
+
+/** What documentOf can read: glTF-Transform's extensions, and meshopt with the decoder it loads on demand. */
+const READABLE: ReadonlySet<string> = new Set([...SUPPORTED_EXTENSIONS, MESHOPT]);
+
 /** Runs the structural preflight on any GltfInput; a broken file throws a GltfError naming the part. */
 export function checkInput(input: GltfInput): CheckedInput {
   const resources = input instanceof Uint8Array ? new Map<string, Uint8Array>() : (input.resources ?? new Map());
+  const options = { supportedExtensions: READABLE };
   const checked =
     input instanceof Uint8Array
-      ? preflight(input, resources)
-      : preflight({ json: typeof input.json === 'string' ? parseJsonText(input.json) : input.json, resources });
+      ? preflight(input, resources, options)
+      : preflight({ json: typeof input.json === 'string' ? parseJsonText(input.json) : input.json, resources }, resources, options);
   return { json: checked.json as JSONDocument['json'], bin: checked.bin, resources };
 }
 
@@ -39,11 +45,33 @@ export async function readDocument(input: GltfInput): Promise<Document> {
 export async function documentOf({ json, bin, resources }: CheckedInput): Promise<Document> {
   const jsonDoc = withResources(json, bin, resources);
   try {
+    if (json.extensionsUsed?.includes(MESHOPT)) {
+      // checkInput could only check the layout of the compressed data; now its values are checked as well.
+      const meshoptDecoder = await registerMeshopt();
+      preflightJson(json, resources, bin, { supportedExtensions: READABLE, meshoptDecoder });
+    }
     return await gltfIO().readJSON(jsonDoc);
   } catch (error) {
     if (error instanceof GltfError) throw error;
     throw new GltfError('invalid', 'gltf', (error as Error).message);
   }
+}
+
+let meshopt: Promise<MeshoptDecoderLike> | null = null;
+
+/**
+ * The meshopt codec (WebAssembly embedded in the meshoptimizer package, so it loads the same way in Node and in
+ * the browser), loaded the first time a file uses it: the decoder to read it, the encoder so that export writes
+ * the file compressed as it came.
+ */
+function registerMeshopt(): Promise<MeshoptDecoderLike> {
+  meshopt ??= (async () => {
+    const [{ MeshoptDecoder }, { MeshoptEncoder }] = await Promise.all([import('meshoptimizer/decoder'), import('meshoptimizer/encoder')]);
+    await Promise.all([MeshoptDecoder.ready, MeshoptEncoder.ready]);
+    gltfIO().registerDependencies({ 'meshopt.decoder': MeshoptDecoder, 'meshopt.encoder': MeshoptEncoder });
+    return MeshoptDecoder;
+  })();
+  return meshopt;
 }
 
 function parseJsonText(text: string): unknown {

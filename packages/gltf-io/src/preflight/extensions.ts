@@ -1,7 +1,8 @@
 // Required extensions must be ones the importer reads; extension data glTF-Transform dereferences must point
 // at objects that exist.
 import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
-import { arrayAt, fail, indexAt, isObject, list, objectAt, type Json } from './json';
+import type { BufferData } from './buffers';
+import { arrayAt, fail, indexAt, intAt, isObject, list, objectAt, oneOf, reqIndex, type Json } from './json';
 
 /**
  * Extensions glTF-Transform knows but cannot read here: Draco and meshopt decode with a codec (draco3d,
@@ -180,4 +181,84 @@ function forEachPrimitiveExtension(root: Json, name: string, visit: (ext: Json, 
       if (ext !== undefined) visit(objectAt(ext, path), path);
     });
   });
+}
+
+const MESHOPT = 'EXT_meshopt_compression';
+const MESHOPT_MODES = ['ATTRIBUTES', 'TRIANGLES', 'INDICES'] as const;
+const MESHOPT_FILTERS = ['NONE', 'OCTAHEDRAL', 'QUATERNION', 'EXPONENTIAL', 'COLOR'] as const;
+
+/**
+ * EXT_meshopt_compression: each compressed bufferView reads its compressed bytes from a buffer that has them,
+ * and decodes to exactly its own byteLength (`count × byteStride`) with a stride the decoder accepts. The
+ * decoded sizes add up against the same budget as the accessors, since the fallback buffer that declares them
+ * has no bytes to bound them.
+ */
+export function checkMeshopt(root: Json, buffers: BufferData, budget: number): void {
+  if (!((root.extensionsUsed as string[] | undefined) ?? []).includes(MESHOPT)) return;
+  const bufferDefs = list(root, 'buffers');
+  let decoded = 0;
+  list(root, 'bufferViews').forEach((view, v) => {
+    const value = isObject(view.extensions) ? view.extensions[MESHOPT] : undefined;
+    if (value === undefined) return;
+    const path = `bufferViews[${v}].extensions.${MESHOPT}`;
+    const ext = objectAt(value, path);
+    const b = reqIndex(ext, 'buffer', bufferDefs.length, path, 'buffers');
+    const data = buffers[b];
+    if (!data) fail('invalid', `${path}.buffer`, `names buffers[${b}], which has no bytes (a fallback buffer)`);
+    const byteOffset = intAt(ext, 'byteOffset', path, 0);
+    const byteLength = intAt(ext, 'byteLength', path, undefined, 1);
+    if (byteOffset + byteLength > data.length) fail('out-of-bounds', path, `reads ${byteOffset + byteLength - data.length} bytes past the end of buffers[${b}]`);
+    const stride = intAt(ext, 'byteStride', path, undefined, 1);
+    const count = intAt(ext, 'count', path, undefined, 1);
+    const mode = oneOf(ext, 'mode', MESHOPT_MODES, path);
+    if (mode === undefined) fail('invalid', `${path}.mode`, 'is required');
+    const filter = oneOf(ext, 'filter', MESHOPT_FILTERS, path) ?? 'NONE';
+    const strideOk = mode === 'ATTRIBUTES' ? stride % 4 === 0 && stride <= 256 : stride === 2 || stride === 4;
+    if (!strideOk) fail('invalid', `${path}.byteStride`, `${stride} is not a byte stride meshopt ${mode} can decode`);
+    if (mode === 'TRIANGLES' && count % 3 !== 0) fail('invalid', `${path}.count`, `${count} is not a whole number of triangles`);
+    if (filter !== 'NONE' && mode !== 'ATTRIBUTES') fail('invalid', `${path}.filter`, `${filter} applies to ATTRIBUTES only, not ${mode}`);
+    const filterStrideOk = filter === 'OCTAHEDRAL' ? stride === 4 || stride === 8 : filter === 'QUATERNION' ? stride === 8 : filter === 'COLOR' ? stride === 4 || stride === 8 : true;
+    if (!filterStrideOk) fail('invalid', `${path}.byteStride`, `${stride} is not a byte stride the ${filter} filter decodes`);
+    if (count * stride !== view.byteLength) fail('count-mismatch', path, `decodes ${count} × ${stride} bytes, but bufferViews[${v}] is ${view.byteLength as number} bytes`);
+    decoded += count * stride;
+    if (decoded > budget) fail('absurd-count', path, `decodes ${count * stride} bytes, far beyond the ${budget} bytes this file can back`);
+  });
+}
+
+/** The part of meshoptimizer's MeshoptDecoder the preflight uses (synchronous once `ready` resolved). */
+export interface MeshoptDecoderLike {
+  decodeGltfBuffer(target: Uint8Array, count: number, size: number, source: Uint8Array, mode: string, filter?: string): void;
+}
+
+/**
+ * The file's buffers with every meshopt fallback buffer filled by decoding its compressed views, so that the
+ * value checks (joints, weights, indices, keyframes) read meshopt data as they read any other. Runs after
+ * checkMeshopt; the decoded extent of each fallback buffer is bounded by the same budget.
+ */
+export function decodeMeshopt(root: Json, buffers: BufferData, decoder: MeshoptDecoderLike, budget: number): BufferData {
+  const views = list(root, 'bufferViews');
+  const decoded = buffers.slice();
+  let allocated = 0;
+  for (const [b, data] of buffers.entries()) {
+    if (data) continue;
+    let extent = 0;
+    for (const view of views) if (view.buffer === b) extent = Math.max(extent, ((view.byteOffset as number | undefined) ?? 0) + (view.byteLength as number));
+    allocated += extent;
+    if (allocated > budget) fail('absurd-count', `buffers[${b}]`, `its views reach byte ${extent}, far beyond the ${budget} bytes this file can back`);
+    decoded[b] = new Uint8Array(extent);
+  }
+  views.forEach((view, v) => {
+    const ext = isObject(view.extensions) ? (view.extensions[MESHOPT] as Json | undefined) : undefined;
+    const target = decoded[view.buffer as number];
+    if (!ext || buffers[view.buffer as number] || !target) return;
+    const offset = (ext.byteOffset as number | undefined) ?? 0;
+    const source = buffers[ext.buffer as number]!.subarray(offset, offset + (ext.byteLength as number));
+    const start = (view.byteOffset as number | undefined) ?? 0;
+    try {
+      decoder.decodeGltfBuffer(target.subarray(start, start + (view.byteLength as number)), ext.count as number, ext.byteStride as number, source, ext.mode as string, ext.filter as string | undefined);
+    } catch (error) {
+      fail('invalid', `bufferViews[${v}].extensions.${MESHOPT}`, `compressed data does not decode (${(error as Error).message})`);
+    }
+  });
+  return decoded;
 }

@@ -10,7 +10,7 @@ import { type ResourceLookup } from '../resources';
 import { checkAccessors } from './accessors';
 import { checkAnimations } from './animations';
 import { checkBufferViews, checkImages, resolveBuffers } from './buffers';
-import { checkExtensionReferences, checkRequiredExtensions, SUPPORTED_EXTENSIONS } from './extensions';
+import { checkExtensionReferences, checkMeshopt, checkRequiredExtensions, decodeMeshopt, SUPPORTED_EXTENSIONS, type MeshoptDecoderLike } from './extensions';
 import { looksLikeGlb, parseJsonBytes, preflightGlb } from './glb';
 import { checkHierarchy } from './hierarchy';
 import { arrayAt, describe, fail, isObject, objectAt, type Json } from './json';
@@ -18,11 +18,16 @@ import { checkCameras, checkMaterials, checkMeshes, checkNodes, checkScenes, che
 import { checkSkinnedPrimitives } from './skinning';
 
 export { preflightGlb, looksLikeGlb } from './glb';
-export { SUPPORTED_EXTENSIONS } from './extensions';
+export { SUPPORTED_EXTENSIONS, type MeshoptDecoderLike } from './extensions';
 
 export interface PreflightOptions {
   /** Extensions the importer reads; `extensionsRequired` outside it is an error. Default: SUPPORTED_EXTENSIONS. */
   readonly supportedExtensions?: ReadonlySet<string>;
+  /**
+   * Decodes EXT_meshopt_compression views so that their values are checked too. Without it the preflight
+   * checks the layout of meshopt files but cannot look at their compressed values.
+   */
+  readonly meshoptDecoder?: MeshoptDecoderLike;
 }
 
 const COLLECTIONS = [
@@ -41,11 +46,14 @@ const BUDGET_FACTOR = 16;
 export function preflightJson(json: unknown, resources: ResourceLookup, bin: Uint8Array | null, options: PreflightOptions = {}): void {
   const root = checkShape(json);
   checkRequiredExtensions(root, options.supportedExtensions ?? SUPPORTED_EXTENSIONS);
-  const buffers = resolveBuffers(root, resources, bin);
+  const fileBuffers = resolveBuffers(root, resources, bin);
   checkBufferViews(root);
   checkImages(root, resources);
-  const bufferBytes = buffers.reduce((sum, data) => sum + (data?.length ?? 0), 0);
-  const accessors = checkAccessors(root, buffers, BUDGET_SLACK_BYTES + BUDGET_FACTOR * bufferBytes);
+  const bufferBytes = fileBuffers.reduce((sum, data) => sum + (data?.length ?? 0), 0);
+  const budget = BUDGET_SLACK_BYTES + BUDGET_FACTOR * bufferBytes;
+  checkMeshopt(root, fileBuffers, budget);
+  const buffers = options.meshoptDecoder ? decodeMeshopt(root, fileBuffers, options.meshoptDecoder, budget) : fileBuffers;
+  const accessors = checkAccessors(root, buffers, budget);
   checkMaterials(root);
   checkTextures(root);
   checkCameras(root);

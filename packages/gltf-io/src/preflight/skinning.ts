@@ -52,7 +52,7 @@ function checkPrimitive(attributes: Record<string, number>, accessors: readonly 
     }
     const joints = readAccessor(jointsLayout, buffers);
     if (joints) {
-      let max = use?.max ?? -1;
+      let max: number = use?.max ?? -1;
       let at = -1;
       for (let i = 0; i < joints.length; i++) {
         if (joints[i] > max) {
