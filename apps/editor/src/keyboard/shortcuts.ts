@@ -4,6 +4,7 @@ import type { Command } from '../commands/command';
 import type { EditState } from '../model/editState';
 import { openInsertMenu, timelineArrow } from '../timeline/actions';
 import { editorStore } from '../store/store';
+import { startEditDrag } from '../rigging/rigViewport';
 import { viewportBridge } from '../viewport/viewportBridge';
 
 export interface Shortcut {
@@ -16,6 +17,7 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { keys: 'G', action: 'Grab (move) the active bone — Pose mode; click or Enter confirms, Esc cancels' },
   { keys: 'R', action: 'Rotate the active bone — Pose mode' },
   { keys: 'S', action: 'Scale the active bone — Pose mode' },
+  { keys: 'E', action: 'Extrude a child from the active bone — Edit mode (G and R move and rotate joints there)' },
   { keys: 'X / Delete', action: 'Delete the selected bones (children move up to the parent)' },
   { keys: 'Tab', action: 'Toggle Edit / Object mode (with the viewport focused)' },
   { keys: 'A', action: 'Select all bones' },
@@ -84,6 +86,10 @@ export function handleShortcut(e: KeyboardEvent): boolean {
       return true;
     case 's':
       viewportBridge.startPoseDrag('scale');
+      return true;
+    case 'e':
+      if (s.mode !== 'edit') return false;
+      startEditDrag('grab', true);
       return true;
     case 'x':
     case 'Delete':

@@ -8,6 +8,8 @@ import { clipPoseOf } from '../commands/keyCommands';
 import { eulerDegreesToQuat, quatToEulerDegrees } from '../model/euler';
 import { shownState } from '../store/documentSlice';
 import { editorStore, useEditor } from '../store/store';
+import { RigTools } from '../rigging/RigTools';
+import { PaintPanel } from '../paint/PaintPanel';
 import { NumberField } from './NumberField';
 
 const AXES = ['X', 'Y', 'Z'] as const;
@@ -136,6 +138,8 @@ export function Properties() {
         <p className="empty">Select a bone in the outliner or the viewport.</p>
       )}
       <MeshInfo rig={rig} node={bone?.name ?? null} />
+      <RigTools />
+      <PaintPanel />
     </aside>
   );
 }

@@ -7,7 +7,9 @@ import { RigRuntime, type RigDocument, type Transform } from '@bonework/skeleton
 import { setBonePoseIn } from '../commands/poseCommands';
 import { shownState } from '../store/documentSlice';
 import { editorStore, type EditorStore } from '../store/store';
+import { attachRigViewport, editClick, startEditDrag } from '../rigging/rigViewport';
 import { advancePlayback, onlyClipsChanged } from '../timeline/playback';
+import { attachPaintViewport } from '../paint/paintViewport';
 import { dragTransform, type PoseDragKind } from './poseDrag';
 import { viewportBridge } from './viewportBridge';
 
@@ -129,8 +131,10 @@ export function Viewport() {
       } else {
         lastNow = null;
       }
-      runtime.evaluate(clip ? playback.clip : null, time);
-      applyPose(runtime, shown.pose);
+      // Edit mode shows and edits the rest pose: no clip, no hand-set pose.
+      const editing = s.mode === 'edit';
+      runtime.evaluate(clip && !editing ? playback.clip : null, time);
+      if (!editing) applyPose(runtime, shown.pose);
       runtime.pose.computeWorld();
 
       if (!framed || s.frameRequest.serial !== frameSerial) {
@@ -180,6 +184,7 @@ export function Viewport() {
       const moved = Math.hypot(e.offsetX - down.x, e.offsetY - down.y);
       down = null;
       if (moved > CLICK_SLOP) return;
+      if (editClick(e.offsetX, e.offsetY, e.shiftKey)) return;
       const s = editorStore.getState();
       const bone = renderer.pickBone(e.offsetX, e.offsetY, runtime);
       const hit = bone ? null : renderer.pick(e.offsetX, e.offsetY, runtime);
@@ -198,6 +203,7 @@ export function Viewport() {
     // Modal G/R/S in Pose mode: the mouse drives the transform, click or Enter confirms, Esc or right-click cancels.
     const startPoseDrag = (kind: PoseDragKind) => {
       const s = editorStore.getState();
+      if (s.mode === 'edit' && kind !== 'scale') return startEditDrag(kind);
       if (s.mode !== 'pose') return s.setStatus('Grab, rotate and scale work in Pose mode: choose the Pose tab');
       if (!s.active) return s.setStatus('Select a bone first (click it in the outliner or the viewport)');
       if (!runtime || !rig || s.draft) return;
@@ -250,10 +256,14 @@ export function Viewport() {
       window.addEventListener('keydown', key, true);
     };
     viewportBridge.attach({ startPoseDrag });
+    const detachPaint = attachPaintViewport({ renderer, canvas, runtime: () => runtime, schedule });
+    attachRigViewport({ renderer, canvas, runtime: () => runtime });
 
     schedule();
     return () => {
       viewportBridge.attach(null);
+      detachPaint();
+      attachRigViewport(null);
       cancelAnimationFrame(raf);
       unsubscribe();
       observer.disconnect();

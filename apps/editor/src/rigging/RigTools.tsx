@@ -1,0 +1,115 @@
+// The rigging panel: Edit-mode tools (X-mirror, templates, snap, roll), the binds with their progress
+// bar, and Reset pose in Pose mode.
+import { boneIndex, type TemplateKind } from '@bonework/skeleton';
+import { addTemplateCommand, boneRoll, meshBounds, setRollCommand } from '../commands/rigCommands';
+import { resetPoseCommand } from '../commands/poseCommands';
+import { NumberField } from '../panels/NumberField';
+import { shownState } from '../store/documentSlice';
+import { editorStore, useEditor } from '../store/store';
+import { useBind } from '../bind/bindState';
+import { cancelBind, runBind } from '../bind/runBind';
+import { rigOptions, useRigOptions } from './rigOptions';
+import { snapToCentre } from './rigViewport';
+
+const TEMPLATES: readonly { kind: TemplateKind; label: string }[] = [
+  { kind: 'humanoid', label: 'Humanoid' },
+  { kind: 'quadruped', label: 'Quadruped' },
+  { kind: 'chain', label: 'Simple chain' },
+];
+
+function addTemplate(kind: TemplateKind): void {
+  const s = editorStore.getState();
+  const bounds = meshBounds(s.edit.rig) ?? { min: [-0.5, 0, -0.5], max: [0.5, 1.8, 0.5] };
+  s.run(addTemplateCommand(kind, bounds));
+}
+
+function BindControls() {
+  const progress = useBind((s) => s.progress);
+  const hasMesh = useEditor((s) => s.edit.rig.meshes.length > 0);
+  return (
+    <section aria-label="Bind" className="rig-bind">
+      <h3>Bind</h3>
+      <div className="button-row">
+        <button type="button" disabled={!hasMesh || progress !== null} onClick={() => void runBind('automatic')}>
+          Automatic weights
+        </button>
+        <button type="button" disabled={!hasMesh || progress !== null} onClick={() => void runBind('nearest')}>
+          Nearest bone (fast)
+        </button>
+        <button type="button" disabled={!hasMesh || progress !== null} onClick={() => void runBind('empty')}>
+          Empty weights
+        </button>
+      </div>
+      {progress && (
+        <div className="bind-progress">
+          <progress aria-label="Binding" max={progress.total} value={progress.done} />
+          <span>
+            {progress.done} / {progress.total} bones
+          </span>
+          <button type="button" onClick={cancelBind}>
+            Cancel
+          </button>
+        </div>
+      )}
+    </section>
+  );
+}
+
+export function RigTools() {
+  const mode = useEditor((s) => s.mode);
+  const skeleton = useEditor((s) => shownState(s).rig.skeleton);
+  const active = useEditor((s) => s.active);
+  const hasPose = useEditor((s) => Object.keys(s.edit.pose).length > 0);
+  const mirror = useRigOptions((s) => s.mirror);
+  const setMirror = useRigOptions((s) => s.setMirror);
+  const bone = active && boneIndex(skeleton, active) >= 0 ? active : null;
+  const run = editorStore.getState().run;
+
+  return (
+    <section className="rig-tools" aria-label="Rigging">
+      <h3>Rigging</h3>
+      {mode === 'edit' && (
+        <>
+          <p className="hint">Click on the mesh to add a bone in the middle of the limb; with a bone selected, the click (or E) extrudes a child. G/R move and rotate joints.</p>
+          <label className="checkbox">
+            <input type="checkbox" checked={mirror} onChange={(e) => setMirror(e.currentTarget.checked)} />
+            X-mirror
+          </label>
+          <label>
+            <span className="visually-hidden">Add template…</span>
+            <select
+              aria-label="Add template…"
+              value=""
+              onChange={(e) => {
+                const kind = e.currentTarget.value as TemplateKind;
+                if (TEMPLATES.some((t) => t.kind === kind)) addTemplate(kind);
+              }}
+            >
+              <option value="">Add template…</option>
+              {TEMPLATES.map((t) => (
+                <option key={t.kind} value={t.kind}>
+                  {t.label}
+                </option>
+              ))}
+            </select>
+          </label>
+          {bone && (
+            <div className="vector-row">
+              <span className="vector-label">Roll °</span>
+              <NumberField label="Roll" value={boneRoll(skeleton, bone)} step={1} onCommit={(deg) => run(setRollCommand(bone, deg, rigOptions()))} />
+              <button type="button" onClick={() => snapToCentre()}>
+                Snap to centre
+              </button>
+            </div>
+          )}
+        </>
+      )}
+      {mode === 'pose' && (
+        <button type="button" disabled={!hasPose} onClick={() => run(resetPoseCommand())}>
+          Reset pose
+        </button>
+      )}
+      <BindControls />
+    </section>
+  );
+}
