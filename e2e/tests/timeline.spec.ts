@@ -115,3 +115,72 @@ test('keys a bone at 0 s and 1 s, scrubs to 0.5 s, exports a clip that rig pose 
     rmSync(dir, { recursive: true, force: true });
   }
 });
+
+test('dope sheet: I menu, click and box selection, copy/paste at the playhead, drag in time, interpolation, delete and undo, auto key', async ({ page }) => {
+  test.setTimeout(90_000);
+  await openEditor(page, EDITOR);
+  await page.getByRole('button', { name: 'New clip' }).click();
+  await page.getByRole('treeitem', { name: BONE }).click();
+  await page.keyboard.press('i');
+  await page.getByRole('menuitem', { name: 'Location, rotation & scale' }).click();
+  await expect(page.getByRole('menu')).toHaveCount(0);
+  await page.getByRole('button', { name: `Expand ${BONE}` }).click();
+  const key = (path: string, time: string) => page.getByRole('button', { name: `Key ${BONE} ${path} at ${time} s` });
+  for (const path of ['location', 'rotation', 'scale']) await expect(key(path, '0.00')).toBeVisible();
+
+  // Click selects one key; Ctrl+C, move the playhead, Ctrl+V pastes it there.
+  await key('rotation', '0.00').click();
+  await expect(key('rotation', '0.00')).toHaveAttribute('aria-pressed', 'true');
+  await expect(key('scale', '0.00')).toHaveAttribute('aria-pressed', 'false');
+  await page.keyboard.press('Control+c');
+  await setField(page, 'Current frame', 12);
+  await key('rotation', '0.00').focus();
+  await page.keyboard.press('Control+v');
+  await expect(key('rotation', '0.50')).toHaveAttribute('aria-pressed', 'true');
+
+  // Drag the pasted key 12 frames later.
+  const ruler = page.getByRole('slider', { name: 'Playhead' });
+  const pxPerSecond = (await ruler.boundingBox())!.width / Number(await ruler.getAttribute('aria-valuemax'));
+  const at = (await key('rotation', '0.50').boundingBox())!;
+  await page.mouse.move(at.x + at.width / 2, at.y + at.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(at.x + at.width / 2 + 0.25 * pxPerSecond, at.y + at.height / 2, { steps: 3 });
+  await page.mouse.move(at.x + at.width / 2 + 0.5 * pxPerSecond, at.y + at.height / 2, { steps: 3 });
+  await page.mouse.up();
+  await expect(key('rotation', '1.00')).toBeVisible();
+  await expect(key('rotation', '0.50')).toHaveCount(0);
+
+  // Interpolation of the selected key (the curve leaving it).
+  await key('rotation', '0.00').click();
+  await expect(page.getByRole('combobox', { name: 'Interpolation' })).toHaveValue('linear');
+  await page.getByRole('combobox', { name: 'Interpolation' }).selectOption('constant');
+  await expect(page.getByRole('combobox', { name: 'Interpolation' })).toHaveValue('constant');
+  await page.getByRole('combobox', { name: 'Interpolation' }).selectOption('bezier');
+  await expect(key('rotation', '0.00')).toHaveClass(/bezier/);
+
+  // Delete (with the dope sheet focused), undo.
+  await key('rotation', '1.00').click();
+  await page.keyboard.press('Delete');
+  await expect(key('rotation', '1.00')).toHaveCount(0);
+  await page.keyboard.press('Control+z');
+  await expect(key('rotation', '1.00')).toBeVisible();
+
+  // Auto key: a pose edit keys the changed channel at the playhead.
+  await page.getByRole('checkbox', { name: 'Auto key' }).check();
+  await setField(page, 'Current frame', 36);
+  await setField(page, 'Pose location X', 5);
+  await expect(key('location', '1.50')).toBeVisible();
+  await expect(key('rotation', '1.50')).toHaveCount(0);
+
+  // Box selection over every row, then X deletes them all.
+  const body = (await page.getByRole('group', { name: 'Dope sheet' }).boundingBox())!;
+  await page.mouse.move(body.x + 120, body.y + 2); // from the labels, so that the keys at 0 s are inside
+  await page.mouse.down();
+  await page.mouse.move(body.x + body.width / 2, body.y + body.height / 2, { steps: 3 });
+  await page.mouse.move(body.x + body.width - 4, body.y + body.height - 4, { steps: 3 });
+  await page.mouse.up();
+  await expect(key('location', '1.50')).toHaveAttribute('aria-pressed', 'true');
+  await page.keyboard.press('x');
+  await expect(page.locator('.key-diamond')).toHaveCount(0);
+  await expect(page.getByRole('treeitem', { name: BONE })).toBeVisible(); // X deleted keys, not the bone
+});

@@ -177,6 +177,13 @@ describe('interpolation modes and the glTF track', () => {
     back[1].inHandle!.forEach((x, i) => expect(x).toBeCloseTo([-2, 2, 5][i], 5));
   });
 
+  it('a bezier that is also a straight line (equal values, flat handles) reads back as bezier', () => {
+    const keyed: KeyedTrack = { target: 'A', path: 'translation', keys: [key(0, [1, 2, 3], 'bezier'), key(1, [1, 2, 3], 'bezier')] };
+    const track = toGltfTrack(keyed);
+    expect(track.interpolation).toBe('CUBICSPLINE');
+    expect(keyedTrack(track).keys.map((k) => k.interpolation)).toEqual(['bezier', 'bezier']);
+  });
+
   it('random mixes of constant, linear and bezier keys (automatic and explicit handles) convert exactly', () => {
     const rand = random(8);
     const modes = ['constant', 'linear', 'bezier'] as const;

@@ -5,7 +5,7 @@ import { useEffect, useMemo, useRef, useState, type PointerEvent as ReactPointer
 import { keyedTrack, type Clip, type TrackPath } from '@bonework/skeleton';
 import { useEditor } from '../store/store';
 import { copySelectedKeys, deleteSelectedKeys, moveSelectedKeys, pasteCopiedKeys, selectKeys, setTime } from './actions';
-import { playRange, snapToFrame } from './playback';
+import { EMPTY_CLIP_SPAN, playRange, snapToFrame } from './playback';
 import { sameKey, timelineStore, useTimeline, type KeyId } from './timelineStore';
 
 const PATH_LABEL: Record<TrackPath, string> = { translation: 'location', rotation: 'rotation', scale: 'scale', weights: 'weights' };
@@ -95,7 +95,7 @@ export function DopeSheet() {
   }, [clip, skeleton, selection]);
   const rows = useMemo(() => rowsOf(clip, bones, expanded), [clip, bones, expanded]);
   const span = playRange(clip, { range });
-  const viewEnd = Math.max(span.end, clip?.duration ?? 0, 1 / fps) * 1.08;
+  const viewEnd = Math.max(span.end, clip?.duration ?? 0, EMPTY_CLIP_SPAN) * 1.08; // at least 2 s: room to key ahead
   const pxPerSecond = width / viewEnd;
   const x = (t: number) => t * pxPerSecond;
   const timeAt = (clientX: number) => {

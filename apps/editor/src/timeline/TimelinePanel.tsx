@@ -95,7 +95,7 @@ function Interpolation({ clipIndex }: { clipIndex: number }) {
   return (
     <label className="field">
       <span>Interpolation</span>
-      <select aria-label="Interpolation" value={value} disabled={refs.length === 0} onChange={(e) => setSelectedInterpolation(e.currentTarget.value as KeyInterpolation)}>
+      <select aria-label="Interpolation" title="The curve leaving each selected key (a track's last key follows the segment before it)" value={value} disabled={refs.length === 0} onChange={(e) => setSelectedInterpolation(e.currentTarget.value as KeyInterpolation)}>
         {value === '' && <option value="">{refs.length ? 'mixed' : '—'}</option>}
         <option value="constant">Constant</option>
         <option value="linear">Linear</option>

@@ -86,6 +86,20 @@ function decode(track: Track): KeyedTrack {
     equalAt(values, value(j), value(j - 1), width) &&
     (!cubic || (zeroAt(values, outTangent(j - 1), width) && zeroAt(values, inTangent(j), width) && zeroAt(values, outTangent(j), width)));
 
+  const isLine = (j: number) => {
+    const dt = times[j + 1] - times[j];
+    const near = (x: number, slope: number) => Math.abs(x - slope) <= 1e-5 * Math.max(1, Math.abs(slope));
+    for (let i = 0; i < width; i++) {
+      const slope = (values[value(j + 1) + i] - values[value(j) + i]) / dt;
+      if (!near(values[outTangent(j) + i], slope) || !near(values[inTangent(j + 1) + i], slope)) return false;
+    }
+    return true;
+  };
+  // A cubic track was written for a bezier segment: when every segment is also a straight line (e.g. a
+  // bezier between equal values with flat handles, the same curve), they are read back as bezier.
+  let anyCurve = false;
+  if (cubic) for (let j = 0; j + 1 < n && !anyCurve; j++) anyCurve = !isHold(j + 1) && !isLine(j);
+
   const keys: Key[] = [];
   const single: KeyInterpolation = interpolation === 'STEP' ? 'constant' : interpolation === 'LINEAR' ? 'linear' : 'bezier';
   let inHandle: number[] | null = null;
@@ -100,18 +114,12 @@ function decode(track: Track): KeyedTrack {
       mode = 'constant';
       next = j + 2;
     } else if (!cubic) mode = 'linear';
+    else if (anyCurve && isLine(j)) mode = 'linear';
     else {
       const dt = times[j + 1] - times[j];
       const b = vectorAt(values, outTangent(j), width);
-      const a = vectorAt(values, inTangent(j + 1), width);
-      const w = vectorAt(values, value(j + 1), width);
-      const slopes = v.map((x, i) => (w[i] - x) / dt);
-      const near = (x: number, s: number) => Math.abs(x - s) <= 1e-5 * Math.max(1, Math.abs(s));
-      if (slopes.every((s, i) => near(b[i], s) && near(a[i], s))) mode = 'linear';
-      else {
-        mode = 'bezier';
-        outHandle = v.map((x, i) => x + (b[i] * dt) / 3);
-      }
+      mode = 'bezier';
+      outHandle = v.map((x, i) => x + (b[i] * dt) / 3);
     }
     keys.push({ time: times[j], value: v, interpolation: mode, inHandle, outHandle });
     inHandle = null;
