@@ -1,0 +1,150 @@
+// Rigging as a student does it: open the unrigged sample, click three bones up the left arm, bind with
+// automatic weights, pose the elbow and see the forearm (and only the arm) move; undo puts it back.
+import { test, expect, type Page } from '@playwright/test';
+import { EDITOR_PORT } from '../playwright.config';
+import { openEditor } from './editorHelpers';
+
+// RIGGING_EDITOR_URL points the test at another dev server (e.g. one without HMR while others edit the repo).
+const EDITOR = process.env.RIGGING_EDITOR_URL ?? `http://localhost:${EDITOR_PORT}/`;
+
+interface Snapshot {
+  readonly w: number;
+  readonly h: number;
+  /** RGB per pixel of the canvas at half its CSS size (a pixel of the snapshot is 2×2 CSS pixels). */
+  readonly rgb: Buffer;
+}
+
+/** Half a CSS pixel per snapshot pixel keeps the transfer small on a loaded machine. */
+const SCALE = 0.5;
+
+async function snapshot(page: Page): Promise<Snapshot> {
+  const { w, h, data } = await page.getByRole('application', { name: 'Viewport' }).evaluate((canvas: HTMLCanvasElement, scale: number) => {
+    const w = Math.round(canvas.clientWidth * scale), h = Math.round(canvas.clientHeight * scale);
+    const c = document.createElement('canvas');
+    c.width = w;
+    c.height = h;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(canvas, 0, 0, w, h);
+    const rgba = ctx.getImageData(0, 0, w, h).data;
+    let binary = '';
+    for (let i = 0; i < rgba.length; i += 4) binary += String.fromCharCode(rgba[i], rgba[i + 1], rgba[i + 2]);
+    return { w, h, data: btoa(binary) };
+  }, SCALE);
+  return { w, h, rgb: Buffer.from(data, 'base64') };
+}
+
+/** The picture once two reads 250 ms apart agree. */
+async function stableSnapshot(page: Page): Promise<Snapshot> {
+  let last = await snapshot(page);
+  for (let i = 0; i < 40; i++) {
+    await page.waitForTimeout(250);
+    const now = await snapshot(page);
+    if (now.rgb.equals(last.rgb)) return now;
+    last = now;
+  }
+  throw new Error('the viewport never stopped changing');
+}
+
+/** Whether pixel k differs between two snapshots by more than antialiasing noise. */
+function differs(a: Buffer, b: Buffer, k: number): boolean {
+  const o = 3 * k;
+  return Math.abs(a[o] - b[o]) + Math.abs(a[o + 1] - b[o + 1]) + Math.abs(a[o + 2] - b[o + 2]) > 30;
+}
+
+test('place a bone chain by clicking on the unrigged mesh, bind automatically, pose the elbow: the forearm follows; undo', async ({ page }) => {
+  test.setTimeout(90_000);
+  await openEditor(page, EDITOR);
+  // The dev server may reload the page once while it optimizes dependencies: start when it has settled.
+  await page.waitForLoadState('networkidle');
+  await openEditor(page, EDITOR);
+  await page.getByLabel('Open sample').selectOption({ label: 'Unrigged sample' });
+  await expect(page.getByRole('status').filter({ hasText: 'Opened unrigged-humanoid' })).toBeVisible();
+  await expect(page.getByRole('tab', { name: 'Edit' })).toHaveAttribute('aria-selected', 'true');
+  await page.getByLabel('Grid').uncheck();
+
+  // Find the arms: the widest row of the figure's silhouette (it stands in a T-pose, facing us).
+  const empty = await stableSnapshot(page);
+  const bg = Buffer.from(empty.rgb.subarray(0, 3));
+  const rows: { y: number; left: number; right: number }[] = [];
+  for (let y = 0; y < empty.h; y++) {
+    let left = -1, right = -1;
+    for (let x = 0; x < empty.w; x++) {
+      if (!differs(empty.rgb.subarray(3 * (y * empty.w + x)), bg, 0)) continue;
+      if (left < 0) left = x;
+      right = x;
+    }
+    rows.push({ y, left, right });
+  }
+  // The middle of the band of rows nearly as wide as the widest: the arms' axis.
+  const widest = Math.max(...rows.map((r) => r.right - r.left));
+  const band = rows.filter((r) => r.right - r.left >= 0.97 * widest);
+  const best = band[Math.floor(band.length / 2)];
+  const centre = (best.left + best.right) / 2 / SCALE;
+  const half = (best.right - best.left) / 2 / SCALE;
+  const armY = best.y / SCALE;
+  expect(half).toBeGreaterThan(100);
+
+  // A root in the chest, then three clicks from the shoulder to the wrist of the arm on the right of the
+  // screen: a chain of four bones (without the root, the legs would take the nearest arm bone).
+  const viewport = page.getByRole('application', { name: 'Viewport' });
+  const box = (await viewport.boundingBox())!;
+  const along = [0.3, 0.55, 0.8].map((f) => centre + f * half);
+  const chest = rows[Math.round(best.y + 0.25 * half * SCALE)];
+  await page.mouse.click(box.x + (chest.left + chest.right) / 2 / SCALE, box.y + chest.y / SCALE);
+  for (const x of along) await page.mouse.click(box.x + x, box.y + armY);
+  for (const name of ['Bone', 'Bone.001', 'Bone.002', 'Bone.003']) await expect(page.getByRole('treeitem', { name, exact: true })).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Extrude "Bone\.003" from "Bone\.002"/);
+  // A bone of its own for each leg (a click on the background first selects nothing, so the next click adds a root):
+  // legs without bones would take a share of whichever bone their vertices see, the forearm included.
+  const legRow = Math.round(best.y + 1.0 * half * SCALE);
+  const runs: [number, number][] = [];
+  for (let x = 0; x < empty.w; x++) {
+    if (!differs(empty.rgb.subarray(3 * (legRow * empty.w + x)), bg, 0)) continue;
+    if (runs.length && runs[runs.length - 1][1] === x - 1) runs[runs.length - 1][1] = x;
+    else runs.push([x, x]);
+  }
+  expect(runs.length).toBeGreaterThanOrEqual(2);
+  for (const run of [runs[0], runs[runs.length - 1]]) {
+    await page.mouse.click(box.x + 4, box.y + 4);
+    await page.mouse.click(box.x + (run[0] + run[1]) / 2 / SCALE, box.y + legRow / SCALE);
+  }
+  await expect(page.getByRole('treeitem', { name: 'Bone.005', exact: true })).toBeVisible();
+
+  // Bind with automatic weights: a progress bar per bone while the worker runs, one undo step at the end.
+  await page.getByRole('button', { name: 'Automatic weights' }).click();
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Bind: automatic weights/, { timeout: 60_000 });
+  await expect(page.getByRole('progressbar', { name: 'Binding' })).toHaveCount(0);
+  await expect(page.getByRole('alert')).toHaveCount(0);
+
+  // Pose mode: turn the elbow (Bone.002) by 60° about Z. The forearm swings; the rest of the figure stays.
+  await page.getByRole('tab', { name: 'Pose' }).click();
+  await page.getByRole('treeitem', { name: 'Bone.002', exact: true }).click();
+  const before = await stableSnapshot(page);
+  const rotZ = page.getByRole('spinbutton', { name: 'Pose rotation Z' });
+  await rotZ.fill('60');
+  await rotZ.press('Enter');
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Pose "Bone\.002"/);
+  const after = await stableSnapshot(page);
+
+  let changed = 0, nearArm = 0, sumX = 0;
+  const elbowX = along[1];
+  for (let y = 0; y < before.h; y++) {
+    for (let x = 0; x < before.w; x++) {
+      if (!differs(before.rgb, after.rgb, y * before.w + x)) continue;
+      const cx = x / SCALE, cy = y / SCALE; // CSS pixels
+      changed++;
+      sumX += cx;
+      if (cx > elbowX - 0.2 * half && Math.abs(cy - armY) < 0.9 * half) nearArm++;
+    }
+  }
+  expect(changed).toBeGreaterThan(150);
+  expect(nearArm / changed).toBeGreaterThan(0.9); // the change is where the forearm is, beyond the elbow
+  expect(sumX / changed).toBeGreaterThan(elbowX);
+
+  // Undo: the picture is the bound rest pose again.
+  await page.getByRole('button', { name: 'Undo' }).click();
+  const undone = await stableSnapshot(page);
+  let still = 0;
+  for (let k = 0; k < before.w * before.h; k++) if (differs(undone.rgb, before.rgb, k)) still++;
+  expect(still).toBeLessThan(10);
+});
