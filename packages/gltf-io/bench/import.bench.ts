@@ -10,8 +10,8 @@ import { checkInput } from '../src/read';
 import { readDirectly } from '../src/import/direct';
 
 const ASSETS = fileURLToPath(new URL('../../../../shared/assets/gltf/', import.meta.url));
-const RUNS = 15;
-const WARMUP = 3;
+const RUNS = 31;
+const WARMUP = 10;
 
 /**
  * Medians of ours and the peer, run alternately (after a warm-up) so that both see the same load on a

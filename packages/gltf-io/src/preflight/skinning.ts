@@ -38,9 +38,13 @@ export function checkSkinnedPrimitives(root: Json, accessors: readonly AccessorL
 /** Checks the weights of one primitive and returns its largest joint index (null without JOINTS_n data). */
 function checkPrimitive(attributes: Record<string, number>, accessors: readonly AccessorLayout[], buffers: BufferData, path: string): JointUse | null {
   let use: JointUse | null = null;
+  let sets = 0;
+  while (attributes[`JOINTS_${sets}`] !== undefined || attributes[`WEIGHTS_${sets}`] !== undefined) sets++;
+  // One set (the usual case) sums each vertex in its own loop; only several sets need a sum per vertex.
   let weightSums: Float64Array | null = null;
+  let unbound = -1;
   let firstWeights = '';
-  for (let set = 0; attributes[`JOINTS_${set}`] !== undefined || attributes[`WEIGHTS_${set}`] !== undefined; set++) {
+  for (let set = 0; set < sets; set++) {
     const jointsName = `JOINTS_${set}`;
     const weightsName = `WEIGHTS_${set}`;
     if (attributes[jointsName] === undefined) fail('invalid', `${path}.${weightsName}`, `has no matching ${jointsName}`);
@@ -65,22 +69,26 @@ function checkPrimitive(attributes: Record<string, number>, accessors: readonly 
 
     const weights = readAccessor(accessors[attributes[weightsName]], buffers);
     if (!weights) continue;
-    weightSums ??= new Float64Array(weights.length >> 2);
+    const vertices = weights.length >> 2; // VEC4, checked with the attribute types
+    if (sets > 1) weightSums ??= new Float64Array(vertices);
     if (!firstWeights) firstWeights = weightsName;
-    for (let i = 0; i < weights.length; i++) {
-      const w = weights[i];
-      // One comparison for the usual finite, non-negative weight; NaN fails it too.
-      if (!(w >= 0 && w !== Infinity)) {
-        if (Number.isNaN(w)) fail('bad-weights', `${path}.${weightsName}`, `vertex ${i >> 2} has a NaN weight`);
-        if (w < 0) fail('bad-weights', `${path}.${weightsName}`, `vertex ${i >> 2} has a negative weight (${w})`);
-        fail('bad-weights', `${path}.${weightsName}`, `vertex ${i >> 2} has an infinite weight`);
+    for (let v = 0, i = 0; v < vertices; v++) {
+      let sum = 0;
+      for (let k = 0; k < 4; k++, i++) {
+        const w = weights[i];
+        // One comparison for the usual finite, non-negative weight; NaN fails it too.
+        if (!(w >= 0 && w !== Infinity)) {
+          if (Number.isNaN(w)) fail('bad-weights', `${path}.${weightsName}`, `vertex ${v} has a NaN weight`);
+          if (w < 0) fail('bad-weights', `${path}.${weightsName}`, `vertex ${v} has a negative weight (${w})`);
+          fail('bad-weights', `${path}.${weightsName}`, `vertex ${v} has an infinite weight`);
+        }
+        sum += w;
       }
-      weightSums[i >> 2] += w;
+      if (weightSums) weightSums[v] += sum;
+      else if (sum === 0 && unbound < 0) unbound = v;
     }
   }
-  if (weightSums) {
-    const unbound = weightSums.indexOf(0);
-    if (unbound >= 0) fail('bad-weights', `${path}.${firstWeights}`, `vertex ${unbound} has all-zero weights`);
-  }
+  if (weightSums) unbound = weightSums.indexOf(0);
+  if (unbound >= 0) fail('bad-weights', `${path}.${firstWeights}`, `vertex ${unbound} has all-zero weights`);
   return use;
 }
