@@ -1,0 +1,109 @@
+// Weight painting as a user does it: the Fox sample, Weight Paint mode, a bone from the outliner, one
+// stroke with the real mouse across the model. The export differs from the original only near the
+// stroke and still sums to 1 per vertex; Ctrl+Z brings the original weights back.
+import { test, expect, type Page } from '@playwright/test';
+import { importGltf } from '@bonework/gltf-io';
+import type { Primitive } from '@bonework/skeleton';
+import { EDITOR_PORT } from '../playwright.config';
+import { asset, exportAs, openEditor, stablePixels } from './editorHelpers';
+
+// PAINT_EDITOR_URL points the test at another dev server (e.g. one without HMR while others edit the repo).
+const EDITOR = process.env.PAINT_EDITOR_URL ?? `http://localhost:${EDITOR_PORT}/`;
+const BONE = 'b_Spine02_03';
+
+function skinnedPrimitives(doc: Awaited<ReturnType<typeof importGltf>>['document']): Primitive[] {
+  return doc.meshes.flatMap((m) => m.primitives.filter((p) => p.skin));
+}
+
+/** The per-vertex weight of each joint (summed over slots). */
+function jointWeights(p: Primitive, v: number): Map<number, number> {
+  const out = new Map<number, number>();
+  const inf = p.skin!.influences;
+  for (let k = 0; k < inf; k++) {
+    const w = p.skin!.weights[v * inf + k];
+    if (w > 0) out.set(p.skin!.joints[v * inf + k], (out.get(p.skin!.joints[v * inf + k]) ?? 0) + w);
+  }
+  return out;
+}
+
+function differs(a: Map<number, number>, b: Map<number, number>, tolerance: number): boolean {
+  for (const j of new Set([...a.keys(), ...b.keys()])) if (Math.abs((a.get(j) ?? 0) - (b.get(j) ?? 0)) > tolerance) return true;
+  return false;
+}
+
+async function strokeAcross(page: Page): Promise<void> {
+  const box = (await page.getByRole('application', { name: 'Viewport' }).boundingBox())!;
+  // Across the fox's body (the stroke begins where the press first meets the mesh).
+  const y = box.y + box.height * 0.45;
+  await page.mouse.move(box.x + box.width * 0.33, y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.56, y, { steps: 12 });
+  await page.mouse.up();
+}
+
+test('a stroke paints the active bone under the mouse only, keeps sums at 1, and undoes as one step', async ({ page }) => {
+  test.setTimeout(90_000);
+  await openEditor(page, EDITOR);
+  await page.getByRole('tab', { name: 'Weight Paint' }).click();
+  await page.getByRole('treeitem', { name: BONE }).click();
+  await expect(page.getByRole('region', { name: 'Weight paint' })).toContainText(BONE);
+  await page.getByRole('radio', { name: 'Mix' }).click();
+  await page.getByLabel('Brush radius').fill('60');
+  await page.getByLabel('Brush radius').press('Enter');
+  await page.getByLabel('Brush strength').fill('1');
+  await page.getByLabel('Brush strength').press('Enter');
+  await page.getByLabel('Brush weight').fill('1');
+  await page.getByLabel('Brush weight').press('Enter');
+
+  const before = await stablePixels(page);
+  await strokeAcross(page);
+  await expect(page.getByText('Paint stroke').first()).toBeVisible();
+  const after = await stablePixels(page);
+  expect(after.checksum).not.toBe(before.checksum);
+
+  const original = await importGltf(new Uint8Array(asset('Fox/glTF-Binary/Fox.glb').buffer));
+  const exported = await importGltf(new Uint8Array((await exportAs(page, 'Export GLB')).bytes));
+  const [a] = skinnedPrimitives(original.document);
+  const [b] = skinnedPrimitives(exported.document);
+  expect(b.vertexCount).toBe(a.vertexCount);
+  const joint = original.document.skins[0].joints.indexOf(BONE);
+
+  const changed: number[] = [];
+  let raised = 0;
+  for (let v = 0; v < a.vertexCount; v++) {
+    const wa = jointWeights(a, v), wb = jointWeights(b, v);
+    let sum = 0;
+    for (const w of wb.values()) sum += w;
+    expect(Math.abs(sum - 1), `vertex ${v} sums to ${sum}`).toBeLessThan(1e-3);
+    if (differs(wa, wb, 2e-3)) changed.push(v);
+    if ((wb.get(joint) ?? 0) > (wa.get(joint) ?? 0) + 0.05) raised++;
+  }
+  expect(changed.length).toBeGreaterThan(10);
+  expect(raised).toBeGreaterThan(10);
+
+  // Far from every changed vertex (a fifth of the model's size), nothing changed.
+  const P = a.positions;
+  let diag = 0;
+  const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < P.length; i++) {
+    min[i % 3] = Math.min(min[i % 3], P[i]);
+    max[i % 3] = Math.max(max[i % 3], P[i]);
+  }
+  diag = Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
+  const far = 0.2 * diag;
+  let farChecked = 0;
+  for (let v = 0; v < a.vertexCount; v++) {
+    let nearest = Infinity;
+    for (const c of changed) nearest = Math.min(nearest, Math.hypot(P[3 * v] - P[3 * c], P[3 * v + 1] - P[3 * c + 1], P[3 * v + 2] - P[3 * c + 2]));
+    if (nearest <= far) continue;
+    farChecked++;
+    expect(differs(jointWeights(a, v), jointWeights(b, v), 1e-4), `far vertex ${v} changed`).toBe(false);
+  }
+  expect(farChecked).toBeGreaterThan(100);
+
+  // One undo step brings the original weights back.
+  await page.getByRole('application', { name: 'Viewport' }).focus();
+  await page.keyboard.press('Control+z');
+  const undone = skinnedPrimitives((await importGltf(new Uint8Array((await exportAs(page, 'Export GLB')).bytes))).document)[0];
+  for (let v = 0; v < a.vertexCount; v++) expect(differs(jointWeights(a, v), jointWeights(undone, v), 1e-4), `vertex ${v} after undo`).toBe(false);
+});
