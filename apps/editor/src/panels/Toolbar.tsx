@@ -50,7 +50,7 @@ export function Toolbar() {
             if (kind in SAMPLES) void openSample(kind);
           }}
         >
-          <option value="">Open sample…</option>
+          <option value="">Samples…</option>
           {(Object.keys(SAMPLES) as (keyof typeof SAMPLES)[]).map((k) => (
             <option key={k} value={k}>
               {SAMPLES[k].label}
