@@ -46,7 +46,7 @@ interface PoseJson {
 test('keys a bone at 0 s and 1 s, scrubs to 0.5 s, exports a clip that rig pose and three.js play the same', async ({ page }) => {
   test.setTimeout(120_000);
   await openEditor(page, EDITOR);
-  await page.getByRole('button', { name: 'New clip' }).click();
+  await page.getByRole('button', { name: 'Add clip' }).click();
   await expect(page.getByRole('combobox', { name: 'Clip' })).toHaveValue('3'); // after Fox's three clips
   await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
   await page.getByRole('textbox', { name: 'Clip name' }).fill('Nod');
@@ -119,7 +119,7 @@ test('keys a bone at 0 s and 1 s, scrubs to 0.5 s, exports a clip that rig pose 
 test('dope sheet: I menu, click and box selection, copy/paste at the playhead, drag in time, interpolation, delete and undo, auto key', async ({ page }) => {
   test.setTimeout(90_000);
   await openEditor(page, EDITOR);
-  await page.getByRole('button', { name: 'New clip' }).click();
+  await page.getByRole('button', { name: 'Add clip' }).click();
   await page.getByRole('treeitem', { name: BONE }).click();
   await page.keyboard.press('i');
   await page.getByRole('menuitem', { name: 'Location, rotation & scale' }).click();

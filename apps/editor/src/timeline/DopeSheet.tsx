@@ -1,7 +1,7 @@
 // The dope sheet: a ruler in seconds and frames with the playhead (drag to scrub), a row per bone
 // (expandable to its translation, rotation and scale tracks) and its keys as diamonds. Click, Shift-click
 // or drag a box to select keys; drag them in time (snapped to frames); X/Delete, Ctrl+C, Ctrl+V when focused.
-import { useEffect, useMemo, useRef, useState, type PointerEvent as ReactPointerEvent } from 'react';
+import { useEffect, useMemo, useRef, useState, type KeyboardEvent, type PointerEvent as ReactPointerEvent, type RefObject } from 'react';
 import { keyedTrack, type Clip, type TrackPath } from '@bonework/skeleton';
 import { useEditor } from '../store/store';
 import { copySelectedKeys, deleteSelectedKeys, moveSelectedKeys, pasteCopiedKeys, selectKeys, setTime } from './actions';
@@ -73,9 +73,10 @@ export function DopeSheet() {
   const clips = useEditor((s) => s.edit.rig.clips);
   const skeleton = useEditor((s) => s.edit.rig.skeleton);
   const selection = useEditor((s) => s.selection);
-  const playback = useEditor((s) => s.playback);
+  // Not the playback time: the rows are redrawn on edits, not on every frame that plays (Ruler and PlayheadLine are).
+  const clipIndex = useEditor((s) => s.playback.clip);
   const { fps, expanded, selectedKeys, range } = useTimeline((t) => t);
-  const clip = playback.clip !== null ? clips[playback.clip] : undefined;
+  const clip = clipIndex !== null ? clips[clipIndex] : undefined;
   const rulerRef = useRef<HTMLDivElement>(null);
   const bodyRef = useRef<HTMLDivElement>(null);
   const [width, setWidth] = useState(600);
@@ -103,15 +104,6 @@ export function DopeSheet() {
     return Math.max(0, snapToFrame(((clientX - rect.left) / rect.width) * viewEnd, fps));
   };
   const isSelected = (keys: readonly KeyId[]) => keys.length > 0 && keys.every((k) => selectedKeys.some((s) => sameKey(s, k)));
-
-  // Ruler: press and drag to scrub.
-  const scrub = (e: ReactPointerEvent<HTMLDivElement>) => {
-    if (e.type === 'pointerdown') {
-      if (e.button !== 0) return;
-      e.currentTarget.setPointerCapture(e.pointerId);
-    } else if (!e.currentTarget.hasPointerCapture(e.pointerId)) return;
-    setTime(timeAt(e.clientX));
-  };
 
   // A diamond: select it (Shift: toggle), and drag the selection in time.
   const pressDiamond = (e: ReactPointerEvent<HTMLButtonElement>, diamond: Diamond) => {
@@ -174,7 +166,7 @@ export function DopeSheet() {
     window.addEventListener('pointerup', up);
   };
 
-  const onKeyDown = (e: React.KeyboardEvent<HTMLDivElement>) => {
+  const onKeyDown = (e: KeyboardEvent<HTMLDivElement>) => {
     const ctrl = e.ctrlKey || e.metaKey;
     const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
     let handled = true;
@@ -188,10 +180,6 @@ export function DopeSheet() {
     }
   };
 
-  const frameStep = tickStep(pxPerSecond / fps, fps, 7);
-  const labelStep = tickStep(pxPerSecond / fps, fps, 56);
-  const ticks: number[] = [];
-  for (let f = 0; f / fps <= viewEnd; f += frameStep) ticks.push(f);
   const toggleRow = (bone: string) =>
     timelineStore.getState().set({ expanded: expanded.includes(bone) ? expanded.filter((b) => b !== bone) : [...expanded, bone] });
 
@@ -199,40 +187,7 @@ export function DopeSheet() {
     <div className="dopesheet">
       <div className="ds-head">
         <div className="ds-label">{clip ? `${bones.length} bone${bones.length === 1 ? '' : 's'}` : 'No clip'}</div>
-        <div
-          ref={rulerRef}
-          className="ds-ruler"
-          role="slider"
-          tabIndex={0}
-          aria-label="Playhead"
-          aria-valuemin={0}
-          aria-valuemax={Number(viewEnd.toFixed(3))}
-          aria-valuenow={Number(playback.time.toFixed(4))}
-          aria-valuetext={`${playback.time.toFixed(2)} s, frame ${Math.round(playback.time * fps)}`}
-          onPointerDown={scrub}
-          onPointerMove={scrub}
-          onKeyDown={(e) => {
-            const step = e.key === 'ArrowRight' ? 1 : e.key === 'ArrowLeft' ? -1 : 0;
-            if (step) setTime(snapToFrame(playback.time, fps) + step / fps);
-            else if (e.key === 'Home') setTime(span.start);
-            else if (e.key === 'End') setTime(span.end);
-            else return;
-            e.preventDefault();
-            e.stopPropagation();
-          }}
-        >
-          <div className="ds-range" style={{ left: x(span.start), width: x(span.end) - x(span.start) }} />
-          {ticks.map((f) => (
-            <div key={f} className={`ds-tick${f % labelStep === 0 ? ' major' : ''}`} style={{ left: x(f / fps) }}>
-              {f % labelStep === 0 && (
-                <span>
-                  {Number((f / fps).toFixed(2))} s<small>{f}</small>
-                </span>
-              )}
-            </div>
-          ))}
-          <div className="ds-playhead-handle" style={{ left: x(playback.time) }} />
-        </div>
+        <Ruler rulerRef={rulerRef} viewEnd={viewEnd} pxPerSecond={pxPerSecond} fps={fps} span={span} timeAt={timeAt} />
       </div>
       <div ref={bodyRef} className="ds-body" role="group" aria-label="Dope sheet" tabIndex={0} onKeyDown={onKeyDown} onPointerDown={pressBackground}>
         {rows.length === 0 && <p className="ds-empty">{clip ? 'Select bones and press I (Insert keyframe) to key them.' : 'Pick or create a clip to key bones.'}</p>}
@@ -274,7 +229,7 @@ export function DopeSheet() {
             </div>
           </div>
         ))}
-        <div className="ds-playhead" style={{ left: `calc(var(--ds-label) + ${x(playback.time)}px)` }} />
+        <PlayheadLine pxPerSecond={pxPerSecond} />
         {box && (
           <div
             className="ds-box"
@@ -290,4 +245,73 @@ export function DopeSheet() {
       </div>
     </div>
   );
+}
+
+interface RulerProps {
+  readonly rulerRef: RefObject<HTMLDivElement | null>;
+  readonly viewEnd: number;
+  readonly pxPerSecond: number;
+  readonly fps: number;
+  readonly span: { readonly start: number; readonly end: number };
+  timeAt(clientX: number): number;
+}
+
+/** The time ruler (seconds above, frames beside) and the playhead handle: press and drag to scrub. */
+function Ruler({ rulerRef, viewEnd, pxPerSecond, fps, span, timeAt }: RulerProps) {
+  const time = useEditor((s) => s.playback.time);
+  const x = (t: number) => t * pxPerSecond;
+  const scrub = (e: ReactPointerEvent<HTMLDivElement>) => {
+    if (e.type === 'pointerdown') {
+      if (e.button !== 0) return;
+      e.currentTarget.setPointerCapture(e.pointerId);
+    } else if (!e.currentTarget.hasPointerCapture(e.pointerId)) return;
+    setTime(timeAt(e.clientX));
+  };
+
+  const frameStep = tickStep(pxPerSecond / fps, fps, 7);
+  const labelStep = tickStep(pxPerSecond / fps, fps, 56);
+  const ticks: number[] = [];
+  for (let f = 0; f / fps <= viewEnd; f += frameStep) ticks.push(f);
+  return (
+    <div
+      ref={rulerRef}
+      className="ds-ruler"
+      role="slider"
+      tabIndex={0}
+      aria-label="Playhead"
+      aria-valuemin={0}
+      aria-valuemax={Number(viewEnd.toFixed(3))}
+      aria-valuenow={Number(time.toFixed(4))}
+      aria-valuetext={`${time.toFixed(2)} s, frame ${Math.round(time * fps)}`}
+      onPointerDown={scrub}
+      onPointerMove={scrub}
+      onKeyDown={(e) => {
+        const step = e.key === 'ArrowRight' ? 1 : e.key === 'ArrowLeft' ? -1 : 0;
+        if (step) setTime(snapToFrame(time, fps) + step / fps);
+        else if (e.key === 'Home') setTime(span.start);
+        else if (e.key === 'End') setTime(span.end);
+        else return;
+        e.preventDefault();
+        e.stopPropagation();
+      }}
+    >
+      <div className="ds-range" style={{ left: x(span.start), width: x(span.end) - x(span.start) }} />
+      {ticks.map((f) => (
+        <div key={f} className={`ds-tick${f % labelStep === 0 ? ' major' : ''}`} style={{ left: x(f / fps) }}>
+          {f % labelStep === 0 && (
+            <span>
+              {Number((f / fps).toFixed(2))} s<small>{f}</small>
+            </span>
+          )}
+        </div>
+      ))}
+      <div className="ds-playhead-handle" style={{ left: x(time) }} />
+    </div>
+  );
+}
+
+/** The playhead across the rows. */
+function PlayheadLine({ pxPerSecond }: { pxPerSecond: number }) {
+  const time = useEditor((s) => s.playback.time);
+  return <div className="ds-playhead" style={{ left: `calc(var(--ds-label) + ${time * pxPerSecond}px)` }} />;
 }

@@ -130,7 +130,7 @@ export function TimelinePanel() {
           </select>
         </label>
         {clip && <ClipName index={playback.clip!} name={clip.name} />}
-        <button type="button" onClick={newClip}>New clip</button>
+        <button type="button" onClick={newClip} title="A new, empty clip">Add clip</button>
         <button type="button" onClick={duplicateActiveClip} disabled={!clip}>Duplicate clip</button>
         <button type="button" onClick={deleteActiveClip} disabled={!clip}>Delete clip</button>
         <span className="separator" />
