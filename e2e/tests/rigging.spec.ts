@@ -148,3 +148,28 @@ test('place a bone chain by clicking on the unrigged mesh, bind automatically, p
   for (let k = 0; k < before.w * before.h; k++) if (differs(undone.rgb, before.rgb, k)) still++;
   expect(still).toBeLessThan(10);
 });
+
+test('a humanoid template fitted to the mesh; automatic weights show per-bone progress and Cancel leaves the document unbound', async ({ page }) => {
+  test.setTimeout(60_000);
+  await openEditor(page, EDITOR);
+  await page.waitForLoadState('networkidle');
+  await openEditor(page, EDITOR);
+  await page.getByLabel('Open sample').selectOption({ label: 'Unrigged sample' });
+  await expect(page.getByRole('status').filter({ hasText: 'Opened unrigged-humanoid' })).toBeVisible();
+  await page.getByLabel('Add template…').selectOption({ label: 'Humanoid' });
+  for (const name of ['Hips', 'UpperArm.L', 'UpperArm.R', 'Foot.R']) await expect(page.getByRole('treeitem', { name, exact: true })).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Add humanoid template/);
+
+  await page.getByRole('button', { name: 'Automatic weights' }).click();
+  const bar = page.getByRole('progressbar', { name: 'Binding' });
+  await expect(bar).toBeVisible();
+  expect(Number(await bar.getAttribute('max'))).toBe(21); // every template bone deforms
+  await page.getByRole('button', { name: 'Cancel' }).click();
+  await expect(bar).toHaveCount(0);
+  await expect(page.getByRole('status').filter({ hasText: 'Bind cancelled' })).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Add humanoid template/);
+
+  // The fast bind then works at once, as one undo step.
+  await page.getByRole('button', { name: 'Nearest bone (fast)' }).click();
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Bind: nearest bone/);
+});
