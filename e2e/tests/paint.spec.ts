@@ -106,4 +106,47 @@ test('a stroke paints the active bone under the mouse only, keeps sums at 1, and
   await page.keyboard.press('Control+z');
   const undone = skinnedPrimitives((await importGltf(new Uint8Array((await exportAs(page, 'Export GLB')).bytes))).document)[0];
   for (let v = 0; v < a.vertexCount; v++) expect(differs(jointWeights(a, v), jointWeights(undone, v), 1e-4), `vertex ${v} after undo`).toBe(false);
+
+  // F drags the brush radius: 30 px to the right, a click confirms.
+  const box = (await page.getByRole('application', { name: 'Viewport' }).boundingBox())!;
+  const cx = box.x + box.width * 0.45, cy = box.y + box.height * 0.45;
+  await page.mouse.move(cx, cy);
+  await page.keyboard.press('f');
+  await page.mouse.move(cx + 30, cy, { steps: 3 });
+  await page.mouse.down();
+  await page.mouse.up();
+  await expect(page.getByLabel('Brush radius')).toHaveValue('90');
+
+  // Alt+click inspects the vertex under the cursor; typing a weight is one undo step that keeps the sum at 1.
+  await page.keyboard.down('Alt');
+  await page.mouse.down();
+  await page.mouse.up();
+  await page.keyboard.up('Alt');
+  const inspector = page.getByRole('region', { name: 'Vertex inspector' });
+  await expect(inspector).toBeVisible();
+  const vertex = Number(/Vertex (\d+)/.exec(await inspector.getByRole('heading').innerText())![1]);
+  // The tail bone does not reach the middle of the body: it is listed with weight 0 beside the vertex's own.
+  const bone = 'b_Tail01_012';
+  await page.getByRole('treeitem', { name: bone }).click();
+  const field = inspector.getByLabel(`Weight of ${bone}`);
+  await expect(field).toHaveValue('0');
+  await field.fill('0.25');
+  await field.press('Enter');
+  const edited = await page.evaluate(
+    ({ vertex, bone }) => {
+      const s = (window as unknown as { bonework: { store: { getState(): any } } }).bonework.store.getState();
+      const skin = s.edit.rig.meshes[0].primitives[0].skin;
+      const joint = s.edit.rig.skins[0].joints.indexOf(bone);
+      let sum = 0, weight = 0;
+      for (let k = 0; k < skin.influences; k++) {
+        sum += skin.weights[vertex * skin.influences + k];
+        if (skin.joints[vertex * skin.influences + k] === joint) weight += skin.weights[vertex * skin.influences + k];
+      }
+      return { sum, weight, label: s.history.past.at(-1)?.label as string };
+    },
+    { vertex, bone },
+  );
+  expect(edited.label).toContain(`Set weight of "${bone}"`);
+  expect(edited.weight).toBeCloseTo(0.25, 4);
+  expect(edited.sum).toBeCloseTo(1, 4);
 });

@@ -62,14 +62,18 @@ function Inspector() {
   const locked = usePaintSettings((p) => p.locked);
   const autoNormalize = usePaintSettings((p) => p.autoNormalize);
   const rig = useEditor((s) => s.edit.rig);
+  const active = useEditor((s) => s.active);
   const rows = useMemo(() => {
     if (!inspected) return null;
     const inst = rig.instances[inspected.target.instance];
     const skin = rig.meshes[inspected.target.mesh]?.primitives[inspected.target.primitive]?.skin;
     const joints = inst ? rig.skins[inst.skin]?.joints : undefined;
     if (!skin || !joints || inspected.vertex >= skin.weights.length / skin.influences) return null;
-    return vertexInfluences(paintableFromSkin(skin), inspected.vertex).map((i) => ({ bone: joints[i.joint], weight: i.weight }));
-  }, [inspected, rig]);
+    const rows = vertexInfluences(paintableFromSkin(skin), inspected.vertex).map((i) => ({ bone: joints[i.joint], weight: i.weight }));
+    // The active bone is always listed, so a weight can be typed for a bone the vertex does not have yet.
+    if (active && joints.includes(active) && !rows.some((r) => r.bone === active)) rows.push({ bone: active, weight: 0 });
+    return rows;
+  }, [inspected, rig, active]);
   if (!inspected || !rows) return <p className="hint">Alt+click the mesh to inspect a vertex.</p>;
   return (
     <section aria-label="Vertex inspector">

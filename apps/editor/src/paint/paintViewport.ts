@@ -16,6 +16,7 @@ import {
   paintableFromSkin,
   reposeSurface,
   type Brush,
+  type PaintMirror,
   type PaintStroke,
   type PaintSurface,
   type Primitive,
@@ -49,6 +50,14 @@ function surfaceFor(primitive: Primitive, posed: Float32Array): PaintSurface {
   const surface = buildPaintSurface(posed, primitive.indices);
   surfaceCache = { positions: primitive.positions, surface };
   return surface;
+}
+
+/** The last X-mirror tables built (rest positions and joint names only). */
+let mirrorCache: { positions: Float32Array; joints: readonly string[]; mirror: PaintMirror } | null = null;
+
+function mirrorFor(positions: Float32Array, joints: readonly string[]): PaintMirror {
+  if (mirrorCache?.positions !== positions || mirrorCache.joints !== joints) mirrorCache = { positions, joints, mirror: buildPaintMirror(positions, joints) };
+  return mirrorCache.mirror;
 }
 
 const inWeightPaint = () => editorStore.getState().mode === 'weight-paint';
@@ -136,7 +145,7 @@ export function attachPaintViewport(parts: PaintViewportParts): () => void {
         joint,
         locks: locksOf(s.edit, target, new Set(p.locked)),
         autoNormalize: p.autoNormalize,
-        mirror: p.xMirror ? buildPaintMirror(primitive.positions, skinJoints) : null,
+        mirror: p.xMirror ? mirrorFor(primitive.positions, skinJoints) : null,
         filter: p.frontFacesOnly && normals ? frontFacingMask(posed, normals, renderer.camera.eye) : null,
       },
       skin,
@@ -283,6 +292,16 @@ export function attachPaintViewport(parts: PaintViewportParts): () => void {
     if (!inWeightPaint()) return;
     const target = e.target as HTMLElement | null;
     if (target && (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA')) return;
+    if (active && e.key === 'Escape') {
+      // Esc drops the stroke in progress: nothing is recorded.
+      e.preventDefault();
+      e.stopImmediatePropagation();
+      active = null;
+      pressed = null;
+      editorStore.getState().cancelDraft();
+      editorStore.getState().setStatus('Paint stroke cancelled');
+      return;
+    }
     if (adjusting) {
       if (e.key === 'Escape' || e.key === 'Enter') {
         e.preventDefault();
