@@ -134,7 +134,7 @@ export function TimelinePanel() {
         <button type="button" onClick={duplicateActiveClip} disabled={!clip}>Duplicate clip</button>
         <button type="button" onClick={deleteActiveClip} disabled={!clip}>Delete clip</button>
         <span className="separator" />
-        <button type="button" aria-label="Jump to start" title="Jump to start" onClick={() => jumpToEdge('start')}>⏮</button>
+        <button type="button" aria-label="Jump to start" title="Jump to start" onClick={() => jumpToEdge('start')}>|◀</button>
         <button type="button" aria-label="Previous key" title="Previous key (↓)" onClick={() => jumpToKey(-1)} disabled={!clip}>◆◀</button>
         <button type="button" aria-label="Previous frame" title="Previous frame (←)" onClick={() => stepFrame(-1)}>◀</button>
         <button type="button" className="play" onClick={togglePlay} disabled={clips.length === 0} aria-label={playback.playing ? 'Pause' : 'Play'}>
@@ -142,7 +142,7 @@ export function TimelinePanel() {
         </button>
         <button type="button" aria-label="Next frame" title="Next frame (→)" onClick={() => stepFrame(1)}>▶</button>
         <button type="button" aria-label="Next key" title="Next key (↑)" onClick={() => jumpToKey(1)} disabled={!clip}>▶◆</button>
-        <button type="button" aria-label="Jump to end" title="Jump to end" onClick={() => jumpToEdge('end')}>⏭</button>
+        <button type="button" aria-label="Jump to end" title="Jump to end" onClick={() => jumpToEdge('end')}>▶|</button>
         <label className="check">
           <input type="checkbox" checked={loop} onChange={(e) => t.set({ loop: e.currentTarget.checked })} /> Loop
         </label>
