@@ -173,3 +173,54 @@ test('a humanoid template fitted to the mesh; automatic weights show per-bone pr
   await page.getByRole('button', { name: 'Nearest bone (fast)' }).click();
   await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Bind: nearest bone/);
 });
+
+test('Edit mode: X-mirror makes .L/.R twins; G moves a joint at rest as one undo step, Esc cancels', async ({ page }) => {
+  test.setTimeout(60_000);
+  await openEditor(page, EDITOR);
+  await page.waitForLoadState('networkidle');
+  await openEditor(page, EDITOR);
+  await page.getByLabel('Open sample').selectOption({ label: 'Unrigged sample' });
+  await expect(page.getByRole('status').filter({ hasText: 'Opened unrigged-humanoid' })).toBeVisible();
+  await page.getByLabel('X-mirror').check();
+  await page.getByLabel('Grid').uncheck();
+  const empty = await stableSnapshot(page);
+  const bg = Buffer.from(empty.rgb.subarray(0, 3));
+  // The rightmost figure pixel of the widest row is a hand: click a little inside it.
+  let y0 = 0, right = -1, left = 0;
+  for (let y = 0; y < empty.h; y++) {
+    let l = -1, r = -1;
+    for (let x = 0; x < empty.w; x++) {
+      if (!differs(empty.rgb.subarray(3 * (y * empty.w + x)), bg, 0)) continue;
+      if (l < 0) l = x;
+      r = x;
+    }
+    if (r - l > right - left) [y0, left, right] = [y, l, r];
+  }
+  const box = (await page.getByRole('application', { name: 'Viewport' }).boundingBox())!;
+  const x = left + 0.8 * (right - left);
+  await page.mouse.click(box.x + x / SCALE, box.y + (y0 + 1) / SCALE);
+  await expect(page.getByRole('treeitem', { name: 'Bone.L', exact: true })).toBeVisible();
+  await expect(page.getByRole('treeitem', { name: 'Bone.R', exact: true })).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Add bone "Bone\.L" and "Bone\.R"/);
+
+  const restX = page.getByRole('spinbutton', { name: 'Rest location X' });
+  const before = Number(await restX.inputValue());
+  expect(before).toBeGreaterThan(0.1); // on the character's left (+X), the right of the screen
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.getByRole('application', { name: 'Viewport' }).focus();
+  await page.keyboard.press('g');
+  await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2, { steps: 4 });
+  await expect.poll(async () => Number(await restX.inputValue())).toBeGreaterThan(before + 0.01);
+  await page.keyboard.press('Escape');
+  await expect.poll(async () => Number(await restX.inputValue())).toBeCloseTo(before, 3);
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.keyboard.press('g');
+  await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2, { steps: 4 });
+  await page.keyboard.press('Enter');
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Move "Bone\.L"/);
+  const moved = Number(await restX.inputValue());
+  expect(moved).toBeGreaterThan(before + 0.01);
+  // The twin moved to the mirror image.
+  await page.getByRole('treeitem', { name: 'Bone.R', exact: true }).click();
+  await expect.poll(async () => Number(await restX.inputValue())).toBeCloseTo(-moved, 3);
+});
