@@ -15,6 +15,7 @@ import type { Command } from '../commands/command';
 import { NumberField } from '../panels/NumberField';
 import { editorStore, useEditor } from '../store/store';
 import { clampRadius, clampUnit, usePaintSettings, type PaintTool } from './paintSettings';
+import './paint.css';
 
 const TOOLS: readonly [PaintTool, string][] = [['draw', 'Draw'], ['smooth', 'Smooth'], ['sample', 'Sample']];
 const BLENDS: readonly [BlendMode, string][] = [['mix', 'Mix'], ['add', 'Add'], ['subtract', 'Subtract']];
@@ -176,7 +177,7 @@ export function PaintPanel() {
               {bone}
             </button>
             <button type="button" aria-label={`Lock ${bone}`} aria-pressed={lockedSet.has(bone)} onClick={() => p.toggleLock(bone)}>
-              {lockedSet.has(bone) ? '🔒' : '🔓'}
+              {lockedSet.has(bone) ? 'Locked' : 'Lock'}
             </button>
           </li>
         ))}
