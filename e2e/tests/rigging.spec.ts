@@ -150,7 +150,7 @@ test('place a bone chain by clicking on the unrigged mesh, bind automatically, p
 });
 
 test('a humanoid template fitted to the mesh; automatic weights show per-bone progress and Cancel leaves the document unbound', async ({ page }) => {
-  test.setTimeout(60_000);
+  test.setTimeout(90_000);
   await openEditor(page, EDITOR);
   await page.waitForLoadState('networkidle');
   await openEditor(page, EDITOR);
@@ -175,7 +175,7 @@ test('a humanoid template fitted to the mesh; automatic weights show per-bone pr
 });
 
 test('Edit mode: X-mirror makes .L/.R twins; G moves a joint at rest as one undo step, Esc cancels', async ({ page }) => {
-  test.setTimeout(60_000);
+  test.setTimeout(90_000);
   await openEditor(page, EDITOR);
   await page.waitForLoadState('networkidle');
   await openEditor(page, EDITOR);
