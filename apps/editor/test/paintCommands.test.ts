@@ -2,7 +2,9 @@ import { describe, expect, it } from 'vitest';
 import { beginStroke, buildPaintSurface, dab, defaultBrush, endStroke, paintableFromSkin } from '@bonework/skeleton';
 import {
   jointOf,
+  mirrorWeightsCommand,
   normalizeAllCommand,
+  smoothAllCommand,
   paintStrokeCommand,
   setSkinWeightsIn,
   setVertexWeightCommand,
@@ -84,5 +86,41 @@ describe('paint commands', () => {
     const fixed = normalizeAllCommand(target, new Set()).apply(broken).rig.meshes[0].primitives[0].skin!;
     expect(sums(fixed.weights)[0]).toBeCloseTo(1, 6);
     expect(Array.from(fixed.weights.subarray(4))).toEqual(Array.from(weights.subarray(4)));
+  });
+
+  it('Smooth all moves weights towards the neighbours, keeps sums at 1 and leaves locked bones alone', () => {
+    const state = editStateOf(makeRig());
+    const old = state.rig.meshes[0].primitives[0].skin!;
+    const next = smoothAllCommand(target, new Set(['Hip'])).apply(state).rig.meshes[0].primitives[0].skin!;
+    expect(next).not.toBe(old);
+    let moved = 0;
+    for (let v = 0; v < 6; v++) {
+      expect(weightOf(next, v, 0)).toBeCloseTo(weightOf(old, v, 0), 6); // Hip is locked
+      if (Math.abs(weightOf(next, v, 1) - weightOf(old, v, 1)) > 1e-3) moved++;
+    }
+    expect(moved).toBeGreaterThan(0);
+    for (const s of sums(next.weights)) expect(s).toBeCloseTo(1, 5);
+  });
+
+  it('Mirror weights copies +x onto the −x twins with each bone replaced by its twin', () => {
+    const base = editStateOf(makeRig());
+    const prim = base.rig.meshes[0].primitives[0];
+    const positions = Float32Array.from([0.3, 1, 0, -0.3, 1, 0, 0, 2, 0, 0.2, 2, 0, -0.2, 2, 0, 0, 3, 0]);
+    // Joints: 0 Hip, 1 Arm.L, 2 Arm.R, 3 Leg. v0 = Arm.L; v1 (its twin) = Hip; v3 = Arm.L .6 + Hip .4; v4 = Leg.
+    const joints = Uint16Array.from([1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 3, 0, 0, 0, 0, 0, 0, 0]);
+    const weights = Float32Array.from([1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0.6, 0.4, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0]);
+    const rig = {
+      ...base.rig,
+      skins: [{ ...base.rig.skins[0], joints: ['Hip', 'Arm.L', 'Arm.R', 'Leg'] }],
+      meshes: [{ ...base.rig.meshes[0], primitives: [{ ...prim, positions, skin: { influences: 4 as const, joints, weights } }] }],
+    };
+    const skin = mirrorWeightsCommand(target).apply({ ...base, rig }).rig.meshes[0].primitives[0].skin!;
+    expect(weightOf(skin, 1, 2)).toBeCloseTo(1, 6); // Arm.R on the twin of v0
+    expect(weightOf(skin, 1, 0)).toBeCloseTo(0, 6);
+    expect(weightOf(skin, 4, 2)).toBeCloseTo(0.6, 6);
+    expect(weightOf(skin, 4, 0)).toBeCloseTo(0.4, 6);
+    expect(weightOf(skin, 4, 3)).toBeCloseTo(0, 6);
+    expect(weightOf(skin, 0, 1)).toBeCloseTo(1, 6); // the left side keeps its own
+    expect(Array.from(skin.weights.subarray(8, 12))).toEqual([1, 0, 0, 0]); // on the plane: unchanged
   });
 });

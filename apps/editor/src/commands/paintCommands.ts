@@ -2,7 +2,11 @@
 // with new arrays (packages/skeleton caches skins by array identity, so weights are never edited in place
 // in a committed document). History keeps the state before, so undo swaps the old arrays back.
 import {
+  buildAdjacency,
+  buildPaintMirror,
   cleanWeights,
+  mirrorWeights,
+  smoothAll,
   limitTotal,
   normalizeAll,
   paintableFromSkin,
@@ -87,3 +91,18 @@ export const limitTotalCommand = (target: PaintTarget, count: number, locked: Re
 
 export const cleanWeightsCommand = (target: PaintTarget, threshold: number, locked: ReadonlySet<string>): Command =>
   weightEditCommand(target, `Clean weights below ${threshold}`, (w, state) => void cleanWeights(w, threshold, locksOf(state, target, locked)));
+
+/** One Jacobi smoothing pass over the whole primitive (neighbours welded by position). */
+export const smoothAllCommand = (target: PaintTarget, locked: ReadonlySet<string>, factor = 0.5): Command =>
+  weightEditCommand(target, 'Smooth all', (w, state) => {
+    const prim = state.rig.meshes[target.mesh].primitives[target.primitive];
+    smoothAll(w, buildAdjacency(prim.positions, prim.indices), 1, factor, locksOf(state, target, locked));
+  });
+
+/** Copies the left side's (+x) weights onto the right side's twins, with each bone replaced by its twin. */
+export const mirrorWeightsCommand = (target: PaintTarget): Command =>
+  weightEditCommand(target, 'Mirror weights left → right', (w, state) => {
+    const prim = state.rig.meshes[target.mesh].primitives[target.primitive];
+    const joints = state.rig.skins[state.rig.instances[target.instance].skin].joints;
+    mirrorWeights(w, prim.positions, buildPaintMirror(prim.positions, joints), 'left-to-right');
+  });

@@ -1,14 +1,14 @@
 // Weight Paint mode's panel: brush, options, the bones with their lock toggles, the weight tools and the
 // vertex inspector. Shown only in Weight Paint mode.
 import { useMemo } from 'react';
-import { buildAdjacency, mirrorWeights, buildPaintMirror, paintableFromSkin, smoothAll, vertexInfluences, type BlendMode, type Falloff } from '@bonework/skeleton';
+import { paintableFromSkin, vertexInfluences, type BlendMode, type Falloff } from '@bonework/skeleton';
 import {
   cleanWeightsCommand,
   limitTotalCommand,
-  locksOf,
+  mirrorWeightsCommand,
   normalizeAllCommand,
   setVertexWeightCommand,
-  weightEditCommand,
+  smoothAllCommand,
   type PaintTarget,
 } from '../commands/paintCommands';
 import type { Command } from '../commands/command';
@@ -140,33 +140,8 @@ export function PaintPanel() {
         <button type="button" onClick={() => runOnAll('Normalize all', (t) => normalizeAllCommand(t, lockedSet))}>Normalize all</button>
         <button type="button" onClick={() => runOnAll('Limit total to 4', (t) => limitTotalCommand(t, 4, lockedSet))}>Limit total</button>
         <button type="button" onClick={() => runOnAll('Clean weights', (t) => cleanWeightsCommand(t, 0.01, lockedSet))}>Clean</button>
-        <button
-          type="button"
-          onClick={() =>
-            runOnAll('Smooth all', (t) =>
-              weightEditCommand(t, 'Smooth all', (w, state) => {
-                const prim = state.rig.meshes[t.mesh].primitives[t.primitive];
-                smoothAll(w, buildAdjacency(prim.positions, prim.indices), 1, 0.5, locksOf(state, t, lockedSet));
-              }),
-            )
-          }
-        >
-          Smooth all
-        </button>
-        <button
-          type="button"
-          onClick={() =>
-            runOnAll('Mirror weights', (t) =>
-              weightEditCommand(t, 'Mirror weights', (w, state) => {
-                const prim = state.rig.meshes[t.mesh].primitives[t.primitive];
-                const joints = state.rig.skins[state.rig.instances[t.instance].skin].joints;
-                mirrorWeights(w, prim.positions, buildPaintMirror(prim.positions, joints), 'left-to-right');
-              }),
-            )
-          }
-        >
-          Mirror weights
-        </button>
+        <button type="button" onClick={() => runOnAll('Smooth all', (t) => smoothAllCommand(t, lockedSet))}>Smooth all</button>
+        <button type="button" onClick={() => runOnAll('Mirror weights', (t) => mirrorWeightsCommand(t))}>Mirror weights</button>
       </div>
 
       <h3>Bones</h3>
