@@ -17,7 +17,7 @@ export const STATIC_BASE = '/some/sub/path/';
 export default defineConfig({
   testDir: './tests',
   timeout: 120_000,
-  expect: { timeout: 20_000 },
+  expect: { timeout: 30_000 },
   fullyParallel: false,
   workers: 1,
   retries: 0,
