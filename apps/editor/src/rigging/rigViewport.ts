@@ -6,6 +6,7 @@ import type { Renderer } from '@bonework/renderer';
 import { boneIndex, type RigRuntime, type Transform, type Vec3 } from '@bonework/skeleton';
 import { addBoneCommand, addBonesIn, meshBounds, moveJointCommand, plannedNames, restHead, setRestMirroredIn } from '../commands/rigCommands';
 import { editorStore } from '../store/store';
+import { startModalDrag } from '../viewport/modalDrag';
 import { dragTransform, type PoseDragKind } from '../viewport/poseDrag';
 import { rigOptions } from './rigOptions';
 
@@ -93,38 +94,6 @@ export function editClick(x: number, y: number, shift: boolean): boolean {
   return true;
 }
 
-/** Blender-style modal drag: the mouse drives `update`, click or Enter commits the draft, Esc or right-click cancels. */
-function modal(label: string, update: (dx: number, dy: number) => void): void {
-  const origin = { ...mouse };
-  const move = (e: PointerEvent) => update(e.clientX - origin.x, e.clientY - origin.y);
-  const finish = (commit: boolean) => {
-    window.removeEventListener('pointermove', move);
-    window.removeEventListener('pointerdown', click, true);
-    window.removeEventListener('keydown', key, true);
-    const st = editorStore.getState();
-    if (commit) st.commitDraft();
-    else {
-      st.cancelDraft();
-      st.setStatus(`${label} cancelled`);
-    }
-  };
-  const click = (e: PointerEvent) => {
-    e.preventDefault();
-    e.stopPropagation();
-    finish(e.button === 0);
-  };
-  const key = (e: KeyboardEvent) => {
-    if (e.key === 'Escape' || e.key === 'Enter') {
-      e.preventDefault();
-      e.stopPropagation();
-      finish(e.key === 'Enter');
-    }
-  };
-  window.addEventListener('pointermove', move);
-  window.addEventListener('pointerdown', click, true);
-  window.addEventListener('keydown', key, true);
-}
-
 /** G/R on the active joint at rest (Edit mode); `extruded` names a bone just added by E, in the same draft. */
 export function startEditDrag(kind: PoseDragKind, extrude = false): void {
   const s = editorStore.getState();
@@ -161,7 +130,7 @@ export function startEditDrag(kind: PoseDragKind, extrude = false): void {
   const basis = { view: cam.view, worldPerPixel: (2 * depth * Math.tan(cam.fov / 2)) / Math.max(1, parts.canvas.clientHeight) };
   editorStore.getState().setDraft(title, base);
   editorStore.getState().setStatus(`${title}: move the mouse; click or Enter to confirm, Esc to cancel`);
-  modal(title, (dx, dy) => {
+  startModalDrag(title, mouse, (dx, dy) => {
     const t = dragTransform(kind, start, parentWorld, basis, dx, dy);
     editorStore.getState().setDraft(title, setRestMirroredIn(base, bone, t, options));
   });

@@ -10,6 +10,7 @@ import { editorStore, type EditorStore } from '../store/store';
 import { attachRigViewport, editClick, startEditDrag } from '../rigging/rigViewport';
 import { advancePlayback, onlyClipsChanged } from '../timeline/playback';
 import { attachPaintViewport } from '../paint/paintViewport';
+import { startModalDrag } from './modalDrag';
 import { dragTransform, type PoseDragKind } from './poseDrag';
 import { viewportBridge } from './viewportBridge';
 
@@ -224,36 +225,10 @@ export function Viewport() {
       s.setDraft(title, setBonePoseIn(base, bone, start));
       s.setStatus(`${label} "${bone}": move the mouse; click or Enter to confirm, Esc to cancel`);
 
-      const move = (e: PointerEvent) => {
-        const transform = dragTransform(kind, start, parentWorld, basis, e.clientX - origin.x, e.clientY - origin.y);
+      startModalDrag(label, origin, (dx, dy) => {
+        const transform = dragTransform(kind, start, parentWorld, basis, dx, dy);
         editorStore.getState().setDraft(title, setBonePoseIn(base, bone, transform));
-      };
-      const finish = (commit: boolean) => {
-        window.removeEventListener('pointermove', move);
-        window.removeEventListener('pointerdown', click, true);
-        window.removeEventListener('keydown', key, true);
-        const st = editorStore.getState();
-        if (commit) st.commitDraft();
-        else {
-          st.cancelDraft();
-          st.setStatus(`${label} cancelled`);
-        }
-      };
-      const click = (e: PointerEvent) => {
-        e.preventDefault();
-        e.stopPropagation();
-        finish(e.button === 0);
-      };
-      const key = (e: KeyboardEvent) => {
-        if (e.key === 'Escape' || e.key === 'Enter') {
-          e.preventDefault();
-          e.stopPropagation();
-          finish(e.key === 'Enter');
-        }
-      };
-      window.addEventListener('pointermove', move);
-      window.addEventListener('pointerdown', click, true);
-      window.addEventListener('keydown', key, true);
+      });
     };
     viewportBridge.attach({ startPoseDrag });
     const detachPaint = attachPaintViewport({ renderer, canvas, runtime: () => runtime, schedule });
