@@ -292,7 +292,8 @@ export class Renderer {
     }
     const primitive = this.doc?.meshes[meshIndex]?.primitives[primitiveIndex];
     const gpu = this.docGpu?.primitives[meshIndex]?.[primitiveIndex];
-    this.picker?.invalidate();
+    // The picking BVH stays: weights alone do not move the surface of the pose it was built for (a paint
+    // stroke paints on the pose at its start); the next pose or runtime change re-skins with the new weights.
     if (!primitive || !gpu) return;
     const count = vertexCount ?? primitive.vertexCount - firstVertex;
     if ((primitive.skin?.influences ?? 0) !== gpu.influences) {

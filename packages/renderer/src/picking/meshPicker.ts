@@ -1,5 +1,6 @@
 // Ray picking on the posed mesh: CPU-skinned positions per primitive (RigRuntime.skinPrimitive), a BVH
-// over each, rebuilt lazily when the pose (world matrices or morph weights) or the skin weights change.
+// over each, rebuilt lazily when the runtime, the pose (world matrices or morph weights) or the drawn skinning
+// methods change; a weights-only edit keeps them (the surface of the pose they were built for did not move).
 import type { RigDocument } from '@bonework/skeleton';
 import type { MeshHit, RigRuntimeLike } from '../types';
 import { TriangleBvh, createHit, type TriangleHit } from './bvh';
@@ -31,10 +32,14 @@ export class MeshPicker {
     });
   }
 
-  /** Swaps in an edited document of the same structure (same meshes and primitives). */
+  /**
+   * Swaps in an edited document of the same structure (same meshes and primitives). The BVHs depend on the
+   * runtime's pose and the triangles only, so they are kept unless an index array changed.
+   */
   setDocument(doc: RigDocument): void {
+    const old = this.doc;
     this.doc = doc;
-    this.dirty = true;
+    if (this.posed.some((e) => old.meshes[old.instances[e.instance].mesh]?.primitives[e.primitive]?.indices !== doc.meshes[doc.instances[e.instance].mesh]?.primitives[e.primitive]?.indices)) this.dirty = true;
   }
 
   /** Forces a rebuild on the next pick (after the skin weights or geometry changed). */
