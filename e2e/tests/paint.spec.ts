@@ -150,3 +150,15 @@ test('a stroke paints the active bone under the mouse only, keeps sums at 1, and
   expect(edited.weight).toBeCloseTo(0.25, 4);
   expect(edited.sum).toBeCloseTo(1, 4);
 });
+
+test('"Paint in rest pose" shows the rest pose for painting, and the pose at the playhead again when cleared', async ({ page }) => {
+  await openEditor(page, EDITOR);
+  await page.getByRole('tab', { name: 'Weight Paint' }).click(); // pauses the clip mid-pose
+  await page.getByRole('treeitem', { name: BONE }).click();
+  const posed = await stablePixels(page);
+  await page.getByRole('checkbox', { name: 'Paint in rest pose' }).check();
+  const rest = await stablePixels(page);
+  expect(rest.checksum).not.toBe(posed.checksum);
+  await page.getByRole('checkbox', { name: 'Paint in rest pose' }).uncheck();
+  expect((await stablePixels(page)).checksum).toBe(posed.checksum);
+});

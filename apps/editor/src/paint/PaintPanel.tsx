@@ -127,6 +127,7 @@ export function PaintPanel() {
           ['frontFacesOnly', 'Front faces only'],
           ['autoNormalize', 'Auto-normalize'],
           ['xMirror', 'X-mirror'],
+          ['restPose', 'Paint in rest pose'],
         ] as const
       ).map(([key, label]) => (
         <label className="check-row" key={key}>

@@ -19,6 +19,8 @@ export interface PaintSettings {
   readonly frontFacesOnly: boolean;
   readonly autoNormalize: boolean;
   readonly xMirror: boolean;
+  /** Paint on the rest pose instead of the pose shown at the playhead. */
+  readonly restPose: boolean;
   /** Bones whose weights no stroke or tool may change. */
   readonly locked: readonly string[];
   /** The vertex the inspector shows (Alt+click), or null. */
@@ -35,6 +37,7 @@ export const DEFAULT_PAINT_SETTINGS: PaintSettings = {
   frontFacesOnly: true,
   autoNormalize: true,
   xMirror: false,
+  restPose: false,
   locked: [],
   inspected: null,
 };

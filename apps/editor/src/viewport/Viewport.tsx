@@ -10,6 +10,7 @@ import { editorStore, type EditorStore } from '../store/store';
 import { attachRigViewport, editClick, startEditDrag } from '../rigging/rigViewport';
 import { advancePlayback, onlyClipsChanged } from '../timeline/playback';
 import { attachPaintViewport } from '../paint/paintViewport';
+import { paintSettings } from '../paint/paintSettings';
 import { startModalDrag } from './modalDrag';
 import { dragTransform, type PoseDragKind } from './poseDrag';
 import { viewportBridge } from './viewportBridge';
@@ -132,8 +133,8 @@ export function Viewport() {
       } else {
         lastNow = null;
       }
-      // Edit mode shows and edits the rest pose: no clip, no hand-set pose.
-      const editing = s.mode === 'edit';
+      // Edit mode shows and edits the rest pose: no clip, no hand-set pose; Weight Paint may paint on it too.
+      const editing = s.mode === 'edit' || (s.mode === 'weight-paint' && paintSettings.getState().restPose);
       runtime.evaluate(clip && !editing ? playback.clip : null, time);
       if (!editing) applyPose(runtime, shown.pose);
       runtime.pose.computeWorld();
@@ -232,12 +233,16 @@ export function Viewport() {
     };
     viewportBridge.attach({ startPoseDrag });
     const detachPaint = attachPaintViewport({ renderer, canvas, runtime: () => runtime, schedule });
+    const unsubscribePaint = paintSettings.subscribe((p, prev) => {
+      if (p.restPose !== prev.restPose) schedule();
+    });
     attachRigViewport({ renderer, canvas, runtime: () => runtime });
 
     schedule();
     return () => {
       viewportBridge.attach(null);
       detachPaint();
+      unsubscribePaint();
       attachRigViewport(null);
       cancelAnimationFrame(raf);
       unsubscribe();
