@@ -84,5 +84,5 @@ export async function validate(bytes: Uint8Array): Promise<{ errors: number; mes
 /** "N nodes" from the status bar. */
 export async function nodeCount(page: Page): Promise<number> {
   const text = await page.locator('.statusbar').innerText();
-  return Number(/(\d+) nodes/.exec(text)?.[1] ?? NaN);
+  return Number(/([\d,]+) nodes?\b/.exec(text)?.[1].replaceAll(',', '') ?? NaN);
 }

@@ -184,3 +184,13 @@ test('dope sheet: I menu, click and box selection, copy/paste at the playhead, d
   await expect(page.locator('.key-diamond')).toHaveCount(0);
   await expect(page.getByRole('treeitem', { name: BONE })).toBeVisible(); // X deleted keys, not the bone
 });
+
+test('Enter in a number field hands the keyboard back: I opens the Insert keyframe menu right after typing a frame', async ({ page }) => {
+  await openEditor(page, EDITOR);
+  await page.getByRole('button', { name: 'Add clip' }).click();
+  await page.getByRole('treeitem', { name: BONE }).click();
+  await setField(page, 'Current frame', 12);
+  await expect(page.getByLabel('Current frame', { exact: true })).toHaveValue('12');
+  await page.keyboard.press('i');
+  await expect(page.getByRole('menuitem', { name: 'Location, rotation & scale' })).toBeVisible();
+});

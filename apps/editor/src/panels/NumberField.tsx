@@ -29,7 +29,8 @@ export function NumberField({ label, value, step = 0.1, onCommit }: Props) {
       onChange={(e) => setText(e.currentTarget.value)}
       onBlur={commit}
       onKeyDown={(e) => {
-        if (e.key === 'Enter') commit();
+        // Enter commits by leaving the field (onBlur), so that shortcuts reach the app again, as in Blender.
+        if (e.key === 'Enter') e.currentTarget.blur();
         if (e.key === 'Escape') setText(format(value));
       }}
     />

@@ -16,7 +16,7 @@ export function StatusBar() {
       <span>{rig.name}{dirty ? ' •' : ''}</span>
       <span>{MODES.find((m) => m.id === mode)!.label} mode</span>
       <span>
-        {rig.skeleton.bones.length} nodes · {vertices.toLocaleString('en')} vertices · {rig.clips.length} clips
+        {count(rig.skeleton.bones.length, 'node')} · {count(vertices, 'vertex', 'vertices')} · {count(rig.clips.length, 'clip')}
       </span>
       <span title="Your work is kept in this browser (IndexedDB) after every edit">
         {autosave === 'saved' ? 'Autosaved' : autosave === 'failed' ? 'Autosave failed' : 'Not saved yet'}
@@ -25,3 +25,5 @@ export function StatusBar() {
     </footer>
   );
 }
+
+const count = (n: number, one: string, many = `${one}s`) => `${n.toLocaleString('en')} ${n === 1 ? one : many}`;

@@ -149,7 +149,7 @@ export function TimelinePanel() {
         <span className="separator" />
         <label className="field small">
           <span>Frame</span>
-          <NumberField label="Current frame" value={Math.round(frame * 1000) / 1000} step={1} onCommit={(f) => setTime(f / fps)} />
+          <NumberField label="Current frame" value={Math.round(frame)} step={1} onCommit={(f) => setTime(f / fps)} />
         </label>
         <label className="field small">
           <span>Start</span>
