@@ -326,27 +326,22 @@ export function attachPaintViewport(parts: PaintViewportParts): () => void {
   });
   const unsubscribeSettings = paintSettings.subscribe(placeCursor);
 
-  host.addEventListener('pointerdown', down, true);
-  canvas.addEventListener('pointerenter', enter);
-  canvas.addEventListener('pointerleave', leave);
-  window.addEventListener('pointermove', move);
-  window.addEventListener('pointerup', up);
-  window.addEventListener('pointercancel', up);
-  window.addEventListener('pointermove', adjustMove);
-  window.addEventListener('pointerdown', adjustClick, true);
-  window.addEventListener('keydown', key, true);
+  // One signal removes every listener on detach.
+  const listening = new AbortController();
+  const { signal } = listening;
+  host.addEventListener('pointerdown', down, { capture: true, signal });
+  canvas.addEventListener('pointerenter', enter, { signal });
+  canvas.addEventListener('pointerleave', leave, { signal });
+  window.addEventListener('pointermove', move, { signal });
+  window.addEventListener('pointerup', up, { signal });
+  window.addEventListener('pointercancel', up, { signal });
+  window.addEventListener('pointermove', adjustMove, { signal });
+  window.addEventListener('pointerdown', adjustClick, { capture: true, signal });
+  window.addEventListener('keydown', key, { capture: true, signal });
   return () => {
     unsubscribe();
     unsubscribeSettings();
-    host.removeEventListener('pointerdown', down, true);
-    canvas.removeEventListener('pointerenter', enter);
-    canvas.removeEventListener('pointerleave', leave);
-    window.removeEventListener('pointermove', move);
-    window.removeEventListener('pointerup', up);
-    window.removeEventListener('pointercancel', up);
-    window.removeEventListener('pointermove', adjustMove);
-    window.removeEventListener('pointerdown', adjustClick, true);
-    window.removeEventListener('keydown', key, true);
+    listening.abort();
     cursor.remove();
     if (active) editorStore.getState().cancelDraft();
   };
