@@ -12,7 +12,8 @@ export default defineConfig({
   base: './',
   plugins: [react()],
   build: {
-    outDir: here('dist'),
+    // BONEWORK_DIST lets two test runs in one checkout build side by side without overwriting each other.
+    outDir: process.env.BONEWORK_DIST ?? here('dist'),
     emptyOutDir: true,
   },
   worker: { format: 'es' },

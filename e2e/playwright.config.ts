@@ -54,7 +54,7 @@ export default defineConfig({
       timeout: 120_000,
     },
     {
-      command: `node scripts/serve-static.mjs dist --base ${STATIC_BASE} --port ${STATIC_PORT}`,
+      command: `node scripts/serve-static.mjs ${process.env.BONEWORK_DIST ?? 'dist'} --base ${STATIC_BASE} --port ${STATIC_PORT}`,
       cwd: '..',
       url: `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`,
       reuseExistingServer: !process.env.CI,
