@@ -1,7 +1,7 @@
 import type { Document, JSONDocument } from '@gltf-transform/core';
 import { gltfIO } from './io';
 import { GltfError } from './errors';
-import { lookupResource, isNetworkUri, type ResourceLookup } from './resources';
+import { isDataUri, isNetworkUri, lookupResource, type ResourceLookup } from './resources';
 import { preflight, preflightJson, SUPPORTED_EXTENSIONS, type MeshoptDecoderLike } from './preflight';
 
 /**
@@ -18,6 +18,14 @@ export interface CheckedInput {
   readonly json: JSONDocument['json'];
   readonly bin: Uint8Array | null;
   readonly resources: ResourceLookup;
+  /** External image files the input named but did not give; they stand in as empty bytes (see checkInput). */
+  readonly missingImages: readonly MissingImage[];
+}
+
+export interface MissingImage {
+  /** Index into the glTF `images`. */
+  readonly index: number;
+  readonly uri: string;
 }
 
 const MESHOPT = 'EXT_meshopt_compression';
@@ -25,15 +33,39 @@ const MESHOPT = 'EXT_meshopt_compression';
 /** What documentOf can read: glTF-Transform's extensions, and meshopt with the decoder it loads on demand. */
 const READABLE: ReadonlySet<string> = new Set([...SUPPORTED_EXTENSIONS, MESHOPT]);
 
-/** Runs the structural preflight on any GltfInput; a broken file throws a GltfError naming the part. */
+/**
+ * Runs the structural preflight on any GltfInput; a broken file throws a GltfError naming the part.
+ * A texture is not structure: an external image file that was not given does not refuse the model. It reads
+ * as an image with no bytes (which nothing can decode, so it draws as the material's factor alone), and
+ * `missingImages` lists it so that import can warn and export can leave it out.
+ */
 export function checkInput(input: GltfInput): CheckedInput {
-  const resources = input instanceof Uint8Array ? new Map<string, Uint8Array>() : (input.resources ?? new Map());
+  const given = input instanceof Uint8Array ? new Map<string, Uint8Array>() : (input.resources ?? new Map());
   const options = { supportedExtensions: READABLE };
-  const checked =
-    input instanceof Uint8Array
-      ? preflight(input, resources, options)
-      : preflight({ json: typeof input.json === 'string' ? parseJsonText(input.json) : input.json, resources }, resources, options);
-  return { json: checked.json as JSONDocument['json'], bin: checked.bin, resources };
+  const json = input instanceof Uint8Array ? null : typeof input.json === 'string' ? parseJsonText(input.json) : input.json;
+  const missingImages = json === null ? [] : findMissingImages(json, given);
+  const resources = withEmptyImages(given, missingImages);
+  const checked = json === null ? preflight(input as Uint8Array, resources, options) : preflight({ json, resources }, resources, options);
+  return { json: checked.json as JSONDocument['json'], bin: checked.bin, resources, missingImages };
+}
+
+/** Images whose `uri` is a relative file name that is not among the given files. */
+function findMissingImages(json: unknown, resources: ResourceLookup): MissingImage[] {
+  const images = (json as { images?: unknown } | null)?.images;
+  if (!Array.isArray(images)) return []; // the preflight reports a malformed list
+  const missing: MissingImage[] = [];
+  images.forEach((image: unknown, index) => {
+    const uri = (image as { uri?: unknown } | null)?.uri;
+    if (typeof uri !== 'string' || uri === '' || isDataUri(uri) || isNetworkUri(uri)) return;
+    if (!lookupResource(resources, uri)) missing.push({ index, uri });
+  });
+  return missing;
+}
+
+function withEmptyImages(resources: ResourceLookup, missing: readonly MissingImage[]): ResourceLookup {
+  if (missing.length === 0) return resources;
+  const empty = new Map(missing.map((m) => [m.uri, new Uint8Array(0)]));
+  return (uri: string) => lookupResource(resources, uri) ?? empty.get(uri);
 }
 
 /** Reads any GltfInput into a glTF-Transform Document, after the structural preflight. */
@@ -42,7 +74,7 @@ export async function readDocument(input: GltfInput): Promise<Document> {
 }
 
 /** A checked input as a glTF-Transform Document. Never fetches. */
-export async function documentOf({ json, bin, resources }: CheckedInput): Promise<Document> {
+export async function documentOf({ json, bin, resources }: Pick<CheckedInput, 'json' | 'bin' | 'resources'>): Promise<Document> {
   const jsonDoc = withResources(json, bin, resources);
   try {
     if (json.extensionsUsed?.includes(MESHOPT)) {

@@ -44,7 +44,7 @@ class WriteContext {
   readonly imported: RigDocument | null;
   /** Node of every bone of the edited skeleton, by bone index. */
   boneNodes: Node[] = [];
-  textures: Texture[] = [];
+  textures: (Texture | null)[] = [];
   materials: GltfMaterial[] = [];
   meshes: GltfMesh[] = [];
   /** Accessors detached by the write-back, disposed at the end when nothing else uses them. */
@@ -134,6 +134,12 @@ class WriteContext {
     const fileTextures = this.root.listTextures();
     this.textures = this.doc.images.map((image, i) => {
       const texture = fileTextures[i] ?? this.gltf.createTexture();
+      // An image file that was missing on import has no bytes, and glTF has no empty images: leave it out.
+      if (image.data.length === 0) {
+        this.options.warn(`image ${i}${image.name ? ` "${image.name}"` : ''} has no data (its file was missing); left out`);
+        texture.dispose();
+        return null;
+      }
       if (image === this.imported?.images[i]) return texture;
       return texture.setName(image.name).setMimeType(image.mimeType).setImage(image.data.slice());
     });

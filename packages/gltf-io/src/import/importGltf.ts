@@ -2,6 +2,7 @@ import { checkInput, documentOf, type GltfInput } from '../read';
 import type { GltfSource } from '../source';
 import { convertDocument, type ImportResult } from './convert';
 import { canReadDirectly, readDirectly } from './direct';
+import { imageWarnings } from './imageWarnings';
 
 export interface ImportOptions {
   /** Name of the model (default: the glTF's first scene name, else "model"). */
@@ -12,7 +13,8 @@ export interface ImportOptions {
  * glTF or GLB → the Bonework model. Broken files give a GltfError naming the part; nothing is fetched.
  * The result's source gives the glTF-Transform Document so that exportGltf writes back what the model does
  * not carry. Files without data-changing extensions are read directly (the Document is parsed only when
- * export needs it); the others through glTF-Transform.
+ * export needs it); the others through glTF-Transform. A missing or undecodable texture is a warning, not an
+ * error: the model imports without it.
  */
 export async function importGltf(input: GltfInput, options: ImportOptions = {}): Promise<ImportResult> {
   const checked = checkInput(input);
@@ -21,10 +23,10 @@ export async function importGltf(input: GltfInput, options: ImportOptions = {}):
     const { document, mapping, warnings } = readDirectly(checked.json, checked.bin, checked.resources, name);
     let gltf: ReturnType<GltfSource['gltf']> | null = null;
     const source: GltfSource = { ...mapping, imported: document, gltf: () => (gltf ??= documentOf(checked)) };
-    return { document, source, warnings };
+    return { document, source, warnings: [...warnings, ...imageWarnings(document.images, checked.missingImages)] };
   }
   const gltf = await documentOf(checked);
   const { document, mapping, warnings } = convertDocument(gltf, name);
   const source: GltfSource = { ...mapping, imported: document, gltf: async () => gltf };
-  return { document, source, warnings };
+  return { document, source, warnings: [...warnings, ...imageWarnings(document.images, checked.missingImages)] };
 }
