@@ -1,7 +1,7 @@
 import { useEffect, useState } from 'react';
 import { openFiles } from './files/fileActions';
 import { handleShortcut } from './keyboard/shortcuts';
-import { ConfirmDialog, ErrorBanner, LoadingProgress, PanelDialogs } from './panels/Dialogs';
+import { ConfirmDialog, ErrorBanner, LoadingProgress, PanelDialogs, WarningBanner } from './panels/Dialogs';
 import { Outliner } from './panels/Outliner';
 import { Properties } from './panels/Properties';
 import { StatusBar } from './panels/StatusBar';
@@ -66,7 +66,10 @@ export function App() {
     <div className="app">
       <h1 className="visually-hidden">Bonework</h1>
       <Toolbar />
-      <ErrorBanner />
+      <div className="banners">
+        <ErrorBanner />
+        <WarningBanner />
+      </div>
       <main className="workspace">
         <Outliner />
         <div className="center" id="viewport-panel" role="tabpanel" aria-label="Viewport area">

@@ -2,7 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { isGltfError } from '@bonework/gltf-io';
-import { exportFiles, importFileSet, NoModelError } from '../src/files/gltfFiles';
+import { exportFiles, importErrorMessage, importFileSet, NoModelError } from '../src/files/gltfFiles';
+import { ERROR_HINTS, NO_MODEL_HINT, warningTexts } from '../src/files/messages';
 import { documentNameOf, type FileSet } from '../src/model/fileSet';
 
 const ASSETS = fileURLToPath(new URL('../../../../shared/assets/gltf/', import.meta.url));
@@ -49,5 +50,32 @@ describe('file sets', () => {
     const { files } = await exportFiles({ ...document, name: 'My fox: v2' }, source, 'glb');
     expect(files[0].name).toBe('My fox_ v2.glb');
     expect(new TextDecoder().decode(files[0].bytes.subarray(0, 4))).toBe('glTF');
+  });
+});
+
+describe('messages for files that do not open, or open with warnings', () => {
+  it('a .gltf whose texture is missing opens without it, and the warning names the file and what to do', async () => {
+    const { document, warnings } = await importFileSet({
+      name: 'CesiumMan',
+      files: [file('CesiumMan/glTF/CesiumMan.gltf'), file('CesiumMan/glTF/CesiumMan_data.bin')],
+    });
+    expect(document.skins).toHaveLength(1);
+    const shown = warningTexts(warnings);
+    expect(shown).toHaveLength(1);
+    expect(shown[0]).toMatch(/^images\[0\]: file "CesiumMan_img0\.jpg" is missing; .*\. To see the texture, open the \.gltf again together with CesiumMan_img0\.jpg\.$/);
+  });
+
+  it('keeps the exact cause and adds the hint for its kind of error', async () => {
+    const error = await importFileSet({ name: 'x', files: [{ name: 'x.glb', bytes: new TextEncoder().encode('PK\u0003\u0004 not a glb') }] }).catch((e) => e);
+    expect(isGltfError(error)).toBe(true);
+    const shown = await importErrorMessage(error, 'x.glb');
+    expect(shown.cause).toBe(`x.glb: ${error.message}`);
+    expect(shown.hint).toBe(ERROR_HINTS[error.code as keyof typeof ERROR_HINTS]);
+    expect(shown.hint.length).toBeGreaterThan(20);
+
+    const missingBin = await importFileSet({ name: 'CesiumMan', files: [file('CesiumMan/glTF/CesiumMan.gltf')] }).catch((e) => e);
+    expect((await importErrorMessage(missingBin, 'CesiumMan.gltf')).hint).toMatch(/together with the files it names/);
+    const none = await importFileSet({ name: 'x', files: [file('CesiumMan/glTF/CesiumMan_data.bin')] }).catch((e) => e);
+    expect(await importErrorMessage(none, 'x')).toEqual({ cause: none.message, hint: NO_MODEL_HINT });
   });
 });

@@ -4,6 +4,7 @@ import { emptyDocument } from '../model/editState';
 import type { FileSet, NamedBytes } from '../model/fileSet';
 import { editorStore } from '../store/store';
 import { loadSession } from './autosave';
+import { warningTexts } from './messages';
 import { exportFiles, importErrorMessage, importFileSet, loadGltfIo, readFiles, type ExportFormat } from './gltfFiles';
 
 const store = editorStore;
@@ -37,14 +38,16 @@ async function openSet(set: FileSet): Promise<boolean> {
     // A mesh without a skin needs bones first: start where they are built.
     const rig = result.document;
     if (rig.meshes.length > 0 && rig.skins.length === 0) store.getState().setMode('edit');
+    store.getState().showWarnings(warningTexts(result.warnings));
     store.getState().setStatus(
-      `Opened ${set.name}` + (result.warnings.length ? ` (${result.warnings.length} warning${result.warnings.length > 1 ? 's' : ''}: ${result.warnings[0]})` : ''),
+      `Opened ${set.name}` + (result.warnings.length ? ` with ${result.warnings.length} warning${result.warnings.length > 1 ? 's' : ''} (shown above)` : ''),
     );
     store.getState().requestFrame('all');
     return true;
   } catch (error) {
     const main = set.files.find((f) => /\.(glb|gltf)$/i.test(f.name))?.name ?? set.name;
-    store.getState().showError(await importErrorMessage(error, main));
+    const { cause, hint } = await importErrorMessage(error, main);
+    store.getState().showError(cause, hint);
     store.getState().setStatus(`Could not open ${main}`);
     return false;
   } finally {

@@ -3,6 +3,7 @@
 import type { GltfSource, ImportResult } from '@bonework/gltf-io';
 import type { RigDocument } from '@bonework/skeleton';
 import { documentNameOf, type FileSet, type NamedBytes } from '../model/fileSet';
+import { openErrorOf, type OpenError } from './messages';
 
 let gltfIo: Promise<typeof import('@bonework/gltf-io')> | null = null;
 
@@ -30,12 +31,10 @@ export class NoModelError extends Error {
   }
 }
 
-/** The message to show for a failed import: gltf-io's one-line message naming the part of the file. */
-export async function importErrorMessage(error: unknown, fileName: string): Promise<string> {
+/** What to show for a failed import: gltf-io's one-line message naming the part of the file, and a hint. */
+export async function importErrorMessage(error: unknown, fileName: string): Promise<OpenError> {
   const { isGltfError } = await loadGltfIo();
-  if (isGltfError(error)) return `${fileName}: ${error.message}`;
-  if (error instanceof NoModelError) return error.message;
-  return `${fileName}: ${error instanceof Error ? error.message : String(error)}`;
+  return openErrorOf(error, fileName, isGltfError);
 }
 
 export type ExportFormat = 'glb' | 'gltf';

@@ -114,15 +114,38 @@ export function PanelDialogs() {
 
 export function ErrorBanner() {
   const error = useEditor((s) => s.error);
+  const hint = useEditor((s) => s.errorHint);
   const showError = useEditor((s) => s.showError);
   if (!error) return null;
   return (
     <div className="banner error" role="alert">
-      <span>{error}</span>
+      <div className="banner-text">
+        <span className="cause">{error}</span>
+        {hint && <span className="hint">{hint}</span>}
+      </div>
       <button type="button" onClick={() => showError(null)}>
         Dismiss
       </button>
     </div>
+  );
+}
+
+/** Warnings of the last open, e.g. a texture that was left out: the model opened, but not all of it. */
+export function WarningBanner() {
+  const warnings = useEditor((s) => s.warnings);
+  const showWarnings = useEditor((s) => s.showWarnings);
+  if (warnings.length === 0) return null;
+  return (
+    <section className="banner warning" aria-label="Warnings about the opened file">
+      <ul className="banner-text">
+        {warnings.map((warning, i) => (
+          <li key={i}>{warning}</li>
+        ))}
+      </ul>
+      <button type="button" onClick={() => showWarnings([])}>
+        Dismiss warnings
+      </button>
+    </section>
   );
 }
 

@@ -69,6 +69,8 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
       active: null,
       playback: { clip: edit.rig.clips.length ? 0 : null, time: 0, playing: edit.rig.clips.length > 0 },
       error: null,
+      errorHint: null,
+      warnings: [],
     });
   },
 
@@ -80,7 +82,7 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
       keyed = withAutoKey(before, command.apply(before), get().playback); // auto key: a pose change also keys its bones
       after = keyed.edit;
     } catch (e) {
-      set({ error: e instanceof Error ? e.message : String(e) });
+      set({ error: e instanceof Error ? e.message : String(e), errorHint: null });
       return false;
     }
     if (after === before) return true;
@@ -90,6 +92,7 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
       revision: get().revision + 1,
       status: command.label,
       error: null,
+      errorHint: null,
       ...selectionWithin(get(), after),
       ...(keyed.playback ? { playback: keyed.playback } : {}),
     });

@@ -47,6 +47,10 @@ export interface UiSlice {
   readonly panel: Panel;
   /** The error banner (role="alert"), e.g. a GltfError message. */
   readonly error: string | null;
+  /** What to do about `error`, in plain words (shown under it). */
+  readonly errorHint: string | null;
+  /** Warnings from the last open (a texture left out, …), each with its hint; shown until dismissed. */
+  readonly warnings: readonly string[];
   /** The last thing that happened, for the status bar. */
   readonly status: string;
   /** 0..1 while a file loads, null otherwise. */
@@ -67,7 +71,8 @@ export interface UiSlice {
   setPlayback(patch: Partial<Playback>): void;
   togglePlay(): void;
   openPanel(panel: Panel): void;
-  showError(message: string | null): void;
+  showError(message: string | null, hint?: string | null): void;
+  showWarnings(warnings: readonly string[]): void;
   setStatus(status: string): void;
   setProgress(progress: number | null): void;
   requestFrame(kind: 'selected' | 'all'): void;
@@ -97,6 +102,8 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
   playback: { clip: null, time: 0, playing: false },
   panel: null,
   error: null,
+  errorHint: null,
+  warnings: [],
   status: 'Ready',
   progress: null,
   frameRequest: { kind: 'all', serial: 0 },
@@ -120,7 +127,8 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
     set({ playback: { ...playback, clip: playback.clip ?? 0, playing: !playback.playing } });
   },
   openPanel: (panel) => set({ panel }),
-  showError: (error) => set({ error }),
+  showError: (error, errorHint = null) => set({ error, errorHint: error === null ? null : errorHint }),
+  showWarnings: (warnings) => set({ warnings: [...warnings] }),
   setStatus: (status) => set({ status }),
   setProgress: (progress) => set({ progress }),
   requestFrame: (kind) => set({ frameRequest: { kind, serial: get().frameRequest.serial + 1 } }),
