@@ -11,6 +11,7 @@
 // Allocation check (skinning.alloc.*): with no GC between two readings, the growth of
 // process.memoryUsage().heapUsed over many frames bounds what a frame allocates. A PerformanceObserver
 // counts GCs during the loop; if one ran, the reading is discarded and the loop retried shorter.
+// The peer is three.js doing the same frame (AnimationMixer + getVertexPosition), measured the same way.
 import { readFileSync, existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { PerformanceObserver } from 'node:perf_hooks';
@@ -92,11 +93,17 @@ function gcCounter(): { readonly count: () => Promise<number>; stop(): void } {
   };
 }
 
+class GcInEveryWindow extends Error {
+  constructor() {
+    super('a GC ran in every measuring window');
+  }
+}
+
 /**
  * Bytes allocated per frame in the steady state: after a warm-up long enough for the JIT to settle,
  * the smallest heap growth per frame over three GC-free windows (see the header comment).
  */
-async function bytesPerFrame(c: OursCase): Promise<number> {
+async function bytesPerFrame(c: { frame(i: number): void }): Promise<number> {
   let i = 0;
   const warmUp = performance.now() + 1500;
   while (performance.now() < warmUp) c.frame(i++);
@@ -116,7 +123,7 @@ async function bytesPerFrame(c: OursCase): Promise<number> {
     best = Math.min(best, Math.max(0, heapAfter - heapBefore) / frames);
     window++;
   }
-  if (best === Infinity) throw new Error('a GC ran in every measuring window');
+  if (best === Infinity) throw new GcInEveryWindow();
   return best;
 }
 
@@ -398,12 +405,20 @@ export const benchmarks: Benchmark[] = [
     (c): Benchmark => ({
       name: `skinning.alloc.${c.label.toLowerCase()}`,
       async run() {
+        const ours = await bytesPerFrame(await c.ours());
+        // three.js on the 100k mesh has a GC in every window (down to 25 frames), so it has no reading there.
+        const peer = await bytesPerFrame(await c.peer()).catch((error: unknown) => {
+          if (error instanceof GcInEveryWindow) return null;
+          throw error;
+        });
         return {
-          ours: await bytesPerFrame(await c.ours()),
-          peer: null,
+          ours,
+          peer,
           unit: 'B/frame',
           higherIsBetter: false,
-          note: 'steady-state heapUsed growth per frame, pose evaluation (clip sampling) + LBS',
+          note:
+            'steady-state heapUsed growth per frame, pose evaluation (clip sampling) + LBS; peer three.js AnimationMixer + getVertexPosition' +
+            (peer === null ? ' (no reading: a GC ran in every window of ≥ 25 three.js frames)' : ''),
         };
       },
     }),
