@@ -224,3 +224,94 @@ test('Edit mode: X-mirror makes .L/.R twins; G moves a joint at rest as one undo
   await page.getByRole('treeitem', { name: 'Bone.R', exact: true }).click();
   await expect.poll(async () => Number(await restX.inputValue())).toBeCloseTo(-moved, 3);
 });
+
+/** Pixels drawn in the active bone's orange (x-ray blends it a little with the mesh behind). */
+function orangePixels(s: Snapshot, cx: number, cy: number, radius: number): number {
+  let n = 0;
+  for (let y = Math.max(0, Math.round((cy - radius) * SCALE)); y < Math.min(s.h, (cy + radius) * SCALE); y++) {
+    for (let x = Math.max(0, Math.round((cx - radius) * SCALE)); x < Math.min(s.w, (cx + radius) * SCALE); x++) {
+      const o = 3 * (y * s.w + x);
+      if (s.rgb[o] > 170 && s.rgb[o] - s.rgb[o + 2] > 70 && s.rgb[o + 1] > 100) n++;
+    }
+  }
+  return n;
+}
+
+test('a bone added after a bind is drawn and picked at once (Edit and Pose mode, renamed, deleted); no zero-length bones', async ({ page }) => {
+  test.setTimeout(90_000);
+  await openEditor(page, EDITOR);
+  await page.waitForLoadState('networkidle');
+  await openEditor(page, EDITOR);
+  await page.getByLabel('Open sample').selectOption({ label: 'Unrigged sample' });
+  await expect(page.getByRole('status').filter({ hasText: 'Opened unrigged-humanoid' })).toBeVisible();
+  await page.getByLabel('Grid').uncheck();
+  const empty = await stableSnapshot(page);
+  const bg = Buffer.from(empty.rgb.subarray(0, 3));
+  // The widest row of the T-posed figure: its arms.
+  let armY = 0, left = 0, right = -1;
+  for (let y = 0; y < empty.h; y++) {
+    let l = -1, r = -1;
+    for (let x = 0; x < empty.w; x++) {
+      if (!differs(empty.rgb.subarray(3 * (y * empty.w + x)), bg, 0)) continue;
+      if (l < 0) l = x;
+      r = x;
+    }
+    if (r - l > right - left) [armY, left, right] = [y, l, r];
+  }
+  const viewport = page.getByRole('application', { name: 'Viewport' });
+  const box = (await viewport.boundingBox())!;
+  const at = (f: number) => ({ x: (left + f * (right - left)) / SCALE, y: (armY + 1) / SCALE });
+  const click = (p: { x: number; y: number }) => page.mouse.click(box.x + p.x, box.y + p.y);
+  const undo = page.getByRole('button', { name: 'Undo' });
+
+  // Two bones up the arm, bound.
+  await click(at(0.6));
+  await click(at(0.75));
+  await expect(page.getByRole('treeitem', { name: 'Bone.001', exact: true })).toBeVisible();
+  await page.getByRole('button', { name: 'Nearest bone (fast)' }).click();
+  await expect(undo).toHaveAttribute('title', /Bind: nearest bone/);
+
+  // A bone extruded after the bind: drawn (the active bone's orange around its joint) and pickable.
+  const added = at(0.9);
+  await click(added);
+  await expect(undo).toHaveAttribute('title', /Extrude "Bone\.002" from "Bone\.001"/);
+  expect(orangePixels(await stableSnapshot(page), added.x, added.y, 60)).toBeGreaterThan(3);
+  // A second click on its joint selects it: it makes no bone of zero length under it.
+  await click(at(0.6));
+  await expect(page.getByRole('treeitem', { name: 'Bone', exact: true })).toHaveAttribute('aria-selected', 'true');
+  await click(added);
+  await expect(page.getByRole('treeitem', { name: 'Bone.002', exact: true })).toHaveAttribute('aria-selected', 'true');
+  await click(added);
+  await expect(page.getByRole('treeitem', { name: 'Bone.003', exact: true })).toHaveCount(0);
+  await expect(undo).toHaveAttribute('title', /Extrude "Bone\.002" from "Bone\.001"/);
+
+  // Pose mode draws it too, and a rename keeps it drawn and highlighted.
+  await page.getByRole('tab', { name: 'Pose' }).click();
+  expect(orangePixels(await stableSnapshot(page), added.x, added.y, 60)).toBeGreaterThan(3);
+  await page.getByRole('treeitem', { name: 'Bone.002', exact: true }).dblclick();
+  await page.getByRole('textbox', { name: 'New name' }).fill('Hand.L');
+  await page.keyboard.press('Enter');
+  await expect(page.getByRole('treeitem', { name: 'Hand.L', exact: true })).toHaveAttribute('aria-selected', 'true');
+  expect(orangePixels(await stableSnapshot(page), added.x, added.y, 60)).toBeGreaterThan(3);
+
+  // Deleted: gone from the view at once.
+  await page.getByRole('tab', { name: 'Edit' }).click();
+  await viewport.focus();
+  await page.keyboard.press('x');
+  await expect(page.getByRole('treeitem', { name: 'Hand.L', exact: true })).toHaveCount(0);
+  expect(orangePixels(await stableSnapshot(page), added.x, added.y, 60)).toBe(0);
+
+  // Zoomed in, a click just beyond the new joint's pick radius but too close for a bone is refused with a reason.
+  await click(at(0.75));
+  await expect(page.getByRole('treeitem', { name: 'Bone.001', exact: true })).toHaveAttribute('aria-selected', 'true');
+  const centre = { x: box.width / 2, y: box.height / 2 };
+  await page.mouse.move(box.x + centre.x, box.y + centre.y);
+  for (let i = 0; i < 12; i++) await page.mouse.wheel(0, -400);
+  await click(centre);
+  await expect(undo).toHaveAttribute('title', /Extrude "Bone\.002" from "Bone\.001"/);
+  const count = await page.getByRole('treeitem').count();
+  await click({ x: centre.x + 16, y: centre.y });
+  await expect(page.getByRole('status').filter({ hasText: /Too close to the joint of "Bone\.002"/ })).toBeVisible();
+  await expect(page.getByRole('treeitem')).toHaveCount(count);
+  await expect(undo).toHaveAttribute('title', /Extrude "Bone\.002" from "Bone\.001"/);
+});

@@ -18,21 +18,24 @@ export interface BoneLayout {
 }
 
 /**
- * Bones drawn: the joints of any skin; with no skins at all, every node that carries no mesh
- * (so bones a user has just added show before anything is bound to them).
+ * Bones drawn: every bone that deforms or would deform a mesh, bound or not — the joints of any skin,
+ * and every bone that carries no mesh and is not an ancestor of a joint (an armature or scene root
+ * above the skeleton). Bones added after a bind, and every bone of a rig never bound, are drawn too.
+ * This is the set a bind binds to (apps/editor bindJoints), so what is drawn is what will deform.
  */
 export function createBoneLayout(doc: RigDocument): BoneLayout {
   const bones = doc.skeleton.bones;
   const index = new Map(bones.map((b, i) => [b.name, i]));
   const drawn = new Set<number>();
+  const ancestors = new Set<number>();
   for (const skin of doc.skins) for (const joint of skin.joints) {
     const i = index.get(joint);
-    if (i !== undefined) drawn.add(i);
+    if (i === undefined) continue;
+    drawn.add(i);
+    for (let p = bones[i].parent; p >= 0 && !ancestors.has(p); p = bones[p].parent) ancestors.add(p);
   }
-  if (!doc.skins.length) {
-    const carriers = new Set(doc.instances.map((inst) => index.get(inst.node)));
-    bones.forEach((_, i) => carriers.has(i) || drawn.add(i));
-  }
+  const carriers = new Set(doc.instances.map((inst) => index.get(inst.node)));
+  bones.forEach((_, i) => carriers.has(i) || ancestors.has(i) || drawn.add(i));
   const list = Int32Array.from([...drawn].sort((a, b) => a - b));
   const slot = new Map<number, number>();
   list.forEach((b, s) => slot.set(b, s));

@@ -595,6 +595,32 @@ export class Renderer {
     return best >= 0 ? this.doc.skeleton.bones[layout.bones[best]].name : null;
   }
 
+  /**
+   * The drawn bone whose joint (head) projects nearest to (x, y), within `radius` CSS pixels, or null.
+   * Unlike `pickBone`, a click on a joint where a parent's segment ends picks the joint's own bone.
+   */
+  pickJoint(x: number, y: number, runtime: RigRuntimeLike, radius = BONE_PICK_PIXELS): string | null {
+    const layout = this.boneLayout;
+    if (!layout || !this.doc) return null;
+    this.syncAspect();
+    updateBoneSegments(layout, runtime.pose.world, this.sceneRadius * 0.1);
+    const [width, height] = this.cssSize();
+    const p = this.scratch2d;
+    let best = -1;
+    let bestDistance = radius;
+    for (let s = 0; s < layout.bones.length; s++) {
+      const h = layout.heads;
+      if (!projectToCanvas(this.camera.viewProjection, h[3 * s], h[3 * s + 1], h[3 * s + 2], width, height, p)) continue;
+      const d = Math.hypot(p[0] - x, p[1] - y);
+      // On a tie (joints on one spot) the later bone wins: the child, or the bone added last.
+      if (d <= bestDistance) {
+        bestDistance = d;
+        best = s;
+      }
+    }
+    return best >= 0 ? this.doc.skeleton.bones[layout.bones[best]].name : null;
+  }
+
   dispose(): void {
     this.releaseDocument();
     for (const [type, listener] of this.listeners) this.canvas.removeEventListener(type, listener);

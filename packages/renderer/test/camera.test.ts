@@ -85,6 +85,21 @@ describe('bone layout', () => {
     expect(tail('Head')).toEqual([0, 2.1, 0]);
   });
 
+  it('draws bones added after a bind (under a joint, or a new root) but not the armature above the joints', () => {
+    const grown = createSkeleton([
+      ...skeleton.bones.map((b) => ({ name: b.name, parent: b.parent >= 0 ? skeleton.bones[b.parent].name : null, rest: b.rest })),
+      { name: 'HeadTop', parent: 'Head', rest: at([0, 0.2, 0]) },
+      { name: 'Prop', parent: null, rest: at([1, 1, 0]) },
+    ]);
+    const layout = createBoneLayout(documentWith(grown, ['Hips', 'Spine', 'LegL', 'LegR', 'Head'], 'Body'));
+    const names = Array.from(layout.bones, (b) => grown.bones[b].name);
+    expect(names.sort()).toEqual(['Head', 'HeadTop', 'Hips', 'LegL', 'LegR', 'Prop', 'Spine']);
+    // The bone is drawn in the hierarchy: Head now points at its new child.
+    updateBoneSegments(layout, restWorldMatrices(grown), 0.1);
+    const head = Array.from(layout.bones).findIndex((b) => grown.bones[b].name === 'Head');
+    expect(Array.from(layout.tails.subarray(3 * head, 3 * head + 3)).map((x) => +x.toFixed(5))).toEqual([0, 2.1, 0]);
+  });
+
   it('with no skin, draws every node that carries no mesh', () => {
     const layout = createBoneLayout(documentWith(skeleton, null, 'Body'));
     expect(Array.from(layout.bones, (b) => skeleton.bones[b].name)).not.toContain('Body');

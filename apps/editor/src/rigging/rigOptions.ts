@@ -15,3 +15,11 @@ export function useRigOptions<T>(selector: (s: RigEditOptions & { setMirror(on: 
 export function rigOptions(size = 1): RigEditOptions {
   return { mirror: rigOptionsStore.getState().mirror, centreTolerance: 0.01 * size };
 }
+
+/**
+ * The shortest bone Edit mode makes, for a model `size` across (its bounding diagonal): 0.5% of it. A bone
+ * of zero length has no direction, so bone heat and drawing would have to guess one.
+ */
+export function minBoneLength(size = 1): number {
+  return 0.005 * size;
+}

@@ -3,12 +3,12 @@
 // The viewport hands over its renderer and runtime (attachRigViewport); everything else lives here.
 import { mat4, vec3 } from 'gl-matrix';
 import type { Renderer } from '@bonework/renderer';
-import { boneIndex, type RigRuntime, type Transform, type Vec3 } from '@bonework/skeleton';
+import { boneIndex, type RigRuntime, type Skeleton, type Transform, type Vec3 } from '@bonework/skeleton';
 import { addBoneCommand, addBonesIn, meshBounds, moveJointCommand, plannedNames, restHead, setRestMirroredIn } from '../commands/rigCommands';
 import { editorStore } from '../store/store';
 import { startModalDrag } from '../viewport/modalDrag';
 import { dragTransform, type PoseDragKind } from '../viewport/poseDrag';
-import { rigOptions } from './rigOptions';
+import { minBoneLength, rigOptions } from './rigOptions';
 
 interface ViewportParts {
   readonly renderer: Renderer;
@@ -55,12 +55,6 @@ function extrudable(name: string | null): string | null {
 /** CSS pixels from a click to a joint, for picking joints rather than bone bodies. */
 const JOINT_PICK_RADIUS = 12;
 
-function distanceToHead(name: string, x: number, y: number): number {
-  const { skeleton } = editorStore.getState().edit.rig;
-  const [sx, sy] = toScreen(restHead(skeleton, name));
-  return Math.hypot(sx - x, sy - y);
-}
-
 /** A world point in CSS pixels of the canvas. */
 function toScreen(p: Vec3): [number, number] {
   const clip = vec3.transformMat4(vec3.create(), p, parts!.renderer.camera.viewProjection);
@@ -75,10 +69,10 @@ export function editClick(x: number, y: number, shift: boolean): boolean {
   const s = editorStore.getState();
   const runtime = parts?.runtime();
   if (s.mode !== 'edit' || !parts || !runtime) return false;
-  // Joints are picked near their head; a click along a bone's body (a leaf's drawn tip is only a guess
-  // of where it ends) goes through to the mesh, so a chain can be clicked out limb by limb.
-  const picked = parts.renderer.pickBone(x, y, runtime);
-  const bone = picked && distanceToHead(picked, x, y) <= JOINT_PICK_RADIUS ? picked : null;
+  // Joints are picked near their head (the joint's own bone, not the parent whose segment ends there);
+  // a click along a bone's body (a leaf's drawn tip is only a guess of where it ends) goes through to the
+  // mesh, so a chain can be clicked out limb by limb.
+  const bone = parts.renderer.pickJoint(x, y, runtime, JOINT_PICK_RADIUS);
   if (bone) {
     if (shift) s.toggleSelect(bone);
     else s.select([bone]);
@@ -89,10 +83,25 @@ export function editClick(x: number, y: number, shift: boolean): boolean {
     s.select([]);
     return true;
   }
-  const command = addBoneCommand(s.edit, { parent: extrudable(s.active), head }, rigOptions(modelSize()));
+  const parent = extrudable(s.active);
+  const size = modelSize();
+  if (parent && tooShort(s.edit.rig.skeleton, parent, head, size)) {
+    s.setStatus(tooShortMessage(parent));
+    return true;
+  }
+  const command = addBoneCommand(s.edit, { parent, head }, rigOptions(size));
   if (s.run(command)) editorStore.getState().select([command.name]);
   return true;
 }
+
+/** Whether a joint at `head` under `parent` would make the parent a bone too short to bind or draw. */
+function tooShort(skeleton: Skeleton, parent: string, head: ArrayLike<number>, size: number): boolean {
+  const from = restHead(skeleton, parent);
+  return Math.hypot(head[0] - from[0], head[1] - from[1], head[2] - from[2]) < minBoneLength(size);
+}
+
+const tooShortMessage = (parent: string) =>
+  `Too close to the joint of "${parent}": a bone needs some length. Click further along the limb, or click the background to start a new chain`;
 
 /** G/R on the active joint at rest (Edit mode); `extruded` names a bone just added by E, in the same draft. */
 export function startEditDrag(kind: PoseDragKind, extrude = false): void {
@@ -130,10 +139,23 @@ export function startEditDrag(kind: PoseDragKind, extrude = false): void {
   const basis = { view: cam.view, worldPerPixel: (2 * depth * Math.tan(cam.fov / 2)) / Math.max(1, parts.canvas.clientHeight) };
   editorStore.getState().setDraft(title, base);
   editorStore.getState().setStatus(`${title}: move the mouse; click or Enter to confirm, Esc to cancel`);
-  startModalDrag(title, mouse, (dx, dy) => {
-    const t = dragTransform(kind, start, parentWorld, basis, dx, dy);
-    editorStore.getState().setDraft(title, setRestMirroredIn(base, bone, t, options));
-  });
+  const parentName = parentIndex >= 0 ? extrudable(sk.bones[parentIndex].name) : null;
+  // A joint dropped onto its parent's joint would leave the parent a bone of no length.
+  const refuse = () => {
+    const shown = editorStore.getState().draft?.state.rig.skeleton;
+    if (kind !== 'grab' || !parentName || !shown || boneIndex(shown, bone) < 0) return null;
+    if (!tooShort(shown, parentName, restHead(shown, bone), modelSize())) return null;
+    return `"${bone}" is on the joint of "${parentName}": move it further away, so that "${parentName}" keeps some length`;
+  };
+  startModalDrag(
+    title,
+    mouse,
+    (dx, dy) => {
+      const t = dragTransform(kind, start, parentWorld, basis, dx, dy);
+      editorStore.getState().setDraft(title, setRestMirroredIn(base, bone, t, options));
+    },
+    refuse,
+  );
 }
 
 function restWorldOf(sk: Parameters<typeof restHead>[0], i: number): mat4 {

@@ -4,15 +4,19 @@ import { editorStore } from '../store/store';
 /**
  * Starts a modal drag: every mouse move calls `update` with the offset from `origin` (which should set the
  * store's draft); a left click or Enter commits the draft as one undo step, Esc or another button cancels it.
+ * `refuse`, when given, is asked before a commit: a message keeps the drag going and shows the message.
  */
 export function startModalDrag(
   label: string,
   origin: { readonly x: number; readonly y: number },
   update: (dx: number, dy: number) => void,
+  refuse?: () => string | null,
 ): void {
   const { x, y } = origin;
   const move = (e: PointerEvent) => update(e.clientX - x, e.clientY - y);
   const finish = (commit: boolean) => {
+    const reason = commit && refuse ? refuse() : null;
+    if (reason) return editorStore.getState().setStatus(`${reason} (Esc cancels)`);
     window.removeEventListener('pointermove', move);
     window.removeEventListener('pointerdown', click, true);
     window.removeEventListener('keydown', key, true);
