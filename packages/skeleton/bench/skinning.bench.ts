@@ -406,7 +406,8 @@ export const benchmarks: Benchmark[] = [
       name: `skinning.alloc.${c.label.toLowerCase()}`,
       async run() {
         const ours = await bytesPerFrame(await c.ours());
-        // three.js on the 100k mesh has a GC in every window (down to 25 frames), so it has no reading there.
+        // three.js allocates more, so on a loaded machine a GC may run in every window (down to 25 frames):
+        // then it has no reading.
         const peer = await bytesPerFrame(await c.peer()).catch((error: unknown) => {
           if (error instanceof GcInEveryWindow) return null;
           throw error;
