@@ -406,7 +406,7 @@ export const benchmarks: Benchmark[] = [
       name: `skinning.alloc.${c.label.toLowerCase()}`,
       async run() {
         const ours = await bytesPerFrame(await c.ours());
-        // three.js allocates more, so on a loaded machine a GC may run in every window (down to 25 frames):
+        // three.js frames are 10–30× slower, so its windows last longer and a GC may land in every one:
         // then it has no reading.
         const peer = await bytesPerFrame(await c.peer()).catch((error: unknown) => {
           if (error instanceof GcInEveryWindow) return null;
