@@ -63,6 +63,39 @@ function addBox(mesh: { positions: number[]; indices: number[] }, centre: Vec3, 
   for (const [a, b, c, d] of quads) mesh.indices.push(base + a, base + b, base + c, base + a, base + c, base + d);
 }
 
+/**
+ * A closed cylinder appended to a mesh: from `start` along +X or +Y for `length`, `rings` + 1 rings of
+ * AROUND vertices, capped by fans. Parts built this way overlap without sharing vertices, as the parts of
+ * many game characters do.
+ */
+function addCylinder(mesh: { positions: number[]; indices: number[] }, start: Vec3, axis: 'x' | 'y', length: number, radius: number, rings: number): void {
+  const base = mesh.positions.length / 3;
+  const point = (along: number, u: number, w: number): Vec3 =>
+    axis === 'y' ? [start[0] + u, start[1] + along, start[2] + w] : [start[0] + along, start[1] + u, start[2] + w];
+  for (let r = 0; r <= rings; r++) {
+    for (let a = 0; a < AROUND; a++) {
+      const t = (2 * Math.PI * a) / AROUND;
+      mesh.positions.push(...point((length * r) / rings, radius * Math.cos(t), radius * Math.sin(t)));
+    }
+  }
+  // Winding so that normals point outwards for axis y (for x the mirror image: the solver does not care).
+  for (let r = 0; r < rings; r++) {
+    for (let a = 0; a < AROUND; a++) {
+      const i = base + r * AROUND + a, j = base + r * AROUND + ((a + 1) % AROUND);
+      mesh.indices.push(i, i + AROUND, j, j, i + AROUND, j + AROUND);
+    }
+  }
+  const bottom = mesh.positions.length / 3;
+  mesh.positions.push(...point(0, 0, 0));
+  const top = bottom + 1;
+  mesh.positions.push(...point(length, 0, 0));
+  for (let a = 0; a < AROUND; a++) {
+    const b = (a + 1) % AROUND;
+    mesh.indices.push(bottom, base + a, base + b);
+    mesh.indices.push(top, base + rings * AROUND + b, base + rings * AROUND + a);
+  }
+}
+
 const TWO_BONES: BoneSegment[] = [
   { name: 'lower', head: [0, 0, 0], tail: [0, 1, 0] },
   { name: 'upper', head: [0, 1, 0], tail: [0, 2, 0] },
@@ -119,11 +152,14 @@ describe('computeAutomaticWeights on a two-bone tube', () => {
     expect(profile[1]).toBeGreaterThan(0.95); // near the lower bone's far end
     expect(profile[RINGS - 1]).toBeLessThan(0.05); // near the upper bone's far end
     expect(Math.abs(profile[RINGS / 2] - 0.5)).toBeLessThan(0.05); // at the joint
-    // Smooth, not a step: a quarter of a bone from the joint both bones still share the ring.
-    expect(profile[RINGS / 2 - 5]).toBeGreaterThan(0.55);
-    expect(profile[RINGS / 2 - 5]).toBeLessThan(0.95);
-    expect(profile[RINGS / 2 + 5]).toBeGreaterThan(0.05);
-    expect(profile[RINGS / 2 + 5]).toBeLessThan(0.45);
+    // Smooth, not a step: one tube radius (4 rings) from the joint both bones still share the ring,
+    // and 2½ radii away the blend has ended (as an artist blends over about a limb's width).
+    expect(profile[RINGS / 2 - 4]).toBeGreaterThan(0.8);
+    expect(profile[RINGS / 2 - 4]).toBeLessThan(0.97);
+    expect(profile[RINGS / 2 + 4]).toBeGreaterThan(0.03);
+    expect(profile[RINGS / 2 + 4]).toBeLessThan(0.2);
+    expect(profile[RINGS / 2 - 10]).toBeGreaterThan(0.99);
+    expect(profile[RINGS / 2 + 10]).toBeLessThan(0.01);
     // Symmetric about the joint, as the tube is.
     for (let r = 0; r <= RINGS; r++) expect(Math.abs(profile[r] + profile[RINGS - r] - 1)).toBeLessThan(0.02);
   });
@@ -185,6 +221,46 @@ describe('computeAutomaticWeights on awkward meshes', () => {
     const w = computeAutomaticWeights(input(mesh));
     expectValid(w, mesh.positions.length / 3, 2);
     for (let v = boxStart; v < boxStart + 8; v++) expect(weightOf(w, v, 1)).toBeGreaterThan(0.9);
+  });
+
+  it('gives the same weights to a copy of the mesh and bones scaled by 10 (heat and Laplacian scale alike)', () => {
+    const mesh = tube();
+    const big = { positions: mesh.positions.map((x) => 10 * x), indices: mesh.indices };
+    const bones = TWO_BONES.map((b) => ({ ...b, head: b.head.map((x) => 10 * x) as Vec3, tail: b.tail.map((x) => 10 * x) as Vec3 }));
+    const small = computeAutomaticWeights(input(mesh));
+    const large = computeAutomaticWeights(input(big, bones));
+    for (let v = 0; v < mesh.positions.length / 3; v++) {
+      expect(Math.abs(weightOf(large, v, 0) - weightOf(small, v, 0))).toBeLessThan(1e-3);
+    }
+  });
+
+  it('gives the legs of a figure whose only bones are the chest and one arm no weight of the forearm or hand', () => {
+    // Torso, two legs and a T-posed left arm as separate overlapping parts (like public's unrigged sample).
+    // A leg vertex on the outer side sees the forearm across the air, but its nearest bone, the chest, is
+    // hidden behind the torso: it must take no heat then (its weight comes from the rest of the leg), not
+    // heat from the forearm.
+    const mesh = { positions: [] as number[], indices: [] as number[] };
+    addCylinder(mesh, [0, 0.8, 0], 'y', 0.75, 0.17, 15); // torso
+    const legs: [number, number] = [mesh.positions.length / 3, 0];
+    addCylinder(mesh, [0.1, 0.05, 0], 'y', 0.85, 0.075, 17);
+    addCylinder(mesh, [-0.1, 0.05, 0], 'y', 0.85, 0.075, 17);
+    legs[1] = mesh.positions.length / 3;
+    addCylinder(mesh, [0.15, 1.42, 0], 'x', 0.7, 0.055, 28); // left arm
+    const bones: BoneSegment[] = [
+      { name: 'chest', head: [0, 1.2, 0], tail: [0.27, 1.42, 0] },
+      { name: 'upper', head: [0.27, 1.42, 0], tail: [0.5, 1.42, 0] },
+      { name: 'fore', head: [0.5, 1.42, 0], tail: [0.72, 1.42, 0] },
+      { name: 'hand', head: [0.72, 1.42, 0], tail: [0.9, 1.42, 0] },
+    ];
+    const w = computeAutomaticWeights(input(mesh, bones));
+    expectValid(w, mesh.positions.length / 3, 4);
+    for (let v = legs[0]; v < legs[1]; v++) {
+      expect(weightOf(w, v, 2), `leg vertex ${v}`).toBe(0);
+      expect(weightOf(w, v, 3), `leg vertex ${v}`).toBe(0);
+    }
+    // The arm itself still follows its bones: its far end is the hand's.
+    const tip = mesh.positions.length / 3 - 1;
+    expect(weightOf(w, tip, 3)).toBeGreaterThan(0.9);
   });
 
   it('is not broken by degenerate triangles and unused vertices', () => {

@@ -18,8 +18,14 @@ import type { AutomaticWeightsOptions, BindInput } from './weights.types';
 const TIE_EPSILON = 1e-4;
 /** At most this many bones share one vertex's heat. */
 const MAX_TIES = 8;
-/** Visibility is tried for the nearest few bones only: a bone farther than these is no right answer anyway. */
-const MAX_VISIBILITY_CANDIDATES = 8;
+/**
+ * Heat strength c in H = c·k/d². Blender's heat_bone_weighting uses c = 1, but its Laplacian is a quarter of
+ * the Laplace–Beltrami operator (each edge's cotangent halved by its face count, rows scaled by 0.5/(2·mixed
+ * area)), so against the true operator, which this file uses, its heat is 4/d². With c = 1 the blend at a joint
+ * was twice as wide as Blender's: on the Fox the neck took a share of the head all the way to the ears. c = 4
+ * measured best or within 5% of best over RiggedFigure, CesiumMan, Fox and BrainStem (c = 1, 2, 3, 4, 6, 8).
+ */
+const HEAT_WEIGHT = 4;
 /** Distances are clamped below to this fraction of the mesh size, so heat stays finite on a bone. */
 const MIN_DISTANCE = 1e-4;
 /** Solution values below this are not offered as influences (pruning removes far more anyway). */
@@ -29,8 +35,9 @@ const MAX_ITERATIONS = 4000;
 const DEFAULT_REGION_RADIUS = 8;
 
 /**
- * Bone-heat weights. Per welded vertex v, heat H_v = k / d² from the k nearest bones that it can see
- * (k > 1 only for ties), then per bone j the symmetric positive definite system
+ * Bone-heat weights. Per welded vertex v, heat H_v = c·k / d² from its k nearest bones (k > 1 only for
+ * ties) that it can see; a vertex whose nearest bone is hidden takes no heat, and its weights diffuse in
+ * from the surface around it (as in Blender). Then per bone j the symmetric positive definite system
  *   (K + A·H) w_j = A·H·p_j,
  * K the clamped cotangent stiffness matrix, A the vertex areas, p_j(v) = 1/k where j is one of v's heat
  * bones. Each bone's system is restricted to the region its heat reaches (see {@link BoneRegion}) and
@@ -56,12 +63,11 @@ export function computeAutomaticWeights(input: BindInput, options: AutomaticWeig
   const bvh = buildTriangleBvh(positions, triangles);
   const heat = new HeatSources(n, boneCount);
   const scratch = new Float64Array(boneCount);
-  const stamp = new Int32Array(boneCount).fill(-1);
   const nearest = new Uint16Array(n);
   const minDistance = MIN_DISTANCE * scale;
 
   for (let v = 0; v < n; v++) {
-    nearest[v] = assignHeat(v, positions, normals, segments, bvh, heat, scratch, stamp, minDistance, true);
+    nearest[v] = assignHeat(v, positions, normals, segments, bvh, heat, scratch, minDistance, true);
   }
 
   // A part in which no vertex sees any bone (an eye inside the head, a button under the coat) takes its
@@ -70,7 +76,7 @@ export function computeAutomaticWeights(input: BindInput, options: AutomaticWeig
   const componentHeated = new Uint8Array(n);
   for (let v = 0; v < n; v++) if (heat.count[v] > 0) componentHeated[component[v]] = 1;
   for (let v = 0; v < n; v++) {
-    if (!componentHeated[component[v]]) assignHeat(v, positions, normals, segments, bvh, heat, scratch, stamp, minDistance, false);
+    if (!componentHeated[component[v]]) assignHeat(v, positions, normals, segments, bvh, heat, scratch, minDistance, false);
   }
 
   // System matrix: K + diag(A·H). A vertex with neither edges nor area (only in degenerate triangles)
@@ -78,7 +84,7 @@ export function computeAutomaticWeights(input: BindInput, options: AutomaticWeig
   const rhsScale = new Float64Array(n);
   const system: CsrMatrix = { ...stiffness, val: stiffness.val.slice() };
   for (let v = 0; v < n; v++) {
-    const ah = areas[v] * heat.strength[v];
+    const ah = areas[v] * HEAT_WEIGHT * heat.strength[v];
     const d = diagonal[v];
     if (system.val[d] + ah > 0) {
       system.val[d] += ah;
@@ -89,7 +95,7 @@ export function computeAutomaticWeights(input: BindInput, options: AutomaticWeig
     }
   }
   const inverseLength = new Float64Array(n);
-  for (let v = 0; v < n; v++) inverseLength[v] = Math.sqrt(heat.strength[v]);
+  for (let v = 0; v < n; v++) inverseLength[v] = Math.sqrt(HEAT_WEIGHT * heat.strength[v]);
   const region = new BoneRegion(system, positions, inverseLength);
   const incomplete = new IncompleteCholesky(n, system.val.length);
   const invDiagonal = new Float64Array(n);
@@ -202,8 +208,11 @@ function visible(v: number, j: number, positions: Float64Array, segments: Float6
 }
 
 /**
- * Sets vertex v's heat: the nearest bone it can see (by effective distance), with any bone equally near
- * and also visible. Without `useVisibility` the nearest bones count whether seen or not.
+ * Sets vertex v's heat, as Blender's heat_set_H does: the bones nearest to it (by effective distance, ties
+ * within TIE_EPSILON) that it can see. When the nearest bone is hidden the vertex takes no heat at all rather
+ * than heat from a farther bone it happens to see: a leg vertex that sees the forearm across the air beside
+ * the body would otherwise give the leg to the forearm, and its weights come from the surface around it.
+ * Without `useVisibility` the nearest bones count whether seen or not.
  * Returns the nearest bone regardless of visibility (the last-resort fallback).
  */
 function assignHeat(
@@ -214,7 +223,6 @@ function assignHeat(
   bvh: TriangleBvh,
   heat: HeatSources,
   distances: Float64Array,
-  stamp: Int32Array,
   minDistance: number,
   useVisibility: boolean,
 ): number {
@@ -227,32 +235,14 @@ function assignHeat(
       : closestOnSegment(segments, j, positions[3 * v], positions[3 * v + 1], positions[3 * v + 2], closest);
     if (distances[j] < distances[nearest]) nearest = j;
   }
-  heat.count[v] = 0;
-  heat.strength[v] = 0;
-  // Try bones nearest first until one is visible; `stamp` marks those already tried for this vertex.
-  let best = -1;
-  const tries = Math.min(boneCount, useVisibility ? MAX_VISIBILITY_CANDIDATES : 1);
-  for (let t = 0; t < tries && best < 0; t++) {
-    let j = -1;
-    for (let k = 0; k < boneCount; k++) if (stamp[k] !== v && (j < 0 || distances[k] < distances[j])) j = k;
-    stamp[j] = v;
-    if (!useVisibility || visible(v, j, positions, segments, bvh)) best = j;
-  }
-  if (best < 0) {
-    stamp.fill(-1);
-    return nearest;
-  }
-  const limit = distances[best] * (1 + TIE_EPSILON);
+  const limit = distances[nearest] * (1 + TIE_EPSILON);
   const o = MAX_TIES * v;
   let count = 0;
-  heat.bones[o + count++] = best;
   for (let j = 0; j < boneCount && count < MAX_TIES; j++) {
-    if (j === best || distances[j] > limit) continue;
-    if (stamp[j] === v) continue; // tried before `best`, so hidden
+    if (distances[j] > limit) continue;
     if (!useVisibility || visible(v, j, positions, segments, bvh)) heat.bones[o + count++] = j;
   }
-  stamp.fill(-1);
-  const d = Math.max(distances[best], minDistance);
+  const d = Math.max(distances[nearest], minDistance);
   heat.count[v] = count;
   heat.strength[v] = count / (d * d);
   return nearest;
