@@ -120,3 +120,44 @@ describe('editor store', () => {
     expect(store.getState().selection).toHaveLength(6);
   });
 });
+
+describe('mode and playback follow the document', () => {
+  const unrigged = () => {
+    const rig = makeRig();
+    return { ...rig, skins: [], instances: rig.instances.map((i) => ({ ...i, skin: -1 })) };
+  };
+
+  it('a rigged file opens in Object mode playing its first clip; an unrigged one or New in Edit, not playing', () => {
+    const store = createEditorStore();
+    store.getState().load(makeRig(), null, null);
+    expect(store.getState().mode).toBe('object');
+    expect(store.getState().playback).toEqual({ clip: 0, time: 0, playing: true });
+    store.getState().setMode('pose');
+
+    store.getState().load(unrigged(), null, null);
+    expect(store.getState().mode).toBe('edit');
+    expect(store.getState().playback.playing).toBe(false);
+
+    store.getState().setMode('weight-paint');
+    store.getState().load(emptyDocument(), null, null);
+    expect(store.getState().mode).toBe('edit');
+
+    store.getState().setMode('pose');
+    store.getState().load(makeRig(), null, null);
+    expect(store.getState().mode).toBe('object'); // not the Pose mode of the document before
+  });
+
+  it('entering Edit mode stops the clip, and Play there is refused with a reason', () => {
+    const store = createEditorStore();
+    store.getState().load(makeRig(), null, null);
+    store.getState().setPlayback({ time: 0.5 });
+    store.getState().setMode('edit');
+    expect(store.getState().playback).toEqual({ clip: 0, time: 0.5, playing: false });
+    store.getState().togglePlay();
+    expect(store.getState().playback.playing).toBe(false);
+    expect(store.getState().status).toMatch(/choose Object or Pose mode to play/);
+    store.getState().setMode('pose');
+    store.getState().togglePlay();
+    expect(store.getState().playback.playing).toBe(true);
+  });
+});

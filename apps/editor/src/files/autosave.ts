@@ -17,6 +17,8 @@ export interface SavedSession {
   readonly lastOpened: FileSet | null;
   /** Whether it had changes not yet exported when it was saved. */
   readonly dirty: boolean;
+  /** When it was written (ms since epoch); null in records written before this was kept. */
+  readonly savedAt?: number | null;
 }
 
 function openDb(): Promise<IDBDatabase> {
@@ -53,6 +55,7 @@ interface DocumentRecord {
   readonly version: number;
   readonly edit: EditState;
   readonly dirty: boolean;
+  readonly savedAt?: number;
 }
 interface FilesRecord {
   readonly origin: FileSet | null;
@@ -64,25 +67,28 @@ export async function loadSession(): Promise<SavedSession | null> {
     const doc = await transaction<DocumentRecord>('readonly', (s) => s.get('document') as IDBRequest<DocumentRecord>);
     if (!doc || doc.version !== RECORD_VERSION) return null;
     const files = await transaction<FilesRecord>('readonly', (s) => s.get('files') as IDBRequest<FilesRecord>);
-    return { edit: doc.edit, dirty: doc.dirty, origin: files?.origin ?? null, lastOpened: files?.lastOpened ?? null };
+    return { edit: doc.edit, dirty: doc.dirty, origin: files?.origin ?? null, lastOpened: files?.lastOpened ?? null, savedAt: doc.savedAt ?? null };
   } catch {
     return null;
   }
 }
 
-/** Writes the document, and the files when `withFiles`, in one transaction. */
-export function saveSession(session: SavedSession, withFiles = true): Promise<unknown> {
-  return transaction('readwrite', (s) => {
+/** Writes the document, and the files when `withFiles`, in one transaction; resolves with the time written. */
+export async function saveSession(session: SavedSession, withFiles = true): Promise<number> {
+  const savedAt = Date.now();
+  await transaction('readwrite', (s) => {
     if (withFiles) s.put({ origin: session.origin, lastOpened: session.lastOpened } satisfies FilesRecord, 'files');
-    s.put({ version: RECORD_VERSION, edit: session.edit, dirty: session.dirty } satisfies DocumentRecord, 'document');
+    s.put({ version: RECORD_VERSION, edit: session.edit, dirty: session.dirty, savedAt } satisfies DocumentRecord, 'document');
   });
+  return savedAt;
 }
 
 /**
  * Saves the session after every change of the document (debounced, and when the browser is idle, so that
  * dragging a field does not write on every step). Resolves `flush()` once everything pending is written.
+ * `onSaved` gets the time written, or null when the write failed.
  */
-export function startAutosave(store: StoreApi<EditorStore>, onSaved: (ok: boolean) => void): { flush(): Promise<void>; stop(): void } {
+export function startAutosave(store: StoreApi<EditorStore>, onSaved: (savedAt: number | null) => void): { flush(): Promise<void>; stop(): void } {
   let timer: ReturnType<typeof setTimeout> | null = null;
   let writing: Promise<void> = Promise.resolve();
   let filesWritten: { origin: FileSet | null; lastOpened: FileSet | null } | null = null;
@@ -92,7 +98,7 @@ export function startAutosave(store: StoreApi<EditorStore>, onSaved: (ok: boolea
     const session: SavedSession = { edit: s.edit, origin: s.origin, lastOpened: s.lastOpened, dirty: s.isDirty() };
     const withFiles = filesWritten?.origin !== s.origin || filesWritten?.lastOpened !== s.lastOpened;
     filesWritten = { origin: s.origin, lastOpened: s.lastOpened };
-    writing = writing.then(() => saveSession(session, withFiles).then(() => onSaved(true), () => onSaved(false)));
+    writing = writing.then(() => saveSession(session, withFiles).then(onSaved, () => onSaved(null)));
     return writing;
   };
   const schedule = () => {

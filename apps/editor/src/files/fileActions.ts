@@ -35,9 +35,6 @@ async function openSet(set: FileSet): Promise<boolean> {
     const result = await importFileSet(set);
     performance.mark('bonework:imported');
     store.getState().load(result.document, result.source, set);
-    // A mesh without a skin needs bones first: start where they are built.
-    const rig = result.document;
-    if (rig.meshes.length > 0 && rig.skins.length === 0) store.getState().setMode('edit');
     store.getState().showWarnings(warningTexts(result.warnings));
     store.getState().setStatus(
       `Opened ${set.name}` + (result.warnings.length ? ` with ${result.warnings.length} warning${result.warnings.length > 1 ? 's' : ''} (shown above)` : ''),
@@ -150,7 +147,8 @@ export async function startSession(): Promise<void> {
       }
     }
     store.getState().load(saved.edit, source, saved.origin, { unsaved: saved.dirty, lastOpened: saved.lastOpened ?? saved.origin });
-    store.getState().setStatus(`Restored ${saved.edit.rig.name}`);
+    store.getState().setAutosave({ state: 'restored', at: saved.savedAt ?? null });
+    store.getState().setStatus(`Restored ${saved.edit.rig.name} from autosave`);
     return;
   }
   store.getState().setProgress(0);

@@ -1,5 +1,6 @@
 import { MODES } from '../store/uiSlice';
 import { useEditor } from '../store/store';
+import { autosaveText } from './autosaveText';
 
 export function StatusBar() {
   const status = useEditor((s) => s.status);
@@ -19,7 +20,7 @@ export function StatusBar() {
         {count(rig.skeleton.bones.length, 'node')} · {count(vertices, 'vertex', 'vertices')} · {count(rig.clips.length, 'clip')}
       </span>
       <span title="Your work is kept in this browser (IndexedDB) after every edit">
-        {autosave === 'saved' ? 'Autosaved' : autosave === 'failed' ? 'Autosave failed' : 'Not saved yet'}
+        {autosaveText(autosave)}
         {dirty ? ' · not exported' : ''}
       </span>
     </footer>

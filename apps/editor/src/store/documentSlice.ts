@@ -8,6 +8,7 @@ import type { FileSet } from '../model/fileSet';
 import { withAutoKey } from '../timeline/autoKey';
 import { EMPTY_HISTORY, record } from './history';
 import type { EditorStore } from './store';
+import { modeFor } from './uiSlice';
 
 export interface DocumentSlice {
   readonly edit: EditState;
@@ -27,7 +28,7 @@ export interface DocumentSlice {
   /** `revision` when the document was last opened or exported: anything newer is unsaved. */
   readonly savedRevision: number;
 
-  /** Replaces the document (opened, restored or new); clears the history and the selection. */
+  /** Replaces the document (opened, restored or new); clears the history and the selection, picks its mode. */
   load(rig: RigDocument | EditState, source: GltfSource | null, origin: FileSet | null, options?: { unsaved?: boolean; lastOpened?: FileSet | null }): void;
   /** Runs a command as one undo step; a refused edit shows its message and changes nothing. Returns success. */
   run(command: Command): boolean;
@@ -56,6 +57,7 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
   load: (doc, source, origin, { unsaved = false, lastOpened = origin ?? get().lastOpened } = {}) => {
     const edit = 'rig' in doc ? doc : editStateOf(doc);
     const revision = get().revision + 1;
+    const mode = modeFor(edit.rig);
     set({
       edit,
       source,
@@ -67,7 +69,8 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
       draft: null,
       selection: [],
       active: null,
-      playback: { clip: edit.rig.clips.length ? 0 : null, time: 0, playing: edit.rig.clips.length > 0 },
+      mode,
+      playback: { clip: edit.rig.clips.length ? 0 : null, time: 0, playing: edit.rig.clips.length > 0 && mode !== 'edit' },
       error: null,
       errorHint: null,
       warnings: [],

@@ -1,5 +1,6 @@
 // UI state: what the user looks at and has selected. Never part of the document or its history.
 import type { StateCreator } from 'zustand';
+import type { RigDocument } from '@bonework/skeleton';
 import type { EditorStore } from './store';
 
 export type Mode = 'object' | 'edit' | 'pose' | 'weight-paint';
@@ -9,6 +10,14 @@ export const MODES: readonly { id: Mode; label: string }[] = [
   { id: 'pose', label: 'Pose' },
   { id: 'weight-paint', label: 'Weight Paint' },
 ];
+
+/**
+ * The mode a document opens in: a mesh without a skin needs bones first (Edit, where they are built), and so
+ * does an empty document; a rigged model opens in Object mode with its first clip playing.
+ */
+export function modeFor(rig: RigDocument): Mode {
+  return rig.skins.length === 0 && (rig.meshes.length > 0 || rig.skeleton.bones.length === 0) ? 'edit' : 'object';
+}
 
 export interface ViewOptions {
   readonly skinning: 'linear' | 'dual-quaternion';
@@ -28,6 +37,12 @@ export interface Playback {
 }
 
 export type Panel = 'about' | 'shortcuts' | null;
+
+export interface AutosaveState {
+  readonly state: 'none' | 'saved' | 'restored' | 'failed';
+  /** When it was written (for a restored session: when it was last written before the reload), if known. */
+  readonly at: number | null;
+}
 
 /** A question that must be answered before something unsaved is lost (shown as a modal dialog). */
 export interface Confirmation {
@@ -60,8 +75,8 @@ export interface UiSlice {
   readonly confirmation: Confirmation | null;
   /** The bone whose name is being edited in the outliner. */
   readonly renaming: string | null;
-  /** The last autosave: written, failed, or none yet. */
-  readonly autosave: 'none' | 'saved' | 'failed';
+  /** The last autosave: none yet, written, restored on start, or failed; `at` is when (ms since epoch). */
+  readonly autosave: AutosaveState;
 
   select(bones: readonly string[], active?: string | null): void;
   toggleSelect(bone: string): void;
@@ -80,7 +95,7 @@ export interface UiSlice {
   confirm(question: Confirmation): Promise<boolean>;
   answer(ok: boolean): void;
   setRenaming(bone: string | null): void;
-  setAutosave(state: 'none' | 'saved' | 'failed'): void;
+  setAutosave(autosave: AutosaveState): void;
 }
 
 // The pending confirmation's resolver: a function, so it stays out of the (plain-data) state.
@@ -118,12 +133,21 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
     const bones = get().edit.rig.skeleton.bones.map((b) => b.name);
     set({ selection: bones, active: get().active ?? bones[0] ?? null });
   },
-  setMode: (mode) => set({ mode, status: `${MODES.find((m) => m.id === mode)!.label} mode` }),
+  setMode: (mode) => {
+    const { playback } = get();
+    // Edit mode shows the rest pose: a clip playing on would only move the playhead over a still model.
+    const stop = mode === 'edit' && playback.playing;
+    set({ mode, status: `${MODES.find((m) => m.id === mode)!.label} mode`, ...(stop ? { playback: { ...playback, playing: false } } : {}) });
+  },
   setView: (patch) => set({ view: { ...get().view, ...patch } }),
   setPlayback: (patch) => set({ playback: { ...get().playback, ...patch } }),
   togglePlay: () => {
     const { playback, edit } = get();
     if (playback.clip === null && edit.rig.clips.length === 0) return;
+    if (get().mode === 'edit' && !playback.playing) {
+      set({ status: 'Edit mode shows the rest pose: choose Object or Pose mode to play the clip' });
+      return;
+    }
     set({ playback: { ...playback, clip: playback.clip ?? 0, playing: !playback.playing } });
   },
   openPanel: (panel) => set({ panel }),
@@ -146,6 +170,6 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
     resolve?.(ok);
   },
   setRenaming: (renaming) => set({ renaming }),
-  autosave: 'none',
+  autosave: { state: 'none', at: null },
   setAutosave: (autosave) => set({ autosave }),
 });
