@@ -73,6 +73,8 @@ test('a broken file shows the error and leaves the open document as it was', asy
   const alert = page.getByRole('alert');
   await expect(alert).toBeVisible();
   await expect(alert).toContainText('Truncated.glb');
+  // The exact cause, then what to do about it in plain words.
+  await expect(alert).toContainText('download or export it again');
   await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toBeVisible();
   expect(await nodeCount(page)).toBe(before);
   // Not JSON at all.
@@ -80,6 +82,20 @@ test('a broken file shows the error and leaves the open document as it was', asy
   await expect(alert).toContainText('Garbage.gltf');
   await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toBeVisible();
   expect(await nodeCount(page)).toBe(before);
+});
+
+test('a .gltf whose texture file is missing opens without it, and a warning names the file', async ({ page }) => {
+  await openEditor(page, EDITOR);
+  await page.getByLabel('Import', { exact: true }).setInputFiles(['CesiumMan/glTF/CesiumMan.gltf', 'CesiumMan/glTF/CesiumMan_data.bin'].map(asset));
+  await expect(page.getByRole('status').filter({ hasText: 'Opened CesiumMan with 1 warning' })).toBeVisible();
+  await expect(page.getByRole('alert')).toHaveCount(0);
+  const warnings = page.getByRole('region', { name: 'Warnings about the opened file' });
+  await expect(warnings).toContainText('file "CesiumMan_img0.jpg" is missing');
+  await expect(warnings).toContainText('open the .gltf again together with CesiumMan_img0.jpg');
+  expect(await nodeCount(page)).toBeGreaterThan(2);
+  expect((await viewportPixels(page)).nonBackground).toBeGreaterThan(1000);
+  await warnings.getByRole('button', { name: 'Dismiss warnings' }).click();
+  await expect(warnings).toHaveCount(0);
 });
 
 test('rename a bone, undo, redo, and find the rename after a reload', async ({ page }) => {
@@ -102,6 +118,9 @@ test('rename a bone, undo, redo, and find the rename after a reload', async ({ p
   await page.waitForFunction(() => 'bonework' in window);
   await expect(page.getByRole('treeitem', { name: 'Tail_Base' })).toBeVisible();
   await expect(page.getByRole('treeitem', { name: 'b_Tail01_012' })).toHaveCount(0);
+  // The status bar tells it was restored from the autosave, not that nothing was saved.
+  await expect(page.locator('.statusbar')).toContainText(/Restored from autosave \(saved at \d/);
+  await expect(page.locator('.statusbar')).not.toContainText('Not autosaved');
 });
 
 test('keyboard: X deletes, Ctrl+Z undoes, Tab/Space/A/Alt+A, ? lists the shortcuts; New asks before losing work', async ({ page }) => {
@@ -119,15 +138,22 @@ test('keyboard: X deletes, Ctrl+Z undoes, Tab/Space/A/Alt+A, ? lists the shortcu
   await page.keyboard.press('Control+Shift+z');
   await expect(page.getByRole('treeitem', { name: 'b_Tail02_013' })).toHaveCount(0);
 
-  // Tab on the viewport toggles Edit/Object, Space plays and pauses, A selects all, Alt+A none.
+  // Tab on the viewport toggles Edit/Object; Edit mode shows the rest pose, so the clip stops there and
+  // Space does not start it. Space plays and pauses in Object mode, A selects all, Alt+A none.
   await page.keyboard.press('Tab');
   await expect(page.getByRole('tab', { name: 'Edit' })).toHaveAttribute('aria-selected', 'true');
+  await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
+  const readout = await page.getByLabel('Current time').textContent();
+  await page.keyboard.press('Space');
+  await expect(page.getByRole('status').filter({ hasText: 'choose Object or Pose mode to play' })).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
+  await expect(page.getByLabel('Current time')).toHaveText(readout!);
   await page.keyboard.press('Tab');
   await expect(page.getByRole('tab', { name: 'Object' })).toHaveAttribute('aria-selected', 'true');
   await page.keyboard.press('Space');
-  await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
-  await page.keyboard.press('Space');
   await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
+  await page.keyboard.press('Space');
+  await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
   await page.keyboard.press('a');
   await expect(page.locator('[role="treeitem"][aria-selected="true"]')).toHaveCount(await nodeCount(page));
   await page.keyboard.press('Alt+a');
@@ -213,14 +239,97 @@ test('a .glb dropped on the window opens', async ({ page }) => {
     },
     { bytes: [...glb.buffer], name: glb.name },
   );
+  await page.getByRole('tab', { name: 'Pose' }).click();
   await page.dispatchEvent('.workspace', 'dragenter', { dataTransfer });
   await page.dispatchEvent('.workspace', 'drop', { dataTransfer });
   await expect(page.getByRole('status').filter({ hasText: 'Opened RiggedSimple' })).toBeVisible();
   await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toHaveCount(0);
+  // Another file starts in the mode for it (a rigged model: Object, its clip playing), not the last one's.
+  await expect(page.getByRole('tab', { name: 'Object' })).toHaveAttribute('aria-selected', 'true');
+  await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
 });
 
 test('the built static folder works served under a sub-path', async ({ page }) => {
   await openEditor(page, `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`);
   await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toBeVisible();
   expect((await viewportPixels(page)).nonBackground).toBeGreaterThan(1000);
+});
+
+test('the toolbar fits one row at 1280×800, and narrower it wraps without spilling over', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await openEditor(page, EDITOR);
+  const layout = () =>
+    page.getByRole('toolbar', { name: 'Main toolbar' }).evaluate((bar) => {
+      const centres = [...bar.children]
+        .map((c) => c.getBoundingClientRect())
+        .filter((r) => r.width > 0)
+        .map((r) => r.top + r.height / 2)
+        .sort((a, b) => a - b);
+      const rows = centres.filter((c, i) => i === 0 || c - centres[i - 1] > 10).length;
+      return { rows, overflow: bar.scrollWidth - bar.clientWidth, pageOverflow: document.documentElement.scrollWidth - window.innerWidth };
+    });
+  expect(await layout()).toEqual({ rows: 1, overflow: 0, pageOverflow: 0 });
+  await page.setViewportSize({ width: 960, height: 700 });
+  const narrow = await layout();
+  expect(narrow.overflow).toBe(0);
+  expect(narrow.pageOverflow).toBe(0);
+  expect(narrow.rows).toBeLessThanOrEqual(2);
+});
+
+test('a 30-deep hierarchy stays readable in the outliner: narrow indents, named collapse toggles, the active bone in sight', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openEditor(page, EDITOR);
+  await page.getByLabel('Import', { exact: true }).setInputFiles([asset('RecursiveSkeletons/glTF-Binary/RecursiveSkeletons.glb')]);
+  await expect(page.getByRole('status').filter({ hasText: 'Opened RecursiveSkeletons' })).toBeVisible();
+  const tree = page.getByRole('tree', { name: 'Outliner' });
+  const deepest = await tree.evaluate((el) => {
+    let best = { level: 0, name: '', indent: 0 };
+    for (const row of el.querySelectorAll<HTMLElement>('[role="treeitem"]')) {
+      const level = Number(row.getAttribute('aria-level'));
+      if (level > best.level) best = { level, name: row.getAttribute('aria-label')!, indent: parseFloat(row.style.paddingLeft) };
+    }
+    return best;
+  });
+  expect(deepest.level).toBeGreaterThanOrEqual(30);
+  expect(deepest.indent).toBeLessThan(220); // 14 px a level would be 420 px in a 240 px panel
+
+  const all = await tree.getByRole('treeitem').count();
+  await page.getByRole('button', { name: 'Collapse all' }).click();
+  const root = tree.getByRole('treeitem').first();
+  const rootName = (await root.getAttribute('aria-label'))!;
+  await expect(root).toHaveAttribute('aria-expanded', 'false');
+  expect(await tree.getByRole('treeitem').count()).toBeLessThan(all / 4); // the roots are left
+  await tree.getByRole('button', { name: `Expand ${rootName}` }).click();
+  await expect(root).toHaveAttribute('aria-expanded', 'true');
+  await tree.getByRole('button', { name: `Collapse ${rootName}` }).click();
+  await expect(root).toHaveAttribute('aria-expanded', 'false');
+
+  // Selected elsewhere (the viewport), the deepest bone is revealed and scrolled into sight.
+  await page.evaluate((name) => (window as unknown as { bonework: { store: { getState(): { select(b: string[]): void } } } }).bonework.store.getState().select([name]), deepest.name);
+  await expect(tree.getByRole('treeitem', { name: deepest.name, exact: true })).toBeInViewport();
+});
+
+test('Properties: no empty Rigging heading in Object mode; a bind shows its progress at the top of a scrolled panel', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openEditor(page, EDITOR);
+  const panel = page.getByRole('complementary', { name: 'Properties' });
+  await expect(panel.getByRole('heading', { name: 'Bind' })).toBeVisible();
+  await expect(panel.getByRole('heading', { name: 'Rigging' })).toHaveCount(0);
+
+  await page.getByLabel('Open sample').selectOption({ label: 'Unrigged sample' });
+  await expect(page.getByRole('status').filter({ hasText: 'Opened unrigged-humanoid' })).toBeVisible();
+  await expect(panel.getByRole('heading', { name: 'Rigging' })).toBeVisible();
+  await page.getByLabel('Add template…').selectOption({ label: 'Humanoid' });
+  await page.getByRole('treeitem', { name: 'Hips', exact: true }).click();
+  await page.getByRole('button', { name: 'Automatic weights' }).scrollIntoViewIfNeeded();
+  await page.getByRole('button', { name: 'Automatic weights' }).click();
+  const bar = page.getByRole('progressbar', { name: 'Binding' });
+  await expect(bar).toBeInViewport();
+  const panelTop = (await panel.boundingBox())!.y;
+  expect((await bar.boundingBox())!.y - panelTop).toBeLessThan(80);
+  await panel.evaluate((el) => (el.scrollTop = el.scrollHeight));
+  await expect(bar).toBeInViewport();
+  await expect(page.getByRole('button', { name: 'Cancel' })).toBeInViewport();
+  await page.getByRole('button', { name: 'Cancel' }).click();
+  await expect(bar).toHaveCount(0);
 });

@@ -1,46 +1,12 @@
 // The outliner: the node/bone hierarchy as an ARIA tree (flat rows with aria-level), with the meshes
-// hanging under their nodes. Click selects, double-click or F2 renames, drag and drop reparents.
-import { useMemo, useState, type DragEvent, type KeyboardEvent } from 'react';
-import type { RigDocument } from '@bonework/skeleton';
+// hanging under their nodes. Click selects, double-click or F2 renames, drag and drop reparents; subtrees
+// collapse, deep ones indent less and scroll sideways, and the active bone is kept in sight.
+import { useEffect, useMemo, useState, type DragEvent, type KeyboardEvent } from 'react';
 import { renameBoneCommand, reparentBoneCommand } from '../commands/boneCommands';
 import { editorStore, useEditor } from '../store/store';
-
-interface Row {
-  readonly kind: 'bone' | 'mesh';
-  /** The bone name (for a mesh row: the bone it hangs under). */
-  readonly bone: string;
-  readonly label: string;
-  readonly level: number;
-  readonly hasChildren: boolean;
-  readonly isJoint: boolean;
-}
+import { ancestorsOf, collapseAllExcept, indentOf, rowsOf, type Row } from './outlinerRows';
 
 const DRAG_TYPE = 'application/x-bonework-bone';
-
-function rowsOf(rig: RigDocument, collapsed: ReadonlySet<string>): Row[] {
-  const bones = rig.skeleton.bones;
-  const children: number[][] = bones.map(() => []);
-  const roots: number[] = [];
-  bones.forEach((b, i) => (b.parent < 0 ? roots : children[b.parent]).push(i));
-  const meshesOf = new Map<string, string[]>();
-  for (const inst of rig.instances) {
-    const list = meshesOf.get(inst.node) ?? [];
-    list.push(rig.meshes[inst.mesh]?.name || `mesh ${inst.mesh}`);
-    meshesOf.set(inst.node, list);
-  }
-  const joints = new Set(rig.skins.flatMap((s) => s.joints));
-  const rows: Row[] = [];
-  const visit = (i: number, level: number) => {
-    const name = bones[i].name;
-    const meshes = meshesOf.get(name) ?? [];
-    rows.push({ kind: 'bone', bone: name, label: name, level, hasChildren: children[i].length + meshes.length > 0, isJoint: joints.has(name) });
-    if (collapsed.has(name)) return;
-    for (const m of meshes) rows.push({ kind: 'mesh', bone: name, label: m, level: level + 1, hasChildren: false, isJoint: false });
-    for (const c of children[i]) visit(c, level + 1);
-  };
-  roots.forEach((r) => visit(r, 1));
-  return rows;
-}
 
 /** Renames through the history, keeping the renamed bone selected. */
 function renameBone(from: string, to: string): void {
@@ -63,6 +29,20 @@ export function Outliner() {
   const rows = useMemo(() => rowsOf(rig, collapsed), [rig, collapsed]);
   const selected = useMemo(() => new Set(selection), [selection]);
   const focusName = active ?? rows[0]?.bone ?? null;
+
+  // A newly active bone comes into sight: picked in the viewport inside a collapsed subtree, the subtree opens
+  // (only when the active bone changes, so that collapsing its parent afterwards is still possible).
+  useEffect(() => {
+    if (!active) return;
+    const path = ancestorsOf(editorStore.getState().edit.rig, active);
+    setCollapsed((c) => (path.some((name) => c.has(name)) ? new Set([...c].filter((name) => !path.includes(name))) : c));
+    const frame = requestAnimationFrame(() =>
+      (document.querySelector(`[data-row="${CSS.escape(active)}"]`) as HTMLElement | null)?.scrollIntoView?.({ block: 'nearest', inline: 'nearest' }),
+    );
+    return () => cancelAnimationFrame(frame);
+  }, [active]);
+
+  const collapseAll = () => setCollapsed(collapseAllExcept(rig, active));
 
   const toggle = (name: string, open?: boolean) => {
     const next = new Set(collapsed);
@@ -106,7 +86,15 @@ export function Outliner() {
 
   return (
     <nav className="outliner panel" aria-label="Outliner panel">
-      <h2 className="panel-title">Outliner</h2>
+      <div className="panel-head outliner-head">
+        <h2 className="panel-title">Outliner</h2>
+        <button type="button" className="small" onClick={collapseAll} disabled={rows.length === 0} title="Collapse every subtree (the selected bone stays in sight)">
+          Collapse all
+        </button>
+        <button type="button" className="small" onClick={() => setCollapsed(new Set())} disabled={collapsed.size === 0}>
+          Expand all
+        </button>
+      </div>
       <div
         className={`tree${dropTarget === '' ? ' drop-root' : ''}`}
         role="tree"
@@ -126,7 +114,7 @@ export function Outliner() {
               aria-label={`${row.label} (mesh)`}
               aria-selected={false}
               className="tree-row mesh"
-              style={{ paddingLeft: `${row.level * 14}px` }}
+              style={{ paddingLeft: `${indentOf(row.level)}px` }}
               onClick={() => editorStore.getState().select([row.bone])}
             >
               <span className="icon" aria-hidden="true">▣</span>
@@ -144,7 +132,7 @@ export function Outliner() {
               tabIndex={row.bone === focusName ? 0 : -1}
               draggable={renaming !== row.bone}
               className={`tree-row${selected.has(row.bone) ? ' selected' : ''}${row.bone === active ? ' active' : ''}${dropTarget === row.bone ? ' drop' : ''}`}
-              style={{ paddingLeft: `${row.level * 14}px` }}
+              style={{ paddingLeft: `${indentOf(row.level)}px` }}
               onClick={(e) => {
                 const s = editorStore.getState();
                 if (e.shiftKey || e.ctrlKey || e.metaKey) s.toggleSelect(row.bone);
@@ -163,16 +151,20 @@ export function Outliner() {
               onDrop={(e) => onDrop(e, row.bone)}
             >
               {row.hasChildren ? (
-                <span
+                // A real button for the pointer and assistive tech; keyboard users have ←/→ on the row.
+                <button
+                  type="button"
                   className="twisty"
-                  aria-hidden="true"
+                  tabIndex={-1}
+                  aria-label={`${collapsed.has(row.bone) ? 'Expand' : 'Collapse'} ${row.label}`}
                   onClick={(e) => {
                     e.stopPropagation();
                     toggle(row.bone);
                   }}
+                  onDoubleClick={(e) => e.stopPropagation()}
                 >
                   {collapsed.has(row.bone) ? '▸' : '▾'}
-                </span>
+                </button>
               ) : (
                 <span className="twisty" aria-hidden="true" />
               )}

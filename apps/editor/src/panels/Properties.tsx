@@ -8,7 +8,7 @@ import { clipPoseOf } from '../commands/keyCommands';
 import { eulerDegreesToQuat, quatToEulerDegrees } from '../model/euler';
 import { shownState } from '../store/documentSlice';
 import { editorStore, useEditor } from '../store/store';
-import { RigTools } from '../rigging/RigTools';
+import { BindProgressBar, RigTools } from '../rigging/RigTools';
 import { PaintPanel } from '../paint/PaintPanel';
 import { NumberField } from './NumberField';
 
@@ -111,7 +111,10 @@ export function Properties() {
 
   return (
     <aside className="properties panel" aria-label="Properties">
-      <h2 className="panel-title">Properties</h2>
+      <div className="panel-head">
+        <h2 className="panel-title">Properties</h2>
+        <BindProgressBar />
+      </div>
       {bone ? (
         <>
           <dl className="bone-facts">

@@ -1,5 +1,5 @@
-// The rigging panel: Edit-mode tools (X-mirror, templates, snap, roll), the binds with their progress
-// bar, and Reset pose in Pose mode.
+// The rigging panel: Edit-mode tools (X-mirror, templates, snap, roll), the binds, and Reset pose in Pose
+// mode; and the bind's progress bar, which the Properties panel pins at its top.
 import { boneIndex, type TemplateKind } from '@bonework/skeleton';
 import { addTemplateCommand, boneRoll, meshBounds, setRollCommand } from '../commands/rigCommands';
 import { resetPoseCommand } from '../commands/poseCommands';
@@ -40,18 +40,28 @@ function BindControls() {
           Empty weights
         </button>
       </div>
-      {progress && (
-        <div className="bind-progress">
-          <progress aria-label="Binding" max={progress.total} value={progress.done} />
-          <span>
-            {progress.done} / {progress.total} bones
-          </span>
-          <button type="button" onClick={cancelBind}>
-            Cancel
-          </button>
-        </div>
-      )}
     </section>
+  );
+}
+
+/**
+ * The bind in progress with its Cancel button. Pinned to the top of the Properties panel (see styles.css), so
+ * it stays in sight however far the panel is scrolled.
+ */
+export function BindProgressBar() {
+  const progress = useBind((s) => s.progress);
+  if (!progress) return null;
+  return (
+    <div className="bind-progress" role="group" aria-label="Binding in progress">
+      <span>Binding</span>
+      <progress aria-label="Binding" max={progress.total} value={progress.done} />
+      <span>
+        {progress.done} / {progress.total} bones
+      </span>
+      <button type="button" onClick={cancelBind}>
+        Cancel
+      </button>
+    </div>
   );
 }
 
@@ -67,7 +77,8 @@ export function RigTools() {
 
   return (
     <section className="rig-tools" aria-label="Rigging">
-      <h3>Rigging</h3>
+      {/* Only a mode with rigging tools gets the heading: an empty "Rigging" above "Bind" says nothing. */}
+      {(mode === 'edit' || mode === 'pose') && <h3>Rigging</h3>}
       {mode === 'edit' && (
         <>
           <p className="hint">Click on the mesh to add a bone in the middle of the limb; with a bone selected, the click (or E) extrudes a child. G/R move and rotate joints.</p>

@@ -1,0 +1,63 @@
+// The outliner's rows: the hierarchy flattened in tree order, with what the tree needs to draw each row.
+import type { RigDocument } from '@bonework/skeleton';
+
+export interface Row {
+  readonly kind: 'bone' | 'mesh';
+  /** The bone name (for a mesh row: the bone it hangs under). */
+  readonly bone: string;
+  readonly label: string;
+  readonly level: number;
+  readonly hasChildren: boolean;
+  readonly isJoint: boolean;
+}
+
+/**
+ * Left padding of a row: a full step for the first levels, then a narrow one, so that a chain 30 deep
+ * (RecursiveSkeletons) still leaves its names readable; rows scroll sideways beyond that.
+ */
+export function indentOf(level: number): number {
+  const FULL_LEVELS = 8;
+  return Math.min(level, FULL_LEVELS) * 14 + Math.max(0, level - FULL_LEVELS) * 4;
+}
+
+/** Bones that must be open for `bone` to be shown: its ancestors. */
+export function ancestorsOf(rig: RigDocument, bone: string): string[] {
+  const bones = rig.skeleton.bones;
+  const out: string[] = [];
+  for (let i = bones.findIndex((b) => b.name === bone); i >= 0 && bones[i].parent >= 0; i = bones[i].parent) out.push(bones[bones[i].parent].name);
+  return out;
+}
+
+export function rowsOf(rig: RigDocument, collapsed: ReadonlySet<string>): Row[] {
+  const bones = rig.skeleton.bones;
+  const children: number[][] = bones.map(() => []);
+  const roots: number[] = [];
+  bones.forEach((b, i) => (b.parent < 0 ? roots : children[b.parent]).push(i));
+  const meshesOf = new Map<string, string[]>();
+  for (const inst of rig.instances) {
+    const list = meshesOf.get(inst.node) ?? [];
+    list.push(rig.meshes[inst.mesh]?.name || `mesh ${inst.mesh}`);
+    meshesOf.set(inst.node, list);
+  }
+  const joints = new Set(rig.skins.flatMap((s) => s.joints));
+  const rows: Row[] = [];
+  const visit = (i: number, level: number) => {
+    const name = bones[i].name;
+    const meshes = meshesOf.get(name) ?? [];
+    rows.push({ kind: 'bone', bone: name, label: name, level, hasChildren: children[i].length + meshes.length > 0, isJoint: joints.has(name) });
+    if (collapsed.has(name)) return;
+    for (const m of meshes) rows.push({ kind: 'mesh', bone: name, label: m, level: level + 1, hasChildren: false, isJoint: false });
+    for (const c of children[i]) visit(c, level + 1);
+  };
+  roots.forEach((r) => visit(r, 1));
+  return rows;
+}
+
+/** "Collapse all": every bone with children or meshes, except the path down to `keepOpenFor`. */
+export function collapseAllExcept(rig: RigDocument, keepOpenFor: string | null): Set<string> {
+  const open = new Set(keepOpenFor ? ancestorsOf(rig, keepOpenFor) : []);
+  const bones = rig.skeleton.bones;
+  const parents = new Set(bones.filter((b) => b.parent >= 0).map((b) => bones[b.parent].name));
+  for (const inst of rig.instances) parents.add(inst.node);
+  return new Set([...parents].filter((name) => !open.has(name)));
+}

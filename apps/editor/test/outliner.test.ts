@@ -1,0 +1,33 @@
+import { describe, expect, it } from 'vitest';
+import { createSkeleton } from '@bonework/skeleton';
+import { ancestorsOf, collapseAllExcept, indentOf, rowsOf } from '../src/panels/outlinerRows';
+import { makeRig } from './fixtures';
+
+describe('outliner rows', () => {
+  it('indents the first levels fully and deeper ones narrowly, so a chain 30 deep stays readable', () => {
+    expect(indentOf(1)).toBe(14);
+    expect(indentOf(8)).toBe(112);
+    expect(indentOf(9) - indentOf(8)).toBe(4);
+    expect(indentOf(30)).toBeLessThan(30 * 14 * 0.5);
+    for (let level = 1; level < 40; level++) expect(indentOf(level + 1)).toBeGreaterThan(indentOf(level)); // levels stay apart
+  });
+
+  it('finds the path to a bone, and Collapse all keeps that path open', () => {
+    const rig = makeRig();
+    expect(ancestorsOf(rig, 'Head')).toEqual(['Spine', 'Hip', 'Root']);
+    expect(ancestorsOf(rig, 'Root')).toEqual([]);
+    expect([...collapseAllExcept(rig, null)].sort()).toEqual(['Body', 'Hip', 'Root', 'Spine']);
+    const collapsed = collapseAllExcept(rig, 'Head');
+    expect([...collapsed].sort()).toEqual(['Body']);
+    expect(rowsOf(rig, collapsed).map((r) => r.label)).toEqual(['Body', 'Root', 'Hip', 'Spine', 'Head', 'Leg']);
+    expect(rowsOf(rig, collapseAllExcept(rig, null)).map((r) => r.label)).toEqual(['Body', 'Root']);
+  });
+
+  it('a deep chain gives one row per level', () => {
+    const bones = Array.from({ length: 30 }, (_, i) => ({ name: `b${i}`, parent: i ? `b${i - 1}` : null }));
+    const rig = { ...makeRig(), skeleton: createSkeleton(bones), instances: [], skins: [] };
+    const rows = rowsOf(rig, new Set());
+    expect(rows.map((r) => r.level)).toEqual(bones.map((_, i) => i + 1));
+    expect(rowsOf(rig, new Set(['b0']))).toHaveLength(1);
+  });
+});
