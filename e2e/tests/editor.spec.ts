@@ -121,6 +121,9 @@ test('rename a bone, undo, redo, and find the rename after a reload', async ({ p
   // The status bar tells it was restored from the autosave, not that nothing was saved.
   await expect(page.locator('.statusbar')).toContainText(/Restored from autosave \(saved at \d/);
   await expect(page.locator('.statusbar')).not.toContainText('Not autosaved');
+  // And the restored model is framed, as after opening it (the first frame framed the empty document).
+  const frameRequests = await page.evaluate(() => (window as unknown as { bonework: { store: { getState(): { frameRequest: { kind: string; serial: number } } } } }).bonework.store.getState().frameRequest);
+  expect(frameRequests).toEqual({ kind: 'all', serial: 1 });
 });
 
 test('keyboard: X deletes, Ctrl+Z undoes, Tab/Space/A/Alt+A, ? lists the shortcuts; New asks before losing work', async ({ page }) => {

@@ -149,6 +149,7 @@ export async function startSession(): Promise<void> {
     store.getState().load(saved.edit, source, saved.origin, { unsaved: saved.dirty, lastOpened: saved.lastOpened ?? saved.origin });
     store.getState().setAutosave({ state: 'restored', at: saved.savedAt ?? null });
     store.getState().setStatus(`Restored ${saved.edit.rig.name} from autosave`);
+    store.getState().requestFrame('all'); // the first frame framed the empty document drawn before
     return;
   }
   store.getState().setProgress(0);
