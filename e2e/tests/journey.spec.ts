@@ -174,7 +174,8 @@ test('the journey: unrigged mesh → template → automatic weights → paint �
     await viewport.focus();
     await page.keyboard.press('Control+z');
     await expect(undoTitle(page)).toHaveAttribute('title', /Bind: automatic weights/);
-    expect((await inspectVertex(page, stroke.x, stroke.y, PAINTED)).weight).toBeCloseTo(stroke.before, 3);
+    const undone = (await inspectVertex(page, stroke.x, stroke.y, PAINTED)).field;
+    await expect.poll(async () => Number(await undone.inputValue())).toBeCloseTo(stroke.before, 3);
     expect((await stablePixels(page)).checksum).toBe(painted.unpaintedChecksum);
     await page.keyboard.press('Control+z');
     await expect(undoTitle(page)).toHaveAttribute('title', new RegExp(`Move "${FOREARM.replace('.', '\\.')}"`));
@@ -185,7 +186,8 @@ test('the journey: unrigged mesh → template → automatic weights → paint �
     await page.keyboard.press('Control+Shift+z');
     await expect(undoTitle(page)).toHaveAttribute('title', /Paint stroke/);
     expect((await meshStats(page)).influences).toBe(painted.influences);
-    expect((await inspectVertex(page, stroke.x, stroke.y, PAINTED)).weight).toBeGreaterThan(0.9);
+    const redone = (await inspectVertex(page, stroke.x, stroke.y, PAINTED)).field;
+    await expect.poll(async () => Number(await redone.inputValue())).toBeGreaterThan(0.9);
     expect((await stablePixels(page)).checksum).toBe(painted.checksum);
   });
 

@@ -1,6 +1,6 @@
 // Helpers for the end-to-end journey (journey.spec.ts): the guide's screenshots, the `rig` command line,
 // the figure's silhouette in the viewport, and the vertex inspector of Weight Paint mode.
-import { expect, type Page } from '@playwright/test';
+import { expect, type Locator, type Page } from '@playwright/test';
 import { execFile } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -57,19 +57,23 @@ export async function silhouette(page: Page): Promise<SilhouetteRow[]> {
   });
 }
 
-/** Alt+click at a page point in Weight Paint mode; returns the inspected vertex and the weight field of `bone`. */
-export async function inspectVertex(page: Page, x: number, y: number, bone: string): Promise<{ vertex: number; weight: number }> {
+/**
+ * Alt+click at a page point in Weight Paint mode: the vertex inspector shows the vertex under it. Returns the
+ * vertex, the weight of `bone` there, and its field (for polling after an undo).
+ */
+export async function inspectVertex(page: Page, x: number, y: number, bone: string): Promise<{ vertex: number; weight: number; field: Locator }> {
   await page.mouse.move(x, y);
   await page.keyboard.down('Alt');
   await page.mouse.down();
   await page.mouse.up();
   await page.keyboard.up('Alt');
+  // The status bar names the vertex picked; the inspector shows it once it has drawn.
+  const status = page.getByRole('status').filter({ hasText: /^Inspecting vertex \d+/ });
+  const vertex = Number(/(\d+)/.exec(await status.innerText())![1]);
   const inspector = page.getByRole('region', { name: 'Vertex inspector' });
-  await expect(inspector).toBeVisible();
-  const vertex = Number(/Vertex (\d+)/.exec(await inspector.getByRole('heading').innerText())![1]);
+  await expect(inspector.getByRole('heading')).toHaveText(`Vertex ${vertex}`);
   const field = inspector.getByLabel(`Weight of ${bone}`);
-  await expect(field).toBeVisible();
-  return { vertex, weight: Number(await field.inputValue()) };
+  return { vertex, weight: Number(await field.inputValue()), field };
 }
 
 /** A number field's value. */
