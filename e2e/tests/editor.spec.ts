@@ -302,9 +302,9 @@ test('a 30-deep hierarchy stays readable in the outliner: narrow indents, named 
   const rootName = (await root.getAttribute('aria-label'))!;
   await expect(root).toHaveAttribute('aria-expanded', 'false');
   expect(await tree.getByRole('treeitem').count()).toBeLessThan(all / 4); // the roots are left
-  await tree.getByRole('button', { name: `Expand ${rootName}` }).click();
+  await tree.getByRole('button', { name: `Show children of ${rootName}` }).click();
   await expect(root).toHaveAttribute('aria-expanded', 'true');
-  await tree.getByRole('button', { name: `Collapse ${rootName}` }).click();
+  await tree.getByRole('button', { name: `Hide children of ${rootName}` }).click();
   await expect(root).toHaveAttribute('aria-expanded', 'false');
 
   // Selected elsewhere (the viewport), the deepest bone is revealed and scrolled into sight.

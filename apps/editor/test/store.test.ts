@@ -124,10 +124,10 @@ describe('editor store', () => {
 describe('mode and playback follow the document', () => {
   const unrigged = () => {
     const rig = makeRig();
-    return { ...rig, skins: [], instances: rig.instances.map((i) => ({ ...i, skin: -1 })) };
+    return { ...rig, skins: [], clips: [], instances: rig.instances.map((i) => ({ ...i, skin: -1 })) };
   };
 
-  it('a rigged file opens in Object mode playing its first clip; an unrigged one or New in Edit, not playing', () => {
+  it('a rigged or animated file opens in Object mode playing its first clip; an unrigged one or New in Edit, not playing', () => {
     const store = createEditorStore();
     store.getState().load(makeRig(), null, null);
     expect(store.getState().mode).toBe('object');
@@ -137,6 +137,11 @@ describe('mode and playback follow the document', () => {
     store.getState().load(unrigged(), null, null);
     expect(store.getState().mode).toBe('edit');
     expect(store.getState().playback.playing).toBe(false);
+
+    // Rigid animation without a skin (AnimatedCube, BoxAnimated) is there to be watched: Object mode, playing.
+    store.getState().load({ ...unrigged(), clips: makeRig().clips }, null, null);
+    expect(store.getState().mode).toBe('object');
+    expect(store.getState().playback.playing).toBe(true);
 
     store.getState().setMode('weight-paint');
     store.getState().load(emptyDocument(), null, null);

@@ -32,7 +32,8 @@ export interface OpenError {
   readonly hint: string;
 }
 
-export const NO_MODEL_HINT = 'Choose a .glb file, or a .gltf together with its .bin and image files.';
+export const NO_MODEL_HINT =
+  'Choose a .glb file, or a .gltf together with its .bin and image files. Other formats (FBX, OBJ, BLEND) need converting to glTF first, e.g. by exporting from Blender.';
 const UNKNOWN_HINT = 'Try exporting the file again; if it still fails, check it with the Khronos glTF Validator.';
 
 export function openErrorOf(error: unknown, fileName: string, isGltfError: (e: unknown) => e is { code: GltfErrorCode; message: string }): OpenError {

@@ -151,12 +151,13 @@ export function Outliner() {
               onDrop={(e) => onDrop(e, row.bone)}
             >
               {row.hasChildren ? (
-                // A real button for the pointer and assistive tech; keyboard users have ←/→ on the row.
+                // A real button for the pointer and assistive tech (named apart from the dope sheet's "Expand <bone>");
+                // keyboard users have ←/→ on the row.
                 <button
                   type="button"
                   className="twisty"
                   tabIndex={-1}
-                  aria-label={`${collapsed.has(row.bone) ? 'Expand' : 'Collapse'} ${row.label}`}
+                  aria-label={`${collapsed.has(row.bone) ? 'Show' : 'Hide'} children of ${row.label}`}
                   onClick={(e) => {
                     e.stopPropagation();
                     toggle(row.bone);

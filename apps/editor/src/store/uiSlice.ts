@@ -12,11 +12,12 @@ export const MODES: readonly { id: Mode; label: string }[] = [
 ];
 
 /**
- * The mode a document opens in: a mesh without a skin needs bones first (Edit, where they are built), and so
- * does an empty document; a rigged model opens in Object mode with its first clip playing.
+ * The mode a document opens in: a mesh without a skin or clips needs bones first (Edit, where they are
+ * built), and so does an empty document; a rigged or animated model opens in Object mode, its first clip playing.
  */
 export function modeFor(rig: RigDocument): Mode {
-  return rig.skins.length === 0 && (rig.meshes.length > 0 || rig.skeleton.bones.length === 0) ? 'edit' : 'object';
+  const unrigged = rig.skins.length === 0 && rig.clips.length === 0;
+  return unrigged && (rig.meshes.length > 0 || rig.skeleton.bones.length === 0) ? 'edit' : 'object';
 }
 
 export interface ViewOptions {
