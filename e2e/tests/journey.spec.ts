@@ -202,9 +202,7 @@ test('the journey: unrigged mesh → template → automatic weights → paint �
     await page.getByRole('tab', { name: 'Weight Paint' }).click();
     await page.getByRole('treeitem', { name: PAINTED, exact: true }).click();
     await page.getByLabel('Grid').uncheck();
-    // The restored view is not framed on the figure (findings-B.md): Frame all, as a user would.
-    await page.getByRole('button', { name: 'Frame all' }).click();
-    await zoomIn(page);
+    await zoomIn(page); // the restored figure is framed as after opening it, so the same zoom shows the same view
     const waist = await waistPoint(page);
     const restored = await inspectVertex(page, waist.x, waist.y, PAINTED);
     expect(restored.vertex).toBe(stroke.vertex); // the same view as before the reload
