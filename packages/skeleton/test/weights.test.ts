@@ -19,6 +19,7 @@ import {
   type BindInput,
   type BoneSegment,
 } from '../src/weights';
+import { PointGrid } from '../src/weights/pointGrid';
 
 const AROUND = 24;
 const RINGS = 40;
@@ -263,6 +264,25 @@ describe('computeAutomaticWeights on awkward meshes', () => {
     expect(weightOf(w, tip, 3)).toBeGreaterThan(0.9);
   });
 
+  it('gives a part that no bone sees the weights of the nearest point of the body, not of the nearest bone', () => {
+    // A head floating just above the torso of the same figure: every ray from it to a bone crosses the torso
+    // or the arm. By distance alone its side towards the arm would go to the upper arm (the shoulder joint is
+    // about as near as the chest bone); the torso top under it is the chest's.
+    const mesh = { positions: [] as number[], indices: [] as number[] };
+    addCylinder(mesh, [0, 0.8, 0], 'y', 0.75, 0.17, 15);
+    addCylinder(mesh, [0.15, 1.42, 0], 'x', 0.7, 0.055, 28);
+    const head = mesh.positions.length / 3;
+    addCylinder(mesh, [0, 1.6, 0], 'y', 0.2, 0.11, 4);
+    const bones: BoneSegment[] = [
+      { name: 'chest', head: [0, 1.2, 0], tail: [0.27, 1.42, 0] },
+      { name: 'upper', head: [0.27, 1.42, 0], tail: [0.5, 1.42, 0] },
+      { name: 'fore', head: [0.5, 1.42, 0], tail: [0.8, 1.42, 0] },
+    ];
+    const w = computeAutomaticWeights(input(mesh, bones));
+    expectValid(w, mesh.positions.length / 3, 3);
+    for (let v = head; v < mesh.positions.length / 3; v++) expect(weightOf(w, v, 0), `head vertex ${v}`).toBeGreaterThan(0.98);
+  });
+
   it('is not broken by degenerate triangles and unused vertices', () => {
     const clean = tube();
     const mesh = tube();
@@ -351,6 +371,32 @@ describe('computeAutomaticWeights on awkward meshes', () => {
     } catch (e) {
       expect((e as WeightsInputError).code).toBe('bad-indices');
     }
+  });
+});
+
+describe('PointGrid', () => {
+  it('finds the nearest of its points, as a brute-force search does, also for queries outside the grid', () => {
+    let seed = 11;
+    const rand = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+    const n = 500;
+    // Points on a sphere (a surface, as the grid expects) plus some inside; only every other one is in the grid.
+    const positions = new Float64Array(3 * n);
+    for (let v = 0; v < n; v++) {
+      const z = 2 * rand() - 1, t = 2 * Math.PI * rand(), r = v % 7 === 0 ? 0.5 : 1;
+      positions.set([r * Math.sqrt(1 - z * z) * Math.cos(t), r * Math.sqrt(1 - z * z) * Math.sin(t), r * z], 3 * v);
+    }
+    const points = Int32Array.from({ length: n / 2 }, (_, i) => 2 * i);
+    const grid = new PointGrid(positions, points, points.length);
+    for (let q = 0; q < 200; q++) {
+      const x = 6 * rand() - 3, y = 6 * rand() - 3, z = 6 * rand() - 3;
+      let best = -1, bestDistance = Infinity;
+      for (const p of points) {
+        const d = Math.hypot(positions[3 * p] - x, positions[3 * p + 1] - y, positions[3 * p + 2] - z);
+        if (d < bestDistance) [best, bestDistance] = [p, d];
+      }
+      expect(grid.nearest(x, y, z)).toBe(best);
+    }
+    expect(new PointGrid(positions, points, 0).nearest(0, 0, 0)).toBe(-1);
   });
 });
 

@@ -4,10 +4,11 @@ import type { SkinWeights } from '../mesh/mesh.types';
 import { buildTriangleBvh, segmentCrossesMesh, type TriangleBvh } from './bvh';
 import type { CsrMatrix } from './csr';
 import { CancelledError } from './errors';
-import { createTopInfluences, finishInfluences, offerInfluence } from './influences';
+import { createTopInfluences, finishInfluences, offerInfluence, type TopInfluences } from './influences';
 import { boundingDiagonal, checkBindInput } from './input';
 import { cotangentLaplacian } from './laplacian';
 import { createPcgWorkspace, IncompleteCholesky, inverseDiagonal, solvePcg, type Preconditioner } from './pcg';
+import { PointGrid } from './pointGrid';
 import { refineForHeat } from './refine';
 import { BoneRegion } from './region';
 import { closestOnSegment, packSegments } from './segments';
@@ -44,8 +45,9 @@ const DEFAULT_REGION_RADIUS = 8;
  * solved there by conjugate gradients with an incomplete Cholesky preconditioner, starting from the
  * nearest-bone indicator. Buffers are allocated once per bind, none per bone or iteration.
  * A coarse mesh is first subdivided (see {@link refineForHeat}), and the input's vertices read back.
- * Robustness: a connected part in which no vertex sees a bone takes its heat without the visibility test;
- * a vertex left without weight gets its nearest bone; weights are clamped to ≥ 0, pruned below
+ * Robustness: a connected part in which no vertex sees a bone copies the weights of the nearest point of the
+ * rest (or, when no part sees a bone, takes its heat without the visibility test); a vertex left without
+ * weight gets its nearest bone; weights are clamped to ≥ 0, pruned below
  * `minWeight`, limited to the 4 largest and renormalized.
  */
 export function computeAutomaticWeights(input: BindInput, options: AutomaticWeightsOptions = {}): SkinWeights {
@@ -70,13 +72,24 @@ export function computeAutomaticWeights(input: BindInput, options: AutomaticWeig
     nearest[v] = assignHeat(v, positions, normals, segments, bvh, heat, scratch, minDistance, true);
   }
 
-  // A part in which no vertex sees any bone (an eye inside the head, a button under the coat) takes its
-  // heat by distance alone, so its system is positive definite and it is weighted like the body around it.
+  // A part in which no vertex sees any bone (an eye inside the head, a button under the coat, a head whose
+  // every ray to a bone crosses the torso or an arm) is left out of the solves and copies the weights of the
+  // nearest point of the body that bones do heat (see copyFromNearestHeated). When nothing is heated at all,
+  // every part takes heat by distance alone instead, so that its system is positive definite.
   const component = components(stiffness);
   const componentHeated = new Uint8Array(n);
   for (let v = 0; v < n; v++) if (heat.count[v] > 0) componentHeated[component[v]] = 1;
+  const hidden = new Uint8Array(n);
+  let hiddenCount = 0;
   for (let v = 0; v < n; v++) {
-    if (!componentHeated[component[v]]) assignHeat(v, positions, normals, segments, bvh, heat, scratch, minDistance, false);
+    if (componentHeated[component[v]]) continue;
+    hidden[v] = 1;
+    hiddenCount++;
+  }
+  const copyHidden = hiddenCount > 0 && hiddenCount < n && hasSurface(triangles, hidden);
+  if (!copyHidden) {
+    for (let v = 0; v < n; v++) if (hidden[v]) assignHeat(v, positions, normals, segments, bvh, heat, scratch, minDistance, false);
+    hidden.fill(0);
   }
 
   // System matrix: K + diag(A·H). A vertex with neither edges nor area (only in degenerate triangles)
@@ -109,7 +122,7 @@ export function computeAutomaticWeights(input: BindInput, options: AutomaticWeig
   const b = new Float64Array(n);
   const x = new Float64Array(n);
   const top = createTopInfluences(n);
-  const seeds = heat.seedsByBone(nearest);
+  const seeds = heat.seedsByBone(nearest, hidden);
   const signal = options.signal;
   const radius = options.regionRadius ?? DEFAULT_REGION_RADIUS;
   const pcgOptions = {
@@ -139,6 +152,7 @@ export function computeAutomaticWeights(input: BindInput, options: AutomaticWeig
     for (let i = 0; i < regionSize; i++) if (x[i] > OFFER_THRESHOLD) offerInfluence(top, region.vertices[i], j, x[i]);
     options.onProgress?.(j, boneCount);
   }
+  if (copyHidden) copyFromNearestHeated(top, positions, hidden, triangles);
   return finishInfluences(top, mesh.remap, vertexCount, options.minWeight ?? 0.01, nearest);
 }
 
@@ -158,13 +172,13 @@ class HeatSources {
 
   /**
    * Per bone, in CSR form, the vertices its solve starts from: those taking heat from it (share 1/k),
-   * and vertices without heat whose nearest bone it is (share 1).
+   * and vertices without heat whose nearest bone it is (share 1), except those in `skip` (parts left out).
    */
-  seedsByBone(nearest: Uint16Array): { start: Int32Array; vertex: Int32Array; share: Float64Array } {
+  seedsByBone(nearest: Uint16Array, skip: Uint8Array): { start: Int32Array; vertex: Int32Array; share: Float64Array } {
     const { n, boneCount, count, bones } = this;
     const start = new Int32Array(boneCount + 1);
     for (let v = 0; v < n; v++) {
-      if (count[v] === 0) start[nearest[v] + 1]++;
+      if (count[v] === 0 && !skip[v]) start[nearest[v] + 1]++;
       for (let k = 0; k < count[v]; k++) start[bones[MAX_TIES * v + k] + 1]++;
     }
     for (let j = 0; j < boneCount; j++) start[j + 1] += start[j];
@@ -172,7 +186,7 @@ class HeatSources {
     const vertex = new Int32Array(start[boneCount]);
     const share = new Float64Array(start[boneCount]);
     for (let v = 0; v < n; v++) {
-      if (count[v] === 0) {
+      if (count[v] === 0 && !skip[v]) {
         const p = fill[nearest[v]]++;
         vertex[p] = v;
         share[p] = 1;
@@ -246,6 +260,43 @@ function assignHeat(
   heat.count[v] = count;
   heat.strength[v] = count / (d * d);
   return nearest;
+}
+
+/**
+ * Gives each vertex of a hidden part the influences of the nearest vertex of the parts that bones heat.
+ * Why: by distance alone a hidden part goes to whichever bone is nearest, and near a joint that splits it
+ * (a head whose bottom is as near the shoulder's upper-arm bone as the chest bone would follow the arm);
+ * the body around it has the blend that the heat found, and an eye, a tooth or a button should move with
+ * the surface it sits in. Only vertices of triangles count as body (a loose vertex has no surface).
+ */
+function copyFromNearestHeated(top: TopInfluences, positions: Float64Array, hidden: Uint8Array, triangles: Uint32Array): void {
+  const n = hidden.length;
+  const onSurface = surfaceVertices(triangles, n);
+  const body = new Int32Array(n);
+  let count = 0;
+  for (let v = 0; v < n; v++) if (!hidden[v] && onSurface[v]) body[count++] = v;
+  const grid = new PointGrid(positions, body, count);
+  for (let v = 0; v < n; v++) {
+    if (!hidden[v]) continue;
+    const from = grid.nearest(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
+    for (let k = 0; k < 4; k++) {
+      top.joints[4 * v + k] = top.joints[4 * from + k];
+      top.weights[4 * v + k] = top.weights[4 * from + k];
+    }
+  }
+}
+
+/** 1 for each vertex of some triangle. */
+function surfaceVertices(triangles: Uint32Array, n: number): Uint8Array {
+  const onSurface = new Uint8Array(n);
+  for (let k = 0; k < triangles.length; k++) onSurface[triangles[k]] = 1;
+  return onSurface;
+}
+
+/** Whether some vertex of a triangle is not hidden: a body that hidden parts can copy from. */
+function hasSurface(triangles: Uint32Array, hidden: Uint8Array): boolean {
+  for (let k = 0; k < triangles.length; k++) if (!hidden[triangles[k]]) return true;
+  return false;
 }
 
 /** Area-weighted vertex normals (zero for a vertex without triangles). */
