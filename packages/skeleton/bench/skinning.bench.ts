@@ -86,7 +86,10 @@ function gcCounter(): { readonly count: () => Promise<number>; stop(): void } {
   observer.observe({ entryTypes: ['gc'] });
   return {
     count: async () => {
-      await new Promise((r) => setTimeout(r, 10)); // GC entries are delivered asynchronously
+      // GC entries reach the observer two setImmediate hops after the GC. A bare timer is not enough: on a
+      // loaded machine the timer can already be due when the loop resumes, and timers run before immediates.
+      await new Promise((r) => setTimeout(r, 10));
+      for (let hop = 0; hop < 3; hop++) await new Promise((r) => setImmediate(r));
       return count;
     },
     stop: () => observer.disconnect(),
@@ -116,11 +119,12 @@ async function bytesPerFrame(c: { frame(i: number): void }): Promise<number> {
     const heapAfter = process.memoryUsage().heapUsed;
     const after = await gc.count();
     gc.stop();
-    if (after !== before) {
-      frames = Math.floor(frames / 2); // a GC ran: the reading means nothing, try a shorter window
+    // A GC ran (seen by the observer, or the heap shrank): the reading means nothing, try a shorter window.
+    if (after !== before || heapAfter < heapBefore) {
+      frames = Math.floor(frames / 2);
       continue;
     }
-    best = Math.min(best, Math.max(0, heapAfter - heapBefore) / frames);
+    best = Math.min(best, (heapAfter - heapBefore) / frames);
     window++;
   }
   if (best === Infinity) throw new GcInEveryWindow();
