@@ -36,7 +36,7 @@ async function paintStroke(): Promise<StrokeFigures> {
     // A first load may be cut short by Vite re-optimizing dependencies (it reloads the page): retry once.
     for (let attempt = 0; ; attempt++) {
       try {
-        await page.goto(`http://localhost:${port}/paint-bench.html`, { waitUntil: 'networkidle' });
+        await page.goto(`http://localhost:${port}/paint-bench.html`, { waitUntil: 'networkidle', timeout: 120_000 }); // Vite transforms on first load: slow on a loaded machine
         await page.waitForFunction(() => document.title === 'paint bench ready', null, { timeout: 120_000 });
         break;
       } catch (error) {

@@ -54,7 +54,7 @@ async function frameTime(engine: 'ours' | 'three', model: string): Promise<numbe
     // A first load may be cut short by Vite re-optimizing dependencies (it reloads the page): retry once.
     for (let attempt = 0; ; attempt++) {
       try {
-        await page.goto(`${base}/renderer-bench.html`, { waitUntil: 'networkidle' });
+        await page.goto(`${base}/renderer-bench.html`, { waitUntil: 'networkidle', timeout: 120_000 }); // Vite transforms on first load: slow on a loaded machine
         await page.waitForFunction(() => document.title === 'renderer bench ready', null, { timeout: 120_000 });
         await page.evaluate(([e, m]) => window.bench.setup(e as 'ours' | 'three', m), [engine, model]);
         break;
