@@ -130,8 +130,7 @@ test('the journey: unrigged mesh → template → automatic weights → paint �
   await test.step('bind with automatic weights', async () => {
     await page.getByRole('button', { name: 'Automatic weights' }).click();
     const bar = page.getByRole('progressbar', { name: 'Binding' });
-    await expect(bar).toBeVisible();
-    expect(Number(await bar.getAttribute('max'))).toBe(TEMPLATE_BONES);
+    await expect(bar).toHaveAttribute('max', String(TEMPLATE_BONES)); // a step per bone
     await expect(undoTitle(page)).toHaveAttribute('title', /Bind: automatic weights/, { timeout: 90_000 });
     await expect(bar).toHaveCount(0);
     await expect(page.getByRole('alert')).toHaveCount(0);
