@@ -61,7 +61,9 @@ function meanEdgeLength(positions: Float64Array, triangles: Uint32Array): number
 export function subdivideMidpoints(mesh: RefinedMesh): RefinedMesh {
   const { count, positions, triangles } = mesh;
   const midpoints = new Map<number, number>();
-  const out: number[] = Array.from(positions);
+  // At most one new vertex per triangle corner (edges are shared, so about half of that in a closed mesh).
+  const out = new Float64Array(3 * count + 3 * triangles.length);
+  out.set(positions.subarray(0, 3 * count));
   let next = count;
   const midpoint = (a: number, b: number): number => {
     const key = a < b ? a * count + b : b * count + a;
@@ -69,21 +71,26 @@ export function subdivideMidpoints(mesh: RefinedMesh): RefinedMesh {
     if (m === undefined) {
       m = next++;
       midpoints.set(key, m);
-      out.push(
-        0.5 * (positions[3 * a] + positions[3 * b]),
-        0.5 * (positions[3 * a + 1] + positions[3 * b + 1]),
-        0.5 * (positions[3 * a + 2] + positions[3 * b + 2]),
-      );
+      out[3 * m] = 0.5 * (positions[3 * a] + positions[3 * b]);
+      out[3 * m + 1] = 0.5 * (positions[3 * a + 1] + positions[3 * b + 1]);
+      out[3 * m + 2] = 0.5 * (positions[3 * a + 2] + positions[3 * b + 2]);
     }
     return m;
   };
   const refined = new Uint32Array(4 * triangles.length);
   let t = 0;
+  const put = (x: number, y: number, z: number) => {
+    refined[t++] = x;
+    refined[t++] = y;
+    refined[t++] = z;
+  };
   for (let f = 0; f < triangles.length; f += 3) {
     const a = triangles[f], b = triangles[f + 1], c = triangles[f + 2];
     const ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-    refined.set([a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca], t);
-    t += 12;
+    put(a, ab, ca);
+    put(ab, b, bc);
+    put(ca, bc, c);
+    put(ab, bc, ca);
   }
-  return { count: next, positions: Float64Array.from(out), triangles: refined };
+  return { count: next, positions: out.slice(0, 3 * next), triangles: refined };
 }
