@@ -224,7 +224,7 @@ function qualityBench(model: string, file: string): Benchmark {
         unit: '½L1',
         higherIsBetter: false,
         note:
-          `mean weight error vs artist; peer = nearest-bone baseline (Blender comes later); strongest bone matches ` +
+          `mean weight error vs artist; peer = nearest-bone baseline (Blender: autoweights.deform.*); strongest bone matches ` +
           `${((100 * oursMatch) / vertices).toFixed(1)}% ours vs ${((100 * nearestMatch) / vertices).toFixed(1)}% nearest; ` +
           `${vertices} vertices, bind ${ms.toFixed(0)} ms`,
       };
