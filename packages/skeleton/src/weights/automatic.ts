@@ -36,8 +36,8 @@ const MAX_ITERATIONS = 4000;
 const DEFAULT_REGION_RADIUS = 8;
 
 /**
- * Bone-heat weights. Per welded vertex v, heat H_v = c·k / d² from its k nearest bones (k > 1 only for
- * ties) that it can see; a vertex whose nearest bone is hidden takes no heat, and its weights diffuse in
+ * Bone-heat weights. Per welded vertex v, heat H_v = c·k / d² (c = HEAT_WEIGHT) from its k nearest bones
+ * (k > 1 only for ties) that it can see; a vertex whose nearest bone is hidden takes no heat, and its weights diffuse in
  * from the surface around it (as in Blender). Then per bone j the symmetric positive definite system
  *   (K + A·H) w_j = A·H·p_j,
  * K the clamped cotangent stiffness matrix, A the vertex areas, p_j(v) = 1/k where j is one of v's heat
@@ -47,8 +47,8 @@ const DEFAULT_REGION_RADIUS = 8;
  * A coarse mesh is first subdivided (see {@link refineForHeat}), and the input's vertices read back.
  * Robustness: a connected part in which no vertex sees a bone copies the weights of the nearest point of the
  * rest (or, when no part sees a bone, takes its heat without the visibility test); a vertex left without
- * weight gets its nearest bone; weights are clamped to ≥ 0, pruned below
- * `minWeight`, limited to the 4 largest and renormalized.
+ * weight gets its nearest bone; weights are clamped to ≥ 0, pruned below `minWeight`, limited to the 4
+ * largest and renormalized.
  */
 export function computeAutomaticWeights(input: BindInput, options: AutomaticWeightsOptions = {}): SkinWeights {
   const vertexCount = checkBindInput(input);
