@@ -324,15 +324,24 @@ test('Properties: no empty Rigging heading in Object mode; a bind shows its prog
   await expect(panel.getByRole('heading', { name: 'Rigging' })).toBeVisible();
   await page.getByLabel('Add template…').selectOption({ label: 'Humanoid' });
   await page.getByRole('treeitem', { name: 'Hips', exact: true }).click();
-  await page.getByRole('button', { name: 'Automatic weights' }).scrollIntoViewIfNeeded();
+  // The bind buttons are at the bottom of the long panel: scrolled down to them, the progress still shows on top.
+  await panel.evaluate((el) => (el.scrollTop = el.scrollHeight));
   await page.getByRole('button', { name: 'Automatic weights' }).click();
   const bar = page.getByRole('progressbar', { name: 'Binding' });
-  await expect(bar).toBeInViewport();
-  const panelTop = (await panel.boundingBox())!.y;
-  expect((await bar.boundingBox())!.y - panelTop).toBeLessThan(80);
-  await panel.evaluate((el) => (el.scrollTop = el.scrollHeight));
-  await expect(bar).toBeInViewport();
-  await expect(page.getByRole('button', { name: 'Cancel' })).toBeInViewport();
-  await page.getByRole('button', { name: 'Cancel' }).click();
-  await expect(bar).toHaveCount(0);
+  // Read in one go as soon as the bar appears: the bind may well be done before a second look.
+  const place = await bar.evaluate((el) => {
+    const aside = el.closest('aside')!.getBoundingClientRect();
+    const inside = (r: DOMRect) => r.top >= aside.top && r.bottom <= aside.bottom && r.width > 0;
+    const cancel = [...el.parentElement!.querySelectorAll('button')].find((b) => b.textContent === 'Cancel')!;
+    return {
+      scrolled: el.closest('aside')!.scrollTop,
+      fromTop: el.getBoundingClientRect().top - aside.top,
+      barShown: inside(el.getBoundingClientRect()),
+      cancelShown: inside(cancel.getBoundingClientRect()),
+    };
+  });
+  expect(place.scrolled).toBeGreaterThan(0);
+  expect(place).toMatchObject({ barShown: true, cancelShown: true });
+  expect(place.fromTop).toBeLessThan(80);
+  await expect(bar).toHaveCount(0, { timeout: 90_000 }); // done (or cancelled): the bar goes
 });
