@@ -65,11 +65,19 @@ function addBox(mesh: { positions: number[]; indices: number[] }, centre: Vec3, 
 }
 
 /**
- * A closed cylinder appended to a mesh: from `start` along +X or +Y for `length`, `rings` + 1 rings of
- * AROUND vertices, capped by fans. Parts built this way overlap without sharing vertices, as the parts of
+ * A cylinder appended to a mesh: from `start` along +X or +Y for `length`, `rings` + 1 rings of
+ * AROUND vertices, closed by fans unless `capped` is false. Parts built this way overlap without sharing vertices, as the parts of
  * many game characters do.
  */
-function addCylinder(mesh: { positions: number[]; indices: number[] }, start: Vec3, axis: 'x' | 'y', length: number, radius: number, rings: number): void {
+function addCylinder(
+  mesh: { positions: number[]; indices: number[] },
+  start: Vec3,
+  axis: 'x' | 'y',
+  length: number,
+  radius: number,
+  rings: number,
+  capped = true,
+): void {
   const base = mesh.positions.length / 3;
   const point = (along: number, u: number, w: number): Vec3 =>
     axis === 'y' ? [start[0] + u, start[1] + along, start[2] + w] : [start[0] + along, start[1] + u, start[2] + w];
@@ -86,6 +94,7 @@ function addCylinder(mesh: { positions: number[]; indices: number[] }, start: Ve
       mesh.indices.push(i, i + AROUND, j, j, i + AROUND, j + AROUND);
     }
   }
+  if (!capped) return;
   const bottom = mesh.positions.length / 3;
   mesh.positions.push(...point(0, 0, 0));
   const top = bottom + 1;
@@ -281,6 +290,25 @@ describe('computeAutomaticWeights on awkward meshes', () => {
     const w = computeAutomaticWeights(input(mesh, bones));
     expectValid(w, mesh.positions.length / 3, 3);
     for (let v = head; v < mesh.positions.length / 3; v++) expect(weightOf(w, v, 0), `head vertex ${v}`).toBeGreaterThan(0.98);
+  });
+
+  it('bends a sleeve that no bone sees (a separate part around the tube) with the tube, not as one rigid piece', () => {
+    // Clothing modelled as its own part over the body: every ray from it to a bone crosses the body, so it
+    // takes the body's weights point by point, and so it blends at the elbow as the tube under it does.
+    const mesh = tube();
+    const sleeve = mesh.positions.length / 3;
+    addCylinder(mesh, [0, 0.2, 0], 'y', 1.6, 0.25, 32, false);
+    const w = computeAutomaticWeights(input(mesh));
+    expectValid(w, mesh.positions.length / 3, 2);
+    const ring = (r: number) => {
+      let s = 0;
+      for (let a = 0; a < AROUND; a++) s += weightOf(w, sleeve + r * AROUND + a, 0);
+      return s / AROUND;
+    };
+    expect(ring(0)).toBeGreaterThan(0.95); // y = 0.2: the lower bone's
+    expect(ring(32)).toBeLessThan(0.05); // y = 1.8: the upper bone's
+    expect(Math.abs(ring(16) - 0.5)).toBeLessThan(0.1); // y = 1, at the joint: shared
+    expect(Math.abs(ring(16) - ringWeight(w, RINGS / 2, 0))).toBeLessThan(0.1); // as the tube under it
   });
 
   it('is not broken by degenerate triangles and unused vertices', () => {
