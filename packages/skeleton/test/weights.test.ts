@@ -606,6 +606,18 @@ describe('boneSegmentsFromSkeleton', () => {
     expect(fitted[1].tail).toEqual(plain[1].tail); // bones with children are not changed
   });
 
+  it('gives a lone joint at the centre of its mesh a segment of a tenth of the mesh, not a point', () => {
+    // A ring of points 10 units across centred on the only joint: the centroid is the joint itself.
+    const points: number[] = [];
+    for (let i = 0; i < 40; i++) {
+      const t = (2 * Math.PI * i) / 40;
+      points.push(5 * Math.cos(t), 5 * Math.sin(t), 0);
+    }
+    const [only] = boneSegmentsFromSkeleton(translation(0, 0, 0), [-1], ['root'], { fitLeavesTo: Float32Array.from(points) });
+    const length = Math.hypot(only.tail[0] - only.head[0], only.tail[1] - only.head[1], only.tail[2] - only.head[2]);
+    expect(length).toBeCloseTo(0.1 * Math.hypot(10, 10), 5);
+  });
+
   it('leaves out non-deforming bones and honours a given leaf length', () => {
     const s = boneSegmentsFromSkeleton(matrices, parents, names, { deforming: [false, true, true, true], leafLength: 0.1 });
     expect(s.map((b) => b.name)).toEqual(['spine', 'head', 'arm']);

@@ -1,5 +1,6 @@
 // Bone segments: where each deforming bone lies in the mesh, and distances to it.
 import type { Vec3 } from '../rig/transform';
+import { boundingDiagonal } from './input';
 import type { BoneSegment } from './weights.types';
 
 export interface BoneSegmentOptions {
@@ -42,6 +43,8 @@ export function boneSegmentsFromSkeleton(
   let extent = 0;
   for (const a of heads) for (const b of heads) extent = Math.max(extent, distance(a, b));
   const coincident = 1e-6 * (extent || 1);
+  // A lone joint has no extent of its own; the mesh then says how long "short" is.
+  const size = extent || (options.fitLeavesTo ? boundingDiagonal(options.fitLeavesTo) : 0) || 1;
 
   const segments: BoneSegment[] = [];
   for (let i = 0; i < count; i++) {
@@ -51,7 +54,7 @@ export function boneSegmentsFromSkeleton(
     for (let c = 0; c < count && !tail; c++) {
       if (parents[c] === i && distance(heads[c], head) > coincident) tail = heads[c];
     }
-    if (!tail && options.fitLeavesTo) tail = fitLeaf(i, heads, options.fitLeavesTo);
+    if (!tail && options.fitLeavesTo) tail = fitLeaf(i, heads, options.fitLeavesTo, 1e-3 * size);
     if (!tail) {
       const o = 16 * i;
       let dir: Vec3 = [restWorldMatrices[o + 4], restWorldMatrices[o + 5], restWorldMatrices[o + 6]];
@@ -59,7 +62,7 @@ export function boneSegmentsFromSkeleton(
       const parentLength = parent >= 0 ? distance(head, heads[parent]) : 0;
       if (Math.hypot(...dir) === 0 && parentLength > 0) dir = sub(head, heads[parent]);
       const length =
-        options.leafLength ?? (parentLength > coincident ? 0.5 * parentLength : 0.1 * (extent || 1));
+        options.leafLength ?? (parentLength > coincident ? 0.5 * parentLength : 0.1 * size);
       const norm = Math.hypot(...dir) || 1;
       tail = [head[0] + (dir[0] / norm) * length, head[1] + (dir[1] / norm) * length, head[2] + (dir[2] / norm) * length];
     }
@@ -68,8 +71,12 @@ export function boneSegmentsFromSkeleton(
   return segments;
 }
 
-/** Tail of leaf i: head + 2·(centroid of the vertices whose nearest joint is i − head), or null. */
-function fitLeaf(i: number, heads: readonly Vec3[], positions: Float32Array): Vec3 | null {
+/**
+ * Tail of leaf i: head + 2·(centroid of the vertices whose nearest joint is i − head), or null when
+ * no vertex is nearest to it or the tail would be shorter than `minLength` (a joint at its part's
+ * centroid, where the centroid says nothing about a direction).
+ */
+function fitLeaf(i: number, heads: readonly Vec3[], positions: Float32Array, minLength: number): Vec3 | null {
   let sx = 0, sy = 0, sz = 0, count = 0;
   for (let v = 0; v + 2 < positions.length; v += 3) {
     const x = positions[v], y = positions[v + 1], z = positions[v + 2];
@@ -92,7 +99,7 @@ function fitLeaf(i: number, heads: readonly Vec3[], positions: Float32Array): Ve
   if (count === 0) return null;
   const head = heads[i];
   const tail: Vec3 = [2 * sx / count - head[0], 2 * sy / count - head[1], 2 * sz / count - head[2]];
-  return distance(tail, head) > 0 ? tail : null;
+  return distance(tail, head) > minLength ? tail : null;
 }
 
 function sub(a: Vec3, b: Vec3): Vec3 {
