@@ -51,11 +51,13 @@ export function recomputeSkinWeights(document: RigDocument, options: AutoWeights
   const method = options.method ?? 'heat';
   const skinOfMesh = new Map<number, number>();
   const warnings: string[] = [];
+  const sharedMeshes = new Set<number>();
   for (const instance of document.instances) {
     if (instance.skin < 0) continue;
     const first = skinOfMesh.get(instance.mesh);
     if (first === undefined) skinOfMesh.set(instance.mesh, instance.skin);
-    else if (first !== instance.skin) {
+    else if (first !== instance.skin && !sharedMeshes.has(instance.mesh)) {
+      sharedMeshes.add(instance.mesh); // one warning per mesh, however many instances share it
       warnings.push(`mesh "${document.meshes[instance.mesh].name}" is skinned by several skins; weights follow skin "${document.skins[first].name}"`);
     }
   }

@@ -173,3 +173,13 @@ describe('recomputeSkinWeights', () => {
     expect(err.split('\n')).toHaveLength(1);
   });
 });
+
+describe('recomputeSkinWeights warnings', () => {
+  it('warns once per mesh shared by several skins, however many instances share it (RecursiveSkeletons)', async () => {
+    const { document } = await importGltfFile(sampleFile('RecursiveSkeletons').path);
+    const { warnings } = recomputeSkinWeights(document, { method: 'nearest' });
+    const shared = warnings.filter((w) => w.includes('skinned by several skins'));
+    expect(shared.length).toBeGreaterThan(0);
+    expect(new Set(shared).size).toBe(shared.length);
+  });
+});
