@@ -12,6 +12,8 @@
 // process.memoryUsage().heapUsed over many frames bounds what a frame allocates. A PerformanceObserver
 // counts GCs during the loop; if one ran, the reading is discarded and the loop retried shorter.
 // The peer is three.js doing the same frame (AnimationMixer + getVertexPosition), measured the same way.
+// Our figure settles at one of two levels from run to run (56 or ~3,100 B/frame on the 100k mesh, 56–73 or
+// ~585 on CesiumMan), with GC-free windows either way: what the JIT makes of the frame, not a missed GC.
 import { readFileSync, existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { PerformanceObserver } from 'node:perf_hooks';
