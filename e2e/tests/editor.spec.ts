@@ -272,6 +272,18 @@ test('the toolbar fits one row at 1280×800, and narrower it wraps without spill
       return { rows, overflow: bar.scrollWidth - bar.clientWidth, pageOverflow: document.documentElement.scrollWidth - window.innerWidth };
     });
   expect(await layout()).toEqual({ rows: 1, overflow: 0, pageOverflow: 0 });
+  // The timeline's transport row too (a second line would take its height from the view).
+  const transportRows = await page.locator('.timeline-bar').first().evaluate((bar) => {
+    const centres = [...bar.children].map((c) => c.getBoundingClientRect()).filter((r) => r.width > 0).map((r) => r.top + r.height / 2).sort((a, b) => a - b);
+    return centres.filter((c, i) => i === 0 || c - centres[i - 1] > 10).length;
+  });
+  expect(transportRows).toBe(1);
+  // Enter in the clip name renames and hands the keyboard back to the app (Space then plays, not types).
+  const clipName = page.getByRole('textbox', { name: 'Clip name' });
+  await clipName.fill('Survey 2');
+  await clipName.press('Enter');
+  await expect(clipName).not.toBeFocused();
+  await expect(clipName).toHaveValue('Survey 2');
   await page.setViewportSize({ width: 960, height: 700 });
   const narrow = await layout();
   expect(narrow.overflow).toBe(0);
@@ -344,4 +356,15 @@ test('Properties: no empty Rigging heading in Object mode; a bind shows its prog
   expect(place).toMatchObject({ barShown: true, cancelShown: true });
   expect(place.fromTop).toBeLessThan(80);
   await expect(bar).toHaveCount(0, { timeout: 90_000 }); // done (or cancelled): the bar goes
+
+  // Weight Paint mode puts its brush first, in sight without scrolling.
+  await page.getByRole('tab', { name: 'Weight Paint' }).click();
+  await panel.evaluate((el) => (el.scrollTop = 0));
+  await expect(page.getByRole('region', { name: 'Weight paint' })).toBeInViewport();
+  const order = await panel.evaluate((el) => {
+    const paint = el.querySelector('[aria-label="Weight paint"]')!.getBoundingClientRect().top;
+    const rest = el.querySelector('fieldset')?.getBoundingClientRect().top ?? Infinity;
+    return paint < rest;
+  });
+  expect(order).toBe(true);
 });

@@ -1,4 +1,4 @@
-import { useEffect, useState } from 'react';
+import { useState } from 'react';
 
 interface Props {
   readonly label: string;
@@ -12,11 +12,14 @@ const format = (v: number) => String(Math.round(v * 1e4) / 1e4);
 
 /** A numeric field that commits on Enter or blur, so that each edit is one undo step. */
 export function NumberField({ label, value, step = 0.1, onCommit }: Props) {
-  const [text, setText] = useState(format(value));
-  useEffect(() => setText(format(value)), [value]);
+  // What the user types, while a field has the focus; otherwise the field shows the value as it is now (a
+  // playing clip's frame changes every frame, and a copy updated one render late would lag behind).
+  const [text, setText] = useState<string | null>(null);
   const commit = () => {
+    if (text === null) return;
+    setText(null);
     const v = Number(text);
-    if (text.trim() === '' || !Number.isFinite(v)) return setText(format(value));
+    if (text.trim() === '' || !Number.isFinite(v)) return;
     if (format(v) !== format(value)) onCommit(v);
   };
   return (
@@ -25,7 +28,8 @@ export function NumberField({ label, value, step = 0.1, onCommit }: Props) {
       type="number"
       step={step}
       aria-label={label}
-      value={text}
+      value={text ?? format(value)}
+      onFocus={(e) => setText(e.currentTarget.value)}
       onChange={(e) => setText(e.currentTarget.value)}
       onBlur={commit}
       onKeyDown={(e) => {

@@ -88,11 +88,11 @@ export function Outliner() {
     <nav className="outliner panel" aria-label="Outliner panel">
       <div className="panel-head outliner-head">
         <h2 className="panel-title">Outliner</h2>
-        <button type="button" className="small" onClick={collapseAll} disabled={rows.length === 0} title="Collapse every subtree (the selected bone stays in sight)">
-          Collapse all
+        <button type="button" aria-label="Collapse all" onClick={collapseAll} disabled={rows.length === 0} title="Collapse all (the selected bone stays in sight)">
+          <span aria-hidden="true">⊟</span>
         </button>
-        <button type="button" className="small" onClick={() => setCollapsed(new Set())} disabled={collapsed.size === 0}>
-          Expand all
+        <button type="button" aria-label="Expand all" onClick={() => setCollapsed(new Set())} disabled={collapsed.size === 0} title="Expand all">
+          <span aria-hidden="true">⊞</span>
         </button>
       </div>
       <div
@@ -190,7 +190,9 @@ export function Outliner() {
                   }}
                 />
               ) : (
-                <span className="name">{row.label}</span>
+                <span className="name" title={row.label}>
+                  {row.label}
+                </span>
               )}
             </div>
           ),

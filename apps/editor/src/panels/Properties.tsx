@@ -115,6 +115,8 @@ export function Properties() {
         <h2 className="panel-title">Properties</h2>
         <BindProgressBar />
       </div>
+      {/* In Weight Paint mode the brush comes first (it is what the mode is for); in the others PaintPanel is empty. */}
+      <PaintPanel />
       {bone ? (
         <>
           <dl className="bone-facts">
@@ -142,7 +144,6 @@ export function Properties() {
       )}
       <MeshInfo rig={rig} node={bone?.name ?? null} />
       <RigTools />
-      <PaintPanel />
     </aside>
   );
 }

@@ -79,7 +79,8 @@ function ClipName({ index, name }: { index: number; name: string }) {
       onChange={(e) => setText(e.currentTarget.value)}
       onBlur={commit}
       onKeyDown={(e) => {
-        if (e.key === 'Enter') commit();
+        // Enter commits by leaving the field (onBlur), so that Space or I after naming reach the app again.
+        if (e.key === 'Enter') e.currentTarget.blur();
         if (e.key === 'Escape') setText(name);
       }}
     />
