@@ -65,7 +65,8 @@ export function createBoneLayout(doc: RigDocument): BoneLayout {
 /**
  * Heads are the bones' world origins. A bone with one drawn child points at it; otherwise (a leaf or a
  * fork) it points along its own +Y, as long as the mean distance to its children, or half its parent's
- * length for a leaf (`fallbackLength` for a lone bone).
+ * length for a leaf (`fallbackLength` for a lone bone). A leaf whose parent's +Y does not point at it
+ * (a rig not made the Blender way) continues its parent's direction instead.
  */
 export function updateBoneSegments(layout: BoneLayout, world: Float32Array, fallbackLength: number): void {
   const { bones, tailChild, parentSlot, heads, tails, lengths, sumToChildren, childCount } = layout;
@@ -103,10 +104,29 @@ export function updateBoneSegments(layout: BoneLayout, world: Float32Array, fall
     let length = childCount[s] ? sumToChildren[s] / childCount[s] : p >= 0 ? lengths[p] * 0.5 : fallbackLength;
     if (!(length > 1e-6)) length = fallbackLength;
     lengths[s] = length;
-    const yx = world[m + 4], yy = world[m + 5], yz = world[m + 6];
+    let yx = world[m + 4], yy = world[m + 5], yz = world[m + 6];
+    if (!childCount[s] && p >= 0 && !pointsAlongY(world, 16 * bones[p], heads, 3 * p, 3 * s)) {
+      // A leaf of a rig whose bones do not point along +Y (COLLADA and most non-Blender exports): its +Y
+      // is arbitrary, so it continues its parent's direction instead.
+      yx = heads[3 * s] - heads[3 * p];
+      yy = heads[3 * s + 1] - heads[3 * p + 1];
+      yz = heads[3 * s + 2] - heads[3 * p + 2];
+      if (!(Math.hypot(yx, yy, yz) > 1e-6)) (yx = world[m + 4]), (yy = world[m + 5]), (yz = world[m + 6]);
+    }
     const scale = length / (Math.hypot(yx, yy, yz) || 1);
     tails[3 * s] = heads[3 * s] + yx * scale;
     tails[3 * s + 1] = heads[3 * s + 1] + yy * scale;
     tails[3 * s + 2] = heads[3 * s + 2] + yz * scale;
   }
+}
+
+/**
+ * Whether the parent's +Y axis (world matrix at `m`) points at the child's head, as in rigs made the
+ * Blender way. Heads are offsets into `heads` (3 floats each).
+ */
+function pointsAlongY(world: Float32Array, m: number, heads: Float32Array, parent: number, child: number): boolean {
+  const dx = heads[child] - heads[parent], dy = heads[child + 1] - heads[parent + 1], dz = heads[child + 2] - heads[parent + 2];
+  const yx = world[m + 4], yy = world[m + 5], yz = world[m + 6];
+  const norms = Math.hypot(dx, dy, dz) * Math.hypot(yx, yy, yz);
+  return norms > 0 && (dx * yx + dy * yy + dz * yz) / norms > 0.95;
 }

@@ -100,6 +100,17 @@ describe('bone layout', () => {
     expect(Array.from(layout.tails.subarray(3 * head, 3 * head + 3)).map((x) => +x.toFixed(5))).toEqual([0, 2.1, 0]);
   });
 
+  it('a leaf of a rig whose bones do not point along +Y continues its parent\'s direction', () => {
+    // COLLADA-style: the joints' axes say nothing about where the limb goes.
+    const arm = createSkeleton([
+      { name: 'Shoulder', parent: null, rest: at([0, 1, 0]) },
+      { name: 'Hand', parent: 'Shoulder', rest: at([1, 0, 0]) },
+    ]);
+    const layout = createBoneLayout(documentWith(arm, ['Shoulder', 'Hand'], null));
+    updateBoneSegments(layout, restWorldMatrices(arm), 0.1);
+    expect(Array.from(layout.tails.subarray(3, 6)).map((x) => +x.toFixed(5))).toEqual([1.5, 1, 0]);
+  });
+
   it('with no skin, draws every node that carries no mesh', () => {
     const layout = createBoneLayout(documentWith(skeleton, null, 'Body'));
     expect(Array.from(layout.bones, (b) => skeleton.bones[b].name)).not.toContain('Body');
