@@ -162,3 +162,21 @@ test('"Paint in rest pose" shows the rest pose for painting, and the pose at the
   await page.getByRole('checkbox', { name: 'Paint in rest pose' }).uncheck();
   expect((await stablePixels(page)).checksum).toBe(posed.checksum);
 });
+
+test('a stroke on a mesh that is not bound yet says what to do instead of doing nothing', async ({ page }) => {
+  test.setTimeout(90_000);
+  await openEditor(page, EDITOR);
+  await page.getByLabel('Open sample').selectOption({ label: 'Unrigged sample' });
+  await expect(page.getByRole('status').filter({ hasText: 'Opened unrigged-humanoid' })).toBeVisible();
+  const box = (await page.getByRole('application', { name: 'Viewport' }).boundingBox())!;
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height * 0.45); // a bone in the chest (Edit mode)
+  await expect(page.getByRole('treeitem', { name: 'Bone', exact: true })).toBeVisible();
+  await page.getByRole('tab', { name: 'Weight Paint' }).click();
+  await expect(page.getByRole('region', { name: 'Weight paint' })).toContainText('Nothing is bound yet');
+  await page.mouse.move(box.x + box.width / 2 - 20, box.y + box.height * 0.45);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 20, box.y + box.height * 0.45, { steps: 4 });
+  await page.mouse.up();
+  await expect(page.getByRole('status').filter({ hasText: '"Humanoid" has no weights to paint yet: bind it first' })).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Add bone "Bone"/);
+});

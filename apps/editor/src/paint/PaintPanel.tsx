@@ -106,7 +106,8 @@ export function PaintPanel() {
   return (
     <section className="paint-panel" aria-label="Weight paint">
       <h3>Weight paint{active ? `: ${active}` : ''}</h3>
-      {!active && <p className="hint">Choose a bone in the outliner (or Shift+click it) to see and paint its weights.</p>}
+      {bones.length === 0 && <p className="hint">Nothing is bound yet, so there are no weights to paint: bind the mesh first (Bind, above).</p>}
+      {bones.length > 0 && !active && <p className="hint">Choose a bone in the outliner (or Shift+click it) to see and paint its weights.</p>}
       <Choice label="Brush" options={TOOLS} value={p.tool} onChange={(tool) => p.set({ tool })} />
       <Choice label="Blend" options={BLENDS} value={p.blend} onChange={(blend) => p.set({ blend })} />
       <Choice label="Falloff" options={FALLOFFS} value={p.falloff} onChange={(falloff) => p.set({ falloff })} />

@@ -218,12 +218,23 @@ export function attachPaintViewport(parts: PaintViewportParts): () => void {
     strokeAt(x, y);
   };
 
+  /** A stroke on a mesh that has no weights yet says so (once per stroke) instead of doing nothing. */
+  let unboundWarned: number | null = null;
+  const unboundHit = (instance: number) => {
+    if (unboundWarned === pressed) return;
+    unboundWarned = pressed;
+    const rig = editorStore.getState().edit.rig;
+    const name = rig.meshes[rig.instances[instance]?.mesh]?.name || 'This mesh';
+    editorStore.getState().setStatus(`"${name}" has no weights to paint yet: bind it first (Automatic weights, under Bind in the Properties panel)`);
+  };
+
   /** Dabs at a canvas point; a press that started off the mesh begins its stroke at the first hit. */
   const strokeAt = (x: number, y: number) => {
     if (!active && pressed !== null) {
       const runtime = parts.runtime();
       const hit = runtime ? renderer.pick(x, y, runtime) : null;
       const target = hit ? targetOf(hit.instance, hit.primitive) : null;
+      if (hit && !target) return unboundHit(hit.instance);
       if (!target) return;
       active = begin(target, pressed);
       if (!active) {
