@@ -97,7 +97,7 @@ export function computeAutomaticWeights(input: BindInput, options: AutomaticWeig
   const rhsScale = new Float64Array(n);
   const system: CsrMatrix = { ...stiffness, val: stiffness.val.slice() };
   for (let v = 0; v < n; v++) {
-    const ah = areas[v] * HEAT_WEIGHT * heat.strength[v];
+    const ah = areas[v] * heat.strength[v];
     const d = diagonal[v];
     if (system.val[d] + ah > 0) {
       system.val[d] += ah;
@@ -108,7 +108,7 @@ export function computeAutomaticWeights(input: BindInput, options: AutomaticWeig
     }
   }
   const inverseLength = new Float64Array(n);
-  for (let v = 0; v < n; v++) inverseLength[v] = Math.sqrt(HEAT_WEIGHT * heat.strength[v]);
+  for (let v = 0; v < n; v++) inverseLength[v] = Math.sqrt(heat.strength[v]);
   const region = new BoneRegion(system, positions, inverseLength);
   const incomplete = new IncompleteCholesky(n, system.val.length);
   const invDiagonal = new Float64Array(n);
@@ -156,7 +156,7 @@ export function computeAutomaticWeights(input: BindInput, options: AutomaticWeig
   return finishInfluences(top, mesh.remap, vertexCount, options.minWeight ?? 0.01, nearest);
 }
 
-/** Per vertex, the bones it takes heat from (up to MAX_TIES), and its heat strength H. */
+/** Per vertex, the bones it takes heat from (up to MAX_TIES), and its heat strength H = c·k/d² (c = HEAT_WEIGHT included). */
 class HeatSources {
   readonly count: Uint8Array;
   readonly bones: Uint16Array;
@@ -258,7 +258,7 @@ function assignHeat(
   }
   const d = Math.max(distances[nearest], minDistance);
   heat.count[v] = count;
-  heat.strength[v] = count / (d * d);
+  heat.strength[v] = (HEAT_WEIGHT * count) / (d * d);
   return nearest;
 }
 
