@@ -177,6 +177,6 @@ test('a stroke on a mesh that is not bound yet says what to do instead of doing 
   await page.mouse.down();
   await page.mouse.move(box.x + box.width / 2 + 20, box.y + box.height * 0.45, { steps: 4 });
   await page.mouse.up();
-  await expect(page.getByRole('status').filter({ hasText: '"Humanoid" has no weights to paint yet: bind it first' })).toBeVisible();
+  await expect(page.getByRole('status').filter({ hasText: 'Nothing is bound yet, so there are no weights to paint: add bones in Edit mode, then bind' })).toBeVisible();
   await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Add bone "Bone"/);
 });

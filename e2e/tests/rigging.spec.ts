@@ -315,3 +315,16 @@ test('a bone added after a bind is drawn and picked at once (Edit and Pose mode,
   await expect(page.getByRole('treeitem')).toHaveCount(count);
   await expect(undo).toHaveAttribute('title', /Extrude "Bone\.002" from "Bone\.001"/);
 });
+
+test('Edit mode on an empty document: a click says there is no mesh to put bones in', async ({ page }) => {
+  await openEditor(page, EDITOR);
+  await page.waitForLoadState('networkidle');
+  await openEditor(page, EDITOR);
+  await page.getByRole('button', { name: 'New' }).click();
+  await expect(page.getByRole('status').filter({ hasText: 'New document' })).toBeVisible();
+  await page.getByRole('tab', { name: 'Edit' }).click();
+  const box = (await page.getByRole('application', { name: 'Viewport' }).boundingBox())!;
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  await expect(page.getByRole('status').filter({ hasText: 'There is no mesh to put bones in: import a model' })).toBeVisible();
+  await expect(page.getByRole('treeitem')).toHaveCount(0);
+});

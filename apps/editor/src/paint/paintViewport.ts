@@ -210,6 +210,7 @@ export function attachPaintViewport(parts: PaintViewportParts): () => void {
     }
     if (e.altKey) return inspectAt(x, y);
     if (paintSettings.getState().tool === 'sample') return sampleAt(x, y);
+    if (!s.edit.rig.skins.length) return s.setStatus(NOTHING_BOUND);
     if (!s.active) return s.setStatus('Choose a bone to paint (click it in the outliner, or Shift+click it)');
     if (s.draft) return;
     ctrl = e.ctrlKey || e.metaKey;
@@ -218,6 +219,8 @@ export function attachPaintViewport(parts: PaintViewportParts): () => void {
     strokeAt(x, y);
   };
 
+  const BIND_WHERE = 'Automatic weights, under Bind in the Properties panel';
+  const NOTHING_BOUND = `Nothing is bound yet, so there are no weights to paint: add bones in Edit mode, then bind (${BIND_WHERE})`;
   /** A stroke on a mesh that has no weights yet says so (once per stroke) instead of doing nothing. */
   let unboundWarned: number | null = null;
   const unboundHit = (instance: number) => {
@@ -225,7 +228,7 @@ export function attachPaintViewport(parts: PaintViewportParts): () => void {
     unboundWarned = pressed;
     const rig = editorStore.getState().edit.rig;
     const name = rig.meshes[rig.instances[instance]?.mesh]?.name || 'This mesh';
-    editorStore.getState().setStatus(`"${name}" has no weights to paint yet: bind it first (Automatic weights, under Bind in the Properties panel)`);
+    editorStore.getState().setStatus(`"${name}" has no weights to paint yet: bind it first (${BIND_WHERE})`);
   };
 
   /** Dabs at a canvas point; a press that started off the mesh begins its stroke at the first hit. */

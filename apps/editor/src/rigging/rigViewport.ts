@@ -81,6 +81,8 @@ export function editClick(x: number, y: number, shift: boolean): boolean {
   const head = limbCentreAt(x, y);
   if (!head) {
     s.select([]);
+    // Bones go inside a mesh: with none, a click can place nothing, so say what to do.
+    if (!s.edit.rig.meshes.length) s.setStatus('There is no mesh to put bones in: import a model (Import, or Samples…) or add a template');
     return true;
   }
   const parent = extrudable(s.active);
