@@ -1,14 +1,15 @@
 // Automatic weights by bone heat (Baran & Popović 2007, as Blender's heat_bone_weighting does it), made
 // robust: welded seams, degenerate triangles skipped, parts no bone can see still weighted, never a failure.
+import { boundingDiagonal } from '../mesh/bounds';
 import type { SkinWeights } from '../mesh/mesh.types';
+import { buildVertexGrid, nearestVertex } from '../mesh/vertexGrid';
 import { buildTriangleBvh, segmentCrossesMesh, type TriangleBvh } from './bvh';
 import type { CsrMatrix } from './csr';
 import { CancelledError } from './errors';
 import { createTopInfluences, finishInfluences, offerInfluence, type TopInfluences } from './influences';
-import { boundingDiagonal, checkBindInput } from './input';
+import { checkBindInput } from './input';
 import { cotangentLaplacian } from './laplacian';
 import { createPcgWorkspace, IncompleteCholesky, inverseDiagonal, solvePcg, type Preconditioner } from './pcg';
-import { PointGrid } from './pointGrid';
 import { refineForHeat } from './refine';
 import { BoneRegion } from './region';
 import { closestOnSegment, packSegments } from './segments';
@@ -275,10 +276,10 @@ function copyFromNearestHeated(top: TopInfluences, positions: Float64Array, hidd
   const body = new Int32Array(n);
   let count = 0;
   for (let v = 0; v < n; v++) if (!hidden[v] && onSurface[v]) body[count++] = v;
-  const grid = new PointGrid(positions, body, count);
+  const grid = buildVertexGrid(positions, { points: body, count });
   for (let v = 0; v < n; v++) {
     if (!hidden[v]) continue;
-    const from = grid.nearest(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
+    const from = nearestVertex(grid, positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
     for (let k = 0; k < 4; k++) {
       top.joints[4 * v + k] = top.joints[4 * from + k];
       top.weights[4 * v + k] = top.weights[4 * from + k];

@@ -20,18 +20,3 @@ export function checkBindInput(input: BindInput): number {
   }
   return n;
 }
-
-/** Length of the bounding-box diagonal of xyz positions (0 for none or one point). */
-export function boundingDiagonal(positions: ArrayLike<number>): number {
-  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
-  for (let i = 0; i + 2 < positions.length; i += 3) {
-    const x = positions[i], y = positions[i + 1], z = positions[i + 2];
-    if (x < minX) minX = x;
-    if (x > maxX) maxX = x;
-    if (y < minY) minY = y;
-    if (y > maxY) maxY = y;
-    if (z < minZ) minZ = z;
-    if (z > maxZ) maxZ = z;
-  }
-  return positions.length >= 3 ? Math.hypot(maxX - minX, maxY - minY, maxZ - minZ) : 0;
-}

@@ -1,6 +1,6 @@
 // Bone segments: where each deforming bone lies in the mesh, and distances to it.
 import type { Vec3 } from '../rig/transform';
-import { boundingDiagonal } from './input';
+import { boundingDiagonal } from '../mesh/bounds';
 import type { BoneSegment } from './weights.types';
 
 export interface BoneSegmentOptions {
