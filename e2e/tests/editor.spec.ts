@@ -289,6 +289,11 @@ test('the toolbar fits one row at 1280×800, and narrower it wraps without spill
   expect(narrow.overflow).toBe(0);
   expect(narrow.pageOverflow).toBe(0);
   expect(narrow.rows).toBeLessThanOrEqual(2);
+  // At 800×600 the view options wrap rather than cut off Grid, Skinning and Frame all.
+  await page.setViewportSize({ width: 800, height: 600 });
+  await expect(page.getByRole('button', { name: 'Frame all' })).toBeInViewport();
+  const options = await page.getByRole('group', { name: 'View options' }).evaluate((el) => el.scrollWidth - el.clientWidth);
+  expect(options).toBe(0);
 });
 
 test('a 30-deep hierarchy stays readable in the outliner: narrow indents, named collapse toggles, the active bone in sight', async ({ page }) => {
@@ -367,4 +372,25 @@ test('Properties: no empty Rigging heading in Object mode; a bind shows its prog
     return paint < rest;
   });
   expect(order).toBe(true);
+});
+
+test('a file with thousands of nodes opens and scrolls: the outliner draws only the rows in view', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openEditor(page, EDITOR);
+  const gltf = JSON.parse(asset('RiggedSimple/glTF/RiggedSimple.gltf').buffer.toString('utf8'));
+  const extra = 5000;
+  for (let i = 0; i < extra; i++) gltf.scenes[0].nodes.push(gltf.nodes.push({ name: `Extra_${i}` }) - 1);
+  await page.getByLabel('Import', { exact: true }).setInputFiles([
+    { name: 'ManyNodes.gltf', mimeType: 'model/gltf+json', buffer: Buffer.from(JSON.stringify(gltf)) },
+    asset('RiggedSimple/glTF/RiggedSimple0.bin'),
+  ]);
+  await expect(page.getByRole('status').filter({ hasText: 'Opened ManyNodes' })).toBeVisible({ timeout: 60_000 });
+  expect(await nodeCount(page)).toBeGreaterThan(extra);
+  const tree = page.getByRole('tree', { name: 'Outliner' });
+  expect(await tree.getByRole('treeitem').count()).toBeLessThan(200);
+  await page.getByRole('navigation', { name: 'Outliner panel' }).evaluate((el) => (el.scrollTop = el.scrollHeight));
+  await expect(tree.getByRole('treeitem', { name: `Extra_${extra - 1}`, exact: true })).toBeInViewport();
+  // Selected from elsewhere, a row far from the view is scrolled to.
+  await page.evaluate(() => (window as unknown as { bonework: { store: { getState(): { select(b: string[]): void } } } }).bonework.store.getState().select(['Extra_10']));
+  await expect(tree.getByRole('treeitem', { name: 'Extra_10', exact: true })).toBeInViewport();
 });

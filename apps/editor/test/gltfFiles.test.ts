@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { isGltfError } from '@bonework/gltf-io';
-import { exportFiles, importErrorMessage, importFileSet, NoModelError } from '../src/files/gltfFiles';
+import { exportFiles, importErrorMessage, importFileSet, modelFileOf, NoModelError, otherModelFiles } from '../src/files/gltfFiles';
 import { ERROR_HINTS, NO_MODEL_HINT, warningTexts } from '../src/files/messages';
 import { documentNameOf, type FileSet } from '../src/model/fileSet';
 
@@ -77,5 +77,15 @@ describe('messages for files that do not open, or open with warnings', () => {
     expect((await importErrorMessage(missingBin, 'CesiumMan.gltf')).hint).toMatch(/together with the files it names/);
     const none = await importFileSet({ name: 'x', files: [file('CesiumMan/glTF/CesiumMan_data.bin')] }).catch((e) => e);
     expect(await importErrorMessage(none, 'x')).toEqual({ cause: none.message, hint: NO_MODEL_HINT });
+  });
+});
+
+describe('several model files chosen at once', () => {
+  it('opens the first .glb (else .gltf) and names the ones left out', () => {
+    const bytes = new Uint8Array(0);
+    const set: FileSet = { name: 'A', files: ['A.gltf', 'A.bin', 'B.gltf', 'C.glb'].map((name) => ({ name, bytes })) };
+    expect(modelFileOf(set)?.name).toBe('C.glb');
+    expect(otherModelFiles(set)).toEqual(['A.gltf', 'B.gltf']);
+    expect(otherModelFiles({ name: 'A', files: [{ name: 'A.gltf', bytes }, { name: 'A.bin', bytes }] })).toEqual([]);
   });
 });

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { createSkeleton } from '@bonework/skeleton';
-import { ancestorsOf, collapseAllExcept, indentOf, rowsOf } from '../src/panels/outlinerRows';
+import { ancestorsOf, collapseAllExcept, indentOf, ROW_HEIGHT, rowWindow, rowsOf, WINDOW_FROM_ROWS } from '../src/panels/outlinerRows';
 import { makeRig } from './fixtures';
 
 describe('outliner rows', () => {
@@ -29,5 +29,16 @@ describe('outliner rows', () => {
     const rows = rowsOf(rig, new Set());
     expect(rows.map((r) => r.level)).toEqual(bones.map((_, i) => i + 1));
     expect(rowsOf(rig, new Set(['b0']))).toHaveLength(1);
+  });
+
+  it('draws every row of a normal file, and only the rows in view (plus a margin) of a huge one', () => {
+    expect(rowWindow(WINDOW_FROM_ROWS, 5000, 600)).toEqual({ first: 0, end: WINDOW_FROM_ROWS });
+    const count = 20_000;
+    const top = 1000 * ROW_HEIGHT;
+    const { first, end } = rowWindow(count, top, 30 * ROW_HEIGHT, 10);
+    expect({ first, end }).toEqual({ first: 990, end: 1040 });
+    expect(rowWindow(count, 0, 600, 10).first).toBe(0);
+    expect(rowWindow(count, count * ROW_HEIGHT + 500, 600, 10)).toEqual({ first: count - 10, end: count });
+    expect(rowWindow(count, -50, 0, 10)).toEqual({ first: 0, end: 8 }); // the panel head in view: the first rows
   });
 });

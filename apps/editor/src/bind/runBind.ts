@@ -79,7 +79,10 @@ export async function runBind(kind: BindKind): Promise<boolean> {
       }
     } catch (error) {
       if (error instanceof BindCancelled) editorStore.getState().setStatus('Bind cancelled');
-      else editorStore.getState().showError(`Automatic weights failed: ${(error as Error).message}`);
+      else {
+        editorStore.getState().showError(`Automatic weights failed: ${(error as Error).message}`);
+        editorStore.getState().setStatus('Bind failed: the document is as it was'); // not "Binding … bones" forever
+      }
       return false;
     } finally {
       cancelRunning = null;

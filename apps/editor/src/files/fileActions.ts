@@ -5,7 +5,7 @@ import type { FileSet, NamedBytes } from '../model/fileSet';
 import { editorStore } from '../store/store';
 import { loadSession } from './autosave';
 import { warningTexts } from './messages';
-import { exportFiles, importErrorMessage, importFileSet, loadGltfIo, readFiles, type ExportFormat } from './gltfFiles';
+import { exportFiles, importErrorMessage, importFileSet, loadGltfIo, otherModelFiles, readFiles, type ExportFormat } from './gltfFiles';
 
 const store = editorStore;
 
@@ -36,8 +36,11 @@ async function openSet(set: FileSet): Promise<boolean> {
     performance.mark('bonework:imported');
     store.getState().load(result.document, result.source, set);
     store.getState().showWarnings(warningTexts(result.warnings));
+    const others = otherModelFiles(set);
     store.getState().setStatus(
-      `Opened ${set.name}` + (result.warnings.length ? ` with ${result.warnings.length} warning${result.warnings.length > 1 ? 's' : ''} (shown above)` : ''),
+      `Opened ${set.name}` +
+        (result.warnings.length ? ` with ${result.warnings.length} warning${result.warnings.length > 1 ? 's' : ''} (shown above)` : '') +
+        (others.length ? `; ${others.join(', ')} not opened (one model at a time)` : ''),
     );
     store.getState().requestFrame('all');
     return true;

@@ -12,10 +12,21 @@ export function loadGltfIo(): Promise<typeof import('@bonework/gltf-io')> {
   return (gltfIo ??= import('@bonework/gltf-io'));
 }
 
+/** The model file of a set: its first .glb, else its first .gltf (one model is opened at a time). */
+export function modelFileOf(set: FileSet): NamedBytes | undefined {
+  return set.files.find((f) => /\.glb$/i.test(f.name)) ?? set.files.find((f) => /\.gltf$/i.test(f.name));
+}
+
+/** Model files of the set that are not opened because another one is. */
+export function otherModelFiles(set: FileSet): string[] {
+  const main = modelFileOf(set);
+  return set.files.filter((f) => f !== main && /\.(glb|gltf)$/i.test(f.name)).map((f) => f.name);
+}
+
 /** A .glb, or a .gltf with the files it refers to (matched by file name). */
 export async function importFileSet(set: FileSet): Promise<ImportResult> {
   const { importGltf } = await loadGltfIo();
-  const main = set.files.find((f) => /\.glb$/i.test(f.name)) ?? set.files.find((f) => /\.gltf$/i.test(f.name));
+  const main = modelFileOf(set);
   if (!main) throw new NoModelError(set.files.map((f) => f.name));
   if (/\.glb$/i.test(main.name)) return importGltf(main.bytes, { name: set.name });
   const resources = new Map<string, Uint8Array>();

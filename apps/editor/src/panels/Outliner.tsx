@@ -1,10 +1,10 @@
 // The outliner: the node/bone hierarchy as an ARIA tree (flat rows with aria-level), with the meshes
 // hanging under their nodes. Click selects, double-click or F2 renames, drag and drop reparents; subtrees
 // collapse, deep ones indent less and scroll sideways, and the active bone is kept in sight.
-import { useEffect, useMemo, useState, type DragEvent, type KeyboardEvent } from 'react';
+import { useEffect, useMemo, useRef, useState, type DragEvent, type KeyboardEvent } from 'react';
 import { renameBoneCommand, reparentBoneCommand } from '../commands/boneCommands';
 import { editorStore, useEditor } from '../store/store';
-import { ancestorsOf, collapseAllExcept, indentOf, rowsOf, type Row } from './outlinerRows';
+import { ancestorsOf, collapseAllExcept, indentOf, ROW_HEIGHT, rowWindow, rowsOf, type Row } from './outlinerRows';
 
 const DRAG_TYPE = 'application/x-bonework-bone';
 
@@ -29,6 +29,44 @@ export function Outliner() {
   const rows = useMemo(() => rowsOf(rig, collapsed), [rig, collapsed]);
   const selected = useMemo(() => new Set(selection), [selection]);
   const focusName = active ?? rows[0]?.bone ?? null;
+  const panel = useRef<HTMLElement>(null);
+  const tree = useRef<HTMLDivElement>(null);
+  const [view, setView] = useState({ top: 0, height: 800 });
+  const { first, end } = rowWindow(rows.length, view.top, view.height);
+
+  // The scroll position, for the row window of a huge hierarchy (read on scroll and resize, once a frame).
+  useEffect(() => {
+    const el = panel.current;
+    if (!el) return;
+    let frame = 0;
+    const read = () => {
+      frame = 0;
+      setView({ top: el.scrollTop - (tree.current?.offsetTop ?? 0), height: el.clientHeight });
+    };
+    const onScroll = () => (frame ||= requestAnimationFrame(read));
+    read();
+    el.addEventListener('scroll', onScroll, { passive: true });
+    const resize = new ResizeObserver(onScroll);
+    resize.observe(el);
+    return () => {
+      el.removeEventListener('scroll', onScroll);
+      resize.disconnect();
+      cancelAnimationFrame(frame);
+    };
+  }, []);
+
+  // The rows as last drawn, for reveal() called a frame after a render that opened a subtree.
+  const drawnRows = useRef(rows);
+  drawnRows.current = rows;
+
+  /** Scrolls a row into the panel's view; rows outside the window are not in the DOM, so by its index. */
+  const reveal = (bone: string) => {
+    const row = document.querySelector(`[data-row="${CSS.escape(bone)}"]`) as HTMLElement | null;
+    if (row) return row.scrollIntoView?.({ block: 'nearest', inline: 'nearest' });
+    const el = panel.current;
+    const index = drawnRows.current.findIndex((r) => r.kind === 'bone' && r.bone === bone);
+    if (el && index >= 0) el.scrollTop = (tree.current?.offsetTop ?? 0) + index * ROW_HEIGHT - el.clientHeight / 2;
+  };
 
   // A newly active bone comes into sight: picked in the viewport inside a collapsed subtree, the subtree opens
   // (only when the active bone changes, so that collapsing its parent afterwards is still possible).
@@ -36,11 +74,9 @@ export function Outliner() {
     if (!active) return;
     const path = ancestorsOf(editorStore.getState().edit.rig, active);
     setCollapsed((c) => (path.some((name) => c.has(name)) ? new Set([...c].filter((name) => !path.includes(name))) : c));
-    const frame = requestAnimationFrame(() =>
-      (document.querySelector(`[data-row="${CSS.escape(active)}"]`) as HTMLElement | null)?.scrollIntoView?.({ block: 'nearest', inline: 'nearest' }),
-    );
+    const frame = requestAnimationFrame(() => reveal(active));
     return () => cancelAnimationFrame(frame);
-  }, [active]);
+  }, [active]); // eslint-disable-line react-hooks/exhaustive-deps -- only when the active bone changes
 
   const collapseAll = () => setCollapsed(collapseAllExcept(rig, active));
 
@@ -57,7 +93,10 @@ export function Outliner() {
       const target = rows[Math.max(0, Math.min(rows.length - 1, i))];
       if (!target) return;
       s.select([target.bone]);
-      requestAnimationFrame(() => (document.querySelector(`[data-row="${CSS.escape(target.bone)}"]`) as HTMLElement | null)?.focus());
+      // Two frames: the select scrolls a windowed list first, then the row exists to be focused.
+      requestAnimationFrame(() =>
+        requestAnimationFrame(() => (document.querySelector(`[data-row="${CSS.escape(target.bone)}"]`) as HTMLElement | null)?.focus()),
+      );
     };
     if (e.key === 'ArrowDown') focusRow(index + 1);
     else if (e.key === 'ArrowUp') focusRow(index - 1);
@@ -85,7 +124,7 @@ export function Outliner() {
   };
 
   return (
-    <nav className="outliner panel" aria-label="Outliner panel">
+    <nav className="outliner panel" aria-label="Outliner panel" ref={panel}>
       <div className="panel-head outliner-head">
         <h2 className="panel-title">Outliner</h2>
         <button type="button" aria-label="Collapse all" onClick={collapseAll} disabled={rows.length === 0} title="Collapse all (the selected bone stays in sight)">
@@ -96,6 +135,7 @@ export function Outliner() {
         </button>
       </div>
       <div
+        ref={tree}
         className={`tree${dropTarget === '' ? ' drop-root' : ''}`}
         role="tree"
         aria-label="Outliner"
@@ -105,8 +145,10 @@ export function Outliner() {
         onDrop={(e) => onDrop(e, null)}
       >
         {rows.length === 0 && <p className="empty">No nodes. Import a model or drop a .glb here.</p>}
-        {rows.map((row, index) =>
-          row.kind === 'mesh' ? (
+        {first > 0 && <div style={{ height: first * ROW_HEIGHT }} aria-hidden="true" />}
+        {rows.slice(first, end).map((row, i) => {
+          const index = first + i;
+          return row.kind === 'mesh' ? (
             <div
               key={`mesh:${row.bone}:${row.label}:${index}`}
               role="treeitem"
@@ -195,8 +237,9 @@ export function Outliner() {
                 </span>
               )}
             </div>
-          ),
-        )}
+          );
+        })}
+        {end < rows.length && <div style={{ height: (rows.length - end) * ROW_HEIGHT }} aria-hidden="true" />}
       </div>
     </nav>
   );

@@ -61,3 +61,19 @@ export function collapseAllExcept(rig: RigDocument, keepOpenFor: string | null):
   for (const inst of rig.instances) parents.add(inst.node);
   return new Set([...parents].filter((name) => !open.has(name)));
 }
+
+/** Row height in px (styles.css `.tree-row`): the window below relies on rows of one height. */
+export const ROW_HEIGHT = 22;
+/** Up to this many rows every row is in the DOM; above, only those in view (a 20,000-node file froze the page). */
+export const WINDOW_FROM_ROWS = 1500;
+
+/**
+ * The rows to draw for a scroll position: those in view plus `overscan` on each side, as [first, end).
+ * `top` is the scroll offset from the first row, `height` the height of the view.
+ */
+export function rowWindow(count: number, top: number, height: number, overscan = 30): { first: number; end: number } {
+  if (count <= WINDOW_FROM_ROWS) return { first: 0, end: count };
+  const first = Math.max(0, Math.min(count, Math.floor(top / ROW_HEIGHT)) - overscan);
+  const end = Math.min(count, Math.ceil((top + Math.max(height, 0)) / ROW_HEIGHT) + overscan);
+  return { first, end: Math.max(first, end) };
+}
