@@ -12,8 +12,9 @@ const format = (v: number) => String(Math.round(v * 1e4) / 1e4);
 
 /** A numeric field that commits on Enter or blur, so that each edit is one undo step. */
 export function NumberField({ label, value, step = 0.1, onCommit }: Props) {
-  // What the user types, while a field has the focus; otherwise the field shows the value as it is now (a
-  // playing clip's frame changes every frame, and a copy updated one render late would lag behind).
+  // What the user has typed, from the first keystroke until the edit ends; otherwise (focused or not) the field
+  // shows the value as it is now: a playing clip changes it every frame, and a copy taken on focus would be
+  // written back, as an edit, when the field loses the focus untouched.
   const [text, setText] = useState<string | null>(null);
   const commit = () => {
     if (text === null) return;
@@ -29,13 +30,13 @@ export function NumberField({ label, value, step = 0.1, onCommit }: Props) {
       step={step}
       aria-label={label}
       value={text ?? format(value)}
-      onFocus={(e) => setText(e.currentTarget.value)}
       onChange={(e) => setText(e.currentTarget.value)}
       onBlur={commit}
       onKeyDown={(e) => {
         // Enter commits by leaving the field (onBlur), so that shortcuts reach the app again, as in Blender.
         if (e.key === 'Enter') e.currentTarget.blur();
-        if (e.key === 'Escape') setText(format(value));
+        // Escape drops what was typed: the field shows the live value again and leaving it commits nothing.
+        if (e.key === 'Escape') setText(null);
       }}
     />
   );
