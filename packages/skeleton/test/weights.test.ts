@@ -6,6 +6,7 @@ import {
   CancelledError,
   computeAutomaticWeights,
   computeNearestBoneWeights,
+  prepareBindInput,
   cotangentLaplacian,
   createPcgWorkspace,
   csrFromDense,
@@ -144,6 +145,40 @@ function ringWeight(w: SkinWeights, r: number, j: number): number {
   for (let a = 0; a < AROUND; a++) s += weightOf(w, r * COLS + a, j);
   return s / AROUND;
 }
+
+describe('a mesh with vertices whose positions are not numbers (a broken exporter)', () => {
+  const mesh = tube();
+  const clean = input(mesh);
+  const broken = input(mesh);
+  const bad = [0, 7, 40];
+  for (const v of bad) broken.positions.set([NaN, Infinity, NaN], 3 * v);
+  const vertexCount = mesh.positions.length / 3;
+
+  it('prepares a bind input with those vertices at the centre and their triangles left out', () => {
+    const prepared = prepareBindInput(broken);
+    expect(prepared.invalidVertices).toBe(bad.length);
+    expect(prepared.input.positions.every(Number.isFinite)).toBe(true);
+    for (const i of prepared.input.indices!) expect(bad).not.toContain(i);
+    expect(prepareBindInput(clean).input).toBe(clean); // clean input passes through untouched
+  });
+
+  for (const [name, bind] of [
+    ['automatic', computeAutomaticWeights],
+    ['nearest bone', computeNearestBoneWeights],
+  ] as const) {
+    it(`binds by ${name} without failing, and the other vertices weigh almost as on the clean mesh`, () => {
+      const weights = bind(broken);
+      expectValid(weights, vertexCount, 2);
+      const reference = bind(clean);
+      let worst = 0;
+      for (let v = 0; v < vertexCount; v++) {
+        if (bad.includes(v)) continue;
+        worst = Math.max(worst, Math.abs(weightOf(weights, v, 0) - weightOf(reference, v, 0)));
+      }
+      expect(worst).toBeLessThan(0.1);
+    });
+  }
+});
 
 describe('computeAutomaticWeights on a two-bone tube', () => {
   const mesh = tube();

@@ -7,7 +7,7 @@ import { buildTriangleBvh, segmentCrossesMesh, type TriangleBvh } from './bvh';
 import type { CsrMatrix } from './csr';
 import { CancelledError } from './errors';
 import { createTopInfluences, finishInfluences, offerInfluence, type TopInfluences } from './influences';
-import { checkBindInput } from './input';
+import { prepareBindInput } from './input';
 import { cotangentLaplacian } from './laplacian';
 import { createPcgWorkspace, IncompleteCholesky, inverseDiagonal, solvePcg, type Preconditioner } from './pcg';
 import { refineForHeat } from './refine';
@@ -51,8 +51,8 @@ const DEFAULT_REGION_RADIUS = 8;
  * weight gets its nearest bone; weights are clamped to ≥ 0, pruned below `minWeight`, limited to the 4
  * largest and renormalized.
  */
-export function computeAutomaticWeights(input: BindInput, options: AutomaticWeightsOptions = {}): SkinWeights {
-  const vertexCount = checkBindInput(input);
+export function computeAutomaticWeights(given: BindInput, options: AutomaticWeightsOptions = {}): SkinWeights {
+  const { input, vertexCount } = prepareBindInput(given);
   const boneCount = input.bones.length;
   const scale = boundingDiagonal(input.positions) || 1;
   const mesh = weldByPosition(input.positions, input.indices, options.weldEpsilon ?? 1e-6 * scale);

@@ -15,7 +15,7 @@ export class CancelledError extends Error {
 export type WeightsInputErrorCode =
   | 'no-bones' // a bind needs at least one bone segment
   | 'too-many-bones' // joint indices are 16-bit
-  | 'bad-positions' // positions length is not a multiple of 3, or a coordinate is not finite
+  | 'bad-positions' // positions length is not a multiple of 3 (a coordinate that is not finite is repaired, not refused)
   | 'bad-indices'; // an index is not below the vertex count, or the length is not a multiple of 3
 
 /** The input of a bind is malformed (a programming error, not a property of the mesh). */

@@ -16,6 +16,7 @@ export {
   type PcgOptions,
   type PcgResult,
 } from './pcg';
+export { prepareBindInput, type PreparedBindInput } from './input';
 export { computeAutomaticWeights } from './automatic';
 export { computeNearestBoneWeights, type NearestBoneOptions } from './nearest';
 export { emptyWeights } from './empty';

@@ -1,6 +1,6 @@
 // "Nearest bone (fast)": every vertex to the bone segment closest to it, with an optional short blend.
 import type { SkinWeights } from '../mesh/mesh.types';
-import { checkBindInput } from './input';
+import { prepareBindInput } from './input';
 import { closestOnSegment, packSegments } from './segments';
 import type { BindInput } from './weights.types';
 
@@ -17,8 +17,8 @@ export interface NearestBoneOptions {
  * Each vertex to its nearest bone segment by straight-line distance, ignoring the mesh (no visibility,
  * no diffusion): instant, and a baseline for automatic weights. Joint index = index in `input.bones`.
  */
-export function computeNearestBoneWeights(input: BindInput, options: NearestBoneOptions = {}): SkinWeights {
-  const n = checkBindInput(input);
+export function computeNearestBoneWeights(given: BindInput, options: NearestBoneOptions = {}): SkinWeights {
+  const { input, vertexCount: n } = prepareBindInput(given);
   const falloff = options.falloff ?? 0;
   const segments = packSegments(input.bones);
   const boneCount = input.bones.length;
