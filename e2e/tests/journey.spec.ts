@@ -9,8 +9,8 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { importGltf } from '@bonework/gltf-io';
 import { STATIC_BASE, STATIC_PORT } from '../playwright.config';
-import { exportAs, openEditor, stablePixels, validate, viewportPixels } from './editorHelpers';
-import { fieldValue, inspectVertex, meshStats, REPO, rig, setField, shoot, silhouette } from './journeyHelpers';
+import { exportAs, fieldValue, insertKey, openEditor, scrubTo, setField, stablePixels, validate, viewportPixels } from './editorHelpers';
+import { inspectVertex, meshStats, REPO, rig, shoot, silhouette } from './journeyHelpers';
 import { loadThree, threePose } from '../../packages/gltf-io/test/support/three-oracle';
 
 const APP = `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`;
@@ -33,12 +33,6 @@ interface PoseJson {
 
 const undoTitle = (page: Page) => page.getByRole('button', { name: 'Undo' });
 
-async function insertKey(page: Page, bone: string): Promise<void> {
-  await page.getByRole('treeitem', { name: bone, exact: true }).click();
-  await page.getByRole('button', { name: 'Insert keyframe' }).click();
-  await page.getByRole('menuitem', { name: 'Rotation', exact: true }).click();
-}
-
 /**
  * A page point in the middle of the figure's waist, and the waist's half width in pixels. The figure faces us
  * in a T-pose: the waist is the row 30 % of the way from the arms down to the feet.
@@ -60,19 +54,6 @@ async function zoomIn(page: Page): Promise<void> {
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await page.mouse.wheel(0, -300);
   await stablePixels(page);
-}
-
-/** Drags the playhead to `time` seconds on the ruler (it snaps to frames). */
-async function scrubTo(page: Page, time: number): Promise<void> {
-  const ruler = page.getByRole('slider', { name: 'Playhead' });
-  const box = (await ruler.boundingBox())!;
-  const max = Number(await ruler.getAttribute('aria-valuemax'));
-  const y = box.y + box.height / 2;
-  await page.mouse.move(box.x + 4, y);
-  await page.mouse.down();
-  await page.mouse.move(box.x + box.width * 0.6, y, { steps: 4 });
-  await page.mouse.move(box.x + (time / max) * box.width, y, { steps: 4 });
-  await page.mouse.up();
 }
 
 test('the journey: unrigged mesh → template → automatic weights → paint → undo/reload → three keys → export that validates and plays the same in three.js', async ({ page }) => {
@@ -128,9 +109,22 @@ test('the journey: unrigged mesh → template → automatic weights → paint �
   });
 
   await test.step('bind with automatic weights', async () => {
+    // The bar may come and go between two polls on a fast machine: record its total while it is there.
+    await page.evaluate(() => {
+      const seen = window as unknown as { bindProgressMax?: string | null };
+      seen.bindProgressMax = null;
+      const observer = new MutationObserver(() => {
+        const progress = document.querySelector('progress[aria-label="Binding"]');
+        if (progress) seen.bindProgressMax = progress.getAttribute('max');
+        else if (seen.bindProgressMax !== null) observer.disconnect(); // the bind has ended
+      });
+      observer.observe(document.body, { childList: true, subtree: true, attributes: true, attributeFilter: ['max'] });
+    });
     await page.getByRole('button', { name: 'Automatic weights' }).click();
     const bar = page.getByRole('progressbar', { name: 'Binding' });
-    await expect(bar).toHaveAttribute('max', String(TEMPLATE_BONES)); // a step per bone
+    await expect
+      .poll(() => page.evaluate(() => (window as unknown as { bindProgressMax?: string | null }).bindProgressMax))
+      .toBe(String(TEMPLATE_BONES)); // a step per bone
     await expect(undoTitle(page)).toHaveAttribute('title', /Bind: automatic weights/, { timeout: 90_000 });
     await expect(bar).toHaveCount(0);
     await expect(page.getByRole('alert')).toHaveCount(0);
@@ -216,7 +210,7 @@ test('the journey: unrigged mesh → template → automatic weights → paint �
       for (const [bone, z] of [[ARM, pose.upper], [FOREARM, pose.lower]] as const) {
         await page.getByRole('treeitem', { name: bone, exact: true }).click();
         await setField(page, 'Pose rotation Z', z);
-        await insertKey(page, bone);
+        await insertKey(page, 'Rotation');
       }
       const time = (pose.frame / 24).toFixed(2);
       await expect(page.getByRole('button', { name: `Key ${ARM} at ${time} s` })).toBeVisible();

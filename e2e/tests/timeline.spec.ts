@@ -1,6 +1,6 @@
 // The timeline as a user drives it: key a bone at 0 s and 1 s through the UI, scrub, export, and check
 // the exported animation with `rig pose` and three.js (GLTFLoader + AnimationMixer).
-import { test, expect, type Page } from '@playwright/test';
+import { test, expect } from '@playwright/test';
 import { execFile } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -8,36 +8,12 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { promisify } from 'node:util';
 import { EDITOR_PORT } from '../playwright.config';
-import { exportAs, openEditor, stablePixels } from './editorHelpers';
+import { exportAs, insertKey, openEditor, scrubTo, setField, stablePixels } from './editorHelpers';
 import { loadThree, threePose } from '../../packages/gltf-io/test/support/three-oracle';
 
 const EDITOR = `http://localhost:${EDITOR_PORT}/`;
 const REPO = fileURLToPath(new URL('../../', import.meta.url));
 const BONE = 'b_Head_05';
-
-async function setField(page: Page, label: string, value: number): Promise<void> {
-  const field = page.getByLabel(label, { exact: true });
-  await field.fill(String(value));
-  await field.press('Enter');
-}
-
-async function insertKey(page: Page, channel: string): Promise<void> {
-  await page.getByRole('button', { name: 'Insert keyframe' }).click();
-  await page.getByRole('menuitem', { name: channel, exact: true }).click();
-}
-
-/** Drags the playhead to `time` seconds on the ruler (it snaps to frames). */
-async function scrubTo(page: Page, time: number): Promise<void> {
-  const ruler = page.getByRole('slider', { name: 'Playhead' });
-  const box = (await ruler.boundingBox())!;
-  const max = Number(await ruler.getAttribute('aria-valuemax'));
-  const y = box.y + box.height / 2;
-  await page.mouse.move(box.x + 4, y);
-  await page.mouse.down();
-  await page.mouse.move(box.x + box.width * 0.8, y, { steps: 4 });
-  await page.mouse.move(box.x + (time / max) * box.width, y, { steps: 4 });
-  await page.mouse.up();
-}
 
 interface PoseJson {
   primitives: { node: number; primitive: number; count: number; positions: number[] }[];
