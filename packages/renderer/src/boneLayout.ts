@@ -1,5 +1,5 @@
 // Which bones are drawn and where each one points: pure functions over the pose's world matrices.
-import type { RigDocument } from '@bonework/skeleton';
+import { unboundBones, type RigDocument } from '@bonework/skeleton';
 
 export interface BoneLayout {
   /** Indices (skeleton order) of the bones drawn. */
@@ -18,24 +18,17 @@ export interface BoneLayout {
 }
 
 /**
- * Bones drawn: every bone that deforms or would deform a mesh, bound or not — the joints of any skin,
- * and every bone that carries no mesh and is not an ancestor of a joint (an armature or scene root
- * above the skeleton). Bones added after a bind, and every bone of a rig never bound, are drawn too.
- * This is the set a bind binds to (apps/editor bindJoints), so what is drawn is what will deform.
+ * Bones drawn: every bone that deforms or would deform a mesh, bound or not — the joints of any skin and
+ * the bones a bind would add ({@link unboundBones}), so what is drawn is what will deform.
  */
 export function createBoneLayout(doc: RigDocument): BoneLayout {
   const bones = doc.skeleton.bones;
   const index = new Map(bones.map((b, i) => [b.name, i]));
-  const drawn = new Set<number>();
-  const ancestors = new Set<number>();
+  const drawn = new Set<number>(unboundBones(doc));
   for (const skin of doc.skins) for (const joint of skin.joints) {
     const i = index.get(joint);
-    if (i === undefined) continue;
-    drawn.add(i);
-    for (let p = bones[i].parent; p >= 0 && !ancestors.has(p); p = bones[p].parent) ancestors.add(p);
+    if (i !== undefined) drawn.add(i);
   }
-  const carriers = new Set(doc.instances.map((inst) => index.get(inst.node)));
-  bones.forEach((_, i) => carriers.has(i) || ancestors.has(i) || drawn.add(i));
   const list = Int32Array.from([...drawn].sort((a, b) => a - b));
   const slot = new Map<number, number>();
   list.forEach((b, s) => slot.set(b, s));

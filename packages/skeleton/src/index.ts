@@ -12,6 +12,7 @@ export * from './skin/skinMatrices';
 export * from './skin/cpuSkinning';
 export * from './runtime';
 export * from './skin/skin';
+export * from './skin/unboundBones';
 export * from './serialize/skeleton';
 export * from './serialize/skin';
 export * from './animation';

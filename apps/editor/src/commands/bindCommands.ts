@@ -12,6 +12,7 @@ import {
   emptyWeights,
   restWorldMatrices,
   skinFromRest,
+  unboundBones,
   type BindInput,
   type RigDocument,
   type SkinWeights,
@@ -52,21 +53,11 @@ export interface BindTarget {
   readonly rootJoint: number;
 }
 
-/**
- * The bones a mesh binds to: its skin's joints when it has one, then every bone that carries no mesh and
- * is neither a joint of any skin nor an ancestor of one (bones added since, or all of them on a new rig).
- */
+/** The bones a mesh binds to: its skin's joints when it has one, then the bones no skin lists yet. */
 export function bindJoints(rig: RigDocument, instance: number): string[] {
   const inst = rig.instances[instance];
   const existing = inst.skin >= 0 ? [...rig.skins[inst.skin].joints] : [];
-  const inSkins = new Set(rig.skins.flatMap((s) => s.joints));
-  const ancestors = new Set<number>();
-  for (const name of inSkins) {
-    for (let i = rig.skeleton.bones[boneIndex(rig.skeleton, name)]?.parent ?? -1; i >= 0; i = rig.skeleton.bones[i].parent) ancestors.add(i);
-  }
-  const carriers = new Set(rig.instances.map((i) => i.node));
-  const added = rig.skeleton.bones.filter((b, i) => !carriers.has(b.name) && !inSkins.has(b.name) && !ancestors.has(i)).map((b) => b.name);
-  return [...existing, ...added];
+  return [...existing, ...unboundBones(rig).map((i) => rig.skeleton.bones[i].name)];
 }
 
 /** The merged bind input of one mesh instance (world space), with segments whose leaves fit the mesh. */
