@@ -153,6 +153,11 @@ test('keyboard: X deletes, Ctrl+Z undoes, Tab/Space/A/Alt+A, ? lists the shortcu
   await expect(page.getByLabel('Current time')).toHaveText(readout!);
   await page.keyboard.press('Tab');
   await expect(page.getByRole('tab', { name: 'Object' })).toHaveAttribute('aria-selected', 'true');
+  // Shift+Tab is never a mode switch: it moves the focus off the viewport (no keyboard trap); a click brings it back.
+  await page.keyboard.press('Shift+Tab');
+  await expect(page.getByRole('application', { name: 'Viewport' })).not.toBeFocused();
+  await expect(page.getByRole('tab', { name: 'Object' })).toHaveAttribute('aria-selected', 'true');
+  await page.getByRole('application', { name: 'Viewport' }).focus();
   await page.keyboard.press('Space');
   await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
   await page.keyboard.press('Space');
@@ -175,9 +180,12 @@ test('keyboard: X deletes, Ctrl+Z undoes, Tab/Space/A/Alt+A, ? lists the shortcu
   await confirm.getByRole('button', { name: 'Cancel' }).click();
   await expect(confirm).toHaveCount(0);
   await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toBeVisible();
+  const frameRequest = () => page.evaluate(() => (window as unknown as { bonework: { store: { getState(): { frameRequest: { serial: number } } } } }).bonework.store.getState().frameRequest.serial);
+  const framesBefore = await frameRequest();
   await page.getByRole('button', { name: 'New' }).click();
   await page.getByRole('dialog').getByRole('button', { name: 'Discard changes' }).click();
   await expect(page.getByRole('treeitem')).toHaveCount(0);
+  expect(await frameRequest()).toBe(framesBefore + 1); // the empty grid is framed, not left where the model was
   // Revert to saved brings back the last opened file, as it was opened.
   await page.getByRole('button', { name: 'Revert to saved' }).click();
   await expect(page.getByRole('treeitem', { name: 'b_Tail02_013' })).toBeVisible();

@@ -96,6 +96,7 @@ export async function newDocument(): Promise<void> {
   if (!(await confirmDiscard('Starting a new document'))) return;
   store.getState().load(emptyDocument(), null, null);
   store.getState().setStatus('New document');
+  store.getState().requestFrame('all'); // not the last model's camera, far from the empty grid
 }
 
 export async function revertToSaved(): Promise<void> {

@@ -19,7 +19,7 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { keys: 'S', action: 'Scale the active bone — Pose mode' },
   { keys: 'E', action: 'Extrude a child from the active bone — Edit mode (G and R move and rotate joints there)' },
   { keys: 'X / Delete', action: 'Delete the selected bones (children move up to the parent)' },
-  { keys: 'Tab', action: 'Toggle Edit / Object mode (with the viewport focused)' },
+  { keys: 'Tab', action: 'Toggle Edit / Object mode (with the viewport focused; Shift+Tab moves the focus on)' },
   { keys: 'A', action: 'Select all bones' },
   { keys: 'Alt+A', action: 'Select none' },
   { keys: 'F', action: 'Frame the selection' },
@@ -65,9 +65,10 @@ export function handleShortcut(e: KeyboardEvent): boolean {
   if (ctrl && key === 'z') return (e.shiftKey ? s.redo() : s.undo(), true);
   if (ctrl && key === 'y') return (s.redo(), true);
   if (key === 'Tab') {
-    // Tab keeps moving the focus through the page except on the viewport (or nothing focused).
+    // Tab keeps moving the focus through the page except on the viewport (or nothing focused). Shift+Tab
+    // always moves it, so that the keyboard is never trapped on the viewport.
     const onCanvas = e.target instanceof HTMLCanvasElement || e.target === document.body;
-    if (!onCanvas || ctrl) return false;
+    if (!onCanvas || ctrl || e.shiftKey) return false;
     s.setMode(s.mode === 'edit' ? 'object' : 'edit');
     return true;
   }
