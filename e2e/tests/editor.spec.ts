@@ -91,7 +91,7 @@ test('a .gltf whose texture file is missing opens without it, and a warning name
   await expect(page.getByRole('alert')).toHaveCount(0);
   const warnings = page.getByRole('region', { name: 'Warnings about the opened file' });
   await expect(warnings).toContainText('file "CesiumMan_img0.jpg" is missing');
-  await expect(warnings).toContainText('open the .gltf again together with CesiumMan_img0.jpg');
+  await expect(warnings).toContainText('open the model again together with CesiumMan_img0.jpg');
   expect(await nodeCount(page)).toBeGreaterThan(2);
   expect((await viewportPixels(page)).nonBackground).toBeGreaterThan(1000);
   await warnings.getByRole('button', { name: 'Dismiss warnings' }).click();

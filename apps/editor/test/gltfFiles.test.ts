@@ -62,7 +62,7 @@ describe('messages for files that do not open, or open with warnings', () => {
     expect(document.skins).toHaveLength(1);
     const shown = warningTexts(warnings);
     expect(shown).toHaveLength(1);
-    expect(shown[0]).toMatch(/^images\[0\]: file "CesiumMan_img0\.jpg" is missing; .*\. To see the texture, open the \.gltf again together with CesiumMan_img0\.jpg\.$/);
+    expect(shown[0]).toMatch(/^images\[0\]: file "CesiumMan_img0\.jpg" is missing; .*\. To see the texture, open the model again together with CesiumMan_img0\.jpg\.$/);
   });
 
   it('keeps the exact cause and adds the hint for its kind of error', async () => {

@@ -2,7 +2,7 @@ import type { Document, JSONDocument } from '@gltf-transform/core';
 import { gltfIO } from './io';
 import { GltfError } from './errors';
 import { isDataUri, isNetworkUri, lookupResource, type ResourceLookup } from './resources';
-import { preflight, preflightJson, SUPPORTED_EXTENSIONS, type MeshoptDecoderLike } from './preflight';
+import { preflightJson, splitGltfBytes, SUPPORTED_EXTENSIONS, type MeshoptDecoderLike } from './preflight';
 
 /**
  * What importGltf accepts: GLB bytes, `.gltf` text bytes, or `.gltf` JSON (parsed, or as text) with the files
@@ -41,12 +41,13 @@ const READABLE: ReadonlySet<string> = new Set([...SUPPORTED_EXTENSIONS, MESHOPT]
  */
 export function checkInput(input: GltfInput): CheckedInput {
   const given = input instanceof Uint8Array ? new Map<string, Uint8Array>() : (input.resources ?? new Map());
-  const options = { supportedExtensions: READABLE };
-  const json = input instanceof Uint8Array ? null : typeof input.json === 'string' ? parseJsonText(input.json) : input.json;
-  const missingImages = json === null ? [] : findMissingImages(json, given);
+  // A GLB may name external images too: its JSON is read first, so that they are found missing the same way.
+  const { json, bin } =
+    input instanceof Uint8Array ? splitGltfBytes(input) : { json: typeof input.json === 'string' ? parseJsonText(input.json) : input.json, bin: null };
+  const missingImages = findMissingImages(json, given);
   const resources = withEmptyImages(given, missingImages);
-  const checked = json === null ? preflight(input as Uint8Array, resources, options) : preflight({ json, resources }, resources, options);
-  return { json: checked.json as JSONDocument['json'], bin: checked.bin, resources, missingImages };
+  preflightJson(json, resources, bin, { supportedExtensions: READABLE });
+  return { json: json as JSONDocument['json'], bin, resources, missingImages };
 }
 
 /** Images whose `uri` is a relative file name that is not among the given files. */

@@ -54,6 +54,37 @@ describe('a missing texture file', () => {
   });
 });
 
+/** A GLB of CesiumMan whose BIN chunk holds the buffer but whose image stays an external file. */
+function cesiumManGlbWithExternalImage(): Uint8Array {
+  const json = JSON.parse(readFileSync(GLTF, 'utf8'));
+  const bin = new Uint8Array(readFileSync(join(dirname(GLTF), 'CesiumMan_data.bin')));
+  delete json.buffers[0].uri;
+  const text = new TextEncoder().encode(JSON.stringify(json));
+  const jsonLength = Math.ceil(text.length / 4) * 4, binLength = Math.ceil(bin.length / 4) * 4;
+  const glb = new Uint8Array(12 + 8 + jsonLength + 8 + binLength);
+  const view = new DataView(glb.buffer);
+  view.setUint32(0, 0x46546c67, true); // "glTF"
+  view.setUint32(4, 2, true);
+  view.setUint32(8, glb.length, true);
+  view.setUint32(12, jsonLength, true);
+  view.setUint32(16, 0x4e4f534a, true); // "JSON"
+  glb.fill(0x20, 20, 20 + jsonLength);
+  glb.set(text, 20);
+  view.setUint32(20 + jsonLength, binLength, true);
+  view.setUint32(24 + jsonLength, 0x004e4942, true); // "BIN"
+  glb.set(bin, 28 + jsonLength);
+  return glb;
+}
+
+describe('a GLB whose texture is an external file that was not given', () => {
+  it('imports without the texture and warns, as a .gltf does', async () => {
+    const { document, warnings } = await importGltf(cesiumManGlbWithExternalImage());
+    expect(document.skins.length).toBe(1);
+    expect(document.images[0].data.length).toBe(0);
+    expect(warnings).toContain(`images[0]: file "${IMAGE}" is missing; the model is shown without this texture and exported without it`);
+  });
+});
+
 describe('a texture whose bytes are not an image', () => {
   it('imports, and warns with the bytes it found', async () => {
     const input = cesiumMan((files) => files.set(IMAGE, new TextEncoder().encode('<html>Not found</html>')));

@@ -16,7 +16,7 @@ export const ERROR_HINTS: Readonly<Record<GltfErrorCode, string>> = {
   'bad-weights': 'Some skin weights are invalid: normalize the weights in your 3D tool and export again.',
   'node-cycle': DAMAGED,
   'multiple-parents': DAMAGED,
-  'missing-resource': 'Open the .gltf together with the files it names (select them all, or drop them at once), or use the .glb version.',
+  'missing-resource': 'The model keeps its data in other files: open it together with the files it names (select them all, or drop them at once), or export it again as one self-contained .glb.',
   'bad-uri': 'Data embedded in the file is damaged: export it again.',
   'network-uri': 'Nothing is downloaded here: save the file it names next to the .gltf and open both together.',
   'unsupported-extension': 'The file needs a glTF extension this editor cannot read: export it again without that extension (for example without compression).',
@@ -44,7 +44,7 @@ export function openErrorOf(error: unknown, fileName: string, isGltfError: (e: u
 
 /** Import warnings that have something to do about them, and what. */
 const WARNING_HINTS: readonly (readonly [RegExp, (match: RegExpMatchArray) => string])[] = [
-  [/file "([^"]+)" is missing/, (m) => `To see the texture, open the .gltf again together with ${m[1]}.`],
+  [/file "([^"]+)" is missing/, (m) => `To see the texture, open the model again together with ${m[1]}.`],
   [/is not a (PNG|JPEG|WebP) image/, (m) => `The texture file is not a real ${m[1]} image: save it again from an image editor, then reopen the model with it.`],
 ];
 

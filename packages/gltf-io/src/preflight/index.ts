@@ -76,18 +76,22 @@ export type PreflightInput =
  */
 export function preflight(input: PreflightInput, resources: ResourceLookup = new Map(), options: PreflightOptions = {}): { json: unknown; bin: Uint8Array | null } {
   if (input instanceof Uint8Array) {
-    if (looksLikeGlb(input) || !startsLikeJson(input)) {
-      const { json, bin } = preflightGlb(input);
-      preflightJson(json, resources, bin, options);
-      return { json, bin };
-    }
-    const json = parseJsonBytes(input);
-    preflightJson(json, resources, null, options);
-    return { json, bin: null };
+    const { json, bin } = splitGltfBytes(input);
+    preflightJson(json, resources, bin, options);
+    return { json, bin };
   }
   const bin = input.bin ?? null;
   preflightJson(input.json, input.resources ?? resources, bin, options);
   return { json: input.json, bin };
+}
+
+/**
+ * The JSON and BIN chunk of file bytes: a GLB's container is checked and split, a .gltf's text parsed.
+ * Throws a GltfError for a broken container or JSON; the JSON's content is not checked yet.
+ */
+export function splitGltfBytes(bytes: Uint8Array): { json: unknown; bin: Uint8Array | null } {
+  if (looksLikeGlb(bytes) || !startsLikeJson(bytes)) return preflightGlb(bytes);
+  return { json: parseJsonBytes(bytes), bin: null };
 }
 
 /** A .gltf file starts with `{` (or, broken, `[`) after optional whitespace or a UTF-8 BOM. */
