@@ -4,8 +4,11 @@ import { RigRuntime, restWorldMatrices, SkeletonError, type RigDocument } from '
 import { deleteBoneIn, mergeJoint, renameBoneIn, reparentBoneIn, setBoneRestIn } from '../src/commands/boneCommands';
 import { CommandError } from '../src/commands/command';
 import { setBonePoseIn } from '../src/commands/poseCommands';
+import { addTemplateIn, meshBounds, restHead, setRestMirroredCommand } from '../src/commands/rigCommands';
 import { editStateOf } from '../src/model/editState';
+import { createEditorStore } from '../src/store/store';
 import { makeRig } from './fixtures';
+import { unriggedHumanoid } from '../../../scripts/make-unrigged-sample';
 
 /** World-space vertices of the mesh with every bone at rest. */
 function restShape(rig: RigDocument): Float32Array {
@@ -144,6 +147,47 @@ describe('set rest', () => {
     const a = restShape(state.rig);
     const b = restShape(next.rig);
     expect(Math.abs(a[3] - b[3]) + Math.abs(a[4] - b[4])).toBeGreaterThan(1e-3);
+  });
+});
+
+describe('set rest typed in Edit mode (Properties)', () => {
+  function humanoidStore() {
+    const store = createEditorStore();
+    const rig = unriggedHumanoid();
+    store.getState().load(rig, null, null);
+    store.getState().run({ label: 'Add humanoid', apply: (s) => addTemplateIn(s, 'humanoid', meshBounds(rig)!) });
+    return store;
+  }
+  const typedZ = (store: ReturnType<typeof humanoidStore>, name: string, z: number) => {
+    const { skeleton } = store.getState().edit.rig;
+    const rest = skeleton.bones[skeleton.bones.findIndex((b) => b.name === name)].rest;
+    return { skeleton, rest: { ...rest, translation: [rest.translation[0], rest.translation[1], z] as [number, number, number] } };
+  };
+
+  it('with X-mirror the twin follows to the mirror image, in one undo step', () => {
+    const store = humanoidStore();
+    const before = store.getState().edit;
+    const { skeleton, rest } = typedZ(store, 'LowerArm.R', -0.01);
+    const command = setRestMirroredCommand(skeleton, 'LowerArm.R', rest, { mirror: true });
+    expect(command.label).toBe('Set rest of "LowerArm.R" and "LowerArm.L"');
+    store.getState().run(command);
+    const after = store.getState().edit.rig.skeleton;
+    const r = restHead(after, 'LowerArm.R');
+    const l = restHead(after, 'LowerArm.L');
+    expect(r[2]).not.toBeCloseTo(restHead(before.rig.skeleton, 'LowerArm.R')[2], 4);
+    expectClose(l, [-r[0], r[1], r[2]]);
+    store.getState().undo();
+    expect(store.getState().edit).toBe(before);
+  });
+
+  it('without X-mirror only the typed bone moves', () => {
+    const store = humanoidStore();
+    const before = store.getState().edit.rig.skeleton;
+    const { skeleton, rest } = typedZ(store, 'LowerArm.R', -0.01);
+    const command = setRestMirroredCommand(skeleton, 'LowerArm.R', rest, { mirror: false });
+    expect(command.label).toBe('Set rest of "LowerArm.R"');
+    store.getState().run(command);
+    expectClose(restHead(store.getState().edit.rig.skeleton, 'LowerArm.L'), restHead(before, 'LowerArm.L'));
   });
 });
 

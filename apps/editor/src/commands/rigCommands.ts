@@ -197,6 +197,13 @@ export function setRestMirroredIn(state: EditState, name: string, rest: Transfor
   return options.mirror ? mirrorTwinIn(next, name) : next;
 }
 
+/** A typed rest edit in Edit mode: the mesh keeps its shape, and with X-mirror the twin follows, as with G. */
+export const setRestMirroredCommand = (skeleton: Skeleton, name: string, rest: Transform, options: RigEditOptions): Command => {
+  const twin = options.mirror ? mirrorName(name) : null;
+  const what = twin && boneIndex(skeleton, twin) >= 0 ? `"${name}" and "${twin}"` : `"${name}"`;
+  return { label: `Set rest of ${what}`, apply: (s) => setRestMirroredIn(s, name, rest, options) };
+};
+
 /** Moves a joint to world point `head` (its subtree follows), mirrored to its twin. */
 export function moveJointIn(state: EditState, name: string, head: Vec3, options: RigEditOptions): EditState {
   const { skeleton } = state.rig;

@@ -3,12 +3,14 @@
 import { useMemo } from 'react';
 import { boneIndex, type Mesh, type RigDocument, type Transform, type Vec3 } from '@bonework/skeleton';
 import { setBoneRestCommand } from '../commands/boneCommands';
+import { setRestMirroredCommand } from '../commands/rigCommands';
 import { setBonePoseCommand } from '../commands/poseCommands';
 import { clipPoseOf } from '../commands/keyCommands';
 import { eulerDegreesToQuat, quatToEulerDegrees } from '../model/euler';
 import { shownState } from '../store/documentSlice';
 import { editorStore, useEditor } from '../store/store';
 import { BindProgressBar, RigTools } from '../rigging/RigTools';
+import { rigOptions } from '../rigging/rigOptions';
 import { PaintPanel } from '../paint/PaintPanel';
 import { NumberField } from './NumberField';
 
@@ -128,7 +130,9 @@ export function Properties() {
           <TransformFields
             title="Rest"
             transform={bone.rest}
-            onChange={(t) => run(setBoneRestCommand(bone.name, t, mode === 'edit'))}
+            onChange={(t) =>
+              run(mode === 'edit' ? setRestMirroredCommand(rig.skeleton, bone.name, t, rigOptions()) : setBoneRestCommand(bone.name, t, false))
+            }
           />
           <p className="hint">{mode === 'edit' ? 'Edit mode: the mesh keeps its shape (rebind).' : 'The mesh follows the rest pose; in Edit mode it keeps its shape.'}</p>
           <p className="hint">Pose: set by hand in Pose mode (G/R/S or these fields); it never changes the rest or the bind.</p>
