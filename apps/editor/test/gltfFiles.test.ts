@@ -2,7 +2,10 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { isGltfError } from '@bonework/gltf-io';
-import { exportFiles, importErrorMessage, importFileSet, modelFileOf, NoModelError, otherModelFiles } from '../src/files/gltfFiles';
+import { exportFiles, importErrorMessage, importFileSet, modelFileOf, NoModelError, noModelAmong, otherModelFiles } from '../src/files/gltfFiles';
+import { openFiles } from '../src/files/fileActions';
+import { editorStore } from '../src/store/store';
+import { makeRig } from './fixtures';
 import { ERROR_HINTS, NO_MODEL_HINT, warningTexts } from '../src/files/messages';
 import { documentNameOf, type FileSet } from '../src/model/fileSet';
 
@@ -87,5 +90,26 @@ describe('several model files chosen at once', () => {
     expect(modelFileOf(set)?.name).toBe('C.glb');
     expect(otherModelFiles(set)).toEqual(['A.gltf', 'B.gltf']);
     expect(otherModelFiles({ name: 'A', files: [{ name: 'A.gltf', bytes }, { name: 'A.bin', bytes }] })).toEqual([]);
+  });
+});
+
+describe('opening files with no model among them', () => {
+  it('is known from the names alone', () => {
+    expect(noModelAmong(['notes.txt'])?.message).toBe('No .glb or .gltf file among "notes.txt"');
+    expect(noModelAmong(['A.bin', 'A.GLTF'])).toBeNull();
+  });
+
+  it('says so without first asking to discard unsaved changes (nothing would be opened)', async () => {
+    const store = editorStore;
+    store.getState().load(makeRig(), null, null);
+    store.getState().run({ label: 'Edit', apply: (s) => ({ ...s, pose: { ...s.pose } }) });
+    expect(store.getState().isDirty()).toBe(true);
+    const before = store.getState().edit;
+    const opened = openFiles([new File(['a note'], 'notes.txt')]);
+    expect(store.getState().confirmation).toBeNull();
+    expect(await opened).toBe(false);
+    expect(store.getState().confirmation).toBeNull();
+    expect(store.getState().error).toBe('No .glb or .gltf file among "notes.txt"');
+    expect(store.getState().edit).toBe(before);
   });
 });

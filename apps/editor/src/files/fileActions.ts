@@ -1,11 +1,11 @@
 // File actions of the toolbar and the drop target: open, new, revert, export, and the first start.
 // Anything that would drop unsaved changes asks first.
 import { emptyDocument } from '../model/editState';
-import type { FileSet, NamedBytes } from '../model/fileSet';
+import { documentNameOf, type FileSet, type NamedBytes } from '../model/fileSet';
 import { editorStore } from '../store/store';
 import { loadSession } from './autosave';
 import { warningTexts } from './messages';
-import { exportFiles, importErrorMessage, importFileSet, loadGltfIo, otherModelFiles, readFiles, type ExportFormat } from './gltfFiles';
+import { exportFiles, importErrorMessage, importFileSet, loadGltfIo, noModelAmong, otherModelFiles, readFiles, type ExportFormat } from './gltfFiles';
 
 const store = editorStore;
 
@@ -45,14 +45,17 @@ async function openSet(set: FileSet): Promise<boolean> {
     store.getState().requestFrame('all');
     return true;
   } catch (error) {
-    const main = set.files.find((f) => /\.(glb|gltf)$/i.test(f.name))?.name ?? set.name;
-    const { cause, hint } = await importErrorMessage(error, main);
-    store.getState().showError(cause, hint);
-    store.getState().setStatus(`Could not open ${main}`);
+    await showOpenError(error, set.files.find((f) => /\.(glb|gltf)$/i.test(f.name))?.name ?? set.name);
     return false;
   } finally {
     store.getState().setProgress(null);
   }
+}
+
+async function showOpenError(error: unknown, main: string): Promise<void> {
+  const { cause, hint } = await importErrorMessage(error, main);
+  store.getState().showError(cause, hint);
+  store.getState().setStatus(`Could not open ${main}`);
 }
 
 /** The samples shipped in public/models, by what they show. */
@@ -79,6 +82,13 @@ export async function openSample(kind: keyof typeof SAMPLES): Promise<boolean> {
 /** "Import" / "Open…" / drop: a .glb, or a .gltf with its .bin and images. */
 export async function openFiles(files: readonly File[]): Promise<boolean> {
   if (files.length === 0) return false;
+  // Files with no model in them open nothing, so there are no changes to discard: say so without asking.
+  const names = files.map((f) => f.name);
+  const noModel = noModelAmong(names);
+  if (noModel) {
+    await showOpenError(noModel, documentNameOf(names));
+    return false;
+  }
   if (!(await confirmDiscard('Opening another file'))) return false;
   store.getState().setProgress(0);
   let set: FileSet;

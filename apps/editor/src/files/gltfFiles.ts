@@ -42,6 +42,11 @@ export class NoModelError extends Error {
   }
 }
 
+/** The error for files with no .glb or .gltf among them (null when there is one): known before they are read. */
+export function noModelAmong(fileNames: readonly string[]): NoModelError | null {
+  return fileNames.some((n) => /\.(glb|gltf)$/i.test(n)) ? null : new NoModelError(fileNames);
+}
+
 /** What to show for a failed import: gltf-io's one-line message naming the part of the file, and a hint. */
 export async function importErrorMessage(error: unknown, fileName: string): Promise<OpenError> {
   const { isGltfError } = await loadGltfIo();
