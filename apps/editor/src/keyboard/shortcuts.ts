@@ -6,6 +6,8 @@ import { openInsertMenu, timelineArrow } from '../timeline/actions';
 import { editorStore } from '../store/store';
 import { startEditDrag } from '../rigging/rigViewport';
 import { viewportBridge } from '../viewport/viewportBridge';
+import { clearPoseChannel } from './clearPose';
+import type { PoseChannel } from '../commands/poseCommands';
 
 export interface Shortcut {
   /** As shown in the help panel. */
@@ -17,6 +19,7 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { keys: 'G', action: 'Grab (move) the active bone — Pose mode; click or Enter confirms, Esc cancels' },
   { keys: 'R', action: 'Rotate the active bone — Pose mode' },
   { keys: 'S', action: 'Scale the active bone — Pose mode' },
+  { keys: 'Alt+G / Alt+R / Alt+S', action: "Clear the location / rotation / scale of the selected bones' hand-made pose — Pose mode (a clip's keys are edited on the timeline)" },
   { keys: 'E', action: 'Extrude a child from the active bone — Edit mode (G and R move and rotate joints there)' },
   { keys: 'X / Delete', action: 'Delete the selected bones (children move up to the parent)' },
   { keys: 'Tab', action: 'Toggle Edit / Object mode (with the viewport focused; Shift+Tab moves the focus on)' },
@@ -34,6 +37,14 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { keys: '?', action: 'Show this list' },
   { keys: 'Esc', action: 'Close a dialog, cancel a drag' },
 ];
+
+/** Alt+G / Alt+R / Alt+S: Blender's clear location / rotation / scale. */
+const CLEAR_KEYS: Readonly<Record<string, PoseChannel>> = { g: 'translation', r: 'rotation', s: 'scale' };
+
+/** The letter pressed with Alt: on a Mac, Option turns G into ©, so the key's place names it then. */
+function altLetter(e: KeyboardEvent, key: string): string {
+  return /^[a-z]$/.test(key) ? key : /^Key[A-Z]$/.test(e.code) ? e.code.slice(3).toLowerCase() : key;
+}
 
 /** Several bones deleted as one undo step. */
 function deleteBones(names: readonly string[]): Command {
@@ -72,6 +83,8 @@ export function handleShortcut(e: KeyboardEvent): boolean {
     s.setMode(s.mode === 'edit' ? 'object' : 'edit');
     return true;
   }
+  const clearing = e.altKey && !ctrl && !e.shiftKey ? CLEAR_KEYS[altLetter(e, key)] : undefined;
+  if (clearing) return (clearPoseChannel(s, clearing), true);
   if (ctrl || (e.altKey && key !== 'a')) return false;
   const onButton = e.target instanceof HTMLButtonElement || e.target instanceof HTMLAnchorElement;
 

@@ -2,7 +2,7 @@
 // mode; and the bind's progress bar, which the Properties panel pins at its top.
 import { boneIndex, type TemplateKind } from '@bonework/skeleton';
 import { addTemplateCommand, boneRoll, meshBounds, setRollCommand } from '../commands/rigCommands';
-import { resetPoseCommand } from '../commands/poseCommands';
+import { clipPosesBones, resetPoseCommand } from '../commands/poseCommands';
 import { NumberField } from '../panels/NumberField';
 import { shownState } from '../store/documentSlice';
 import { editorStore, useEditor } from '../store/store';
@@ -70,6 +70,7 @@ export function RigTools() {
   const skeleton = useEditor((s) => shownState(s).rig.skeleton);
   const active = useEditor((s) => s.active);
   const hasPose = useEditor((s) => Object.keys(s.edit.pose).length > 0);
+  const clipPoses = useEditor((s) => clipPosesBones(s.edit, s.playback.clip));
   const mirror = useRigOptions((s) => s.mirror);
   const setMirror = useRigOptions((s) => s.setMirror);
   const bone = active && boneIndex(skeleton, active) >= 0 ? active : null;
@@ -116,7 +117,12 @@ export function RigTools() {
         </>
       )}
       {mode === 'pose' && (
-        <button type="button" disabled={!hasPose} onClick={() => run(resetPoseCommand())}>
+        <button
+          type="button"
+          disabled={!hasPose}
+          title={hasPose ? 'Every bone back to the clip (or rest): drops the hand-made pose' : clipPoses ? 'No hand-made pose to reset; the clip poses the bones' : 'No hand-made pose to reset; every bone is at rest'}
+          onClick={() => run(resetPoseCommand())}
+        >
           Reset pose
         </button>
       )}
