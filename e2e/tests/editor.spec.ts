@@ -113,6 +113,11 @@ test('rename a bone, undo, redo, and find the rename after a reload', async ({ p
   await page.getByRole('button', { name: 'Redo' }).click();
   await expect(page.getByRole('treeitem', { name: 'Tail_Base' })).toBeVisible();
 
+  // What the opened model looks like framed, held still (the clip plays; its first pose may differ a little).
+  await page.getByRole('button', { name: 'Pause' }).click();
+  const framed = await stablePixels(page);
+  expect(framed.nonBackground).toBeGreaterThan(1000);
+
   await page.evaluate(() => (window as unknown as { bonework: { flushAutosave(): Promise<void> } }).bonework.flushAutosave());
   await page.reload();
   await page.waitForFunction(() => 'bonework' in window);
@@ -121,9 +126,12 @@ test('rename a bone, undo, redo, and find the rename after a reload', async ({ p
   // The status bar tells it was restored from the autosave, not that nothing was saved.
   await expect(page.locator('.statusbar')).toContainText(/Restored from autosave \(saved at \d/);
   await expect(page.locator('.statusbar')).not.toContainText('Not autosaved');
-  // And the restored model is framed, as after opening it (the first frame framed the empty document).
-  const frameRequests = await page.evaluate(() => (window as unknown as { bonework: { store: { getState(): { frameRequest: { kind: string; serial: number } } } } }).bonework.store.getState().frameRequest);
-  expect(frameRequests).toEqual({ kind: 'all', serial: 1 });
+  // And the restored model fills the view as it did after opening it (the first frame framed the empty
+  // document, whose view shows the Fox far too big or too small).
+  await page.getByRole('button', { name: 'Pause' }).click();
+  const restored = await stablePixels(page);
+  expect(restored.nonBackground).toBeGreaterThan(framed.nonBackground * 0.8);
+  expect(restored.nonBackground).toBeLessThan(framed.nonBackground * 1.25);
 });
 
 test('keyboard: X deletes, Ctrl+Z undoes, Tab/Space/A/Alt+A, ? lists the shortcuts; New asks before losing work', async ({ page }) => {
