@@ -1,6 +1,6 @@
 // Weight Paint mode's panel: brush, options, the bones with their lock toggles, the weight tools and the
 // vertex inspector. Shown only in Weight Paint mode.
-import { useMemo } from 'react';
+import { useEffect, useMemo, useRef } from 'react';
 import { paintableFromSkin, vertexInfluences, type BlendMode, type Falloff } from '@bonework/skeleton';
 import {
   cleanWeightsCommand,
@@ -75,9 +75,13 @@ function Inspector() {
     if (active && joints.includes(active) && !rows.some((r) => r.bone === active)) rows.push({ bone: active, weight: 0 });
     return rows;
   }, [inspected, rig, active]);
+  // The inspector is below the bone list, often out of sight: bring it into view for each new vertex
+  // (scrolling only; the focus stays where it is, e.g. on the viewport).
+  const section = useRef<HTMLElement>(null);
+  useEffect(() => section.current?.scrollIntoView({ block: 'nearest' }), [inspected]);
   if (!inspected || !rows) return <p className="hint">Alt+click the mesh to inspect a vertex.</p>;
   return (
-    <section aria-label="Vertex inspector">
+    <section aria-label="Vertex inspector" ref={section}>
       <h3>Vertex {inspected.vertex}</h3>
       {rows.map(({ bone, weight }) => (
         <div className="vector-row" key={bone}>

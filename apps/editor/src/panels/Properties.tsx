@@ -1,6 +1,6 @@
 // The properties panel: the active bone's rest and pose transforms as numeric fields (rotation as
 // Euler degrees, stored as quaternions), and the meshes' vertex and influence counts.
-import { useMemo } from 'react';
+import { useLayoutEffect, useMemo, useRef } from 'react';
 import { boneIndex, type Mesh, type RigDocument, type Transform, type Vec3 } from '@bonework/skeleton';
 import { setBoneRestCommand } from '../commands/boneCommands';
 import { setRestMirroredCommand } from '../commands/rigCommands';
@@ -110,9 +110,14 @@ export function Properties() {
   const i = active ? boneIndex(rig.skeleton, active) : -1;
   const bone = i >= 0 ? rig.skeleton.bones[i] : null;
   const run = (command: Parameters<ReturnType<typeof editorStore.getState>['run']>[0]) => editorStore.getState().run(command);
+  // Each mode shows different things first (Weight Paint: the brush), so a new mode starts at the top.
+  const panel = useRef<HTMLElement>(null);
+  useLayoutEffect(() => {
+    if (panel.current) panel.current.scrollTop = 0;
+  }, [mode]);
 
   return (
-    <aside className="properties panel" aria-label="Properties">
+    <aside className="properties panel" aria-label="Properties" ref={panel}>
       <div className="panel-head">
         <h2 className="panel-title">Properties</h2>
         <BindProgressBar />
