@@ -179,6 +179,7 @@ test('keyboard: X deletes, Ctrl+Z undoes, Tab/Space/A/Alt+A, ? lists the shortcu
   const help = page.getByRole('dialog', { name: 'Keyboard shortcuts' });
   await expect(help).toBeVisible();
   await expect(help).toContainText('Ctrl+Z');
+  await expect(help).toContainText('Alt+G / Alt+R / Alt+S');
   await page.keyboard.press('Escape');
   await expect(help).toHaveCount(0);
 
@@ -199,7 +200,7 @@ test('keyboard: X deletes, Ctrl+Z undoes, Tab/Space/A/Alt+A, ? lists the shortcu
   await expect(page.getByRole('treeitem', { name: 'b_Tail02_013' })).toBeVisible();
 });
 
-test('properties: a rest field edit is one undo step; in Pose mode G drags a bone, Esc cancels, Enter confirms', async ({ page }) => {
+test('properties: a rest field edit is one undo step; in Pose mode G drags a bone, Esc cancels, Enter confirms; Alt+G clears it, Alt+R says the clip sets the rotation', async ({ page }) => {
   await openEditor(page, EDITOR);
   await page.getByRole('button', { name: 'Pause' }).click();
   await page.getByRole('treeitem', { name: 'b_Neck_04' }).click();
@@ -233,6 +234,22 @@ test('properties: a rest field edit is one undo step; in Pose mode G drags a bon
   const restX = await page.getByRole('spinbutton', { name: 'Rest location X' }).inputValue();
   await expect(page.getByRole('spinbutton', { name: 'Pose location X' })).not.toHaveValue(restX);
   await expect(page.getByRole('button', { name: 'Clear pose' })).toBeVisible();
+
+  // Alt+R: the rotation is the clip's, not a hand-made one, so the status bar says where to change it.
+  const status = page.locator('.statusbar');
+  await page.keyboard.press('Alt+r');
+  await expect(status).toContainText('No hand-made rotation to clear: the clip "Survey" sets the rotation of "b_Neck_04". Edit its keys on the timeline.');
+  await expect(page.getByRole('button', { name: 'Clear pose' })).toBeVisible();
+  // Alt+G clears the hand-made location: the bone follows the clip again, and Reset pose says why it is off.
+  await page.keyboard.press('Alt+g');
+  await expect(status).toContainText('Clear location of "b_Neck_04"');
+  await expect(page.getByRole('button', { name: 'Clear pose' })).toHaveCount(0);
+  const reset = page.getByRole('button', { name: 'Reset pose' });
+  await expect(reset).toBeDisabled();
+  await expect(reset).toHaveAttribute('title', 'No hand-made pose to reset; the clip poses the bones');
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.getByRole('button', { name: 'Clear pose' })).toBeVisible();
+  await expect(reset).toBeEnabled();
 });
 
 test('drag a bone onto another in the outliner to reparent it; undo puts it back', async ({ page }) => {
