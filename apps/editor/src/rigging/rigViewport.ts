@@ -140,7 +140,7 @@ export function startEditDrag(kind: PoseDragKind, extrude = false): void {
   const depth = Math.max(1e-4, vec3.distance([world[12], world[13], world[14]], cam.eye));
   const basis = { view: cam.view, worldPerPixel: (2 * depth * Math.tan(cam.fov / 2)) / Math.max(1, parts.canvas.clientHeight) };
   editorStore.getState().setDraft(title, base);
-  editorStore.getState().setStatus(`${title}: move the mouse; click or Enter to confirm, Esc to cancel`);
+  editorStore.getState().setStatus(`${title}: move the mouse; click in the view or Enter to confirm, Esc or a click elsewhere cancels`);
   const parentName = parentIndex >= 0 ? extrudable(sk.bones[parentIndex].name) : null;
   // A joint dropped onto its parent's joint would leave the parent a bone of no length.
   const refuse = () => {
@@ -151,6 +151,7 @@ export function startEditDrag(kind: PoseDragKind, extrude = false): void {
   };
   startModalDrag(
     title,
+    parts.canvas,
     mouse,
     (dx, dy) => {
       const t = dragTransform(kind, start, parentWorld, basis, dx, dy);

@@ -206,6 +206,7 @@ export function Viewport() {
     const startPoseDrag = (kind: PoseDragKind) => {
       const s = editorStore.getState();
       if (s.mode === 'edit' && kind !== 'scale') return startEditDrag(kind);
+      if (s.mode === 'edit') return s.setStatus('Scale works in Pose mode: choose the Pose tab (in Edit mode G and R move and turn joints)');
       if (s.mode !== 'pose') return s.setStatus('Grab, rotate and scale work in Pose mode: choose the Pose tab');
       if (!s.active) return s.setStatus('Select a bone first (click it in the outliner or the viewport)');
       if (!runtime || !rig || s.draft) return;
@@ -224,9 +225,9 @@ export function Viewport() {
       const base = s.edit;
       const title = `${label} "${bone}"`;
       s.setDraft(title, setBonePoseIn(base, bone, start));
-      s.setStatus(`${label} "${bone}": move the mouse; click or Enter to confirm, Esc to cancel`);
+      s.setStatus(`${label} "${bone}": move the mouse; click in the view or Enter to confirm, Esc or a click elsewhere cancels`);
 
-      startModalDrag(label, origin, (dx, dy) => {
+      startModalDrag(label, canvas, origin, (dx, dy) => {
         const transform = dragTransform(kind, start, parentWorld, basis, dx, dy);
         editorStore.getState().setDraft(title, setBonePoseIn(base, bone, transform));
       });
