@@ -78,7 +78,16 @@ function Inspector() {
   // The inspector is below the bone list, often out of sight: bring it into view for each new vertex
   // (scrolling only; the focus stays where it is, e.g. on the viewport).
   const section = useRef<HTMLElement>(null);
-  useEffect(() => section.current?.scrollIntoView({ block: 'nearest' }), [inspected]);
+  // Only the panel scrolls (scrollIntoView would scroll every ancestor, the page too, and hung the headless
+  // browser in the journey test while the viewport held the pointer).
+  useEffect(() => {
+    const el = section.current;
+    const panel = el?.closest('.properties');
+    if (!el || !panel) return;
+    const box = el.getBoundingClientRect(), view = panel.getBoundingClientRect();
+    if (box.bottom > view.bottom) panel.scrollTop += Math.min(box.bottom - view.bottom, box.top - view.top);
+    else if (box.top < view.top) panel.scrollTop -= view.top - box.top;
+  }, [inspected]);
   if (!inspected || !rows) return <p className="hint">Alt+click the mesh to inspect a vertex.</p>;
   return (
     <section aria-label="Vertex inspector" ref={section}>
