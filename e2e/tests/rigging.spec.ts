@@ -51,14 +51,34 @@ function differs(a: Buffer, b: Buffer, k: number): boolean {
   return Math.abs(a[o] - b[o]) + Math.abs(a[o + 1] - b[o + 1]) + Math.abs(a[o + 2] - b[o + 2]) > 30;
 }
 
-test('place a bone chain by clicking on the unrigged mesh, bind automatically, pose the elbow: the forearm follows; undo', async ({ page }) => {
-  test.setTimeout(90_000);
+/** A fresh editor on the unrigged sample. The dev server may reload the page once while it optimizes
+ * dependencies, so the editor is opened again once the network has settled. */
+async function openUnriggedSample(page: Page): Promise<void> {
   await openEditor(page, EDITOR);
-  // The dev server may reload the page once while it optimizes dependencies: start when it has settled.
   await page.waitForLoadState('networkidle');
   await openEditor(page, EDITOR);
   await page.getByLabel('Open sample').selectOption({ label: 'Unrigged sample' });
   await expect(page.getByRole('status').filter({ hasText: 'Opened unrigged-humanoid' })).toBeVisible();
+}
+
+/** The widest row of the figure against the background colour `bg` (the arms of a T-pose), in snapshot pixels. */
+function widestRow(s: Snapshot, bg: Buffer): { y: number; left: number; right: number } {
+  let best = { y: 0, left: 0, right: -1 };
+  for (let y = 0; y < s.h; y++) {
+    let l = -1, r = -1;
+    for (let x = 0; x < s.w; x++) {
+      if (!differs(s.rgb.subarray(3 * (y * s.w + x)), bg, 0)) continue;
+      if (l < 0) l = x;
+      r = x;
+    }
+    if (r - l > best.right - best.left) best = { y, left: l, right: r };
+  }
+  return best;
+}
+
+test('place a bone chain by clicking on the unrigged mesh, bind automatically, pose the elbow: the forearm follows; undo', async ({ page }) => {
+  test.setTimeout(90_000);
+  await openUnriggedSample(page);
   await expect(page.getByRole('tab', { name: 'Edit' })).toHaveAttribute('aria-selected', 'true');
   await page.getByLabel('Grid').uncheck();
 
@@ -151,11 +171,7 @@ test('place a bone chain by clicking on the unrigged mesh, bind automatically, p
 
 test('a humanoid template fitted to the mesh; automatic weights show per-bone progress and Cancel leaves the document unbound', async ({ page }) => {
   test.setTimeout(90_000);
-  await openEditor(page, EDITOR);
-  await page.waitForLoadState('networkidle');
-  await openEditor(page, EDITOR);
-  await page.getByLabel('Open sample').selectOption({ label: 'Unrigged sample' });
-  await expect(page.getByRole('status').filter({ hasText: 'Opened unrigged-humanoid' })).toBeVisible();
+  await openUnriggedSample(page);
   await page.getByLabel('Add template…').selectOption({ label: 'Humanoid' });
   for (const name of ['Hips', 'UpperArm.L', 'UpperArm.R', 'Foot.R']) await expect(page.getByRole('treeitem', { name, exact: true })).toBeVisible();
   await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Add humanoid template/);
@@ -176,26 +192,13 @@ test('a humanoid template fitted to the mesh; automatic weights show per-bone pr
 
 test('Edit mode: X-mirror makes .L/.R twins; G moves a joint at rest as one undo step, Esc cancels', async ({ page }) => {
   test.setTimeout(90_000);
-  await openEditor(page, EDITOR);
-  await page.waitForLoadState('networkidle');
-  await openEditor(page, EDITOR);
-  await page.getByLabel('Open sample').selectOption({ label: 'Unrigged sample' });
-  await expect(page.getByRole('status').filter({ hasText: 'Opened unrigged-humanoid' })).toBeVisible();
+  await openUnriggedSample(page);
   await page.getByLabel('X-mirror').check();
   await page.getByLabel('Grid').uncheck();
   const empty = await stableSnapshot(page);
   const bg = Buffer.from(empty.rgb.subarray(0, 3));
   // The rightmost figure pixel of the widest row is a hand: click a little inside it.
-  let y0 = 0, right = -1, left = 0;
-  for (let y = 0; y < empty.h; y++) {
-    let l = -1, r = -1;
-    for (let x = 0; x < empty.w; x++) {
-      if (!differs(empty.rgb.subarray(3 * (y * empty.w + x)), bg, 0)) continue;
-      if (l < 0) l = x;
-      r = x;
-    }
-    if (r - l > right - left) [y0, left, right] = [y, l, r];
-  }
+  const { y: y0, left, right } = widestRow(empty, bg);
   const box = (await page.getByRole('application', { name: 'Viewport' }).boundingBox())!;
   const x = left + 0.8 * (right - left);
   await page.mouse.click(box.x + x / SCALE, box.y + (y0 + 1) / SCALE);
@@ -239,25 +242,12 @@ function orangePixels(s: Snapshot, cx: number, cy: number, radius: number): numb
 
 test('a bone added after a bind is drawn and picked at once (Edit and Pose mode, renamed, deleted); no zero-length bones', async ({ page }) => {
   test.setTimeout(90_000);
-  await openEditor(page, EDITOR);
-  await page.waitForLoadState('networkidle');
-  await openEditor(page, EDITOR);
-  await page.getByLabel('Open sample').selectOption({ label: 'Unrigged sample' });
-  await expect(page.getByRole('status').filter({ hasText: 'Opened unrigged-humanoid' })).toBeVisible();
+  await openUnriggedSample(page);
   await page.getByLabel('Grid').uncheck();
   const empty = await stableSnapshot(page);
   const bg = Buffer.from(empty.rgb.subarray(0, 3));
   // The widest row of the T-posed figure: its arms.
-  let armY = 0, left = 0, right = -1;
-  for (let y = 0; y < empty.h; y++) {
-    let l = -1, r = -1;
-    for (let x = 0; x < empty.w; x++) {
-      if (!differs(empty.rgb.subarray(3 * (y * empty.w + x)), bg, 0)) continue;
-      if (l < 0) l = x;
-      r = x;
-    }
-    if (r - l > right - left) [armY, left, right] = [y, l, r];
-  }
+  const { y: armY, left, right } = widestRow(empty, bg);
   const viewport = page.getByRole('application', { name: 'Viewport' });
   const box = (await viewport.boundingBox())!;
   const at = (f: number) => ({ x: (left + f * (right - left)) / SCALE, y: (armY + 1) / SCALE });
