@@ -17,7 +17,11 @@ function benchFiles(): string[] {
   ];
   return dirs
     .filter((d) => existsSync(d))
-    .flatMap((d) => readdirSync(d).filter((f) => f.endsWith('.bench.ts')).map((f) => join(d, f)))
+    .flatMap((d) =>
+      readdirSync(d)
+        .filter((f) => f.endsWith('.bench.ts'))
+        .map((f) => join(d, f)),
+    )
     .sort();
 }
 

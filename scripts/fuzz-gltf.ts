@@ -47,7 +47,13 @@ export interface FuzzReport {
 type ToWorker = { readonly index: number };
 type FromWorker =
   | { readonly type: 'ready' }
-  | { readonly type: 'start'; readonly index: number; readonly sample: string; readonly op: string; readonly bytes: number }
+  | {
+      readonly type: 'start';
+      readonly index: number;
+      readonly sample: string;
+      readonly op: string;
+      readonly bytes: number;
+    }
   | { readonly type: 'stage'; readonly index: number; readonly stage: Stage }
   | { readonly type: 'done'; readonly index: number; readonly outcome: Outcome; readonly ms: number };
 
@@ -89,7 +95,10 @@ export async function runFuzz(options: FuzzOptions): Promise<FuzzReport> {
       sampleRss();
       largestInput = Math.max(largestInput, result.bytes);
       if (result.kind === 'timeout') {
-        hangs.push({ ...result.at, message: `${result.at.stage} ran longer than ${timeLimitMs} ms of CPU time (twice)` });
+        hangs.push({
+          ...result.at,
+          message: `${result.at.stage} ran longer than ${timeLimitMs} ms of CPU time (twice)`,
+        });
       } else if (result.kind === 'died') {
         crashes.push({ ...result.at, stage: 'worker', message: result.message });
       } else {
@@ -128,7 +137,13 @@ interface CaseAt {
 }
 
 type Supervised =
-  | { readonly kind: 'done'; readonly at: CaseAt; readonly outcome: Outcome; readonly ms: number; readonly bytes: number }
+  | {
+      readonly kind: 'done';
+      readonly at: CaseAt;
+      readonly outcome: Outcome;
+      readonly ms: number;
+      readonly bytes: number;
+    }
   | { readonly kind: 'timeout'; readonly at: CaseAt; readonly bytes: number }
   | { readonly kind: 'died'; readonly at: CaseAt; readonly message: string; readonly bytes: number };
 
@@ -147,7 +162,8 @@ function runSupervised(worker: Worker, index: number, timeLimitMs: number): Prom
     const watchdog = setInterval(() => {
       const cpu = process.cpuUsage(cpuStart);
       const cpuMs = (cpu.user + cpu.system) / 1000;
-      if (cpuMs > timeLimitMs || performance.now() - wallStart > 10 * timeLimitMs) finish({ kind: 'timeout', at, bytes });
+      if (cpuMs > timeLimitMs || performance.now() - wallStart > 10 * timeLimitMs)
+        finish({ kind: 'timeout', at, bytes });
     }, 50);
     const onMessage = (message: FromWorker) => {
       if (message.type === 'start') {
@@ -192,7 +208,9 @@ function startWorker(seed: number, sabotage: Sabotage): Promise<Worker> {
     resourceLimits: { maxOldGenerationSizeMb: 1536 },
   });
   return new Promise((resolve, reject) => {
-    worker.once('message', (message: FromWorker) => (message.type === 'ready' ? resolve(worker) : reject(new Error('worker did not start'))));
+    worker.once('message', (message: FromWorker) =>
+      message.type === 'ready' ? resolve(worker) : reject(new Error('worker did not start')),
+    );
     worker.once('error', reject);
   });
 }
@@ -204,7 +222,11 @@ async function workerMain(seed: number, sabotage: Sabotage): Promise<void> {
   const samples = sampleNames().map(loadSample);
   // Warm up the code paths so the first cases are not timed with a cold JIT.
   for (const sample of samples) {
-    await runCase(sample.kind === 'glb' ? { kind: 'glb', bytes: sample.bytes } : { kind: 'gltf', text: sample.bytes, resources: new Map(sample.resources) });
+    await runCase(
+      sample.kind === 'glb'
+        ? { kind: 'glb', bytes: sample.bytes }
+        : { kind: 'gltf', text: sample.bytes, resources: new Map(sample.resources) },
+    );
   }
   const port = parentPort!;
   port.on('message', async ({ index }: ToWorker) => {
@@ -234,7 +256,9 @@ async function replay(seed: number, index: number): Promise<void> {
 async function selftest(seed: number): Promise<void> {
   const report = await runFuzz({ count: 4, seed, timeLimitMs: 500, sabotageHang: 1, sabotageCrash: 2 });
   const ok = report.hangs.map((h) => h.index).join() === '1' && report.crashes.map((c) => c.index).join() === '2';
-  console.log(`fuzz-gltf selftest: hangs [${report.hangs.map((h) => h.index)}], crashes [${report.crashes.map((c) => c.index)}]: ${ok ? 'ok' : 'FAILED'}`);
+  console.log(
+    `fuzz-gltf selftest: hangs [${report.hangs.map((h) => h.index)}], crashes [${report.crashes.map((c) => c.index)}]: ${ok ? 'ok' : 'FAILED'}`,
+  );
   process.exitCode = ok ? 0 : 1;
 }
 
@@ -252,7 +276,9 @@ function flag(args: string[], name: string, fallback: number): number {
 async function main(): Promise<void> {
   const args = process.argv.slice(2);
   if (args.includes('--help')) {
-    console.log('usage: npx tsx scripts/fuzz-gltf.ts [--count N=1000] [--seed S=1] [--time-limit MS=2000] [--only INDEX] [--selftest]');
+    console.log(
+      'usage: npx tsx scripts/fuzz-gltf.ts [--count N=1000] [--seed S=1] [--time-limit MS=2000] [--only INDEX] [--selftest]',
+    );
     return;
   }
   const seed = flag(args, '--seed', 1);
@@ -267,13 +293,24 @@ async function main(): Promise<void> {
       if (done % 100 === 0) process.stderr.write(`  ${done}/${count}\n`);
     },
   });
-  const codes = Object.entries(report.rejected).sort((a, b) => b[1] - a[1]).map(([code, n]) => `${code} ${n}`).join(', ');
-  console.log(`fuzz-gltf: seed ${report.seed}, ${report.cases} cases in ${report.seconds.toFixed(1)} s (slowest ${report.slowestMs.toFixed(0)} ms)`);
-  console.log(`  accepted ${report.accepted}; rejected with GltfError ${report.cases - report.accepted - report.crashes.length - report.hangs.length} (${codes})`);
+  const codes = Object.entries(report.rejected)
+    .sort((a, b) => b[1] - a[1])
+    .map(([code, n]) => `${code} ${n}`)
+    .join(', ');
+  console.log(
+    `fuzz-gltf: seed ${report.seed}, ${report.cases} cases in ${report.seconds.toFixed(1)} s (slowest ${report.slowestMs.toFixed(0)} ms)`,
+  );
+  console.log(
+    `  accepted ${report.accepted}; rejected with GltfError ${report.cases - report.accepted - report.crashes.length - report.hangs.length} (${codes})`,
+  );
   console.log(`  crashes ${report.crashes.length}, hangs ${report.hangs.length}`);
-  console.log(`  RSS ${report.baselineRssMb.toFixed(0)} MB before the first case, peak ${report.peakRssMb.toFixed(0)} MB (+${Math.max(0, report.peakRssMb - report.baselineRssMb).toFixed(0)} MB; largest input ${report.largestInputMb.toFixed(1)} MB)`);
+  console.log(
+    `  RSS ${report.baselineRssMb.toFixed(0)} MB before the first case, peak ${report.peakRssMb.toFixed(0)} MB (+${Math.max(0, report.peakRssMb - report.baselineRssMb).toFixed(0)} MB; largest input ${report.largestInputMb.toFixed(1)} MB)`,
+  );
   for (const f of [...report.crashes, ...report.hangs]) {
-    console.log(`  ${report.crashes.includes(f) ? 'CRASH' : 'HANG'} case ${f.index} (${f.sample}: ${f.op}) in ${f.stage}: ${f.message}`);
+    console.log(
+      `  ${report.crashes.includes(f) ? 'CRASH' : 'HANG'} case ${f.index} (${f.sample}: ${f.op}) in ${f.stage}: ${f.message}`,
+    );
     console.log(`    replay: npx tsx scripts/fuzz-gltf.ts --seed ${report.seed} --only ${f.index}`);
   }
   process.exitCode = report.crashes.length + report.hangs.length > 0 ? 1 : 0;

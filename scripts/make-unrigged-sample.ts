@@ -54,7 +54,10 @@ function capsule({ from, to, radius }: Part, positions: number[], normals: numbe
   const row = SEGMENTS + 1;
   for (let ring = 0; ring + 1 < profile.length; ring++) {
     for (let s = 0; s < SEGMENTS; s++) {
-      const a = first + ring * row + s, b = a + 1, c = a + row, d = c + 1;
+      const a = first + ring * row + s,
+        b = a + 1,
+        c = a + row,
+        d = c + 1;
       // Rings of radius 0 (the poles) would give degenerate triangles: leave those out.
       if (profile[ring][1] > 1e-9) indices.push(a, c, b);
       if (profile[ring + 1][1] > 1e-9) indices.push(b, c, d);
@@ -63,7 +66,9 @@ function capsule({ from, to, radius }: Part, positions: number[], normals: numbe
 }
 
 function primitive(parts: readonly Part[], material: number): Primitive {
-  const positions: number[] = [], normals: number[] = [], indices: number[] = [];
+  const positions: number[] = [],
+    normals: number[] = [],
+    indices: number[] = [];
   for (const part of parts) capsule(part, positions, normals, indices);
   return {
     vertexCount: positions.length / 3,

@@ -64,7 +64,13 @@ export const benchmarks: Benchmark[] = [
     name: 'paint.fps.50k',
     async run(): Promise<BenchResult> {
       const f = await stroke(true);
-      return { ours: f.fps, peer: null, unit: 'fps', higherIsBetter: true, note: `frames of pick + dab + upload + render + finish; ${describe(f)}` };
+      return {
+        ours: f.fps,
+        peer: null,
+        unit: 'fps',
+        higherIsBetter: true,
+        note: `frames of pick + dab + upload + render + finish; ${describe(f)}`,
+      };
     },
   },
   {
@@ -72,7 +78,13 @@ export const benchmarks: Benchmark[] = [
     async run(): Promise<BenchResult> {
       const f = await stroke(false);
       last = null;
-      return { ours: f.dabMedianMs, peer: null, unit: 'ms/dab', higherIsBetter: false, note: `median pick + dab + updateSkinWeights, render excluded; ${describe(f)}` };
+      return {
+        ours: f.dabMedianMs,
+        peer: null,
+        unit: 'ms/dab',
+        higherIsBetter: false,
+        note: `median pick + dab + updateSkinWeights, render excluded; ${describe(f)}`,
+      };
     },
   },
 ];

@@ -26,7 +26,18 @@ function open(): Promise<Session> {
       server: { port: 0, strictPort: false },
       // Pre-bundle what the bench page imports before any page asks: a dependency discovered mid-load
       // makes Vite reload the page.
-      optimizeDeps: { entries: ['renderer-bench.html'], include: ['three', 'three/examples/jsm/loaders/GLTFLoader.js', 'twgl.js', 'gl-matrix', '@gltf-transform/core', '@gltf-transform/extensions', '@gltf-transform/functions'] },
+      optimizeDeps: {
+        entries: ['renderer-bench.html'],
+        include: [
+          'three',
+          'three/examples/jsm/loaders/GLTFLoader.js',
+          'twgl.js',
+          'gl-matrix',
+          '@gltf-transform/core',
+          '@gltf-transform/extensions',
+          '@gltf-transform/functions',
+        ],
+      },
       logLevel: 'warn',
     });
     await server.listen();
@@ -86,7 +97,19 @@ function comparison(name: string, model: string, note: string): Benchmark {
 
 const size = '512×512, SwiftShader';
 export const benchmarks: Benchmark[] = [
-  comparison('render.fox', '/assets/Fox/glTF-Binary/Fox.glb', `Fox 1.7k verts animated, ${size}; peer three.js Lambert + AnimationMixer`),
-  comparison('render.brainstem', '/assets/BrainStem/glTF-Binary/BrainStem.glb', `BrainStem 34k verts 59 primitives, ${size}; peer three.js`),
-  comparison('render.synthetic-100k-200', 'synthetic', `100k verts 200 bones swaying, ${size}; peer three.js SkinnedMesh`),
+  comparison(
+    'render.fox',
+    '/assets/Fox/glTF-Binary/Fox.glb',
+    `Fox 1.7k verts animated, ${size}; peer three.js Lambert + AnimationMixer`,
+  ),
+  comparison(
+    'render.brainstem',
+    '/assets/BrainStem/glTF-Binary/BrainStem.glb',
+    `BrainStem 34k verts 59 primitives, ${size}; peer three.js`,
+  ),
+  comparison(
+    'render.synthetic-100k-200',
+    'synthetic',
+    `100k verts 200 bones swaying, ${size}; peer three.js SkinnedMesh`,
+  ),
 ];

@@ -58,7 +58,10 @@ function buildEditor(): void {
 async function buildPeer(): Promise<void> {
   rmSync(peerDir, { recursive: true, force: true });
   mkdirSync(peerDir, { recursive: true });
-  writeFileSync(join(peerDir, 'index.html'), '<!doctype html><html><body><script type="module" src="./main.js"></script></body></html>');
+  writeFileSync(
+    join(peerDir, 'index.html'),
+    '<!doctype html><html><body><script type="module" src="./main.js"></script></body></html>',
+  );
   writeFileSync(join(peerDir, 'main.js'), PEER_MAIN);
   await build({
     root: peerDir,
@@ -79,7 +82,13 @@ function allJsGzipBytes(dir: string): number {
     .filter((f) => f.endsWith('.js'))
     .reduce((sum, f) => sum + gzipBytes(join(assets, f)), 0);
 }
-const TYPES: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.glb': 'model/gltf-binary', '.md': 'text/markdown' };
+const TYPES: Record<string, string> = {
+  '.html': 'text/html',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.glb': 'model/gltf-binary',
+  '.md': 'text/markdown',
+};
 
 /** A plain static server: /app/… → dist, /peer/… → the peer build. */
 function serve(): Promise<{ server: Server; origin: string }> {
@@ -96,7 +105,11 @@ function serve(): Promise<{ server: Server; origin: string }> {
       res.writeHead(404).end();
     }
   });
-  return new Promise((ok) => server.listen(0, '127.0.0.1', () => ok({ server, origin: `http://127.0.0.1:${(server.address() as { port: number }).port}` })));
+  return new Promise((ok) =>
+    server.listen(0, '127.0.0.1', () =>
+      ok({ server, origin: `http://127.0.0.1:${(server.address() as { port: number }).port}` }),
+    ),
+  );
 }
 
 const launch = () =>
@@ -112,7 +125,9 @@ async function loadToFirstFrame(browser: Browser, url: string, onScript?: (url: 
     if (onScript) context.on('request', (r) => void (r.url().split('?')[0].endsWith('.js') && onScript(r.url())));
     const page = await context.newPage();
     await page.goto(url);
-    await page.waitForFunction(() => performance.getEntriesByName('bonework:first-frame').length > 0, null, { timeout: 60_000 });
+    await page.waitForFunction(() => performance.getEntriesByName('bonework:first-frame').length > 0, null, {
+      timeout: 60_000,
+    });
     return await page.evaluate(() => performance.getEntriesByName('bonework:first-frame')[0].startTime);
   } finally {
     await context.close();
@@ -145,15 +160,16 @@ async function startupJsGzipBytes(browser: Browser, url: string, dir: string): P
 }
 
 let prepared: Promise<void> | null = null;
-const prepare = () => (prepared ??= (async () => {
-  // Only what this process made goes at exit: a BONEWORK_DIST given to us stays for the caller.
-  process.once('exit', () => {
-    rmSync(peerDir, { recursive: true, force: true });
-    if (!process.env.BONEWORK_DIST) rmSync(dist, { recursive: true, force: true });
-  });
-  buildEditor();
-  await buildPeer();
-})());
+const prepare = () =>
+  (prepared ??= (async () => {
+    // Only what this process made goes at exit: a BONEWORK_DIST given to us stays for the caller.
+    process.once('exit', () => {
+      rmSync(peerDir, { recursive: true, force: true });
+      if (!process.env.BONEWORK_DIST) rmSync(dist, { recursive: true, force: true });
+    });
+    buildEditor();
+    await buildPeer();
+  })());
 
 export const benchmarks: Benchmark[] = [
   {
@@ -163,7 +179,13 @@ export const benchmarks: Benchmark[] = [
       const { server, origin } = await serve();
       try {
         const [ours, peer] = await firstFrameMs([`${origin}/app/`, `${origin}/peer/`]);
-        return { ours, peer, unit: 'ms', higherIsBetter: false, note: `navigation → first frame of Fox.glb, median of ${RUNS} interleaved runs, headless Chromium/SwiftShader; peer: three.js + GLTFLoader` };
+        return {
+          ours,
+          peer,
+          unit: 'ms',
+          higherIsBetter: false,
+          note: `navigation → first frame of Fox.glb, median of ${RUNS} interleaved runs, headless Chromium/SwiftShader; peer: three.js + GLTFLoader`,
+        };
       } finally {
         server.close();
       }

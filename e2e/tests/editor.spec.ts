@@ -69,7 +69,11 @@ test('a broken file shows the error and leaves the open document as it was', asy
   const fox = asset('Fox/glTF-Binary/Fox.glb');
   const before = await nodeCount(page);
   const importInput = page.getByLabel('Import', { exact: true });
-  await importInput.setInputFiles({ name: 'Truncated.glb', mimeType: 'model/gltf-binary', buffer: fox.buffer.subarray(0, 4000) });
+  await importInput.setInputFiles({
+    name: 'Truncated.glb',
+    mimeType: 'model/gltf-binary',
+    buffer: fox.buffer.subarray(0, 4000),
+  });
   const alert = page.getByRole('alert');
   await expect(alert).toBeVisible();
   await expect(alert).toContainText('Truncated.glb');
@@ -78,7 +82,11 @@ test('a broken file shows the error and leaves the open document as it was', asy
   await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toBeVisible();
   expect(await nodeCount(page)).toBe(before);
   // Not JSON at all.
-  await importInput.setInputFiles({ name: 'Garbage.gltf', mimeType: 'model/gltf+json', buffer: Buffer.from('{ not json') });
+  await importInput.setInputFiles({
+    name: 'Garbage.gltf',
+    mimeType: 'model/gltf+json',
+    buffer: Buffer.from('{ not json'),
+  });
   await expect(alert).toContainText('Garbage.gltf');
   await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toBeVisible();
   expect(await nodeCount(page)).toBe(before);
@@ -86,7 +94,9 @@ test('a broken file shows the error and leaves the open document as it was', asy
 
 test('a .gltf whose texture file is missing opens without it, and a warning names the file', async ({ page }) => {
   await openEditor(page, EDITOR);
-  await page.getByLabel('Import', { exact: true }).setInputFiles(['CesiumMan/glTF/CesiumMan.gltf', 'CesiumMan/glTF/CesiumMan_data.bin'].map(asset));
+  await page
+    .getByLabel('Import', { exact: true })
+    .setInputFiles(['CesiumMan/glTF/CesiumMan.gltf', 'CesiumMan/glTF/CesiumMan_data.bin'].map(asset));
   await expect(page.getByRole('status').filter({ hasText: 'Opened CesiumMan with 1 warning' })).toBeVisible();
   await expect(page.getByRole('alert')).toHaveCount(0);
   const warnings = page.getByRole('region', { name: 'Warnings about the opened file' });
@@ -118,7 +128,9 @@ test('rename a bone, undo, redo, and find the rename after a reload', async ({ p
   const framed = await stablePixels(page);
   expect(framed.nonBackground).toBeGreaterThan(1000);
 
-  await page.evaluate(() => (window as unknown as { bonework: { flushAutosave(): Promise<void> } }).bonework.flushAutosave());
+  await page.evaluate(() =>
+    (window as unknown as { bonework: { flushAutosave(): Promise<void> } }).bonework.flushAutosave(),
+  );
   await page.reload();
   await page.waitForFunction(() => 'bonework' in window);
   await expect(page.getByRole('treeitem', { name: 'Tail_Base' })).toBeVisible();
@@ -134,7 +146,9 @@ test('rename a bone, undo, redo, and find the rename after a reload', async ({ p
   expect(restored.nonBackground).toBeLessThan(framed.nonBackground * 1.25);
 });
 
-test('keyboard: X deletes, Ctrl+Z undoes, Tab/Space/A/Alt+A, ? lists the shortcuts; New asks before losing work', async ({ page }) => {
+test('keyboard: X deletes, Ctrl+Z undoes, Tab/Space/A/Alt+A, ? lists the shortcuts; New asks before losing work', async ({
+  page,
+}) => {
   await openEditor(page, EDITOR);
   const tail1 = page.getByRole('treeitem', { name: 'b_Tail01_012' });
   await page.getByRole('treeitem', { name: 'b_Tail02_013' }).click();
@@ -189,7 +203,13 @@ test('keyboard: X deletes, Ctrl+Z undoes, Tab/Space/A/Alt+A, ? lists the shortcu
   await confirm.getByRole('button', { name: 'Cancel' }).click();
   await expect(confirm).toHaveCount(0);
   await expect(page.getByRole('treeitem', { name: 'b_Root_00' })).toBeVisible();
-  const frameRequest = () => page.evaluate(() => (window as unknown as { bonework: { store: { getState(): { frameRequest: { serial: number } } } } }).bonework.store.getState().frameRequest.serial);
+  const frameRequest = () =>
+    page.evaluate(
+      () =>
+        (
+          window as unknown as { bonework: { store: { getState(): { frameRequest: { serial: number } } } } }
+        ).bonework.store.getState().frameRequest.serial,
+    );
   const framesBefore = await frameRequest();
   await page.getByRole('button', { name: 'New' }).click();
   await page.getByRole('dialog').getByRole('button', { name: 'Discard changes' }).click();
@@ -200,7 +220,9 @@ test('keyboard: X deletes, Ctrl+Z undoes, Tab/Space/A/Alt+A, ? lists the shortcu
   await expect(page.getByRole('treeitem', { name: 'b_Tail02_013' })).toBeVisible();
 });
 
-test('properties: a rest field edit is one undo step; in Pose mode G drags a bone, Esc cancels, Enter confirms; Alt+G clears it, Alt+R says the clip sets the rotation', async ({ page }) => {
+test('properties: a rest field edit is one undo step; in Pose mode G drags a bone, Esc cancels, Enter confirms; Alt+G clears it, Alt+R says the clip sets the rotation', async ({
+  page,
+}) => {
   await openEditor(page, EDITOR);
   await page.getByRole('button', { name: 'Pause' }).click();
   await page.getByRole('treeitem', { name: 'b_Neck_04' }).click();
@@ -238,7 +260,9 @@ test('properties: a rest field edit is one undo step; in Pose mode G drags a bon
   // Alt+R: the rotation is the clip's, not a hand-made one, so the status bar says where to change it.
   const status = page.locator('.statusbar');
   await page.keyboard.press('Alt+r');
-  await expect(status).toContainText('No hand-made rotation to clear: the clip "Survey" sets the rotation of "b_Neck_04". Edit its keys on the timeline.');
+  await expect(status).toContainText(
+    'No hand-made rotation to clear: the clip "Survey" sets the rotation of "b_Neck_04". Edit its keys on the timeline.',
+  );
   await expect(page.getByRole('button', { name: 'Clear pose' })).toBeVisible();
   // Alt+G clears the hand-made location: the bone follows the clip again, and Reset pose says why it is off.
   await page.keyboard.press('Alt+g');
@@ -302,14 +326,25 @@ test('the toolbar fits one row at 1280×800, and narrower it wraps without spill
         .map((r) => r.top + r.height / 2)
         .sort((a, b) => a - b);
       const rows = centres.filter((c, i) => i === 0 || c - centres[i - 1] > 10).length;
-      return { rows, overflow: bar.scrollWidth - bar.clientWidth, pageOverflow: document.documentElement.scrollWidth - window.innerWidth };
+      return {
+        rows,
+        overflow: bar.scrollWidth - bar.clientWidth,
+        pageOverflow: document.documentElement.scrollWidth - window.innerWidth,
+      };
     });
   expect(await layout()).toEqual({ rows: 1, overflow: 0, pageOverflow: 0 });
   // The timeline's transport row too (a second line would take its height from the view).
-  const transportRows = await page.locator('.timeline-bar').first().evaluate((bar) => {
-    const centres = [...bar.children].map((c) => c.getBoundingClientRect()).filter((r) => r.width > 0).map((r) => r.top + r.height / 2).sort((a, b) => a - b);
-    return centres.filter((c, i) => i === 0 || c - centres[i - 1] > 10).length;
-  });
+  const transportRows = await page
+    .locator('.timeline-bar')
+    .first()
+    .evaluate((bar) => {
+      const centres = [...bar.children]
+        .map((c) => c.getBoundingClientRect())
+        .filter((r) => r.width > 0)
+        .map((r) => r.top + r.height / 2)
+        .sort((a, b) => a - b);
+      return centres.filter((c, i) => i === 0 || c - centres[i - 1] > 10).length;
+    });
   expect(transportRows).toBe(1);
   // Enter in the clip name renames and hands the keyboard back to the app (Space then plays, not types).
   const clipName = page.getByRole('textbox', { name: 'Clip name' });
@@ -325,21 +360,28 @@ test('the toolbar fits one row at 1280×800, and narrower it wraps without spill
   // At 800×600 the view options wrap rather than cut off Grid, Skinning and Frame all.
   await page.setViewportSize({ width: 800, height: 600 });
   await expect(page.getByRole('button', { name: 'Frame all' })).toBeInViewport();
-  const options = await page.getByRole('group', { name: 'View options' }).evaluate((el) => el.scrollWidth - el.clientWidth);
+  const options = await page
+    .getByRole('group', { name: 'View options' })
+    .evaluate((el) => el.scrollWidth - el.clientWidth);
   expect(options).toBe(0);
 });
 
-test('a 30-deep hierarchy stays readable in the outliner: narrow indents, named collapse toggles, the active bone in sight', async ({ page }) => {
+test('a 30-deep hierarchy stays readable in the outliner: narrow indents, named collapse toggles, the active bone in sight', async ({
+  page,
+}) => {
   test.setTimeout(120_000);
   await openEditor(page, EDITOR);
-  await page.getByLabel('Import', { exact: true }).setInputFiles([asset('RecursiveSkeletons/glTF-Binary/RecursiveSkeletons.glb')]);
+  await page
+    .getByLabel('Import', { exact: true })
+    .setInputFiles([asset('RecursiveSkeletons/glTF-Binary/RecursiveSkeletons.glb')]);
   await expect(page.getByRole('status').filter({ hasText: 'Opened RecursiveSkeletons' })).toBeVisible();
   const tree = page.getByRole('tree', { name: 'Outliner' });
   const deepest = await tree.evaluate((el) => {
     let best = { level: 0, name: '', indent: 0 };
     for (const row of el.querySelectorAll<HTMLElement>('[role="treeitem"]')) {
       const level = Number(row.getAttribute('aria-level'));
-      if (level > best.level) best = { level, name: row.getAttribute('aria-label')!, indent: parseFloat(row.style.paddingLeft) };
+      if (level > best.level)
+        best = { level, name: row.getAttribute('aria-label')!, indent: parseFloat(row.style.paddingLeft) };
     }
     return best;
   });
@@ -358,11 +400,19 @@ test('a 30-deep hierarchy stays readable in the outliner: narrow indents, named 
   await expect(root).toHaveAttribute('aria-expanded', 'false');
 
   // Selected elsewhere (the viewport), the deepest bone is revealed and scrolled into sight.
-  await page.evaluate((name) => (window as unknown as { bonework: { store: { getState(): { select(b: string[]): void } } } }).bonework.store.getState().select([name]), deepest.name);
+  await page.evaluate(
+    (name) =>
+      (window as unknown as { bonework: { store: { getState(): { select(b: string[]): void } } } }).bonework.store
+        .getState()
+        .select([name]),
+    deepest.name,
+  );
   await expect(tree.getByRole('treeitem', { name: deepest.name, exact: true })).toBeInViewport();
 });
 
-test('Properties: no empty Rigging heading in Object mode; a bind shows its progress at the top of a scrolled panel', async ({ page }) => {
+test('Properties: no empty Rigging heading in Object mode; a bind shows its progress at the top of a scrolled panel', async ({
+  page,
+}) => {
   test.setTimeout(120_000);
   await openEditor(page, EDITOR);
   const panel = page.getByRole('complementary', { name: 'Properties' });
@@ -413,10 +463,12 @@ test('a file with thousands of nodes opens and scrolls: the outliner draws only 
   const gltf = JSON.parse(asset('RiggedSimple/glTF/RiggedSimple.gltf').buffer.toString('utf8'));
   const extra = 5000;
   for (let i = 0; i < extra; i++) gltf.scenes[0].nodes.push(gltf.nodes.push({ name: `Extra_${i}` }) - 1);
-  await page.getByLabel('Import', { exact: true }).setInputFiles([
-    { name: 'ManyNodes.gltf', mimeType: 'model/gltf+json', buffer: Buffer.from(JSON.stringify(gltf)) },
-    asset('RiggedSimple/glTF/RiggedSimple0.bin'),
-  ]);
+  await page
+    .getByLabel('Import', { exact: true })
+    .setInputFiles([
+      { name: 'ManyNodes.gltf', mimeType: 'model/gltf+json', buffer: Buffer.from(JSON.stringify(gltf)) },
+      asset('RiggedSimple/glTF/RiggedSimple0.bin'),
+    ]);
   await expect(page.getByRole('status').filter({ hasText: 'Opened ManyNodes' })).toBeVisible({ timeout: 60_000 });
   expect(await nodeCount(page)).toBeGreaterThan(extra);
   const tree = page.getByRole('tree', { name: 'Outliner' });
@@ -424,6 +476,10 @@ test('a file with thousands of nodes opens and scrolls: the outliner draws only 
   await page.getByRole('navigation', { name: 'Outliner panel' }).evaluate((el) => (el.scrollTop = el.scrollHeight));
   await expect(tree.getByRole('treeitem', { name: `Extra_${extra - 1}`, exact: true })).toBeInViewport();
   // Selected from elsewhere, a row far from the view is scrolled to.
-  await page.evaluate(() => (window as unknown as { bonework: { store: { getState(): { select(b: string[]): void } } } }).bonework.store.getState().select(['Extra_10']));
+  await page.evaluate(() =>
+    (window as unknown as { bonework: { store: { getState(): { select(b: string[]): void } } } }).bonework.store
+      .getState()
+      .select(['Extra_10']),
+  );
   await expect(tree.getByRole('treeitem', { name: 'Extra_10', exact: true })).toBeInViewport();
 });

@@ -29,26 +29,33 @@ export async function openEditor(page: Page, url: string): Promise<void> {
 }
 
 /** The viewport's pixels (RGBA rows), scaled to `width`×`height` or by `scale` of its CSS size through a 2D canvas in the page. */
-export async function viewportImage(page: Page, size: { width: number; height: number } | { scale: number }): Promise<{ width: number; height: number; data: Buffer }> {
-  const image = await page.getByRole('application', { name: 'Viewport' }).evaluate((canvas: HTMLCanvasElement, size) => {
-    const w = 'scale' in size ? Math.round(canvas.clientWidth * size.scale) : size.width;
-    const h = 'scale' in size ? Math.round(canvas.clientHeight * size.scale) : size.height;
-    const c = document.createElement('canvas');
-    c.width = w;
-    c.height = h;
-    const ctx = c.getContext('2d')!;
-    ctx.drawImage(canvas, 0, 0, w, h);
-    const data = ctx.getImageData(0, 0, w, h).data;
-    // Base64 carries the bytes out of the page far faster than a JSON array of numbers.
-    let binary = '';
-    for (let i = 0; i < data.length; i += 0x8000) binary += String.fromCharCode(...data.subarray(i, i + 0x8000));
-    return { width: w, height: h, base64: btoa(binary) };
-  }, size);
+export async function viewportImage(
+  page: Page,
+  size: { width: number; height: number } | { scale: number },
+): Promise<{ width: number; height: number; data: Buffer }> {
+  const image = await page
+    .getByRole('application', { name: 'Viewport' })
+    .evaluate((canvas: HTMLCanvasElement, size) => {
+      const w = 'scale' in size ? Math.round(canvas.clientWidth * size.scale) : size.width;
+      const h = 'scale' in size ? Math.round(canvas.clientHeight * size.scale) : size.height;
+      const c = document.createElement('canvas');
+      c.width = w;
+      c.height = h;
+      const ctx = c.getContext('2d')!;
+      ctx.drawImage(canvas, 0, 0, w, h);
+      const data = ctx.getImageData(0, 0, w, h).data;
+      // Base64 carries the bytes out of the page far faster than a JSON array of numbers.
+      let binary = '';
+      for (let i = 0; i < data.length; i += 0x8000) binary += String.fromCharCode(...data.subarray(i, i + 0x8000));
+      return { width: w, height: h, base64: btoa(binary) };
+    }, size);
   return { width: image.width, height: image.height, data: Buffer.from(image.base64, 'base64') };
 }
 
 /** Distinct colours and a checksum of the viewport's pixels (scaled to 256×160). */
-export async function viewportPixels(page: Page): Promise<{ colours: number; checksum: number; nonBackground: number }> {
+export async function viewportPixels(
+  page: Page,
+): Promise<{ colours: number; checksum: number; nonBackground: number }> {
   const { data } = await viewportImage(page, { width: 256, height: 160 });
   const colours = new Set<number>();
   let checksum = 0;
@@ -76,7 +83,10 @@ export async function stablePixels(page: Page): Promise<{ colours: number; check
 }
 
 /** Clicks an export button and returns the downloaded file. */
-export async function exportAs(page: Page, button: 'Export GLB' | 'Export glTF'): Promise<{ name: string; bytes: Buffer }> {
+export async function exportAs(
+  page: Page,
+  button: 'Export GLB' | 'Export glTF',
+): Promise<{ name: string; bytes: Buffer }> {
   const download = page.waitForEvent('download');
   await page.getByRole('button', { name: button }).click();
   const file = await download;

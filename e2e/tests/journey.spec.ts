@@ -9,7 +9,17 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { importGltf } from '@bonework/gltf-io';
 import { STATIC_BASE, STATIC_PORT } from '../playwright.config';
-import { exportAs, fieldValue, insertKey, openEditor, scrubTo, setField, stablePixels, validate, viewportPixels } from './editorHelpers';
+import {
+  exportAs,
+  fieldValue,
+  insertKey,
+  openEditor,
+  scrubTo,
+  setField,
+  stablePixels,
+  validate,
+  viewportPixels,
+} from './editorHelpers';
 import { inspectVertex, meshStats, REPO, rig, shoot, silhouette } from './journeyHelpers';
 import { loadThree, threePose } from '../../packages/gltf-io/test/support/three-oracle';
 
@@ -56,7 +66,9 @@ async function zoomIn(page: Page): Promise<void> {
   await stablePixels(page);
 }
 
-test('the journey: unrigged mesh → template → automatic weights → paint → undo/reload → three keys → export that validates and plays the same in three.js', async ({ page }) => {
+test('the journey: unrigged mesh → template → automatic weights → paint → undo/reload → three keys → export that validates and plays the same in three.js', async ({
+  page,
+}) => {
   test.setTimeout(300_000);
   const viewport = page.getByRole('application', { name: 'Viewport' });
 
@@ -80,7 +92,8 @@ test('the journey: unrigged mesh → template → automatic weights → paint �
   await test.step('place the humanoid template and adjust two joints', async () => {
     await page.getByLabel('Add template…').selectOption({ label: 'Humanoid' });
     await expect(undoTitle(page)).toHaveAttribute('title', /Add humanoid template/);
-    for (const name of ['Hips', 'Chest', 'Head', ARM, FOREARM, 'LowerLeg.R']) await expect(page.getByRole('treeitem', { name, exact: true })).toBeVisible();
+    for (const name of ['Hips', 'Chest', 'Head', ARM, FOREARM, 'LowerLeg.R'])
+      await expect(page.getByRole('treeitem', { name, exact: true })).toBeVisible();
     await expect(page.getByRole('treeitem')).toHaveCount(2 + TEMPLATE_BONES); // the mesh's node, its mesh row, the bones
     await shoot(page, '02-template');
 
@@ -159,7 +172,11 @@ test('the journey: unrigged mesh → template → automatic weights → paint �
     expect(after.checksum).not.toBe(heat.checksum);
     const weight = (await inspectVertex(page, stroke.x, stroke.y, PAINTED)).weight;
     expect(weight).toBeGreaterThan(0.9);
-    painted = { checksum: (await stablePixels(page)).checksum, influences: (await meshStats(page)).influences, unpaintedChecksum: heat.checksum };
+    painted = {
+      checksum: (await stablePixels(page)).checksum,
+      influences: (await meshStats(page)).influences,
+      unpaintedChecksum: heat.checksum,
+    };
     await shoot(page, '05-paint');
   });
 
@@ -173,7 +190,12 @@ test('the journey: unrigged mesh → template → automatic weights → paint �
     await page.keyboard.press('Control+z');
     await expect(undoTitle(page)).toHaveAttribute('title', new RegExp(`Move "${FOREARM.replace('.', '\\.')}"`));
     expect(await meshStats(page)).toEqual({ influences: 0, joints: 0 });
-    await expect(page.getByRole('region', { name: 'Weight paint' }).getByRole('list', { name: 'Paint bones' }).getByRole('listitem')).toHaveCount(0);
+    await expect(
+      page
+        .getByRole('region', { name: 'Weight paint' })
+        .getByRole('list', { name: 'Paint bones' })
+        .getByRole('listitem'),
+    ).toHaveCount(0);
 
     await page.keyboard.press('Control+Shift+z');
     await page.keyboard.press('Control+Shift+z');
@@ -186,7 +208,9 @@ test('the journey: unrigged mesh → template → automatic weights → paint �
 
   await test.step('reload: autosave brings the bound and painted figure back', async () => {
     await expect(page.locator('.statusbar')).toContainText('Autosaved');
-    await page.evaluate(() => (window as unknown as { bonework: { flushAutosave(): Promise<void> } }).bonework.flushAutosave());
+    await page.evaluate(() =>
+      (window as unknown as { bonework: { flushAutosave(): Promise<void> } }).bonework.flushAutosave(),
+    );
     await page.reload();
     await page.waitForFunction(() => 'bonework' in window);
     await expect(page.getByRole('status').filter({ hasText: 'Restored unrigged-humanoid' })).toBeVisible();
@@ -207,7 +231,10 @@ test('the journey: unrigged mesh → template → automatic weights → paint �
     await page.getByRole('tab', { name: 'Pose' }).click();
     for (const pose of POSES) {
       await setField(page, 'Current frame', pose.frame);
-      for (const [bone, z] of [[ARM, pose.upper], [FOREARM, pose.lower]] as const) {
+      for (const [bone, z] of [
+        [ARM, pose.upper],
+        [FOREARM, pose.lower],
+      ] as const) {
         await page.getByRole('treeitem', { name: bone, exact: true }).click();
         await setField(page, 'Pose rotation Z', z);
         await insertKey(page, 'Rotation');
@@ -273,7 +300,9 @@ test('the journey: unrigged mesh → template → automatic weights → paint �
           for (let k = 0; k < influences; k++) sum += weights[v * influences + k];
           expect(Math.abs(sum - 1), `vertex ${v} sums to ${sum}`).toBeLessThan(1e-3);
           if (v !== stroke.vertex) continue;
-          for (let k = 0; k < influences; k++) if (joints[v * influences + k] === chest) paintedWeight = Math.max(paintedWeight, weights[v * influences + k]);
+          for (let k = 0; k < influences; k++)
+            if (joints[v * influences + k] === chest)
+              paintedWeight = Math.max(paintedWeight, weights[v * influences + k]);
         }
       }
       expect(paintedWeight).toBeGreaterThan(0.9);
@@ -294,23 +323,29 @@ test('the journey: unrigged mesh → template → automatic weights → paint �
       const clip = model.gltf.animations.find((a) => a.name === 'Wave')!;
       expect(clip).toBeDefined();
       const ours = poses.map((p) => JSON.parse(p) as PoseJson);
-      const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
-      ours[0].primitives.forEach((p) => p.positions.forEach((x, i) => ((min[i % 3] = Math.min(min[i % 3], x)), (max[i % 3] = Math.max(max[i % 3], x)))));
+      const min = [Infinity, Infinity, Infinity],
+        max = [-Infinity, -Infinity, -Infinity];
+      ours[0].primitives.forEach((p) =>
+        p.positions.forEach((x, i) => ((min[i % 3] = Math.min(min[i % 3], x)), (max[i % 3] = Math.max(max[i % 3], x)))),
+      );
       const diagonal = Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
       times.forEach((t, k) => {
         const theirs = threePose(model, clip, t);
         expect(ours[k].primitives.map((p) => [p.node, p.primitive])).toEqual(theirs.map((p) => [p.node, p.primitive]));
         let worst = 0;
-        ours[k].primitives.forEach((p, i) => p.positions.forEach((x, j) => (worst = Math.max(worst, Math.abs(x - theirs[i].positions[j])))));
+        ours[k].primitives.forEach((p, i) =>
+          p.positions.forEach((x, j) => (worst = Math.max(worst, Math.abs(x - theirs[i].positions[j])))),
+        );
         expect(worst / diagonal, `rig pose vs three.js at ${t} s`).toBeLessThan(1e-4);
       });
       // The arm did move between the keys.
       let moved = 0;
-      ours[0].primitives.forEach((p, i) => p.positions.forEach((x, j) => (moved = Math.max(moved, Math.abs(x - ours[2].primitives[i].positions[j])))));
+      ours[0].primitives.forEach((p, i) =>
+        p.positions.forEach((x, j) => (moved = Math.max(moved, Math.abs(x - ours[2].primitives[i].positions[j])))),
+      );
       expect(moved / diagonal).toBeGreaterThan(0.05);
     });
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
 });
-

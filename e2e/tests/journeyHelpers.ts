@@ -15,12 +15,19 @@ export const SHOTS = fileURLToPath(new URL('../../docs/getting-started/', import
 export async function shoot(page: Page, name: string): Promise<void> {
   mkdirSync(SHOTS, { recursive: true });
   // The circle (paintViewport.ts) shows and hides itself by inline style, which only !important overrides.
-  await page.screenshot({ path: `${SHOTS}${name}.png`, animations: 'disabled', style: '.paint-cursor { display: none !important; }' });
+  await page.screenshot({
+    path: `${SHOTS}${name}.png`,
+    animations: 'disabled',
+    style: '.paint-cursor { display: none !important; }',
+  });
 }
 
 /** Runs `npm run rig -- <args>` from the repository root and returns what it printed. */
 export async function rig(args: readonly string[]): Promise<string> {
-  const { stdout } = await promisify(execFile)('npm', ['run', '--silent', 'rig', '--', ...args], { cwd: REPO, maxBuffer: 64 << 20 });
+  const { stdout } = await promisify(execFile)('npm', ['run', '--silent', 'rig', '--', ...args], {
+    cwd: REPO,
+    maxBuffer: 64 << 20,
+  });
   return stdout;
 }
 
@@ -39,7 +46,8 @@ export async function silhouette(page: Page): Promise<SilhouetteRow[]> {
   const { width: w, height: h, data: d } = await viewportImage(page, { scale: 0.5 });
   const rows: SilhouetteRow[] = [];
   for (let y = 0; y < h; y++) {
-    let left = -1, right = -1;
+    let left = -1,
+      right = -1;
     for (let x = 0; x < w; x++) {
       const o = 4 * (y * w + x);
       if (Math.abs(d[o] - d[0]) + Math.abs(d[o + 1] - d[1]) + Math.abs(d[o + 2] - d[2]) <= 30) continue;
@@ -55,11 +63,20 @@ export async function silhouette(page: Page): Promise<SilhouetteRow[]> {
  * Alt+click at a page point in Weight Paint mode: the vertex inspector shows the vertex under it. Returns the
  * vertex, the weight of `bone` there, and its field (for polling after an undo).
  */
-export async function inspectVertex(page: Page, x: number, y: number, bone: string): Promise<{ vertex: number; weight: number; field: Locator }> {
+export async function inspectVertex(
+  page: Page,
+  x: number,
+  y: number,
+  bone: string,
+): Promise<{ vertex: number; weight: number; field: Locator }> {
   // A status left from an earlier pick names that pick's vertex (perhaps this very one): clear it first, so
   // that the status awaited below is this pick's.
   const status = page.getByRole('status').filter({ hasText: /^Inspecting vertex \d+/ });
-  await page.evaluate(() => (window as unknown as { bonework: { store: { getState(): { setStatus(s: string): void } } } }).bonework.store.getState().setStatus(''));
+  await page.evaluate(() =>
+    (window as unknown as { bonework: { store: { getState(): { setStatus(s: string): void } } } }).bonework.store
+      .getState()
+      .setStatus(''),
+  );
   await expect(status).toHaveCount(0);
   await page.mouse.move(x, y);
   await page.keyboard.down('Alt');
@@ -77,7 +94,8 @@ export async function inspectVertex(page: Page, x: number, y: number, bone: stri
 /** The mesh statistics table's totals: influences summed over its rows (primitives), joints the most any row has. */
 export async function meshStats(page: Page): Promise<{ influences: number; joints: number }> {
   const rows = page.getByRole('region', { name: 'Mesh statistics' }).locator('tbody tr');
-  let influences = 0, joints = 0;
+  let influences = 0,
+    joints = 0;
   for (const row of await rows.all()) {
     const cells = await row.locator('td').allInnerTexts();
     influences += Number(cells[1].replaceAll(',', ''));

@@ -42,7 +42,9 @@ async function dragBy(page: Page, key: 'g' | 'r', from: { x: number; y: number }
   await expect.poll(() => poseValues(page)).not.toEqual(before);
 }
 
-test('G, then a click on an outliner row: the move is cancelled, no undo step, and the row is selected', async ({ page }) => {
+test('G, then a click on an outliner row: the move is cancelled, no undo step, and the row is selected', async ({
+  page,
+}) => {
   const centre = await ready(page);
   const before = await poseValues(page);
   const undoTitle = await undo(page).getAttribute('title');

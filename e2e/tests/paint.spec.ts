@@ -27,7 +27,8 @@ function jointWeights(p: Primitive, v: number): Map<number, number> {
 }
 
 function differs(a: Map<number, number>, b: Map<number, number>, tolerance: number): boolean {
-  for (const j of new Set([...a.keys(), ...b.keys()])) if (Math.abs((a.get(j) ?? 0) - (b.get(j) ?? 0)) > tolerance) return true;
+  for (const j of new Set([...a.keys(), ...b.keys()]))
+    if (Math.abs((a.get(j) ?? 0) - (b.get(j) ?? 0)) > tolerance) return true;
   return false;
 }
 
@@ -41,7 +42,9 @@ async function strokeAcross(page: Page): Promise<void> {
   await page.mouse.up();
 }
 
-test('a stroke paints the active bone under the mouse only, keeps sums at 1, and undoes as one step', async ({ page }) => {
+test('a stroke paints the active bone under the mouse only, keeps sums at 1, and undoes as one step', async ({
+  page,
+}) => {
   test.setTimeout(90_000);
   await openEditor(page, EDITOR);
   await page.getByRole('tab', { name: 'Weight Paint' }).click();
@@ -71,7 +74,8 @@ test('a stroke paints the active bone under the mouse only, keeps sums at 1, and
   const changed: number[] = [];
   let raised = 0;
   for (let v = 0; v < a.vertexCount; v++) {
-    const wa = jointWeights(a, v), wb = jointWeights(b, v);
+    const wa = jointWeights(a, v),
+      wb = jointWeights(b, v);
     let sum = 0;
     for (const w of wb.values()) sum += w;
     expect(Math.abs(sum - 1), `vertex ${v} sums to ${sum}`).toBeLessThan(1e-3);
@@ -84,7 +88,8 @@ test('a stroke paints the active bone under the mouse only, keeps sums at 1, and
   // Far from every changed vertex (a fifth of the model's size), nothing changed.
   const P = a.positions;
   let diag = 0;
-  const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+  const min = [Infinity, Infinity, Infinity],
+    max = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < P.length; i++) {
     min[i % 3] = Math.min(min[i % 3], P[i]);
     max[i % 3] = Math.max(max[i % 3], P[i]);
@@ -94,7 +99,11 @@ test('a stroke paints the active bone under the mouse only, keeps sums at 1, and
   let farChecked = 0;
   for (let v = 0; v < a.vertexCount; v++) {
     let nearest = Infinity;
-    for (const c of changed) nearest = Math.min(nearest, Math.hypot(P[3 * v] - P[3 * c], P[3 * v + 1] - P[3 * c + 1], P[3 * v + 2] - P[3 * c + 2]));
+    for (const c of changed)
+      nearest = Math.min(
+        nearest,
+        Math.hypot(P[3 * v] - P[3 * c], P[3 * v + 1] - P[3 * c + 1], P[3 * v + 2] - P[3 * c + 2]),
+      );
     if (nearest <= far) continue;
     farChecked++;
     expect(differs(jointWeights(a, v), jointWeights(b, v), 1e-4), `far vertex ${v} changed`).toBe(false);
@@ -104,12 +113,16 @@ test('a stroke paints the active bone under the mouse only, keeps sums at 1, and
   // One undo step brings the original weights back.
   await page.getByRole('application', { name: 'Viewport' }).focus();
   await page.keyboard.press('Control+z');
-  const undone = skinnedPrimitives((await importGltf(new Uint8Array((await exportAs(page, 'Export GLB')).bytes))).document)[0];
-  for (let v = 0; v < a.vertexCount; v++) expect(differs(jointWeights(a, v), jointWeights(undone, v), 1e-4), `vertex ${v} after undo`).toBe(false);
+  const undone = skinnedPrimitives(
+    (await importGltf(new Uint8Array((await exportAs(page, 'Export GLB')).bytes))).document,
+  )[0];
+  for (let v = 0; v < a.vertexCount; v++)
+    expect(differs(jointWeights(a, v), jointWeights(undone, v), 1e-4), `vertex ${v} after undo`).toBe(false);
 
   // F drags the brush radius: 30 px to the right, a click confirms.
   const box = (await page.getByRole('application', { name: 'Viewport' }).boundingBox())!;
-  const cx = box.x + box.width * 0.45, cy = box.y + box.height * 0.45;
+  const cx = box.x + box.width * 0.45,
+    cy = box.y + box.height * 0.45;
   await page.mouse.move(cx, cy);
   await page.keyboard.press('f');
   await page.mouse.move(cx + 30, cy, { steps: 3 });
@@ -137,7 +150,8 @@ test('a stroke paints the active bone under the mouse only, keeps sums at 1, and
       const s = (window as unknown as { bonework: { store: { getState(): any } } }).bonework.store.getState();
       const skin = s.edit.rig.meshes[0].primitives[0].skin;
       const joint = s.edit.rig.skins[0].joints.indexOf(bone);
-      let sum = 0, weight = 0;
+      let sum = 0,
+        weight = 0;
       for (let k = 0; k < skin.influences; k++) {
         sum += skin.weights[vertex * skin.influences + k];
         if (skin.joints[vertex * skin.influences + k] === joint) weight += skin.weights[vertex * skin.influences + k];
@@ -151,7 +165,9 @@ test('a stroke paints the active bone under the mouse only, keeps sums at 1, and
   expect(edited.sum).toBeCloseTo(1, 4);
 });
 
-test('"Paint in rest pose" shows the rest pose for painting, and the pose at the playhead again when cleared', async ({ page }) => {
+test('"Paint in rest pose" shows the rest pose for painting, and the pose at the playhead again when cleared', async ({
+  page,
+}) => {
   await openEditor(page, EDITOR);
   await page.getByRole('tab', { name: 'Weight Paint' }).click(); // pauses the clip mid-pose
   await page.getByRole('treeitem', { name: BONE }).click();
@@ -177,6 +193,10 @@ test('a stroke on a mesh that is not bound yet says what to do instead of doing 
   await page.mouse.down();
   await page.mouse.move(box.x + box.width / 2 + 20, box.y + box.height * 0.45, { steps: 4 });
   await page.mouse.up();
-  await expect(page.getByRole('status').filter({ hasText: 'Nothing is bound yet, so there are no weights to paint: add bones in Edit mode, then bind' })).toBeVisible();
+  await expect(
+    page
+      .getByRole('status')
+      .filter({ hasText: 'Nothing is bound yet, so there are no weights to paint: add bones in Edit mode, then bind' }),
+  ).toBeVisible();
   await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Add bone "Bone"/);
 });

@@ -8,9 +8,12 @@ import { openEditor } from './editorHelpers';
 const APP = `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`;
 const BONE = 'b_Spine02_03';
 
-const scrollTop = (page: Page) => page.getByRole('complementary', { name: 'Properties' }).evaluate((el) => el.scrollTop);
+const scrollTop = (page: Page) =>
+  page.getByRole('complementary', { name: 'Properties' }).evaluate((el) => el.scrollTop);
 
-test('a mode switch scrolls Properties to the top; an inspected vertex scrolls the inspector into view', async ({ page }) => {
+test('a mode switch scrolls Properties to the top; an inspected vertex scrolls the inspector into view', async ({
+  page,
+}) => {
   await openEditor(page, APP);
   const properties = page.getByRole('complementary', { name: 'Properties' });
   await page.getByRole('tab', { name: 'Edit' }).click();

@@ -53,7 +53,14 @@ test('a 1,000-bone rig draws, deforms when its bones turn, and matches CPU skinn
     for (let b = 1; b < 1000; b++) h.rotateBone(`B${b}`, [0, 0, 1], 0.25);
     h.render({ grid: false, bones: { visible: false, xray: false, style: 'octahedral', selected: [], active: null } });
     const changed = h.changedPixels(rest);
-    return { info, changed, restIoU, bentIoU: h.silhouetteIoU('linear'), bentDq: h.silhouetteIoU('dualQuaternion'), error: h.glError() };
+    return {
+      info,
+      changed,
+      restIoU,
+      bentIoU: h.silhouetteIoU('linear'),
+      bentDq: h.silhouetteIoU('dualQuaternion'),
+      error: h.glError(),
+    };
   });
   expect(r.info.joints).toBe(1000);
   expect(r.restIoU.iou).toBeGreaterThanOrEqual(0.99);
@@ -120,10 +127,16 @@ test('the heat-map shows weight 1 red, weight 0 its own dark colour, small weigh
     const weights = h.skinWeightsOf(0, 0, 'B1');
     // Front-facing side vertices (the ring vertex facing +Z is every 24th, starting at 0).
     const front = weights.map((w, v) => ({ w, v })).filter(({ v }) => v % 24 === 0 && v < 24 * 65);
-    const pick = (test: (w: number) => boolean) => front.filter(({ w }) => test(w))[2] ?? front.find(({ w }) => test(w));
-    const one = pick((w) => w === 1)!, zero = pick((w) => w === 0)!;
+    const pick = (test: (w: number) => boolean) =>
+      front.filter(({ w }) => test(w))[2] ?? front.find(({ w }) => test(w));
+    const one = pick((w) => w === 1)!,
+      zero = pick((w) => w === 0)!;
     const small = front.find(({ w }) => w > 0.02 && w < 0.12)!;
-    h.render({ grid: false, weights: { mode: 'bone', bone: 'B1' }, bones: { visible: false, xray: false, style: 'octahedral', selected: [], active: null } });
+    h.render({
+      grid: false,
+      weights: { mode: 'bone', bone: 'B1' },
+      bones: { visible: false, xray: false, style: 'octahedral', selected: [], active: null },
+    });
     const at = (v: number) => {
       const p = h.projectVertex(0, 0, v);
       return h.pixelAt(p.x, p.y);
@@ -174,7 +187,10 @@ test('picking returns the expected triangle, barycentrics, nearest vertex and ex
     const miss = h.pick(5, 5);
     // Turn the bone carrying the box by 45° about Y: the ray through the centre now meets an edge-on corner.
     h.rotateBone('Arm', [0, 1, 0], 45);
-    const size = { w: document.querySelector('canvas')!.clientWidth, h: document.querySelector('canvas')!.clientHeight };
+    const size = {
+      w: document.querySelector('canvas')!.clientWidth,
+      h: document.querySelector('canvas')!.clientHeight,
+    };
     const centre = h.pick(size.w / 2, size.h / 2);
     return { a, b, miss, centre };
   });
@@ -267,7 +283,13 @@ test('bones draw over the mesh in x-ray, the active bone highlighted; frame-sele
     const h = window.harness;
     h.loadCylinder({ bones: 2 });
     h.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 4 });
-    const bones = (active: string | null, xray: boolean) => ({ visible: true, xray, style: 'octahedral' as const, selected: ['B0'], active });
+    const bones = (active: string | null, xray: boolean) => ({
+      visible: true,
+      xray,
+      style: 'octahedral' as const,
+      selected: ['B0'],
+      active,
+    });
     // Sample the octahedron's widest point (10% along the bone) where it is nearest the viewer.
     const upper = h.project([0, 1.1, 0.09]);
     const lower = h.project([0, 0.1, 0.09]);
@@ -276,7 +298,8 @@ test('bones draw over the mesh in x-ray, the active bone highlighted; frame-sele
     h.render({ grid: false, bones: bones('B1', false) });
     const hidden = h.pixelAt(upper.x, upper.y);
     const framed = h.frameBones(['B1']);
-    const head = h.project([0, 1, 0]), tail = h.project([0, 1.5, 0]); // a leaf: half its parent's length
+    const head = h.project([0, 1, 0]),
+      tail = h.project([0, 1.5, 0]); // a leaf: half its parent's length
     return { xray, hidden, framed, head, tail };
   });
   const [ur, ug, ub] = r.xray.upper;
@@ -298,7 +321,8 @@ test('mouse controls orbit, pan and zoom the camera', async () => {
     window.harness.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 4 });
   });
   const box = (await page.locator('canvas').boundingBox())!;
-  const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+  const cx = box.x + box.width / 2,
+    cy = box.y + box.height / 2;
   const start = await page.evaluate(() => window.harness.camera());
   await page.mouse.move(cx, cy);
   await page.mouse.down();
@@ -337,7 +361,9 @@ test('a lost WebGL context is restored with the document re-uploaded', async () 
   expect(r.changed / r.total).toBeLessThan(0.001);
 });
 
-test('follows devicePixelRatio and resizes: the silhouette and picking stay right in CSS pixels', async ({ browser }) => {
+test('follows devicePixelRatio and resizes: the silhouette and picking stay right in CSS pixels', async ({
+  browser,
+}) => {
   const hidpi = await browser.newPage({ viewport: { width: 400, height: 300 }, deviceScaleFactor: 2 });
   try {
     await hidpi.goto(`http://localhost:${HARNESS_PORT}/renderer.html`);

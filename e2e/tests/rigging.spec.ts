@@ -18,18 +18,21 @@ interface Snapshot {
 const SCALE = 0.5;
 
 async function snapshot(page: Page): Promise<Snapshot> {
-  const { w, h, data } = await page.getByRole('application', { name: 'Viewport' }).evaluate((canvas: HTMLCanvasElement, scale: number) => {
-    const w = Math.round(canvas.clientWidth * scale), h = Math.round(canvas.clientHeight * scale);
-    const c = document.createElement('canvas');
-    c.width = w;
-    c.height = h;
-    const ctx = c.getContext('2d')!;
-    ctx.drawImage(canvas, 0, 0, w, h);
-    const rgba = ctx.getImageData(0, 0, w, h).data;
-    let binary = '';
-    for (let i = 0; i < rgba.length; i += 4) binary += String.fromCharCode(rgba[i], rgba[i + 1], rgba[i + 2]);
-    return { w, h, data: btoa(binary) };
-  }, SCALE);
+  const { w, h, data } = await page
+    .getByRole('application', { name: 'Viewport' })
+    .evaluate((canvas: HTMLCanvasElement, scale: number) => {
+      const w = Math.round(canvas.clientWidth * scale),
+        h = Math.round(canvas.clientHeight * scale);
+      const c = document.createElement('canvas');
+      c.width = w;
+      c.height = h;
+      const ctx = c.getContext('2d')!;
+      ctx.drawImage(canvas, 0, 0, w, h);
+      const rgba = ctx.getImageData(0, 0, w, h).data;
+      let binary = '';
+      for (let i = 0; i < rgba.length; i += 4) binary += String.fromCharCode(rgba[i], rgba[i + 1], rgba[i + 2]);
+      return { w, h, data: btoa(binary) };
+    }, SCALE);
   return { w, h, rgb: Buffer.from(data, 'base64') };
 }
 
@@ -65,7 +68,8 @@ async function openUnriggedSample(page: Page): Promise<void> {
 function widestRow(s: Snapshot, bg: Buffer): { y: number; left: number; right: number } {
   let best = { y: 0, left: 0, right: -1 };
   for (let y = 0; y < s.h; y++) {
-    let l = -1, r = -1;
+    let l = -1,
+      r = -1;
     for (let x = 0; x < s.w; x++) {
       if (!differs(s.rgb.subarray(3 * (y * s.w + x)), bg, 0)) continue;
       if (l < 0) l = x;
@@ -76,7 +80,9 @@ function widestRow(s: Snapshot, bg: Buffer): { y: number; left: number; right: n
   return best;
 }
 
-test('place a bone chain by clicking on the unrigged mesh, bind automatically, pose the elbow: the forearm follows; undo', async ({ page }) => {
+test('place a bone chain by clicking on the unrigged mesh, bind automatically, pose the elbow: the forearm follows; undo', async ({
+  page,
+}) => {
   test.setTimeout(90_000);
   await openUnriggedSample(page);
   await expect(page.getByRole('tab', { name: 'Edit' })).toHaveAttribute('aria-selected', 'true');
@@ -87,7 +93,8 @@ test('place a bone chain by clicking on the unrigged mesh, bind automatically, p
   const bg = Buffer.from(empty.rgb.subarray(0, 3));
   const rows: { y: number; left: number; right: number }[] = [];
   for (let y = 0; y < empty.h; y++) {
-    let left = -1, right = -1;
+    let left = -1,
+      right = -1;
     for (let x = 0; x < empty.w; x++) {
       if (!differs(empty.rgb.subarray(3 * (y * empty.w + x)), bg, 0)) continue;
       if (left < 0) left = x;
@@ -112,8 +119,12 @@ test('place a bone chain by clicking on the unrigged mesh, bind automatically, p
   const chest = rows[Math.round(best.y + 0.25 * half * SCALE)];
   await page.mouse.click(box.x + (chest.left + chest.right) / 2 / SCALE, box.y + chest.y / SCALE);
   for (const x of along) await page.mouse.click(box.x + x, box.y + armY);
-  for (const name of ['Bone', 'Bone.001', 'Bone.002', 'Bone.003']) await expect(page.getByRole('treeitem', { name, exact: true })).toBeVisible();
-  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Extrude "Bone\.003" from "Bone\.002"/);
+  for (const name of ['Bone', 'Bone.001', 'Bone.002', 'Bone.003'])
+    await expect(page.getByRole('treeitem', { name, exact: true })).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute(
+    'title',
+    /Extrude "Bone\.003" from "Bone\.002"/,
+  );
   // A bone of its own for each leg (a click on the background first selects nothing, so the next click adds a root):
   // legs without bones would take a share of whichever bone their vertices see, the forearm included.
   const legRow = Math.round(best.y + 1.0 * half * SCALE);
@@ -132,7 +143,9 @@ test('place a bone chain by clicking on the unrigged mesh, bind automatically, p
 
   // Bind with automatic weights: a progress bar per bone while the worker runs, one undo step at the end.
   await page.getByRole('button', { name: 'Automatic weights' }).click();
-  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Bind: automatic weights/, { timeout: 60_000 });
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Bind: automatic weights/, {
+    timeout: 60_000,
+  });
   await expect(page.getByRole('progressbar', { name: 'Binding' })).toHaveCount(0);
   await expect(page.getByRole('alert')).toHaveCount(0);
 
@@ -146,12 +159,15 @@ test('place a bone chain by clicking on the unrigged mesh, bind automatically, p
   await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Pose "Bone\.002"/);
   const after = await stableSnapshot(page);
 
-  let changed = 0, nearArm = 0, sumX = 0;
+  let changed = 0,
+    nearArm = 0,
+    sumX = 0;
   const elbowX = along[1];
   for (let y = 0; y < before.h; y++) {
     for (let x = 0; x < before.w; x++) {
       if (!differs(before.rgb, after.rgb, y * before.w + x)) continue;
-      const cx = x / SCALE, cy = y / SCALE; // CSS pixels
+      const cx = x / SCALE,
+        cy = y / SCALE; // CSS pixels
       changed++;
       sumX += cx;
       if (cx > elbowX - 0.2 * half && Math.abs(cy - armY) < 0.9 * half) nearArm++;
@@ -169,11 +185,14 @@ test('place a bone chain by clicking on the unrigged mesh, bind automatically, p
   expect(still).toBeLessThan(10);
 });
 
-test('a humanoid template fitted to the mesh; automatic weights show per-bone progress and Cancel leaves the document unbound', async ({ page }) => {
+test('a humanoid template fitted to the mesh; automatic weights show per-bone progress and Cancel leaves the document unbound', async ({
+  page,
+}) => {
   test.setTimeout(90_000);
   await openUnriggedSample(page);
   await page.getByLabel('Add template…').selectOption({ label: 'Humanoid' });
-  for (const name of ['Hips', 'UpperArm.L', 'UpperArm.R', 'Foot.R']) await expect(page.getByRole('treeitem', { name, exact: true })).toBeVisible();
+  for (const name of ['Hips', 'UpperArm.L', 'UpperArm.R', 'Foot.R'])
+    await expect(page.getByRole('treeitem', { name, exact: true })).toBeVisible();
   await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Add humanoid template/);
 
   await page.getByRole('button', { name: 'Automatic weights' }).click();
@@ -190,7 +209,9 @@ test('a humanoid template fitted to the mesh; automatic weights show per-bone pr
   await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Bind: nearest bone/);
 });
 
-test('Edit mode: X-mirror makes .L/.R twins; G moves a joint at rest as one undo step, Esc cancels', async ({ page }) => {
+test('Edit mode: X-mirror makes .L/.R twins; G moves a joint at rest as one undo step, Esc cancels', async ({
+  page,
+}) => {
   test.setTimeout(90_000);
   await openUnriggedSample(page);
   await page.getByLabel('X-mirror').check();
@@ -240,7 +261,9 @@ function orangePixels(s: Snapshot, cx: number, cy: number, radius: number): numb
   return n;
 }
 
-test('a bone added after a bind is drawn and picked at once (Edit and Pose mode, renamed, deleted); no zero-length bones', async ({ page }) => {
+test('a bone added after a bind is drawn and picked at once (Edit and Pose mode, renamed, deleted); no zero-length bones', async ({
+  page,
+}) => {
   test.setTimeout(90_000);
   await openUnriggedSample(page);
   await page.getByLabel('Grid').uncheck();
@@ -315,6 +338,8 @@ test('Edit mode on an empty document: a click says there is no mesh to put bones
   await page.getByRole('tab', { name: 'Edit' }).click();
   const box = (await page.getByRole('application', { name: 'Viewport' }).boundingBox())!;
   await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
-  await expect(page.getByRole('status').filter({ hasText: 'There is no mesh to put bones in: import a model' })).toBeVisible();
+  await expect(
+    page.getByRole('status').filter({ hasText: 'There is no mesh to put bones in: import a model' }),
+  ).toBeVisible();
   await expect(page.getByRole('treeitem')).toHaveCount(0);
 });

@@ -19,7 +19,9 @@ interface PoseJson {
   primitives: { node: number; primitive: number; count: number; positions: number[] }[];
 }
 
-test('keys a bone at 0 s and 1 s, scrubs to 0.5 s, exports a clip that rig pose and three.js play the same', async ({ page }) => {
+test('keys a bone at 0 s and 1 s, scrubs to 0.5 s, exports a clip that rig pose and three.js play the same', async ({
+  page,
+}) => {
   test.setTimeout(120_000);
   await openEditor(page, EDITOR);
   await page.getByRole('button', { name: 'Add clip' }).click();
@@ -35,7 +37,9 @@ test('keys a bone at 0 s and 1 s, scrubs to 0.5 s, exports a clip that rig pose 
   await expect(page.getByRole('button', { name: `Key ${BONE} at 0.00 s` })).toBeVisible();
 
   await setField(page, 'Current frame', 24);
-  await expect(page.getByRole('status', { name: 'Current time' }).or(page.getByLabel('Current time'))).toContainText('1.00 s');
+  await expect(page.getByRole('status', { name: 'Current time' }).or(page.getByLabel('Current time'))).toContainText(
+    '1.00 s',
+  );
   await setField(page, 'Pose rotation Z', 90);
   await insertKey(page, 'Rotation');
   await page.getByRole('button', { name: `Expand ${BONE}` }).click();
@@ -49,7 +53,9 @@ test('keys a bone at 0 s and 1 s, scrubs to 0.5 s, exports a clip that rig pose 
   const atStart = await stablePixels(page);
   await scrubTo(page, 0.5);
   await expect(page.getByLabel('Current time')).toContainText('0.50 s');
-  await expect.poll(async () => Number(await page.getByLabel('Pose rotation Z', { exact: true }).inputValue())).toBeCloseTo(45, 2);
+  await expect
+    .poll(async () => Number(await page.getByLabel('Pose rotation Z', { exact: true }).inputValue()))
+    .toBeCloseTo(45, 2);
   const halfway = await stablePixels(page);
   expect(halfway.checksum).not.toBe(atStart.checksum);
   // ↑ / ↓ jump between the keys.
@@ -66,7 +72,11 @@ test('keys a bone at 0 s and 1 s, scrubs to 0.5 s, exports a clip that rig pose 
     const file = join(dir, glb.name);
     writeFileSync(file, glb.bytes);
     const run = async (time: number) => {
-      const { stdout } = await promisify(execFile)('npm', ['run', '--silent', 'rig', '--', 'pose', file, '--clip', 'Nod', '--time', String(time)], { cwd: REPO, maxBuffer: 64 << 20 });
+      const { stdout } = await promisify(execFile)(
+        'npm',
+        ['run', '--silent', 'rig', '--', 'pose', file, '--clip', 'Nod', '--time', String(time)],
+        { cwd: REPO, maxBuffer: 64 << 20 },
+      );
       return JSON.parse(stdout) as PoseJson;
     };
     const [ours, start] = await Promise.all([run(0.5), run(0)]);
@@ -75,10 +85,14 @@ test('keys a bone at 0 s and 1 s, scrubs to 0.5 s, exports a clip that rig pose 
     expect(clip).toBeDefined();
     const theirs = threePose(model, clip, 0.5);
     expect(ours.primitives.map((p) => [p.node, p.primitive])).toEqual(theirs.map((p) => [p.node, p.primitive]));
-    const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
-    ours.primitives.forEach((p) => p.positions.forEach((x, i) => ((min[i % 3] = Math.min(min[i % 3], x)), (max[i % 3] = Math.max(max[i % 3], x)))));
+    const min = [Infinity, Infinity, Infinity],
+      max = [-Infinity, -Infinity, -Infinity];
+    ours.primitives.forEach((p) =>
+      p.positions.forEach((x, i) => ((min[i % 3] = Math.min(min[i % 3], x)), (max[i % 3] = Math.max(max[i % 3], x)))),
+    );
     const diagonal = Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
-    let worst = 0, moved = 0;
+    let worst = 0,
+      moved = 0;
     ours.primitives.forEach((p, i) => {
       for (let k = 0; k < p.positions.length; k++) {
         worst = Math.max(worst, Math.abs(p.positions[k] - theirs[i].positions[k]));
@@ -92,7 +106,9 @@ test('keys a bone at 0 s and 1 s, scrubs to 0.5 s, exports a clip that rig pose 
   }
 });
 
-test('dope sheet: I menu, click and box selection, copy/paste at the playhead, drag in time, interpolation, delete and undo, auto key', async ({ page }) => {
+test('dope sheet: I menu, click and box selection, copy/paste at the playhead, drag in time, interpolation, delete and undo, auto key', async ({
+  page,
+}) => {
   test.setTimeout(90_000);
   await openEditor(page, EDITOR);
   await page.getByRole('button', { name: 'Add clip' }).click();
@@ -161,7 +177,9 @@ test('dope sheet: I menu, click and box selection, copy/paste at the playhead, d
   await expect(page.getByRole('treeitem', { name: BONE })).toBeVisible(); // X deleted keys, not the bone
 });
 
-test('Enter in a number field hands the keyboard back: I opens the Insert keyframe menu right after typing a frame', async ({ page }) => {
+test('Enter in a number field hands the keyboard back: I opens the Insert keyframe menu right after typing a frame', async ({
+  page,
+}) => {
   await openEditor(page, EDITOR);
   await page.getByRole('button', { name: 'Add clip' }).click();
   await page.getByRole('treeitem', { name: BONE }).click();

@@ -14,7 +14,9 @@ createRoot(document.getElementById('root')!).render(
 
 // Restore the autosaved session (or open the sample), then keep saving after every edit.
 void startSession().then(() => {
-  const autosave = startAutosave(editorStore, (at) => editorStore.getState().setAutosave(at === null ? { state: 'failed', at: null } : { state: 'saved', at }));
+  const autosave = startAutosave(editorStore, (at) =>
+    editorStore.getState().setAutosave(at === null ? { state: 'failed', at: null } : { state: 'saved', at }),
+  );
   // For tests and the benchmark: wait until everything pending is in IndexedDB.
   (window as unknown as { bonework: unknown }).bonework = { store: editorStore, flushAutosave: autosave.flush };
 });

@@ -57,7 +57,11 @@ describe('bind commands', () => {
     const world = restWorldMatrices(bound.skeleton);
     target.joints.forEach((name, j) => {
       const b = boneIndex(bound.skeleton, name);
-      const product = mat4.multiply(mat4.create(), world.subarray(16 * b, 16 * b + 16) as unknown as mat4, bound.skins[0].inverseBindMatrices.subarray(16 * j, 16 * j + 16) as unknown as mat4);
+      const product = mat4.multiply(
+        mat4.create(),
+        world.subarray(16 * b, 16 * b + 16) as unknown as mat4,
+        bound.skins[0].inverseBindMatrices.subarray(16 * j, 16 * j + 16) as unknown as mat4,
+      );
       expect(mat4.equals(product, mat4.create())).toBe(true);
     });
     const [body, head] = bound.meshes[0].primitives;
@@ -88,13 +92,16 @@ describe('bind commands', () => {
     expectNormalized(weights);
     const strongest = (x: number, y: number) => {
       const p = target.input.positions;
-      let best = -1, d = Infinity;
+      let best = -1,
+        d = Infinity;
       for (let v = 0; v < p.length / 3; v++) {
         const dd = Math.hypot(p[3 * v] - x, p[3 * v + 1] - y, p[3 * v + 2]);
         if (dd < d) [best, d] = [v, dd];
       }
-      let j = -1, w = -1;
-      for (let k = 0; k < 4; k++) if (weights.weights[4 * best + k] > w) [j, w] = [weights.joints[4 * best + k], weights.weights[4 * best + k]];
+      let j = -1,
+        w = -1;
+      for (let k = 0; k < 4; k++)
+        if (weights.weights[4 * best + k] > w) [j, w] = [weights.joints[4 * best + k], weights.weights[4 * best + k]];
       return target.joints[j];
     };
     expect(strongest(0.85, 1.42)).toBe('Hand');
@@ -114,7 +121,11 @@ describe('bind commands', () => {
     const s = rigged();
     const target = bindTargetOf(s.rig, 0);
     const bound = applyBindIn(s, target, quickWeights(target, 'nearest'));
-    const posed = setBonePoseIn(bound, 'Forearm', { translation: [0, 0.3, 0], rotation: [0, 0, Math.SQRT1_2, Math.SQRT1_2], scale: [1, 1, 1] });
+    const posed = setBonePoseIn(bound, 'Forearm', {
+      translation: [0, 0.3, 0],
+      rotation: [0, 0, Math.SQRT1_2, Math.SQRT1_2],
+      scale: [1, 1, 1],
+    });
     expect(posed.rig).toBe(bound.rig);
     expect(Object.keys(posed.pose)).toEqual(['Forearm']);
     const reset = resetPoseIn(posed);

@@ -25,12 +25,17 @@ function worldOf(rig: RigDocument, name: string): Float32Array {
 
 function expectClose(a: ArrayLike<number>, b: ArrayLike<number>, eps = 1e-5) {
   expect(a.length).toBe(b.length);
-  for (let i = 0; i < a.length; i++) expect(Math.abs(a[i] - b[i]), `component ${i}: ${a[i]} vs ${b[i]}`).toBeLessThan(eps);
+  for (let i = 0; i < a.length; i++)
+    expect(Math.abs(a[i] - b[i]), `component ${i}: ${a[i]} vs ${b[i]}`).toBeLessThan(eps);
 }
 
 describe('rename', () => {
   it('renames the bone everywhere it is referenced and leaves the input untouched', () => {
-    const state = setBonePoseIn(editStateOf(makeRig()), 'Spine', { translation: [0, 0, 0], rotation: [0, 0, 0, 1], scale: [2, 2, 2] });
+    const state = setBonePoseIn(editStateOf(makeRig()), 'Spine', {
+      translation: [0, 0, 0],
+      rotation: [0, 0, 0, 1],
+      scale: [2, 2, 2],
+    });
     const next = renameBoneIn(state, 'Spine', 'Chest');
     const rig = next.rig;
     expect(rig.skeleton.bones.map((b) => b.name)).toEqual(['Body', 'Root', 'Hip', 'Chest', 'Head', 'Leg']);
@@ -60,7 +65,9 @@ describe('reparent', () => {
   it('moves a bone under a new parent keeping its world rest, and the mesh keeps its shape', () => {
     const state = editStateOf(makeRig());
     const next = reparentBoneIn(state, 'Leg', 'Spine');
-    expect(next.rig.skeleton.bones.find((b) => b.name === 'Leg')!.parent).toBe(next.rig.skeleton.bones.findIndex((b) => b.name === 'Spine'));
+    expect(next.rig.skeleton.bones.find((b) => b.name === 'Leg')!.parent).toBe(
+      next.rig.skeleton.bones.findIndex((b) => b.name === 'Spine'),
+    );
     expectClose(worldOf(next.rig, 'Leg'), worldOf(state.rig, 'Leg'));
     expectClose(restShape(next.rig), restShape(state.rig));
   });
@@ -94,7 +101,8 @@ describe('delete', () => {
     expect(Array.from(skin.joints.subarray(4, 8))).toEqual([0, 0, 0, 0]);
     expect(skin.weights[4]).toBeCloseTo(1, 6);
     // Every vertex still sums to 1.
-    for (let v = 0; v < 6; v++) expect(skin.weights.subarray(4 * v, 4 * v + 4).reduce((a, b) => a + b)).toBeCloseTo(1, 6);
+    for (let v = 0; v < 6; v++)
+      expect(skin.weights.subarray(4 * v, 4 * v + 4).reduce((a, b) => a + b)).toBeCloseTo(1, 6);
     // The input document is untouched.
     expect(state.rig.skins[0].joints).toHaveLength(4);
   });
@@ -128,7 +136,11 @@ describe('delete', () => {
 });
 
 describe('set rest', () => {
-  const moved = { translation: [0.5, 1.2, 0] as [number, number, number], rotation: [0, 0, 0, 1] as [number, number, number, number], scale: [1, 1, 1] as [number, number, number] };
+  const moved = {
+    translation: [0.5, 1.2, 0] as [number, number, number],
+    rotation: [0, 0, 0, 1] as [number, number, number, number],
+    scale: [1, 1, 1] as [number, number, number],
+  };
 
   it('with rebind (Edit mode) the mesh keeps its rest shape while the bone and its children move', () => {
     const state = editStateOf(makeRig());
@@ -137,7 +149,9 @@ describe('set rest', () => {
     expect(worldOf(next.rig, 'Head')[12]).not.toBeCloseTo(worldOf(state.rig, 'Head')[12], 3);
     expectClose(restShape(next.rig), restShape(state.rig));
     // Joints above the edit keep their inverse bind.
-    expect(Array.from(next.rig.skins[0].inverseBindMatrices.subarray(0, 16))).toEqual(Array.from(state.rig.skins[0].inverseBindMatrices.subarray(0, 16)));
+    expect(Array.from(next.rig.skins[0].inverseBindMatrices.subarray(0, 16))).toEqual(
+      Array.from(state.rig.skins[0].inverseBindMatrices.subarray(0, 16)),
+    );
   });
 
   it('without rebind (Object mode) the mesh follows the bones', () => {
@@ -161,7 +175,10 @@ describe('set rest typed in Edit mode (Properties)', () => {
   const typedZ = (store: ReturnType<typeof humanoidStore>, name: string, z: number) => {
     const { skeleton } = store.getState().edit.rig;
     const rest = skeleton.bones[skeleton.bones.findIndex((b) => b.name === name)].rest;
-    return { skeleton, rest: { ...rest, translation: [rest.translation[0], rest.translation[1], z] as [number, number, number] } };
+    return {
+      skeleton,
+      rest: { ...rest, translation: [rest.translation[0], rest.translation[1], z] as [number, number, number] },
+    };
   };
 
   it('with X-mirror the twin follows to the mirror image, in one undo step', () => {
@@ -195,7 +212,11 @@ describe('pose', () => {
   it('sets and clears a hand-set pose without touching the rest or the bind', () => {
     const state = editStateOf(makeRig());
     const q = quat.setAxisAngle(quat.create(), [1, 0, 0], 0.5);
-    const posed = setBonePoseIn(state, 'Head', { translation: [0, 1, 0], rotation: [q[0], q[1], q[2], q[3]], scale: [1, 1, 1] });
+    const posed = setBonePoseIn(state, 'Head', {
+      translation: [0, 1, 0],
+      rotation: [q[0], q[1], q[2], q[3]],
+      scale: [1, 1, 1],
+    });
     expect(posed.rig).toBe(state.rig);
     expect(posed.pose.Head.rotation[0]).toBeCloseTo(q[0], 6);
     expect(setBonePoseIn(posed, 'Head', null).pose).toEqual({});

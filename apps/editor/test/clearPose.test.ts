@@ -1,6 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import type { Quat, Transform } from '@bonework/skeleton';
-import { clearPoseChannelIn, clipPosesBones, nothingToClearMessage, setBonePoseCommand } from '../src/commands/poseCommands';
+import {
+  clearPoseChannelIn,
+  clipPosesBones,
+  nothingToClearMessage,
+  setBonePoseCommand,
+} from '../src/commands/poseCommands';
 import { clearPoseChannel } from '../src/keyboard/clearPose';
 import { createEditorStore } from '../src/store/store';
 import { editStateOf } from '../src/model/editState';
@@ -56,7 +61,9 @@ describe('clear location / rotation / scale (Alt+G / Alt+R / Alt+S)', () => {
     const before = s().edit;
     clearPoseChannel(s(), 'rotation');
     expect(s().edit).toBe(before);
-    expect(s().status).toBe('No hand-made rotation to clear: the clip "Wave" sets the rotation of "Spine". Edit its keys on the timeline.');
+    expect(s().status).toBe(
+      'No hand-made rotation to clear: the clip "Wave" sets the rotation of "Spine". Edit its keys on the timeline.',
+    );
     clearPoseChannel(s(), 'translation');
     expect(s().status).toBe('No hand-made location to clear: "Spine" is at its rest location.');
     expect(nothingToClearMessage(before, ['Spine', 'Head'], 'rotation', 0)).toContain('sets the rotation of 2 bones');

@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { createClipCommand, deleteClipCommand, duplicateClipCommand, renameClipCommand, uniqueClipName } from '../src/commands/clipCommands';
+import {
+  createClipCommand,
+  deleteClipCommand,
+  duplicateClipCommand,
+  renameClipCommand,
+  uniqueClipName,
+} from '../src/commands/clipCommands';
 import { createEditorStore } from '../src/store/store';
 import { makeRig } from './fixtures';
 

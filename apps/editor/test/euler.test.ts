@@ -15,7 +15,12 @@ describe('Euler XYZ', () => {
   });
 
   it('round-trips away from gimbal lock and stays a valid rotation at it', () => {
-    for (const e of [[10, 20, 30], [-170, 80, 5], [0, 0, 0], [45, -89, -135]] as [number, number, number][]) {
+    for (const e of [
+      [10, 20, 30],
+      [-170, 80, 5],
+      [0, 0, 0],
+      [45, -89, -135],
+    ] as [number, number, number][]) {
       const back = quatToEulerDegrees(eulerDegreesToQuat(e));
       back.forEach((v, i) => expect(v).toBeCloseTo(e[i], 4));
     }

@@ -26,7 +26,9 @@ export function makeRig(): RigDocument {
   // Six vertices with different mixes of the four joints.
   const positions = Float32Array.from([0, 1.5, 0, 0.1, 2.4, 0, 0, 3.5, 0.1, 0.3, 1, 0, 0.2, 2, 0, -0.1, 3, 0]);
   const skinJoints = Uint16Array.from([0, 0, 0, 0, 1, 0, 0, 0, 2, 1, 0, 0, 3, 0, 0, 0, 1, 0, 3, 0, 2, 1, 0, 0]);
-  const skinWeights = Float32Array.from([1, 0, 0, 0, 0.7, 0.3, 0, 0, 0.6, 0.4, 0, 0, 1, 0, 0, 0, 0.5, 0.3, 0.2, 0, 0.5, 0.5, 0, 0]);
+  const skinWeights = Float32Array.from([
+    1, 0, 0, 0, 0.7, 0.3, 0, 0, 0.6, 0.4, 0, 0, 1, 0, 0, 0, 0.5, 0.3, 0.2, 0, 0.5, 0.5, 0, 0,
+  ]);
   return {
     name: 'Fixture',
     skeleton,
@@ -57,8 +59,20 @@ export function makeRig(): RigDocument {
         name: 'Wave',
         duration: 1,
         tracks: [
-          { target: 'Spine', path: 'rotation', interpolation: 'LINEAR', times: Float32Array.from([0, 1]), values: Float32Array.from([0, 0, 0, 1, ...turn(30)]) },
-          { target: 'Head', path: 'rotation', interpolation: 'LINEAR', times: Float32Array.from([0, 1]), values: Float32Array.from([0, 0, 0, 1, ...turn(-30)]) },
+          {
+            target: 'Spine',
+            path: 'rotation',
+            interpolation: 'LINEAR',
+            times: Float32Array.from([0, 1]),
+            values: Float32Array.from([0, 0, 0, 1, ...turn(30)]),
+          },
+          {
+            target: 'Head',
+            path: 'rotation',
+            interpolation: 'LINEAR',
+            times: Float32Array.from([0, 1]),
+            values: Float32Array.from([0, 0, 0, 1, ...turn(-30)]),
+          },
         ],
       },
     ],

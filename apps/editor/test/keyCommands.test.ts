@@ -2,7 +2,14 @@ import { describe, expect, it } from 'vitest';
 import { keyedTrack, type Quat, type Transform } from '@bonework/skeleton';
 import { setBonePoseCommand } from '../src/commands/poseCommands';
 import {
-  autoKeyIn, clipPoseOf, deleteKeysCommand, insertKeyframeCommand, moveKeysCommand, pasteKeysCommand, setInterpolationCommand, shownPoseOf,
+  autoKeyIn,
+  clipPoseOf,
+  deleteKeysCommand,
+  insertKeyframeCommand,
+  moveKeysCommand,
+  pasteKeysCommand,
+  setInterpolationCommand,
+  shownPoseOf,
 } from '../src/commands/keyCommands';
 import { createEditorStore } from '../src/store/store';
 import { timelineStore } from '../src/timeline/timelineStore';
@@ -37,10 +44,11 @@ describe('insert keyframe', () => {
     // The hand-set pose matched the key, so it is gone: the bone shows the clip.
     expect(s().edit.pose.Leg).toBeUndefined();
     expect(angleZ(shownPoseOf(s().edit, 0, 0.5, 'Leg').rotation)).toBeCloseTo(45, 4);
-    expect(s().history.past.map((e) => e.label).filter((l) => l.startsWith('Insert'))).toEqual([
-      'Insert rotation key for "Leg" at 0.00 s',
-      'Insert rotation key for "Leg" at 1.00 s',
-    ]);
+    expect(
+      s()
+        .history.past.map((e) => e.label)
+        .filter((l) => l.startsWith('Insert')),
+    ).toEqual(['Insert rotation key for "Leg" at 0.00 s', 'Insert rotation key for "Leg" at 1.00 s']);
     s().undo();
     expect(s().edit.rig.clips[0].tracks.find((t) => t.target === 'Leg')!.times.length).toBe(1);
   });
@@ -53,7 +61,10 @@ describe('insert keyframe', () => {
     s().run(insertKeyframeCommand(0, 0.5, ['Leg'], 'rotation'));
     expect(s().edit.pose.Leg).toBeDefined(); // its location is not keyed
     s().run(insertKeyframeCommand(0, 0.5, ['Leg', 'Hip'], 'all'));
-    const paths = s().edit.rig.clips[0].tracks.filter((t) => t.target === 'Leg').map((t) => t.path).sort();
+    const paths = s()
+      .edit.rig.clips[0].tracks.filter((t) => t.target === 'Leg')
+      .map((t) => t.path)
+      .sort();
     expect(paths).toEqual(['rotation', 'scale', 'translation']);
     expect(s().edit.pose.Leg).toBeUndefined();
     expect(clipPoseOf(s().edit, 0, 0.5, 'Leg').translation).toEqual([1, 2, 3]);
@@ -109,7 +120,11 @@ describe('auto key', () => {
       // A draft committed (G/R/S) is keyed too.
       s().setDraft('Rotate "Head"', { ...s().edit, pose: { Head: posed(s().edit.rig.skeleton.bones[4].rest, 12) } });
       s().commitDraft();
-      expect(s().edit.rig.clips[0].tracks.filter((t) => t.target === 'Head').map((t) => keyedTrack(t).keys.map((k) => k.time))).toEqual([[0, 0.25, 1]]);
+      expect(
+        s()
+          .edit.rig.clips[0].tracks.filter((t) => t.target === 'Head')
+          .map((t) => keyedTrack(t).keys.map((k) => k.time)),
+      ).toEqual([[0, 0.25, 1]]);
     } finally {
       timelineStore.getState().set({ autoKey: false });
     }

@@ -1,6 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import { createSkeleton } from '@bonework/skeleton';
-import { ancestorsOf, collapseAllExcept, indentOf, ROW_HEIGHT, rowWindow, rowsOf, WINDOW_FROM_ROWS } from '../src/panels/outlinerRows';
+import {
+  ancestorsOf,
+  collapseAllExcept,
+  indentOf,
+  ROW_HEIGHT,
+  rowWindow,
+  rowsOf,
+  WINDOW_FROM_ROWS,
+} from '../src/panels/outlinerRows';
 import { makeRig } from './fixtures';
 
 describe('outliner rows', () => {

@@ -15,9 +15,11 @@ import { createEditorStore } from '../src/store/store';
 import { makeRig } from './fixtures';
 
 const target: PaintTarget = { instance: 0, mesh: 0, primitive: 0 };
-const sums = (w: Float32Array) => Array.from({ length: w.length / 4 }, (_, v) => w[4 * v] + w[4 * v + 1] + w[4 * v + 2] + w[4 * v + 3]);
+const sums = (w: Float32Array) =>
+  Array.from({ length: w.length / 4 }, (_, v) => w[4 * v] + w[4 * v + 1] + w[4 * v + 2] + w[4 * v + 3]);
 const weightOf = (skin: { joints: Uint16Array; weights: Float32Array }, v: number, j: number) => {
-  for (let s = 0; s < 4; s++) if (skin.joints[4 * v + s] === j && skin.weights[4 * v + s] > 0) return skin.weights[4 * v + s];
+  for (let s = 0; s < 4; s++)
+    if (skin.joints[4 * v + s] === j && skin.weights[4 * v + s] > 0) return skin.weights[4 * v + s];
   return 0;
 };
 
@@ -44,7 +46,12 @@ describe('paint commands', () => {
     store.getState().setDraft('Paint stroke', setSkinWeightsIn(start, 0, 0, stroke.live));
     const surface = buildPaintSurface(prim.positions, prim.indices);
     // Vertex 3 sits at (0.3, 1, 0): a dab there with Add raises Head's weight from 0.
-    dab(stroke, surface, { ...defaultBrush, blend: 'add', weight: 1, strength: 0.5, radius: 0.2, falloff: 'constant' }, [0.3, 1, 0]);
+    dab(
+      stroke,
+      surface,
+      { ...defaultBrush, blend: 'add', weight: 1, strength: 0.5, radius: 0.2, falloff: 'constant' },
+      [0.3, 1, 0],
+    );
     const { after } = endStroke(stroke);
     store.getState().cancelDraft();
     expect(store.getState().run(paintStrokeCommand(target, after))).toBe(true);
@@ -55,7 +62,9 @@ describe('paint commands', () => {
     for (const s of sums(painted.weights)) expect(s).toBeCloseTo(1, 5);
     // Vertices outside the dab are byte-identical.
     for (const v of [0, 1, 2, 4, 5]) {
-      expect(Array.from(painted.weights.subarray(4 * v, 4 * v + 4))).toEqual(Array.from(prim.skin!.weights.subarray(4 * v, 4 * v + 4)));
+      expect(Array.from(painted.weights.subarray(4 * v, 4 * v + 4))).toEqual(
+        Array.from(prim.skin!.weights.subarray(4 * v, 4 * v + 4)),
+      );
     }
     expect(store.getState().history.past.at(-1)?.label).toBe('Paint stroke');
     store.getState().undo();
@@ -71,7 +80,8 @@ describe('paint commands', () => {
     expect(sums(skin.weights)[4]).toBeCloseTo(1, 5);
     expect(weightOf(skin, 4, 0) / weightOf(skin, 4, 3)).toBeCloseTo(0.3 / 0.2, 4);
 
-    const locked = setVertexWeightCommand(target, 4, 'Spine', 0.8, { locked: new Set(['Leg']) }).apply(state).rig.meshes[0].primitives[0].skin!;
+    const locked = setVertexWeightCommand(target, 4, 'Spine', 0.8, { locked: new Set(['Leg']) }).apply(state).rig
+      .meshes[0].primitives[0].skin!;
     expect(weightOf(locked, 4, 3)).toBeCloseTo(0.2, 6);
     expect(weightOf(locked, 4, 1)).toBeCloseTo(0.8, 5);
     expect(weightOf(locked, 4, 0)).toBeCloseTo(0, 5);
@@ -112,7 +122,12 @@ describe('paint commands', () => {
     const rig = {
       ...base.rig,
       skins: [{ ...base.rig.skins[0], joints: ['Hip', 'Arm.L', 'Arm.R', 'Leg'] }],
-      meshes: [{ ...base.rig.meshes[0], primitives: [{ ...prim, positions, skin: { influences: 4 as const, joints, weights } }] }],
+      meshes: [
+        {
+          ...base.rig.meshes[0],
+          primitives: [{ ...prim, positions, skin: { influences: 4 as const, joints, weights } }],
+        },
+      ],
     };
     const skin = mirrorWeightsCommand(target).apply({ ...base, rig }).rig.meshes[0].primitives[0].skin!;
     expect(weightOf(skin, 1, 2)).toBeCloseTo(1, 6); // Arm.R on the twin of v0

@@ -17,7 +17,12 @@ describe('modal pose drag', () => {
   });
 
   it('grab is expressed in the parent space (a parent turned 90° about Z and scaled 2×)', () => {
-    const parent = mat4.fromRotationTranslationScale(mat4.create(), quat.setAxisAngle(quat.create(), [0, 0, 1], Math.PI / 2), [5, 0, 0], [2, 2, 2]);
+    const parent = mat4.fromRotationTranslationScale(
+      mat4.create(),
+      quat.setAxisAngle(quat.create(), [0, 0, 1], Math.PI / 2),
+      [5, 0, 0],
+      [2, 2, 2],
+    );
     const t = dragTransform('grab', start, parent, basis, 100, 0);
     // World +1 X is local -0.5 Y under the parent.
     expect(t.translation[0]).toBeCloseTo(1, 6);

@@ -44,10 +44,12 @@ describe('rig commands (Edit mode)', () => {
     close(yAxis(s.rig.skeleton, 'Bone'), [1, 0, 0]);
     const dir = vec3.normalize(vec3.create(), [0.25, 0.08, 0]);
     close(yAxis(s.rig.skeleton, 'Bone.001'), dir);
-    expect(s.rig.skeleton.bones[boneIndex(s.rig.skeleton, 'Bone.002')].parent).toBe(boneIndex(s.rig.skeleton, 'Bone.001'));
+    expect(s.rig.skeleton.bones[boneIndex(s.rig.skeleton, 'Bone.002')].parent).toBe(
+      boneIndex(s.rig.skeleton, 'Bone.001'),
+    );
   });
 
-  it('X-mirror: an off-centre bone gets a .R twin at -x under the parent\'s twin; a centre bone stays single', () => {
+  it("X-mirror: an off-centre bone gets a .R twin at -x under the parent's twin; a centre bone stays single", () => {
     let s = editStateOf(unriggedHumanoid());
     s = addBonesIn(s, { parent: null, head: [0, 1.1, 0], stem: 'Spine' }, MIRROR);
     expect(s.rig.skeleton.bones.map((b) => b.name)).toEqual(['Humanoid', 'Spine']);
@@ -120,7 +122,10 @@ describe('rig commands (Edit mode)', () => {
     store.getState().setDraft('Move "Bone.L"', setRestMirroredIn(base, 'Bone.L', moved, MIRROR));
     store.getState().commitDraft();
     close(restHead(store.getState().edit.rig.skeleton, 'Bone.R'), [-0.4, 1.2, 0]);
-    expect(store.getState().history.past.map((e) => e.label)).toEqual(['Add bone "Bone.L" and "Bone.R"', 'Move "Bone.L"']);
+    expect(store.getState().history.past.map((e) => e.label)).toEqual([
+      'Add bone "Bone.L" and "Bone.R"',
+      'Move "Bone.L"',
+    ]);
     store.getState().undo();
     store.getState().undo();
     expect(store.getState().edit).toBe(opened);

@@ -89,8 +89,15 @@ describe('editor store', () => {
     const store = createEditorStore();
     store.getState().load(makeRig(), null, null);
     const opened = store.getState().edit;
-    const pose = { translation: [0, 0, 0] as [number, number, number], rotation: [0, 0, 0, 1] as [number, number, number, number], scale: [2, 2, 2] as [number, number, number] };
-    for (const scale of [1.5, 2]) store.getState().setDraft('Scale "Head"', setBonePoseIn(opened, 'Head', { ...pose, scale: [scale, scale, scale] }));
+    const pose = {
+      translation: [0, 0, 0] as [number, number, number],
+      rotation: [0, 0, 0, 1] as [number, number, number, number],
+      scale: [2, 2, 2] as [number, number, number],
+    };
+    for (const scale of [1.5, 2])
+      store
+        .getState()
+        .setDraft('Scale "Head"', setBonePoseIn(opened, 'Head', { ...pose, scale: [scale, scale, scale] }));
     expect(shownState(store.getState()).pose.Head.scale).toEqual([2, 2, 2]);
     expect(store.getState().edit).toBe(opened);
     store.getState().undo(); // ignored while dragging

@@ -3,7 +3,15 @@ import { createClip, insertKey } from '@bonework/skeleton';
 import { advancePlayback, EMPTY_CLIP_SPAN, onlyClipsChanged, playRange, snapToFrame } from '../src/timeline/playback';
 import { makeRig } from './fixtures';
 
-const clip = createClip('C', [{ target: 'Hip', path: 'scale', interpolation: 'LINEAR', times: Float32Array.from([0, 2]), values: Float32Array.from([1, 1, 1, 2, 2, 2]) }]);
+const clip = createClip('C', [
+  {
+    target: 'Hip',
+    path: 'scale',
+    interpolation: 'LINEAR',
+    times: Float32Array.from([0, 2]),
+    values: Float32Array.from([1, 1, 1, 2, 2, 2]),
+  },
+]);
 
 describe('playback', () => {
   it('plays the range: 0 to the clip end by default, the set range otherwise', () => {
@@ -27,7 +35,10 @@ describe('playback', () => {
 
   it('tells a key edit (only clips changed) from other edits, so the viewport keeps its GPU copy', () => {
     const rig = makeRig();
-    const keyed = { ...rig, clips: [insertKey(rig.clips[0], { target: 'Hip', path: 'scale', time: 0.5, value: [1, 2, 1] })] };
+    const keyed = {
+      ...rig,
+      clips: [insertKey(rig.clips[0], { target: 'Hip', path: 'scale', time: 0.5, value: [1, 2, 1] })],
+    };
     expect(onlyClipsChanged(rig, keyed)).toBe(true);
     expect(onlyClipsChanged(rig, { ...keyed, meshes: [...rig.meshes] })).toBe(false);
     expect(onlyClipsChanged(null, rig)).toBe(false);

@@ -3,7 +3,16 @@
 // renderer.pick → paint `dab` → renderer.updateSkinWeights of the changed range → render.
 // `window.paintBench.run(dabs)` → frames per second and the median pick + dab + upload time.
 import { DEFAULT_VIEW, Renderer, type ViewState } from '@bonework/renderer';
-import { RigRuntime, beginStroke, buildPaintSurface, dab, endStroke, paintableFromSkin, type Brush, type RigDocument } from '@bonework/skeleton';
+import {
+  RigRuntime,
+  beginStroke,
+  buildPaintSurface,
+  dab,
+  endStroke,
+  paintableFromSkin,
+  type Brush,
+  type RigDocument,
+} from '@bonework/skeleton';
 import { cylinder } from '../renderer/synthetic';
 
 const canvas = document.getElementById('viewport') as HTMLCanvasElement;
@@ -33,7 +42,12 @@ const bench = {
     r[i + 3] = Math.cos(0.15);
     runtime.pose.computeWorld();
     renderer.camera.frameAll(doc, runtime);
-    const view: ViewState = { ...DEFAULT_VIEW, grid: false, bones: { ...DEFAULT_VIEW.bones, visible: false }, weights: { mode: 'bone', bone: PAINTED } };
+    const view: ViewState = {
+      ...DEFAULT_VIEW,
+      grid: false,
+      bones: { ...DEFAULT_VIEW.bones, visible: false },
+      weights: { mode: 'bone', bone: PAINTED },
+    };
     const gl = renderer.gl;
     const finish = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
     renderer.render(runtime, view);
@@ -46,14 +60,30 @@ const bench = {
     runtime.skinPrimitive(0, 0, posed, null, 'linear');
     const surface = buildPaintSurface(posed, primitive.indices);
     const joint = doc.skins[0].joints.indexOf(PAINTED);
-    const stroke = beginStroke(paintableFromSkin(skin), { joint, locks: null, autoNormalize: true, mirror: null, filter: null }, skin);
-    const draft: RigDocument = { ...doc, meshes: [{ ...doc.meshes[0], primitives: [{ ...primitive, skin: stroke.live }] }] };
+    const stroke = beginStroke(
+      paintableFromSkin(skin),
+      { joint, locks: null, autoNormalize: true, mirror: null, filter: null },
+      skin,
+    );
+    const draft: RigDocument = {
+      ...doc,
+      meshes: [{ ...doc.meshes[0], primitives: [{ ...primitive, skin: stroke.live }] }],
+    };
 
-    const worldPerPixel = (distance: number) => (2 * distance * Math.tan(renderer.camera.fov / 2)) / Math.max(1, canvas.clientHeight);
-    const brush = (distance: number): Brush => ({ tool: 'draw', blend: 'add', weight: 1, radius: RADIUS_PX * worldPerPixel(distance), strength: 0.3, falloff: 'smooth' });
+    const worldPerPixel = (distance: number) =>
+      (2 * distance * Math.tan(renderer.camera.fov / 2)) / Math.max(1, canvas.clientHeight);
+    const brush = (distance: number): Brush => ({
+      tool: 'draw',
+      blend: 'add',
+      weight: 1,
+      radius: RADIUS_PX * worldPerPixel(distance),
+      strength: 0.3,
+      falloff: 'smooth',
+    });
 
     // Down the middle of the tube's picture with a sideways wiggle, like a hand stroke.
-    const w = canvas.clientWidth, h = canvas.clientHeight;
+    const w = canvas.clientWidth,
+      h = canvas.clientHeight;
     const dabTimes: number[] = [];
     let hits = 0;
     const start = performance.now();
@@ -76,7 +106,13 @@ const bench = {
     const result = endStroke(stroke);
     dabTimes.sort((a, b) => a - b);
     renderer.dispose();
-    return { fps: dabs / seconds, dabMedianMs: dabTimes[dabTimes.length >> 1], hits, changed: result.end - result.first, vertices: primitive.vertexCount };
+    return {
+      fps: dabs / seconds,
+      dabMedianMs: dabTimes[dabTimes.length >> 1],
+      hits,
+      changed: result.end - result.first,
+      vertices: primitive.vertexCount,
+    };
   },
 };
 

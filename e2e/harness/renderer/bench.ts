@@ -27,14 +27,22 @@ function syntheticDocument(): RigDocument {
 }
 
 async function setupOurs(model: Model, viewOverrides: Partial<ViewState>): Promise<void> {
-  const doc = model === 'synthetic' ? syntheticDocument() : (await importGltf(new Uint8Array(await (await fetch(model)).arrayBuffer()))).document;
+  const doc =
+    model === 'synthetic'
+      ? syntheticDocument()
+      : (await importGltf(new Uint8Array(await (await fetch(model)).arrayBuffer()))).document;
   const renderer = new Renderer(canvas, { antialias: false });
   const runtime = new RigRuntime(doc);
   renderer.setDocument(doc);
   await renderer.whenReady();
   runtime.evaluate(doc.clips.length ? 0 : null, 0);
   renderer.camera.frameAll(doc, runtime);
-  const view: ViewState = { ...DEFAULT_VIEW, grid: false, bones: { ...DEFAULT_VIEW.bones, visible: false }, ...viewOverrides };
+  const view: ViewState = {
+    ...DEFAULT_VIEW,
+    grid: false,
+    bones: { ...DEFAULT_VIEW.bones, visible: false },
+    ...viewOverrides,
+  };
   const duration = doc.clips[0]?.duration ?? 1;
   const chain = Array.from({ length: SYNTHETIC_BONES }, (_, b) => runtime.layout.indexOf(`B${b}`));
   gl = renderer.gl;
@@ -45,7 +53,10 @@ async function setupOurs(model: Model, viewOverrides: Partial<ViewState>): Promi
       for (let b = 1; b < SYNTHETIC_BONES; b++) {
         const half = swayAngle(b, t) / 2;
         const i = 4 * chain[b];
-        r[i] = 0; r[i + 1] = 0; r[i + 2] = Math.sin(half); r[i + 3] = Math.cos(half);
+        r[i] = 0;
+        r[i + 1] = 0;
+        r[i + 2] = Math.sin(half);
+        r[i + 3] = Math.cos(half);
       }
       runtime.pose.computeWorld();
     } else {
@@ -122,7 +133,9 @@ async function setupThree(model: Model): Promise<void> {
   const box = new THREE.Box3().setFromObject(scene, true);
   const centre = box.getCenter(new THREE.Vector3());
   const radius = box.getSize(new THREE.Vector3()).length() / 2;
-  camera.position.copy(centre).add(new THREE.Vector3(0.48, 0.3, 0.82).multiplyScalar(radius / Math.sin(camera.fov * Math.PI / 360)));
+  camera.position
+    .copy(centre)
+    .add(new THREE.Vector3(0.48, 0.3, 0.82).multiplyScalar(radius / Math.sin((camera.fov * Math.PI) / 360)));
   camera.near = radius * 0.01;
   camera.far = radius * 100;
   camera.lookAt(centre);
@@ -130,7 +143,8 @@ async function setupThree(model: Model): Promise<void> {
   gl = renderer.getContext();
   frame = (t) => {
     if (mixer) mixer.setTime(t % duration);
-    for (let b = 1; b < sway.length; b++) sway[b].quaternion.setFromAxisAngle(new THREE.Vector3(0, 0, 1), swayAngle(b, t));
+    for (let b = 1; b < sway.length; b++)
+      sway[b].quaternion.setFromAxisAngle(new THREE.Vector3(0, 0, 1), swayAngle(b, t));
     renderer.render(scene, camera);
   };
 }

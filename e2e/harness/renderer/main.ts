@@ -8,7 +8,9 @@ import { cylinder, rigidBox, type CylinderOptions } from './synthetic';
 import { iou, rasterizeSilhouette } from './raster';
 
 // A hot-updated copy of this module (see the end) must not take the canvas: it gets a detached one.
-const canvas = window.harness ? document.createElement('canvas') : (document.getElementById('viewport') as HTMLCanvasElement);
+const canvas = window.harness
+  ? document.createElement('canvas')
+  : (document.getElementById('viewport') as HTMLCanvasElement);
 const renderer = new Renderer(canvas, { preserveDrawingBuffer: true, antialias: false });
 let doc: RigDocument | null = null;
 let runtime: RigRuntime | null = null;
@@ -44,7 +46,8 @@ function need(): { doc: RigDocument; runtime: RigRuntime } {
 
 function readMask(): Uint8Array {
   const gl = renderer.gl;
-  const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+  const w = gl.drawingBufferWidth,
+    h = gl.drawingBufferHeight;
   const pixels = new Uint8Array(4 * w * h);
   gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
   const mask = new Uint8Array(w * h);
@@ -55,7 +58,8 @@ function readMask(): Uint8Array {
 function cpuMask(method: 'linear' | 'dualQuaternion'): Uint8Array {
   const { doc, runtime } = need();
   const gl = renderer.gl;
-  const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+  const w = gl.drawingBufferWidth,
+    h = gl.drawingBufferHeight;
   const mask = new Uint8Array(w * h);
   doc.instances.forEach((instance, i) => {
     doc.meshes[instance.mesh].primitives.forEach((primitive, p) => {
@@ -103,9 +107,25 @@ const harness = {
     const { doc, runtime } = need();
     renderer.camera.frameAll(doc, runtime);
   },
-  camera(): { yaw: number; pitch: number; distance: number; target: number[]; changes: number; bufferWidth: number; bufferHeight: number } {
+  camera(): {
+    yaw: number;
+    pitch: number;
+    distance: number;
+    target: number[];
+    changes: number;
+    bufferWidth: number;
+    bufferHeight: number;
+  } {
     const c = renderer.camera;
-    return { yaw: c.yaw, pitch: c.pitch, distance: c.distance, target: Array.from(c.target), changes: cameraChanges, bufferWidth: canvas.width, bufferHeight: canvas.height };
+    return {
+      yaw: c.yaw,
+      pitch: c.pitch,
+      distance: c.distance,
+      target: Array.from(c.target),
+      changes: cameraChanges,
+      bufferWidth: canvas.width,
+      bufferHeight: canvas.height,
+    };
   },
   /** Sets the canvas CSS size and lets the renderer follow (resize). */
   resizeCanvas(width: number, height: number): void {
@@ -127,7 +147,11 @@ const harness = {
   },
   /** The GPU silhouette (LBS or DQS) against CPU skinning rasterized in JS. */
   silhouetteIoU(method: 'linear' | 'dualQuaternion' = 'linear'): { iou: number; a: number; b: number } {
-    renderer.render(need().runtime, { ...DEFAULT_VIEW, silhouette: true, skinning: method === 'linear' ? 'linear' : 'dual-quaternion' });
+    renderer.render(need().runtime, {
+      ...DEFAULT_VIEW,
+      silhouette: true,
+      skinning: method === 'linear' ? 'linear' : 'dual-quaternion',
+    });
     const gpu = readMask();
     return iou(gpu, cpuMask(method));
   },
@@ -138,7 +162,8 @@ const harness = {
     const a = readMask();
     renderer.render(runtime, { ...DEFAULT_VIEW, silhouette: true, skinning: 'dual-quaternion' });
     const b = readMask();
-    let differing = 0, covered = 0;
+    let differing = 0,
+      covered = 0;
     for (let i = 0; i < a.length; i++) {
       if (a[i] !== b[i]) differing++;
       if (a[i] || b[i]) covered++;
@@ -166,7 +191,15 @@ const harness = {
     const gl = renderer.gl;
     const dpr = gl.drawingBufferWidth / (canvas.clientWidth || gl.drawingBufferWidth);
     const out = new Uint8Array(4);
-    gl.readPixels(Math.floor(x * dpr), gl.drawingBufferHeight - 1 - Math.floor(y * dpr), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, out);
+    gl.readPixels(
+      Math.floor(x * dpr),
+      gl.drawingBufferHeight - 1 - Math.floor(y * dpr),
+      1,
+      1,
+      gl.RGBA,
+      gl.UNSIGNED_BYTE,
+      out,
+    );
     return Array.from(out);
   },
   /** Canvas CSS position of posed vertex v of instance i, primitive p, and its eye distance. */
@@ -193,7 +226,8 @@ const harness = {
     const out: number[] = [];
     for (let v = 0; v < w.weights.length / w.influences; v++) {
       let sum = 0;
-      for (let k = 0; k < w.influences; k++) if (w.joints[v * w.influences + k] === j) sum += w.weights[v * w.influences + k];
+      for (let k = 0; k < w.influences; k++)
+        if (w.joints[v * w.influences + k] === j) sum += w.weights[v * w.influences + k];
       out.push(sum);
     }
     return out;
@@ -216,7 +250,13 @@ const harness = {
       joints[v * skin.influences] = joint;
       weights[v * skin.influences] = 1;
     }
-    const mesh = { ...old.meshes[instance.mesh], primitives: [{ ...primitive, skin: { ...skin, joints, weights } }, ...old.meshes[instance.mesh].primitives.slice(1)] };
+    const mesh = {
+      ...old.meshes[instance.mesh],
+      primitives: [
+        { ...primitive, skin: { ...skin, joints, weights } },
+        ...old.meshes[instance.mesh].primitives.slice(1),
+      ],
+    };
     doc = { ...old, meshes: old.meshes.map((m, i) => (i === instance.mesh ? mesh : m)) };
     runtime = new RigRuntime(doc);
     // Keep the pose.
@@ -236,7 +276,9 @@ const harness = {
   async loseContext(): Promise<void> {
     const ext = renderer.gl.getExtension('WEBGL_lose_context');
     if (!ext) throw new Error('WEBGL_lose_context unavailable');
-    const restored = new Promise<void>((resolve) => canvas.addEventListener('webglcontextrestored', () => resolve(), { once: true }));
+    const restored = new Promise<void>((resolve) =>
+      canvas.addEventListener('webglcontextrestored', () => resolve(), { once: true }),
+    );
     ext.loseContext();
     await new Promise((r) => setTimeout(r, 50));
     ext.restoreContext();

@@ -1,10 +1,21 @@
 // Synthetic rigs for the renderer tests: a skinned capped cylinder (bend joint, 4 or 8 influences, morph
 // targets), a long chain of many bones, and a rigid box under a bone.
-import { createSkeleton, skinFromRest, IDENTITY_TRANSFORM, type RigDocument, type Primitive, type Transform, type Vec3 } from '@bonework/skeleton';
+import {
+  createSkeleton,
+  skinFromRest,
+  IDENTITY_TRANSFORM,
+  type RigDocument,
+  type Primitive,
+  type Transform,
+  type Vec3,
+} from '@bonework/skeleton';
 
 const at = (translation: Vec3): Transform => ({ ...IDENTITY_TRANSFORM, translation });
 
-function documentOf(parts: Pick<RigDocument, 'skeleton' | 'skins' | 'meshes' | 'instances'>, name: string): RigDocument {
+function documentOf(
+  parts: Pick<RigDocument, 'skeleton' | 'skins' | 'meshes' | 'instances'>,
+  name: string,
+): RigDocument {
   const roots = parts.skeleton.bones.filter((b) => b.parent < 0).map((b) => b.name);
   return { name, materials: [], images: [], clips: [], scenes: [{ name, roots }], scene: 0, ...parts };
 }
@@ -38,8 +49,10 @@ export function tube(radius: number, height: number, segments: number, rings: nu
   }
   for (let r = 0; r < rings; r++) {
     for (let s = 0; s < segments; s++) {
-      const a = r * ringVerts + s, b = r * ringVerts + ((s + 1) % segments);
-      const c = a + ringVerts, d = b + ringVerts;
+      const a = r * ringVerts + s,
+        b = r * ringVerts + ((s + 1) % segments);
+      const c = a + ringVerts,
+        d = b + ringVerts;
       indices.push(a, b, d, a, d, c);
     }
   }
@@ -59,7 +72,8 @@ export function tube(radius: number, height: number, segments: number, rings: nu
       heights[v] = y;
     }
     for (let s = 0; s < segments; s++) {
-      const a = centre + 1 + s, b = centre + 1 + ((s + 1) % segments);
+      const a = centre + 1 + s,
+        b = centre + 1 + ((s + 1) % segments);
       if (cap) indices.push(centre, a, b);
       else indices.push(centre, b, a);
     }
@@ -113,7 +127,10 @@ export function cylinder(options: CylinderOptions = {}): RigDocument {
       if (k > 0 && k < n && s > 0 && s < 1) pairs.push([s, k], [1 - s, k - 1]);
       else pairs.push([1, Math.floor(x)]);
     }
-    const ranked = pairs.filter(([w]) => w > 0).sort((a, b) => b[0] - a[0]).slice(0, influences);
+    const ranked = pairs
+      .filter(([w]) => w > 0)
+      .sort((a, b) => b[0] - a[0])
+      .slice(0, influences);
     const sum = ranked.reduce((total, [w]) => total + w, 0);
     ranked.forEach(([w, j], k) => {
       joints[v * influences + k] = j;
@@ -126,7 +143,8 @@ export function cylinder(options: CylinderOptions = {}): RigDocument {
     for (let v = 0; v < count; v++) {
       const band = Math.floor((t.heights[v] / height) * bands - 1e-6);
       if (band !== target) continue;
-      const x = t.positions[3 * v], z = t.positions[3 * v + 2];
+      const x = t.positions[3 * v],
+        z = t.positions[3 * v + 2];
       positions[3 * v] = x * 1.2;
       positions[3 * v + 2] = z * 1.2;
     }
@@ -163,17 +181,50 @@ export function rigidBox(): RigDocument {
   const n: number[] = [];
   // Faces: +Z, -Z, +X, -X, +Y, -Y; each two triangles, counter-clockwise from outside.
   const faces: [Vec3, Vec3, Vec3][] = [
-    [[0, 0, 1], [1, 0, 0], [0, 1, 0]],
-    [[0, 0, -1], [-1, 0, 0], [0, 1, 0]],
-    [[1, 0, 0], [0, 0, -1], [0, 1, 0]],
-    [[-1, 0, 0], [0, 0, 1], [0, 1, 0]],
-    [[0, 1, 0], [1, 0, 0], [0, 0, -1]],
-    [[0, -1, 0], [1, 0, 0], [0, 0, 1]],
+    [
+      [0, 0, 1],
+      [1, 0, 0],
+      [0, 1, 0],
+    ],
+    [
+      [0, 0, -1],
+      [-1, 0, 0],
+      [0, 1, 0],
+    ],
+    [
+      [1, 0, 0],
+      [0, 0, -1],
+      [0, 1, 0],
+    ],
+    [
+      [-1, 0, 0],
+      [0, 0, 1],
+      [0, 1, 0],
+    ],
+    [
+      [0, 1, 0],
+      [1, 0, 0],
+      [0, 0, -1],
+    ],
+    [
+      [0, -1, 0],
+      [1, 0, 0],
+      [0, 0, 1],
+    ],
   ];
   const indices: number[] = [];
   faces.forEach(([normal, u, v], f) => {
-    for (const [a, b] of [[-1, -1], [1, -1], [1, 1], [-1, 1]]) {
-      p.push(0.5 * (normal[0] + a * u[0] + b * v[0]), 0.5 * (normal[1] + a * u[1] + b * v[1]), 0.5 * (normal[2] + a * u[2] + b * v[2]));
+    for (const [a, b] of [
+      [-1, -1],
+      [1, -1],
+      [1, 1],
+      [-1, 1],
+    ]) {
+      p.push(
+        0.5 * (normal[0] + a * u[0] + b * v[0]),
+        0.5 * (normal[1] + a * u[1] + b * v[1]),
+        0.5 * (normal[2] + a * u[2] + b * v[2]),
+      );
       n.push(...normal);
     }
     indices.push(4 * f, 4 * f + 1, 4 * f + 2, 4 * f, 4 * f + 2, 4 * f + 3);
@@ -189,7 +240,12 @@ export function rigidBox(): RigDocument {
     material: -1,
   };
   return documentOf(
-    { skeleton, skins: [], meshes: [{ name: 'box', primitives: [primitive], morphWeights: [] }], instances: [{ node: 'Holder', mesh: 0, skin: -1, morphWeights: null }] },
+    {
+      skeleton,
+      skins: [],
+      meshes: [{ name: 'box', primitives: [primitive], morphWeights: [] }],
+      instances: [{ node: 'Holder', mesh: 0, skin: -1, morphWeights: null }],
+    },
     'box',
   );
 }

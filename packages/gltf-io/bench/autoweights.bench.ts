@@ -63,7 +63,9 @@ interface ModelEvaluation {
 }
 
 /** The skinned primitives of a document, with their instance, in document order. */
-function skinnedPrimitives(document: RigDocument): { instance: number; primitive: number; data: Primitive; joints: number }[] {
+function skinnedPrimitives(
+  document: RigDocument,
+): { instance: number; primitive: number; data: Primitive; joints: number }[] {
   const seen = new Set<number>();
   const out: { instance: number; primitive: number; data: Primitive; joints: number }[] = [];
   document.instances.forEach((instance, i) => {
@@ -81,17 +83,27 @@ function withWeights(document: RigDocument, set: WeightSet): RigDocument {
   skinnedPrimitives(document).forEach((p, k) => replaced.set(p.data, set.skins[k]));
   return {
     ...document,
-    meshes: document.meshes.map((mesh) => ({ ...mesh, primitives: mesh.primitives.map((p) => (replaced.has(p) ? { ...p, skin: replaced.get(p)! } : p)) })),
+    meshes: document.meshes.map((mesh) => ({
+      ...mesh,
+      primitives: mesh.primitives.map((p) => (replaced.has(p) ? { ...p, skin: replaced.get(p)! } : p)),
+    })),
   };
 }
 
 function weightSetOf(document: RigDocument): WeightSet {
   const primitives = skinnedPrimitives(document);
-  return { skins: primitives.map((p) => p.data.skin!), unweighted: primitives.map((p) => new Uint8Array(p.data.vertexCount)) };
+  return {
+    skins: primitives.map((p) => p.data.skin!),
+    unweighted: primitives.map((p) => new Uint8Array(p.data.vertexCount)),
+  };
 }
 
 /** World positions of every skinned primitive for each animation sample (rest pose at index 0 when no clip). */
-function skinnedFrames(document: RigDocument, set: WeightSet | null, rest: readonly Float32Array[] | null): Float32Array[][] {
+function skinnedFrames(
+  document: RigDocument,
+  set: WeightSet | null,
+  rest: readonly Float32Array[] | null,
+): Float32Array[][] {
   const runtime = new RigRuntime(document);
   const primitives = skinnedPrimitives(document);
   const clip = document.clips.length > 0 ? 0 : null;
@@ -104,7 +116,9 @@ function skinnedFrames(document: RigDocument, set: WeightSet | null, rest: reado
         const out = new Float32Array(3 * p.data.vertexCount);
         runtime.skinPrimitive(p.instance, p.primitive, out, null);
         const unweighted = set?.unweighted[k];
-        if (unweighted && rest) for (let v = 0; v < p.data.vertexCount; v++) if (unweighted[v]) out.set(rest[k].subarray(3 * v, 3 * v + 3), 3 * v);
+        if (unweighted && rest)
+          for (let v = 0; v < p.data.vertexCount; v++)
+            if (unweighted[v]) out.set(rest[k].subarray(3 * v, 3 * v + 3), 3 * v);
         return out;
       }),
     );
@@ -123,7 +137,8 @@ function restPositions(document: RigDocument): Float32Array[] {
 }
 
 function diagonal(positions: readonly Float32Array[]): number {
-  const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+  const min = [Infinity, Infinity, Infinity],
+    max = [-Infinity, -Infinity, -Infinity];
   for (const p of positions) {
     for (let i = 0; i < p.length; i++) {
       min[i % 3] = Math.min(min[i % 3], p[i]);
@@ -133,21 +148,37 @@ function diagonal(positions: readonly Float32Array[]): number {
   return Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
 }
 
-function quality(document: RigDocument, artistFrames: Float32Array[][], set: WeightSet, rest: Float32Array[], scale: number): Quality {
+function quality(
+  document: RigDocument,
+  artistFrames: Float32Array[][],
+  set: WeightSet,
+  rest: Float32Array[],
+  scale: number,
+): Quality {
   const artist = weightSetOf(document);
   const primitives = skinnedPrimitives(document);
-  let weightError = 0, match = 0, unweighted = 0, vertices = 0;
+  let weightError = 0,
+    match = 0,
+    unweighted = 0,
+    vertices = 0;
   primitives.forEach((p, k) => {
-    const row = new Float64Array(p.joints), artistRow = new Float64Array(p.joints);
-    const ours = set.skins[k], theirs = artist.skins[k];
+    const row = new Float64Array(p.joints),
+      artistRow = new Float64Array(p.joints);
+    const ours = set.skins[k],
+      theirs = artist.skins[k];
     for (let v = 0; v < p.data.vertexCount; v++) {
       row.fill(0);
       artistRow.fill(0);
       let artistSum = 0;
       for (let i = 0; i < theirs.influences; i++) artistSum += theirs.weights[v * theirs.influences + i];
-      for (let i = 0; i < theirs.influences; i++) artistRow[theirs.joints[v * theirs.influences + i]] += theirs.weights[v * theirs.influences + i] / (artistSum || 1);
-      for (let i = 0; i < ours.influences; i++) row[ours.joints[v * ours.influences + i]] += ours.weights[v * ours.influences + i];
-      let l1 = 0, best = 0, artistBest = 0;
+      for (let i = 0; i < theirs.influences; i++)
+        artistRow[theirs.joints[v * theirs.influences + i]] +=
+          theirs.weights[v * theirs.influences + i] / (artistSum || 1);
+      for (let i = 0; i < ours.influences; i++)
+        row[ours.joints[v * ours.influences + i]] += ours.weights[v * ours.influences + i];
+      let l1 = 0,
+        best = 0,
+        artistBest = 0;
       for (let j = 0; j < p.joints; j++) {
         l1 += Math.abs(row[j] - artistRow[j]);
         if (row[j] > row[best]) best = j;
@@ -161,45 +192,76 @@ function quality(document: RigDocument, artistFrames: Float32Array[][], set: Wei
   });
 
   const frames = skinnedFrames(withWeights(document, set), set, rest);
-  let sum = 0, max = 0, count = 0;
+  let sum = 0,
+    max = 0,
+    count = 0;
   frames.forEach((frame, s) =>
     frame.forEach((positions, k) => {
       const reference = artistFrames[s][k];
       for (let i = 0; i < positions.length; i += 3) {
-        const d = Math.hypot(positions[i] - reference[i], positions[i + 1] - reference[i + 1], positions[i + 2] - reference[i + 2]);
+        const d = Math.hypot(
+          positions[i] - reference[i],
+          positions[i + 1] - reference[i + 1],
+          positions[i + 2] - reference[i + 2],
+        );
         sum += d;
         max = Math.max(max, d);
         count++;
       }
     }),
   );
-  return { weightError: weightError / vertices, match: match / vertices, unweighted: unweighted / vertices, meanDeform: sum / count / scale, maxDeform: max / scale };
+  return {
+    weightError: weightError / vertices,
+    match: match / vertices,
+    unweighted: unweighted / vertices,
+    meanDeform: sum / count / scale,
+    maxDeform: max / scale,
+  };
 }
 
 // ---- Blender ----------------------------------------------------------------------------------------
 
 interface BlenderReport {
   readonly parentSetSeconds: number;
-  readonly meshes: { mesh: string; vertices: number; unweighted: number; bones: string[]; positions: number[]; weights: number[][] }[];
+  readonly meshes: {
+    mesh: string;
+    vertices: number;
+    unweighted: number;
+    bones: string[];
+    positions: number[];
+    weights: number[][];
+  }[];
   readonly log?: string;
 }
 
 /** Blender's automatic weights on `file` (cached under the temp dir by input and script hash), or why not. */
 function runBlender(file: string): BlenderReport | string {
-  const hash = createHash('sha256').update(readFileSync(file)).update(readFileSync(BLENDER_SCRIPT)).digest('hex').slice(0, 16);
+  const hash = createHash('sha256')
+    .update(readFileSync(file))
+    .update(readFileSync(BLENDER_SCRIPT))
+    .digest('hex')
+    .slice(0, 16);
   mkdirSync(BLENDER_CACHE, { recursive: true });
   const report = join(BLENDER_CACHE, `${hash}.json`);
   if (!existsSync(report)) {
-    const run = spawnSync('blender', ['-b', '--factory-startup', '--python', BLENDER_SCRIPT, '--', file, join(BLENDER_CACHE, `${hash}.glb`), report], {
-      encoding: 'utf8',
-      timeout: 20 * 60 * 1000,
-      maxBuffer: 64 << 20,
-    });
-    if (run.error) return `Blender not run (${(run.error as NodeJS.ErrnoException).code ?? run.error.message}); apt-get install blender python3-numpy`;
-    if (!existsSync(report)) return `Blender failed (exit ${run.status}): ${(run.stderr || run.stdout).trim().split('\n').slice(-1)[0]}`;
+    const run = spawnSync(
+      'blender',
+      ['-b', '--factory-startup', '--python', BLENDER_SCRIPT, '--', file, join(BLENDER_CACHE, `${hash}.glb`), report],
+      {
+        encoding: 'utf8',
+        timeout: 20 * 60 * 1000,
+        maxBuffer: 64 << 20,
+      },
+    );
+    if (run.error)
+      return `Blender not run (${(run.error as NodeJS.ErrnoException).code ?? run.error.message}); apt-get install blender python3-numpy`;
+    if (!existsSync(report))
+      return `Blender failed (exit ${run.status}): ${(run.stderr || run.stdout).trim().split('\n').slice(-1)[0]}`;
     // Kept in the cache entry, so that a rerun still knows whether Blender printed its failure message.
     const json = JSON.parse(readFileSync(report, 'utf8'));
-    json.log = /failed to find solution/i.test(run.stdout + run.stderr) ? 'failed to find solution for one or more bones' : '';
+    json.log = /failed to find solution/i.test(run.stdout + run.stderr)
+      ? 'failed to find solution for one or more bones'
+      : '';
     writeFileSync(report, JSON.stringify(json));
   }
   return JSON.parse(readFileSync(report, 'utf8')) as BlenderReport;
@@ -211,14 +273,24 @@ function runBlender(file: string): BlenderReport | string {
  * space for some imports and the glTF scene's rest pose for others: both are tried, the one that finds more
  * vertices wins. A vertex Blender left without any weight, or that has no counterpart, counts as unweighted.
  */
-function blenderWeights(document: RigDocument, report: BlenderReport, rest: Float32Array[], scale: number): { set: WeightSet; matched: number } {
+function blenderWeights(
+  document: RigDocument,
+  report: BlenderReport,
+  rest: Float32Array[],
+  scale: number,
+): { set: WeightSet; matched: number } {
   const bindSpace = skinnedPrimitives(document).map((p) => p.data.positions);
   const a = blenderWeightsAt(document, report, bindSpace, scale);
   const b = blenderWeightsAt(document, report, rest, scale);
   return a.matched >= b.matched ? a : b;
 }
 
-function blenderWeightsAt(document: RigDocument, report: BlenderReport, positions: readonly Float32Array[], scale: number): { set: WeightSet; matched: number } {
+function blenderWeightsAt(
+  document: RigDocument,
+  report: BlenderReport,
+  positions: readonly Float32Array[],
+  scale: number,
+): { set: WeightSet; matched: number } {
   const primitives = skinnedPrimitives(document);
   const skins = primitives.map((p) => document.skins[document.instances[p.instance].skin]);
   const tolerance = 1e-4 * scale;
@@ -232,26 +304,38 @@ function blenderWeightsAt(document: RigDocument, report: BlenderReport, position
       grid.set(key, bucket);
     }
   });
-  let matched = 0, total = 0;
+  let matched = 0,
+    total = 0;
   const set = { skins: [] as SkinWeights[], unweighted: [] as Uint8Array[] };
   primitives.forEach((p, k) => {
     const n = p.data.vertexCount;
     const jointIndex = new Map(skins[k].joints.map((name, j) => [name, j]));
-    const joints = new Uint16Array(4 * n), weights = new Float32Array(4 * n), unweighted = new Uint8Array(n);
+    const joints = new Uint16Array(4 * n),
+      weights = new Float32Array(4 * n),
+      unweighted = new Uint8Array(n);
     const position = positions[k];
     for (let v = 0; v < n; v++) {
-      const x = position[3 * v], y = position[3 * v + 1], z = position[3 * v + 2];
-      let best: { mesh: number; vertex: number } | null = null, bestDistance = tolerance;
-      for (let dx = -1; dx <= 1; dx++) for (let dy = -1; dy <= 1; dy++) for (let dz = -1; dz <= 1; dz++) {
-        for (const candidate of grid.get(`${cell(x) + dx},${cell(y) + dy},${cell(z) + dz}`) ?? []) {
-          const q = report.meshes[candidate.mesh].positions;
-          const d = Math.hypot(q[3 * candidate.vertex] - x, q[3 * candidate.vertex + 1] - y, q[3 * candidate.vertex + 2] - z);
-          if (d <= bestDistance) {
-            bestDistance = d;
-            best = candidate;
+      const x = position[3 * v],
+        y = position[3 * v + 1],
+        z = position[3 * v + 2];
+      let best: { mesh: number; vertex: number } | null = null,
+        bestDistance = tolerance;
+      for (let dx = -1; dx <= 1; dx++)
+        for (let dy = -1; dy <= 1; dy++)
+          for (let dz = -1; dz <= 1; dz++) {
+            for (const candidate of grid.get(`${cell(x) + dx},${cell(y) + dy},${cell(z) + dz}`) ?? []) {
+              const q = report.meshes[candidate.mesh].positions;
+              const d = Math.hypot(
+                q[3 * candidate.vertex] - x,
+                q[3 * candidate.vertex + 1] - y,
+                q[3 * candidate.vertex + 2] - z,
+              );
+              if (d <= bestDistance) {
+                bestDistance = d;
+                best = candidate;
+              }
+            }
           }
-        }
-      }
       total++;
       if (best) matched++;
       const influences: [number, number][] = [];
@@ -307,7 +391,9 @@ export async function evaluateModel(model: string, heat: AutoWeightsOptions['hea
   const near = quality(document, artistFrames, weightSetOf(nearest.document), rest, scale);
 
   const report = runBlender(file);
-  let blender: Quality | null = null, blenderNote: string, blenderSeconds: number | null = null;
+  let blender: Quality | null = null,
+    blenderNote: string,
+    blenderSeconds: number | null = null;
   if (typeof report === 'string') blenderNote = report;
   else {
     const { set, matched } = blenderWeights(document, report, rest, scale);
@@ -359,7 +445,8 @@ function timeBench(model: string): Benchmark {
     async run(): Promise<BenchResult> {
       const e = await evaluate(model); // its bind warmed the JIT up
       const { document } = await importGltfFile(join(ASSETS, MODELS[model]));
-      let seconds = e.oursSeconds, cpu = Infinity;
+      let seconds = e.oursSeconds,
+        cpu = Infinity;
       for (let run = 0; run < 2; run++) {
         const t0 = performance.now();
         const c0 = process.cpuUsage();

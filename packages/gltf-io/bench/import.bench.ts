@@ -48,7 +48,8 @@ function withoutImages(glb: Uint8Array): Uint8Array {
   delete json.samplers;
   for (const material of json.materials ?? []) {
     for (const key of Object.keys(material)) if (/Texture$/.test(key)) delete material[key];
-    for (const key of Object.keys(material.pbrMetallicRoughness ?? {})) if (/Texture$/.test(key)) delete material.pbrMetallicRoughness[key];
+    for (const key of Object.keys(material.pbrMetallicRoughness ?? {}))
+      if (/Texture$/.test(key)) delete material.pbrMetallicRoughness[key];
   }
   const text = new TextEncoder().encode(JSON.stringify(json));
   const padded = Math.ceil(text.length / 4) * 4;

@@ -58,7 +58,9 @@ export function recomputeSkinWeights(document: RigDocument, options: AutoWeights
     if (first === undefined) skinOfMesh.set(instance.mesh, instance.skin);
     else if (first !== instance.skin && !sharedMeshes.has(instance.mesh)) {
       sharedMeshes.add(instance.mesh); // one warning per mesh, however many instances share it
-      warnings.push(`mesh "${document.meshes[instance.mesh].name}" is skinned by several skins; weights follow skin "${document.skins[first].name}"`);
+      warnings.push(
+        `mesh "${document.meshes[instance.mesh].name}" is skinned by several skins; weights follow skin "${document.skins[first].name}"`,
+      );
     }
   }
 
@@ -95,14 +97,21 @@ function bindMesh(
   const deforming = deformingJoints(bind, parents, merged);
   const deformingIndex = skin.joints.map((_, j) => j).filter((j) => deforming[j]);
   const bones = boneSegmentsFromSkeleton(bind, parents, skin.joints, { deforming, fitLeavesTo: merged.positions });
-  const weights = method === 'heat' ? computeAutomaticWeights({ ...merged, bones }, heat) : computeNearestBoneWeights({ ...merged, bones });
+  const weights =
+    method === 'heat'
+      ? computeAutomaticWeights({ ...merged, bones }, heat)
+      : computeNearestBoneWeights({ ...merged, bones });
 
   let offset = 0;
   const primitives = mesh.primitives.map((primitive): Primitive => {
     const n = primitive.vertexCount;
     const joints = new Uint16Array(4 * n);
     for (let k = 0; k < 4 * n; k++) joints[k] = deformingIndex[weights.joints[4 * offset + k]];
-    const skinWeights: SkinWeights = { influences: 4, joints, weights: weights.weights.slice(4 * offset, 4 * (offset + n)) };
+    const skinWeights: SkinWeights = {
+      influences: 4,
+      joints,
+      weights: weights.weights.slice(4 * offset, 4 * (offset + n)),
+    };
     offset += n;
     return { ...primitive, skin: skinWeights };
   });
@@ -115,7 +124,8 @@ function mergePrimitives(primitives: readonly Primitive[]): Omit<BindInput, 'bon
   const indexCount = primitives.reduce((sum, p) => sum + (p.indices ? p.indices.length : p.vertexCount), 0);
   const positions = new Float32Array(3 * count);
   const indices = new Uint32Array(indexCount);
-  let vertex = 0, index = 0;
+  let vertex = 0,
+    index = 0;
   for (const p of primitives) {
     positions.set(p.positions.subarray(0, 3 * p.vertexCount), 3 * vertex);
     if (p.indices) for (let i = 0; i < p.indices.length; i++) indices[index++] = vertex + p.indices[i];
@@ -137,10 +147,18 @@ function bindMatrices(skin: Skin): Float32Array {
  * matrices to be affine). A singular one (zero scale) gives identity: the joint sits at the origin.
  */
 function invertAffine(m: ArrayLike<number>, o: number, out: Float32Array): void {
-  const a = m[o], b = m[o + 4], c = m[o + 8];
-  const d = m[o + 1], e = m[o + 5], f = m[o + 9];
-  const g = m[o + 2], h = m[o + 6], i = m[o + 10];
-  const A = e * i - f * h, B = f * g - d * i, C = d * h - e * g;
+  const a = m[o],
+    b = m[o + 4],
+    c = m[o + 8];
+  const d = m[o + 1],
+    e = m[o + 5],
+    f = m[o + 9];
+  const g = m[o + 2],
+    h = m[o + 6],
+    i = m[o + 10];
+  const A = e * i - f * h,
+    B = f * g - d * i,
+    C = d * h - e * g;
   const det = a * A + b * B + c * C;
   out.fill(0, o, o + 16);
   out[o + 15] = 1;
@@ -148,10 +166,14 @@ function invertAffine(m: ArrayLike<number>, o: number, out: Float32Array): void 
     out[o] = out[o + 5] = out[o + 10] = 1;
     return;
   }
-  const r = [A, c * h - b * i, b * f - c * e, B, a * i - c * g, c * d - a * f, C, b * g - a * h, a * e - b * d].map((x) => x / det);
+  const r = [A, c * h - b * i, b * f - c * e, B, a * i - c * g, c * d - a * f, C, b * g - a * h, a * e - b * d].map(
+    (x) => x / det,
+  );
   // r is the inverse 3×3, row-major: out column k row l = r[3l + k].
   for (let row = 0; row < 3; row++) for (let col = 0; col < 3; col++) out[o + 4 * col + row] = r[3 * row + col];
-  const tx = m[o + 12], ty = m[o + 13], tz = m[o + 14];
+  const tx = m[o + 12],
+    ty = m[o + 13],
+    tz = m[o + 14];
   for (let row = 0; row < 3; row++) out[o + 12 + row] = -(r[3 * row] * tx + r[3 * row + 1] * ty + r[3 * row + 2] * tz);
 }
 
@@ -179,7 +201,11 @@ function jointParents(document: RigDocument, skin: Skin): number[] {
  *   the feet (Fox's `b_Root_00`), which would otherwise take the belly above it.
  * If that would leave no joint, every joint deforms.
  */
-export function deformingJoints(bind: ArrayLike<number>, parents: readonly number[], mesh: Omit<BindInput, 'bones'>): boolean[] {
+export function deformingJoints(
+  bind: ArrayLike<number>,
+  parents: readonly number[],
+  mesh: Omit<BindInput, 'bones'>,
+): boolean[] {
   const count = parents.length;
   const head = (j: number) => [bind[16 * j + 12], bind[16 * j + 13], bind[16 * j + 14]] as const;
   const children = parents.map((_, j) => parents.flatMap((p, c) => (p === j ? [c] : [])));
@@ -215,7 +241,12 @@ function insideMesh(point: readonly [number, number, number], mesh: Omit<BindInp
 }
 
 /** Whether the ray from `point` along ±axis (slightly tilted, so that it misses edges) hits a triangle. */
-function rayHitsMesh(point: readonly [number, number, number], axis: number, sign: number, mesh: Omit<BindInput, 'bones'>): boolean {
+function rayHitsMesh(
+  point: readonly [number, number, number],
+  axis: number,
+  sign: number,
+  mesh: Omit<BindInput, 'bones'>,
+): boolean {
   const { positions, indices } = mesh;
   const dir = [1.13e-3, 0.71e-3, 0.37e-3];
   dir[axis] = sign;
@@ -226,15 +257,25 @@ function rayHitsMesh(point: readonly [number, number, number], axis: number, sig
     const b = 3 * (indices ? indices[3 * f + 1] : 3 * f + 1);
     const c = 3 * (indices ? indices[3 * f + 2] : 3 * f + 2);
     // Möller–Trumbore, two-sided, t > 0.
-    const e1x = positions[b] - positions[a], e1y = positions[b + 1] - positions[a + 1], e1z = positions[b + 2] - positions[a + 2];
-    const e2x = positions[c] - positions[a], e2y = positions[c + 1] - positions[a + 1], e2z = positions[c + 2] - positions[a + 2];
-    const px = dy * e2z - dz * e2y, py = dz * e2x - dx * e2z, pz = dx * e2y - dy * e2x;
+    const e1x = positions[b] - positions[a],
+      e1y = positions[b + 1] - positions[a + 1],
+      e1z = positions[b + 2] - positions[a + 2];
+    const e2x = positions[c] - positions[a],
+      e2y = positions[c + 1] - positions[a + 1],
+      e2z = positions[c + 2] - positions[a + 2];
+    const px = dy * e2z - dz * e2y,
+      py = dz * e2x - dx * e2z,
+      pz = dx * e2y - dy * e2x;
     const det = e1x * px + e1y * py + e1z * pz;
     if (det === 0) continue;
-    const sx = point[0] - positions[a], sy = point[1] - positions[a + 1], sz = point[2] - positions[a + 2];
+    const sx = point[0] - positions[a],
+      sy = point[1] - positions[a + 1],
+      sz = point[2] - positions[a + 2];
     const u = (sx * px + sy * py + sz * pz) / det;
     if (u < 0 || u > 1) continue;
-    const qx = sy * e1z - sz * e1y, qy = sz * e1x - sx * e1z, qz = sx * e1y - sy * e1x;
+    const qx = sy * e1z - sz * e1y,
+      qy = sz * e1x - sx * e1z,
+      qz = sx * e1y - sy * e1x;
     const v = (dx * qx + dy * qy + dz * qz) / det;
     if (v < 0 || u + v > 1) continue;
     if ((e2x * qx + e2y * qy + e2z * qz) / det > 0) return true;

@@ -29,7 +29,8 @@ export interface GltfFile {
 
 export async function openGltf(input: GltfInput): Promise<GltfFile> {
   const checked = checkInput(input);
-  if (canReadDirectly(checked.json)) return new DirectLazyFile(new DirectFile(checked.json, checked.bin, checked.resources));
+  if (canReadDirectly(checked.json))
+    return new DirectLazyFile(new DirectFile(checked.json, checked.bin, checked.resources));
   return new LazyFile(await documentOf(checked));
 }
 
@@ -45,7 +46,10 @@ class DirectLazyFile implements GltfFile {
 
   constructor(private readonly file: DirectFile) {
     const json = file.json;
-    this.nodes = uniqueNames(file.nodes.map((node) => node.name ?? ''), 'node');
+    this.nodes = uniqueNames(
+      file.nodes.map((node) => node.name ?? ''),
+      'node',
+    );
     this.skins = (json.skins ?? []).map((skin: { name?: string }) => skin.name ?? '');
     this.meshes = (json.meshes ?? []).map((mesh: { name?: string }) => mesh.name ?? '');
     this.clips = file.clipNames();
@@ -53,7 +57,10 @@ class DirectLazyFile implements GltfFile {
 
   skeleton(nameOrIndex: string | number): { skeleton: Skeleton; skin: Skin } {
     const index = find('skins', this.skins, nameOrIndex);
-    return cached(this.cache, `skin ${index}`, () => ({ skeleton: this.file.skeleton().skeleton, skin: this.file.skin(index, this.warn) }));
+    return cached(this.cache, `skin ${index}`, () => ({
+      skeleton: this.file.skeleton().skeleton,
+      skin: this.file.skin(index, this.warn),
+    }));
   }
 
   mesh(nameOrIndex: string | number): Mesh {
@@ -84,10 +91,16 @@ class LazyFile implements GltfFile {
 
   constructor(private readonly gltf: Document) {
     const root = gltf.getRoot();
-    this.nodes = uniqueNames(root.listNodes().map((node) => node.getName()), 'node');
+    this.nodes = uniqueNames(
+      root.listNodes().map((node) => node.getName()),
+      'node',
+    );
     this.skins = root.listSkins().map((skin) => skin.getName());
     this.meshes = root.listMeshes().map((mesh) => mesh.getName());
-    this.clips = uniqueNames(root.listAnimations().map((a) => a.getName()), 'animation');
+    this.clips = uniqueNames(
+      root.listAnimations().map((a) => a.getName()),
+      'animation',
+    );
   }
 
   skeleton(nameOrIndex: string | number): { skeleton: Skeleton; skin: Skin } {
@@ -121,7 +134,12 @@ class LazyFile implements GltfFile {
 
   private nodeIndex: Map<Node, number> | null = null;
   private readonly boneName = (node: Node): string => {
-    this.nodeIndex ??= new Map(this.gltf.getRoot().listNodes().map((n, i) => [n, i]));
+    this.nodeIndex ??= new Map(
+      this.gltf
+        .getRoot()
+        .listNodes()
+        .map((n, i) => [n, i]),
+    );
     return this.nodes[this.nodeIndex.get(node)!];
   };
 
@@ -129,7 +147,6 @@ class LazyFile implements GltfFile {
     this.mapping ??= mapNodes(describeNodes(this.gltf.getRoot().listNodes()));
     return this.mapping;
   }
-
 }
 
 function find(kind: string, names: readonly string[], nameOrIndex: string | number): number {

@@ -16,7 +16,11 @@ export async function readGltfInput(path: string): Promise<GltfInput> {
   try {
     bytes = new Uint8Array(await readFile(path));
   } catch (error) {
-    throw new GltfError('missing-resource', '', `cannot read ${path}: ${(error as NodeJS.ErrnoException).code ?? (error as Error).message}`);
+    throw new GltfError(
+      'missing-resource',
+      '',
+      `cannot read ${path}: ${(error as NodeJS.ErrnoException).code ?? (error as Error).message}`,
+    );
   }
   if (extname(path).toLowerCase() !== '.gltf') return bytes;
   const text = new TextDecoder().decode(bytes);
@@ -26,9 +30,14 @@ export async function readGltfInput(path: string): Promise<GltfInput> {
   } catch (error) {
     throw new GltfError('bad-json', 'json', (error as Error).message);
   }
-  const uris = [...(Array.isArray(json?.buffers) ? json.buffers : []), ...(Array.isArray(json?.images) ? json.images : [])]
+  const uris = [
+    ...(Array.isArray(json?.buffers) ? json.buffers : []),
+    ...(Array.isArray(json?.images) ? json.images : []),
+  ]
     .map((item) => item?.uri)
-    .filter((uri): uri is string => typeof uri === 'string' && !/^[a-z][a-z0-9+.-]*:/i.test(uri) && !uri.startsWith('/'));
+    .filter(
+      (uri): uri is string => typeof uri === 'string' && !/^[a-z][a-z0-9+.-]*:/i.test(uri) && !uri.startsWith('/'),
+    );
   const resources = new Map<string, Uint8Array>();
   await Promise.all(
     [...new Set(uris)].map(async (uri) => {

@@ -28,7 +28,11 @@ export interface PoseOptions {
  * What `rig pose` prints: for every skinned mesh node of the default scene, every primitive's world-space
  * vertices, with morph targets (the node's weights) and the clip sampled at `time`.
  */
-export function posePrimitives(document: RigDocument, source: GltfSource | null, options: PoseOptions = {}): PoseReport {
+export function posePrimitives(
+  document: RigDocument,
+  source: GltfSource | null,
+  options: PoseOptions = {},
+): PoseReport {
   const time = options.time ?? 0;
   const clip = findClip(document, options.clip === undefined ? (document.clips.length > 0 ? 0 : null) : options.clip);
   const runtime = new RigRuntime(document).evaluate(clip, time);
@@ -45,7 +49,12 @@ export function posePrimitives(document: RigDocument, source: GltfSource | null,
     document.meshes[instance.mesh].primitives.forEach((primitive, p) => {
       const out = new Float32Array(primitive.vertexCount * 3);
       runtime.skinPrimitive(instanceIndex, p, out, null);
-      primitives.push({ node, primitive: primitiveOf ? primitiveOf[p] : p, count: primitive.vertexCount, positions: Array.from(out) });
+      primitives.push({
+        node,
+        primitive: primitiveOf ? primitiveOf[p] : p,
+        count: primitive.vertexCount,
+        positions: Array.from(out),
+      });
     });
   });
   primitives.sort((a, b) => a.node - b.node || a.primitive - b.primitive);

@@ -43,7 +43,9 @@ export function checkInput(input: GltfInput): CheckedInput {
   const given = input instanceof Uint8Array ? new Map<string, Uint8Array>() : (input.resources ?? new Map());
   // A GLB may name external images too: its JSON is read first, so that they are found missing the same way.
   const { json, bin } =
-    input instanceof Uint8Array ? splitGltfBytes(input) : { json: typeof input.json === 'string' ? parseJsonText(input.json) : input.json, bin: null };
+    input instanceof Uint8Array
+      ? splitGltfBytes(input)
+      : { json: typeof input.json === 'string' ? parseJsonText(input.json) : input.json, bin: null };
   const missingImages = findMissingImages(json, given);
   const resources = withEmptyImages(given, missingImages);
   preflightJson(json, resources, bin, { supportedExtensions: READABLE });
@@ -75,7 +77,11 @@ export async function readDocument(input: GltfInput): Promise<Document> {
 }
 
 /** A checked input as a glTF-Transform Document. Never fetches. */
-export async function documentOf({ json, bin, resources }: Pick<CheckedInput, 'json' | 'bin' | 'resources'>): Promise<Document> {
+export async function documentOf({
+  json,
+  bin,
+  resources,
+}: Pick<CheckedInput, 'json' | 'bin' | 'resources'>): Promise<Document> {
   const jsonDoc = withResources(json, bin, resources);
   try {
     if (json.extensionsUsed?.includes(MESHOPT)) {
@@ -99,7 +105,10 @@ let meshopt: Promise<MeshoptDecoderLike> | null = null;
  */
 function registerMeshopt(): Promise<MeshoptDecoderLike> {
   meshopt ??= (async () => {
-    const [{ MeshoptDecoder }, { MeshoptEncoder }] = await Promise.all([import('meshoptimizer/decoder'), import('meshoptimizer/encoder')]);
+    const [{ MeshoptDecoder }, { MeshoptEncoder }] = await Promise.all([
+      import('meshoptimizer/decoder'),
+      import('meshoptimizer/encoder'),
+    ]);
     await Promise.all([MeshoptDecoder.ready, MeshoptEncoder.ready]);
     gltfIO().registerDependencies({ 'meshopt.decoder': MeshoptDecoder, 'meshopt.encoder': MeshoptEncoder });
     return MeshoptDecoder;
@@ -123,7 +132,8 @@ function withResources(json: JSONDocument['json'], bin: Uint8Array | null, looku
     (json[kind] ?? []).forEach((item: { uri?: string }, index: number) => {
       const uri = item.uri;
       if (uri === undefined || /^data:/i.test(uri)) return;
-      if (isNetworkUri(uri)) throw new GltfError('network-uri', `${kind}[${index}]`, `uri "${uri}" would need a fetch; nothing is fetched`);
+      if (isNetworkUri(uri))
+        throw new GltfError('network-uri', `${kind}[${index}]`, `uri "${uri}" would need a fetch; nothing is fetched`);
       const bytes = lookupResource(lookup, uri);
       if (!bytes) throw new GltfError('missing-resource', `${kind}[${index}]`, `file "${uri}" is missing`);
       record[uri] = bytes as Uint8Array<ArrayBuffer>;

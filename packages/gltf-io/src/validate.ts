@@ -1,4 +1,3 @@
-
 export interface KhronosReport {
   readonly errors: number;
   readonly warnings: number;

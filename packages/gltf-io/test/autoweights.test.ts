@@ -52,15 +52,24 @@ describe.each(['RiggedSimple', 'CesiumMan'])('rig autoweights on %s', (model) =>
     const report = await validateWithKhronos(new Uint8Array(readFileSync(output)));
     expect(report.errors, report.messages.join('\n')).toBe(0);
 
-    const before = readJson(input), after = readJson(output);
-    expect(after.nodes.map((n: { name?: string }) => n.name)).toEqual(before.nodes.map((n: { name?: string }) => n.name));
-    expect(after.skins.map((s: { joints: number[] }) => s.joints)).toEqual(before.skins.map((s: { joints: number[] }) => s.joints));
+    const before = readJson(input),
+      after = readJson(output);
+    expect(after.nodes.map((n: { name?: string }) => n.name)).toEqual(
+      before.nodes.map((n: { name?: string }) => n.name),
+    );
+    expect(after.skins.map((s: { joints: number[] }) => s.joints)).toEqual(
+      before.skins.map((s: { joints: number[] }) => s.joints),
+    );
     const vertexCounts = (json: typeof before) =>
-      json.meshes.map((m: { primitives: { attributes: { POSITION: number } }[] }) => m.primitives.map((p) => json.accessors[p.attributes.POSITION].count));
+      json.meshes.map((m: { primitives: { attributes: { POSITION: number } }[] }) =>
+        m.primitives.map((p) => json.accessors[p.attributes.POSITION].count),
+      );
     expect(vertexCounts(after)).toEqual(vertexCounts(before));
-    for (const mesh of after.meshes) for (const p of mesh.primitives) expect(Object.keys(p.attributes)).not.toContain('JOINTS_1');
+    for (const mesh of after.meshes)
+      for (const p of mesh.primitives) expect(Object.keys(p.attributes)).not.toContain('JOINTS_1');
 
-    const a = await importGltfFile(input), b = await importGltfFile(output);
+    const a = await importGltfFile(input),
+      b = await importGltfFile(output);
     const [pa, pb] = [skinnedPrimitives(a.document), skinnedPrimitives(b.document)];
     expect(pb.length).toBe(pa.length);
     let changed = 0;
@@ -108,7 +117,8 @@ describe('the weights in the file', () => {
     const garbledPath = join(work, 'garbled.glb');
     await writeExport(await exportGltf(garbled, source, { format: 'glb' }), garbledPath);
 
-    const fromOriginal = join(work, 'from-original.glb'), fromGarbled = join(work, 'from-garbled.glb');
+    const fromOriginal = join(work, 'from-original.glb'),
+      fromGarbled = join(work, 'from-garbled.glb');
     expect((await rig('autoweights', input, fromOriginal)).code).toBe(0);
     expect((await rig('autoweights', garbledPath, fromGarbled)).code).toBe(0);
     const a = skinnedPrimitives((await importGltfFile(fromOriginal)).document);
@@ -133,7 +143,8 @@ describe('recomputeSkinWeights', () => {
     const used = new Set<string>();
     skin.joints.forEach((j, k) => skin.weights[k] > 0 && used.add(joints[j]));
     expect(used.has('_rootJoint') || used.has('b_Root_00')).toBe(false);
-    for (const limb of ['b_Head_05', 'b_LeftHand_011', 'b_RightFoot02_022', 'b_Tail03_014']) expect(used).toContain(limb);
+    for (const limb of ['b_Head_05', 'b_LeftHand_011', 'b_RightFoot02_022', 'b_Tail03_014'])
+      expect(used).toContain(limb);
     // Nothing else changes: same meshes' other fields, skins, bones, clips.
     expect(result.document.skeleton).toBe(document.skeleton);
     expect(result.document.skins).toBe(document.skins);
@@ -155,7 +166,12 @@ describe('recomputeSkinWeights', () => {
     const help = await rig('autoweights', '--help');
     expect(help.code).toBe(0);
     expect(help.out).toMatch(/^rig autoweights IN OUT/);
-    for (const argv of [['autoweights'], ['autoweights', out], ['autoweights', out, 'x.obj'], ['autoweights', out, 'x.glb', '--method', 'magic']]) {
+    for (const argv of [
+      ['autoweights'],
+      ['autoweights', out],
+      ['autoweights', out, 'x.obj'],
+      ['autoweights', out, 'x.glb', '--method', 'magic'],
+    ]) {
       const { code, err } = await rig(...argv);
       expect(code, argv.join(' ')).toBe(2);
       expect(err.split('\n')).toHaveLength(1);

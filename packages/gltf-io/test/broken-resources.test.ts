@@ -12,7 +12,13 @@ describe('resources', () => {
   });
 
   it('tells network URIs from relative paths', () => {
-    for (const uri of ['https://x.test/a.bin', 'http://x/a.bin', '//cdn.test/a.bin', 'file:///etc/passwd', 'ftp://x/y']) {
+    for (const uri of [
+      'https://x.test/a.bin',
+      'http://x/a.bin',
+      '//cdn.test/a.bin',
+      'file:///etc/passwd',
+      'ftp://x/y',
+    ]) {
       expect(isNetworkUri(uri)).toBe(true);
     }
     for (const uri of ['a.bin', 'sub/a b.bin', './a.bin', '../a.bin', 'data:,x', 'C:\\models\\a.bin']) {

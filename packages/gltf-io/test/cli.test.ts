@@ -30,7 +30,15 @@ describe('usage', () => {
   });
 
   it('exits 2 on wrong usage, with one line on stderr', async () => {
-    for (const argv of [[], ['fly'], ['info'], ['info', fox, '--bogus'], ['pose', fox, '--time', 'soon'], ['convert', fox, 'out.obj'], ['pose', fox, '--clip', 'Fly']]) {
+    for (const argv of [
+      [],
+      ['fly'],
+      ['info'],
+      ['info', fox, '--bogus'],
+      ['pose', fox, '--time', 'soon'],
+      ['convert', fox, 'out.obj'],
+      ['pose', fox, '--clip', 'Fly'],
+    ]) {
       const { code, err } = await rig(...argv);
       expect(code, argv.join(' ')).toBe(2);
       if (argv.length > 0) expect(err.split('\n')).toHaveLength(1);
@@ -57,7 +65,9 @@ describe('info', () => {
   it('prints JSON with --json, morph targets and interpolations included', async () => {
     const { out } = await rig('info', sampleFile('InterpolationTest').path, '--json');
     const info = JSON.parse(out);
-    expect(info.clips.map((c: { interpolations: string[] }) => c.interpolations[0])).toEqual(expect.arrayContaining(['STEP', 'LINEAR', 'CUBICSPLINE']));
+    expect(info.clips.map((c: { interpolations: string[] }) => c.interpolations[0])).toEqual(
+      expect.arrayContaining(['STEP', 'LINEAR', 'CUBICSPLINE']),
+    );
     const morph = JSON.parse((await rig('info', sampleFile('MorphStressTest').path, '--json')).out);
     expect(morph.meshes[0].morphTargets).toBe(8);
   });
@@ -73,7 +83,10 @@ describe('info', () => {
 
 describe('validate', () => {
   it('passes a sample with the Khronos summary', async () => {
-    const { code, out } = await rig('validate', sampleFiles().find((f) => f.model === 'SimpleSkin' && f.variant === 'glTF')!.path);
+    const { code, out } = await rig(
+      'validate',
+      sampleFiles().find((f) => f.model === 'SimpleSkin' && f.variant === 'glTF')!.path,
+    );
     expect(code).toBe(0);
     expect(out).toContain('bonework: 0 error(s)');
     expect(out).toMatch(/khronos: 0 error\(s\)/);

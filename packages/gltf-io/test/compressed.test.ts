@@ -10,9 +10,15 @@ import { MeshoptEncoder } from 'meshoptimizer/encoder';
 import { exportGltf, importGltf, posePrimitives, type ImportResult } from '../src/index';
 import { ASSETS } from './support/assets';
 
-async function compressWithMeshopt(glb: Uint8Array, level: 'medium' | 'high', edit: (document: Document) => void = () => {}): Promise<Uint8Array> {
+async function compressWithMeshopt(
+  glb: Uint8Array,
+  level: 'medium' | 'high',
+  edit: (document: Document) => void = () => {},
+): Promise<Uint8Array> {
   await Promise.all([MeshoptEncoder.ready, MeshoptDecoder.ready]);
-  const io = new NodeIO().registerExtensions(ALL_EXTENSIONS).registerDependencies({ 'meshopt.encoder': MeshoptEncoder, 'meshopt.decoder': MeshoptDecoder });
+  const io = new NodeIO()
+    .registerExtensions(ALL_EXTENSIONS)
+    .registerDependencies({ 'meshopt.encoder': MeshoptEncoder, 'meshopt.decoder': MeshoptDecoder });
   const document = await io.readBinary(glb);
   edit(document);
   await document.transform(meshopt({ encoder: MeshoptEncoder, level }));
@@ -26,7 +32,9 @@ function jsonOf(glb: Uint8Array): { extensionsUsed?: string[] } {
 
 /** World-space skinned positions of every skinned primitive, rest pose and mid-clip. */
 function poses({ document, source }: ImportResult, time: number): number[][] {
-  return [null, 0].flatMap((clip) => posePrimitives(document, source, { clip, time }).primitives.map((p) => p.positions));
+  return [null, 0].flatMap((clip) =>
+    posePrimitives(document, source, { clip, time }).primitives.map((p) => p.positions),
+  );
 }
 
 function diagonal(positions: number[]): number {
@@ -58,7 +66,10 @@ function farthestFromNearest(from: number[], to: number[]): number {
   for (let i = 0; i < from.length; i += 3) {
     let nearest = Infinity;
     for (let j = 0; j < to.length && nearest > 0; j += 3) {
-      nearest = Math.min(nearest, (from[i] - to[j]) ** 2 + (from[i + 1] - to[j + 1]) ** 2 + (from[i + 2] - to[j + 2]) ** 2);
+      nearest = Math.min(
+        nearest,
+        (from[i] - to[j]) ** 2 + (from[i + 1] - to[j + 1]) ** 2 + (from[i + 2] - to[j + 2]) ** 2,
+      );
     }
     worst = Math.max(worst, nearest);
   }
@@ -66,30 +77,36 @@ function farthestFromNearest(from: number[], to: number[]): number {
 }
 
 describe('EXT_meshopt_compression', () => {
-  it.each(['medium', 'high'] as const)('CesiumMan compressed at level %s imports the same skinned positions within quantization', async (level) => {
-    const original = new Uint8Array(readFileSync(`${ASSETS}CesiumMan/glTF-Binary/CesiumMan.glb`));
-    const compressed = await compressWithMeshopt(original, level);
-    expect(jsonOf(compressed).extensionsUsed).toContain('EXT_meshopt_compression');
+  it.each(['medium', 'high'] as const)(
+    'CesiumMan compressed at level %s imports the same skinned positions within quantization',
+    async (level) => {
+      const original = new Uint8Array(readFileSync(`${ASSETS}CesiumMan/glTF-Binary/CesiumMan.glb`));
+      const compressed = await compressWithMeshopt(original, level);
+      expect(jsonOf(compressed).extensionsUsed).toContain('EXT_meshopt_compression');
 
-    const expected = poses(await importGltf(original), 0.5);
-    const imported = await importGltf(compressed);
-    const actual = poses(imported, 0.5);
-    // 14-bit positions (level medium) or 16-bit with filters (high): well inside a thousandth of the size.
-    const tolerance = 1e-3 * diagonal(expected[0]);
-    expectSamePositions(actual, expected, tolerance);
+      const expected = poses(await importGltf(original), 0.5);
+      const imported = await importGltf(compressed);
+      const actual = poses(imported, 0.5);
+      // 14-bit positions (level medium) or 16-bit with filters (high): well inside a thousandth of the size.
+      const tolerance = 1e-3 * diagonal(expected[0]);
+      expectSamePositions(actual, expected, tolerance);
 
-    // Export writes the file back compressed as it came, and it reads again the same.
-    const exported = await exportGltf(imported.document, imported.source, { format: 'glb' });
-    if (exported.format !== 'glb') throw new Error('asked for a GLB');
-    expect(jsonOf(exported.glb).extensionsUsed).toContain('EXT_meshopt_compression');
-    expectSamePositions(poses(await importGltf(exported.glb), 0.5), expected, tolerance);
-  });
+      // Export writes the file back compressed as it came, and it reads again the same.
+      const exported = await exportGltf(imported.document, imported.source, { format: 'glb' });
+      if (exported.format !== 'glb') throw new Error('asked for a GLB');
+      expect(jsonOf(exported.glb).extensionsUsed).toContain('EXT_meshopt_compression');
+      expectSamePositions(poses(await importGltf(exported.glb), 0.5), expected, tolerance);
+    },
+  );
 });
 
 describe('broken EXT_meshopt_compression files', () => {
   /** CesiumMan compressed, its JSON edited, written back into the GLB. */
   async function brokenMeshopt(edit: (json: any) => void): Promise<Uint8Array> {
-    const glb = await compressWithMeshopt(new Uint8Array(readFileSync(`${ASSETS}CesiumMan/glTF-Binary/CesiumMan.glb`)), 'medium');
+    const glb = await compressWithMeshopt(
+      new Uint8Array(readFileSync(`${ASSETS}CesiumMan/glTF-Binary/CesiumMan.glb`)),
+      'medium',
+    );
     const view = new DataView(glb.buffer, glb.byteOffset);
     const length = view.getUint32(12, true);
     const json = JSON.parse(new TextDecoder().decode(glb.subarray(20, 20 + length)));
@@ -108,13 +125,21 @@ describe('broken EXT_meshopt_compression files', () => {
   const compressedView = (json: any) => json.bufferViews.findIndex((v: any) => v.extensions?.EXT_meshopt_compression);
 
   it('a compressed view that decodes to more bytes than the view holds', async () => {
-    const glb = await brokenMeshopt((json) => (json.bufferViews[compressedView(json)].extensions.EXT_meshopt_compression.count += 1));
-    await expect(importGltf(glb)).rejects.toThrow(/^bufferViews\[\d+\]\.extensions\.EXT_meshopt_compression: decodes \d+ × \d+ bytes, but bufferViews\[\d+\] is \d+ bytes$/);
+    const glb = await brokenMeshopt(
+      (json) => (json.bufferViews[compressedView(json)].extensions.EXT_meshopt_compression.count += 1),
+    );
+    await expect(importGltf(glb)).rejects.toThrow(
+      /^bufferViews\[\d+\]\.extensions\.EXT_meshopt_compression: decodes \d+ × \d+ bytes, but bufferViews\[\d+\] is \d+ bytes$/,
+    );
   });
 
   it('compressed bytes past the end of their buffer', async () => {
-    const glb = await brokenMeshopt((json) => (json.bufferViews[compressedView(json)].extensions.EXT_meshopt_compression.byteOffset = 1e9));
-    await expect(importGltf(glb)).rejects.toThrow(/EXT_meshopt_compression: reads \d+ bytes past the end of buffers\[\d+\]/);
+    const glb = await brokenMeshopt(
+      (json) => (json.bufferViews[compressedView(json)].extensions.EXT_meshopt_compression.byteOffset = 1e9),
+    );
+    await expect(importGltf(glb)).rejects.toThrow(
+      /EXT_meshopt_compression: reads \d+ bytes past the end of buffers\[\d+\]/,
+    );
   });
 
   it('a fallback buffer claiming far more decoded bytes than the file can back', async () => {
@@ -142,6 +167,8 @@ describe('broken EXT_meshopt_compression files', () => {
       const skin = document.getRoot().listSkins()[0];
       skin.removeJoint(skin.listJoints().at(-1)!);
     });
-    await expect(importGltf(glb)).rejects.toThrow(/^meshes\[0\]\.primitives\[0\]\.attributes\.JOINTS_0: vertex \d+ names joint \d+ but skins\[0\] has \d+ joints$/);
+    await expect(importGltf(glb)).rejects.toThrow(
+      /^meshes\[0\]\.primitives\[0\]\.attributes\.JOINTS_0: vertex \d+ names joint \d+ but skins\[0\] has \d+ joints$/,
+    );
   });
 });

@@ -28,7 +28,11 @@ function sampled(document: RigDocument, clip: number, time: number): number[] {
 function expectSameModel(back: RigDocument, original: RigDocument, weightTolerance: number): void {
   expectClose(back.skeleton, original.skeleton, 1e-6);
   expect(back.skins.map((s) => s.joints)).toEqual(original.skins.map((s) => s.joints));
-  expectClose(back.skins.map((s) => s.inverseBindMatrices), original.skins.map((s) => s.inverseBindMatrices), 1e-6);
+  expectClose(
+    back.skins.map((s) => s.inverseBindMatrices),
+    original.skins.map((s) => s.inverseBindMatrices),
+    1e-6,
+  );
   expect(back.instances).toEqual(original.instances);
   back.meshes.forEach((mesh, m) =>
     mesh.primitives.forEach((p, k) => {
@@ -43,19 +47,24 @@ function expectSameModel(back: RigDocument, original: RigDocument, weightToleran
           const per = (s: typeof o.skin, out = new Map<number, number>()) => {
             for (let k = 0; k < s!.influences; k++) {
               const w = s!.weights[v * s!.influences + k];
-              if (w > 0) out.set(s!.joints[v * s!.influences + k], (out.get(s!.joints[v * s!.influences + k]) ?? 0) + w);
+              if (w > 0)
+                out.set(s!.joints[v * s!.influences + k], (out.get(s!.joints[v * s!.influences + k]) ?? 0) + w);
             }
             return out;
           };
           const a = per(p.skin);
-          for (const [joint, w] of per(o.skin)) expect(Math.abs((a.get(joint) ?? 0) - w)).toBeLessThanOrEqual(weightTolerance);
+          for (const [joint, w] of per(o.skin))
+            expect(Math.abs((a.get(joint) ?? 0) - w)).toBeLessThanOrEqual(weightTolerance);
         }
       }
     }),
   );
-  expect(back.clips.map((c) => [c.name, c.tracks.length])).toEqual(original.clips.map((c) => [c.name, c.tracks.length]));
+  expect(back.clips.map((c) => [c.name, c.tracks.length])).toEqual(
+    original.clips.map((c) => [c.name, c.tracks.length]),
+  );
   original.clips.forEach((clip, c) => {
-    for (const f of [0, 0.13, 0.5, 0.77, 1]) expectClose(sampled(back, c, f * clip.duration), sampled(original, c, f * clip.duration), 1e-6);
+    for (const f of [0, 0.13, 0.5, 0.77, 1])
+      expectClose(sampled(back, c, f * clip.duration), sampled(original, c, f * clip.duration), 1e-6);
   });
 }
 
@@ -97,7 +106,10 @@ describe('edits', () => {
       skeleton,
       skins: [{ ...document.skins[0], joints: document.skins[0].joints.map((j) => (j === joint ? renamed : j)) }],
       meshes: [{ ...document.meshes[0], primitives: [pruned] }],
-      clips: document.clips.map((clip) => ({ ...clip, tracks: clip.tracks.map((t) => (t.target === joint ? { ...t, target: renamed } : t)) })),
+      clips: document.clips.map((clip) => ({
+        ...clip,
+        tracks: clip.tracks.map((t) => (t.target === joint ? { ...t, target: renamed } : t)),
+      })),
     };
     const result = await exportGltf(edited, source);
     const report = await validate(result);
@@ -121,7 +133,9 @@ describe('edits', () => {
       const material = doc.createMaterial('flat').setExtension('KHR_materials_unlit', unlit.createUnlit());
       const mesh = doc.createMesh('tri').addPrimitive(triangle(doc).setMaterial(material));
       const camera = doc.createCamera('eye').setType('perspective').setYFov(1).setZNear(0.1);
-      const lamp = doc.createNode('lamp').setExtension('KHR_lights_punctual', lights.createLight('sun').setType('directional'));
+      const lamp = doc
+        .createNode('lamp')
+        .setExtension('KHR_lights_punctual', lights.createLight('sun').setType('directional'));
       const root = doc.createNode('root').setExtras({ note: 'kept' }).setMesh(mesh);
       const eye = doc.createNode('eye').setCamera(camera).setTranslation([0, 0, 5]);
       root.addChild(eye).addChild(lamp);
@@ -129,11 +143,16 @@ describe('edits', () => {
       accessor(doc, 'SCALAR', new Float32Array([1])); // keeps the buffer non-empty even when unused
     });
     const { document, source } = await importGltf(glb);
-    const moved: RigDocument = { ...document, skeleton: setRest(document.skeleton, 'root', { ...document.skeleton.bones[0].rest, translation: [1, 0, 0] }) };
+    const moved: RigDocument = {
+      ...document,
+      skeleton: setRest(document.skeleton, 'root', { ...document.skeleton.bones[0].rest, translation: [1, 0, 0] }),
+    };
     const kept = await exportGltf(moved, source, { format: 'gltf' });
     expect(kept.warnings).toEqual([]);
     expect((await validate(kept)).errors).toBe(0);
-    const json = JSON.parse(new TextDecoder().decode((kept as unknown as { files: Map<string, Uint8Array> }).files.get('model.gltf')));
+    const json = JSON.parse(
+      new TextDecoder().decode((kept as unknown as { files: Map<string, Uint8Array> }).files.get('model.gltf')),
+    );
     expect(json.cameras).toHaveLength(1);
     expect(json.nodes.find((n: { name: string }) => n.name === 'root').extras).toEqual({ note: 'kept' });
     expect(json.materials[0].extensions).toHaveProperty('KHR_materials_unlit');
@@ -145,7 +164,7 @@ describe('edits', () => {
     expect((await validate(dropped)).errors).toBe(0);
   });
 
-  it('keeps the file\'s own (empty or repeated) node names on export', async () => {
+  it("keeps the file's own (empty or repeated) node names on export", async () => {
     const glb = await buildGlb((doc) => {
       doc.createScene().addChild(doc.createNode('')).addChild(doc.createNode('twin')).addChild(doc.createNode('twin'));
     });

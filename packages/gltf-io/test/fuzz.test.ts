@@ -7,7 +7,9 @@ import { mutant, rng } from './fixtures/broken/mutate';
 import { loadSample, sampleNames } from './fixtures/broken/samples';
 
 // RecursiveSkeletons and BrainStem take most of a second each to import; the script covers them.
-const FAST = sampleNames().filter((name) => !/RecursiveSkeletons|BrainStem/.test(name)).map(loadSample);
+const FAST = sampleNames()
+  .filter((name) => !/RecursiveSkeletons|BrainStem/.test(name))
+  .map(loadSample);
 const SEED = 20261213;
 const CASES = 100;
 
@@ -31,7 +33,8 @@ describe('fuzz: 100 mutated sample files', () => {
       const outcome = await runCase(m.input);
       const key = outcome.kind === 'rejected' ? outcome.code : outcome.kind;
       outcomes.set(key, (outcomes.get(key) ?? 0) + 1);
-      if (outcome.kind === 'crash') crashes.push(`case ${i} ${m.sample} (${m.op}) in ${outcome.stage}: ${outcome.message}`);
+      if (outcome.kind === 'crash')
+        crashes.push(`case ${i} ${m.sample} (${m.op}) in ${outcome.stage}: ${outcome.message}`);
     }
     expect(crashes).toEqual([]);
     // The mutator must actually break files, in more than one way, and leave some loadable.

@@ -27,7 +27,8 @@ describe('every sample model imports, in every variant', () => {
     );
     (json.skins ?? []).forEach((skin: any, s: number) => {
       const names = skin.joints.map((j: number) => json.nodes[j].name);
-      if (names.every((n: string) => n && names.indexOf(n) === names.lastIndexOf(n))) expect(document.skins[s].joints).toEqual(names);
+      if (names.every((n: string) => n && names.indexOf(n) === names.lastIndexOf(n)))
+        expect(document.skins[s].joints).toEqual(names);
       expect(document.skins[s].inverseBindMatrices.length).toBe(16 * skin.joints.length);
     });
   });
@@ -146,15 +147,27 @@ describe('mapping', () => {
 
   it('turns strips and fans into triangle lists and reports points and lines', async () => {
     const glb = await buildGlb((doc) => {
-      const strip = doc.createPrimitive().setMode(Primitive.Mode.TRIANGLE_STRIP)
+      const strip = doc
+        .createPrimitive()
+        .setMode(Primitive.Mode.TRIANGLE_STRIP)
         .setAttribute('POSITION', accessor(doc, 'VEC3', new Float32Array(12)));
-      const fan = doc.createPrimitive().setMode(Primitive.Mode.TRIANGLE_FAN)
+      const fan = doc
+        .createPrimitive()
+        .setMode(Primitive.Mode.TRIANGLE_FAN)
         .setAttribute('POSITION', accessor(doc, 'VEC3', new Float32Array(12)))
         .setIndices(accessor(doc, 'SCALAR', new Uint16Array([3, 2, 1, 0])));
-      const lines = doc.createPrimitive().setMode(Primitive.Mode.LINES)
+      const lines = doc
+        .createPrimitive()
+        .setMode(Primitive.Mode.LINES)
         .setAttribute('POSITION', accessor(doc, 'VEC3', new Float32Array(6)));
       const plain = triangle(doc);
-      doc.createScene().addChild(doc.createNode('n').setMesh(doc.createMesh().addPrimitive(strip).addPrimitive(fan).addPrimitive(lines).addPrimitive(plain)));
+      doc
+        .createScene()
+        .addChild(
+          doc
+            .createNode('n')
+            .setMesh(doc.createMesh().addPrimitive(strip).addPrimitive(fan).addPrimitive(lines).addPrimitive(plain)),
+        );
     });
     const { document, source, warnings } = await importGltf(glb);
     const [strip, fan, plain] = document.meshes[0].primitives;
@@ -166,27 +179,49 @@ describe('mapping', () => {
     // The lines survive an export (untouched primitives keep their glTF data).
     const out = await exportGltf(document, source);
     const again = await importGltf((out as { glb: Uint8Array }).glb);
-    expect((await again.source.gltf()).getRoot().listMeshes()[0].listPrimitives().map((p) => p.getMode())).toEqual([5, 6, 1, 4]);
+    expect(
+      (await again.source.gltf())
+        .getRoot()
+        .listMeshes()[0]
+        .listPrimitives()
+        .map((p) => p.getMode()),
+    ).toEqual([5, 6, 1, 4]);
   });
 
   it('reads sparse accessors and normalized integer animation outputs', async () => {
     const glb = await buildGlb((doc) => {
       const node = doc.createNode('spin');
-      const target = doc.createPrimitiveTarget().setAttribute('POSITION',
-        accessor(doc, 'VEC3', new Float32Array([0, 0, 0, 0, 0, 0, 0, 0, 2])).setSparse(true));
+      const target = doc
+        .createPrimitiveTarget()
+        .setAttribute('POSITION', accessor(doc, 'VEC3', new Float32Array([0, 0, 0, 0, 0, 0, 0, 0, 2])).setSparse(true));
       const prim = triangle(doc).addTarget(target);
       node.setMesh(doc.createMesh().addPrimitive(prim).setWeights([0.5]));
       const q = Math.SQRT1_2;
-      const output = accessor(doc, 'VEC4', new Int16Array([0, 0, 0, 32767, 0, 0, Math.round(q * 32767), Math.round(q * 32767)])).setNormalized(true);
-      const sampler = doc.createAnimationSampler().setInput(accessor(doc, 'SCALAR', new Float32Array([0, 1]))).setOutput(output).setInterpolation('STEP');
+      const output = accessor(
+        doc,
+        'VEC4',
+        new Int16Array([0, 0, 0, 32767, 0, 0, Math.round(q * 32767), Math.round(q * 32767)]),
+      ).setNormalized(true);
+      const sampler = doc
+        .createAnimationSampler()
+        .setInput(accessor(doc, 'SCALAR', new Float32Array([0, 1])))
+        .setOutput(output)
+        .setInterpolation('STEP');
       const channel = doc.createAnimationChannel().setTargetNode(node).setTargetPath('rotation').setSampler(sampler);
       doc.createAnimation('turn').addSampler(sampler).addChannel(channel);
       doc.createScene().addChild(node);
     });
     const json = await (await importGltf(glb)).source.gltf(); // parsed through glTF-Transform: sparse on disk
-    expect(json.getRoot().listAccessors().some((a) => a.getSparse())).toBe(true);
+    expect(
+      json
+        .getRoot()
+        .listAccessors()
+        .some((a) => a.getSparse()),
+    ).toBe(true);
     const { document } = await importGltf(glb);
-    expect(Array.from(document.meshes[0].primitives[0].morphTargets[0].positions!)).toEqual([0, 0, 0, 0, 0, 0, 0, 0, 2]);
+    expect(Array.from(document.meshes[0].primitives[0].morphTargets[0].positions!)).toEqual([
+      0, 0, 0, 0, 0, 0, 0, 0, 2,
+    ]);
     expect(document.meshes[0].morphWeights).toEqual([0.5]);
     const track = document.clips[0].tracks[0];
     expect(track.interpolation).toBe('STEP');
@@ -229,7 +264,10 @@ describe('mapping', () => {
       doc.getRoot().setDefaultScene(second);
     });
     const { document } = await importGltf(glb);
-    expect(document.scenes).toEqual([{ name: 'first', roots: ['a'] }, { name: 'second', roots: ['b'] }]);
+    expect(document.scenes).toEqual([
+      { name: 'first', roots: ['a'] },
+      { name: 'second', roots: ['b'] },
+    ]);
     expect(document.scene).toBe(1);
   });
 });
@@ -245,10 +283,17 @@ describe('inputs', () => {
   });
 
   it('reads a .gltf with its files from a resource map, as dropped in a browser', async () => {
-    const input = await readGltfInput(sampleFiles().find((f) => f.model === 'SimpleSkin' && f.variant === 'glTF')!.path);
+    const input = await readGltfInput(
+      sampleFiles().find((f) => f.model === 'SimpleSkin' && f.variant === 'glTF')!.path,
+    );
     expect(input).not.toBeInstanceOf(Uint8Array);
     const { resources } = input as unknown as { resources: Map<string, Uint8Array> };
-    expect([...resources.keys()].sort()).toEqual(['inverseBindMatrices.bin', 'skinAnimation.bin', 'skinGeometry.bin', 'skinningData.bin']);
+    expect([...resources.keys()].sort()).toEqual([
+      'inverseBindMatrices.bin',
+      'skinAnimation.bin',
+      'skinGeometry.bin',
+      'skinningData.bin',
+    ]);
     const { document } = await importGltf(input);
     expect(document.meshes[0].primitives[0].vertexCount).toBe(10);
   });

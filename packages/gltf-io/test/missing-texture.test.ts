@@ -13,7 +13,8 @@ const IMAGE = 'CesiumMan_img0.jpg';
 
 function cesiumMan(edit: (files: Map<string, Uint8Array>) => void) {
   const files = new Map<string, Uint8Array>();
-  for (const name of ['CesiumMan_data.bin', IMAGE]) files.set(name, new Uint8Array(readFileSync(join(dirname(GLTF), name))));
+  for (const name of ['CesiumMan_data.bin', IMAGE])
+    files.set(name, new Uint8Array(readFileSync(join(dirname(GLTF), name))));
   edit(files);
   return { json: readFileSync(GLTF, 'utf8'), resources: files };
 }
@@ -26,7 +27,9 @@ describe('a missing texture file', () => {
     expect(document.skins.length).toBe(1);
     expect(document.meshes[0].primitives[0].vertexCount).toBeGreaterThan(0);
     expect(document.images[0].data.length).toBe(0);
-    expect(warnings).toContain(`images[0]: file "${IMAGE}" is missing; the model is shown without this texture and exported without it`);
+    expect(warnings).toContain(
+      `images[0]: file "${IMAGE}" is missing; the model is shown without this texture and exported without it`,
+    );
   });
 
   it('reads the same through glTF-Transform as directly', async () => {
@@ -50,7 +53,9 @@ describe('a missing texture file', () => {
 
   it('is still an error for a missing .bin, and for the strict preflight', () => {
     expect(() => checkInput(cesiumMan((files) => files.delete('CesiumMan_data.bin')))).toThrow(GltfError);
-    expect(() => preflight({ json: JSON.parse(input.json), resources: input.resources })).toThrow(/images\[0\]\.uri: external file "CesiumMan_img0\.jpg" is missing/);
+    expect(() => preflight({ json: JSON.parse(input.json), resources: input.resources })).toThrow(
+      /images\[0\]\.uri: external file "CesiumMan_img0\.jpg" is missing/,
+    );
   });
 });
 
@@ -60,7 +65,8 @@ function cesiumManGlbWithExternalImage(): Uint8Array {
   const bin = new Uint8Array(readFileSync(join(dirname(GLTF), 'CesiumMan_data.bin')));
   delete json.buffers[0].uri;
   const text = new TextEncoder().encode(JSON.stringify(json));
-  const jsonLength = Math.ceil(text.length / 4) * 4, binLength = Math.ceil(bin.length / 4) * 4;
+  const jsonLength = Math.ceil(text.length / 4) * 4,
+    binLength = Math.ceil(bin.length / 4) * 4;
   const glb = new Uint8Array(12 + 8 + jsonLength + 8 + binLength);
   const view = new DataView(glb.buffer);
   view.setUint32(0, 0x46546c67, true); // "glTF"
@@ -81,7 +87,9 @@ describe('a GLB whose texture is an external file that was not given', () => {
     const { document, warnings } = await importGltf(cesiumManGlbWithExternalImage());
     expect(document.skins.length).toBe(1);
     expect(document.images[0].data.length).toBe(0);
-    expect(warnings).toContain(`images[0]: file "${IMAGE}" is missing; the model is shown without this texture and exported without it`);
+    expect(warnings).toContain(
+      `images[0]: file "${IMAGE}" is missing; the model is shown without this texture and exported without it`,
+    );
   });
 });
 
@@ -90,7 +98,9 @@ describe('a texture whose bytes are not an image', () => {
     const input = cesiumMan((files) => files.set(IMAGE, new TextEncoder().encode('<html>Not found</html>')));
     const { document, warnings } = await importGltf(input);
     expect(document.images.length).toBe(1);
-    expect(warnings).toContain('images[0]: is not a JPEG image (its first bytes are 3c 68 74 6d); the model is shown without this texture');
+    expect(warnings).toContain(
+      'images[0]: is not a JPEG image (its first bytes are 3c 68 74 6d); the model is shown without this texture',
+    );
   });
 
   it('says nothing about a good texture', async () => {

@@ -51,7 +51,11 @@ function compare(ours: PoseReport, model: ThreeModel, clipIndex: number | null, 
     const t = theirs[i].positions;
     expect(p.count * 3).toBe(t.length);
     for (let v = 0; v < p.count; v++) {
-      const d = Math.hypot(p.positions[3 * v] - t[3 * v], p.positions[3 * v + 1] - t[3 * v + 1], p.positions[3 * v + 2] - t[3 * v + 2]);
+      const d = Math.hypot(
+        p.positions[3 * v] - t[3 * v],
+        p.positions[3 * v + 1] - t[3 * v + 1],
+        p.positions[3 * v + 2] - t[3 * v + 2],
+      );
       worst = Math.max(worst, d);
     }
   });
@@ -61,7 +65,17 @@ function compare(ours: PoseReport, model: ThreeModel, clipIndex: number | null, 
 const models = skinnedModels();
 
 it('finds the skinned sample models', () => {
-  expect(models).toEqual(expect.arrayContaining(['SimpleSkin', 'RiggedSimple', 'RiggedFigure', 'CesiumMan', 'Fox', 'BrainStem', 'RecursiveSkeletons']));
+  expect(models).toEqual(
+    expect.arrayContaining([
+      'SimpleSkin',
+      'RiggedSimple',
+      'RiggedFigure',
+      'CesiumMan',
+      'Fox',
+      'BrainStem',
+      'RecursiveSkeletons',
+    ]),
+  );
 });
 
 describe.each(models)('%s', (modelName) => {
@@ -79,7 +93,9 @@ describe.each(models)('%s', (modelName) => {
     for (const [clip, time] of cases) {
       const ours = posePrimitives(document, source, { clip, time });
       expect(compare(ours, three, clip, time), `clip ${clip} at ${time}`).toBeLessThan(1e-4);
-      ours.primitives.forEach((p, i) => p.positions.forEach((x, k) => (moved = Math.max(moved, Math.abs(x - rest.primitives[i].positions[k])))));
+      ours.primitives.forEach((p, i) =>
+        p.positions.forEach((x, k) => (moved = Math.max(moved, Math.abs(x - rest.primitives[i].positions[k])))),
+      );
     }
     // The clips really move the mesh, so the comparison is not one of rest poses.
     expect(moved / diagonal(rest)).toBeGreaterThan(1e-2);
@@ -107,7 +123,8 @@ it('mesh node transforms: three.js binds skinned meshes with identity, as the sp
     three.gltf.scene.updateMatrixWorld(true);
     let transformed = false;
     three.gltf.scene.traverse((o) => {
-      if ((o as { isSkinnedMesh?: boolean }).isSkinnedMesh && !o.matrixWorld.equals(o.matrixWorld.clone().identity())) transformed = true;
+      if ((o as { isSkinnedMesh?: boolean }).isSkinnedMesh && !o.matrixWorld.equals(o.matrixWorld.clone().identity()))
+        transformed = true;
     });
     if (transformed) withTransform.push(model);
   }
@@ -127,10 +144,14 @@ it('RecursiveSkeletons: 84 skins over one mesh, each instance posed', async () =
 
 it('a real `rig pose` process prints what three.js computes', async () => {
   const file = sampleFile('CesiumMan');
-  const stdout = execFileSync(process.execPath, [join(REPO, 'packages/gltf-io/bin/rig.mjs'), 'pose', file.path, '--clip', '0', '--time', '0.8'], {
-    encoding: 'utf8',
-    maxBuffer: 64 * 2 ** 20,
-  });
+  const stdout = execFileSync(
+    process.execPath,
+    [join(REPO, 'packages/gltf-io/bin/rig.mjs'), 'pose', file.path, '--clip', '0', '--time', '0.8'],
+    {
+      encoding: 'utf8',
+      maxBuffer: 64 * 2 ** 20,
+    },
+  );
   const report = JSON.parse(stdout) as PoseReport;
   expect(report.time).toBe(0.8);
   expect(report.clip).toBe('animation0');

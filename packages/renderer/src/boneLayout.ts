@@ -25,10 +25,11 @@ export function createBoneLayout(doc: RigDocument): BoneLayout {
   const bones = doc.skeleton.bones;
   const index = new Map(bones.map((b, i) => [b.name, i]));
   const drawn = new Set<number>(unboundBones(doc));
-  for (const skin of doc.skins) for (const joint of skin.joints) {
-    const i = index.get(joint);
-    if (i !== undefined) drawn.add(i);
-  }
+  for (const skin of doc.skins)
+    for (const joint of skin.joints) {
+      const i = index.get(joint);
+      if (i !== undefined) drawn.add(i);
+    }
   const list = Int32Array.from([...drawn].sort((a, b) => a - b));
   const slot = new Map<number, number>();
   list.forEach((b, s) => slot.set(b, s));
@@ -75,7 +76,11 @@ export function updateBoneSegments(layout: BoneLayout, world: Float32Array, fall
   for (let s = 0; s < bones.length; s++) {
     const p = parentSlot[s];
     if (p < 0) continue;
-    sumToChildren[p] += Math.hypot(heads[3 * s] - heads[3 * p], heads[3 * s + 1] - heads[3 * p + 1], heads[3 * s + 2] - heads[3 * p + 2]);
+    sumToChildren[p] += Math.hypot(
+      heads[3 * s] - heads[3 * p],
+      heads[3 * s + 1] - heads[3 * p + 1],
+      heads[3 * s + 2] - heads[3 * p + 2],
+    );
     childCount[p]++;
   }
   for (let s = 0; s < bones.length; s++) {
@@ -83,7 +88,9 @@ export function updateBoneSegments(layout: BoneLayout, world: Float32Array, fall
     const m = 16 * bones[s];
     if (child >= 0) {
       const c = 16 * child;
-      const dx = world[c + 12] - heads[3 * s], dy = world[c + 13] - heads[3 * s + 1], dz = world[c + 14] - heads[3 * s + 2];
+      const dx = world[c + 12] - heads[3 * s],
+        dy = world[c + 13] - heads[3 * s + 1],
+        dz = world[c + 14] - heads[3 * s + 2];
       const length = Math.hypot(dx, dy, dz);
       if (length > 1e-6) {
         lengths[s] = length;
@@ -97,14 +104,16 @@ export function updateBoneSegments(layout: BoneLayout, world: Float32Array, fall
     let length = childCount[s] ? sumToChildren[s] / childCount[s] : p >= 0 ? lengths[p] * 0.5 : fallbackLength;
     if (!(length > 1e-6)) length = fallbackLength;
     lengths[s] = length;
-    let yx = world[m + 4], yy = world[m + 5], yz = world[m + 6];
+    let yx = world[m + 4],
+      yy = world[m + 5],
+      yz = world[m + 6];
     if (!childCount[s] && p >= 0 && !pointsAlongY(world, 16 * bones[p], heads, 3 * p, 3 * s)) {
       // A leaf of a rig whose bones do not point along +Y (COLLADA and most non-Blender exports): its +Y
       // is arbitrary, so it continues its parent's direction instead.
       yx = heads[3 * s] - heads[3 * p];
       yy = heads[3 * s + 1] - heads[3 * p + 1];
       yz = heads[3 * s + 2] - heads[3 * p + 2];
-      if (!(Math.hypot(yx, yy, yz) > 1e-6)) (yx = world[m + 4]), (yy = world[m + 5]), (yz = world[m + 6]);
+      if (!(Math.hypot(yx, yy, yz) > 1e-6)) ((yx = world[m + 4]), (yy = world[m + 5]), (yz = world[m + 6]));
     }
     const scale = length / (Math.hypot(yx, yy, yz) || 1);
     tails[3 * s] = heads[3 * s] + yx * scale;
@@ -118,8 +127,12 @@ export function updateBoneSegments(layout: BoneLayout, world: Float32Array, fall
  * Blender way. Heads are offsets into `heads` (3 floats each).
  */
 function pointsAlongY(world: Float32Array, m: number, heads: Float32Array, parent: number, child: number): boolean {
-  const dx = heads[child] - heads[parent], dy = heads[child + 1] - heads[parent + 1], dz = heads[child + 2] - heads[parent + 2];
-  const yx = world[m + 4], yy = world[m + 5], yz = world[m + 6];
+  const dx = heads[child] - heads[parent],
+    dy = heads[child + 1] - heads[parent + 1],
+    dz = heads[child + 2] - heads[parent + 2];
+  const yx = world[m + 4],
+    yy = world[m + 5],
+    yz = world[m + 6];
   const norms = Math.hypot(dx, dy, dz) * Math.hypot(yx, yy, yz);
   return norms > 0 && (dx * yx + dy * yy + dz * yz) / norms > 0.95;
 }

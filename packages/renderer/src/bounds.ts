@@ -9,7 +9,10 @@ export interface Bounds {
 }
 
 function emptyBounds(): Bounds {
-  return { min: new Float64Array([Infinity, Infinity, Infinity]), max: new Float64Array([-Infinity, -Infinity, -Infinity]) };
+  return {
+    min: new Float64Array([Infinity, Infinity, Infinity]),
+    max: new Float64Array([-Infinity, -Infinity, -Infinity]),
+  };
 }
 
 function extend(b: Bounds, x: number, y: number, z: number): void {
@@ -58,13 +61,21 @@ export function documentBounds(doc: RigDocument, runtime?: RigRuntimeLike | null
         if (n >= 0) {
           const m = world.subarray(16 * n, 16 * n + 16);
           for (let v = 0; v < primitive.vertexCount; v++) {
-            const x = positions[3 * v], y = positions[3 * v + 1], z = positions[3 * v + 2];
-            extend(b, m[0] * x + m[4] * y + m[8] * z + m[12], m[1] * x + m[5] * y + m[9] * z + m[13], m[2] * x + m[6] * y + m[10] * z + m[14]);
+            const x = positions[3 * v],
+              y = positions[3 * v + 1],
+              z = positions[3 * v + 2];
+            extend(
+              b,
+              m[0] * x + m[4] * y + m[8] * z + m[12],
+              m[1] * x + m[5] * y + m[9] * z + m[13],
+              m[2] * x + m[6] * y + m[10] * z + m[14],
+            );
           }
           return;
         }
       }
-      for (let v = 0; v < primitive.vertexCount; v++) extend(b, positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
+      for (let v = 0; v < primitive.vertexCount; v++)
+        extend(b, positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
     });
   });
   if (!(b.min[0] <= b.max[0])) {

@@ -42,9 +42,14 @@ export class OrbitCamera {
     const worldPerPixel = (2 * this.distance * Math.tan(this.fov / 2)) / height;
     const v = this.view;
     // Rows of the view rotation are the camera's right and up axes in world space.
-    const rx = v[0], ry = v[4], rz = v[8];
-    const ux = v[1], uy = v[5], uz = v[9];
-    const sx = -dx * worldPerPixel, sy = dy * worldPerPixel;
+    const rx = v[0],
+      ry = v[4],
+      rz = v[8];
+    const ux = v[1],
+      uy = v[5],
+      uz = v[9];
+    const sx = -dx * worldPerPixel,
+      sy = dy * worldPerPixel;
     this.target[0] += rx * sx + ux * sy;
     this.target[1] += ry * sx + uy * sy;
     this.target[2] += rz * sx + uz * sy;

@@ -7,7 +7,11 @@ export interface CameraControlOptions {
   readonly onChange?: () => void;
 }
 
-export function attachCameraControls(canvas: HTMLCanvasElement, renderer: Renderer, options: CameraControlOptions = {}): () => void {
+export function attachCameraControls(
+  canvas: HTMLCanvasElement,
+  renderer: Renderer,
+  options: CameraControlOptions = {},
+): () => void {
   const camera = renderer.camera;
   let drag: 'orbit' | 'pan' | null = null;
   let lastX = 0;
@@ -24,7 +28,8 @@ export function attachCameraControls(canvas: HTMLCanvasElement, renderer: Render
   };
   const move = (e: PointerEvent) => {
     if (!drag) return;
-    const dx = e.clientX - lastX, dy = e.clientY - lastY;
+    const dx = e.clientX - lastX,
+      dy = e.clientY - lastY;
     lastX = e.clientX;
     lastY = e.clientY;
     if (drag === 'orbit') camera.orbit(dx, dy);

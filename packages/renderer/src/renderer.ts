@@ -102,7 +102,11 @@ export class Renderer {
   private readonly meshUniforms: Record<string, unknown> = {
     u_morphWeights: new Float32Array(MAX_MORPH_TARGETS),
   };
-  private readonly boneUniforms = { u_viewProjection: this.camera.viewProjection, u_viewDir: vec3.create(), u_alpha: 1 };
+  private readonly boneUniforms = {
+    u_viewProjection: this.camera.viewProjection,
+    u_viewDir: vec3.create(),
+    u_alpha: 1,
+  };
   private readonly listeners: [string, EventListener][] = [];
   /** The shader variant of the primitive being drawn (reused, no allocation per draw). */
   private readonly variant: { -readonly [K in keyof MeshVariant]: MeshVariant[K] } = { ...FULL_VARIANT };
@@ -209,7 +213,10 @@ export class Renderer {
     this.picker = new MeshPicker(doc);
     this.drawnMethods = doc.instances.map(() => 'linear');
     const bounds = documentBounds(doc);
-    this.sceneRadius = Math.max(1e-3, 0.5 * Math.hypot(bounds.max[0] - bounds.min[0], bounds.max[1] - bounds.min[1], bounds.max[2] - bounds.min[2]));
+    this.sceneRadius = Math.max(
+      1e-3,
+      0.5 * Math.hypot(bounds.max[0] - bounds.min[0], bounds.max[1] - bounds.min[1], bounds.max[2] - bounds.min[2]),
+    );
     // Grid lines at a power of ten, about a fifth of the model's size apart.
     this.gridSpacing = Math.pow(10, Math.round(Math.log10(this.sceneRadius / 2.5)));
     this.bitmaps = doc.images.map(() => null);
@@ -285,7 +292,13 @@ export class Renderer {
    * instead (new weight arrays, same meshes and primitives; @bonework/skeleton treats skin arrays as
    * immutable and caches them by identity), pass it as `document`: it becomes the retained document.
    */
-  updateSkinWeights(meshIndex: number, primitiveIndex: number, firstVertex = 0, vertexCount?: number, document?: RigDocument): void {
+  updateSkinWeights(
+    meshIndex: number,
+    primitiveIndex: number,
+    firstVertex = 0,
+    vertexCount?: number,
+    document?: RigDocument,
+  ): void {
     if (document && this.doc && document !== this.doc) {
       this.doc = document;
       this.picker?.setDocument(document);
@@ -361,7 +374,14 @@ export class Renderer {
     gl.drawArrays(gl.LINES, 0, gpu.gridVertexCount);
   }
 
-  private drawMeshes(gpu: Gpu, doc: RigDocument, docGpu: DocumentGpu, runtime: RigRuntimeLike, view: ViewState, silhouette: boolean): void {
+  private drawMeshes(
+    gpu: Gpu,
+    doc: RigDocument,
+    docGpu: DocumentGpu,
+    runtime: RigRuntimeLike,
+    view: ViewState,
+    silhouette: boolean,
+  ): void {
     const gl = this.gl;
     const world = runtime.pose.world;
     const u = this.meshUniforms;
@@ -399,7 +419,9 @@ export class Renderer {
           u.u_joints = inst.dualQuaternions.texture;
           skinMode = SkinMode.DualQuaternion;
         } else {
-          inst.matrices.upload(matrices.length === 16 * inst.jointCount ? matrices : matrices.subarray(0, 16 * inst.jointCount));
+          inst.matrices.upload(
+            matrices.length === 16 * inst.jointCount ? matrices : matrices.subarray(0, 16 * inst.jointCount),
+          );
           u.u_joints = inst.matrices.texture;
           skinMode = SkinMode.Linear;
         }
@@ -408,10 +430,13 @@ export class Renderer {
       u.u_weightJoint = weights.mode === 'bone' ? (inst.jointIndex.get(weights.bone) ?? -1) : -1;
       // A rigid mesh moves with its node alone: all its weight is on that bone.
       u.u_rigidWeight = weights.mode === 'bone' && node >= 0 && doc.skeleton.bones[node].name === weights.bone ? 1 : 0;
-      const mode = silhouette ? ShadeMode.Silhouette
-        : weights.mode === 'bone' ? ShadeMode.WeightHeat
-        : weights.mode === 'all' && skinMode !== SkinMode.None ? ShadeMode.WeightAll
-        : ShadeMode.Lit;
+      const mode = silhouette
+        ? ShadeMode.Silhouette
+        : weights.mode === 'bone'
+          ? ShadeMode.WeightHeat
+          : weights.mode === 'all' && skinMode !== SkinMode.None
+            ? ShadeMode.WeightAll
+            : ShadeMode.Lit;
 
       // Morph weights: the pose's for this node, else the instance's, else the mesh defaults.
       const posed = node >= 0 ? runtime.pose.morphWeights.get(node) : undefined;
@@ -476,10 +501,16 @@ export class Renderer {
     const { heads, tails } = layout;
     for (let s = 0; s < layout.bones.length; s++) {
       const b = layout.bones[s];
-      const hx = heads[3 * s], hy = heads[3 * s + 1], hz = heads[3 * s + 2];
-      const dx = tails[3 * s] - hx, dy = tails[3 * s + 1] - hy, dz = tails[3 * s + 2] - hz;
+      const hx = heads[3 * s],
+        hy = heads[3 * s + 1],
+        hz = heads[3 * s + 2];
+      const dx = tails[3 * s] - hx,
+        dy = tails[3 * s + 1] - hy,
+        dz = tails[3 * s + 2] - hz;
       const length = Math.hypot(dx, dy, dz) || 1e-6;
-      const ux = dx / length, uy = dy / length, uz = dz / length;
+      const ux = dx / length,
+        uy = dy / length,
+        uz = dz / length;
       // Side axis: the bone's own X (its roll), made perpendicular to the head→tail direction.
       const w = 16 * b;
       vec3.set(x, world[w], world[w + 1], world[w + 2]);
@@ -492,11 +523,25 @@ export class Renderer {
         vec3.set(x, (useX ? 1 : 0) - d * ux, (useX ? 0 : 1) - d * uy, -d * uz);
       }
       vec3.normalize(x, x);
-      const zx = x[1] * uz - x[2] * uy, zy = x[2] * ux - x[0] * uz, zz = x[0] * uy - x[1] * ux;
-      m[0] = x[0] * length; m[1] = x[1] * length; m[2] = x[2] * length; m[3] = 0;
-      m[4] = dx; m[5] = dy; m[6] = dz; m[7] = 0;
-      m[8] = zx * length; m[9] = zy * length; m[10] = zz * length; m[11] = 0;
-      m[12] = hx; m[13] = hy; m[14] = hz; m[15] = 1;
+      const zx = x[1] * uz - x[2] * uy,
+        zy = x[2] * ux - x[0] * uz,
+        zz = x[0] * uy - x[1] * ux;
+      m[0] = x[0] * length;
+      m[1] = x[1] * length;
+      m[2] = x[2] * length;
+      m[3] = 0;
+      m[4] = dx;
+      m[5] = dy;
+      m[6] = dz;
+      m[7] = 0;
+      m[8] = zx * length;
+      m[9] = zy * length;
+      m[10] = zz * length;
+      m[11] = 0;
+      m[12] = hx;
+      m[13] = hy;
+      m[14] = hz;
+      m[15] = 1;
       const [r, g, bl] = this.boneColor(bones[b].name, view.bones.active);
       shapes.set(s, m, r, g, bl, 1);
       // Joint spheres at the head, and at the tail of bones without a drawn child.
@@ -538,7 +583,8 @@ export class Renderer {
     if (!layout || !this.doc) return false;
     updateBoneSegments(layout, runtime.pose.world, this.sceneRadius * 0.1);
     const wanted = new Set(names);
-    const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+    const min = [Infinity, Infinity, Infinity],
+      max = [-Infinity, -Infinity, -Infinity];
     layout.bones.forEach((b, s) => {
       if (!wanted.has(this.doc!.skeleton.bones[b].name)) return;
       for (const points of [layout.heads, layout.tails]) {
@@ -610,7 +656,8 @@ export class Renderer {
     let bestDistance = radius;
     for (let s = 0; s < layout.bones.length; s++) {
       const h = layout.heads;
-      if (!projectToCanvas(this.camera.viewProjection, h[3 * s], h[3 * s + 1], h[3 * s + 2], width, height, p)) continue;
+      if (!projectToCanvas(this.camera.viewProjection, h[3 * s], h[3 * s + 1], h[3 * s + 2], width, height, p))
+        continue;
       const d = Math.hypot(p[0] - x, p[1] - y);
       // On a tie (joints on one spot) the later bone wins: the child, or the bone added last.
       if (d <= bestDistance) {

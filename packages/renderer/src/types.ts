@@ -7,7 +7,8 @@ export type ViewSkinningMethod = 'linear' | 'dual-quaternion';
 export interface ViewState {
   /** One method for every mesh, or per mesh index (meshes not named use linear). */
   readonly skinning: ViewSkinningMethod | Readonly<Record<number, ViewSkinningMethod>>;
-  readonly weights: { readonly mode: 'off' } | { readonly mode: 'bone'; readonly bone: string } | { readonly mode: 'all' };
+  readonly weights:
+    { readonly mode: 'off' } | { readonly mode: 'bone'; readonly bone: string } | { readonly mode: 'all' };
   readonly bones: {
     readonly visible: boolean;
     /** Bones drawn over the mesh (depth cleared before the bone pass). */

@@ -11,7 +11,14 @@ describe('OrbitCamera', () => {
       camera.aspect = aspect;
       camera.frameBounds([-1, 0, -3], [2, 5, 1]);
       expect(Array.from(camera.target)).toEqual([0.5, 2.5, -1]);
-      for (const corner of [[-1, 0, -3], [2, 5, 1], [-1, 5, 1], [2, 0, -3], [-1, 0, 1], [2, 5, -3]]) {
+      for (const corner of [
+        [-1, 0, -3],
+        [2, 5, 1],
+        [-1, 5, 1],
+        [2, 0, -3],
+        [-1, 0, 1],
+        [2, 5, -3],
+      ]) {
         const clip = vec4.transformMat4(vec4.create(), [corner[0], corner[1], corner[2], 1], camera.viewProjection);
         expect(Math.abs(clip[0] / clip[3])).toBeLessThan(1);
         expect(Math.abs(clip[1] / clip[3])).toBeLessThan(1);
@@ -42,11 +49,17 @@ describe('OrbitCamera', () => {
 
 const at = (translation: Vec3) => ({ ...IDENTITY_TRANSFORM, translation });
 
-function documentWith(skeleton: RigDocument['skeleton'], joints: string[] | null, meshNode: string | null): RigDocument {
+function documentWith(
+  skeleton: RigDocument['skeleton'],
+  joints: string[] | null,
+  meshNode: string | null,
+): RigDocument {
   return {
     name: 't',
     skeleton,
-    skins: joints ? [{ name: 's', joints, inverseBindMatrices: new Float32Array(16 * joints.length), skeletonRoot: null }] : [],
+    skins: joints
+      ? [{ name: 's', joints, inverseBindMatrices: new Float32Array(16 * joints.length), skeletonRoot: null }]
+      : [],
     meshes: [],
     instances: meshNode ? [{ node: meshNode, mesh: 0, skin: joints ? 0 : -1, morphWeights: null }] : [],
     materials: [],
@@ -75,7 +88,8 @@ describe('bone layout', () => {
     expect(names.sort()).toEqual(['Head', 'Hips', 'LegL', 'LegR', 'Spine']);
     updateBoneSegments(layout, world, 0.1);
     const slot = (name: string) => Array.from(layout.bones).findIndex((b) => skeleton.bones[b].name === name);
-    const tail = (name: string) => Array.from(layout.tails.subarray(3 * slot(name), 3 * slot(name) + 3)).map((x) => +x.toFixed(5));
+    const tail = (name: string) =>
+      Array.from(layout.tails.subarray(3 * slot(name), 3 * slot(name) + 3)).map((x) => +x.toFixed(5));
     // Spine → Head (its only child).
     expect(tail('Spine')).toEqual([0, 1.9, 0]);
     // Hips forks into three: along +Y, as long as the mean distance to the children.
@@ -87,7 +101,11 @@ describe('bone layout', () => {
 
   it('draws bones added after a bind (under a joint, or a new root) but not the armature above the joints', () => {
     const grown = createSkeleton([
-      ...skeleton.bones.map((b) => ({ name: b.name, parent: b.parent >= 0 ? skeleton.bones[b.parent].name : null, rest: b.rest })),
+      ...skeleton.bones.map((b) => ({
+        name: b.name,
+        parent: b.parent >= 0 ? skeleton.bones[b.parent].name : null,
+        rest: b.rest,
+      })),
       { name: 'HeadTop', parent: 'Head', rest: at([0, 0.2, 0]) },
       { name: 'Prop', parent: null, rest: at([1, 1, 0]) },
     ]);
@@ -100,7 +118,7 @@ describe('bone layout', () => {
     expect(Array.from(layout.tails.subarray(3 * head, 3 * head + 3)).map((x) => +x.toFixed(5))).toEqual([0, 2.1, 0]);
   });
 
-  it('a leaf of a rig whose bones do not point along +Y continues its parent\'s direction', () => {
+  it("a leaf of a rig whose bones do not point along +Y continues its parent's direction", () => {
     // COLLADA-style: the joints' axes say nothing about where the limb goes.
     const arm = createSkeleton([
       { name: 'Shoulder', parent: null, rest: at([0, 1, 0]) },
@@ -130,20 +148,28 @@ describe('documentBounds with a RigRuntime', () => {
     const doc: RigDocument = {
       ...documentWith(skeleton, null, 'Root'),
       skins: [skinFromRest(skeleton, 's', ['Root', 'Tip'])],
-      meshes: [{
-        name: 'tri',
-        morphWeights: [],
-        primitives: [{
-          vertexCount: 3,
-          positions: new Float32Array([-1, 0, 0, 1, 0, 0, 0, 2, 0]),
-          normals: null,
-          uvs: null,
-          indices: null,
-          skin: { influences: 4, joints: new Uint16Array([0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0]), weights: new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0]) },
-          morphTargets: [],
-          material: -1,
-        }],
-      }],
+      meshes: [
+        {
+          name: 'tri',
+          morphWeights: [],
+          primitives: [
+            {
+              vertexCount: 3,
+              positions: new Float32Array([-1, 0, 0, 1, 0, 0, 0, 2, 0]),
+              normals: null,
+              uvs: null,
+              indices: null,
+              skin: {
+                influences: 4,
+                joints: new Uint16Array([0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0]),
+                weights: new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0]),
+              },
+              morphTargets: [],
+              material: -1,
+            },
+          ],
+        },
+      ],
       instances: [{ node: 'Root', mesh: 0, skin: 0, morphWeights: null }],
     };
     const runtime = new RigRuntime(doc);

@@ -15,11 +15,19 @@ function random(seed: number): () => number {
 }
 
 /** The nearest hit by testing every triangle (reference for the BVH). */
-function bruteForce(positions: Float32Array, o: number[], d: number[], facing: 'any' | 'front' | 'back'): { t: number; triangle: number } {
+function bruteForce(
+  positions: Float32Array,
+  o: number[],
+  d: number[],
+  facing: 'any' | 'front' | 'back',
+): { t: number; triangle: number } {
   let best = { t: Infinity, triangle: -1 };
   for (let t = 0; t < positions.length / 9; t++) {
-    const a = positions.subarray(9 * t, 9 * t + 3), b = positions.subarray(9 * t + 3, 9 * t + 6), c = positions.subarray(9 * t + 6, 9 * t + 9);
-    const e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    const a = positions.subarray(9 * t, 9 * t + 3),
+      b = positions.subarray(9 * t + 3, 9 * t + 6),
+      c = positions.subarray(9 * t + 6, 9 * t + 9);
+    const e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+      e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
     const n = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]];
     const nd = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
     if (nd === 0 || (facing === 'front' && nd > 0) || (facing === 'back' && nd < 0)) continue;
@@ -27,9 +35,18 @@ function bruteForce(positions: Float32Array, o: number[], d: number[], facing: '
     if (tt <= 0 || tt >= best.t) continue;
     const p = [o[0] + tt * d[0], o[1] + tt * d[1], o[2] + tt * d[2]];
     // Inside test: p on the inner side of all three edges.
-    const inside = [[a, b], [b, c], [c, a]].every(([u, v]) => {
-      const edge = [v[0] - u[0], v[1] - u[1], v[2] - u[2]], rel = [p[0] - u[0], p[1] - u[1], p[2] - u[2]];
-      const cr = [edge[1] * rel[2] - edge[2] * rel[1], edge[2] * rel[0] - edge[0] * rel[2], edge[0] * rel[1] - edge[1] * rel[0]];
+    const inside = [
+      [a, b],
+      [b, c],
+      [c, a],
+    ].every(([u, v]) => {
+      const edge = [v[0] - u[0], v[1] - u[1], v[2] - u[2]],
+        rel = [p[0] - u[0], p[1] - u[1], p[2] - u[2]];
+      const cr = [
+        edge[1] * rel[2] - edge[2] * rel[1],
+        edge[2] * rel[0] - edge[0] * rel[2],
+        edge[0] * rel[1] - edge[1] * rel[0],
+      ];
       return cr[0] * n[0] + cr[1] * n[1] + cr[2] * n[2] >= -1e-9;
     });
     if (inside) best = { t: tt, triangle: t };
@@ -43,7 +60,9 @@ describe('TriangleBvh', () => {
     const triangles = 2000;
     const positions = new Float32Array(9 * triangles);
     for (let t = 0; t < triangles; t++) {
-      const cx = rand() * 10 - 5, cy = rand() * 10 - 5, cz = rand() * 10 - 5;
+      const cx = rand() * 10 - 5,
+        cy = rand() * 10 - 5,
+        cz = rand() * 10 - 5;
       for (let k = 0; k < 9; k++) positions[9 * t + k] = [cx, cy, cz][k % 3] + (rand() - 0.5);
     }
     const bvh = new TriangleBvh(positions, null);
@@ -73,8 +92,24 @@ describe('TriangleBvh', () => {
   it('gives barycentrics that reconstruct the hit point, and honours tMin for the exit', () => {
     // Two parallel quads facing +Z (z = 1) and -Z (z = -1): a slab the ray enters and leaves.
     const positions = new Float32Array([
-      -1, -1, 1, 1, -1, 1, 1, 1, 1, // front, counter-clockwise seen from +Z
-      -1, -1, -1, 1, 1, -1, 1, -1, -1, // back, counter-clockwise seen from -Z
+      -1,
+      -1,
+      1,
+      1,
+      -1,
+      1,
+      1,
+      1,
+      1, // front, counter-clockwise seen from +Z
+      -1,
+      -1,
+      -1,
+      1,
+      1,
+      -1,
+      1,
+      -1,
+      -1, // back, counter-clockwise seen from -Z
     ]);
     const bvh = new TriangleBvh(positions, null);
     const hit = createHit();
@@ -82,7 +117,8 @@ describe('TriangleBvh', () => {
     expect(hit.triangle).toBe(0);
     expect(hit.t).toBeCloseTo(4, 6);
     const w = [1 - hit.u - hit.v, hit.u, hit.v];
-    const x = w[0] * -1 + w[1] * 1 + w[2] * 1, y = w[0] * -1 + w[1] * -1 + w[2] * 1;
+    const x = w[0] * -1 + w[1] * 1 + w[2] * 1,
+      y = w[0] * -1 + w[1] * -1 + w[2] * 1;
     expect(x).toBeCloseTo(0.5, 6);
     expect(y).toBeCloseTo(-0.2, 6);
     const exit = createHit();

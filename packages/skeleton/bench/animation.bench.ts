@@ -18,7 +18,10 @@ function unitQuaternions(count: number): Float32Array {
   for (let k = 0; k < count; k++) {
     const q = [random() - 0.5, random() - 0.5, random() - 0.5, random() - 0.5];
     const n = Math.hypot(...q);
-    out.set(q.map((x) => x / n), 4 * k);
+    out.set(
+      q.map((x) => x / n),
+      4 * k,
+    );
   }
   return out;
 }
@@ -48,10 +51,18 @@ function perSecond(frame: (i: number) => void, ms = 1000): number {
 }
 
 function ours(): { playback(i: number): void; scrub(i: number): void } {
-  const layout = compileSkeleton(createSkeleton(Array.from({ length: BONES }, (_, b) => ({ name: name(b), parent: b ? name(b - 1) : null }))));
-  const tracks: Track[] = keys.flatMap((k, b) => (['translation', 'rotation', 'scale'] as const).map((path) => ({
-    target: name(b), path, interpolation: 'LINEAR' as const, times, values: k[path],
-  })));
+  const layout = compileSkeleton(
+    createSkeleton(Array.from({ length: BONES }, (_, b) => ({ name: name(b), parent: b ? name(b - 1) : null }))),
+  );
+  const tracks: Track[] = keys.flatMap((k, b) =>
+    (['translation', 'rotation', 'scale'] as const).map((path) => ({
+      target: name(b),
+      path,
+      interpolation: 'LINEAR' as const,
+      times,
+      values: k[path],
+    })),
+  );
   const binding = compileClip(createClip('bench', tracks), layout);
   const pose = new Pose(layout);
   const scrubTimes = Float64Array.from({ length: 4096 }, () => random() * DURATION);
@@ -99,14 +110,16 @@ export const benchmarks: Benchmark[] = [
   {
     name: 'animation.sample.playback',
     run: () => {
-      const o = ours(), p = three();
+      const o = ours(),
+        p = three();
       return result(perSecond(o.playback), perSecond(p.playback), 'sequential 60 Hz playback');
     },
   },
   {
     name: 'animation.sample.scrub',
     run: () => {
-      const o = ours(), p = three();
+      const o = ours(),
+        p = three();
       return result(perSecond(o.scrub), perSecond(p.scrub), 'random-access scrubbing');
     },
   },

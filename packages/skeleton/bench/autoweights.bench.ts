@@ -38,7 +38,8 @@ export function starfish(arms: number, bonesPerArm: number, around: number, ring
       const radius = 0.08 * (1 - 0.6 * s);
       for (let k = 0; k <= around; k++) {
         const t = (2 * Math.PI * k) / around;
-        const u = Math.cos(t) * radius, w = Math.sin(t) * radius;
+        const u = Math.cos(t) * radius,
+          w = Math.sin(t) * radius;
         positions.push(c[0] + side[0] * u, c[1] + w, c[2] + side[2] * u);
       }
     }
@@ -67,7 +68,8 @@ export function starfish(arms: number, bonesPerArm: number, around: number, ring
 /** Best wall-clock and CPU time (ms) of `repeats` binds after a warm-up. CPU time shows the cost when others share the machine. */
 function timeBind(input: BindInput, repeats: number): { wall: number; cpu: number } {
   computeAutomaticWeights(input); // warm-up (JIT)
-  let wall = Infinity, cpu = Infinity;
+  let wall = Infinity,
+    cpu = Infinity;
   for (let i = 0; i < repeats; i++) {
     const t0 = performance.now();
     const c0 = process.cpuUsage();
@@ -148,7 +150,9 @@ async function loadSkinned(file: string): Promise<SkinnedSample[]> {
       if (!position || !jointsAttr || !weightsAttr) continue;
       const base = positions.length / 3;
       const n = position.getCount();
-      const p: number[] = [0, 0, 0], jv: number[] = [0, 0, 0, 0], wv: number[] = [0, 0, 0, 0];
+      const p: number[] = [0, 0, 0],
+        jv: number[] = [0, 0, 0, 0],
+        wv: number[] = [0, 0, 0, 0];
       for (let v = 0; v < n; v++) {
         position.getElement(v, p);
         positions.push(...p);
@@ -164,7 +168,12 @@ async function loadSkinned(file: string): Promise<SkinnedSample[]> {
       else for (let i = 0; i < n; i++) indices.push(base + i);
     }
     const meshPositions = Float32Array.from(positions);
-    const bones = boneSegmentsFromSkeleton(bind, parents, joints.map((j) => j.getName()), { fitLeavesTo: meshPositions });
+    const bones = boneSegmentsFromSkeleton(
+      bind,
+      parents,
+      joints.map((j) => j.getName()),
+      { fitLeavesTo: meshPositions },
+    );
     samples.push({
       input: { positions: meshPositions, indices: Uint32Array.from(indices), bones },
       artist: Float32Array.from(artist),
@@ -179,11 +188,15 @@ function compare(sample: SkinnedSample, ours: SkinWeights): { error: number; mat
   const J = sample.jointCount;
   const n = sample.input.positions.length / 3;
   const row = new Float32Array(J);
-  let error = 0, match = 0;
+  let error = 0,
+    match = 0;
   for (let v = 0; v < n; v++) {
     row.fill(0);
-    for (let k = 0; k < ours.influences; k++) row[ours.joints[ours.influences * v + k]] += ours.weights[ours.influences * v + k];
-    let l1 = 0, bestOurs = 0, bestArtist = 0;
+    for (let k = 0; k < ours.influences; k++)
+      row[ours.joints[ours.influences * v + k]] += ours.weights[ours.influences * v + k];
+    let l1 = 0,
+      bestOurs = 0,
+      bestArtist = 0;
     for (let j = 0; j < J; j++) {
       const a = sample.artist[v * J + j];
       l1 += Math.abs(row[j] - a);
@@ -205,7 +218,12 @@ function qualityBench(model: string, file: string): Benchmark {
       const path = resolve(assets, file);
       if (!existsSync(path)) throw new Error(`missing sample ${path}`);
       const samples = await loadSkinned(path);
-      let ours = 0, nearest = 0, oursMatch = 0, nearestMatch = 0, vertices = 0, ms = 0;
+      let ours = 0,
+        nearest = 0,
+        oursMatch = 0,
+        nearestMatch = 0,
+        vertices = 0,
+        ms = 0;
       for (const sample of samples) {
         const n = sample.input.positions.length / 3;
         const t0 = performance.now();

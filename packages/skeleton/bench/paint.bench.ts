@@ -62,7 +62,10 @@ function tubeSkin(positions: Float32Array): SkinWeights {
   return { influences: 4, joints, weights };
 }
 
-const jointNames = [...Array.from({ length: BONES }, (_, b) => `b${b}.L`), ...Array.from({ length: BONES }, (_, b) => `b${b}.R`)];
+const jointNames = [
+  ...Array.from({ length: BONES }, (_, b) => `b${b}.L`),
+  ...Array.from({ length: BONES }, (_, b) => `b${b}.R`),
+];
 
 interface Setup {
   readonly surface: PaintSurface;
@@ -136,7 +139,13 @@ function repose(): BenchResult {
     reposeSurface(surface, moved);
     times.push(performance.now() - start);
   }
-  return { ours: median(times.slice(10)), peer: null, unit: 'ms', higherIsBetter: false, note: `reposeSurface (grid rebuild), ${vertexCount} vertices, median of 50; no peer` };
+  return {
+    ours: median(times.slice(10)),
+    peer: null,
+    unit: 'ms',
+    higherIsBetter: false,
+    note: `reposeSurface (grid rebuild), ${vertexCount} vertices, median of 50; no peer`,
+  };
 }
 
 /** Stroke start and end (copies of the document's skin for before/live/after, and the dab scratch). */
@@ -149,7 +158,13 @@ function strokeEnds(): BenchResult {
     endStroke(beginStroke(weights, { joint: 3 }, skin));
     times.push(performance.now() - start);
   }
-  return { ours: median(times.slice(10)), peer: null, unit: 'ms', higherIsBetter: false, note: `beginStroke + endStroke, ${vertexCount} vertices, median of 50; no peer` };
+  return {
+    ours: median(times.slice(10)),
+    peer: null,
+    unit: 'ms',
+    higherIsBetter: false,
+    note: `beginStroke + endStroke, ${vertexCount} vertices, median of 50; no peer`,
+  };
 }
 
 export const benchmarks: Benchmark[] = [

@@ -71,13 +71,16 @@ function oursCase(doc: RigDocument, clip: number, method: SkinningMethod = 'line
   const duration = doc.clips[clip].duration || 1;
   const jobs: { instance: number; primitive: number; out: Float32Array }[] = [];
   doc.instances.forEach((instance, i) => {
-    doc.meshes[instance.mesh].primitives.forEach((p, k) => jobs.push({ instance: i, primitive: k, out: new Float32Array(3 * p.vertexCount) }));
+    doc.meshes[instance.mesh].primitives.forEach((p, k) =>
+      jobs.push({ instance: i, primitive: k, out: new Float32Array(3 * p.vertexCount) }),
+    );
   });
   return {
     vertices: jobs.reduce((sum, j) => sum + j.out.length / 3, 0),
     frame(i) {
       runtime.evaluate(clip, (i * FRAME) % duration);
-      for (let j = 0; j < jobs.length; j++) runtime.skinPrimitive(jobs[j].instance, jobs[j].primitive, jobs[j].out, null, method);
+      for (let j = 0; j < jobs.length; j++)
+        runtime.skinPrimitive(jobs[j].instance, jobs[j].primitive, jobs[j].out, null, method);
     },
   };
 }
@@ -113,7 +116,7 @@ async function bytesPerFrame(c: { frame(i: number): void }): Promise<number> {
   const warmUp = performance.now() + 1500;
   while (performance.now() < warmUp) c.frame(i++);
   let best = Infinity;
-  for (let window = 0, frames = 400; window < 3 && frames >= 25; ) {
+  for (let window = 0, frames = 400; window < 3 && frames >= 25;) {
     const gc = gcCounter();
     const before = await gc.count();
     const heapBefore = process.memoryUsage().heapUsed;
@@ -176,7 +179,9 @@ function withoutTextures(glb: Uint8Array): ArrayBuffer {
     delete m.pbrMetallicRoughness?.baseColorTexture;
     delete m.pbrMetallicRoughness?.metallicRoughnessTexture;
   }
-  const text = new TextEncoder().encode(JSON.stringify(json).padEnd(Math.ceil(JSON.stringify(json).length / 4) * 4, ' '));
+  const text = new TextEncoder().encode(
+    JSON.stringify(json).padEnd(Math.ceil(JSON.stringify(json).length / 4) * 4, ' '),
+  );
   const bin = glb.subarray(20 + jsonLength);
   const out = new Uint8Array(20 + text.length + bin.length);
   const outView = new DataView(out.buffer);
@@ -242,7 +247,11 @@ function syntheticDocument(): RigDocument {
   const p = vec3.create();
   for (let v = 0; v < vertexCount; v++) {
     const home = Math.floor(rand() * boneCount);
-    vec3.transformMat4(p, [0.05 * (rand() - 0.5), 0.1 * rand(), 0.05 * (rand() - 0.5)], rest.subarray(16 * home, 16 * home + 16));
+    vec3.transformMat4(
+      p,
+      [0.05 * (rand() - 0.5), 0.1 * rand(), 0.05 * (rand() - 0.5)],
+      rest.subarray(16 * home, 16 * home + 16),
+    );
     positions.set(p, 3 * v);
     normals.set(vec3.normalize(p, [rand() - 0.5, rand() - 0.5, rand() - 0.5]), 3 * v);
     const parent = skeleton.bones[home].parent;
@@ -272,7 +281,16 @@ function syntheticDocument(): RigDocument {
       {
         name: 'blob',
         primitives: [
-          { vertexCount, positions, normals, uvs: null, indices: null, skin: { influences: 4, joints, weights }, morphTargets: [], material: -1 },
+          {
+            vertexCount,
+            positions,
+            normals,
+            uvs: null,
+            indices: null,
+            skin: { influences: 4, joints, weights },
+            morphTargets: [],
+            material: -1,
+          },
         ],
         morphWeights: [],
       },
@@ -308,7 +326,9 @@ function syntheticThree(doc: RigDocument): { root: THREE.Object3D; clip: THREE.A
   const root = new THREE.Group();
   root.add(bones[0], mesh);
   mesh.bind(new THREE.Skeleton(bones, inverses), new THREE.Matrix4());
-  const tracks = doc.clips[0].tracks.map((t) => new THREE.QuaternionKeyframeTrack(`${t.target}.quaternion`, Array.from(t.times), Array.from(t.values)));
+  const tracks = doc.clips[0].tracks.map(
+    (t) => new THREE.QuaternionKeyframeTrack(`${t.target}.quaternion`, Array.from(t.times), Array.from(t.values)),
+  );
   return { root, clip: new THREE.AnimationClip('wave', doc.clips[0].duration, tracks) };
 }
 
@@ -329,7 +349,8 @@ const syntheticCase: Case = {
 async function lbs(c: Case): Promise<BenchResult> {
   const ours = await c.ours();
   const peer = await c.peer();
-  if (ours.vertices !== peer.vertices) throw new Error(`vertex counts differ: ours ${ours.vertices}, three.js ${peer.vertices}`);
+  if (ours.vertices !== peer.vertices)
+    throw new Error(`vertex counts differ: ours ${ours.vertices}, three.js ${peer.vertices}`);
   const oursRate = framesPerSecond(ours.frame) * ours.vertices;
   const peerRate = framesPerSecond(() => peer.frame()) * peer.vertices;
   return {
@@ -386,9 +407,10 @@ function eightInfluences(skin: SkinWeights): SkinWeights {
 }
 
 export const benchmarks: Benchmark[] = [
-  ...[syntheticCase, modelCase('CesiumMan'), modelCase('Fox'), modelCase('BrainStem')].map(
-    (c): Benchmark => ({ name: `skinning.lbs.${c.label.toLowerCase()}`, run: () => lbs(c) }),
-  ),
+  ...[syntheticCase, modelCase('CesiumMan'), modelCase('Fox'), modelCase('BrainStem')].map((c): Benchmark => ({
+    name: `skinning.lbs.${c.label.toLowerCase()}`,
+    run: () => lbs(c),
+  })),
   {
     name: 'skinning.dqs.synthetic-100k',
     async run() {
@@ -407,27 +429,25 @@ export const benchmarks: Benchmark[] = [
   kernelBenchmark(4, true),
   kernelBenchmark(8, false),
   kernelBenchmark(8, true),
-  ...[syntheticCase, modelCase('CesiumMan'), modelCase('BrainStem')].map(
-    (c): Benchmark => ({
-      name: `skinning.alloc.${c.label.toLowerCase()}`,
-      async run() {
-        const ours = await bytesPerFrame(await c.ours());
-        // three.js frames are 10–30× slower, so its windows last longer and a GC may land in every one:
-        // then it has no reading.
-        const peer = await bytesPerFrame(await c.peer()).catch((error: unknown) => {
-          if (error instanceof GcInEveryWindow) return null;
-          throw error;
-        });
-        return {
-          ours,
-          peer,
-          unit: 'B/frame',
-          higherIsBetter: false,
-          note:
-            'steady-state heapUsed growth per frame, pose evaluation (clip sampling) + LBS; peer three.js AnimationMixer + getVertexPosition' +
-            (peer === null ? ' (no reading: a GC ran in every window of ≥ 25 three.js frames)' : ''),
-        };
-      },
-    }),
-  ),
+  ...[syntheticCase, modelCase('CesiumMan'), modelCase('BrainStem')].map((c): Benchmark => ({
+    name: `skinning.alloc.${c.label.toLowerCase()}`,
+    async run() {
+      const ours = await bytesPerFrame(await c.ours());
+      // three.js frames are 10–30× slower, so its windows last longer and a GC may land in every one:
+      // then it has no reading.
+      const peer = await bytesPerFrame(await c.peer()).catch((error: unknown) => {
+        if (error instanceof GcInEveryWindow) return null;
+        throw error;
+      });
+      return {
+        ours,
+        peer,
+        unit: 'B/frame',
+        higherIsBetter: false,
+        note:
+          'steady-state heapUsed growth per frame, pose evaluation (clip sampling) + LBS; peer three.js AnimationMixer + getVertexPosition' +
+          (peer === null ? ' (no reading: a GC ran in every window of ≥ 25 three.js frames)' : ''),
+      };
+    },
+  })),
 ];

@@ -52,7 +52,8 @@ export class RigRuntime {
     this.bindings = doc.skins.map((skin) => bindSkin(skin, this.layout));
     const nodes = doc.instances.map((instance) => {
       const node = this.layout.indexOf(instance.node);
-      if (node < 0) throw new SkeletonError('unknown-bone', `instance node "${instance.node}" is not a bone`, instance.node);
+      if (node < 0)
+        throw new SkeletonError('unknown-bone', `instance node "${instance.node}" is not a bone`, instance.node);
       return node;
     });
 
@@ -68,7 +69,10 @@ export class RigRuntime {
     });
     this.pose = new Pose(this.layout, { morphTargetCounts, morphDefaults });
     this.clipBindings = doc.clips.map(() => undefined);
-    const worldSkins = this.bindings.map((b): WorldSkinCache => ({ matrices: new Float32Array(16 * b.joints.length), version: -1 }));
+    const worldSkins = this.bindings.map((b): WorldSkinCache => ({
+      matrices: new Float32Array(16 * b.joints.length),
+      version: -1,
+    }));
 
     this.instances = doc.instances.map((instance, i): InstanceCache => {
       const binding = instance.skin >= 0 ? this.bindings[instance.skin] : null;
@@ -104,7 +108,8 @@ export class RigRuntime {
 
   /** The document clip compiled for this runtime's skeleton. */
   clipBinding(clip: number): ClipBinding {
-    if (!(clip >= 0 && clip < this.doc.clips.length)) throw new RangeError(`no clip ${clip} (the document has ${this.doc.clips.length})`);
+    if (!(clip >= 0 && clip < this.doc.clips.length))
+      throw new RangeError(`no clip ${clip} (the document has ${this.doc.clips.length})`);
     return (this.clipBindings[clip] ??= compileClip(this.doc.clips[clip], this.layout));
   }
 
@@ -135,7 +140,8 @@ export class RigRuntime {
     if (cache.morphedPositions) {
       const weights = this.pose.morphWeights.get(instance.node)!;
       positions = applyMorphTargets(positions, cache.positionDeltas, weights, cache.morphedPositions);
-      if (normals && cache.morphedNormals) normals = applyMorphTargets(normals, cache.normalDeltas, weights, cache.morphedNormals);
+      if (normals && cache.morphedNormals)
+        normals = applyMorphTargets(normals, cache.normalDeltas, weights, cache.morphedNormals);
     }
     const outN = normals ? outNormals : null;
     if (instance.binding && instance.worldSkin && primitive.skin) {

@@ -4,9 +4,31 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { exportGltf, importGltf } from '@bonework/gltf-io';
 import {
-  TrackSampler, compileClip, compileSkeleton, copyKeys, createClip, deleteKeys, earliestMove, holdTime, insertKey, insertKeys,
-  keyTimes, keyedTrack, moveKeys, pasteKeys, Pose, sampleClip, sampleKeyedTrack, setKeyHandles, setKeyInterpolation, toGltfTrack,
-  KeyEditError, type Clip, type Key, type KeyedTrack, type Track,
+  TrackSampler,
+  compileClip,
+  compileSkeleton,
+  copyKeys,
+  createClip,
+  deleteKeys,
+  earliestMove,
+  holdTime,
+  insertKey,
+  insertKeys,
+  keyTimes,
+  keyedTrack,
+  moveKeys,
+  pasteKeys,
+  Pose,
+  sampleClip,
+  sampleKeyedTrack,
+  setKeyHandles,
+  setKeyInterpolation,
+  toGltfTrack,
+  KeyEditError,
+  type Clip,
+  type Key,
+  type KeyedTrack,
+  type Track,
 } from '../src';
 import { random, randomRotation } from './fixtures';
 
@@ -19,7 +41,13 @@ function sampleTrack(track: Track, time: number): number[] {
   return Array.from(out);
 }
 
-function key(time: number, value: number[], interpolation: Key['interpolation'], inHandle: number[] | null = null, outHandle: number[] | null = null): Key {
+function key(
+  time: number,
+  value: number[],
+  interpolation: Key['interpolation'],
+  inHandle: number[] | null = null,
+  outHandle: number[] | null = null,
+): Key {
   return { time: Math.fround(time), value, interpolation, inHandle, outHandle };
 }
 
@@ -70,14 +98,21 @@ describe('insertKey', () => {
   });
 
   it('refuses values of the wrong width and negative times', () => {
-    expect(() => insertKey(EMPTY, { target: 'A', path: 'translation', time: 0, value: [1, 2] })).toThrowError(KeyEditError);
+    expect(() => insertKey(EMPTY, { target: 'A', path: 'translation', time: 0, value: [1, 2] })).toThrowError(
+      KeyEditError,
+    );
     expect(() => insertKey(EMPTY, { target: 'A', path: 'scale', time: -1, value: [1, 1, 1] })).toThrow(/before 0 s/);
-    expect(() => insertKey(EMPTY, { target: 'A', path: 'rotation', time: 0, value: [0, 0, 0, 0] })).toThrowError(KeyEditError);
+    expect(() => insertKey(EMPTY, { target: 'A', path: 'rotation', time: 0, value: [0, 0, 0, 0] })).toThrowError(
+      KeyEditError,
+    );
   });
 });
 
 describe('moveKeys, deleteKeys, copy and paste', () => {
-  const base = insertKeys(EMPTY, [0, 1, 2, 3].map((t) => ({ target: 'A', path: 'translation' as const, time: t, value: [t * 10, 0, 0] })));
+  const base = insertKeys(
+    EMPTY,
+    [0, 1, 2, 3].map((t) => ({ target: 'A', path: 'translation' as const, time: t, value: [t * 10, 0, 0] })),
+  );
 
   it('moves keys in time and re-sorts when they pass others', () => {
     const moved = moveKeys(base, [{ track: 0, key: 1 }], 1.5); // 1 → 2.5
@@ -92,25 +127,43 @@ describe('moveKeys, deleteKeys, copy and paste', () => {
   });
 
   it('moving keys together keeps their spacing; before 0 s is refused, earliestMove tells the limit', () => {
-    const refs = [{ track: 0, key: 1 }, { track: 0, key: 2 }];
+    const refs = [
+      { track: 0, key: 1 },
+      { track: 0, key: 2 },
+    ];
     expect(Array.from(moveKeys(base, refs, -0.5).tracks[0].times)).toEqual([0, 0.5, 1.5, 3]);
     expect(earliestMove(base, refs)).toBe(-1);
     expect(() => moveKeys(base, refs, -1.5)).toThrow(expect.objectContaining({ code: 'negative-time' }));
   });
 
   it('deletes keys, and the track with its last key', () => {
-    const fewer = deleteKeys(base, [{ track: 0, key: 0 }, { track: 0, key: 3 }]);
+    const fewer = deleteKeys(base, [
+      { track: 0, key: 0 },
+      { track: 0, key: 3 },
+    ]);
     expect(Array.from(fewer.tracks[0].times)).toEqual([1, 2]);
     expect(fewer.duration).toBe(2);
-    expect(deleteKeys(base, [0, 1, 2, 3].map((key) => ({ track: 0, key }))).tracks).toHaveLength(0);
+    expect(
+      deleteKeys(
+        base,
+        [0, 1, 2, 3].map((key) => ({ track: 0, key })),
+      ).tracks,
+    ).toHaveLength(0);
     expect(() => deleteKeys(base, [{ track: 0, key: 9 }])).toThrow(expect.objectContaining({ code: 'bad-key-ref' }));
   });
 
   it('pastes copied keys with the earliest at the playhead, into other clips too', () => {
-    const board = copyKeys(base, [{ track: 0, key: 2 }, { track: 0, key: 1 }]);
+    const board = copyKeys(base, [
+      { track: 0, key: 2 },
+      { track: 0, key: 1 },
+    ]);
     const pasted = pasteKeys(base, board, 5);
     expect(Array.from(pasted.tracks[0].times)).toEqual([0, 1, 2, 3, 5, 6]);
-    expect(keyedTrack(pasted.tracks[0]).keys.slice(4).map((k) => k.value[0])).toEqual([10, 20]);
+    expect(
+      keyedTrack(pasted.tracks[0])
+        .keys.slice(4)
+        .map((k) => k.value[0]),
+    ).toEqual([10, 20]);
     const elsewhere = pasteKeys(EMPTY, board, 0.5);
     expect(elsewhere.tracks[0].target).toBe('A');
     expect(Array.from(elsewhere.tracks[0].times)).toEqual([0.5, 1.5]);
@@ -124,7 +177,12 @@ describe('moveKeys, deleteKeys, copy and paste', () => {
 });
 
 describe('interpolation modes and the glTF track', () => {
-  const line = [0, 1, 3, 4].map((t, i) => ({ target: 'A', path: 'translation' as const, time: t, value: [i % 2 ? 2 : -1, t, 0.5 * i] }));
+  const line = [0, 1, 3, 4].map((t, i) => ({
+    target: 'A',
+    path: 'translation' as const,
+    time: t,
+    value: [i % 2 ? 2 : -1, t, 0.5 * i],
+  }));
   const base = insertKeys(EMPTY, line);
   const all = (clip: Clip) => clip.tracks[0] && keyedTrack(clip.tracks[0]).keys.map((_, key) => ({ track: 0, key }));
 
@@ -136,7 +194,12 @@ describe('interpolation modes and the glTF track', () => {
     expect(sampleTrack(step.tracks[0], 0.99)).toEqual(line[0].value.map(Math.fround));
     const cubic = setKeyInterpolation(base, [{ track: 0, key: 1 }], 'bezier');
     expect(cubic.tracks[0].interpolation).toBe('CUBICSPLINE');
-    expect(keyedTrack(cubic.tracks[0]).keys.map((k) => k.interpolation)).toEqual(['linear', 'bezier', 'linear', 'linear']);
+    expect(keyedTrack(cubic.tracks[0]).keys.map((k) => k.interpolation)).toEqual([
+      'linear',
+      'bezier',
+      'linear',
+      'linear',
+    ]);
   });
 
   it('a constant key inside a linear track holds until one float32 step before the next key', () => {
@@ -149,14 +212,20 @@ describe('interpolation modes and the glTF track', () => {
     expect(sampleTrack(track, holdTime(3))).toEqual(line[1].value.map(Math.fround));
     expect(sampleTrack(track, 3)).toEqual(line[2].value.map(Math.fround));
     // Decoding hides the hold key.
-    expect(keyedTrack(track).keys.map((k) => [k.time, k.interpolation])).toEqual([[0, 'linear'], [1, 'constant'], [3, 'linear'], [4, 'linear']]);
+    expect(keyedTrack(track).keys.map((k) => [k.time, k.interpolation])).toEqual([
+      [0, 'linear'],
+      [1, 'constant'],
+      [3, 'linear'],
+      [4, 'linear'],
+    ]);
     expect(worstDifference(keyedTrack(track))).toBeLessThan(1e-6);
   });
 
   it('bezier handles at one third give glTF tangents 3·(handle − value)/Δt: equal samples at many times', () => {
     // One segment of length 2 with explicit handles: B(½) = (P0 + 3·P1 + 3·P2 + P3)/8.
     const keyed: KeyedTrack = {
-      target: 'A', path: 'translation',
+      target: 'A',
+      path: 'translation',
       keys: [key(1, [0, 0, 0], 'bezier', null, [3, -1, 0]), key(3, [1, 2, 4], 'bezier', [-2, 2, 5], null)],
     };
     const track = toGltfTrack(keyed);
@@ -178,7 +247,11 @@ describe('interpolation modes and the glTF track', () => {
   });
 
   it('a bezier that is also a straight line (equal values, flat handles) reads back as bezier', () => {
-    const keyed: KeyedTrack = { target: 'A', path: 'translation', keys: [key(0, [1, 2, 3], 'bezier'), key(1, [1, 2, 3], 'bezier')] };
+    const keyed: KeyedTrack = {
+      target: 'A',
+      path: 'translation',
+      keys: [key(0, [1, 2, 3], 'bezier'), key(1, [1, 2, 3], 'bezier')],
+    };
     const track = toGltfTrack(keyed);
     expect(track.interpolation).toBe('CUBICSPLINE');
     expect(keyedTrack(track).keys.map((k) => k.interpolation)).toEqual(['bezier', 'bezier']);
@@ -194,7 +267,9 @@ describe('interpolation modes and the glTF track', () => {
       const keys: Key[] = [];
       let prev: number[] | null = null;
       for (let k = 0; k < n; k++) {
-        let value: number[] = rotation ? [...randomRotation(rand, 1.2)] : [rand() * 4 - 2, rand() * 4 - 2, rand() * 4 - 2];
+        let value: number[] = rotation
+          ? [...randomRotation(rand, 1.2)]
+          : [rand() * 4 - 2, rand() * 4 - 2, rand() * 4 - 2];
         if (rotation && prev && value.reduce((d, x, i) => d + x * prev![i], 0) < 0) value = value.map((x) => -x);
         prev = value;
         const handle = () => (rand() < 0.5 ? null : value.map((x) => x + (rand() - 0.5) * 0.6));
@@ -206,11 +281,15 @@ describe('interpolation modes and the glTF track', () => {
       // The decoded form samples the same, and encodes to the same track.
       const track = toGltfTrack(keyed);
       const decoded = keyedTrack(track);
-      expect(decoded.keys.map((k) => k.interpolation).slice(0, -1)).toEqual(keys.map((k) => k.interpolation).slice(0, -1));
+      expect(decoded.keys.map((k) => k.interpolation).slice(0, -1)).toEqual(
+        keys.map((k) => k.interpolation).slice(0, -1),
+      );
       expect(worstDifference(decoded, track)).toBeLessThan(1e-6);
       const again = toGltfTrack(decoded);
       expect(Array.from(again.times)).toEqual(Array.from(track.times));
-      Array.from(again.values).forEach((x, i) => expect(Math.abs(x - track.values[i])).toBeLessThan(1e-5 * Math.max(1, Math.abs(track.values[i]))));
+      Array.from(again.values).forEach((x, i) =>
+        expect(Math.abs(x - track.values[i])).toBeLessThan(1e-5 * Math.max(1, Math.abs(track.values[i]))),
+      );
     }
   });
 
@@ -220,7 +299,8 @@ describe('interpolation modes and the glTF track', () => {
       { target: 'A', path: 'rotation', time: 0, value: [0, 0, 0, 1] },
       { target: 'A', path: 'rotation', time: 1, value: quarter },
     ]);
-    const at = (c: Clip, t: number) => 2 * Math.atan2(sampleTrack(c.tracks[0], t)[2], sampleTrack(c.tracks[0], t)[3]) * (180 / Math.PI);
+    const at = (c: Clip, t: number) =>
+      2 * Math.atan2(sampleTrack(c.tracks[0], t)[2], sampleTrack(c.tracks[0], t)[3]) * (180 / Math.PI);
     expect(at(clip, 0.25)).toBeCloseTo(22.5, 4);
     clip = setKeyInterpolation(clip, [{ track: 0, key: 0 }], 'bezier');
     expect(at(clip, 0.5)).toBeCloseTo(45, 4);
@@ -232,7 +312,9 @@ describe('interpolation modes and the glTF track', () => {
 
 describe('round trip through gltf-io', () => {
   it('export and import give the same sampled pose within 1e-5', async () => {
-    const path = fileURLToPath(new URL('../../../../shared/assets/gltf/RiggedSimple/glTF-Binary/RiggedSimple.glb', import.meta.url));
+    const path = fileURLToPath(
+      new URL('../../../../shared/assets/gltf/RiggedSimple/glTF-Binary/RiggedSimple.glb', import.meta.url),
+    );
     const { document, source } = await importGltf(new Uint8Array(readFileSync(path)));
     const bones = document.skeleton.bones.map((b) => b.name);
     const rand = random(3);
@@ -257,8 +339,10 @@ describe('round trip through gltf-io', () => {
     const again = back.clips.find((c) => c.name === 'Authored')!;
     expect(again).toBeDefined();
     const layout = compileSkeleton(document.skeleton);
-    const ours = new Pose(layout), theirs = new Pose(compileSkeleton(back.skeleton));
-    const a = compileClip(clip, layout), b = compileClip(again, theirs.layout);
+    const ours = new Pose(layout),
+      theirs = new Pose(compileSkeleton(back.skeleton));
+    const a = compileClip(clip, layout),
+      b = compileClip(again, theirs.layout);
     let worst = 0;
     for (let s = 0; s <= 200; s++) {
       const t = (s / 200) * 2.3;
@@ -272,8 +356,18 @@ describe('round trip through gltf-io', () => {
     }
     expect(worst).toBeLessThan(1e-5);
     // Per-key interpolation survives the file.
-    expect(again.tracks.map((t) => keyedTrack(t).keys.map((k) => k.interpolation).slice(0, -1))).toEqual(
-      clip.tracks.map((t) => keyedTrack(t).keys.map((k) => k.interpolation).slice(0, -1)),
+    expect(
+      again.tracks.map((t) =>
+        keyedTrack(t)
+          .keys.map((k) => k.interpolation)
+          .slice(0, -1),
+      ),
+    ).toEqual(
+      clip.tracks.map((t) =>
+        keyedTrack(t)
+          .keys.map((k) => k.interpolation)
+          .slice(0, -1),
+      ),
     );
   });
 });

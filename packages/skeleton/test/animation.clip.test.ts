@@ -12,30 +12,65 @@ const layout = compileSkeleton(
   createSkeleton([
     { name: 'Root', parent: null },
     { name: 'LowerBone', parent: 'Root' },
-    { name: 'UpperBone', parent: 'LowerBone', rest: { translation: [0, 1, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1] } },
+    {
+      name: 'UpperBone',
+      parent: 'LowerBone',
+      rest: { translation: [0, 1, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1] },
+    },
   ]),
 );
 const upper = layout.indexOf('UpperBone');
 const lower = layout.indexOf('LowerBone');
 
-const s45 = Math.sin(Math.PI / 8), c45 = Math.cos(Math.PI / 8);
+const s45 = Math.sin(Math.PI / 8),
+  c45 = Math.cos(Math.PI / 8);
 const q0 = [0, 0, 0, 1];
 const q45 = [0, 0, s45, c45];
 
 describe('compileClip and sampleClip', () => {
   const clip = clipFromCompact('Bend', {
-    UpperBone: { rotation: [[0, q0], [1, q45], [2, q0]] },
-    LowerBone: { translation: [[0, [0, 0, 0]], [2, [0, 4, 0]]], scale: [[0, [1, 1, 1]], [2, [3, 3, 3]]] },
-    Tail: { rotation: [[0, q0], [1, q45]] },
-    Face: { weights: [[0, [0, 1]], [2, [1, 0]]] },
+    UpperBone: {
+      rotation: [
+        [0, q0],
+        [1, q45],
+        [2, q0],
+      ],
+    },
+    LowerBone: {
+      translation: [
+        [0, [0, 0, 0]],
+        [2, [0, 4, 0]],
+      ],
+      scale: [
+        [0, [1, 1, 1]],
+        [2, [3, 3, 3]],
+      ],
+    },
+    Tail: {
+      rotation: [
+        [0, q0],
+        [1, q45],
+      ],
+    },
+    Face: {
+      weights: [
+        [0, [0, 1]],
+        [2, [1, 0]],
+      ],
+    },
   });
 
   it('resolves targets by name and reports missing bones instead of throwing', () => {
     const binding = compileClip(clip, layout);
     expect(binding.tracks.map((t) => [t.bone, t.path])).toEqual([
-      [upper, 'rotation'], [lower, 'translation'], [lower, 'scale'],
+      [upper, 'rotation'],
+      [lower, 'translation'],
+      [lower, 'scale'],
     ]);
-    expect(binding.unresolved).toEqual([{ track: 3, target: 'Tail' }, { track: 4, target: 'Face' }]);
+    expect(binding.unresolved).toEqual([
+      { track: 3, target: 'Tail' },
+      { track: 4, target: 'Face' },
+    ]);
   });
 
   it('writes local TRS of the targeted bones only', () => {
@@ -74,37 +109,94 @@ describe('compact form', () => {
   it('round trips: compact → clip → compact is identical', () => {
     const compact: CompactClip = {
       UpperBone: {
-        rotation: [[0, q0], [1, q45], [2, q0]],
-        translation: { interpolation: 'STEP', keys: [[0, [0, 1, 0]], [1.5, [0, 2, 0]]] },
+        rotation: [
+          [0, q0],
+          [1, q45],
+          [2, q0],
+        ],
+        translation: {
+          interpolation: 'STEP',
+          keys: [
+            [0, [0, 1, 0]],
+            [1.5, [0, 2, 0]],
+          ],
+        },
       },
       LowerBone: {
-        scale: { interpolation: 'CUBICSPLINE', keys: [[0, [1, 1, 1], [0, 0, 0], [1, 0, 0]], [2, [2, 2, 2], [0, 1, 0], [0, 0, 0]]] },
-        weights: [[0, [0, 0.5, 1]], [2, [1, 0.5, 0]]],
+        scale: {
+          interpolation: 'CUBICSPLINE',
+          keys: [
+            [0, [1, 1, 1], [0, 0, 0], [1, 0, 0]],
+            [2, [2, 2, 2], [0, 1, 0], [0, 0, 0]],
+          ],
+        },
+        weights: [
+          [0, [0, 0.5, 1]],
+          [2, [1, 0.5, 0]],
+        ],
       },
     };
     const clip = clipFromCompact('Mixed', compact);
     expect(clip.duration).toBe(2);
     expect(clip.tracks.map((t: Track) => `${t.target}.${t.path}:${t.interpolation}`)).toEqual([
-      'UpperBone.rotation:LINEAR', 'UpperBone.translation:STEP', 'LowerBone.scale:CUBICSPLINE', 'LowerBone.weights:LINEAR',
+      'UpperBone.rotation:LINEAR',
+      'UpperBone.translation:STEP',
+      'LowerBone.scale:CUBICSPLINE',
+      'LowerBone.weights:LINEAR',
     ]);
     // CUBICSPLINE keys are stored in glTF order: in-tangent, value, out-tangent.
     expect(Array.from(clip.tracks[2].values.subarray(0, 9))).toEqual([0, 0, 0, 1, 1, 1, 1, 0, 0]);
     const back = clipToCompact(clip);
     // Float32 storage rounds values like sin(22.5°); compare against the rounded inputs.
-    const f32 = (x: unknown): unknown => (typeof x === 'number' ? Math.fround(x) : Array.isArray(x) ? x.map(f32) : x && typeof x === 'object' ? Object.fromEntries(Object.entries(x).map(([k, v]) => [k, f32(v)])) : x);
+    const f32 = (x: unknown): unknown =>
+      typeof x === 'number'
+        ? Math.fround(x)
+        : Array.isArray(x)
+          ? x.map(f32)
+          : x && typeof x === 'object'
+            ? Object.fromEntries(Object.entries(x).map(([k, v]) => [k, f32(v)]))
+            : x;
     expect(back).toEqual(f32(compact));
     expect(clipFromCompact('Mixed', back)).toEqual(clip);
   });
 
   it('defaults to the interpolation given in the options', () => {
-    const clip = clipFromCompact('S', { UpperBone: { rotation: [[0, q0], [1, q45]] } }, { interpolation: 'STEP', duration: 3 });
+    const clip = clipFromCompact(
+      'S',
+      {
+        UpperBone: {
+          rotation: [
+            [0, q0],
+            [1, q45],
+          ],
+        },
+      },
+      { interpolation: 'STEP', duration: 3 },
+    );
     expect(clip.tracks[0].interpolation).toBe('STEP');
     expect(clip.duration).toBe(3);
-    expect(clipToCompact(clip, 'STEP')).toEqual({ UpperBone: { rotation: [[0, q0], [1, Array.from(new Float32Array(q45))]] } });
+    expect(clipToCompact(clip, 'STEP')).toEqual({
+      UpperBone: {
+        rotation: [
+          [0, q0],
+          [1, Array.from(new Float32Array(q45))],
+        ],
+      },
+    });
   });
 
   it('takes rotations in degrees per axis, as the thesis writes them', () => {
-    const clip = clipFromCompact('Thesis', { UpperBone: { rotation: { z: [[0, 0], [1, 45], [2, 0]] } } });
+    const clip = clipFromCompact('Thesis', {
+      UpperBone: {
+        rotation: {
+          z: [
+            [0, 0],
+            [1, 45],
+            [2, 0],
+          ],
+        },
+      },
+    });
     const values = Array.from(clip.tracks[0].values);
     [...q0, ...q45, ...q0].forEach((x, i) => expect(values[i]).toBeCloseTo(x, 6));
     expect(Array.from(clip.tracks[0].times)).toEqual([0, 1, 2]);
@@ -126,11 +218,30 @@ describe('compact form', () => {
       }
     };
     expectBad({ Arm: { rotation: [[0, [0, 0, 1]]] } }, 'Arm.rotation[0]');
-    expectBad({ Arm: { translation: [[0, [0, 0, 0]], ['1', [0, 0, 0]]] } }, 'Arm.translation[1]');
+    expectBad(
+      {
+        Arm: {
+          translation: [
+            [0, [0, 0, 0]],
+            ['1', [0, 0, 0]],
+          ],
+        },
+      },
+      'Arm.translation[1]',
+    );
     expectBad({ Arm: { spin: [[0, [0]]] } }, 'Arm.spin');
     expectBad({ Arm: { rotation: { x: [[0, 1]], z: [[1, 1]] } } }, 'Arm.rotation.z');
     expectBad({ Arm: { translation: [] } }, 'Arm.translation');
     // times out of order are caught by track validation
-    expect(() => clipFromCompact('Bad', { Arm: { scale: [[1, [1, 1, 1]], [0, [1, 1, 1]]] } })).toThrow(/times\[1\]/);
+    expect(() =>
+      clipFromCompact('Bad', {
+        Arm: {
+          scale: [
+            [1, [1, 1, 1]],
+            [0, [1, 1, 1]],
+          ],
+        },
+      }),
+    ).toThrow(/times\[1\]/);
   });
 });

@@ -99,8 +99,12 @@ describe('LINEAR', () => {
 describe('CUBICSPLINE', () => {
   // Per key: in-tangent a, value v, out-tangent b (glTF layout).
   it('matches the Hermite form with tangents scaled by the key interval (worked by hand)', () => {
-    const a0 = [9, 9, 9], v0 = [0, 1, 2], b0 = [1, 0, -1];
-    const a1 = [2, 3, 0], v1 = [4, -1, 0], b1 = [-9, -9, -9];
+    const a0 = [9, 9, 9],
+      v0 = [0, 1, 2],
+      b0 = [1, 0, -1];
+    const a1 = [2, 3, 0],
+      v1 = [4, -1, 0],
+      b1 = [-9, -9, -9];
     const t = track('translation', 'CUBICSPLINE', [1, 3], [...a0, ...v0, ...b0, ...a1, ...v1, ...b1]);
     // time 2 → u = 1/2, dt = 2: h00 = h01 = 1/2, h10 = 1/8, h11 = -1/8
     // p = (v0 + v1)/2 + (2/8)·b0 − (2/8)·a1 = (2, 0, 1) + (0.25, 0, -0.25) − (0.5, 0.75, 0) = (1.75, −0.75, 0.75)
@@ -117,7 +121,12 @@ describe('CUBICSPLINE', () => {
     const p = (x: number) => x ** 3 - 2 * x;
     const dp = (x: number) => 3 * x * x - 2;
     const times = [0, 1, 3, 3.5];
-    const t = track('weights', 'CUBICSPLINE', times, times.flatMap((x) => [dp(x), p(x), dp(x)]));
+    const t = track(
+      'weights',
+      'CUBICSPLINE',
+      times,
+      times.flatMap((x) => [dp(x), p(x), dp(x)]),
+    );
     for (const time of [0.3, 1.2, 2.5, 3.25]) expectClose(sampleAt(t, time), [p(time)], 4);
   });
 
@@ -142,13 +151,18 @@ describe('CUBICSPLINE', () => {
 describe('sequential and random access', () => {
   it('agree: forward, backward and jumping samples equal fresh binary searches', () => {
     let seed = 7;
-    const random = () => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+    const random = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
     const times: number[] = [];
     for (let k = 0, time = 0; k < 60; k++) times.push((time += 0.01 + random() * 0.2));
     const modes: Interpolation[] = ['STEP', 'LINEAR', 'CUBICSPLINE'];
     for (const mode of modes) {
       const floats = times.length * 3 * (mode === 'CUBICSPLINE' ? 3 : 1);
-      const t = track('translation', mode, times, Array.from({ length: floats }, () => random() * 10 - 5));
+      const t = track(
+        'translation',
+        mode,
+        times,
+        Array.from({ length: floats }, () => random() * 10 - 5),
+      );
       const sequential = new TrackSampler(t);
       const out = new Float32Array(3);
       const end = times[times.length - 1] + 0.5;
@@ -176,12 +190,20 @@ describe('validation', () => {
     return 'no error';
   };
   it('rejects times that do not strictly increase', () => {
-    expect(code(() => validateTrack(track('scale', 'LINEAR', [0, 1, 1], new Array(9).fill(1))))).toBe('times-not-increasing');
-    expect(code(() => validateTrack(track('scale', 'LINEAR', [0, NaN], new Array(6).fill(1))))).toBe('times-not-increasing');
+    expect(code(() => validateTrack(track('scale', 'LINEAR', [0, 1, 1], new Array(9).fill(1))))).toBe(
+      'times-not-increasing',
+    );
+    expect(code(() => validateTrack(track('scale', 'LINEAR', [0, NaN], new Array(6).fill(1))))).toBe(
+      'times-not-increasing',
+    );
   });
   it('rejects value counts that do not fit the keys', () => {
-    expect(code(() => validateTrack(track('rotation', 'LINEAR', [0, 1], new Array(7).fill(0))))).toBe('bad-value-count');
-    expect(code(() => validateTrack(track('rotation', 'CUBICSPLINE', [0, 1], new Array(8).fill(0))))).toBe('bad-value-count');
+    expect(code(() => validateTrack(track('rotation', 'LINEAR', [0, 1], new Array(7).fill(0))))).toBe(
+      'bad-value-count',
+    );
+    expect(code(() => validateTrack(track('rotation', 'CUBICSPLINE', [0, 1], new Array(8).fill(0))))).toBe(
+      'bad-value-count',
+    );
     expect(code(() => validateTrack(track('weights', 'LINEAR', [0, 1], new Array(5).fill(0))))).toBe('bad-value-count');
     expect(code(() => validateTrack(track('scale', 'STEP', [], [])))).toBe('empty-track');
     expect(code(() => validateTrack(track('rotation', 'CUBICSPLINE', [0, 1], new Array(24).fill(0))))).toBe('no error');

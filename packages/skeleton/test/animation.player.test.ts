@@ -8,19 +8,41 @@ import { clipFromCompact } from '../src/animation/compact';
 import { blendPoses } from '../src/animation/blend';
 import { Player } from '../src/animation/player';
 
-const layout = compileSkeleton(createSkeleton([{ name: 'Hips', parent: null }, { name: 'Arm', parent: 'Hips' }]));
+const layout = compileSkeleton(
+  createSkeleton([
+    { name: 'Hips', parent: null },
+    { name: 'Arm', parent: 'Hips' },
+  ]),
+);
 const arm = layout.indexOf('Arm');
 
 // Arm moves along x from 0 to 2 over 2 s: x = time.
-const slide = clipFromCompact('Slide', { Arm: { translation: [[0, [0, 0, 0]], [2, [2, 0, 0]]] } });
+const slide = clipFromCompact('Slide', {
+  Arm: {
+    translation: [
+      [0, [0, 0, 0]],
+      [2, [2, 0, 0]],
+    ],
+  },
+});
 // Arm turns about z from 0° to 90° over 1 s, and sits 4 up.
 const zq = (deg: number) => [0, 0, Math.sin((deg * Math.PI) / 360), Math.cos((deg * Math.PI) / 360)];
 const turn = clipFromCompact('Turn', {
-  Arm: { rotation: [[0, zq(0)], [1, zq(90)]], translation: [[0, [0, 4, 0]], [1, [0, 4, 0]]] },
+  Arm: {
+    rotation: [
+      [0, zq(0)],
+      [1, zq(90)],
+    ],
+    translation: [
+      [0, [0, 4, 0]],
+      [1, [0, 4, 0]],
+    ],
+  },
 });
 
 const armX = (pose: Pose) => pose.translations[3 * arm];
-const armAngle = (pose: Pose) => (2 * Math.atan2(pose.rotations[4 * arm + 2], pose.rotations[4 * arm + 3]) * 180) / Math.PI;
+const armAngle = (pose: Pose) =>
+  (2 * Math.atan2(pose.rotations[4 * arm + 2], pose.rotations[4 * arm + 3]) * 180) / Math.PI;
 
 function player(clip = slide): Player {
   return new Player(new Pose(layout), compileClip(clip, layout));
@@ -105,7 +127,14 @@ describe('Player', () => {
   });
 
   it('crossfades morph weights too, toward zero when the new clip has none', () => {
-    const smile = clipFromCompact('Smile', { Hips: { weights: [[0, [1, 0.5]], [1, [1, 0.5]]] } });
+    const smile = clipFromCompact('Smile', {
+      Hips: {
+        weights: [
+          [0, [1, 0.5]],
+          [1, [1, 0.5]],
+        ],
+      },
+    });
     const p = player(smile).play();
     p.update(0.1);
     const weights = p.pose.morphWeights.get(0)!;
@@ -120,8 +149,13 @@ describe('Player', () => {
 
 describe('blendPoses', () => {
   it('takes the shorter arc between rotations stored with opposite signs', () => {
-    const a = new Pose(layout), b = new Pose(layout), out = new Pose(layout);
-    b.rotations.set(zq(90).map((x) => -x), 4 * arm);
+    const a = new Pose(layout),
+      b = new Pose(layout),
+      out = new Pose(layout);
+    b.rotations.set(
+      zq(90).map((x) => -x),
+      4 * arm,
+    );
     blendPoses(a, b, 0.5, out);
     expect(Math.abs(armAngle(out))).toBeCloseTo(45, 4);
     a.translations.set([2, 0, 0], 0);

@@ -18,7 +18,11 @@ export function random(seed: number): () => number {
 export function randomRotation(rand: () => number, maxAngle = Math.PI): Quat {
   const axis = [rand() - 0.5, rand() - 0.5, rand() - 0.5];
   const len = Math.hypot(...axis) || 1;
-  const q = quat.setAxisAngle(new Float64Array(4), [axis[0] / len, axis[1] / len, axis[2] / len], (rand() * 2 - 1) * maxAngle);
+  const q = quat.setAxisAngle(
+    new Float64Array(4),
+    [axis[0] / len, axis[1] / len, axis[2] / len],
+    (rand() * 2 - 1) * maxAngle,
+  );
   return [q[0], q[1], q[2], q[3]];
 }
 
@@ -49,14 +53,23 @@ export function referenceWorld(s: Skeleton, i: number, root: mat4 = identity64()
   return mat4.multiply(m, root, m) as Float64Array;
 }
 
-export function maxAbsDiff(a: ArrayLike<number>, b: ArrayLike<number>, offsetA = 0, offsetB = 0, length = b.length): number {
+export function maxAbsDiff(
+  a: ArrayLike<number>,
+  b: ArrayLike<number>,
+  offsetA = 0,
+  offsetB = 0,
+  length = b.length,
+): number {
   let d = 0;
   for (let i = 0; i < length; i++) d = Math.max(d, Math.abs(a[offsetA + i] - b[offsetB + i]));
   return d;
 }
 
 export function worldOfName(s: Skeleton, name: string): Float64Array {
-  return referenceWorld(s, s.bones.findIndex((b) => b.name === name));
+  return referenceWorld(
+    s,
+    s.bones.findIndex((b) => b.name === name),
+  );
 }
 
 /** Inverse in doubles; throws for a singular matrix (gl-matrix returns null). */

@@ -5,20 +5,28 @@ import { buildVertexGrid, nearestVertex } from '../src/mesh/vertexGrid';
 describe('vertex grid over a subset of points', () => {
   it('finds the nearest of its points, as a brute-force search does, also for queries outside the grid', () => {
     let seed = 11;
-    const rand = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+    const rand = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
     const n = 500;
     // Points on a sphere (a surface, as the grid expects) plus some inside; only every other one is in the grid.
     const positions = new Float64Array(3 * n);
     for (let v = 0; v < n; v++) {
-      const z = 2 * rand() - 1, t = 2 * Math.PI * rand(), r = v % 7 === 0 ? 0.5 : 1;
+      const z = 2 * rand() - 1,
+        t = 2 * Math.PI * rand(),
+        r = v % 7 === 0 ? 0.5 : 1;
       positions.set([r * Math.sqrt(1 - z * z) * Math.cos(t), r * Math.sqrt(1 - z * z) * Math.sin(t), r * z], 3 * v);
     }
     const points = Int32Array.from({ length: n / 2 }, (_, i) => 2 * i);
     // The default cells, and cells so small that the search sphere doubles many times before it finds a point.
-    const grids = [buildVertexGrid(positions, { points, count: points.length }), buildVertexGrid(positions, { points, cellSize: 0.01 })];
+    const grids = [
+      buildVertexGrid(positions, { points, count: points.length }),
+      buildVertexGrid(positions, { points, cellSize: 0.01 }),
+    ];
     for (let q = 0; q < 200; q++) {
-      const x = 6 * rand() - 3, y = 6 * rand() - 3, z = 6 * rand() - 3;
-      let best = -1, bestDistance = Infinity;
+      const x = 6 * rand() - 3,
+        y = 6 * rand() - 3,
+        z = 6 * rand() - 3;
+      let best = -1,
+        bestDistance = Infinity;
       for (const p of points) {
         const d = Math.hypot(positions[3 * p] - x, positions[3 * p + 1] - y, positions[3 * p + 2] - z);
         if (d < bestDistance) [best, bestDistance] = [p, d];

@@ -7,12 +7,17 @@ import { exportGltf, importGltf } from '@bonework/gltf-io';
 import type { Primitive, RigDocument } from '../src/index';
 import { beginStroke, buildPaintSurface, dab, endStroke, paintableFromSkin, type Brush } from '../src/paint';
 
-const FILE = fileURLToPath(new URL('../../../../shared/assets/gltf/CesiumMan/glTF-Binary/CesiumMan.glb', import.meta.url));
+const FILE = fileURLToPath(
+  new URL('../../../../shared/assets/gltf/CesiumMan/glTF-Binary/CesiumMan.glb', import.meta.url),
+);
 
 function withSkin(document: RigDocument, primitive: Primitive, skin: Primitive['skin']): RigDocument {
   return {
     ...document,
-    meshes: document.meshes.map((m) => ({ ...m, primitives: m.primitives.map((p) => (p === primitive ? { ...p, skin } : p)) })),
+    meshes: document.meshes.map((m) => ({
+      ...m,
+      primitives: m.primitives.map((p) => (p === primitive ? { ...p, skin } : p)),
+    })),
   };
 }
 
@@ -34,7 +39,7 @@ describe('painting CesiumMan', () => {
       dab(stroke, surface, brush, c);
     }
     const { before, after } = endStroke(stroke);
-    const back = (await importGltf((await exportGltfGlb(withSkin(document, primitive, after), source)))).document;
+    const back = (await importGltf(await exportGltfGlb(withSkin(document, primitive, after), source))).document;
     const exported = back.meshes[0].primitives[0].skin!;
     const inf = exported.influences;
     expect(exported.weights.length).toBe(primitive.vertexCount * inf);
@@ -50,7 +55,8 @@ describe('painting CesiumMan', () => {
         const j = exported.joints[v * inf + k];
         const w = exported.weights[v * inf + k];
         let wb = 0;
-        for (let s = 0; s < before.influences; s++) if (before.joints[v * before.influences + s] === j) wb += before.weights[v * before.influences + s];
+        for (let s = 0; s < before.influences; s++)
+          if (before.joints[v * before.influences + s] === j) wb += before.weights[v * before.influences + s];
         if (w > 0 && Math.abs(w - wb) > 1e-6) same = false;
       }
       expect(Math.abs(sum - 1)).toBeLessThan(1e-5);

@@ -46,7 +46,10 @@ function gridMesh(n: number, h: number): { positions: Float32Array; indices: Uin
   const indices: number[] = [];
   for (let j = 0; j < side - 1; j++) {
     for (let i = 0; i < side - 1; i++) {
-      const a = j * side + i, b = a + 1, c = a + side, d = c + 1;
+      const a = j * side + i,
+        b = a + 1,
+        c = a + side,
+        d = c + 1;
       indices.push(a, b, d, a, d, c);
     }
   }
@@ -66,7 +69,15 @@ function uniformSkin(vertexCount: number, pairs: [number, number][]): SkinWeight
   return { influences: 4, joints, weights };
 }
 
-const brush = (over: Partial<Brush>): Brush => ({ tool: 'draw', blend: 'add', weight: 1, radius: 0.35, strength: 0.5, falloff: 'smooth', ...over });
+const brush = (over: Partial<Brush>): Brush => ({
+  tool: 'draw',
+  blend: 'add',
+  weight: 1,
+  radius: 0.35,
+  strength: 0.5,
+  falloff: 'smooth',
+  ...over,
+});
 const dist = (positions: Float32Array, v: number, c: readonly number[]): number =>
   Math.hypot(positions[3 * v] - c[0], positions[3 * v + 1] - c[1], positions[3 * v + 2] - c[2]);
 
@@ -77,7 +88,8 @@ function expectNormalized(p: PaintableWeights, tolerance = 1e-6): void {
     expect(p.counts[v]).toBeLessThanOrEqual(p.limit);
     const used = Array.from(p.joints.subarray(v * p.limit, v * p.limit + p.counts[v]));
     if (new Set(used).size !== used.length) throw new Error(`vertex ${v} lists a joint twice: ${used}`);
-    for (let s = 0; s < p.counts[v]; s++) if (!(p.weights[v * p.limit + s] > 0)) throw new Error(`vertex ${v} keeps a zero slot`);
+    for (let s = 0; s < p.counts[v]; s++)
+      if (!(p.weights[v * p.limit + s] > 0)) throw new Error(`vertex ${v} keeps a zero slot`);
   }
 }
 
@@ -120,7 +132,11 @@ describe('paintable weights', () => {
   });
 
   it('merges a joint listed twice and drops zero weights', () => {
-    const p = paintableFromSkin({ influences: 4, joints: Uint16Array.from([2, 5, 2, 1]), weights: Float32Array.from([0.25, 0.5, 0.25, 0]) });
+    const p = paintableFromSkin({
+      influences: 4,
+      joints: Uint16Array.from([2, 5, 2, 1]),
+      weights: Float32Array.from([0.25, 0.5, 0.25, 0]),
+    });
     expect(p.counts[0]).toBe(2);
     expect(jointWeight(p, 0, 2)).toBeCloseTo(0.5, 7);
     expect(jointWeight(p, 0, 1)).toBe(0);
@@ -130,7 +146,7 @@ describe('paintable weights', () => {
 describe('grid and adjacency', () => {
   it('finds exactly the vertices a brute-force scan finds, for small, large and huge radii', () => {
     let seed = 7;
-    const rnd = (): number => ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 2 ** 32);
+    const rnd = (): number => (seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 2 ** 32;
     const positions = Float32Array.from({ length: 3 * 3000 }, () => rnd() * 4 - 2);
     const grid = buildVertexGrid(positions, 0.05);
     const out = new Int32Array(3000);
@@ -212,16 +228,32 @@ describe('brush dabs', () => {
   });
 
   it('Add clamps at 1 and Subtract lowers, removing an influence that reaches 0', () => {
-    const p = paintableFromSkin(uniformSkin(N, [[0, 0.4], [1, 0.6]]));
+    const p = paintableFromSkin(
+      uniformSkin(N, [
+        [0, 0.4],
+        [1, 0.6],
+      ]),
+    );
     const stroke = beginStroke(p, { joint: 1 });
     const centre = [0, 0, 0];
-    dab(stroke, surface, brush({ blend: 'subtract', weight: 0.5, strength: 1, falloff: 'constant', radius: 0.15 }), centre);
+    dab(
+      stroke,
+      surface,
+      brush({ blend: 'subtract', weight: 0.5, strength: 1, falloff: 'constant', radius: 0.15 }),
+      centre,
+    );
     expect(jointWeight(p, 220, 1)).toBeCloseTo(0.1, 6); // vertex 220 is the centre of the 21 × 21 grid
     expect(jointWeight(p, 220, 0)).toBeCloseTo(0.9, 6);
-    dab(stroke, surface, brush({ blend: 'subtract', weight: 0.5, strength: 1, falloff: 'constant', radius: 0.15 }), centre);
+    dab(
+      stroke,
+      surface,
+      brush({ blend: 'subtract', weight: 0.5, strength: 1, falloff: 'constant', radius: 0.15 }),
+      centre,
+    );
     expect(p.counts[220]).toBe(1);
     expect(jointWeight(p, 220, 0)).toBe(1);
-    for (let k = 0; k < 5; k++) dab(stroke, surface, brush({ blend: 'add', strength: 1, falloff: 'constant', radius: 0.15 }), centre);
+    for (let k = 0; k < 5; k++)
+      dab(stroke, surface, brush({ blend: 'add', strength: 1, falloff: 'constant', radius: 0.15 }), centre);
     expect(jointWeight(p, 220, 1)).toBe(1);
     expect(p.counts[220]).toBe(1);
     expect(jointWeight(p, 0, 1)).toBeCloseTo(0.6, 6); // far away: untouched
@@ -238,7 +270,13 @@ describe('brush dabs', () => {
     expect(Math.abs(jointWeight(p, 220, 1) - 0.3)).toBeLessThan(1e-5);
     // From above, too.
     const down = beginStroke(p, { joint: 1 });
-    for (let k = 0; k < 20; k++) dab(down, surface, brush({ blend: 'mix', weight: 0.1, strength: 0.5, falloff: 'constant', radius: 0.25 }), [0, 0, 0]);
+    for (let k = 0; k < 20; k++)
+      dab(
+        down,
+        surface,
+        brush({ blend: 'mix', weight: 0.1, strength: 0.5, falloff: 'constant', radius: 0.25 }),
+        [0, 0, 0],
+      );
     expect(Math.abs(jointWeight(p, 220, 1) - 0.1)).toBeLessThan(1e-5);
     expectNormalized(p);
   });
@@ -248,7 +286,9 @@ describe('brush dabs', () => {
     const p = paintableFromSkin(skin);
     setVertexWeight(p, 220, 1, 1);
     const r = 220;
-    const row = Array.from(surface.adjacency!.neighbours.subarray(surface.adjacency!.offsets[r], surface.adjacency!.offsets[r + 1]));
+    const row = Array.from(
+      surface.adjacency!.neighbours.subarray(surface.adjacency!.offsets[r], surface.adjacency!.offsets[r + 1]),
+    );
     expect(row.length).toBe(6);
     const stroke = beginStroke(p, { joint: 1 });
     dab(stroke, surface, brush({ tool: 'smooth', strength: 0.5, falloff: 'constant', radius: 0.25 }), [0, 0, 0]);
@@ -262,7 +302,12 @@ describe('brush dabs', () => {
   });
 
   it('Smooth keeps locked weights, never adds a locked bone, and smooths the mirror twin', () => {
-    const p = paintableFromSkin(uniformSkin(N, [[0, 0.7], [3, 0.3]]));
+    const p = paintableFromSkin(
+      uniformSkin(N, [
+        [0, 0.7],
+        [3, 0.3],
+      ]),
+    );
     const locks = new Uint8Array(JOINTS.length);
     locks[3] = 1;
     locks[4] = 1;
@@ -274,7 +319,8 @@ describe('brush dabs', () => {
     const t = mirror.vertices[v];
     setVertexWeight(p, t, 2, 0.7, locks);
     const stroke = beginStroke(p, { joint: 1, locks, mirror });
-    for (let k = 0; k < 5; k++) dab(stroke, surface, brush({ tool: 'smooth', strength: 1, falloff: 'constant', radius: 0.12 }), [0.3, 0, 0]);
+    for (let k = 0; k < 5; k++)
+      dab(stroke, surface, brush({ tool: 'smooth', strength: 1, falloff: 'constant', radius: 0.12 }), [0.3, 0, 0]);
     expect(jointWeight(p, v, 1)).toBeLessThan(0.3);
     // The twin was smoothed too (the grid's diagonals are not mirror-symmetric, so not to the same value).
     expect(jointWeight(p, t, 2)).toBeLessThan(0.3);
@@ -312,8 +358,14 @@ describe('brush dabs', () => {
 });
 
 describe('auto-normalize, locks, limit, mirror', () => {
-  function randomStrokes(p: PaintableWeights, locks: Uint8Array | null, dabs: number, seed: number, autoNormalize = true): void {
-    const rnd = (): number => ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 2 ** 32);
+  function randomStrokes(
+    p: PaintableWeights,
+    locks: Uint8Array | null,
+    dabs: number,
+    seed: number,
+    autoNormalize = true,
+  ): void {
+    const rnd = (): number => (seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 2 ** 32;
     const blends = ['mix', 'add', 'subtract'] as const;
     const falloffs = ['smooth', 'linear', 'constant'] as const;
     for (let k = 0; k < dabs; k++) {
@@ -346,7 +398,13 @@ describe('auto-normalize, locks, limit, mirror', () => {
   });
 
   it('never changes a locked bone’s weight, and clamps the painted bone when all others are locked', () => {
-    const p = paintableFromSkin(uniformSkin(N, [[0, 0.5], [3, 0.3], [2, 0.2]]));
+    const p = paintableFromSkin(
+      uniformSkin(N, [
+        [0, 0.5],
+        [3, 0.3],
+        [2, 0.2],
+      ]),
+    );
     const locks = new Uint8Array(JOINTS.length);
     locks[3] = 1;
     const before = p.weights.slice();
@@ -357,13 +415,24 @@ describe('auto-normalize, locks, limit, mirror', () => {
     expect(p.weights).not.toEqual(before);
 
     // Only root (0) and the painted bone (1) are unlocked: root absorbs; with root locked too, arm.L is clamped.
-    const q = paintableFromSkin(uniformSkin(N, [[0, 0.5], [3, 0.3], [2, 0.2]]));
+    const q = paintableFromSkin(
+      uniformSkin(N, [
+        [0, 0.5],
+        [3, 0.3],
+        [2, 0.2],
+      ]),
+    );
     const all = new Uint8Array(JOINTS.length).fill(1);
     all[1] = 0;
     const stroke = beginStroke(q, { joint: 1, locks: all });
     dab(stroke, surface, brush({ blend: 'add', strength: 1, falloff: 'constant', radius: 0.05 }), [0, 0, 0]);
     expect(q.weights.subarray(220 * 4, 220 * 4 + 4)).toEqual(Float32Array.from([0.5, 0.3, 0.2, 0])); // full of locked: no room
-    const r = paintableFromSkin(uniformSkin(N, [[0, 0.5], [3, 0.3]])); // sums to 0.8: 0.2 free
+    const r = paintableFromSkin(
+      uniformSkin(N, [
+        [0, 0.5],
+        [3, 0.3],
+      ]),
+    ); // sums to 0.8: 0.2 free
     const s2 = beginStroke(r, { joint: 1, locks: all });
     dab(s2, surface, brush({ blend: 'add', strength: 1, falloff: 'constant', radius: 0.05 }), [0, 0, 0]);
     expect(jointWeight(r, 220, 1)).toBeCloseTo(0.2, 6);
@@ -392,7 +461,9 @@ describe('auto-normalize, locks, limit, mirror', () => {
     for (let k = 0; k < indices.length; k += 3) {
       // Triangles right of the middle column use the copies.
       const right = [0, 1, 2].some((c) => mesh.positions[3 * indices[k + c]] > 1e-6);
-      if (right) for (let c = 0; c < 3; c++) if (column.includes(indices[k + c])) indices[k + c] = N + column.indexOf(indices[k + c]);
+      if (right)
+        for (let c = 0; c < 3; c++)
+          if (column.includes(indices[k + c])) indices[k + c] = N + column.indexOf(indices[k + c]);
     }
     const seamSurface = buildPaintSurface(positions, indices);
     const p = paintableFromSkin(uniformSkin(N + column.length, [[0, 1]]));
@@ -435,7 +506,13 @@ describe('auto-normalize, locks, limit, mirror', () => {
 
 describe('tools', () => {
   it('Normalize all rescales unlocked weights to sum 1, keeping locked ones', () => {
-    const p = paintableFromSkin(uniformSkin(4, [[0, 0.2], [1, 0.2], [2, 0.4]]));
+    const p = paintableFromSkin(
+      uniformSkin(4, [
+        [0, 0.2],
+        [1, 0.2],
+        [2, 0.4],
+      ]),
+    );
     const locks = new Uint8Array(8);
     locks[2] = 1;
     expect(normalizeAll(p, locks)).toBe(4);
@@ -445,7 +522,14 @@ describe('tools', () => {
   });
 
   it('Limit total keeps the N largest and renormalizes', () => {
-    const p = paintableFromSkin(uniformSkin(3, [[0, 0.1], [1, 0.4], [2, 0.3], [3, 0.2]]));
+    const p = paintableFromSkin(
+      uniformSkin(3, [
+        [0, 0.1],
+        [1, 0.4],
+        [2, 0.3],
+        [3, 0.2],
+      ]),
+    );
     expect(limitTotal(p, 2)).toBe(3);
     expect(vertexInfluences(p, 1).map((i) => i.joint)).toEqual([1, 2]);
     expect(jointWeight(p, 1, 1)).toBeCloseTo(4 / 7, 6);
@@ -453,7 +537,10 @@ describe('tools', () => {
   });
 
   it('Clean removes weights below the threshold but never a vertex’s last one', () => {
-    const skin = uniformSkin(2, [[0, 0.95], [1, 0.05]]);
+    const skin = uniformSkin(2, [
+      [0, 0.95],
+      [1, 0.05],
+    ]);
     skin.joints.set([1, 2, 0, 0], 4);
     skin.weights.set([0.04, 0.03, 0, 0], 4); // second vertex: all below, unnormalized
     const p = paintableFromSkin(skin);
@@ -463,7 +550,12 @@ describe('tools', () => {
   });
 
   it('Smooth all lowers a spike, spreads it, keeps sums at 1 and locked weights', () => {
-    const p = paintableFromSkin(uniformSkin(N, [[0, 0.8], [3, 0.2]]));
+    const p = paintableFromSkin(
+      uniformSkin(N, [
+        [0, 0.8],
+        [3, 0.2],
+      ]),
+    );
     const locks = new Uint8Array(8);
     locks[3] = 1;
     setVertexWeight(p, 220, 1, 0.8, locks);
@@ -493,7 +585,13 @@ describe('tools', () => {
   });
 
   it('the vertex inspector sets one weight, renormalizing the unlocked others', () => {
-    const p = paintableFromSkin(uniformSkin(1, [[0, 0.5], [1, 0.3], [2, 0.2]]));
+    const p = paintableFromSkin(
+      uniformSkin(1, [
+        [0, 0.5],
+        [1, 0.3],
+        [2, 0.2],
+      ]),
+    );
     const locks = new Uint8Array(8);
     locks[2] = 1;
     const { before, after } = recordEdit(p, (w) => setVertexWeight(w, 0, 3, 0.4, locks));
@@ -544,7 +642,9 @@ describe('strokes', () => {
     }
     expect(edit.after.weights[8 * 5]).toBe(0.5);
     expect(edit.after.joints[8 * 5]).toBe(6);
-    expect(() => beginStroke(p, { joint: 1 }, { influences: 4, joints: new Uint16Array(4), weights: new Float32Array(4) })).toThrow(PaintError);
+    expect(() =>
+      beginStroke(p, { joint: 1 }, { influences: 4, joints: new Uint16Array(4), weights: new Float32Array(4) }),
+    ).toThrow(PaintError);
   });
 
   it('produce independent before/after arrays, live GPU arrays equal to the result, and leave the input alone', () => {
@@ -569,9 +669,12 @@ describe('strokes', () => {
     expect(before.weights[4 * 220]).toBe(1);
     // Changed only inside first..end.
     for (let v = 0; v < N; v++) {
-      if (v < first || v >= end) expect(stroke.live.weights.subarray(4 * v, 4 * v + 4)).toEqual(before.weights.subarray(4 * v, 4 * v + 4));
+      if (v < first || v >= end)
+        expect(stroke.live.weights.subarray(4 * v, 4 * v + 4)).toEqual(before.weights.subarray(4 * v, 4 * v + 4));
     }
     expect(end - first).toBeGreaterThan(0);
-    expect(() => dab(stroke, { ...surface, adjacency: null }, brush({ tool: 'smooth' }), [0, 0, 0])).toThrow(PaintError);
+    expect(() => dab(stroke, { ...surface, adjacency: null }, brush({ tool: 'smooth' }), [0, 0, 0])).toThrow(
+      PaintError,
+    );
   });
 });

@@ -66,7 +66,11 @@ describe('Pose', () => {
     // The tip's rest world by hand: root · mid · tip.
     const expected = mat4.create();
     for (const b of chain.bones) {
-      mat4.multiply(expected, expected, mat4.fromRotationTranslationScale(mat4.create(), b.rest.rotation, b.rest.translation, b.rest.scale));
+      mat4.multiply(
+        expected,
+        expected,
+        mat4.fromRotationTranslationScale(mat4.create(), b.rest.rotation, b.rest.translation, b.rest.scale),
+      );
     }
     expect(maxAbsDiff(pose.worldMatrix(2), expected)).toBeLessThan(1e-5);
   });
@@ -93,7 +97,8 @@ describe('Pose', () => {
     expect(maxAbsDiff(footB, [5 - 0.5 * Math.SQRT1_2, 0.5 - 0.5 * Math.SQRT1_2, 0])).toBeLessThan(1e-6);
     for (const pose of [a, b]) {
       const posed = skeletonOfPose(s, pose);
-      for (let i = 0; i < 3; i++) expect(maxAbsDiff(pose.world, referenceWorld(posed, i, pose.root), 16 * i, 0, 16)).toBeLessThan(1e-6);
+      for (let i = 0; i < 3; i++)
+        expect(maxAbsDiff(pose.world, referenceWorld(posed, i, pose.root), 16 * i, 0, 16)).toBeLessThan(1e-6);
     }
   });
 
@@ -135,7 +140,14 @@ describe('Pose', () => {
     const rest = restWorldMatrices(s);
     for (let v = 0; v < vertexCount; v++) {
       const home = Math.floor(rand() * n);
-      positions.set(vec3.transformMat4(vec3.create(), [rand() * 0.1, rand() * 0.1, rand() * 0.1], rest.subarray(16 * home, 16 * home + 16)), 3 * v);
+      positions.set(
+        vec3.transformMat4(
+          vec3.create(),
+          [rand() * 0.1, rand() * 0.1, rand() * 0.1],
+          rest.subarray(16 * home, 16 * home + 16),
+        ),
+        3 * v,
+      );
       let sum = 0;
       for (let k = 0; k < 4; k++) {
         joints[4 * v + k] = k === 0 ? home : Math.floor(rand() * n);
@@ -156,7 +168,11 @@ describe('Pose', () => {
       const expected = [0, 0, 0];
       for (let k = 0; k < 4; k++) {
         const j = joints[4 * v + k];
-        const m = mat4.multiply(identity64(), referenceWorld(posed, j, pose.root), skin.inverseBindMatrices.subarray(16 * j, 16 * j + 16));
+        const m = mat4.multiply(
+          identity64(),
+          referenceWorld(posed, j, pose.root),
+          skin.inverseBindMatrices.subarray(16 * j, 16 * j + 16),
+        );
         mat4.multiply(m, inverseN, m);
         vec3.transformMat4(p, positions.subarray(3 * v, 3 * v + 3), m);
         for (let c = 0; c < 3; c++) expected[c] += weights[4 * v + k] * p[c];
@@ -168,6 +184,10 @@ describe('Pose', () => {
 });
 
 function quatOf(rand: () => number, maxAngle: number): [number, number, number, number] {
-  const q = quat.setAxisAngle(new Float64Array(4), vec3.normalize(vec3.create(), [rand() - 0.5, rand() - 0.5, rand() - 0.5]), maxAngle * (rand() * 2 - 1));
+  const q = quat.setAxisAngle(
+    new Float64Array(4),
+    vec3.normalize(vec3.create(), [rand() - 0.5, rand() - 0.5, rand() - 0.5]),
+    maxAngle * (rand() * 2 - 1),
+  );
   return [q[0], q[1], q[2], q[3]];
 }

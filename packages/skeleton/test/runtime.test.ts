@@ -1,13 +1,6 @@
 import { mat4, quat, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import {
-  createSkeleton,
-  RigRuntime,
-  skinFromRest,
-  type Mesh,
-  type Primitive,
-  type RigDocument,
-} from '../src/index';
+import { createSkeleton, RigRuntime, skinFromRest, type Mesh, type Primitive, type RigDocument } from '../src/index';
 import { identity64, maxAbsDiff } from './fixtures';
 
 // scene ─ armature (moved, scaled) ─ hips ─ knee ─ hat (a rigid attachment)
@@ -18,7 +11,11 @@ const skeleton = createSkeleton([
   { name: 'hips', parent: 'armature', rest: { translation: [0, 0.5, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1] } },
   { name: 'knee', parent: 'hips', rest: { translation: [0, -0.5, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1] } },
   { name: 'hat', parent: 'knee', rest: { translation: [0, -0.25, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1] } },
-  { name: 'body', parent: 'armature', rest: { translation: [3, 0, 0], rotation: [0, 0, Math.SQRT1_2, Math.SQRT1_2], scale: [1, 1, 1] } },
+  {
+    name: 'body',
+    parent: 'armature',
+    rest: { translation: [3, 0, 0], rotation: [0, 0, Math.SQRT1_2, Math.SQRT1_2], scale: [1, 1, 1] },
+  },
 ]);
 
 // Two vertices in mesh space (= bind space): one on the hips, one blended at the knee.
@@ -29,7 +26,11 @@ const leg: Primitive = {
   normals: Float32Array.of(0, 0, 1, 0, 0, 1),
   uvs: null,
   indices: null,
-  skin: { influences: 4, joints: Uint16Array.of(0, 0, 0, 0, 0, 1, 0, 0), weights: Float32Array.of(1, 0, 0, 0, 0.5, 0.5, 0, 0) },
+  skin: {
+    influences: 4,
+    joints: Uint16Array.of(0, 0, 0, 0, 0, 1, 0, 0),
+    weights: Float32Array.of(1, 0, 0, 0, 0.5, 0.5, 0, 0),
+  },
   morphTargets: [{ positions: Float32Array.of(0, 0, 1, 0, 0, 0), normals: null }],
   material: -1,
 };
@@ -61,7 +62,13 @@ const doc: RigDocument = {
           times: Float32Array.of(0, 1),
           values: Float32Array.of(0, 0, 0, 1, ...quat.setAxisAngle(quat.create(), [1, 0, 0], Math.PI / 2)),
         },
-        { target: 'body', path: 'weights', interpolation: 'LINEAR', times: Float32Array.of(0, 1), values: Float32Array.of(0, 1) },
+        {
+          target: 'body',
+          path: 'weights',
+          interpolation: 'LINEAR',
+          times: Float32Array.of(0, 1),
+          values: Float32Array.of(0, 1),
+        },
       ],
     },
   ],
@@ -72,7 +79,8 @@ const doc: RigDocument = {
 describe('RigRuntime', () => {
   it('at rest puts skinned vertices where the bind pose has them (the mesh node transform does not apply)', () => {
     const rt = new RigRuntime(doc).evaluate(null, 0);
-    const out = new Float32Array(6), outN = new Float32Array(6);
+    const out = new Float32Array(6),
+      outN = new Float32Array(6);
     rt.skinPrimitive(0, 0, out, outN);
     // Mesh defaults weight the morph by 0.25: vertex 0 moves 0.25 in z.
     expect(maxAbsDiff(out, [0, 2, 0.25, 0, 1.5, 0.1])).toBeLessThan(1e-6);
@@ -94,10 +102,22 @@ describe('RigRuntime', () => {
     const world = (bone: number) => rt.pose.worldMatrix(bone);
     const ibm = doc.skins[0].inverseBindMatrices;
     const skinned = (j: number, p: vec3) =>
-      vec3.transformMat4(vec3.create(), p, mat4.multiply(identity64(), world(rt.layout.indexOf(doc.skins[0].joints[j])), ibm.subarray(16 * j, 16 * j + 16)));
+      vec3.transformMat4(
+        vec3.create(),
+        p,
+        mat4.multiply(
+          identity64(),
+          world(rt.layout.indexOf(doc.skins[0].joints[j])),
+          ibm.subarray(16 * j, 16 * j + 16),
+        ),
+      );
     // Morph weight animated to 1: vertex 0 moves 1 in z before skinning.
     expect(maxAbsDiff(out, skinned(0, [0, 2, 1]))).toBeLessThan(1e-5);
-    const blended = vec3.scale(vec3.create(), vec3.add(vec3.create(), skinned(0, [0, 1.5, 0.1]), skinned(1, [0, 1.5, 0.1])), 0.5);
+    const blended = vec3.scale(
+      vec3.create(),
+      vec3.add(vec3.create(), skinned(0, [0, 1.5, 0.1]), skinned(1, [0, 1.5, 0.1])),
+      0.5,
+    );
     expect(maxAbsDiff(out, blended, 3)).toBeLessThan(1e-5);
     // The knee turned 90° about x carries the hat: hat at knee + 2·(0, 0, -0.25).
     const hat = new Float32Array(6);

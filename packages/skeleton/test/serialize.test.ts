@@ -51,7 +51,10 @@ describe('skeleton files', () => {
   it('name the field of malformed input', () => {
     const cases: [(file: any) => void, string][] = [
       [(f) => (f.bones[3].rest.rotation = [0, 0, 1]), 'bones[3].rest.rotation: expected 4 numbers'],
-      [(f) => (f.bones[2].rest.translation[1] = 'up'), 'bones[2].rest.translation[1]: expected a number, got string "up"'],
+      [
+        (f) => (f.bones[2].rest.translation[1] = 'up'),
+        'bones[2].rest.translation[1]: expected a number, got string "up"',
+      ],
       [(f) => delete f.bones[1].name, 'bones[1].name: missing'],
       [(f) => delete f.bones[0].rest.scale, 'bones[0].rest.scale: missing'],
       [(f) => (f.bones[4].parent = 'leg'), 'bones[4].parent: parent "leg" of "hand.L" does not exist'],
@@ -61,7 +64,8 @@ describe('skeleton files', () => {
       [(f) => (f.format = 'bonework.skin'), 'format: expected "bonework.skeleton", got string "bonework.skin"'],
       [(f) => (f.version = 2), 'version: expected an integer in 1..1, got number 2'],
     ];
-    for (const [edit, message] of cases) expect(errorOf(() => parseSkeleton(skeletonFileWith(edit))).message).toBe(message);
+    for (const [edit, message] of cases)
+      expect(errorOf(() => parseSkeleton(skeletonFileWith(edit))).message).toBe(message);
     const cycle = skeletonFileWith((f) => (f.bones[1].parent = 'hand.L'));
     expect(errorOf(() => parseSkeleton(cycle)).path).toMatch(/^bones\[\d\]\.parent$/);
     expect(errorOf(() => parseSkeleton('{"format": ')).message).toMatch(/^not valid JSON/);
@@ -72,8 +76,16 @@ describe('skeleton files', () => {
 describe('skin files', () => {
   const skin = skinFromRest(skeleton, 'body', ['spine', 'head', 'arm.L', 'hand.L']);
   const weights: SkinWeights[] = [
-    { influences: 4, joints: Uint16Array.of(0, 1, 0, 0, 2, 3, 1, 0), weights: Float32Array.of(0.7, 0.3, 0, 0, 0.1, 0.2, 0.3, 0.4) },
-    { influences: 8, joints: Uint16Array.of(0, 1, 2, 3, 0, 0, 0, 0), weights: Float32Array.of(0.1, 0.1, 0.1, 0.1, 0.6, 0, 0, 0) },
+    {
+      influences: 4,
+      joints: Uint16Array.of(0, 1, 0, 0, 2, 3, 1, 0),
+      weights: Float32Array.of(0.7, 0.3, 0, 0, 0.1, 0.2, 0.3, 0.4),
+    },
+    {
+      influences: 8,
+      joints: Uint16Array.of(0, 1, 2, 3, 0, 0, 0, 0),
+      weights: Float32Array.of(0.1, 0.1, 0.1, 0.1, 0.6, 0, 0, 0),
+    },
   ];
 
   it('round-trip inverse bind matrices and weights exactly', () => {
@@ -98,7 +110,10 @@ describe('skin files', () => {
       [(f) => (f.joints[1] = 7), 'joints[1]: expected a string, got number 7'],
       [(f) => (f.weights[1].influences = 5), 'weights[1].influences: expected 4 or 8, got 5'],
       [(f) => f.weights[0].weights.pop(), 'weights[0].weights: expected 8 numbers, as many as joints'],
-      [(f) => (f.weights[0].joints[5] = 4), 'weights[0].joints: vertex 1: joint index 4 (influence 1) is not below the joint count 4'],
+      [
+        (f) => (f.weights[0].joints[5] = 4),
+        'weights[0].joints: vertex 1: joint index 4 (influence 1) is not below the joint count 4',
+      ],
       [(f) => (f.weights[0].joints[2] = 1.5), 'weights[0].joints[2]: expected an integer in 0..65535, got number 1.5'],
       [(f) => (f.weights[0].weights[6] = -0.5), 'weights[0].weights: vertex 1: weight 2 is negative (-0.5)'],
       [(f) => delete f.name, 'name: missing'],

@@ -53,10 +53,24 @@ describe('skeleton', () => {
   });
 
   it('rejects duplicate names, unknown parents, empty names and cycles', () => {
-    expectCode(() => createSkeleton([{ name: 'a', parent: null }, { name: 'a', parent: null }]), 'duplicate-name');
+    expectCode(
+      () =>
+        createSkeleton([
+          { name: 'a', parent: null },
+          { name: 'a', parent: null },
+        ]),
+      'duplicate-name',
+    );
     expectCode(() => createSkeleton([{ name: 'a', parent: 'b' }]), 'unknown-parent');
     expectCode(() => createSkeleton([{ name: '', parent: null }]), 'empty-name');
-    expectCode(() => createSkeleton([{ name: 'a', parent: 'b' }, { name: 'b', parent: 'a' }]), 'cycle');
+    expectCode(
+      () =>
+        createSkeleton([
+          { name: 'a', parent: 'b' },
+          { name: 'b', parent: 'a' },
+        ]),
+      'cycle',
+    );
     expectCode(() => addBone(rig, { name: 'head', parent: null }), 'duplicate-name');
     expectCode(() => addBone(rig, { name: 'tail', parent: 'nope' }), 'unknown-parent');
     expectCode(() => renameBone(rig, 'head', 'neck'), 'duplicate-name');
@@ -94,7 +108,8 @@ describe('skeleton', () => {
     expect(s.bones[boneIndex(s, 'neck')].parent).toBe(boneIndex(s, 'hand'));
     expect(boneIndex(s, 'neck')).toBeGreaterThan(boneIndex(s, 'hand'));
     expect(boneIndex(s, 'head')).toBeGreaterThan(boneIndex(s, 'neck'));
-    for (const b of rig.bones) expect(maxAbsDiff(worldOfName(s, b.name), worldOfName(rig, b.name)), b.name).toBeLessThan(1e-9);
+    for (const b of rig.bones)
+      expect(maxAbsDiff(worldOfName(s, b.name), worldOfName(rig, b.name)), b.name).toBeLessThan(1e-9);
     const root = reparentBone(rig, 'arm', null);
     expect(root.bones[boneIndex(root, 'arm')].parent).toBe(-1);
     expect(maxAbsDiff(worldOfName(root, 'hand'), worldOfName(rig, 'hand'))).toBeLessThan(1e-9);

@@ -84,7 +84,10 @@ describe('skin weights', () => {
       expect(error.vertex).toBe(1);
       expect(error.message).toMatch(/^vertex 1: /);
     }
-    expect(errorOf(() => validateWeights({ influences: 4, joints: new Uint16Array(4), weights: new Float32Array(3) }, 1)).code).toBe('bad-length');
+    expect(
+      errorOf(() => validateWeights({ influences: 4, joints: new Uint16Array(4), weights: new Float32Array(3) }, 1))
+        .code,
+    ).toBe('bad-length');
   });
 
   it('fixes bad weights when asked', () => {
@@ -128,7 +131,11 @@ describe('skin matrices', () => {
       expect(maxAbsDiff(T, expected, 16 * j, 0, 16)).toBeLessThan(1e-4);
       // Drawn under N, a rest-bound vertex lands where the posed bone carries it.
       const p = vec3.fromValues(0.3, -0.2, 0.5);
-      const world = vec3.transformMat4(vec3.create(), vec3.transformMat4(vec3.create(), p, T.subarray(16 * j, 16 * j + 16)), N);
+      const world = vec3.transformMat4(
+        vec3.create(),
+        vec3.transformMat4(vec3.create(), p, T.subarray(16 * j, 16 * j + 16)),
+        N,
+      );
       const rest = restWorldMatrices(s).subarray(16 * bone, 16 * bone + 16);
       const local = vec3.transformMat4(vec3.create(), p, inverse64(rest));
       expect(maxAbsDiff(world, vec3.transformMat4(vec3.create(), local, pose.worldMatrix(bone)))).toBeLessThan(1e-4);
@@ -147,7 +154,11 @@ describe('skin matrices', () => {
   });
 
   it('names the missing joint when a skin does not fit the skeleton', () => {
-    const skin = { ...skinFromRest(s, 'legs', ['hips']), joints: ['hips', 'tail'], inverseBindMatrices: new Float32Array(32) };
+    const skin = {
+      ...skinFromRest(s, 'legs', ['hips']),
+      joints: ['hips', 'tail'],
+      inverseBindMatrices: new Float32Array(32),
+    };
     expect(() => bindSkin(skin, layout)).toThrow(SkinBindError);
     expect(() => bindSkin(skin, layout)).toThrow(/"tail"/);
   });

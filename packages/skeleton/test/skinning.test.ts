@@ -57,7 +57,8 @@ describe('CPU skinning', () => {
       const n = 200;
       const positions = Float32Array.from({ length: 3 * n }, () => rand() * 4 - 2);
       const normals = new Float32Array(3 * n);
-      for (let v = 0; v < n; v++) normals.set(vec3.normalize(vec3.create(), [rand() - 0.5, rand() - 0.5, rand() - 0.5]), 3 * v);
+      for (let v = 0; v < n; v++)
+        normals.set(vec3.normalize(vec3.create(), [rand() - 0.5, rand() - 0.5, rand() - 0.5]), 3 * v);
       const joints = new Uint16Array(influences * n);
       const weights = new Float32Array(influences * n);
       for (let v = 0; v < n; v++) {
@@ -66,15 +67,21 @@ describe('CPU skinning', () => {
         weights[influences * v + slot] = 1;
       }
       const w: SkinWeights = { influences, joints, weights };
-      const lbs = new Float32Array(3 * n), dqs = new Float32Array(3 * n);
-      const lbsN = new Float32Array(3 * n), dqsN = new Float32Array(3 * n);
+      const lbs = new Float32Array(3 * n),
+        dqs = new Float32Array(3 * n);
+      const lbsN = new Float32Array(3 * n),
+        dqsN = new Float32Array(3 * n);
       skinLinear(positions, normals, w, matrices, lbs, lbsN);
       skinDualQuaternion(positions, normals, w, matrices, dqs, dqsN);
       expect(maxAbsDiff(dqs, lbs)).toBeLessThan(1e-5);
       expect(maxAbsDiff(dqsN, lbsN)).toBeLessThan(1e-5);
       // And both are the joint's matrix applied to the vertex.
       const v = 3;
-      const expected = vec3.transformMat4(vec3.create(), positions.subarray(9, 12), matrices.subarray(16 * (v % jointCount), 16 * (v % jointCount) + 16));
+      const expected = vec3.transformMat4(
+        vec3.create(),
+        positions.subarray(9, 12),
+        matrices.subarray(16 * (v % jointCount), 16 * (v % jointCount) + 16),
+      );
       expect(maxAbsDiff(lbs, expected, 9)).toBeLessThan(1e-5);
     }
   });
@@ -85,12 +92,20 @@ describe('CPU skinning', () => {
     const matrices = new Float32Array(32);
     mat4.identity(matrices.subarray(0, 16));
     mat4.fromRotationTranslationScale(matrices.subarray(16, 32), r90, [0, 0, 0], [2, 0.5, 1]);
-    const w: SkinWeights = { influences: 4, joints: new Uint16Array([0, 1, 0, 0]), weights: new Float32Array([0.5, 0.5, 0, 0]) };
+    const w: SkinWeights = {
+      influences: 4,
+      joints: new Uint16Array([0, 1, 0, 0]),
+      weights: new Float32Array([0.5, 0.5, 0, 0]),
+    };
     const p = new Float32Array([1, 1, 0]);
     const out = new Float32Array(3);
     skinDualQuaternion(p, null, w, matrices, out, null);
     const stretched = vec3.fromValues((1 + 2) / 2, (1 + 0.5) / 2, 0);
-    const expected = vec3.transformQuat(vec3.create(), stretched, quat.setAxisAngle(quat.create(), [0, 0, 1], Math.PI / 4));
+    const expected = vec3.transformQuat(
+      vec3.create(),
+      stretched,
+      quat.setAxisAngle(quat.create(), [0, 0, 1], Math.PI / 4),
+    );
     expect(maxAbsDiff(out, expected)).toBeLessThan(1e-5);
   });
 
@@ -150,8 +165,10 @@ describe('CPU skinning', () => {
     const n = 100;
     const positions = Float32Array.from({ length: 3 * n }, () => rand() * 2 - 1);
     const normals = Float32Array.from({ length: 3 * n }, () => rand() * 2 - 1);
-    const j4 = new Uint16Array(4 * n), w4 = new Float32Array(4 * n);
-    const j8 = new Uint16Array(8 * n), w8 = new Float32Array(8 * n);
+    const j4 = new Uint16Array(4 * n),
+      w4 = new Float32Array(4 * n);
+    const j8 = new Uint16Array(8 * n),
+      w8 = new Float32Array(8 * n);
     for (let v = 0; v < n; v++) {
       const ws = [rand(), rand(), rand(), rand()];
       const sum = ws.reduce((a, b) => a + b);
@@ -166,8 +183,10 @@ describe('CPU skinning', () => {
       }
     }
     for (const skin of [skinLinear, skinDualQuaternion]) {
-      const a = new Float32Array(3 * n), b = new Float32Array(3 * n);
-      const an = new Float32Array(3 * n), bn = new Float32Array(3 * n);
+      const a = new Float32Array(3 * n),
+        b = new Float32Array(3 * n);
+      const an = new Float32Array(3 * n),
+        bn = new Float32Array(3 * n);
       skin(positions, normals, { influences: 4, joints: j4, weights: w4 }, matrices, a, an);
       skin(positions, normals, { influences: 8, joints: j8, weights: w8 }, matrices, b, bn);
       expect(maxAbsDiff(a, b)).toBeLessThan(1e-5);
@@ -177,9 +196,15 @@ describe('CPU skinning', () => {
   });
 
   it('skins normals with the rotation and renormalizes them under scale', () => {
-    const m = mat4.fromRotationTranslationScale(new Float32Array(16), quat.setAxisAngle(quat.create(), [0, 0, 1], Math.PI / 2), [3, 0, 0], [2, 2, 2]);
+    const m = mat4.fromRotationTranslationScale(
+      new Float32Array(16),
+      quat.setAxisAngle(quat.create(), [0, 0, 1], Math.PI / 2),
+      [3, 0, 0],
+      [2, 2, 2],
+    );
     const w: SkinWeights = { influences: 4, joints: new Uint16Array(4), weights: Float32Array.of(1, 0, 0, 0) };
-    const out = new Float32Array(3), outN = new Float32Array(3);
+    const out = new Float32Array(3),
+      outN = new Float32Array(3);
     for (const skin of [skinLinear, skinDualQuaternion]) {
       skin(Float32Array.of(1, 0, 0), Float32Array.of(1, 0, 0), w, m as Float32Array, out, outN);
       expect(maxAbsDiff(out, [3, 2, 0])).toBeLessThan(1e-6);

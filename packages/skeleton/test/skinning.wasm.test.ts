@@ -63,8 +63,12 @@ function skinWith(kernel: 'js' | WasmSkinner, s: Skin, withNormals: boolean) {
   const n = s.positions.length / 3;
   const positions = new Float32Array(3 * n).fill(NaN);
   const normals = withNormals ? new Float32Array(3 * n).fill(NaN) : null;
-  if (kernel === 'js') skinLinearJs(s.positions, withNormals ? s.normals : null, s.weights, s.matrices, positions, normals);
-  else expect(kernel.skinLinear(s.positions, withNormals ? s.normals : null, s.weights, s.matrices, positions, normals)).toBe(true);
+  if (kernel === 'js')
+    skinLinearJs(s.positions, withNormals ? s.normals : null, s.weights, s.matrices, positions, normals);
+  else
+    expect(
+      kernel.skinLinear(s.positions, withNormals ? s.normals : null, s.weights, s.matrices, positions, normals),
+    ).toBe(true);
   return { positions, normals };
 }
 
@@ -78,7 +82,13 @@ describe('wasm SIMD linear blend skinning', () => {
   for (const influences of [4, 8] as const) {
     for (const withNormals of [false, true]) {
       it(`agrees with the JS loop to 1e-5 on random skins: ${influences} influences, normals ${withNormals ? 'on' : 'off'}`, () => {
-        for (const [seed, vertexCount, jointCount] of [[1, 1, 3], [2, 6, 4], [3, 7, 4], [4, 37, 5], [5, 5000, 120]]) {
+        for (const [seed, vertexCount, jointCount] of [
+          [1, 1, 3],
+          [2, 6, 4],
+          [3, 7, 4],
+          [4, 37, 5],
+          [5, 5000, 120],
+        ]) {
           const s = randomSkin(seed * 10 + influences, vertexCount, influences, jointCount);
           const js = skinWith('js', s, withNormals);
           const wasm = skinWith(skinner!, s, withNormals);
@@ -125,13 +135,20 @@ describe('wasm SIMD linear blend skinning', () => {
     expect(maxRelDiff(skinWith(skinner!, small, true).positions, smallExpected.positions)).toBeLessThan(1e-5);
     // A 400k-vertex 8-influence skin needs ~48 MB more wasm memory: the memory grows and its buffer changes.
     const big = randomSkin(10, 400_000, 8, 60);
-    expect(maxRelDiff(skinWith(skinner!, big, false).positions, skinWith('js', big, false).positions)).toBeLessThan(1e-5);
+    expect(maxRelDiff(skinWith(skinner!, big, false).positions, skinWith('js', big, false).positions)).toBeLessThan(
+      1e-5,
+    );
     const again = skinWith(skinner!, small, true);
     expect(maxRelDiff(again.positions, smallExpected.positions)).toBeLessThan(1e-5);
     expect(maxRelDiff(again.normals!, smallExpected.normals!)).toBeLessThan(1e-5);
     // Edited weights come as new arrays (weight operations copy): the next call uses them.
-    const edited: Skin = { ...small, weights: { ...small.weights, weights: small.weights.weights.map((w, i) => (i % 4 === 0 ? 1 : 0)) } };
-    expect(maxRelDiff(skinWith(skinner!, edited, false).positions, skinWith('js', edited, false).positions)).toBeLessThan(1e-5);
+    const edited: Skin = {
+      ...small,
+      weights: { ...small.weights, weights: small.weights.weights.map((w, i) => (i % 4 === 0 ? 1 : 0)) },
+    };
+    expect(
+      maxRelDiff(skinWith(skinner!, edited, false).positions, skinWith('js', edited, false).positions),
+    ).toBeLessThan(1e-5);
     expect(maxRelDiff(skinWith(skinner!, edited, false).positions, smallExpected.positions)).toBeGreaterThan(0.01);
   });
 
@@ -152,7 +169,10 @@ describe('skinLinear dispatch', () => {
   });
 
   it('gives exactly the kernel it picks: the JS loop below the threshold, the wasm kernel above it', () => {
-    for (const [vertexCount, jointCount] of [[WASM_MIN_VERTICES - 1, 3], [2000, 50]]) {
+    for (const [vertexCount, jointCount] of [
+      [WASM_MIN_VERTICES - 1, 3],
+      [2000, 50],
+    ]) {
       const s = randomSkin(12 + vertexCount, vertexCount, 4, jointCount);
       const js = skinWith('js', s, true);
       const wasm = skinWith(skinner!, s, true);
@@ -165,7 +185,9 @@ describe('skinLinear dispatch', () => {
     }
     // Both kernels ran above: they round differently (f32 vs f64 sums), so the bitwise checks tell them apart.
     const s = randomSkin(99, 2000, 4, 50);
-    expect(Array.from(skinWith(skinner!, s, false).positions)).not.toEqual(Array.from(skinWith('js', s, false).positions));
+    expect(Array.from(skinWith(skinner!, s, false).positions)).not.toEqual(
+      Array.from(skinWith('js', s, false).positions),
+    );
   });
 });
 

@@ -17,22 +17,42 @@ import type { SkinWeights } from '../src/mesh/mesh.types';
 
 const skeleton = createSkeleton([
   { name: 'LowerBone', parent: null },
-  { name: 'UpperBone', parent: 'LowerBone', rest: { translation: [0, 1, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1] } },
+  {
+    name: 'UpperBone',
+    parent: 'LowerBone',
+    rest: { translation: [0, 1, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1] },
+  },
 ]);
 
 // The animation: the thesis's sequence (0 ms: 0°, 1000 ms: 45°, 2000 ms: 0°) written per bone, in
 // seconds; the root rises 2 units and doubles in size over the 2 s.
 const clip = clipFromCompact('Animation', {
-  UpperBone: { rotation: { z: [[0, 0], [1, 45], [2, 0]] } },
+  UpperBone: {
+    rotation: {
+      z: [
+        [0, 0],
+        [1, 45],
+        [2, 0],
+      ],
+    },
+  },
   LowerBone: {
-    translation: [[0, [0, 0, 0]], [2, [0, 2, 0]]],
-    scale: [[0, [1, 1, 1]], [2, [2, 2, 2]]],
+    translation: [
+      [0, [0, 0, 0]],
+      [2, [0, 2, 0]],
+    ],
+    scale: [
+      [0, [1, 1, 1]],
+      [2, [2, 2, 2]],
+    ],
   },
 });
 
 // A cylinder of radius 0.5 from y = 0 to y = 2: 5 rings of 8 vertices. UpperBone's weight grows
 // linearly with height (w = y / 2), LowerBone has the rest.
-const RINGS = 5, SEGMENTS = 8, RADIUS = 0.5;
+const RINGS = 5,
+  SEGMENTS = 8,
+  RADIUS = 0.5;
 const positions = new Float32Array(RINGS * SEGMENTS * 3);
 const joints = new Uint16Array(RINGS * SEGMENTS * 4);
 const weights = new Float32Array(RINGS * SEGMENTS * 4);
@@ -58,8 +78,11 @@ const skinWeights: SkinWeights = { influences: 4, joints, weights };
  *   p' = (1 − w)·M_L·p + w·M_U·p.
  */
 function expectedVertex(x: number, y: number, z: number, w: number, t: number): [number, number, number] {
-  const h = t, s = 1 + t / 2, theta = (Math.PI / 4) * t;
-  const c = Math.cos(theta), sn = Math.sin(theta);
+  const h = t,
+    s = 1 + t / 2,
+    theta = (Math.PI / 4) * t;
+  const c = Math.cos(theta),
+    sn = Math.sin(theta);
   const lower = [s * x, h + s * y, s * z];
   const upper = [s * (x * c - (y - 1) * sn), h + s * (1 + x * sn + (y - 1) * c), s * z];
   return [0, 1, 2].map((i) => (1 - w) * lower[i] + w * upper[i]) as [number, number, number];

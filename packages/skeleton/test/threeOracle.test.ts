@@ -6,7 +6,15 @@ import { resolve } from 'node:path';
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { describe, expect, it } from 'vitest';
-import { createSkeleton, RigRuntime, type BoneSpec, type Primitive, type RigDocument, type Track, type TrackPath } from '../src/index';
+import {
+  createSkeleton,
+  RigRuntime,
+  type BoneSpec,
+  type Primitive,
+  type RigDocument,
+  type Track,
+  type TrackPath,
+} from '../src/index';
 
 const ASSETS = resolve(import.meta.dirname, '../../..', '../shared/assets/gltf');
 
@@ -38,13 +46,20 @@ function withoutTextures(glb: Uint8Array): ArrayBuffer {
 const PATHS: Record<string, TrackPath> = { position: 'translation', quaternion: 'rotation', scale: 'scale' };
 
 /** Every three.js object becomes a bone (named by uuid, unique), every SkinnedMesh an instance. */
-function documentFromThree(scene: THREE.Object3D, clip: THREE.AnimationClip): { doc: RigDocument; meshes: THREE.SkinnedMesh[] } {
+function documentFromThree(
+  scene: THREE.Object3D,
+  clip: THREE.AnimationClip,
+): { doc: RigDocument; meshes: THREE.SkinnedMesh[] } {
   const specs: BoneSpec[] = [];
   scene.traverse((o) =>
     specs.push({
       name: o.uuid,
       parent: o === scene ? null : o.parent!.uuid,
-      rest: { translation: o.position.toArray(), rotation: o.quaternion.toArray() as [number, number, number, number], scale: o.scale.toArray() },
+      rest: {
+        translation: o.position.toArray(),
+        rotation: o.quaternion.toArray() as [number, number, number, number],
+        scale: o.scale.toArray(),
+      },
     }),
   );
   const meshes: THREE.SkinnedMesh[] = [];
@@ -116,7 +131,12 @@ describe('CPU skinning matches three.js on real models', () => {
           runtime.skinPrimitive(i, 0, out, null);
           for (let q = 0; q < primitive.vertexCount; q++) {
             mesh.getVertexPosition(q, v).applyMatrix4(mesh.matrixWorld);
-            error = Math.max(error, Math.abs(v.x - out[3 * q]), Math.abs(v.y - out[3 * q + 1]), Math.abs(v.z - out[3 * q + 2]));
+            error = Math.max(
+              error,
+              Math.abs(v.x - out[3 * q]),
+              Math.abs(v.y - out[3 * q + 1]),
+              Math.abs(v.z - out[3 * q + 2]),
+            );
             extent = Math.max(extent, Math.abs(v.x), Math.abs(v.y), Math.abs(v.z));
             moved = Math.max(moved, Math.abs(out[3 * q] - primitive.positions[3 * q]));
           }

@@ -56,10 +56,19 @@ function tube(): { positions: number[]; indices: number[] } {
 function addBox(mesh: { positions: number[]; indices: number[] }, centre: Vec3, half: number): void {
   const base = mesh.positions.length / 3;
   for (let i = 0; i < 8; i++) {
-    mesh.positions.push(centre[0] + (i & 1 ? half : -half), centre[1] + (i & 2 ? half : -half), centre[2] + (i & 4 ? half : -half));
+    mesh.positions.push(
+      centre[0] + (i & 1 ? half : -half),
+      centre[1] + (i & 2 ? half : -half),
+      centre[2] + (i & 4 ? half : -half),
+    );
   }
   const quads = [
-    [0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5],
+    [0, 2, 3, 1],
+    [4, 5, 7, 6],
+    [0, 1, 5, 4],
+    [2, 6, 7, 3],
+    [0, 4, 6, 2],
+    [1, 3, 7, 5],
   ];
   for (const [a, b, c, d] of quads) mesh.indices.push(base + a, base + b, base + c, base + a, base + c, base + d);
 }
@@ -90,7 +99,8 @@ function addCylinder(
   // Winding so that normals point outwards for axis y (for x the mirror image: the solver does not care).
   for (let r = 0; r < rings; r++) {
     for (let a = 0; a < AROUND; a++) {
-      const i = base + r * AROUND + a, j = base + r * AROUND + ((a + 1) % AROUND);
+      const i = base + r * AROUND + a,
+        j = base + r * AROUND + ((a + 1) % AROUND);
       mesh.indices.push(i, i + AROUND, j, j, i + AROUND, j + AROUND);
     }
   }
@@ -210,7 +220,8 @@ describe('computeAutomaticWeights on a two-bone tube', () => {
 
   it('gives both copies of a seam vertex the same weights', () => {
     for (let r = 0; r <= RINGS; r++) {
-      const a = r * COLS, b = r * COLS + AROUND;
+      const a = r * COLS,
+        b = r * COLS + AROUND;
       for (let k = 0; k < 4; k++) {
         expect(weights.joints[4 * b + k]).toBe(weights.joints[4 * a + k]);
         expect(weights.weights[4 * b + k]).toBe(weights.weights[4 * a + k]);
@@ -270,7 +281,11 @@ describe('computeAutomaticWeights on awkward meshes', () => {
   it('gives the same weights to a copy of the mesh and bones scaled by 10 (heat and Laplacian scale alike)', () => {
     const mesh = tube();
     const big = { positions: mesh.positions.map((x) => 10 * x), indices: mesh.indices };
-    const bones = TWO_BONES.map((b) => ({ ...b, head: b.head.map((x) => 10 * x) as Vec3, tail: b.tail.map((x) => 10 * x) as Vec3 }));
+    const bones = TWO_BONES.map((b) => ({
+      ...b,
+      head: b.head.map((x) => 10 * x) as Vec3,
+      tail: b.tail.map((x) => 10 * x) as Vec3,
+    }));
     const small = computeAutomaticWeights(input(mesh));
     const large = computeAutomaticWeights(input(big, bones));
     for (let v = 0; v < mesh.positions.length / 3; v++) {
@@ -323,7 +338,8 @@ describe('computeAutomaticWeights on awkward meshes', () => {
     ];
     const w = computeAutomaticWeights(input(mesh, bones));
     expectValid(w, mesh.positions.length / 3, 3);
-    for (let v = head; v < mesh.positions.length / 3; v++) expect(weightOf(w, v, 0), `head vertex ${v}`).toBeGreaterThan(0.98);
+    for (let v = head; v < mesh.positions.length / 3; v++)
+      expect(weightOf(w, v, 0), `head vertex ${v}`).toBeGreaterThan(0.98);
   });
 
   it('bends a sleeve that no bone sees (a separate part around the tube) with the tube, not as one rigid piece', () => {
@@ -364,7 +380,8 @@ describe('computeAutomaticWeights on awkward meshes', () => {
   it('handles a triangle soup (non-indexed) and bones touching the surface', () => {
     const mesh = tube();
     const soup: number[] = [];
-    for (const i of mesh.indices) soup.push(mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]);
+    for (const i of mesh.indices)
+      soup.push(mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]);
     const bones: BoneSegment[] = [
       { name: 'a', head: [0, -0.5, 0], tail: [0.2, 1, 0] }, // crosses the wall and the cap
       { name: 'b', head: [0.2, 1, 0], tail: [0, 2.5, 0] },
@@ -375,7 +392,7 @@ describe('computeAutomaticWeights on awkward meshes', () => {
 
   it('never fails on random triangle soups, collapsed meshes or bones far away', () => {
     let seed = 3;
-    const rand = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+    const rand = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
     for (let trial = 0; trial < 6; trial++) {
       const n = 30 + Math.floor(rand() * 60);
       const positions = Float32Array.from({ length: 3 * n }, () => (trial === 5 ? 0.5 : rand()));
@@ -398,11 +415,13 @@ describe('computeAutomaticWeights on awkward meshes', () => {
     const indices: number[] = [];
     const around = 8;
     for (let r = 0; r <= 2; r++) {
-      for (let a = 0; a < around; a++) positions.push(0.2 * Math.cos((2 * Math.PI * a) / around), r, 0.2 * Math.sin((2 * Math.PI * a) / around));
+      for (let a = 0; a < around; a++)
+        positions.push(0.2 * Math.cos((2 * Math.PI * a) / around), r, 0.2 * Math.sin((2 * Math.PI * a) / around));
     }
     for (let r = 0; r < 2; r++) {
       for (let a = 0; a < around; a++) {
-        const i = r * around + a, j = r * around + ((a + 1) % around);
+        const i = r * around + a,
+          j = r * around + ((a + 1) % around);
         indices.push(i, i + around, j, j, i + around, j + around);
       }
     }
@@ -483,7 +502,7 @@ describe('solvePcg', () => {
   /** A random sparse SPD matrix: a weighted graph Laplacian of a ring with chords, plus a positive diagonal. */
   function system(n: number, seed: number): number[] {
     let s = seed;
-    const rand = () => ((s = (s * 1103515245 + 12345) % 2147483648) / 2147483648);
+    const rand = () => (s = (s * 1103515245 + 12345) % 2147483648) / 2147483648;
     const a = new Array(n * n).fill(0);
     const link = (i: number, j: number, w: number) => {
       a[i * n + j] -= w;
@@ -492,7 +511,7 @@ describe('solvePcg', () => {
       a[j * n + j] += w;
     };
     for (let i = 0; i < n; i++) link(i, (i + 1) % n, 0.5 + rand());
-    for (let k = 0; k < n; k++) link(Math.floor(rand() * n), Math.floor(rand() * n) , rand());
+    for (let k = 0; k < n; k++) link(Math.floor(rand() * n), Math.floor(rand() * n), rand());
     for (let i = 0; i < n; i++) a[i * n + i] += 0.01 + 0.1 * rand();
     return a;
   }
@@ -605,7 +624,11 @@ describe('boneSegmentsFromSkeleton', () => {
       const t = (2 * Math.PI * i) / 50;
       points.push(0.1 * Math.cos(t), 1.5 + 0.2 + 0.15 * Math.sin(t), 0.1 * Math.sin(3 * t));
     }
-    const rotated = [...matrices.slice(0, 32), ...[1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1.5, 0, 1], ...matrices.slice(48)];
+    const rotated = [
+      ...matrices.slice(0, 32),
+      ...[1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1.5, 0, 1],
+      ...matrices.slice(48),
+    ];
     const plain = boneSegmentsFromSkeleton(rotated, parents, names);
     expect(plain[2].tail[2]).toBeCloseTo(0.25, 12); // +Y of this head bone points along world +Z
     const fitted = boneSegmentsFromSkeleton(rotated, parents, names, { fitLeavesTo: Float32Array.from(points) });
@@ -621,13 +644,18 @@ describe('boneSegmentsFromSkeleton', () => {
       const t = (2 * Math.PI * i) / 40;
       points.push(5 * Math.cos(t), 5 * Math.sin(t), 0);
     }
-    const [only] = boneSegmentsFromSkeleton(translation(0, 0, 0), [-1], ['root'], { fitLeavesTo: Float32Array.from(points) });
+    const [only] = boneSegmentsFromSkeleton(translation(0, 0, 0), [-1], ['root'], {
+      fitLeavesTo: Float32Array.from(points),
+    });
     const length = Math.hypot(only.tail[0] - only.head[0], only.tail[1] - only.head[1], only.tail[2] - only.head[2]);
     expect(length).toBeCloseTo(0.1 * Math.hypot(10, 10), 5);
   });
 
   it('leaves out non-deforming bones and honours a given leaf length', () => {
-    const s = boneSegmentsFromSkeleton(matrices, parents, names, { deforming: [false, true, true, true], leafLength: 0.1 });
+    const s = boneSegmentsFromSkeleton(matrices, parents, names, {
+      deforming: [false, true, true, true],
+      leafLength: 0.1,
+    });
     expect(s.map((b) => b.name)).toEqual(['spine', 'head', 'arm']);
     expect(s[1].tail[1]).toBeCloseTo(1.6, 12);
   });

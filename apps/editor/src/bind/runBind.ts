@@ -1,7 +1,15 @@
 // Runs a bind for every mesh of the document and commits the result as one undo step.
 // Automatic weights run in a Web Worker with progress per bone and can be cancelled; the fast binds run here.
 import type { SkinWeights } from '@bonework/skeleton';
-import { applyBindIn, bindableInstances, BIND_LABELS, bindTargetOf, quickWeights, type BindKind, type BindTarget } from '../commands/bindCommands';
+import {
+  applyBindIn,
+  bindableInstances,
+  BIND_LABELS,
+  bindTargetOf,
+  quickWeights,
+  type BindKind,
+  type BindTarget,
+} from '../commands/bindCommands';
 import type { EditState } from '../model/editState';
 import { editorStore } from '../store/store';
 import type { BindReply, BindRequest } from './bindProtocol';

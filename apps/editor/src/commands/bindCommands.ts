@@ -66,13 +66,15 @@ export function bindTargetOf(rig: RigDocument, instance: number): BindTarget {
   const mesh = inst && rig.meshes[inst.mesh];
   if (!mesh || mesh.primitives.length === 0) throw new BindError('no-mesh', 'There is no mesh to bind');
   const joints = bindJoints(rig, instance);
-  if (joints.length === 0) throw new BindError('no-bones', 'Add bones first: click on the mesh in Edit mode, or add a template');
+  if (joints.length === 0)
+    throw new BindError('no-bones', 'Add bones first: click on the mesh in Edit mode, or add a template');
 
   const world = restWorldMatrices(rig.skeleton);
   const node = boneIndex(rig.skeleton, inst.node);
   const n = node >= 0 ? world.subarray(16 * node, 16 * node + 16) : mat4.create();
   const firstVertex: number[] = [];
-  let vertices = 0, indexCount = 0;
+  let vertices = 0,
+    indexCount = 0;
   for (const p of mesh.primitives) {
     firstVertex.push(vertices);
     vertices += p.vertexCount;
@@ -84,7 +86,9 @@ export function bindTargetOf(rig: RigDocument, instance: number): BindTarget {
   mesh.primitives.forEach((p, k) => {
     const base = firstVertex[k];
     for (let v = 0; v < p.vertexCount; v++) {
-      const x = p.positions[3 * v], y = p.positions[3 * v + 1], z = p.positions[3 * v + 2];
+      const x = p.positions[3 * v],
+        y = p.positions[3 * v + 1],
+        z = p.positions[3 * v + 2];
       for (let c = 0; c < 3; c++) positions[3 * (base + v) + c] = n[c] * x + n[4 + c] * y + n[8 + c] * z + n[12 + c];
     }
     if (p.indices) for (let i = 0; i < p.indices.length; i++) indices[at++] = base + p.indices[i];
@@ -102,7 +106,13 @@ export function bindTargetOf(rig: RigDocument, instance: number): BindTarget {
     return -1;
   });
   const bones = boneSegmentsFromSkeleton(jointWorld, parents, joints, { fitLeavesTo: positions });
-  return { instance, joints, input: { positions, indices, bones }, firstVertex, rootJoint: Math.max(0, parents.indexOf(-1)) };
+  return {
+    instance,
+    joints,
+    input: { positions, indices, bones },
+    firstVertex,
+    rootJoint: Math.max(0, parents.indexOf(-1)),
+  };
 }
 
 /** Weights for the merged input by a fast bind (the automatic one runs in a worker: see bind/). */

@@ -75,7 +75,10 @@ export function deleteBoneIn(state: EditState, name: string): EditState {
   const bone = rig.skeleton.bones[k];
   const carried = rig.instances.find((inst) => inst.node === name);
   if (carried) {
-    throw new CommandError('carries-mesh', `"${name}" carries the mesh "${rig.meshes[carried.mesh]?.name ?? carried.mesh}"; it cannot be deleted`);
+    throw new CommandError(
+      'carries-mesh',
+      `"${name}" carries the mesh "${rig.meshes[carried.mesh]?.name ?? carried.mesh}"; it cannot be deleted`,
+    );
   }
   const parent = bone && bone.parent >= 0 ? rig.skeleton.bones[bone.parent] : null;
   const skeleton = removeBone(rig.skeleton, name);
@@ -84,21 +87,37 @@ export function deleteBoneIn(state: EditState, name: string): EditState {
   const skins = rig.skins.map((skin, skinIndex) => {
     const j = skin.joints.indexOf(name);
     if (j < 0) return skin.skeletonRoot === name ? { ...skin, skeletonRoot: parent?.name ?? null } : skin;
-    if (!parent) throw new CommandError('root-joint', `"${name}" is a root bone that deforms a mesh; it cannot be deleted`);
+    if (!parent)
+      throw new CommandError('root-joint', `"${name}" is a root bone that deforms a mesh; it cannot be deleted`);
     const p = skin.joints.indexOf(parent.name);
     const skeletonRoot = skin.skeletonRoot === name ? parent.name : skin.skeletonRoot;
     if (p < 0) {
       // The parent takes the joint's place. Its inverse bind is chosen so that the bind shape stays:
       // B_parent = B_bone · L_bone⁻¹, hence IBM_parent = L_bone · IBM_bone.
       const inverseBindMatrices = skin.inverseBindMatrices.slice();
-      const local = mat4.fromRotationTranslationScale(mat4.create(), bone.rest.rotation, bone.rest.translation, bone.rest.scale);
+      const local = mat4.fromRotationTranslationScale(
+        mat4.create(),
+        bone.rest.rotation,
+        bone.rest.translation,
+        bone.rest.scale,
+      );
       const ibm = inverseBindMatrices.subarray(16 * j, 16 * j + 16);
       mat4.multiply(ibm, local, ibm);
-      return { ...skin, joints: skin.joints.map((n) => (n === name ? parent.name : n)), inverseBindMatrices, skeletonRoot };
+      return {
+        ...skin,
+        joints: skin.joints.map((n) => (n === name ? parent.name : n)),
+        inverseBindMatrices,
+        skeletonRoot,
+      };
     }
     // The parent is a joint already: its vertices take over the bone's weights and the joint goes.
     meshes = meshesOfSkin(rig, skinIndex).reduce(
-      (list, m) => replaceAt(list, m, mapWeights(list[m], (w) => mergeJoint(w, j, p))),
+      (list, m) =>
+        replaceAt(
+          list,
+          m,
+          mapWeights(list[m], (w) => mergeJoint(w, j, p)),
+        ),
       meshes,
     );
     const inverseBindMatrices = new Float32Array(skin.inverseBindMatrices.length - 16);
@@ -116,7 +135,9 @@ export function deleteBoneIn(state: EditState, name: string): EditState {
       skins,
       meshes,
       clips: rig.clips.map((clip) =>
-        clip.tracks.some((t) => t.target === name) ? { ...clip, tracks: clip.tracks.filter((t) => t.target !== name) } : clip,
+        clip.tracks.some((t) => t.target === name)
+          ? { ...clip, tracks: clip.tracks.filter((t) => t.target !== name) }
+          : clip,
       ),
       scenes: scenesAfter(rig, skeleton),
     },
@@ -215,7 +236,9 @@ function scenesAfter(rig: RigDocument, skeleton: Skeleton): readonly Scene[] {
     const kept = scene.roots.filter((r) => newRoots.includes(r));
     const joined = newRoots.filter((r) => !kept.includes(r) && member(r));
     const roots = [...kept, ...joined];
-    return roots.length === scene.roots.length && roots.every((r, i) => r === scene.roots[i]) ? scene : { ...scene, roots };
+    return roots.length === scene.roots.length && roots.every((r, i) => r === scene.roots[i])
+      ? scene
+      : { ...scene, roots };
   });
 }
 

@@ -24,7 +24,10 @@ export function createClipIn(state: EditState, name = 'Clip'): EditState {
   return withClips(state, [...state.rig.clips, createClip(uniqueClipName(state.rig.clips, name.trim() || 'Clip'), [])]);
 }
 
-export const createClipCommand = (name = 'Clip'): Command => ({ label: `New clip "${name}"`, apply: (s) => createClipIn(s, name) });
+export const createClipCommand = (name = 'Clip'): Command => ({
+  label: `New clip "${name}"`,
+  apply: (s) => createClipIn(s, name),
+});
 
 export const renameClipCommand = (index: number, name: string): Command => ({
   label: `Rename clip to "${name}"`,
@@ -53,5 +56,11 @@ export const duplicateClipCommand = (index: number): Command => ({
 
 export const deleteClipCommand = (index: number): Command => ({
   label: 'Delete clip',
-  apply: (s) => (s.rig.clips[index] ? withClips(s, s.rig.clips.filter((_, i) => i !== index)) : s),
+  apply: (s) =>
+    s.rig.clips[index]
+      ? withClips(
+          s,
+          s.rig.clips.filter((_, i) => i !== index),
+        )
+      : s,
 });

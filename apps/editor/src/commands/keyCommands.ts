@@ -1,8 +1,22 @@
 // Key commands: insert, delete, move and paste keys and set their interpolation, each one undo step.
 // Keys are edited through packages/skeleton's authoring functions; the document keeps glTF tracks.
 import {
-  TrackSampler, deleteKeys, insertKeys, moveKeys, pasteKeys, setKeyInterpolation, boneIndex,
-  type Clip, type KeyClipboard, type KeyInterpolation, type KeyRef, type NewKey, type Transform, type TrackPath, type Vec3, type Quat,
+  TrackSampler,
+  deleteKeys,
+  insertKeys,
+  moveKeys,
+  pasteKeys,
+  setKeyInterpolation,
+  boneIndex,
+  type Clip,
+  type KeyClipboard,
+  type KeyInterpolation,
+  type KeyRef,
+  type NewKey,
+  type Transform,
+  type TrackPath,
+  type Vec3,
+  type Quat,
 } from '@bonework/skeleton';
 import type { EditState, PoseEdits } from '../model/editState';
 import type { Command } from './command';
@@ -18,7 +32,12 @@ const PATHS_OF: Record<KeyChannels, readonly ('translation' | 'rotation' | 'scal
   all: ['translation', 'rotation', 'scale'],
 };
 
-const CHANNEL_LABEL: Record<KeyChannels, string> = { location: 'location', rotation: 'rotation', scale: 'scale', all: 'location, rotation and scale' };
+const CHANNEL_LABEL: Record<KeyChannels, string> = {
+  location: 'location',
+  rotation: 'rotation',
+  scale: 'scale',
+  all: 'location, rotation and scale',
+};
 
 function sampleInto(clip: Clip, target: string, path: TrackPath, time: number, fallback: readonly number[]): number[] {
   const track = clip.tracks.find((t) => t.target === target && t.path === path);
@@ -47,7 +66,8 @@ export function shownPoseOf(state: EditState, clip: number | null, time: number,
   return state.pose[bone] ?? clipPoseOf(state, clip, time, bone);
 }
 
-const near = (a: readonly number[], b: readonly number[], sign = 1) => a.every((x, i) => Math.abs(x - sign * b[i]) < 1e-5);
+const near = (a: readonly number[], b: readonly number[], sign = 1) =>
+  a.every((x, i) => Math.abs(x - sign * b[i]) < 1e-5);
 
 function sameTransform(a: Transform, b: Transform): boolean {
   const dot = a.rotation.reduce((d, x, i) => d + x * b.rotation[i], 0);
@@ -77,7 +97,13 @@ function replaceClip(state: EditState, index: number, clip: Clip): EditState {
 }
 
 /** The keys to insert for bones from the shown pose. */
-function keysFor(state: EditState, clip: number | null, time: number, bones: readonly string[], paths: readonly ('translation' | 'rotation' | 'scale')[]): NewKey[] {
+function keysFor(
+  state: EditState,
+  clip: number | null,
+  time: number,
+  bones: readonly string[],
+  paths: readonly ('translation' | 'rotation' | 'scale')[],
+): NewKey[] {
   return bones.flatMap((bone) => {
     const shown = shownPoseOf(state, clip, time, bone);
     return paths.map((path) => ({ target: bone, path, time, value: shown[path] }));
@@ -88,7 +114,14 @@ function keysFor(state: EditState, clip: number | null, time: number, bones: rea
  * Keys `bones` at `time` from the pose currently shown, into clip `clip` (with null, into a new clip,
  * appended as the last one: the caller makes it the active clip).
  */
-export function insertKeyframeIn(state: EditState, clip: number | null, time: number, bones: readonly string[], channels: KeyChannels, paths = PATHS_OF[channels]): EditState {
+export function insertKeyframeIn(
+  state: EditState,
+  clip: number | null,
+  time: number,
+  bones: readonly string[],
+  channels: KeyChannels,
+  paths = PATHS_OF[channels],
+): EditState {
   if (bones.length === 0) return state;
   let s = state;
   let index = clip;
@@ -101,7 +134,12 @@ export function insertKeyframeIn(state: EditState, clip: number | null, time: nu
   return dropKeyedPoses(s, index, time, bones);
 }
 
-export const insertKeyframeCommand = (clip: number | null, time: number, bones: readonly string[], channels: KeyChannels): Command => ({
+export const insertKeyframeCommand = (
+  clip: number | null,
+  time: number,
+  bones: readonly string[],
+  channels: KeyChannels,
+): Command => ({
   label: `Insert ${CHANNEL_LABEL[channels]} key${bones.length === 1 ? ` for "${bones[0]}"` : `s for ${bones.length} bones`} at ${time.toFixed(2)} s`,
   apply: (s) => insertKeyframeIn(s, clip, time, bones, channels),
 });
@@ -146,7 +184,15 @@ export const moveKeysCommand = (clip: number, refs: readonly KeyRef[], dt: numbe
   onClip(clip, `Move ${keyWord(refs)} by ${dt >= 0 ? '+' : ''}${dt.toFixed(2)} s`, (c) => moveKeys(c, refs, dt));
 
 export const pasteKeysCommand = (clip: number, board: KeyClipboard, time: number): Command =>
-  onClip(clip, `Paste ${board.keys.length === 1 ? 'key' : `${board.keys.length} keys`} at ${time.toFixed(2)} s`, (c) => (board.keys.length ? pasteKeys(c, board, time) : c));
+  onClip(clip, `Paste ${board.keys.length === 1 ? 'key' : `${board.keys.length} keys`} at ${time.toFixed(2)} s`, (c) =>
+    board.keys.length ? pasteKeys(c, board, time) : c,
+  );
 
-export const setInterpolationCommand = (clip: number, refs: readonly KeyRef[], interpolation: KeyInterpolation): Command =>
-  onClip(clip, `Set ${keyWord(refs)} to ${interpolation}`, (c) => (refs.length ? setKeyInterpolation(c, refs, interpolation) : c));
+export const setInterpolationCommand = (
+  clip: number,
+  refs: readonly KeyRef[],
+  interpolation: KeyInterpolation,
+): Command =>
+  onClip(clip, `Set ${keyWord(refs)} to ${interpolation}`, (c) =>
+    refs.length ? setKeyInterpolation(c, refs, interpolation) : c,
+  );

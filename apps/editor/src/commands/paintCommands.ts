@@ -56,7 +56,11 @@ export function locksOf(state: EditState, target: PaintTarget, locked: ReadonlyS
 }
 
 /** An in-place edit of the working weights, recorded as an undo step that keeps untouched vertices byte-identical. */
-export function weightEditCommand(target: PaintTarget, label: string, edit: (weights: PaintableWeights, state: EditState) => void): Command {
+export function weightEditCommand(
+  target: PaintTarget,
+  label: string,
+  edit: (weights: PaintableWeights, state: EditState) => void,
+): Command {
   return {
     label,
     apply: (state) => {
@@ -79,7 +83,14 @@ export function setVertexWeightCommand(
   return weightEditCommand(target, `Set weight of "${bone}" on vertex ${vertex}`, (w, state) => {
     const joint = jointOf(state, target, bone);
     if (joint < 0) return;
-    setVertexWeight(w, vertex, joint, Math.min(1, Math.max(0, weight)), locksOf(state, target, options.locked ?? new Set()), options.autoNormalize ?? true);
+    setVertexWeight(
+      w,
+      vertex,
+      joint,
+      Math.min(1, Math.max(0, weight)),
+      locksOf(state, target, options.locked ?? new Set()),
+      options.autoNormalize ?? true,
+    );
   });
 }
 
@@ -87,10 +98,18 @@ export const normalizeAllCommand = (target: PaintTarget, locked: ReadonlySet<str
   weightEditCommand(target, 'Normalize all', (w, state) => void normalizeAll(w, locksOf(state, target, locked)));
 
 export const limitTotalCommand = (target: PaintTarget, count: number, locked: ReadonlySet<string>): Command =>
-  weightEditCommand(target, `Limit total to ${count}`, (w, state) => void limitTotal(w, count, locksOf(state, target, locked)));
+  weightEditCommand(
+    target,
+    `Limit total to ${count}`,
+    (w, state) => void limitTotal(w, count, locksOf(state, target, locked)),
+  );
 
 export const cleanWeightsCommand = (target: PaintTarget, threshold: number, locked: ReadonlySet<string>): Command =>
-  weightEditCommand(target, `Clean weights below ${threshold}`, (w, state) => void cleanWeights(w, threshold, locksOf(state, target, locked)));
+  weightEditCommand(
+    target,
+    `Clean weights below ${threshold}`,
+    (w, state) => void cleanWeights(w, threshold, locksOf(state, target, locked)),
+  );
 
 /** One Jacobi smoothing pass over the whole primitive (neighbours welded by position). */
 export const smoothAllCommand = (target: PaintTarget, locked: ReadonlySet<string>, factor = 0.5): Command =>

@@ -27,7 +27,11 @@ export const resetPoseCommand = (): Command => ({ label: 'Reset pose', apply: re
 /** A channel of a bone's local pose: Blender's location, rotation and scale. */
 export type PoseChannel = 'translation' | 'rotation' | 'scale';
 
-export const CHANNEL_NAME: Record<PoseChannel, string> = { translation: 'location', rotation: 'rotation', scale: 'scale' };
+export const CHANNEL_NAME: Record<PoseChannel, string> = {
+  translation: 'location',
+  rotation: 'rotation',
+  scale: 'scale',
+};
 
 function sameChannel(channel: PoseChannel, a: Transform, b: Transform): boolean {
   const x = a[channel];
@@ -37,10 +41,17 @@ function sameChannel(channel: PoseChannel, a: Transform, b: Transform): boolean 
   return x.every((v, i) => Math.abs(v - sign * y[i]) < 1e-5);
 }
 
-const fullySame = (a: Transform, b: Transform) => sameChannel('translation', a, b) && sameChannel('rotation', a, b) && sameChannel('scale', a, b);
+const fullySame = (a: Transform, b: Transform) =>
+  sameChannel('translation', a, b) && sameChannel('rotation', a, b) && sameChannel('scale', a, b);
 
 /** The bones of `bones` whose hand-set pose differs in `channel` from what the clip (or rest) gives them. */
-export function handPosedIn(state: EditState, bones: readonly string[], channel: PoseChannel, clip: number | null, time: number): string[] {
+export function handPosedIn(
+  state: EditState,
+  bones: readonly string[],
+  channel: PoseChannel,
+  clip: number | null,
+  time: number,
+): string[] {
   return bones.filter((bone) => {
     const hand = state.pose[bone];
     return hand !== undefined && !sameChannel(channel, hand, clipPoseOf(state, clip, time, bone));
@@ -51,7 +62,13 @@ export function handPosedIn(state: EditState, bones: readonly string[], channel:
  * Clears `channel` of the hand-set pose of `bones`: that channel goes back to the clip at `time` (or rest).
  * A hand-set pose left the same as the clip is dropped, so that the bone follows its keys again.
  */
-export function clearPoseChannelIn(state: EditState, bones: readonly string[], channel: PoseChannel, clip: number | null, time: number): EditState {
+export function clearPoseChannelIn(
+  state: EditState,
+  bones: readonly string[],
+  channel: PoseChannel,
+  clip: number | null,
+  time: number,
+): EditState {
   const posed = handPosedIn(state, bones, channel, clip, time);
   if (posed.length === 0) return state;
   const next: Record<string, Transform> = { ...state.pose };
@@ -65,16 +82,29 @@ export function clearPoseChannelIn(state: EditState, bones: readonly string[], c
 }
 
 /** Blender's Alt+G / Alt+R / Alt+S on the selected bones, as one undo step. */
-export function clearPoseChannelCommand(bones: readonly string[], channel: PoseChannel, clip: number | null, time: number): Command {
+export function clearPoseChannelCommand(
+  bones: readonly string[],
+  channel: PoseChannel,
+  clip: number | null,
+  time: number,
+): Command {
   const what = bones.length === 1 ? `"${bones[0]}"` : `${bones.length} bones`;
-  return { label: `Clear ${CHANNEL_NAME[channel]} of ${what}`, apply: (s) => clearPoseChannelIn(s, bones, channel, clip, time) };
+  return {
+    label: `Clear ${CHANNEL_NAME[channel]} of ${what}`,
+    apply: (s) => clearPoseChannelIn(s, bones, channel, clip, time),
+  };
 }
 
 /**
  * Why clearing `channel` of `bones` changes nothing, for the status bar: the clip poses them (its keys are
  * edited on the timeline), or they are at rest in that channel.
  */
-export function nothingToClearMessage(state: EditState, bones: readonly string[], channel: PoseChannel, clip: number | null): string {
+export function nothingToClearMessage(
+  state: EditState,
+  bones: readonly string[],
+  channel: PoseChannel,
+  clip: number | null,
+): string {
   const name = CHANNEL_NAME[channel];
   const c = clip !== null ? state.rig.clips[clip] : undefined;
   const keyed = c ? bones.filter((bone) => c.tracks.some((t) => t.target === bone && t.path === channel)) : [];

@@ -97,7 +97,11 @@ function withRest(state: EditState, name: string, rest: Transform): EditState {
 function withSceneRoot(rig: RigDocument, root: string): RigDocument {
   const scenes = rig.scenes.length ? rig.scenes : [{ name: 'Scene', roots: [] }];
   const index = Math.min(Math.max(rig.scene, 0), scenes.length - 1);
-  return { ...rig, scene: index, scenes: scenes.map((s, i) => (i === index ? { ...s, roots: [...s.roots, root] } : s)) };
+  return {
+    ...rig,
+    scene: index,
+    scenes: scenes.map((s, i) => (i === index ? { ...s, roots: [...s.roots, root] } : s)),
+  };
 }
 
 // ——— add / extrude ———
@@ -146,7 +150,11 @@ export interface AddBoneSpec {
 }
 
 /** The names `addBonesIn` will give: the bone, and its mirrored twin when there is one. */
-export function plannedNames(skeleton: Skeleton, spec: AddBoneSpec, options: RigEditOptions): { name: string; twin: string | null } {
+export function plannedNames(
+  skeleton: Skeleton,
+  spec: AddBoneSpec,
+  options: RigEditOptions,
+): { name: string; twin: string | null } {
   const taken = new Set(skeleton.bones.map((b) => b.name));
   const stemBase = spec.stem ?? 'Bone';
   const side = options.mirror ? sideOf(spec.head[0], options.centreTolerance ?? DEFAULT_CENTRE_TOLERANCE) : '';
@@ -168,7 +176,11 @@ export function addBonesIn(state: EditState, spec: AddBoneSpec, options: RigEdit
   return next;
 }
 
-export const addBoneCommand = (state: EditState, spec: AddBoneSpec, options: RigEditOptions): Command & { readonly name: string } => {
+export const addBoneCommand = (
+  state: EditState,
+  spec: AddBoneSpec,
+  options: RigEditOptions,
+): Command & { readonly name: string } => {
   const { name, twin } = plannedNames(state.rig.skeleton, spec, options);
   const what = twin ? `"${name}" and "${twin}"` : `"${name}"`;
   return {
@@ -198,7 +210,12 @@ export function setRestMirroredIn(state: EditState, name: string, rest: Transfor
 }
 
 /** A typed rest edit in Edit mode: the mesh keeps its shape, and with X-mirror the twin follows, as with G. */
-export const setRestMirroredCommand = (skeleton: Skeleton, name: string, rest: Transform, options: RigEditOptions): Command => {
+export const setRestMirroredCommand = (
+  skeleton: Skeleton,
+  name: string,
+  rest: Transform,
+  options: RigEditOptions,
+): Command => {
   const twin = options.mirror ? mirrorName(name) : null;
   const what = twin && boneIndex(skeleton, twin) >= 0 ? `"${name}" and "${twin}"` : `"${name}"`;
   return { label: `Set rest of ${what}`, apply: (s) => setRestMirroredIn(s, name, rest, options) };
@@ -213,7 +230,12 @@ export function moveJointIn(state: EditState, name: string, head: Vec3, options:
   return setRestMirroredIn(state, name, { ...bone.rest, translation: [local[0], local[1], local[2]] }, options);
 }
 
-export const moveJointCommand = (name: string, head: Vec3, options: RigEditOptions, label = `Move "${name}"`): Command => ({
+export const moveJointCommand = (
+  name: string,
+  head: Vec3,
+  options: RigEditOptions,
+  label = `Move "${name}"`,
+): Command => ({
   label,
   apply: (s) => moveJointIn(s, name, head, options),
 });
@@ -240,8 +262,13 @@ export function setRollIn(state: EditState, name: string, degrees: number, optio
   const spin = quat.setAxisAngle(quat.create(), [0, 1, 0], delta);
   const rotation = quat.multiply(quat.create(), bone.rest.rotation as unknown as quat, spin);
   quat.normalize(rotation, rotation);
-  const children = skeleton.bones.filter((b) => b.parent === i).map((b) => ({ name: b.name, world: worldOf(skeleton, b.name) }));
-  let next = withRest(state, name, { ...bone.rest, rotation: [rotation[0], rotation[1], rotation[2], rotation[3]] as Quat });
+  const children = skeleton.bones
+    .filter((b) => b.parent === i)
+    .map((b) => ({ name: b.name, world: worldOf(skeleton, b.name) }));
+  let next = withRest(state, name, {
+    ...bone.rest,
+    rotation: [rotation[0], rotation[1], rotation[2], rotation[3]] as Quat,
+  });
   for (const child of children) next = withRest(next, child.name, localFor(next.rig.skeleton, name, child.world));
   if (options.mirror) {
     next = mirrorTwinIn(next, name);
@@ -311,7 +338,9 @@ export function meshBounds(rig: RigDocument): Bounds | null {
     for (const prim of rig.meshes[inst.mesh]?.primitives ?? []) {
       const pos = prim.positions;
       for (let v = 0; v + 2 < pos.length; v += 3) {
-        const x = pos[v], y = pos[v + 1], z = pos[v + 2];
+        const x = pos[v],
+          y = pos[v + 1],
+          z = pos[v + 2];
         for (let k = 0; k < 3; k++) {
           const c = m[k] * x + m[4 + k] * y + m[8 + k] * z + m[12 + k];
           if (c < min[k]) min[k] = c;

@@ -33,7 +33,10 @@ function openDb(): Promise<IDBDatabase> {
 let db: Promise<IDBDatabase> | null = null;
 const database = () => (db ??= openDb());
 
-function transaction<T>(mode: IDBTransactionMode, run: (store: IDBObjectStore) => IDBRequest<T> | void): Promise<T | undefined> {
+function transaction<T>(
+  mode: IDBTransactionMode,
+  run: (store: IDBObjectStore) => IDBRequest<T> | void,
+): Promise<T | undefined> {
   return database().then(
     (d) =>
       new Promise((resolve, reject) => {
@@ -67,7 +70,13 @@ export async function loadSession(): Promise<SavedSession | null> {
     const doc = await transaction<DocumentRecord>('readonly', (s) => s.get('document') as IDBRequest<DocumentRecord>);
     if (!doc || doc.version !== RECORD_VERSION) return null;
     const files = await transaction<FilesRecord>('readonly', (s) => s.get('files') as IDBRequest<FilesRecord>);
-    return { edit: doc.edit, dirty: doc.dirty, origin: files?.origin ?? null, lastOpened: files?.lastOpened ?? null, savedAt: doc.savedAt ?? null };
+    return {
+      edit: doc.edit,
+      dirty: doc.dirty,
+      origin: files?.origin ?? null,
+      lastOpened: files?.lastOpened ?? null,
+      savedAt: doc.savedAt ?? null,
+    };
   } catch {
     return null;
   }
@@ -78,7 +87,10 @@ export async function saveSession(session: SavedSession, withFiles = true): Prom
   const savedAt = Date.now();
   await transaction('readwrite', (s) => {
     if (withFiles) s.put({ origin: session.origin, lastOpened: session.lastOpened } satisfies FilesRecord, 'files');
-    s.put({ version: RECORD_VERSION, edit: session.edit, dirty: session.dirty, savedAt } satisfies DocumentRecord, 'document');
+    s.put(
+      { version: RECORD_VERSION, edit: session.edit, dirty: session.dirty, savedAt } satisfies DocumentRecord,
+      'document',
+    );
   });
   return savedAt;
 }
@@ -88,7 +100,10 @@ export async function saveSession(session: SavedSession, withFiles = true): Prom
  * dragging a field does not write on every step). Resolves `flush()` once everything pending is written.
  * `onSaved` gets the time written, or null when the write failed.
  */
-export function startAutosave(store: StoreApi<EditorStore>, onSaved: (savedAt: number | null) => void): { flush(): Promise<void>; stop(): void } {
+export function startAutosave(
+  store: StoreApi<EditorStore>,
+  onSaved: (savedAt: number | null) => void,
+): { flush(): Promise<void>; stop(): void } {
   let timer: ReturnType<typeof setTimeout> | null = null;
   let writing: Promise<void> = Promise.resolve();
   let filesWritten: { origin: FileSet | null; lastOpened: FileSet | null } | null = null;
@@ -109,7 +124,13 @@ export function startAutosave(store: StoreApi<EditorStore>, onSaved: (savedAt: n
     }, DEBOUNCE_MS);
   };
   const unsubscribe = store.subscribe((s, prev) => {
-    if (s.edit !== prev.edit || s.origin !== prev.origin || s.lastOpened !== prev.lastOpened || s.savedRevision !== prev.savedRevision) schedule();
+    if (
+      s.edit !== prev.edit ||
+      s.origin !== prev.origin ||
+      s.lastOpened !== prev.lastOpened ||
+      s.savedRevision !== prev.savedRevision
+    )
+      schedule();
   });
   // Write what is pending when the page goes away.
   const onHide = () => {

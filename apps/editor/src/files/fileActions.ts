@@ -5,7 +5,16 @@ import { documentNameOf, type FileSet, type NamedBytes } from '../model/fileSet'
 import { editorStore } from '../store/store';
 import { loadSession } from './autosave';
 import { warningTexts } from './messages';
-import { exportFiles, importErrorMessage, importFileSet, loadGltfIo, noModelAmong, otherModelFiles, readFiles, type ExportFormat } from './gltfFiles';
+import {
+  exportFiles,
+  importErrorMessage,
+  importFileSet,
+  loadGltfIo,
+  noModelAmong,
+  otherModelFiles,
+  readFiles,
+  type ExportFormat,
+} from './gltfFiles';
 
 const store = editorStore;
 
@@ -37,11 +46,15 @@ async function openSet(set: FileSet): Promise<boolean> {
     store.getState().load(result.document, result.source, set);
     store.getState().showWarnings(warningTexts(result.warnings));
     const others = otherModelFiles(set);
-    store.getState().setStatus(
-      `Opened ${set.name}` +
-        (result.warnings.length ? ` with ${result.warnings.length} warning${result.warnings.length > 1 ? 's' : ''} (shown above)` : '') +
-        (others.length ? `; ${others.join(', ')} not opened (one model at a time)` : ''),
-    );
+    store
+      .getState()
+      .setStatus(
+        `Opened ${set.name}` +
+          (result.warnings.length
+            ? ` with ${result.warnings.length} warning${result.warnings.length > 1 ? 's' : ''} (shown above)`
+            : '') +
+          (others.length ? `; ${others.join(', ')} not opened (one model at a time)` : ''),
+      );
     store.getState().requestFrame('all');
     return true;
   } catch (error) {
@@ -61,7 +74,12 @@ async function showOpenError(error: unknown, main: string): Promise<void> {
 /** The samples shipped in public/models, by what they show. */
 export const SAMPLES = {
   fox: { label: 'Rigged sample (Fox)', url: SAMPLE_URL, name: 'Fox', file: 'Fox.glb' },
-  unrigged: { label: 'Unrigged sample', url: 'models/unrigged-humanoid.glb', name: 'unrigged-humanoid', file: 'unrigged-humanoid.glb' },
+  unrigged: {
+    label: 'Unrigged sample',
+    url: 'models/unrigged-humanoid.glb',
+    name: 'unrigged-humanoid',
+    file: 'unrigged-humanoid.glb',
+  },
 } as const;
 
 /** "Open sample": fetches a shipped sample and opens it like a file. */
@@ -125,14 +143,20 @@ export async function exportDocument(format: ExportFormat): Promise<void> {
     const { files, warnings } = await exportFiles(s.edit.rig, s.source, format);
     for (const file of files) download(file);
     store.getState().markSaved();
-    store.getState().setStatus(`Exported ${files.map((f) => f.name).join(', ')}` + (warnings.length ? ` (${warnings[0]})` : ''));
+    store
+      .getState()
+      .setStatus(`Exported ${files.map((f) => f.name).join(', ')}` + (warnings.length ? ` (${warnings[0]})` : ''));
   } catch (error) {
     store.getState().showError(`Export failed: ${error instanceof Error ? error.message : String(error)}`);
   }
 }
 
 function download(file: NamedBytes): void {
-  const type = file.name.endsWith('.glb') ? 'model/gltf-binary' : file.name.endsWith('.gltf') ? 'model/gltf+json' : 'application/octet-stream';
+  const type = file.name.endsWith('.glb')
+    ? 'model/gltf-binary'
+    : file.name.endsWith('.gltf')
+      ? 'model/gltf+json'
+      : 'application/octet-stream';
   const url = URL.createObjectURL(new Blob([file.bytes as Uint8Array<ArrayBuffer>], { type }));
   const a = document.createElement('a');
   a.href = url;
@@ -160,7 +184,9 @@ export async function startSession(): Promise<void> {
         source = null; // export then writes the document without the file's extras
       }
     }
-    store.getState().load(saved.edit, source, saved.origin, { unsaved: saved.dirty, lastOpened: saved.lastOpened ?? saved.origin });
+    store
+      .getState()
+      .load(saved.edit, source, saved.origin, { unsaved: saved.dirty, lastOpened: saved.lastOpened ?? saved.origin });
     store.getState().setAutosave({ state: 'restored', at: saved.savedAt ?? null });
     store.getState().setStatus(`Restored ${saved.edit.rig.name} from autosave`);
     store.getState().requestFrame('all'); // the first frame framed the empty document drawn before

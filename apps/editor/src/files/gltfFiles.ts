@@ -67,9 +67,13 @@ export async function exportFiles(
   const { exportGltf } = await loadGltfIo();
   const basename = safeFileName(rig.name);
   const result = await exportGltf(rig, source, { format, basename });
-  if (result.format === 'glb') return { files: [{ name: `${basename}.glb`, bytes: result.glb }], warnings: result.warnings };
+  if (result.format === 'glb')
+    return { files: [{ name: `${basename}.glb`, bytes: result.glb }], warnings: result.warnings };
   const json = embedResources(result.files, `${basename}.gltf`);
-  return { files: [{ name: `${basename}.gltf`, bytes: new TextEncoder().encode(JSON.stringify(json)) }], warnings: result.warnings };
+  return {
+    files: [{ name: `${basename}.gltf`, bytes: new TextEncoder().encode(JSON.stringify(json)) }],
+    warnings: result.warnings,
+  };
 }
 
 /** The .gltf JSON with every buffer and image URI that names one of `files` replaced by a data: URI. */

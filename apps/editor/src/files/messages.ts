@@ -2,7 +2,8 @@
 // names the part of the file) and stays as it is; this table adds, per kind of error, what to do about it.
 import type { GltfErrorCode } from '@bonework/gltf-io';
 
-const DAMAGED = 'The file is damaged or was written by a faulty exporter: export it again from your 3D tool (the Khronos glTF Validator shows the details).';
+const DAMAGED =
+  'The file is damaged or was written by a faulty exporter: export it again from your 3D tool (the Khronos glTF Validator shows the details).';
 
 /** One plain next step for every kind of GltfError. */
 export const ERROR_HINTS: Readonly<Record<GltfErrorCode, string>> = {
@@ -12,14 +13,17 @@ export const ERROR_HINTS: Readonly<Record<GltfErrorCode, string>> = {
   'bad-json': 'The .gltf is not readable JSON text: export it again, or open the .glb version of the model.',
   'out-of-bounds': DAMAGED,
   'bad-reference': DAMAGED,
-  'joint-out-of-range': 'The skin weights point at bones that do not exist: export the model again with its armature and skin.',
+  'joint-out-of-range':
+    'The skin weights point at bones that do not exist: export the model again with its armature and skin.',
   'bad-weights': 'Some skin weights are invalid: normalize the weights in your 3D tool and export again.',
   'node-cycle': DAMAGED,
   'multiple-parents': DAMAGED,
-  'missing-resource': 'The model keeps its data in other files: open it together with the files it names (select them all, or drop them at once), or export it again as one self-contained .glb.',
+  'missing-resource':
+    'The model keeps its data in other files: open it together with the files it names (select them all, or drop them at once), or export it again as one self-contained .glb.',
   'bad-uri': 'Data embedded in the file is damaged: export it again.',
   'network-uri': 'Nothing is downloaded here: save the file it names next to the .gltf and open both together.',
-  'unsupported-extension': 'The file needs a glTF extension this editor cannot read: export it again without that extension (for example without compression).',
+  'unsupported-extension':
+    'The file needs a glTF extension this editor cannot read: export it again without that extension (for example without compression).',
   'absurd-count': DAMAGED,
   'count-mismatch': DAMAGED,
   'bad-animation': 'An animation in the file is broken: fix or remove it in your 3D tool and export again.',
@@ -36,7 +40,11 @@ export const NO_MODEL_HINT =
   'Choose a .glb file, or a .gltf together with its .bin and image files. Other formats (FBX, OBJ, BLEND) need converting to glTF first, e.g. by exporting from Blender.';
 const UNKNOWN_HINT = 'Try exporting the file again; if it still fails, check it with the Khronos glTF Validator.';
 
-export function openErrorOf(error: unknown, fileName: string, isGltfError: (e: unknown) => e is { code: GltfErrorCode; message: string }): OpenError {
+export function openErrorOf(
+  error: unknown,
+  fileName: string,
+  isGltfError: (e: unknown) => e is { code: GltfErrorCode; message: string },
+): OpenError {
   if (isGltfError(error)) return { cause: `${fileName}: ${error.message}`, hint: ERROR_HINTS[error.code] };
   if (error instanceof Error && error.name === 'NoModelError') return { cause: error.message, hint: NO_MODEL_HINT };
   return { cause: `${fileName}: ${error instanceof Error ? error.message : String(error)}`, hint: UNKNOWN_HINT };
@@ -45,7 +53,11 @@ export function openErrorOf(error: unknown, fileName: string, isGltfError: (e: u
 /** Import warnings that have something to do about them, and what. */
 const WARNING_HINTS: readonly (readonly [RegExp, (match: RegExpMatchArray) => string])[] = [
   [/file "([^"]+)" is missing/, (m) => `To see the texture, open the model again together with ${m[1]}.`],
-  [/is not a (PNG|JPEG|WebP) image/, (m) => `The texture file is not a real ${m[1]} image: save it again from an image editor, then reopen the model with it.`],
+  [
+    /is not a (PNG|JPEG|WebP) image/,
+    (m) =>
+      `The texture file is not a real ${m[1]} image: save it again from an image editor, then reopen the model with it.`,
+  ],
 ];
 
 /** The warnings as shown: each one verbatim, followed by its hint when it has one. */

@@ -19,7 +19,11 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { keys: 'G', action: 'Grab (move) the active bone — Pose mode; click or Enter confirms, Esc cancels' },
   { keys: 'R', action: 'Rotate the active bone — Pose mode' },
   { keys: 'S', action: 'Scale the active bone — Pose mode' },
-  { keys: 'Alt+G / Alt+R / Alt+S', action: "Clear the location / rotation / scale of the selected bones' hand-made pose — Pose mode (a clip's keys are edited on the timeline)" },
+  {
+    keys: 'Alt+G / Alt+R / Alt+S',
+    action:
+      "Clear the location / rotation / scale of the selected bones' hand-made pose — Pose mode (a clip's keys are edited on the timeline)",
+  },
   { keys: 'E', action: 'Extrude a child from the active bone — Edit mode (G and R move and rotate joints there)' },
   { keys: 'X / Delete', action: 'Delete the selected bones (children move up to the parent)' },
   { keys: 'Tab', action: 'Toggle Edit / Object mode (with the viewport focused; Shift+Tab moves the focus on)' },
@@ -56,7 +60,8 @@ function deleteBones(names: readonly string[]): Command {
 
 function isTextInput(target: EventTarget | null): boolean {
   if (!(target instanceof HTMLElement)) return false;
-  if (target.isContentEditable || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement) return true;
+  if (target.isContentEditable || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement)
+    return true;
   return target instanceof HTMLInputElement && !['checkbox', 'radio', 'button', 'range', 'file'].includes(target.type);
 }
 

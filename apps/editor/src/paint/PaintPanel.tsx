@@ -17,9 +17,21 @@ import { editorStore, useEditor } from '../store/store';
 import { clampRadius, clampUnit, usePaintSettings, type PaintTool } from './paintSettings';
 import './paint.css';
 
-const TOOLS: readonly [PaintTool, string][] = [['draw', 'Draw'], ['smooth', 'Smooth'], ['sample', 'Sample']];
-const BLENDS: readonly [BlendMode, string][] = [['mix', 'Mix'], ['add', 'Add'], ['subtract', 'Subtract']];
-const FALLOFFS: readonly [Falloff, string][] = [['smooth', 'Smooth'], ['linear', 'Linear'], ['constant', 'Constant']];
+const TOOLS: readonly [PaintTool, string][] = [
+  ['draw', 'Draw'],
+  ['smooth', 'Smooth'],
+  ['sample', 'Sample'],
+];
+const BLENDS: readonly [BlendMode, string][] = [
+  ['mix', 'Mix'],
+  ['add', 'Add'],
+  ['subtract', 'Subtract'],
+];
+const FALLOFFS: readonly [Falloff, string][] = [
+  ['smooth', 'Smooth'],
+  ['linear', 'Linear'],
+  ['constant', 'Constant'],
+];
 
 /** Every skinned primitive of the document: what the tools work on. */
 function skinnedTargets(): PaintTarget[] {
@@ -45,12 +57,29 @@ function runOnAll(label: string, make: (t: PaintTarget) => Command) {
   editorStore.getState().run({ label, apply: (state) => targets.reduce((s, t) => make(t).apply(s), state) });
 }
 
-function Choice<T extends string>({ label, options, value, onChange }: { label: string; options: readonly [T, string][]; value: T; onChange(v: T): void }) {
+function Choice<T extends string>({
+  label,
+  options,
+  value,
+  onChange,
+}: {
+  label: string;
+  options: readonly [T, string][];
+  value: T;
+  onChange(v: T): void;
+}) {
   return (
     <div className="paint-choice" role="radiogroup" aria-label={label}>
       <span className="vector-label">{label}</span>
       {options.map(([id, name]) => (
-        <button key={id} type="button" role="radio" aria-checked={value === id} className={value === id ? 'on' : ''} onClick={() => onChange(id)}>
+        <button
+          key={id}
+          type="button"
+          role="radio"
+          aria-checked={value === id}
+          className={value === id ? 'on' : ''}
+          onClick={() => onChange(id)}
+        >
           {name}
         </button>
       ))}
@@ -70,9 +99,13 @@ function Inspector() {
     const skin = rig.meshes[inspected.target.mesh]?.primitives[inspected.target.primitive]?.skin;
     const joints = inst ? rig.skins[inst.skin]?.joints : undefined;
     if (!skin || !joints || inspected.vertex >= skin.weights.length / skin.influences) return null;
-    const rows = vertexInfluences(paintableFromSkin(skin), inspected.vertex).map((i) => ({ bone: joints[i.joint], weight: i.weight }));
+    const rows = vertexInfluences(paintableFromSkin(skin), inspected.vertex).map((i) => ({
+      bone: joints[i.joint],
+      weight: i.weight,
+    }));
     // The active bone is always listed, so a weight can be typed for a bone the vertex does not have yet.
-    if (active && joints.includes(active) && !rows.some((r) => r.bone === active)) rows.push({ bone: active, weight: 0 });
+    if (active && joints.includes(active) && !rows.some((r) => r.bone === active))
+      rows.push({ bone: active, weight: 0 });
     return rows;
   }, [inspected, rig, active]);
   // The inspector is below the bone list, often out of sight: bring it into view for each new vertex
@@ -84,7 +117,8 @@ function Inspector() {
     const el = section.current;
     const panel = el?.closest('.properties');
     if (!el || !panel) return;
-    const box = el.getBoundingClientRect(), view = panel.getBoundingClientRect();
+    const box = el.getBoundingClientRect(),
+      view = panel.getBoundingClientRect();
     if (box.bottom > view.bottom) panel.scrollTop += Math.min(box.bottom - view.bottom, box.top - view.top);
     else if (box.top < view.top) panel.scrollTop -= view.top - box.top;
   }, [inspected]);
@@ -99,7 +133,14 @@ function Inspector() {
             label={`Weight of ${bone}`}
             value={weight}
             step={0.05}
-            onCommit={(w) => editorStore.getState().run(setVertexWeightCommand(inspected.target, inspected.vertex, bone, w, { locked: new Set(locked), autoNormalize }))}
+            onCommit={(w) =>
+              editorStore.getState().run(
+                setVertexWeightCommand(inspected.target, inspected.vertex, bone, w, {
+                  locked: new Set(locked),
+                  autoNormalize,
+                }),
+              )
+            }
           />
         </div>
       ))}
@@ -119,22 +160,43 @@ export function PaintPanel() {
   return (
     <section className="paint-panel" aria-label="Weight paint">
       <h3>Weight paint{active ? `: ${active}` : ''}</h3>
-      {bones.length === 0 && <p className="hint">Nothing is bound yet, so there are no weights to paint: bind the mesh first (Bind, above).</p>}
-      {bones.length > 0 && !active && <p className="hint">Choose a bone in the outliner (or Shift+click it) to see and paint its weights.</p>}
+      {bones.length === 0 && (
+        <p className="hint">
+          Nothing is bound yet, so there are no weights to paint: bind the mesh first (Bind, above).
+        </p>
+      )}
+      {bones.length > 0 && !active && (
+        <p className="hint">Choose a bone in the outliner (or Shift+click it) to see and paint its weights.</p>
+      )}
       <Choice label="Brush" options={TOOLS} value={p.tool} onChange={(tool) => p.set({ tool })} />
       <Choice label="Blend" options={BLENDS} value={p.blend} onChange={(blend) => p.set({ blend })} />
       <Choice label="Falloff" options={FALLOFFS} value={p.falloff} onChange={(falloff) => p.set({ falloff })} />
       <div className="vector-row">
         <span className="vector-label">Weight</span>
-        <NumberField label="Brush weight" value={p.weight} step={0.05} onCommit={(v) => p.set({ weight: clampUnit(v) })} />
+        <NumberField
+          label="Brush weight"
+          value={p.weight}
+          step={0.05}
+          onCommit={(v) => p.set({ weight: clampUnit(v) })}
+        />
       </div>
       <div className="vector-row">
         <span className="vector-label">Radius px</span>
-        <NumberField label="Brush radius" value={p.radiusPx} step={1} onCommit={(v) => p.set({ radiusPx: clampRadius(v) })} />
+        <NumberField
+          label="Brush radius"
+          value={p.radiusPx}
+          step={1}
+          onCommit={(v) => p.set({ radiusPx: clampRadius(v) })}
+        />
       </div>
       <div className="vector-row">
         <span className="vector-label">Strength</span>
-        <NumberField label="Brush strength" value={p.strength} step={0.05} onCommit={(v) => p.set({ strength: clampUnit(v) })} />
+        <NumberField
+          label="Brush strength"
+          value={p.strength}
+          step={0.05}
+          onCommit={(v) => p.set({ strength: clampUnit(v) })}
+        />
       </div>
       {(
         [
@@ -152,11 +214,21 @@ export function PaintPanel() {
 
       <h3>Tools</h3>
       <div className="paint-tools">
-        <button type="button" onClick={() => runOnAll('Normalize all', (t) => normalizeAllCommand(t, lockedSet))}>Normalize all</button>
-        <button type="button" onClick={() => runOnAll('Limit total to 4', (t) => limitTotalCommand(t, 4, lockedSet))}>Limit total</button>
-        <button type="button" onClick={() => runOnAll('Clean weights', (t) => cleanWeightsCommand(t, 0.01, lockedSet))}>Clean</button>
-        <button type="button" onClick={() => runOnAll('Smooth all', (t) => smoothAllCommand(t, lockedSet))}>Smooth all</button>
-        <button type="button" onClick={() => runOnAll('Mirror weights', (t) => mirrorWeightsCommand(t))}>Mirror weights</button>
+        <button type="button" onClick={() => runOnAll('Normalize all', (t) => normalizeAllCommand(t, lockedSet))}>
+          Normalize all
+        </button>
+        <button type="button" onClick={() => runOnAll('Limit total to 4', (t) => limitTotalCommand(t, 4, lockedSet))}>
+          Limit total
+        </button>
+        <button type="button" onClick={() => runOnAll('Clean weights', (t) => cleanWeightsCommand(t, 0.01, lockedSet))}>
+          Clean
+        </button>
+        <button type="button" onClick={() => runOnAll('Smooth all', (t) => smoothAllCommand(t, lockedSet))}>
+          Smooth all
+        </button>
+        <button type="button" onClick={() => runOnAll('Mirror weights', (t) => mirrorWeightsCommand(t))}>
+          Mirror weights
+        </button>
       </div>
 
       <h3>Bones</h3>
@@ -166,7 +238,12 @@ export function PaintPanel() {
             <button type="button" aria-pressed={bone === active} onClick={() => editorStore.getState().select([bone])}>
               {bone}
             </button>
-            <button type="button" aria-label={`Lock ${bone}`} aria-pressed={lockedSet.has(bone)} onClick={() => p.toggleLock(bone)}>
+            <button
+              type="button"
+              aria-label={`Lock ${bone}`}
+              aria-pressed={lockedSet.has(bone)}
+              onClick={() => p.toggleLock(bone)}
+            >
               {lockedSet.has(bone) ? 'Locked' : 'Lock'}
             </button>
           </li>

@@ -42,7 +42,9 @@ export const DEFAULT_PAINT_SETTINGS: PaintSettings = {
   inspected: null,
 };
 
-export const paintSettings = createStore<PaintSettings & { set(patch: Partial<PaintSettings>): void; toggleLock(bone: string): void }>()((set, get) => ({
+export const paintSettings = createStore<
+  PaintSettings & { set(patch: Partial<PaintSettings>): void; toggleLock(bone: string): void }
+>()((set, get) => ({
   ...DEFAULT_PAINT_SETTINGS,
   set: (patch) => set(patch),
   toggleLock: (bone) => {
@@ -51,7 +53,9 @@ export const paintSettings = createStore<PaintSettings & { set(patch: Partial<Pa
   },
 }));
 
-export function usePaintSettings<T>(selector: (s: PaintSettings & { set(patch: Partial<PaintSettings>): void; toggleLock(bone: string): void }) => T): T {
+export function usePaintSettings<T>(
+  selector: (s: PaintSettings & { set(patch: Partial<PaintSettings>): void; toggleLock(bone: string): void }) => T,
+): T {
   return useStore(paintSettings, selector);
 }
 

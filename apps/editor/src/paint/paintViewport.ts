@@ -56,7 +56,8 @@ function surfaceFor(primitive: Primitive, posed: Float32Array): PaintSurface {
 let mirrorCache: { positions: Float32Array; joints: readonly string[]; mirror: PaintMirror } | null = null;
 
 function mirrorFor(positions: Float32Array, joints: readonly string[]): PaintMirror {
-  if (mirrorCache?.positions !== positions || mirrorCache.joints !== joints) mirrorCache = { positions, joints, mirror: buildPaintMirror(positions, joints) };
+  if (mirrorCache?.positions !== positions || mirrorCache.joints !== joints)
+    mirrorCache = { positions, joints, mirror: buildPaintMirror(positions, joints) };
   return mirrorCache.mirror;
 }
 
@@ -89,7 +90,12 @@ export function attachPaintViewport(parts: PaintViewportParts): () => void {
     cursor.style.display = show ? 'block' : 'none';
     if (!show) return;
     const r = paintSettings.getState().radiusPx;
-    Object.assign(cursor.style, { left: `${mouse.x - r}px`, top: `${mouse.y - r}px`, width: `${2 * r}px`, height: `${2 * r}px` });
+    Object.assign(cursor.style, {
+      left: `${mouse.x - r}px`,
+      top: `${mouse.y - r}px`,
+      width: `${2 * r}px`,
+      height: `${2 * r}px`,
+    });
   };
 
   const local = (e: { clientX: number; clientY: number }) => {
@@ -98,7 +104,8 @@ export function attachPaintViewport(parts: PaintViewportParts): () => void {
   };
 
   /** World units per CSS pixel at `distance` from the eye. */
-  const worldPerPixel = (distance: number) => (2 * distance * Math.tan(renderer.camera.fov / 2)) / Math.max(1, canvas.clientHeight);
+  const worldPerPixel = (distance: number) =>
+    (2 * distance * Math.tan(renderer.camera.fov / 2)) / Math.max(1, canvas.clientHeight);
 
   const brushAt = (distance: number): Brush => {
     const p = paintSettings.getState();
@@ -136,7 +143,13 @@ export function attachPaintViewport(parts: PaintViewportParts): () => void {
     const p = paintSettings.getState();
     const posed = new Float32Array(primitive.positions.length);
     const normals = primitive.normals ? new Float32Array(primitive.normals.length) : null;
-    runtime.skinPrimitive(target.instance, target.primitive, posed, normals, s.view.skinning === 'linear' ? 'linear' : 'dualQuaternion');
+    runtime.skinPrimitive(
+      target.instance,
+      target.primitive,
+      posed,
+      normals,
+      s.view.skinning === 'linear' ? 'linear' : 'dualQuaternion',
+    );
     const surface = surfaceFor(primitive, posed);
     const skinJoints = s.edit.rig.skins[s.edit.rig.instances[target.instance].skin].joints;
     const stroke = beginStroke(
@@ -285,7 +298,10 @@ export function attachPaintViewport(parts: PaintViewportParts): () => void {
   let adjusting: { kind: 'radius' | 'strength'; startX: number; startValue: number } | null = null;
   const finishAdjust = (commit: boolean) => {
     if (!adjusting) return;
-    if (!commit) paintSettings.getState().set(adjusting.kind === 'radius' ? { radiusPx: adjusting.startValue } : { strength: adjusting.startValue });
+    if (!commit)
+      paintSettings
+        .getState()
+        .set(adjusting.kind === 'radius' ? { radiusPx: adjusting.startValue } : { strength: adjusting.startValue });
     adjusting = null;
     placeCursor();
   };
@@ -328,14 +344,25 @@ export function attachPaintViewport(parts: PaintViewportParts): () => void {
       e.preventDefault();
       e.stopImmediatePropagation();
       const p = paintSettings.getState();
-      adjusting = { kind: e.shiftKey ? 'strength' : 'radius', startX: mouse.x, startValue: e.shiftKey ? p.strength : p.radiusPx };
-      editorStore.getState().setStatus(e.shiftKey ? 'Brush strength: move the mouse; click or Enter to confirm, Esc to cancel' : 'Brush radius: move the mouse; click or Enter to confirm, Esc to cancel');
+      adjusting = {
+        kind: e.shiftKey ? 'strength' : 'radius',
+        startX: mouse.x,
+        startValue: e.shiftKey ? p.strength : p.radiusPx,
+      };
+      editorStore
+        .getState()
+        .setStatus(
+          e.shiftKey
+            ? 'Brush strength: move the mouse; click or Enter to confirm, Esc to cancel'
+            : 'Brush radius: move the mouse; click or Enter to confirm, Esc to cancel',
+        );
     }
   };
 
   // Painting on a playing clip would paint a moving target: pause on entering Weight Paint mode.
   const unsubscribe = editorStore.subscribe((s, prev) => {
-    if (s.mode === 'weight-paint' && prev.mode !== 'weight-paint' && s.playback.playing) s.setPlayback({ playing: false });
+    if (s.mode === 'weight-paint' && prev.mode !== 'weight-paint' && s.playback.playing)
+      s.setPlayback({ playing: false });
     if (s.mode !== prev.mode) placeCursor();
   });
   const unsubscribeSettings = paintSettings.subscribe(placeCursor);

@@ -73,7 +73,9 @@ export function Outliner() {
   useEffect(() => {
     if (!active) return;
     const path = ancestorsOf(editorStore.getState().edit.rig, active);
-    setCollapsed((c) => (path.some((name) => c.has(name)) ? new Set([...c].filter((name) => !path.includes(name))) : c));
+    setCollapsed((c) =>
+      path.some((name) => c.has(name)) ? new Set([...c].filter((name) => !path.includes(name))) : c,
+    );
     const frame = requestAnimationFrame(() => reveal(active));
     return () => cancelAnimationFrame(frame);
   }, [active]); // eslint-disable-line react-hooks/exhaustive-deps -- only when the active bone changes
@@ -95,7 +97,9 @@ export function Outliner() {
       s.select([target.bone]);
       // Two frames: the select scrolls a windowed list first, then the row exists to be focused.
       requestAnimationFrame(() =>
-        requestAnimationFrame(() => (document.querySelector(`[data-row="${CSS.escape(target.bone)}"]`) as HTMLElement | null)?.focus()),
+        requestAnimationFrame(() =>
+          (document.querySelector(`[data-row="${CSS.escape(target.bone)}"]`) as HTMLElement | null)?.focus(),
+        ),
       );
     };
     if (e.key === 'ArrowDown') focusRow(index + 1);
@@ -127,10 +131,22 @@ export function Outliner() {
     <nav className="outliner panel" aria-label="Outliner panel" ref={panel}>
       <div className="panel-head outliner-head">
         <h2 className="panel-title">Outliner</h2>
-        <button type="button" aria-label="Collapse all" onClick={collapseAll} disabled={rows.length === 0} title="Collapse all (the selected bone stays in sight)">
+        <button
+          type="button"
+          aria-label="Collapse all"
+          onClick={collapseAll}
+          disabled={rows.length === 0}
+          title="Collapse all (the selected bone stays in sight)"
+        >
           <span aria-hidden="true">⊟</span>
         </button>
-        <button type="button" aria-label="Expand all" onClick={() => setCollapsed(new Set())} disabled={collapsed.size === 0} title="Expand all">
+        <button
+          type="button"
+          aria-label="Expand all"
+          onClick={() => setCollapsed(new Set())}
+          disabled={collapsed.size === 0}
+          title="Expand all"
+        >
           <span aria-hidden="true">⊞</span>
         </button>
       </div>
@@ -159,7 +175,9 @@ export function Outliner() {
               style={{ paddingLeft: `${indentOf(row.level)}px` }}
               onClick={() => editorStore.getState().select([row.bone])}
             >
-              <span className="icon" aria-hidden="true">▣</span>
+              <span className="icon" aria-hidden="true">
+                ▣
+              </span>
               {row.label}
             </div>
           ) : (

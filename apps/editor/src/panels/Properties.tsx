@@ -16,7 +16,15 @@ import { NumberField } from './NumberField';
 
 const AXES = ['X', 'Y', 'Z'] as const;
 
-function TransformFields({ title, transform, onChange }: { title: string; transform: Transform; onChange(t: Transform): void }) {
+function TransformFields({
+  title,
+  transform,
+  onChange,
+}: {
+  title: string;
+  transform: Transform;
+  onChange(t: Transform): void;
+}) {
   const euler = quatToEulerDegrees(transform.rotation);
   const set3 = (v: Vec3, i: number, x: number): Vec3 => v.map((c, k) => (k === i ? x : c)) as Vec3;
   return (
@@ -24,15 +32,39 @@ function TransformFields({ title, transform, onChange }: { title: string; transf
       <legend>{title}</legend>
       {(
         [
-          ['Location', transform.translation, (i: number, x: number) => onChange({ ...transform, translation: set3(transform.translation, i, x) }), 0.01],
-          ['Rotation', euler, (i: number, x: number) => onChange({ ...transform, rotation: eulerDegreesToQuat(set3(euler, i, x)) }), 1],
-          ['Scale', transform.scale, (i: number, x: number) => onChange({ ...transform, scale: set3(transform.scale, i, x) }), 0.01],
+          [
+            'Location',
+            transform.translation,
+            (i: number, x: number) => onChange({ ...transform, translation: set3(transform.translation, i, x) }),
+            0.01,
+          ],
+          [
+            'Rotation',
+            euler,
+            (i: number, x: number) => onChange({ ...transform, rotation: eulerDegreesToQuat(set3(euler, i, x)) }),
+            1,
+          ],
+          [
+            'Scale',
+            transform.scale,
+            (i: number, x: number) => onChange({ ...transform, scale: set3(transform.scale, i, x) }),
+            0.01,
+          ],
         ] as const
       ).map(([name, values, change, step]) => (
         <div className="vector-row" key={name}>
-          <span className="vector-label">{name}{name === 'Rotation' ? ' °' : ''}</span>
+          <span className="vector-label">
+            {name}
+            {name === 'Rotation' ? ' °' : ''}
+          </span>
           {AXES.map((axis, i) => (
-            <NumberField key={axis} label={`${title} ${name.toLowerCase()} ${axis}`} value={values[i]} step={step} onCommit={(x) => change(i, x)} />
+            <NumberField
+              key={axis}
+              label={`${title} ${name.toLowerCase()} ${axis}`}
+              value={values[i]}
+              step={step}
+              onCommit={(x) => change(i, x)}
+            />
           ))}
         </div>
       ))}
@@ -51,7 +83,10 @@ interface MeshStats {
 }
 
 function meshStats(rig: RigDocument, mesh: Mesh, index: number): MeshStats {
-  let vertices = 0, triangles = 0, influences = 0, maxPerVertex = 0;
+  let vertices = 0,
+    triangles = 0,
+    influences = 0,
+    maxPerVertex = 0;
   for (const p of mesh.primitives) {
     vertices += p.vertexCount;
     triangles += (p.indices ? p.indices.length : p.vertexCount) / 3;
@@ -109,7 +144,8 @@ export function Properties() {
   const playback = useEditor((s) => s.playback);
   const i = active ? boneIndex(rig.skeleton, active) : -1;
   const bone = i >= 0 ? rig.skeleton.bones[i] : null;
-  const run = (command: Parameters<ReturnType<typeof editorStore.getState>['run']>[0]) => editorStore.getState().run(command);
+  const run = (command: Parameters<ReturnType<typeof editorStore.getState>['run']>[0]) =>
+    editorStore.getState().run(command);
   // Each mode shows different things first (Weight Paint: the brush), so a new mode starts at the top.
   const panel = useRef<HTMLElement>(null);
   useLayoutEffect(() => {
@@ -136,14 +172,31 @@ export function Properties() {
             title="Rest"
             transform={bone.rest}
             onChange={(t) =>
-              run(mode === 'edit' ? setRestMirroredCommand(rig.skeleton, bone.name, t, rigOptions()) : setBoneRestCommand(bone.name, t, false))
+              run(
+                mode === 'edit'
+                  ? setRestMirroredCommand(rig.skeleton, bone.name, t, rigOptions())
+                  : setBoneRestCommand(bone.name, t, false),
+              )
             }
           />
-          <p className="hint">{mode === 'edit' ? 'Edit mode: the mesh keeps its shape (rebind).' : 'The mesh follows the rest pose; in Edit mode it keeps its shape.'}</p>
-          <p className="hint">Pose: set by hand in Pose mode (G/R/S or these fields); it never changes the rest or the bind.</p>
-          <TransformFields title="Pose" transform={pose[bone.name] ?? clipPoseOf({ rig, pose }, playback.clip, playback.time, bone.name)} onChange={(t) => run(setBonePoseCommand(bone.name, t))} />
+          <p className="hint">
+            {mode === 'edit'
+              ? 'Edit mode: the mesh keeps its shape (rebind).'
+              : 'The mesh follows the rest pose; in Edit mode it keeps its shape.'}
+          </p>
+          <p className="hint">
+            Pose: set by hand in Pose mode (G/R/S or these fields); it never changes the rest or the bind.
+          </p>
+          <TransformFields
+            title="Pose"
+            transform={pose[bone.name] ?? clipPoseOf({ rig, pose }, playback.clip, playback.time, bone.name)}
+            onChange={(t) => run(setBonePoseCommand(bone.name, t))}
+          />
           {pose[bone.name] && (
-            <button type="button" onClick={() => run(setBonePoseCommand(bone.name, null, `Clear pose of "${bone.name}"`))}>
+            <button
+              type="button"
+              onClick={() => run(setBonePoseCommand(bone.name, null, `Clear pose of "${bone.name}"`))}
+            >
               Clear pose
             </button>
           )}

@@ -14,10 +14,14 @@ export function StatusBar() {
       <span role="status" className="status-text">
         {status}
       </span>
-      <span>{rig.name}{dirty ? ' •' : ''}</span>
+      <span>
+        {rig.name}
+        {dirty ? ' •' : ''}
+      </span>
       <span>{MODES.find((m) => m.id === mode)!.label} mode</span>
       <span>
-        {count(rig.skeleton.bones.length, 'node')} · {count(vertices, 'vertex', 'vertices')} · {count(rig.clips.length, 'clip')}
+        {count(rig.skeleton.bones.length, 'node')} · {count(vertices, 'vertex', 'vertices')} ·{' '}
+        {count(rig.clips.length, 'clip')}
       </span>
       <span title="Your work is kept in this browser (IndexedDB) after every edit">
         {autosaveText(autosave)}

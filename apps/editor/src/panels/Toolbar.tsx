@@ -37,10 +37,24 @@ export function Toolbar() {
         <button type="button" onClick={() => openInput.current?.click()}>
           Open…
         </button>
-        <input ref={openInput} type="file" multiple accept={MODEL_FILE_TYPES} hidden aria-label="Open file" onChange={(e) => onFiles(e.currentTarget)} />
+        <input
+          ref={openInput}
+          type="file"
+          multiple
+          accept={MODEL_FILE_TYPES}
+          hidden
+          aria-label="Open file"
+          onChange={(e) => onFiles(e.currentTarget)}
+        />
         <label className="button file-button">
           Import
-          <input type="file" multiple accept={MODEL_FILE_TYPES} aria-label="Import" onChange={(e) => onFiles(e.currentTarget)} />
+          <input
+            type="file"
+            multiple
+            accept={MODEL_FILE_TYPES}
+            aria-label="Import"
+            onChange={(e) => onFiles(e.currentTarget)}
+          />
         </label>
         <select
           aria-label="Open sample"
@@ -68,10 +82,20 @@ export function Toolbar() {
         </button>
       </div>
       <div className="toolbar-group" role="group" aria-label="History">
-        <button type="button" onClick={undo} disabled={!canUndo} title={undoLabel ? `Undo ${undoLabel} (Ctrl+Z)` : 'Undo (Ctrl+Z)'}>
+        <button
+          type="button"
+          onClick={undo}
+          disabled={!canUndo}
+          title={undoLabel ? `Undo ${undoLabel} (Ctrl+Z)` : 'Undo (Ctrl+Z)'}
+        >
           Undo
         </button>
-        <button type="button" onClick={redo} disabled={!canRedo} title={redoLabel ? `Redo ${redoLabel} (Ctrl+Shift+Z)` : 'Redo (Ctrl+Shift+Z)'}>
+        <button
+          type="button"
+          onClick={redo}
+          disabled={!canRedo}
+          title={redoLabel ? `Redo ${redoLabel} (Ctrl+Shift+Z)` : 'Redo (Ctrl+Shift+Z)'}
+        >
           Redo
         </button>
       </div>

@@ -18,13 +18,21 @@ export function ViewOptions() {
     <div className="view-options" role="group" aria-label="View options">
       {TOGGLES.map(([key, label]) => (
         <label key={key} className="toggle">
-          <input type="checkbox" checked={view[key] as boolean} onChange={(e) => setView({ [key]: e.currentTarget.checked })} />
+          <input
+            type="checkbox"
+            checked={view[key] as boolean}
+            onChange={(e) => setView({ [key]: e.currentTarget.checked })}
+          />
           {label}
         </label>
       ))}
       <label className="field">
         <span>Skinning</span>
-        <select aria-label="Skinning" value={view.skinning} onChange={(e) => setView({ skinning: e.currentTarget.value as Options['skinning'] })}>
+        <select
+          aria-label="Skinning"
+          value={view.skinning}
+          onChange={(e) => setView({ skinning: e.currentTarget.value as Options['skinning'] })}
+        >
           <option value="linear">Linear</option>
           <option value="dual-quaternion">Dual quaternion</option>
         </select>

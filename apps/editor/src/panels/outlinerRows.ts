@@ -24,7 +24,8 @@ export function indentOf(level: number): number {
 export function ancestorsOf(rig: RigDocument, bone: string): string[] {
   const bones = rig.skeleton.bones;
   const out: string[] = [];
-  for (let i = bones.findIndex((b) => b.name === bone); i >= 0 && bones[i].parent >= 0; i = bones[i].parent) out.push(bones[bones[i].parent].name);
+  for (let i = bones.findIndex((b) => b.name === bone); i >= 0 && bones[i].parent >= 0; i = bones[i].parent)
+    out.push(bones[bones[i].parent].name);
   return out;
 }
 
@@ -44,9 +45,17 @@ export function rowsOf(rig: RigDocument, collapsed: ReadonlySet<string>): Row[] 
   const visit = (i: number, level: number) => {
     const name = bones[i].name;
     const meshes = meshesOf.get(name) ?? [];
-    rows.push({ kind: 'bone', bone: name, label: name, level, hasChildren: children[i].length + meshes.length > 0, isJoint: joints.has(name) });
+    rows.push({
+      kind: 'bone',
+      bone: name,
+      label: name,
+      level,
+      hasChildren: children[i].length + meshes.length > 0,
+      isJoint: joints.has(name),
+    });
     if (collapsed.has(name)) return;
-    for (const m of meshes) rows.push({ kind: 'mesh', bone: name, label: m, level: level + 1, hasChildren: false, isJoint: false });
+    for (const m of meshes)
+      rows.push({ kind: 'mesh', bone: name, label: m, level: level + 1, hasChildren: false, isJoint: false });
     for (const c of children[i]) visit(c, level + 1);
   };
   roots.forEach((r) => visit(r, 1));

@@ -82,7 +82,10 @@ export function RigTools() {
       {(mode === 'edit' || mode === 'pose') && <h3>Rigging</h3>}
       {mode === 'edit' && (
         <>
-          <p className="hint">Click on the mesh to add a bone in the middle of the limb; with a bone selected, the click (or E) extrudes a child. G/R move and rotate joints.</p>
+          <p className="hint">
+            Click on the mesh to add a bone in the middle of the limb; with a bone selected, the click (or E) extrudes a
+            child. G/R move and rotate joints.
+          </p>
           <label className="checkbox">
             <input type="checkbox" checked={mirror} onChange={(e) => setMirror(e.currentTarget.checked)} />
             X-mirror
@@ -108,7 +111,12 @@ export function RigTools() {
           {bone && (
             <div className="vector-row">
               <span className="vector-label">Roll °</span>
-              <NumberField label="Roll" value={boneRoll(skeleton, bone)} step={1} onCommit={(deg) => run(setRollCommand(bone, deg, rigOptions()))} />
+              <NumberField
+                label="Roll"
+                value={boneRoll(skeleton, bone)}
+                step={1}
+                onCommit={(deg) => run(setRollCommand(bone, deg, rigOptions()))}
+              />
               <button type="button" onClick={() => snapToCentre()}>
                 Snap to centre
               </button>
@@ -120,7 +128,13 @@ export function RigTools() {
         <button
           type="button"
           disabled={!hasPose}
-          title={hasPose ? 'Every bone back to the clip (or rest): drops the hand-made pose' : clipPoses ? 'No hand-made pose to reset; the clip poses the bones' : 'No hand-made pose to reset; every bone is at rest'}
+          title={
+            hasPose
+              ? 'Every bone back to the clip (or rest): drops the hand-made pose'
+              : clipPoses
+                ? 'No hand-made pose to reset; the clip poses the bones'
+                : 'No hand-made pose to reset; every bone is at rest'
+          }
           onClick={() => run(resetPoseCommand())}
         >
           Reset pose

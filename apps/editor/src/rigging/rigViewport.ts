@@ -4,7 +4,15 @@
 import { mat4, vec3 } from 'gl-matrix';
 import type { Renderer } from '@bonework/renderer';
 import { boneIndex, type RigRuntime, type Skeleton, type Transform, type Vec3 } from '@bonework/skeleton';
-import { addBoneCommand, addBonesIn, meshBounds, moveJointCommand, plannedNames, restHead, setRestMirroredIn } from '../commands/rigCommands';
+import {
+  addBoneCommand,
+  addBonesIn,
+  meshBounds,
+  moveJointCommand,
+  plannedNames,
+  restHead,
+  setRestMirroredIn,
+} from '../commands/rigCommands';
 import { editorStore } from '../store/store';
 import { startModalDrag } from '../viewport/modalDrag';
 import { dragTransform, type PoseDragKind } from '../viewport/poseDrag';
@@ -82,7 +90,8 @@ export function editClick(x: number, y: number, shift: boolean): boolean {
   if (!head) {
     s.select([]);
     // Bones go inside a mesh: with none, a click can place nothing, so say what to do.
-    if (!s.edit.rig.meshes.length) s.setStatus('There is no mesh to put bones in: import a model (Import, or Samples…) or add a template');
+    if (!s.edit.rig.meshes.length)
+      s.setStatus('There is no mesh to put bones in: import a model (Import, or Samples…) or add a template');
     return true;
   }
   const parent = extrudable(s.active);
@@ -120,7 +129,8 @@ export function startEditDrag(kind: PoseDragKind, extrude = false): void {
     const sk = base.rig.skeleton;
     const head = restHead(sk, bone);
     const parent = sk.bones[boneIndex(sk, bone)].parent;
-    const from = parent >= 0 ? restHead(sk, sk.bones[parent].name) : ([head[0], head[1] - 0.1 * modelSize(), head[2]] as Vec3);
+    const from =
+      parent >= 0 ? restHead(sk, sk.bones[parent].name) : ([head[0], head[1] - 0.1 * modelSize(), head[2]] as Vec3);
     const step = vec3.sub(vec3.create(), head, from);
     if (vec3.length(step) < 1e-6) vec3.set(step, 0, 0.1 * modelSize(), 0);
     const spec = { parent: bone, head: [head[0] + step[0], head[1] + step[1], head[2] + step[2]] as Vec3 };
@@ -138,9 +148,14 @@ export function startEditDrag(kind: PoseDragKind, extrude = false): void {
   const parentWorld = parentIndex >= 0 ? restWorldOf(sk, parentIndex) : mat4.create();
   const cam = parts.renderer.camera;
   const depth = Math.max(1e-4, vec3.distance([world[12], world[13], world[14]], cam.eye));
-  const basis = { view: cam.view, worldPerPixel: (2 * depth * Math.tan(cam.fov / 2)) / Math.max(1, parts.canvas.clientHeight) };
+  const basis = {
+    view: cam.view,
+    worldPerPixel: (2 * depth * Math.tan(cam.fov / 2)) / Math.max(1, parts.canvas.clientHeight),
+  };
   editorStore.getState().setDraft(title, base);
-  editorStore.getState().setStatus(`${title}: move the mouse; click in the view or Enter to confirm, Esc or a click elsewhere cancels`);
+  editorStore
+    .getState()
+    .setStatus(`${title}: move the mouse; click in the view or Enter to confirm, Esc or a click elsewhere cancels`);
   const parentName = parentIndex >= 0 ? extrudable(sk.bones[parentIndex].name) : null;
   // A joint dropped onto its parent's joint would leave the parent a bone of no length.
   const refuse = () => {

@@ -29,7 +29,12 @@ export interface DocumentSlice {
   readonly savedRevision: number;
 
   /** Replaces the document (opened, restored or new); clears the history and the selection, picks its mode. */
-  load(rig: RigDocument | EditState, source: GltfSource | null, origin: FileSet | null, options?: { unsaved?: boolean; lastOpened?: FileSet | null }): void;
+  load(
+    rig: RigDocument | EditState,
+    source: GltfSource | null,
+    origin: FileSet | null,
+    options?: { unsaved?: boolean; lastOpened?: FileSet | null },
+  ): void;
   /** Runs a command as one undo step; a refused edit shows its message and changes nothing. Returns success. */
   run(command: Command): boolean;
   /** Starts or updates the draft; `state` is derived from `edit` by the caller. */
@@ -42,8 +47,10 @@ export interface DocumentSlice {
 }
 
 /** What the user sees: the draft while one is in progress, else the edited state. */
-export const shownState = (s: { readonly draft: { readonly state: EditState } | null; readonly edit: EditState }): EditState =>
-  s.draft?.state ?? s.edit;
+export const shownState = (s: {
+  readonly draft: { readonly state: EditState } | null;
+  readonly edit: EditState;
+}): EditState => s.draft?.state ?? s.edit;
 
 export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlice> = (set, get) => ({
   edit: editStateOf(emptyDocument()),
@@ -70,7 +77,11 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
       selection: [],
       active: null,
       mode,
-      playback: { clip: edit.rig.clips.length ? 0 : null, time: 0, playing: edit.rig.clips.length > 0 && mode !== 'edit' },
+      playback: {
+        clip: edit.rig.clips.length ? 0 : null,
+        time: 0,
+        playing: edit.rig.clips.length > 0 && mode !== 'edit',
+      },
       error: null,
       errorHint: null,
       warnings: [],
@@ -123,5 +134,7 @@ export function selectionWithin(
   const names = new Set(state.rig.skeleton.bones.map((b) => b.name));
   const selection = ui.selection.filter((b) => names.has(b));
   const active = ui.active !== null && names.has(ui.active) ? ui.active : (selection[selection.length - 1] ?? null);
-  return selection.length === ui.selection.length && active === ui.active ? { selection: ui.selection, active } : { selection, active };
+  return selection.length === ui.selection.length && active === ui.active
+    ? { selection: ui.selection, active }
+    : { selection, active };
 }

@@ -138,7 +138,11 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
     const { playback } = get();
     // Edit mode shows the rest pose: a clip playing on would only move the playhead over a still model.
     const stop = mode === 'edit' && playback.playing;
-    set({ mode, status: `${MODES.find((m) => m.id === mode)!.label} mode`, ...(stop ? { playback: { ...playback, playing: false } } : {}) });
+    set({
+      mode,
+      status: `${MODES.find((m) => m.id === mode)!.label} mode`,
+      ...(stop ? { playback: { ...playback, playing: false } } : {}),
+    });
   },
   setView: (patch) => set({ view: { ...get().view, ...patch } }),
   setPlayback: (patch) => set({ playback: { ...get().playback, ...patch } }),

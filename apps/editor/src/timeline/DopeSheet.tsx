@@ -1,14 +1,34 @@
 // The dope sheet: a ruler in seconds and frames with the playhead (drag to scrub), a row per bone
 // (expandable to its translation, rotation and scale tracks) and its keys as diamonds. Click, Shift-click
 // or drag a box to select keys; drag them in time (snapped to frames); X/Delete, Ctrl+C, Ctrl+V when focused.
-import { useEffect, useMemo, useRef, useState, type KeyboardEvent, type PointerEvent as ReactPointerEvent, type RefObject } from 'react';
+import {
+  useEffect,
+  useMemo,
+  useRef,
+  useState,
+  type KeyboardEvent,
+  type PointerEvent as ReactPointerEvent,
+  type RefObject,
+} from 'react';
 import { keyedTrack, type Clip, type TrackPath } from '@bonework/skeleton';
 import { useEditor } from '../store/store';
-import { copySelectedKeys, deleteSelectedKeys, moveSelectedKeys, pasteCopiedKeys, selectKeys, setTime } from './actions';
+import {
+  copySelectedKeys,
+  deleteSelectedKeys,
+  moveSelectedKeys,
+  pasteCopiedKeys,
+  selectKeys,
+  setTime,
+} from './actions';
 import { EMPTY_CLIP_SPAN, playRange, snapToFrame } from './playback';
 import { sameKey, timelineStore, useTimeline, type KeyId } from './timelineStore';
 
-const PATH_LABEL: Record<TrackPath, string> = { translation: 'location', rotation: 'rotation', scale: 'scale', weights: 'weights' };
+const PATH_LABEL: Record<TrackPath, string> = {
+  translation: 'location',
+  rotation: 'rotation',
+  scale: 'scale',
+  weights: 'weights',
+};
 
 interface Diamond {
   readonly id: string;
@@ -49,13 +69,15 @@ function rowsOf(clip: Clip | undefined, bones: readonly string[], expanded: read
         modes.set(k.time, (modes.get(k.time) ?? new Set()).add(k.interpolation));
       }
     }
-    const summary = [...byTime.entries()].sort((a, b) => a[0] - b[0]).map(([time, keys]) => ({
-      id: `${bone}\u0000\u0000${time}`,
-      name: `Key ${bone} at ${time.toFixed(2)} s`,
-      time,
-      keys,
-      interpolation: modes.get(time)!.size === 1 ? [...modes.get(time)!][0] : 'mixed',
-    }));
+    const summary = [...byTime.entries()]
+      .sort((a, b) => a[0] - b[0])
+      .map(([time, keys]) => ({
+        id: `${bone}\u0000\u0000${time}`,
+        name: `Key ${bone} at ${time.toFixed(2)} s`,
+        time,
+        keys,
+        interpolation: modes.get(time)!.size === 1 ? [...modes.get(time)!][0] : 'mixed',
+      }));
     rows.push({ bone, path: null, diamonds: summary });
     if (expanded.includes(bone)) rows.push(...channels);
   }
@@ -103,7 +125,8 @@ export function DopeSheet() {
     const rect = rulerRef.current!.getBoundingClientRect();
     return Math.max(0, snapToFrame(((clientX - rect.left) / rect.width) * viewEnd, fps));
   };
-  const isSelected = (keys: readonly KeyId[]) => keys.length > 0 && keys.every((k) => selectedKeys.some((s) => sameKey(s, k)));
+  const isSelected = (keys: readonly KeyId[]) =>
+    keys.length > 0 && keys.every((k) => selectedKeys.some((s) => sameKey(s, k)));
 
   // A diamond: select it (Shift: toggle), and drag the selection in time.
   const pressDiamond = (e: ReactPointerEvent<HTMLButtonElement>, diamond: Diamond) => {
@@ -157,7 +180,8 @@ export function DopeSheet() {
       const byId = new Map(rows.flatMap((r) => r.diamonds.map((d) => [d.id, d] as const)));
       body.querySelectorAll<HTMLElement>('.key-diamond').forEach((el) => {
         const r = el.getBoundingClientRect();
-        const cx = r.left + r.width / 2, cy = r.top + r.height / 2;
+        const cx = r.left + r.width / 2,
+          cy = r.top + r.height / 2;
         if (cx >= left && cx <= right && cy >= top && cy <= bottom) ids.push(...(byId.get(el.dataset.id!)?.keys ?? []));
       });
       selectKeys(ids, extend);
@@ -181,7 +205,9 @@ export function DopeSheet() {
   };
 
   const toggleRow = (bone: string) =>
-    timelineStore.getState().set({ expanded: expanded.includes(bone) ? expanded.filter((b) => b !== bone) : [...expanded, bone] });
+    timelineStore
+      .getState()
+      .set({ expanded: expanded.includes(bone) ? expanded.filter((b) => b !== bone) : [...expanded, bone] });
 
   return (
     <div className="dopesheet">
@@ -189,14 +215,35 @@ export function DopeSheet() {
         <div className="ds-label">{clip ? `${bones.length} bone${bones.length === 1 ? '' : 's'}` : 'No clip'}</div>
         <Ruler rulerRef={rulerRef} viewEnd={viewEnd} pxPerSecond={pxPerSecond} fps={fps} span={span} timeAt={timeAt} />
       </div>
-      <div ref={bodyRef} className="ds-body" role="group" aria-label="Dope sheet" tabIndex={0} onKeyDown={onKeyDown} onPointerDown={pressBackground}>
-        {rows.length === 0 && <p className="ds-empty">{clip ? 'Select bones and press I (Insert keyframe) to key them.' : 'Pick or create a clip to key bones.'}</p>}
+      <div
+        ref={bodyRef}
+        className="ds-body"
+        role="group"
+        aria-label="Dope sheet"
+        tabIndex={0}
+        onKeyDown={onKeyDown}
+        onPointerDown={pressBackground}
+      >
+        {rows.length === 0 && (
+          <p className="ds-empty">
+            {clip ? 'Select bones and press I (Insert keyframe) to key them.' : 'Pick or create a clip to key bones.'}
+          </p>
+        )}
         {rows.map((row) => (
-          <div key={`${row.bone}/${row.path ?? ''}`} className={`ds-row${row.path ? ' channel' : ''}${selection.includes(row.bone) && !row.path ? ' selected-bone' : ''}`}>
+          <div
+            key={`${row.bone}/${row.path ?? ''}`}
+            className={`ds-row${row.path ? ' channel' : ''}${selection.includes(row.bone) && !row.path ? ' selected-bone' : ''}`}
+          >
             <div className="ds-label">
               {row.path === null ? (
                 <>
-                  <button type="button" className="ds-expand" aria-expanded={expanded.includes(row.bone)} aria-label={`${expanded.includes(row.bone) ? 'Collapse' : 'Expand'} ${row.bone}`} onClick={() => toggleRow(row.bone)}>
+                  <button
+                    type="button"
+                    className="ds-expand"
+                    aria-expanded={expanded.includes(row.bone)}
+                    aria-label={`${expanded.includes(row.bone) ? 'Collapse' : 'Expand'} ${row.bone}`}
+                    onClick={() => toggleRow(row.bone)}
+                  >
                     {expanded.includes(row.bone) ? '▾' : '▸'}
                   </button>
                   <span title={row.bone}>{row.bone}</span>

@@ -7,8 +7,17 @@ import type { KeyChannels } from '../commands/keyCommands';
 import { NumberField } from '../panels/NumberField';
 import { editorStore, useEditor } from '../store/store';
 import {
-  deleteActiveClip, duplicateActiveClip, insertKeyframe, jumpToEdge, jumpToKey, newClip, pickClip, selectedRefs, setSelectedInterpolation,
-  setTime, stepFrame,
+  deleteActiveClip,
+  duplicateActiveClip,
+  insertKeyframe,
+  jumpToEdge,
+  jumpToKey,
+  newClip,
+  pickClip,
+  selectedRefs,
+  setSelectedInterpolation,
+  setTime,
+  stepFrame,
 } from './actions';
 import { DopeSheet } from './DopeSheet';
 import { playRange } from './playback';
@@ -31,7 +40,13 @@ function InsertMenu() {
   }, [open]);
   return (
     <div className="insert-key">
-      <button type="button" aria-haspopup="menu" aria-expanded={open} title="Insert keyframe (I)" onClick={() => timelineStore.getState().set({ insertMenu: !open })}>
+      <button
+        type="button"
+        aria-haspopup="menu"
+        aria-expanded={open}
+        title="Insert keyframe (I)"
+        onClick={() => timelineStore.getState().set({ insertMenu: !open })}
+      >
         Insert keyframe
       </button>
       {open && (
@@ -70,7 +85,8 @@ function InsertMenu() {
 function ClipName({ index, name }: { index: number; name: string }) {
   const [text, setText] = useState(name);
   useEffect(() => setText(name), [name]);
-  const commit = () => (text.trim() && text !== name ? editorStore.getState().run(renameClipCommand(index, text)) : setText(name));
+  const commit = () =>
+    text.trim() && text !== name ? editorStore.getState().run(renameClipCommand(index, text)) : setText(name);
   return (
     <input
       className="rename clip-name"
@@ -96,7 +112,13 @@ function Interpolation({ clipIndex }: { clipIndex: number }) {
   return (
     <label className="field">
       <span>Interpolation</span>
-      <select aria-label="Interpolation" title="The curve leaving each selected key (a track's last key follows the segment before it)" value={value} disabled={refs.length === 0} onChange={(e) => setSelectedInterpolation(e.currentTarget.value as KeyInterpolation)}>
+      <select
+        aria-label="Interpolation"
+        title="The curve leaving each selected key (a track's last key follows the segment before it)"
+        value={value}
+        disabled={refs.length === 0}
+        onChange={(e) => setSelectedInterpolation(e.currentTarget.value as KeyInterpolation)}
+      >
         {value === '' && <option value="">{refs.length ? 'mixed' : '—'}</option>}
         <option value="constant">Constant</option>
         <option value="linear">Linear</option>
@@ -121,7 +143,11 @@ export function TimelinePanel() {
       <div className="timeline-bar">
         <label className="field">
           <span>Clip</span>
-          <select aria-label="Clip" value={clip ? playback.clip! : -1} onChange={(e) => pickClip(Number(e.currentTarget.value) < 0 ? null : Number(e.currentTarget.value))}>
+          <select
+            aria-label="Clip"
+            value={clip ? playback.clip! : -1}
+            onChange={(e) => pickClip(Number(e.currentTarget.value) < 0 ? null : Number(e.currentTarget.value))}
+          >
             <option value={-1}>(rest pose)</option>
             {clips.map((c, i) => (
               <option key={i} value={i}>
@@ -131,19 +157,49 @@ export function TimelinePanel() {
           </select>
         </label>
         {clip && <ClipName index={playback.clip!} name={clip.name} />}
-        <button type="button" onClick={newClip} title="A new, empty clip">Add clip</button>
-        <button type="button" onClick={duplicateActiveClip} disabled={!clip}>Duplicate clip</button>
-        <button type="button" onClick={deleteActiveClip} disabled={!clip}>Delete clip</button>
+        <button type="button" onClick={newClip} title="A new, empty clip">
+          Add clip
+        </button>
+        <button type="button" onClick={duplicateActiveClip} disabled={!clip}>
+          Duplicate clip
+        </button>
+        <button type="button" onClick={deleteActiveClip} disabled={!clip}>
+          Delete clip
+        </button>
         <span className="separator" />
-        <button type="button" aria-label="Jump to start" title="Jump to start" onClick={() => jumpToEdge('start')}>|◀</button>
-        <button type="button" aria-label="Previous key" title="Previous key (↓)" onClick={() => jumpToKey(-1)} disabled={!clip}>◆◀</button>
-        <button type="button" aria-label="Previous frame" title="Previous frame (←)" onClick={() => stepFrame(-1)}>◀</button>
-        <button type="button" className="play" onClick={togglePlay} disabled={clips.length === 0} aria-label={playback.playing ? 'Pause' : 'Play'}>
+        <button type="button" aria-label="Jump to start" title="Jump to start" onClick={() => jumpToEdge('start')}>
+          |◀
+        </button>
+        <button
+          type="button"
+          aria-label="Previous key"
+          title="Previous key (↓)"
+          onClick={() => jumpToKey(-1)}
+          disabled={!clip}
+        >
+          ◆◀
+        </button>
+        <button type="button" aria-label="Previous frame" title="Previous frame (←)" onClick={() => stepFrame(-1)}>
+          ◀
+        </button>
+        <button
+          type="button"
+          className="play"
+          onClick={togglePlay}
+          disabled={clips.length === 0}
+          aria-label={playback.playing ? 'Pause' : 'Play'}
+        >
           {playback.playing ? '❚❚' : '▶'}
         </button>
-        <button type="button" aria-label="Next frame" title="Next frame (→)" onClick={() => stepFrame(1)}>▶</button>
-        <button type="button" aria-label="Next key" title="Next key (↑)" onClick={() => jumpToKey(1)} disabled={!clip}>▶◆</button>
-        <button type="button" aria-label="Jump to end" title="Jump to end" onClick={() => jumpToEdge('end')}>▶|</button>
+        <button type="button" aria-label="Next frame" title="Next frame (→)" onClick={() => stepFrame(1)}>
+          ▶
+        </button>
+        <button type="button" aria-label="Next key" title="Next key (↑)" onClick={() => jumpToKey(1)} disabled={!clip}>
+          ▶◆
+        </button>
+        <button type="button" aria-label="Jump to end" title="Jump to end" onClick={() => jumpToEdge('end')}>
+          ▶|
+        </button>
         <label className="check">
           <input type="checkbox" checked={loop} onChange={(e) => t.set({ loop: e.currentTarget.checked })} /> Loop
         </label>
@@ -154,15 +210,30 @@ export function TimelinePanel() {
         </label>
         <label className="field small">
           <span>Start</span>
-          <NumberField label="Start frame" value={Math.round(span.start * fps)} step={1} onCommit={(f) => t.set({ range: { start: Math.max(0, f / fps), end: Math.max(f / fps, span.end) } })} />
+          <NumberField
+            label="Start frame"
+            value={Math.round(span.start * fps)}
+            step={1}
+            onCommit={(f) => t.set({ range: { start: Math.max(0, f / fps), end: Math.max(f / fps, span.end) } })}
+          />
         </label>
         <label className="field small">
           <span>End</span>
-          <NumberField label="End frame" value={Math.round(span.end * fps)} step={1} onCommit={(f) => t.set({ range: { start: Math.min(span.start, f / fps), end: Math.max(0, f / fps) } })} />
+          <NumberField
+            label="End frame"
+            value={Math.round(span.end * fps)}
+            step={1}
+            onCommit={(f) => t.set({ range: { start: Math.min(span.start, f / fps), end: Math.max(0, f / fps) } })}
+          />
         </label>
         <label className="field small">
           <span>FPS</span>
-          <NumberField label="Frames per second" value={fps} step={1} onCommit={(v) => v >= 1 && v <= 1000 && t.set({ fps: v })} />
+          <NumberField
+            label="Frames per second"
+            value={fps}
+            step={1}
+            onCommit={(v) => v >= 1 && v <= 1000 && t.set({ fps: v })}
+          />
         </label>
         <output className="time-readout" aria-label="Current time">
           {playback.time.toFixed(2)} s · frame {Math.round(frame)}
@@ -171,10 +242,13 @@ export function TimelinePanel() {
       <div className="timeline-bar">
         <InsertMenu />
         <label className="check">
-          <input type="checkbox" checked={autoKey} onChange={(e) => t.set({ autoKey: e.currentTarget.checked })} /> Auto key
+          <input type="checkbox" checked={autoKey} onChange={(e) => t.set({ autoKey: e.currentTarget.checked })} /> Auto
+          key
         </label>
         {clip && <Interpolation clipIndex={playback.clip!} />}
-        <span className="hint">I insert key · ←/→ frame · ↓/↑ key · X delete · Ctrl+C/V copy/paste keys (dope sheet focused)</span>
+        <span className="hint">
+          I insert key · ←/→ frame · ↓/↑ key · X delete · Ctrl+C/V copy/paste keys (dope sheet focused)
+        </span>
       </div>
       <DopeSheet />
     </section>

@@ -1,8 +1,22 @@
 // What the timeline's buttons and shortcuts do: playhead moves, keying, key selection edits, clips.
-import { copyKeys, earliestMove, findTrack, keyedTrack, keyTimes, type Clip, type KeyInterpolation, type KeyRef } from '@bonework/skeleton';
+import {
+  copyKeys,
+  earliestMove,
+  findTrack,
+  keyedTrack,
+  keyTimes,
+  type Clip,
+  type KeyInterpolation,
+  type KeyRef,
+} from '@bonework/skeleton';
 import { createClipCommand, deleteClipCommand, duplicateClipCommand } from '../commands/clipCommands';
 import {
-  deleteKeysCommand, insertKeyframeCommand, moveKeysCommand, pasteKeysCommand, setInterpolationCommand, type KeyChannels,
+  deleteKeysCommand,
+  insertKeyframeCommand,
+  moveKeysCommand,
+  pasteKeysCommand,
+  setInterpolationCommand,
+  type KeyChannels,
 } from '../commands/keyCommands';
 import { editorStore } from '../store/store';
 import { playRange, snapToFrame } from './playback';
@@ -51,7 +65,8 @@ export function insertKeyframe(channels: KeyChannels): void {
   const count = s.edit.rig.clips.length;
   if (s.run(insertKeyframeCommand(active?.index ?? null, s.playback.time, bones, channels)) && !active) {
     const after = editorStore.getState();
-    if (after.edit.rig.clips.length > count) after.setPlayback({ clip: after.edit.rig.clips.length - 1, playing: false });
+    if (after.edit.rig.clips.length > count)
+      after.setPlayback({ clip: after.edit.rig.clips.length - 1, playing: false });
   }
 }
 
@@ -71,7 +86,8 @@ export function deleteSelectedKeys(): void {
   const active = activeClip();
   if (!active) return;
   const refs = selectedRefs(active.clip);
-  if (refs.length && editorStore.getState().run(deleteKeysCommand(active.index, refs))) timelineStore.getState().set({ selectedKeys: [] });
+  if (refs.length && editorStore.getState().run(deleteKeysCommand(active.index, refs)))
+    timelineStore.getState().set({ selectedKeys: [] });
 }
 
 export function copySelectedKeys(): void {
@@ -105,7 +121,9 @@ export function moveSelectedKeys(dt: number): void {
   if (shift === 0) return;
   if (editorStore.getState().run(moveKeysCommand(active.index, refs, shift))) {
     const { selectedKeys } = timelineStore.getState();
-    timelineStore.getState().set({ selectedKeys: selectedKeys.map((k) => ({ ...k, time: Math.fround(k.time + shift) })) });
+    timelineStore
+      .getState()
+      .set({ selectedKeys: selectedKeys.map((k) => ({ ...k, time: Math.fround(k.time + shift) })) });
   }
 }
 
@@ -136,7 +154,8 @@ export function newClip(): void {
 
 export function duplicateActiveClip(): void {
   const active = activeClip();
-  if (active && editorStore.getState().run(duplicateClipCommand(active.index))) editorStore.getState().setPlayback({ clip: active.index + 1 });
+  if (active && editorStore.getState().run(duplicateClipCommand(active.index)))
+    editorStore.getState().setPlayback({ clip: active.index + 1 });
 }
 
 export function deleteActiveClip(): void {
@@ -159,7 +178,11 @@ export function openInsertMenu(): void {
 
 /** ←/→ step a frame, ↑/↓ jump to the next/previous key (as in Blender); not inside the outliner tree or a field. */
 export function timelineArrow(key: string, target: EventTarget | null): boolean {
-  if (target instanceof HTMLElement && (target.closest('[role="tree"]') || target instanceof HTMLInputElement || target instanceof HTMLSelectElement)) return false;
+  if (
+    target instanceof HTMLElement &&
+    (target.closest('[role="tree"]') || target instanceof HTMLInputElement || target instanceof HTMLSelectElement)
+  )
+    return false;
   if (key === 'ArrowLeft' || key === 'ArrowRight') stepFrame(key === 'ArrowRight' ? 1 : -1);
   else if (key === 'ArrowUp' || key === 'ArrowDown') jumpToKey(key === 'ArrowUp' ? 1 : -1);
   else return false;

@@ -6,14 +6,22 @@ import { timelineStore, type TimelineState } from './timelineStore';
 export const EMPTY_CLIP_SPAN = 2;
 
 /** The play range: the one set, else 0 to the clip's end (EMPTY_CLIP_SPAN for an empty clip). */
-export function playRange(clip: Clip | undefined, t: Pick<TimelineState, 'range'> = timelineStore.getState()): { start: number; end: number } {
+export function playRange(
+  clip: Clip | undefined,
+  t: Pick<TimelineState, 'range'> = timelineStore.getState(),
+): { start: number; end: number } {
   if (t.range) return t.range;
   const end = clip && clip.duration > 0 ? clip.duration : EMPTY_CLIP_SPAN;
   return { start: 0, end };
 }
 
 /** The next playback time after `dt` seconds: wraps to the start with loop on, else stops at the end. */
-export function advancePlayback(clip: Clip | undefined, time: number, dt: number, t: Pick<TimelineState, 'range' | 'loop'> = timelineStore.getState()): { time: number; playing: boolean } {
+export function advancePlayback(
+  clip: Clip | undefined,
+  time: number,
+  dt: number,
+  t: Pick<TimelineState, 'range' | 'loop'> = timelineStore.getState(),
+): { time: number; playing: boolean } {
   const { start, end } = playRange(clip, t);
   const span = end - start;
   if (!(span > 0)) return { time: start, playing: false };

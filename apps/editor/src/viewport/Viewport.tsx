@@ -20,7 +20,13 @@ function viewStateOf(s: EditorStore): ViewState {
   return {
     skinning: s.view.skinning,
     weights: s.mode === 'weight-paint' && s.active ? { mode: 'bone', bone: s.active } : { mode: 'off' },
-    bones: { visible: s.view.bonesVisible, xray: s.view.xray, style: s.view.boneStyle, selected: s.selection, active: s.active },
+    bones: {
+      visible: s.view.bonesVisible,
+      xray: s.view.xray,
+      style: s.view.boneStyle,
+      selected: s.selection,
+      active: s.active,
+    },
     wireframe: s.view.wireframe,
     flatShading: s.view.flatShading,
     grid: s.view.grid,
@@ -95,7 +101,10 @@ export function Viewport() {
           }
         }
         const pad = 0.15 * Math.max(1e-3, Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]));
-        renderer.camera.frameBounds(min.map((v) => v - pad), max.map((v) => v + pad));
+        renderer.camera.frameBounds(
+          min.map((v) => v - pad),
+          max.map((v) => v + pad),
+        );
       } else {
         renderer.camera.frameAll(rig, runtime);
       }
@@ -206,7 +215,8 @@ export function Viewport() {
     const startPoseDrag = (kind: PoseDragKind) => {
       const s = editorStore.getState();
       if (s.mode === 'edit' && kind !== 'scale') return startEditDrag(kind);
-      if (s.mode === 'edit') return s.setStatus('Scale works in Pose mode: choose the Pose tab (in Edit mode G and R move and turn joints)');
+      if (s.mode === 'edit')
+        return s.setStatus('Scale works in Pose mode: choose the Pose tab (in Edit mode G and R move and turn joints)');
       if (s.mode !== 'pose') return s.setStatus('Grab, rotate and scale work in Pose mode: choose the Pose tab');
       if (!s.active) return s.setStatus('Select a bone first (click it in the outliner or the viewport)');
       if (!runtime || !rig || s.draft) return;
@@ -216,16 +226,25 @@ export function Viewport() {
       const start = localOf(runtime, i);
       const parent = runtime.layout.parents[i];
       const parentWorld = parent >= 0 ? runtime.pose.world.slice(16 * parent, 16 * parent + 16) : mat4.create();
-      const head = vec3.fromValues(runtime.pose.world[16 * i + 12], runtime.pose.world[16 * i + 13], runtime.pose.world[16 * i + 14]);
+      const head = vec3.fromValues(
+        runtime.pose.world[16 * i + 12],
+        runtime.pose.world[16 * i + 13],
+        runtime.pose.world[16 * i + 14],
+      );
       const cam = renderer.camera;
       const depth = Math.max(1e-4, vec3.distance(head, cam.eye));
-      const basis = { view: cam.view, worldPerPixel: (2 * depth * Math.tan(cam.fov / 2)) / Math.max(1, canvas.clientHeight) };
+      const basis = {
+        view: cam.view,
+        worldPerPixel: (2 * depth * Math.tan(cam.fov / 2)) / Math.max(1, canvas.clientHeight),
+      };
       const origin = { ...mouse };
       const label = { grab: 'Grab', rotate: 'Rotate', scale: 'Scale' }[kind];
       const base = s.edit;
       const title = `${label} "${bone}"`;
       s.setDraft(title, setBonePoseIn(base, bone, start));
-      s.setStatus(`${label} "${bone}": move the mouse; click in the view or Enter to confirm, Esc or a click elsewhere cancels`);
+      s.setStatus(
+        `${label} "${bone}": move the mouse; click in the view or Enter to confirm, Esc or a click elsewhere cancels`,
+      );
 
       startModalDrag(label, canvas, origin, (dx, dy) => {
         const transform = dragTransform(kind, start, parentWorld, basis, dx, dy);

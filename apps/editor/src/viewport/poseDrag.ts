@@ -16,7 +16,14 @@ export interface ViewBasis {
  * The local transform of a bone after dragging by (dx, dy) CSS pixels from `start`.
  * `parentWorld` is the parent's world matrix (identity for a root) in the current pose.
  */
-export function dragTransform(kind: PoseDragKind, start: Transform, parentWorld: ArrayLike<number>, basis: ViewBasis, dx: number, dy: number): Transform {
+export function dragTransform(
+  kind: PoseDragKind,
+  start: Transform,
+  parentWorld: ArrayLike<number>,
+  basis: ViewBasis,
+  dx: number,
+  dy: number,
+): Transform {
   const v = basis.view;
   if (kind === 'scale') {
     const f = Math.exp(dx * 0.01);
@@ -32,7 +39,10 @@ export function dragTransform(kind: PoseDragKind, start: Transform, parentWorld:
     const local = vec3.transformMat4(vec3.create(), world, inverseParent);
     const origin = vec3.transformMat4(vec3.create(), [0, 0, 0], inverseParent);
     const t = start.translation;
-    return { ...start, translation: [t[0] + local[0] - origin[0], t[1] + local[1] - origin[1], t[2] + local[2] - origin[2]] };
+    return {
+      ...start,
+      translation: [t[0] + local[0] - origin[0], t[1] + local[1] - origin[1], t[2] + local[2] - origin[2]],
+    };
   }
   // Rotate about the view axis (towards the viewer), expressed in the parent's space.
   const axisWorld = vec3.fromValues(v[2], v[6], v[10]);

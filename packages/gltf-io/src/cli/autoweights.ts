@@ -23,7 +23,8 @@ and a root-chain joint outside the mesh (a root bone on the ground). Each mesh i
     const { positional, options } = parseArgs(argv, ['method'], []);
     if (positional.length !== 2) throw new UsageError('autoweights needs IN and OUT');
     const [input, out] = positional;
-    const format = extname(out).toLowerCase() === '.gltf' ? 'gltf' : extname(out).toLowerCase() === '.glb' ? 'glb' : null;
+    const format =
+      extname(out).toLowerCase() === '.gltf' ? 'gltf' : extname(out).toLowerCase() === '.glb' ? 'glb' : null;
     if (!format) throw new UsageError(`OUT must end in .glb or .gltf: ${out}`);
     const method = (options.get('method') ?? 'heat') as AutoWeightsMethod;
     if (!METHODS.includes(method)) throw new UsageError(`--method must be heat or nearest, not "${method}"`);
@@ -31,7 +32,11 @@ and a root-chain joint outside the mesh (a root bone on the ground). Each mesh i
     const { document, source, warnings } = await importGltfFile(input);
     const bound = recomputeSkinWeights(document, { method });
     if (bound.meshes.length === 0) throw new Error(`${input} has no skinned mesh to weight`);
-    const result = await exportGltf(bound.document, source, { format, maxInfluences: 4, basename: basename(out, extname(out)) });
+    const result = await exportGltf(bound.document, source, {
+      format,
+      maxInfluences: 4,
+      basename: basename(out, extname(out)),
+    });
     for (const warning of [...warnings, ...bound.warnings, ...result.warnings]) output.err(`warning: ${warning}`);
     for (const mesh of bound.meshes) {
       const skipped = mesh.nonDeforming.length > 0 ? ` (no weight: ${mesh.nonDeforming.join(', ')})` : '';

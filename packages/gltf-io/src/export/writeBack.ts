@@ -88,7 +88,10 @@ class WriteContext {
       used.add(node);
       const renamed = from < 0 || importedBones[from].name !== bone.name;
       node.setName(renamed ? bone.name : this.source!.nodeNames[fileIndex]);
-      node.setTranslation([...bone.rest.translation]).setRotation([...bone.rest.rotation]).setScale([...bone.rest.scale]);
+      node
+        .setTranslation([...bone.rest.translation])
+        .setRotation([...bone.rest.rotation])
+        .setScale([...bone.rest.scale]);
       return node;
     });
     fileNodes.forEach((node, i) => {
@@ -99,7 +102,8 @@ class WriteContext {
         Object.keys(node.getExtras()).length > 0 && 'extras',
         node.listExtensions().length > 0 && 'extensions',
       ].filter(Boolean);
-      if (carried.length > 0) this.options.warn(`nodes[${i}] "${node.getName()}" was removed with its ${carried.join(', ')}`);
+      if (carried.length > 0)
+        this.options.warn(`nodes[${i}] "${node.getName()}" was removed with its ${carried.join(', ')}`);
       node.dispose();
     });
     for (const node of this.boneNodes) for (const child of node.listChildren()) node.removeChild(child);
@@ -136,7 +140,9 @@ class WriteContext {
       const texture = fileTextures[i] ?? this.gltf.createTexture();
       // An image file that was missing on import has no bytes, and glTF has no empty images: leave it out.
       if (image.data.length === 0) {
-        this.options.warn(`image ${i}${image.name ? ` "${image.name}"` : ''} has no data (its file was missing); left out`);
+        this.options.warn(
+          `image ${i}${image.name ? ` "${image.name}"` : ''} has no data (its file was missing); left out`,
+        );
         texture.dispose();
         return null;
       }
@@ -222,7 +228,9 @@ class WriteContext {
     for (const semantic of target.listSemantics()) {
       const attribute = target.getAttribute(semantic)!;
       if (attribute.getCount() !== primitive.vertexCount && !/^(JOINTS|WEIGHTS)_/.test(semantic)) {
-        this.options.warn(`${where}: ${semantic} has ${attribute.getCount()} vertices, the edit ${primitive.vertexCount}; dropped`);
+        this.options.warn(
+          `${where}: ${semantic} has ${attribute.getCount()} vertices, the edit ${primitive.vertexCount}; dropped`,
+        );
         set(semantic, null);
       }
     }
@@ -255,7 +263,9 @@ class WriteContext {
     let skin = primitive.skin;
     if (!skin) return;
     if (skin.influences > this.options.maxInfluences) {
-      this.options.warn(`${where}: ${skin.influences} influences limited to ${this.options.maxInfluences} and renormalized`);
+      this.options.warn(
+        `${where}: ${skin.influences} influences limited to ${this.options.maxInfluences} and renormalized`,
+      );
       skin = limitInfluences(skin, this.options.maxInfluences);
     }
     const sets: (0 | 1)[] = skin.influences === 8 ? [0, 1] : [0];

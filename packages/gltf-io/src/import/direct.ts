@@ -5,7 +5,20 @@
 // Files with extensions that change how data is read take the glTF-Transform path instead (see canReadDirectly).
 import { ImageUtils, MathUtils, FileUtils } from '@gltf-transform/core';
 import type {
-  Clip, Image, Interpolation, Material, Mesh, MeshInstance, MorphTarget, Primitive, RigDocument, Scene, Skin, SkinWeights, Track, TrackPath,
+  Clip,
+  Image,
+  Interpolation,
+  Material,
+  Mesh,
+  MeshInstance,
+  MorphTarget,
+  Primitive,
+  RigDocument,
+  Scene,
+  Skin,
+  SkinWeights,
+  Track,
+  TrackPath,
 } from '@bonework/skeleton';
 import { decodeDataUri, lookupResource, type ResourceLookup } from '../resources';
 import { mapNodes, uniqueNames, type NodeDescription } from './nodes';
@@ -80,7 +93,10 @@ export class DirectFile {
     const joints: string[] = skin.joints.map(this.boneName);
     const ibm = skin.inverseBindMatrices;
     const valid = ibm !== undefined && this.json.accessors[ibm].count === joints.length;
-    if (ibm !== undefined && !valid) warn(`skins[${index}]: ${this.json.accessors[ibm].count} inverse bind matrices for ${joints.length} joints; identity used`);
+    if (ibm !== undefined && !valid)
+      warn(
+        `skins[${index}]: ${this.json.accessors[ibm].count} inverse bind matrices for ${joints.length} joints; identity used`,
+      );
     return {
       name: skin.name ?? '',
       joints,
@@ -97,10 +113,12 @@ export class DirectFile {
     mesh.primitives.forEach((p: Json, k: number) => {
       const where = `meshes[${index}].primitives[${k}]`;
       const mode = p.mode ?? 4;
-      if (mode < 4) return warn(`${where}: mode ${mode} (points or lines) is not editable; it is kept unchanged on export`);
+      if (mode < 4)
+        return warn(`${where}: mode ${mode} (points or lines) is not editable; it is kept unchanged on export`);
       const a = p.attributes;
       if (a.POSITION === undefined) return warn(`${where}: no POSITION; it is kept unchanged on export`);
-      if (a.JOINTS_2 !== undefined || a.WEIGHTS_2 !== undefined) warn(`${where}: more than 8 influences per vertex; only JOINTS_0/1 and WEIGHTS_0/1 are used`);
+      if (a.JOINTS_2 !== undefined || a.WEIGHTS_2 !== undefined)
+        warn(`${where}: more than 8 influences per vertex; only JOINTS_0/1 and WEIGHTS_0/1 are used`);
       primitives.push(this.primitive(p, mode));
       primitiveOf.push(k);
     });
@@ -133,7 +151,10 @@ export class DirectFile {
 
   /** Clip names: the file's, made unique (unnamed ones are `animation<i>`). */
   clipNames(): string[] {
-    return uniqueNames((this.json.animations ?? []).map((a: Json) => a.name ?? ''), 'animation');
+    return uniqueNames(
+      (this.json.animations ?? []).map((a: Json) => a.name ?? ''),
+      'animation',
+    );
   }
 
   /** An animation as a clip, and which of its channels became tracks. */
@@ -147,10 +168,13 @@ export class DirectFile {
       const path = channel.target.path;
       const sampler = animation.samplers[channel.sampler];
       if (channel.target.node === undefined || !PATHS.has(path)) {
-        return warn(`${where}: target "${path ?? 'none'}" is not a node transform or weights; kept unchanged on export`);
+        return warn(
+          `${where}: target "${path ?? 'none'}" is not a node transform or weights; kept unchanged on export`,
+        );
       }
       const interpolation = sampler.interpolation ?? 'LINEAR';
-      if (!INTERPOLATIONS.has(interpolation)) return warn(`${where}: interpolation ${interpolation} is unknown; kept unchanged on export`);
+      if (!INTERPOLATIONS.has(interpolation))
+        return warn(`${where}: interpolation ${interpolation} is unknown; kept unchanged on export`);
       const times = this.reader.floats(sampler.input);
       if (times.length > 0) duration = Math.max(duration, times[times.length - 1]);
       channels.push(c);
@@ -167,7 +191,12 @@ export class DirectFile {
 }
 
 /** The whole file as the rig model, with the mapping export needs. */
-export function readDirectly(json: Json, bin: Uint8Array | null, resources: ResourceLookup, name: string): DirectResult {
+export function readDirectly(
+  json: Json,
+  bin: Uint8Array | null,
+  resources: ResourceLookup,
+  name: string,
+): DirectResult {
   const file = new DirectFile(json, bin, resources);
   const warnings: string[] = [];
   const warn = (message: string) => void warnings.push(message);
@@ -193,7 +222,10 @@ export function readDirectly(json: Json, bin: Uint8Array | null, resources: Reso
 
   const clipNames = file.clipNames();
   const clipMappings = indices('animations').map((i) => file.clip(i, clipNames[i], warn));
-  const scenes: Scene[] = (json.scenes ?? []).map((scene: Json) => ({ name: scene.name ?? '', roots: (scene.nodes ?? []).map(file.boneName) }));
+  const scenes: Scene[] = (json.scenes ?? []).map((scene: Json) => ({
+    name: scene.name ?? '',
+    roots: (scene.nodes ?? []).map(file.boneName),
+  }));
   const scene = json.scene ?? (scenes.length > 0 ? 0 : -1);
   const document: RigDocument = {
     name,
@@ -269,7 +301,10 @@ function skinWeights(reader: AccessorReader, a: Json, vertexCount: number): Skin
   }
   const joints = new Uint16Array(vertexCount * 8);
   const weights = new Float32Array(vertexCount * 8);
-  [[a.JOINTS_0, a.WEIGHTS_0], [a.JOINTS_1, a.WEIGHTS_1]].forEach(([j, w], set) => {
+  [
+    [a.JOINTS_0, a.WEIGHTS_0],
+    [a.JOINTS_1, a.WEIGHTS_1],
+  ].forEach(([j, w], set) => {
     const js = reader.uint16(j);
     const ws = reader.floats(w);
     for (let v = 0; v < vertexCount; v++) {
@@ -354,22 +389,34 @@ export class AccessorReader {
 
 function typedView(type: number, buffer: ArrayBufferLike, offset: number, length: number): ArrayLike<number> {
   switch (type) {
-    case 5120: return new Int8Array(buffer, offset, length);
-    case 5121: return new Uint8Array(buffer, offset, length);
-    case 5122: return new Int16Array(buffer, offset, length);
-    case 5123: return new Uint16Array(buffer, offset, length);
-    case 5125: return new Uint32Array(buffer, offset, length);
-    default: return new Float32Array(buffer, offset, length);
+    case 5120:
+      return new Int8Array(buffer, offset, length);
+    case 5121:
+      return new Uint8Array(buffer, offset, length);
+    case 5122:
+      return new Int16Array(buffer, offset, length);
+    case 5123:
+      return new Uint16Array(buffer, offset, length);
+    case 5125:
+      return new Uint32Array(buffer, offset, length);
+    default:
+      return new Float32Array(buffer, offset, length);
   }
 }
 
 function component(data: DataView, type: number, offset: number): number {
   switch (type) {
-    case 5120: return data.getInt8(offset);
-    case 5121: return data.getUint8(offset);
-    case 5122: return data.getInt16(offset, true);
-    case 5123: return data.getUint16(offset, true);
-    case 5125: return data.getUint32(offset, true);
-    default: return data.getFloat32(offset, true);
+    case 5120:
+      return data.getInt8(offset);
+    case 5121:
+      return data.getUint8(offset);
+    case 5122:
+      return data.getInt16(offset, true);
+    case 5123:
+      return data.getUint16(offset, true);
+    case 5125:
+      return data.getUint32(offset, true);
+    default:
+      return data.getFloat32(offset, true);
   }
 }

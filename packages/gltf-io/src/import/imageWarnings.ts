@@ -8,7 +8,10 @@ import type { MissingImage } from '../read';
 const SIGNATURES: Readonly<Record<string, { readonly name: string; readonly test: (b: Uint8Array) => boolean }>> = {
   'image/png': { name: 'PNG', test: (b) => startsWith(b, [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]) },
   'image/jpeg': { name: 'JPEG', test: (b) => startsWith(b, [0xff, 0xd8, 0xff]) },
-  'image/webp': { name: 'WebP', test: (b) => startsWith(b, [0x52, 0x49, 0x46, 0x46]) && startsWith(b.subarray(8), [0x57, 0x45, 0x42, 0x50]) },
+  'image/webp': {
+    name: 'WebP',
+    test: (b) => startsWith(b, [0x52, 0x49, 0x46, 0x46]) && startsWith(b.subarray(8), [0x57, 0x45, 0x42, 0x50]),
+  },
 };
 
 export function imageWarnings(images: readonly Image[], missing: readonly MissingImage[]): string[] {
@@ -18,12 +21,15 @@ export function imageWarnings(images: readonly Image[], missing: readonly Missin
     const label = `images[${i}]${image.name ? ` "${image.name}"` : ''}`;
     const uri = missingAt.get(i);
     if (uri !== undefined) {
-      warnings.push(`${label}: file "${uri}" is missing; the model is shown without this texture and exported without it`);
+      warnings.push(
+        `${label}: file "${uri}" is missing; the model is shown without this texture and exported without it`,
+      );
       return;
     }
     const kind = SIGNATURES[image.mimeType];
     if (!kind || kind.test(image.data)) return;
-    const first = image.data.length === 0 ? 'the file is empty' : `its first bytes are ${hex(image.data.subarray(0, 4))}`;
+    const first =
+      image.data.length === 0 ? 'the file is empty' : `its first bytes are ${hex(image.data.subarray(0, 4))}`;
     warnings.push(`${label}: is not a ${kind.name} image (${first}); the model is shown without this texture`);
   });
   return warnings;

@@ -79,7 +79,13 @@ function readSkinWeights(primitive: GltfPrimitive, vertexCount: number): SkinWei
   if (!j0 || !w0) return null;
   const j1 = primitive.getAttribute('JOINTS_1');
   const w1 = primitive.getAttribute('WEIGHTS_1');
-  const sets = j1 && w1 ? [[j0, w0], [j1, w1]] : [[j0, w0]];
+  const sets =
+    j1 && w1
+      ? [
+          [j0, w0],
+          [j1, w1],
+        ]
+      : [[j0, w0]];
   const influences = sets.length === 2 ? 8 : 4;
   const joints = new Uint16Array(vertexCount * influences);
   const weights = new Float32Array(vertexCount * influences);

@@ -40,7 +40,10 @@ export function describeNodes(nodes: readonly Node[]): NodeDescription[] {
  * of its children when the file lists it later, so a file already written parents-first keeps its order.
  */
 export function mapNodes(nodes: readonly NodeDescription[]): NodeMapping {
-  const names = uniqueNames(nodes.map((node) => node.name), 'node');
+  const names = uniqueNames(
+    nodes.map((node) => node.name),
+    'node',
+  );
   const nodeOfBone: number[] = [];
   const boneOfNode = new Array<number>(nodes.length).fill(-1);
   const place = (index: number): void => {

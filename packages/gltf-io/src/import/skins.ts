@@ -16,7 +16,8 @@ export function importSkin(
   if (accessor && accessor.getCount() === joints.length) {
     inverseBindMatrices = readFloats(accessor);
   } else {
-    if (accessor) warn(`skins[${index}]: ${accessor.getCount()} inverse bind matrices for ${joints.length} joints; identity used`);
+    if (accessor)
+      warn(`skins[${index}]: ${accessor.getCount()} inverse bind matrices for ${joints.length} joints; identity used`);
     inverseBindMatrices = identityMatrices(joints.length);
   }
   const root = skin.getSkeleton();

@@ -6,7 +6,15 @@ import { describe, fail, indexAt, intAt, list, objectAt, oneOf, type Json } from
 const COMPONENT_SIZE: Readonly<Record<number, number>> = { 5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4 };
 const FLOAT16 = 5131; // KHR_accessor_float16
 const FLOAT64 = 5130; // KHR_accessor_float64
-const COMPONENTS: Readonly<Record<string, number>> = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4, MAT2: 4, MAT3: 9, MAT4: 16 };
+const COMPONENTS: Readonly<Record<string, number>> = {
+  SCALAR: 1,
+  VEC2: 2,
+  VEC3: 3,
+  VEC4: 4,
+  MAT2: 4,
+  MAT3: 9,
+  MAT4: 16,
+};
 const INDEX_TYPES = [5121, 5123, 5125] as const;
 
 /** No glTF accessor has more elements than a signed 32-bit count; beyond that is a corrupt or hostile file. */
@@ -29,7 +37,12 @@ export interface AccessorLayout {
 
 interface SparseLayout {
   readonly count: number;
-  readonly indices: { readonly buffer: number; readonly byteOffset: number; readonly componentType: number; readonly componentSize: number };
+  readonly indices: {
+    readonly buffer: number;
+    readonly byteOffset: number;
+    readonly componentType: number;
+    readonly componentSize: number;
+  };
   readonly values: { readonly buffer: number; readonly byteOffset: number };
 }
 
@@ -54,8 +67,10 @@ export function checkAccessors(root: Json, buffers: BufferData, budget: number):
       fail('invalid', `${path}.componentType`, `is ${describe(componentType)}, not a glTF component type`);
     }
     const type = accessor.type;
-    if (typeof type !== 'string' || !(type in COMPONENTS)) fail('invalid', `${path}.type`, `is ${describe(type)}, not SCALAR, VEC2..4 or MAT2..4`);
-    if (accessor.normalized !== undefined && typeof accessor.normalized !== 'boolean') fail('invalid', `${path}.normalized`, `must be a boolean, is ${describe(accessor.normalized)}`);
+    if (typeof type !== 'string' || !(type in COMPONENTS))
+      fail('invalid', `${path}.type`, `is ${describe(type)}, not SCALAR, VEC2..4 or MAT2..4`);
+    if (accessor.normalized !== undefined && typeof accessor.normalized !== 'boolean')
+      fail('invalid', `${path}.normalized`, `must be a boolean, is ${describe(accessor.normalized)}`);
     const count = accessor.count;
     if (typeof count === 'number' && Number.isInteger(count) && count > MAX_COUNT) {
       fail('absurd-count', path, `claims ${count} elements, more than any glTF file can hold`);
@@ -68,7 +83,11 @@ export function checkAccessors(root: Json, buffers: BufferData, budget: number):
 
     allocated += c * components * componentSize;
     if (allocated > budget) {
-      fail('absurd-count', path, `claims ${c} ${type} elements (${c * components * componentSize} bytes), far beyond the ${budget} bytes this file can back`);
+      fail(
+        'absurd-count',
+        path,
+        `claims ${c} ${type} elements (${c * components * componentSize} bytes), far beyond the ${budget} bytes this file can back`,
+      );
     }
 
     let buffer = -1;
@@ -81,41 +100,81 @@ export function checkAccessors(root: Json, buffers: BufferData, budget: number):
       const viewOffset = (view.byteOffset as number | undefined) ?? 0;
       const viewLength = view.byteLength as number;
       if ((viewOffset + offset) % componentSize !== 0) {
-        fail('invalid', `${path}.byteOffset`, `element data starts at byte ${viewOffset + offset} of its buffer, not a multiple of the ${componentSize}-byte component size`);
+        fail(
+          'invalid',
+          `${path}.byteOffset`,
+          `element data starts at byte ${viewOffset + offset} of its buffer, not a multiple of the ${componentSize}-byte component size`,
+        );
       }
       byteStride = (view.byteStride as number | undefined) ?? elementSize;
-      if (byteStride < elementSize) fail('invalid', path, `elements of ${elementSize} bytes do not fit bufferViews[${v}].byteStride ${byteStride}`);
+      if (byteStride < elementSize)
+        fail('invalid', path, `elements of ${elementSize} bytes do not fit bufferViews[${v}].byteStride ${byteStride}`);
       const end = offset + byteStride * (c - 1) + elementSize;
-      if (end > viewLength) fail('out-of-bounds', path, `reads ${end - viewLength} bytes past the end of bufferViews[${v}]`);
+      if (end > viewLength)
+        fail('out-of-bounds', path, `reads ${end - viewLength} bytes past the end of bufferViews[${v}]`);
       buffer = view.buffer as number;
       byteOffset = viewOffset + offset;
     } else if (accessor.byteOffset !== undefined) {
       fail('invalid', `${path}.byteOffset`, 'is set but the accessor has no bufferView');
     }
 
-    const sparse = accessor.sparse === undefined ? null : checkSparse(accessor.sparse, c, components * componentSize, componentSize, views, `${path}.sparse`);
+    const sparse =
+      accessor.sparse === undefined
+        ? null
+        : checkSparse(accessor.sparse, c, components * componentSize, componentSize, views, `${path}.sparse`);
     if (sparse) {
       allocated += sparse.count * (sparse.indices.componentSize + components * componentSize);
       checkSparseIndices(sparse, c, buffers, `${path}.sparse.indices`);
     }
-    return { type, componentType, componentSize, components, normalized: accessor.normalized === true, count: c, byteOffset, byteStride, buffer, sparse };
+    return {
+      type,
+      componentType,
+      componentSize,
+      components,
+      normalized: accessor.normalized === true,
+      count: c,
+      byteOffset,
+      byteStride,
+      buffer,
+      sparse,
+    };
   });
 }
 
-function checkSparse(value: unknown, accessorCount: number, elementBytes: number, valueAlign: number, views: Json[], path: string): SparseLayout {
+function checkSparse(
+  value: unknown,
+  accessorCount: number,
+  elementBytes: number,
+  valueAlign: number,
+  views: Json[],
+  path: string,
+): SparseLayout {
   const sparse = objectAt(value, path);
   const count = intAt(sparse, 'count', path, undefined, 1);
-  if (count > accessorCount) fail('out-of-bounds', `${path}.count`, `${count} sparse elements exceed the accessor's count ${accessorCount}`);
+  if (count > accessorCount)
+    fail('out-of-bounds', `${path}.count`, `${count} sparse elements exceed the accessor's count ${accessorCount}`);
   const indices = objectAt(sparse.indices, `${path}.indices`);
   const componentType = oneOf(indices, 'componentType', INDEX_TYPES, `${path}.indices`);
   if (componentType === undefined) fail('invalid', `${path}.indices.componentType`, 'is required');
   const componentSize = COMPONENT_SIZE[componentType];
   const indexRange = sparseRange(indices, count * componentSize, componentSize, views, `${path}.indices`);
-  const valueRange = sparseRange(objectAt(sparse.values, `${path}.values`), count * elementBytes, valueAlign, views, `${path}.values`);
+  const valueRange = sparseRange(
+    objectAt(sparse.values, `${path}.values`),
+    count * elementBytes,
+    valueAlign,
+    views,
+    `${path}.values`,
+  );
   return { count, indices: { ...indexRange, componentType, componentSize }, values: valueRange };
 }
 
-function sparseRange(part: Json, bytes: number, align: number, views: Json[], path: string): { buffer: number; byteOffset: number } {
+function sparseRange(
+  part: Json,
+  bytes: number,
+  align: number,
+  views: Json[],
+  path: string,
+): { buffer: number; byteOffset: number } {
   if (part.bufferView === undefined) fail('invalid', `${path}.bufferView`, 'is required');
   const v = indexAt(part.bufferView, views.length, `${path}.bufferView`, 'bufferViews');
   const view = views[v];
@@ -123,10 +182,12 @@ function sparseRange(part: Json, bytes: number, align: number, views: Json[], pa
   if (view.byteStride !== undefined) fail('invalid', `bufferViews[${v}]`, `has a byteStride but is used by ${path}`);
   const offset = intAt(part, 'byteOffset', path, 0);
   const viewOffset = (view.byteOffset as number | undefined) ?? 0;
-  if ((viewOffset + offset) % align !== 0) fail('invalid', `${path}.byteOffset`, `starts at byte ${viewOffset + offset}, not a multiple of ${align}`);
+  if ((viewOffset + offset) % align !== 0)
+    fail('invalid', `${path}.byteOffset`, `starts at byte ${viewOffset + offset}, not a multiple of ${align}`);
   const end = offset + bytes;
   const viewLength = view.byteLength as number;
-  if (end > viewLength) fail('out-of-bounds', path, `reads ${end - viewLength} bytes past the end of bufferViews[${v}]`);
+  if (end > viewLength)
+    fail('out-of-bounds', path, `reads ${end - viewLength} bytes past the end of bufferViews[${v}]`);
   return { buffer: view.buffer as number, byteOffset: viewOffset + offset };
 }
 
@@ -136,8 +197,14 @@ function checkSparseIndices(sparse: SparseLayout, accessorCount: number, buffers
   if (!data) return;
   const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
   for (let s = 0; s < sparse.count; s++) {
-    const index = readComponent(view, sparse.indices.byteOffset + s * sparse.indices.componentSize, sparse.indices.componentType, false);
-    if (index >= accessorCount) fail('out-of-bounds', path, `element ${s} is ${index}, not below the accessor's count ${accessorCount}`);
+    const index = readComponent(
+      view,
+      sparse.indices.byteOffset + s * sparse.indices.componentSize,
+      sparse.indices.componentType,
+      false,
+    );
+    if (index >= accessorCount)
+      fail('out-of-bounds', path, `element ${s} is ${index}, not below the accessor's count ${accessorCount}`);
   }
 }
 
@@ -175,12 +242,16 @@ export function readAccessor(layout: AccessorLayout, buffers: BufferData): Acces
     if (viewable && !layout.sparse && !normalized && layout.byteStride === packed) {
       return typedView(componentType, data.buffer, start, length);
     }
-    if (viewable && layout.byteStride % componentSize === 0 && paddedElementSize(layout.type, componentSize) === packed) {
+    if (
+      viewable &&
+      layout.byteStride % componentSize === 0 &&
+      paddedElementSize(layout.type, componentSize) === packed
+    ) {
       // Strided or normalized: one typed view over the whole range, copied element by element.
       const stride = layout.byteStride / componentSize;
       const source = typedView(componentType, data.buffer, start, (count - 1) * stride + components);
       const out = new Float64Array(length);
-      const divisor = normalized ? NORMALIZE_DIVISOR[componentType] ?? 1 : 1;
+      const divisor = normalized ? (NORMALIZE_DIVISOR[componentType] ?? 1) : 1;
       for (let i = 0; i < count; i++) {
         for (let c = 0; c < components; c++) out[i * components + c] = source[i * stride + c] / divisor;
       }
@@ -198,13 +269,20 @@ const SIGNED = new Set([5120, 5122]);
 
 function typedView(componentType: number, buffer: ArrayBufferLike, byteOffset: number, length: number): AccessorValues {
   switch (componentType) {
-    case 5120: return new Int8Array(buffer, byteOffset, length);
-    case 5121: return new Uint8Array(buffer, byteOffset, length);
-    case 5122: return new Int16Array(buffer, byteOffset, length);
-    case 5123: return new Uint16Array(buffer, byteOffset, length);
-    case 5125: return new Uint32Array(buffer, byteOffset, length);
-    case FLOAT64: return new Float64Array(buffer, byteOffset, length);
-    default: return new Float32Array(buffer, byteOffset, length);
+    case 5120:
+      return new Int8Array(buffer, byteOffset, length);
+    case 5121:
+      return new Uint8Array(buffer, byteOffset, length);
+    case 5122:
+      return new Int16Array(buffer, byteOffset, length);
+    case 5123:
+      return new Uint16Array(buffer, byteOffset, length);
+    case 5125:
+      return new Uint32Array(buffer, byteOffset, length);
+    case FLOAT64:
+      return new Float64Array(buffer, byteOffset, length);
+    default:
+      return new Float32Array(buffer, byteOffset, length);
   }
 }
 
@@ -237,7 +315,12 @@ function applySparse(layout: AccessorLayout, buffers: BufferData, out: Float64Ar
     const indexView = new DataView(indexData.buffer, indexData.byteOffset, indexData.byteLength);
     const valueView = new DataView(valueData.buffer, valueData.byteOffset, valueData.byteLength);
     for (let s = 0; s < sparse.count; s++) {
-      const target = readComponent(indexView, sparse.indices.byteOffset + s * sparse.indices.componentSize, sparse.indices.componentType, false);
+      const target = readComponent(
+        indexView,
+        sparse.indices.byteOffset + s * sparse.indices.componentSize,
+        sparse.indices.componentType,
+        false,
+      );
       for (let c = 0; c < components; c++) {
         const offset = sparse.values.byteOffset + (s * components + c) * componentSize;
         out[target * components + c] = readComponent(valueView, offset, componentType, normalized);
@@ -249,15 +332,24 @@ function applySparse(layout: AccessorLayout, buffers: BufferData, out: Float64Ar
 
 function readComponent(view: DataView, offset: number, componentType: number, normalized: boolean): number {
   switch (componentType) {
-    case 5120: return normalized ? Math.max(view.getInt8(offset) / 127, -1) : view.getInt8(offset);
-    case 5121: return normalized ? view.getUint8(offset) / 255 : view.getUint8(offset);
-    case 5122: return normalized ? Math.max(view.getInt16(offset, true) / 32767, -1) : view.getInt16(offset, true);
-    case 5123: return normalized ? view.getUint16(offset, true) / 65535 : view.getUint16(offset, true);
-    case 5125: return view.getUint32(offset, true);
-    case 5126: return view.getFloat32(offset, true);
-    case FLOAT64: return view.getFloat64(offset, true);
-    case FLOAT16: return halfToFloat(view.getUint16(offset, true));
-    default: return NaN;
+    case 5120:
+      return normalized ? Math.max(view.getInt8(offset) / 127, -1) : view.getInt8(offset);
+    case 5121:
+      return normalized ? view.getUint8(offset) / 255 : view.getUint8(offset);
+    case 5122:
+      return normalized ? Math.max(view.getInt16(offset, true) / 32767, -1) : view.getInt16(offset, true);
+    case 5123:
+      return normalized ? view.getUint16(offset, true) / 65535 : view.getUint16(offset, true);
+    case 5125:
+      return view.getUint32(offset, true);
+    case 5126:
+      return view.getFloat32(offset, true);
+    case FLOAT64:
+      return view.getFloat64(offset, true);
+    case FLOAT16:
+      return halfToFloat(view.getUint16(offset, true));
+    default:
+      return NaN;
   }
 }
 

@@ -7,7 +7,12 @@ import { morphTargetCount } from './references';
 
 const PATHS = ['translation', 'rotation', 'scale', 'weights'] as const;
 const INTERPOLATIONS = ['LINEAR', 'STEP', 'CUBICSPLINE'] as const;
-const OUTPUT_TYPE: Readonly<Record<string, string>> = { translation: 'VEC3', rotation: 'VEC4', scale: 'VEC3', weights: 'SCALAR' };
+const OUTPUT_TYPE: Readonly<Record<string, string>> = {
+  translation: 'VEC3',
+  rotation: 'VEC4',
+  scale: 'VEC3',
+  weights: 'SCALAR',
+};
 const NORMALIZED_INTS = [5120, 5121, 5122, 5123];
 
 export function checkAnimations(root: Json, accessors: readonly AccessorLayout[], buffers: BufferData): void {
@@ -28,7 +33,8 @@ export function checkAnimations(root: Json, accessors: readonly AccessorLayout[]
         checkTimes(accessors[input], buffers, `${at}.input`, input);
         checkedInputs.add(input);
       }
-      if (interpolation === 'CUBICSPLINE' && accessors[input].count < 2) fail('bad-animation', `${at}.input`, 'CUBICSPLINE needs at least 2 keyframes');
+      if (interpolation === 'CUBICSPLINE' && accessors[input].count < 2)
+        fail('bad-animation', `${at}.input`, 'CUBICSPLINE needs at least 2 keyframes');
       return { input, output, interpolation };
     });
 
@@ -39,17 +45,29 @@ export function checkAnimations(root: Json, accessors: readonly AccessorLayout[]
       const target = objectAt(channel.target, `${at}.target`);
       const targetPath = oneOf(target, 'path', PATHS, `${at}.target`, 'bad-animation');
       if (targetPath === undefined) fail('bad-animation', `${at}.target.path`, 'is required');
-      const node = target.node === undefined ? undefined : indexAt(target.node, nodes.length, `${at}.target.node`, 'nodes');
+      const node =
+        target.node === undefined ? undefined : indexAt(target.node, nodes.length, `${at}.target.node`, 'nodes');
       const { input, output, interpolation } = samplers[s];
       const outputLayout = accessors[output];
       const outAt = `${path}.samplers[${s}].output`;
       if (outputLayout.type !== OUTPUT_TYPE[targetPath]) {
-        fail('bad-animation', outAt, `is ${outputLayout.type} but ${at} animates ${targetPath}, which needs ${OUTPUT_TYPE[targetPath]}`);
+        fail(
+          'bad-animation',
+          outAt,
+          `is ${outputLayout.type} but ${at} animates ${targetPath}, which needs ${OUTPUT_TYPE[targetPath]}`,
+        );
       }
       // Rotations and weights may be stored as normalized integers; everything else is float (spec 3.11).
       const floatOnly = (targetPath === 'translation' || targetPath === 'scale') && !quantized;
-      const componentOk = outputLayout.componentType === 5126 || (!floatOnly && NORMALIZED_INTS.includes(outputLayout.componentType) && (outputLayout.normalized || quantized));
-      if (!componentOk) fail('bad-animation', outAt, `${targetPath} outputs must be float${floatOnly ? '' : ' or normalized integers'}, are componentType ${outputLayout.componentType}${outputLayout.normalized ? ' normalized' : ''}`);
+      const componentOk =
+        outputLayout.componentType === 5126 ||
+        (!floatOnly && NORMALIZED_INTS.includes(outputLayout.componentType) && (outputLayout.normalized || quantized));
+      if (!componentOk)
+        fail(
+          'bad-animation',
+          outAt,
+          `${targetPath} outputs must be float${floatOnly ? '' : ' or normalized integers'}, are componentType ${outputLayout.componentType}${outputLayout.normalized ? ' normalized' : ''}`,
+        );
       let perKey = interpolation === 'CUBICSPLINE' ? 3 : 1;
       let what = interpolation === 'CUBICSPLINE' ? ' × 3 (CUBICSPLINE)' : '';
       if (targetPath === 'weights') {
@@ -65,7 +83,11 @@ export function checkAnimations(root: Json, accessors: readonly AccessorLayout[]
       }
       const keys = accessors[input].count;
       if (outputLayout.count !== keys * perKey) {
-        fail('count-mismatch', outAt, `has ${outputLayout.count} elements but ${keys} keyframes${what} need ${keys * perKey}`);
+        fail(
+          'count-mismatch',
+          outAt,
+          `has ${outputLayout.count} elements but ${keys} keyframes${what} need ${keys * perKey}`,
+        );
       }
     });
   });
@@ -76,18 +98,24 @@ function checkFinite(layout: AccessorLayout, buffers: BufferData, path: string):
   const values = readAccessor(layout, buffers);
   if (!values) return;
   for (let i = 0; i < values.length; i++) {
-    if (!Number.isFinite(values[i])) fail('bad-animation', path, `keyframe ${Math.floor(i / layout.components)} has the value ${values[i]}`);
+    if (!Number.isFinite(values[i]))
+      fail('bad-animation', path, `keyframe ${Math.floor(i / layout.components)} has the value ${values[i]}`);
   }
 }
 
 function checkTimes(layout: AccessorLayout, buffers: BufferData, path: string, index: number): void {
   if (layout.type !== 'SCALAR' || layout.componentType !== 5126) {
-    fail('bad-animation', path, `accessors[${index}] is ${layout.type} of componentType ${layout.componentType}, not float scalars`);
+    fail(
+      'bad-animation',
+      path,
+      `accessors[${index}] is ${layout.type} of componentType ${layout.componentType}, not float scalars`,
+    );
   }
   const times = readAccessor(layout, buffers);
   if (!times) return;
   for (let i = 0; i < times.length; i++) {
     if (!Number.isFinite(times[i])) fail('bad-animation', path, `keyframe ${i} has time ${describe(times[i])}`);
-    if (i > 0 && times[i] < times[i - 1]) fail('bad-animation', path, `keyframe ${i} at ${times[i]} s comes before keyframe ${i - 1} at ${times[i - 1]} s`);
+    if (i > 0 && times[i] < times[i - 1])
+      fail('bad-animation', path, `keyframe ${i} at ${times[i]} s comes before keyframe ${i - 1} at ${times[i - 1]} s`);
   }
 }

@@ -20,11 +20,22 @@ export function resolveBuffers(root: Json, resources: ResourceLookup, bin: Uint8
   });
 }
 
-function bufferBytes(buffer: Json, i: number, resources: ResourceLookup, bin: Uint8Array | null, path: string): Uint8Array | null {
+function bufferBytes(
+  buffer: Json,
+  i: number,
+  resources: ResourceLookup,
+  bin: Uint8Array | null,
+  path: string,
+): Uint8Array | null {
   const uri = buffer.uri;
   if (uri === undefined) {
     const meshopt = buffer.extensions as Json | undefined;
-    if (isObject(meshopt) && isObject(meshopt.EXT_meshopt_compression) && meshopt.EXT_meshopt_compression.fallback === true) return null;
+    if (
+      isObject(meshopt) &&
+      isObject(meshopt.EXT_meshopt_compression) &&
+      meshopt.EXT_meshopt_compression.fallback === true
+    )
+      return null;
     if (i !== 0) fail('invalid', path, 'has no uri, which only buffers[0] of a GLB may omit');
     if (!bin) fail('missing-resource', path, 'has no uri and the file has no GLB BIN chunk');
     return bin;
@@ -40,7 +51,8 @@ function uriBytes(uri: unknown, resources: ResourceLookup, path: string): Uint8A
     if (!data) fail('bad-uri', path, 'is a malformed data: URI');
     return data;
   }
-  if (isNetworkUri(uri)) fail('network-uri', path, `"${uri}" is a network URL; nothing is fetched, give the file instead`);
+  if (isNetworkUri(uri))
+    fail('network-uri', path, `"${uri}" is a network URL; nothing is fetched, give the file instead`);
   const data = lookupResource(resources, uri);
   if (!data) fail('missing-resource', path, `external file "${uri}" is missing`);
   return data;
@@ -55,11 +67,16 @@ export function checkBufferViews(root: Json): void {
     const byteLength = intAt(view, 'byteLength', path, undefined, 1);
     const bufferLength = bufferDefs[b].byteLength as number; // checked against its bytes by resolveBuffers
     if (byteOffset + byteLength > bufferLength) {
-      fail('out-of-bounds', path, `reads ${byteOffset + byteLength - bufferLength} bytes past the end of buffers[${b}] (${bufferLength} bytes)`);
+      fail(
+        'out-of-bounds',
+        path,
+        `reads ${byteOffset + byteLength - bufferLength} bytes past the end of buffers[${b}] (${bufferLength} bytes)`,
+      );
     }
     if (view.byteStride !== undefined) {
       const stride = intAt(view, 'byteStride', path);
-      if (stride < 4 || stride > 252 || stride % 4 !== 0) fail('invalid', `${path}.byteStride`, `must be a multiple of 4 in 4..252, is ${stride}`);
+      if (stride < 4 || stride > 252 || stride % 4 !== 0)
+        fail('invalid', `${path}.byteStride`, `must be a multiple of 4 in 4..252, is ${stride}`);
     }
   });
 }
@@ -76,6 +93,7 @@ export function checkImages(root: Json, resources: ResourceLookup): void {
     } else {
       fail('invalid', path, 'has neither a uri nor a bufferView');
     }
-    if (image.mimeType !== undefined && typeof image.mimeType !== 'string') fail('invalid', `${path}.mimeType`, `must be a string, is ${describe(image.mimeType)}`);
+    if (image.mimeType !== undefined && typeof image.mimeType !== 'string')
+      fail('invalid', `${path}.mimeType`, `must be a string, is ${describe(image.mimeType)}`);
   });
 }

@@ -14,10 +14,14 @@ const NEEDS_RUNTIME = new Set([
   ...(typeof (globalThis as { Float16Array?: unknown }).Float16Array === 'function' ? [] : ['KHR_accessor_float16']),
 ]);
 
-const KNOWN_TO_GLTF_TRANSFORM: ReadonlySet<string> = new Set(ALL_EXTENSIONS.map((extension) => extension.EXTENSION_NAME));
+const KNOWN_TO_GLTF_TRANSFORM: ReadonlySet<string> = new Set(
+  ALL_EXTENSIONS.map((extension) => extension.EXTENSION_NAME),
+);
 
 /** Extensions glTF-Transform reads without extra dependencies. */
-export const SUPPORTED_EXTENSIONS: ReadonlySet<string> = new Set([...KNOWN_TO_GLTF_TRANSFORM].filter((name) => !NEEDS_RUNTIME.has(name)));
+export const SUPPORTED_EXTENSIONS: ReadonlySet<string> = new Set(
+  [...KNOWN_TO_GLTF_TRANSFORM].filter((name) => !NEEDS_RUNTIME.has(name)),
+);
 
 /**
  * Required extensions must be supported. So must used ones that glTF-Transform knows: it runs their readers
@@ -25,11 +29,16 @@ export const SUPPORTED_EXTENSIONS: ReadonlySet<string> = new Set([...KNOWN_TO_GL
  */
 export function checkRequiredExtensions(root: Json, supported: ReadonlySet<string>): void {
   (root.extensionsRequired as string[] | undefined)?.forEach((name, i) => {
-    if (!supported.has(name)) fail('unsupported-extension', `extensionsRequired[${i}]`, `"${name}" is required but not supported`);
+    if (!supported.has(name))
+      fail('unsupported-extension', `extensionsRequired[${i}]`, `"${name}" is required but not supported`);
   });
   (root.extensionsUsed as string[] | undefined)?.forEach((name, i) => {
     if (KNOWN_TO_GLTF_TRANSFORM.has(name) && !supported.has(name)) {
-      fail('unsupported-extension', `extensionsUsed[${i}]`, `"${name}" is used but cannot be read here (it needs a decoder or a runtime feature that is missing)`);
+      fail(
+        'unsupported-extension',
+        `extensionsUsed[${i}]`,
+        `"${name}" is used but cannot be read here (it needs a decoder or a runtime feature that is missing)`,
+      );
     }
   });
 }
@@ -45,7 +54,13 @@ export function checkExtensionReferences(root: Json): void {
     const lightCount = lights === undefined ? 0 : arrayAt(lights, 'extensions.KHR_lights_punctual.lights').length;
     nodes.forEach((node, n) => {
       const ext = isObject(node.extensions) ? node.extensions.KHR_lights_punctual : undefined;
-      if (ext !== undefined) indexAt(objectAt(ext, `nodes[${n}].extensions.KHR_lights_punctual`).light, lightCount, `nodes[${n}].extensions.KHR_lights_punctual.light`, 'lights');
+      if (ext !== undefined)
+        indexAt(
+          objectAt(ext, `nodes[${n}].extensions.KHR_lights_punctual`).light,
+          lightCount,
+          `nodes[${n}].extensions.KHR_lights_punctual.light`,
+          'lights',
+        );
     });
   }
 
@@ -55,7 +70,9 @@ export function checkExtensionReferences(root: Json): void {
       const ext = isObject(node.extensions) ? node.extensions.EXT_mesh_gpu_instancing : undefined;
       if (ext === undefined) return;
       const path = `nodes[${n}].extensions.EXT_mesh_gpu_instancing.attributes`;
-      for (const [name, index] of Object.entries(objectAt(objectAt(ext, path.replace(/\.attributes$/, '')).attributes, path))) {
+      for (const [name, index] of Object.entries(
+        objectAt(objectAt(ext, path.replace(/\.attributes$/, '')).attributes, path),
+      )) {
         indexAt(index, accessorCount, `${path}.${name}`, 'accessors');
       }
     });
@@ -66,8 +83,11 @@ export function checkExtensionReferences(root: Json): void {
   if (used.has('EXT_mesh_features')) checkMeshFeatures(root, rootExtensions);
 
   if (used.has('KHR_materials_variants')) {
-    const variants = isObject(rootExtensions.KHR_materials_variants) ? rootExtensions.KHR_materials_variants.variants : undefined;
-    const variantCount = variants === undefined ? 0 : arrayAt(variants, 'extensions.KHR_materials_variants.variants').length;
+    const variants = isObject(rootExtensions.KHR_materials_variants)
+      ? rootExtensions.KHR_materials_variants.variants
+      : undefined;
+    const variantCount =
+      variants === undefined ? 0 : arrayAt(variants, 'extensions.KHR_materials_variants.variants').length;
     const materialCount = list(root, 'materials').length;
     list(root, 'meshes').forEach((mesh, m) => {
       (mesh.primitives as Json[]).forEach((primitive, p) => {
@@ -77,7 +97,9 @@ export function checkExtensionReferences(root: Json): void {
         arrayAt(objectAt(ext, path).mappings, `${path}.mappings`).forEach((value, i) => {
           const mapping = objectAt(value, `${path}.mappings[${i}]`);
           indexAt(mapping.material, materialCount, `${path}.mappings[${i}].material`, 'materials');
-          arrayAt(mapping.variants, `${path}.mappings[${i}].variants`).forEach((v, j) => indexAt(v, variantCount, `${path}.mappings[${i}].variants[${j}]`, 'variants'));
+          arrayAt(mapping.variants, `${path}.mappings[${i}].variants`).forEach((v, j) =>
+            indexAt(v, variantCount, `${path}.mappings[${i}].variants[${j}]`, 'variants'),
+          );
         });
       });
     });
@@ -93,10 +115,27 @@ function checkXmpPackets(root: Json, rootExtensions: Json): void {
   packets.forEach((packet, i) => objectAt(packet, `extensions.${XMP}.packets[${i}]`));
   const checkRef = (obj: Json, path: string) => {
     const ref = isObject(obj.extensions) ? obj.extensions[XMP] : undefined;
-    if (ref !== undefined) indexAt(objectAt(ref, `${path}.extensions.${XMP}`).packet, packets.length, `${path}.extensions.${XMP}.packet`, 'packets');
+    if (ref !== undefined)
+      indexAt(
+        objectAt(ref, `${path}.extensions.${XMP}`).packet,
+        packets.length,
+        `${path}.extensions.${XMP}.packet`,
+        'packets',
+      );
   };
   checkRef(root.asset as Json, 'asset');
-  for (const key of ['nodes', 'meshes', 'materials', 'textures', 'images', 'animations', 'scenes', 'skins', 'cameras', 'accessors']) {
+  for (const key of [
+    'nodes',
+    'meshes',
+    'materials',
+    'textures',
+    'images',
+    'animations',
+    'scenes',
+    'skins',
+    'cameras',
+    'accessors',
+  ]) {
     list(root, key).forEach((obj, i) => checkRef(obj, `${key}[${i}]`));
   }
 }
@@ -116,10 +155,13 @@ function checkStructuralMetadata(root: Json, rootExtensions: Json): void {
       for (const [name, def] of Object.entries(objectAt(schema[key], `${at}.schema.${key}`))) {
         const item = objectAt(def, `${at}.schema.${key}.${name}`);
         if (key === 'classes' && item.properties !== undefined) {
-          for (const [p, prop] of Object.entries(objectAt(item.properties, `${at}.schema.classes.${name}.properties`))) objectAt(prop, `${at}.schema.classes.${name}.properties.${p}`);
+          for (const [p, prop] of Object.entries(objectAt(item.properties, `${at}.schema.classes.${name}.properties`)))
+            objectAt(prop, `${at}.schema.classes.${name}.properties.${p}`);
         }
         if (key === 'enums' && item.values !== undefined) {
-          arrayAt(item.values, `${at}.schema.enums.${name}.values`).forEach((v, i) => objectAt(v, `${at}.schema.enums.${name}.values[${i}]`));
+          arrayAt(item.values, `${at}.schema.enums.${name}.values`).forEach((v, i) =>
+            objectAt(v, `${at}.schema.enums.${name}.values[${i}]`),
+          );
         }
       }
     }
@@ -127,7 +169,9 @@ function checkStructuralMetadata(root: Json, rootExtensions: Json): void {
   const tables = optionalObjects(ext, 'propertyTables', at);
   tables.forEach((table, t) => {
     const path = `${at}.propertyTables[${t}]`;
-    for (const [name, def] of Object.entries(table.properties === undefined ? {} : objectAt(table.properties, `${path}.properties`))) {
+    for (const [name, def] of Object.entries(
+      table.properties === undefined ? {} : objectAt(table.properties, `${path}.properties`),
+    )) {
       const prop = objectAt(def, `${path}.properties.${name}`);
       indexAt(prop.values, viewCount, `${path}.properties.${name}.values`, 'bufferViews');
       for (const key of ['arrayOffsets', 'stringOffsets']) {
@@ -138,13 +182,23 @@ function checkStructuralMetadata(root: Json, rootExtensions: Json): void {
   const textures = optionalObjects(ext, 'propertyTextures', at);
   textures.forEach((texture, t) => {
     const path = `${at}.propertyTextures[${t}]`;
-    for (const [name, def] of Object.entries(texture.properties === undefined ? {} : objectAt(texture.properties, `${path}.properties`))) {
-      indexAt(objectAt(def, `${path}.properties.${name}`).index, textureCount, `${path}.properties.${name}.index`, 'textures');
+    for (const [name, def] of Object.entries(
+      texture.properties === undefined ? {} : objectAt(texture.properties, `${path}.properties`),
+    )) {
+      indexAt(
+        objectAt(def, `${path}.properties.${name}`).index,
+        textureCount,
+        `${path}.properties.${name}.index`,
+        'textures',
+      );
     }
   });
   const attributes = optionalObjects(ext, 'propertyAttributes', at);
   forEachPrimitiveExtension(root, METADATA, (prim, path) => {
-    for (const [key, count] of [['propertyTextures', textures.length], ['propertyAttributes', attributes.length]] as const) {
+    for (const [key, count] of [
+      ['propertyTextures', textures.length],
+      ['propertyAttributes', attributes.length],
+    ] as const) {
       if (prim[key] === undefined) continue;
       arrayAt(prim[key], `${path}.${key}`).forEach((v, i) => indexAt(v, count, `${path}.${key}[${i}]`, `${at}.${key}`));
     }
@@ -160,10 +214,17 @@ function checkMeshFeatures(root: Json, rootExtensions: Json): void {
     optionalObjects(ext, 'featureIds', path).forEach((featureId, f) => {
       const at = `${path}.featureIds[${f}]`;
       if (featureId.texture !== undefined) {
-        const t = indexAt(objectAt(featureId.texture, `${at}.texture`).index, textures.length, `${at}.texture.index`, 'textures');
-        if (textures[t].source === undefined) fail('bad-reference', `${at}.texture.index`, `names textures[${t}], which has no image source`);
+        const t = indexAt(
+          objectAt(featureId.texture, `${at}.texture`).index,
+          textures.length,
+          `${at}.texture.index`,
+          'textures',
+        );
+        if (textures[t].source === undefined)
+          fail('bad-reference', `${at}.texture.index`, `names textures[${t}], which has no image source`);
       }
-      if (featureId.propertyTable !== undefined) indexAt(featureId.propertyTable, tableCount, `${at}.propertyTable`, `extensions.${METADATA}.propertyTables`);
+      if (featureId.propertyTable !== undefined)
+        indexAt(featureId.propertyTable, tableCount, `${at}.propertyTable`, `extensions.${METADATA}.propertyTables`);
     });
   });
 }
@@ -207,7 +268,8 @@ export function checkMeshopt(root: Json, buffers: BufferData, budget: number): v
     if (!data) fail('invalid', `${path}.buffer`, `names buffers[${b}], which has no bytes (a fallback buffer)`);
     const byteOffset = intAt(ext, 'byteOffset', path, 0);
     const byteLength = intAt(ext, 'byteLength', path, undefined, 1);
-    if (byteOffset + byteLength > data.length) fail('out-of-bounds', path, `reads ${byteOffset + byteLength - data.length} bytes past the end of buffers[${b}]`);
+    if (byteOffset + byteLength > data.length)
+      fail('out-of-bounds', path, `reads ${byteOffset + byteLength - data.length} bytes past the end of buffers[${b}]`);
     const stride = intAt(ext, 'byteStride', path, undefined, 1);
     const count = intAt(ext, 'count', path, undefined, 1);
     const mode = oneOf(ext, 'mode', MESHOPT_MODES, path);
@@ -215,19 +277,42 @@ export function checkMeshopt(root: Json, buffers: BufferData, budget: number): v
     const filter = oneOf(ext, 'filter', MESHOPT_FILTERS, path) ?? 'NONE';
     const strideOk = mode === 'ATTRIBUTES' ? stride % 4 === 0 && stride <= 256 : stride === 2 || stride === 4;
     if (!strideOk) fail('invalid', `${path}.byteStride`, `${stride} is not a byte stride meshopt ${mode} can decode`);
-    if (mode === 'TRIANGLES' && count % 3 !== 0) fail('invalid', `${path}.count`, `${count} is not a whole number of triangles`);
-    if (filter !== 'NONE' && mode !== 'ATTRIBUTES') fail('invalid', `${path}.filter`, `${filter} applies to ATTRIBUTES only, not ${mode}`);
-    const filterStrideOk = filter === 'OCTAHEDRAL' ? stride === 4 || stride === 8 : filter === 'QUATERNION' ? stride === 8 : filter === 'COLOR' ? stride === 4 || stride === 8 : true;
-    if (!filterStrideOk) fail('invalid', `${path}.byteStride`, `${stride} is not a byte stride the ${filter} filter decodes`);
-    if (count * stride !== view.byteLength) fail('count-mismatch', path, `decodes ${count} × ${stride} bytes, but bufferViews[${v}] is ${view.byteLength as number} bytes`);
+    if (mode === 'TRIANGLES' && count % 3 !== 0)
+      fail('invalid', `${path}.count`, `${count} is not a whole number of triangles`);
+    if (filter !== 'NONE' && mode !== 'ATTRIBUTES')
+      fail('invalid', `${path}.filter`, `${filter} applies to ATTRIBUTES only, not ${mode}`);
+    const filterStrideOk =
+      filter === 'OCTAHEDRAL'
+        ? stride === 4 || stride === 8
+        : filter === 'QUATERNION'
+          ? stride === 8
+          : filter === 'COLOR'
+            ? stride === 4 || stride === 8
+            : true;
+    if (!filterStrideOk)
+      fail('invalid', `${path}.byteStride`, `${stride} is not a byte stride the ${filter} filter decodes`);
+    if (count * stride !== view.byteLength)
+      fail(
+        'count-mismatch',
+        path,
+        `decodes ${count} × ${stride} bytes, but bufferViews[${v}] is ${view.byteLength as number} bytes`,
+      );
     decoded += count * stride;
-    if (decoded > budget) fail('absurd-count', path, `decodes ${count * stride} bytes, far beyond the ${budget} bytes this file can back`);
+    if (decoded > budget)
+      fail('absurd-count', path, `decodes ${count * stride} bytes, far beyond the ${budget} bytes this file can back`);
   });
 }
 
 /** The part of meshoptimizer's MeshoptDecoder the preflight uses (synchronous once `ready` resolved). */
 export interface MeshoptDecoderLike {
-  decodeGltfBuffer(target: Uint8Array, count: number, size: number, source: Uint8Array, mode: string, filter?: string): void;
+  decodeGltfBuffer(
+    target: Uint8Array,
+    count: number,
+    size: number,
+    source: Uint8Array,
+    mode: string,
+    filter?: string,
+  ): void;
 }
 
 /**
@@ -235,16 +320,28 @@ export interface MeshoptDecoderLike {
  * value checks (joints, weights, indices, keyframes) read meshopt data as they read any other. Runs after
  * checkMeshopt; the decoded extent of each fallback buffer is bounded by the same budget.
  */
-export function decodeMeshopt(root: Json, buffers: BufferData, decoder: MeshoptDecoderLike, budget: number): BufferData {
+export function decodeMeshopt(
+  root: Json,
+  buffers: BufferData,
+  decoder: MeshoptDecoderLike,
+  budget: number,
+): BufferData {
   const views = list(root, 'bufferViews');
   const decoded = buffers.slice();
   let allocated = 0;
   for (const [b, data] of buffers.entries()) {
     if (data) continue;
     let extent = 0;
-    for (const view of views) if (view.buffer === b) extent = Math.max(extent, ((view.byteOffset as number | undefined) ?? 0) + (view.byteLength as number));
+    for (const view of views)
+      if (view.buffer === b)
+        extent = Math.max(extent, ((view.byteOffset as number | undefined) ?? 0) + (view.byteLength as number));
     allocated += extent;
-    if (allocated > budget) fail('absurd-count', `buffers[${b}]`, `its views reach byte ${extent}, far beyond the ${budget} bytes this file can back`);
+    if (allocated > budget)
+      fail(
+        'absurd-count',
+        `buffers[${b}]`,
+        `its views reach byte ${extent}, far beyond the ${budget} bytes this file can back`,
+      );
     decoded[b] = new Uint8Array(extent);
   }
   views.forEach((view, v) => {
@@ -255,9 +352,20 @@ export function decodeMeshopt(root: Json, buffers: BufferData, decoder: MeshoptD
     const source = buffers[ext.buffer as number]!.subarray(offset, offset + (ext.byteLength as number));
     const start = (view.byteOffset as number | undefined) ?? 0;
     try {
-      decoder.decodeGltfBuffer(target.subarray(start, start + (view.byteLength as number)), ext.count as number, ext.byteStride as number, source, ext.mode as string, ext.filter as string | undefined);
+      decoder.decodeGltfBuffer(
+        target.subarray(start, start + (view.byteLength as number)),
+        ext.count as number,
+        ext.byteStride as number,
+        source,
+        ext.mode as string,
+        ext.filter as string | undefined,
+      );
     } catch (error) {
-      fail('invalid', `bufferViews[${v}].extensions.${MESHOPT}`, `compressed data does not decode (${(error as Error).message})`);
+      fail(
+        'invalid',
+        `bufferViews[${v}].extensions.${MESHOPT}`,
+        `compressed data does not decode (${(error as Error).message})`,
+      );
     }
   });
   return decoded;

@@ -8,14 +8,18 @@ export function checkHierarchy(root: Json): Int32Array {
   nodes.forEach((node, n) => {
     for (const child of (node.children as number[] | undefined) ?? []) {
       if (child === n) fail('node-cycle', `nodes[${n}]`, 'lists itself as a child');
-      if (parent[child] === n) fail('multiple-parents', `nodes[${child}]`, `is listed twice among the children of nodes[${n}]`);
-      if (parent[child] !== -1) fail('multiple-parents', `nodes[${child}]`, `is a child of both nodes[${parent[child]}] and nodes[${n}]`);
+      if (parent[child] === n)
+        fail('multiple-parents', `nodes[${child}]`, `is listed twice among the children of nodes[${n}]`);
+      if (parent[child] !== -1)
+        fail('multiple-parents', `nodes[${child}]`, `is a child of both nodes[${parent[child]}] and nodes[${n}]`);
       parent[child] = n;
     }
   });
 
   // With one parent per node, a cycle is a walk up the parent links that comes back to a node on the same walk.
-  const UNSEEN = 0, ON_WALK = 1, DONE = 2;
+  const UNSEEN = 0,
+    ON_WALK = 1,
+    DONE = 2;
   const state = new Uint8Array(nodes.length);
   for (let start = 0; start < nodes.length; start++) {
     let n = start;
@@ -23,7 +27,8 @@ export function checkHierarchy(root: Json): Int32Array {
       state[n] = ON_WALK;
       n = parent[n];
     }
-    if (n !== -1 && state[n] === ON_WALK) fail('node-cycle', `nodes[${n}]`, `is its own ancestor (${describeCycle(parent, n)})`);
+    if (n !== -1 && state[n] === ON_WALK)
+      fail('node-cycle', `nodes[${n}]`, `is its own ancestor (${describeCycle(parent, n)})`);
     for (let m = start; m !== -1 && state[m] === ON_WALK; m = parent[m]) state[m] = DONE;
   }
   return parent;

@@ -10,11 +10,26 @@ import { type ResourceLookup } from '../resources';
 import { checkAccessors } from './accessors';
 import { checkAnimations } from './animations';
 import { checkBufferViews, checkImages, resolveBuffers } from './buffers';
-import { checkExtensionReferences, checkMeshopt, checkRequiredExtensions, decodeMeshopt, SUPPORTED_EXTENSIONS, type MeshoptDecoderLike } from './extensions';
+import {
+  checkExtensionReferences,
+  checkMeshopt,
+  checkRequiredExtensions,
+  decodeMeshopt,
+  SUPPORTED_EXTENSIONS,
+  type MeshoptDecoderLike,
+} from './extensions';
 import { looksLikeGlb, parseJsonBytes, preflightGlb } from './glb';
 import { checkHierarchy } from './hierarchy';
 import { arrayAt, describe, fail, isObject, objectAt, type Json } from './json';
-import { checkCameras, checkMaterials, checkMeshes, checkNodes, checkScenes, checkSkins, checkTextures } from './references';
+import {
+  checkCameras,
+  checkMaterials,
+  checkMeshes,
+  checkNodes,
+  checkScenes,
+  checkSkins,
+  checkTextures,
+} from './references';
 import { checkSkinnedPrimitives } from './skinning';
 
 export { preflightGlb, looksLikeGlb } from './glb';
@@ -31,8 +46,19 @@ export interface PreflightOptions {
 }
 
 const COLLECTIONS = [
-  'accessors', 'animations', 'buffers', 'bufferViews', 'cameras', 'images', 'materials',
-  'meshes', 'nodes', 'samplers', 'scenes', 'skins', 'textures',
+  'accessors',
+  'animations',
+  'buffers',
+  'bufferViews',
+  'cameras',
+  'images',
+  'materials',
+  'meshes',
+  'nodes',
+  'samplers',
+  'scenes',
+  'skins',
+  'textures',
 ] as const;
 
 /** Loaders copy accessors out of their buffers: allow generous slack over the file, never orders of magnitude. */
@@ -43,7 +69,12 @@ const BUDGET_FACTOR = 16;
  * Checks a parsed glTF JSON document and the bytes it refers to. `bin` is the GLB BIN chunk (or null),
  * `resources` the external files. Throws a GltfError on the first defect.
  */
-export function preflightJson(json: unknown, resources: ResourceLookup, bin: Uint8Array | null, options: PreflightOptions = {}): void {
+export function preflightJson(
+  json: unknown,
+  resources: ResourceLookup,
+  bin: Uint8Array | null,
+  options: PreflightOptions = {},
+): void {
   const root = checkShape(json);
   checkRequiredExtensions(root, options.supportedExtensions ?? SUPPORTED_EXTENSIONS);
   const fileBuffers = resolveBuffers(root, resources, bin);
@@ -52,7 +83,9 @@ export function preflightJson(json: unknown, resources: ResourceLookup, bin: Uin
   const bufferBytes = fileBuffers.reduce((sum, data) => sum + (data?.length ?? 0), 0);
   const budget = BUDGET_SLACK_BYTES + BUDGET_FACTOR * bufferBytes;
   checkMeshopt(root, fileBuffers, budget);
-  const buffers = options.meshoptDecoder ? decodeMeshopt(root, fileBuffers, options.meshoptDecoder, budget) : fileBuffers;
+  const buffers = options.meshoptDecoder
+    ? decodeMeshopt(root, fileBuffers, options.meshoptDecoder, budget)
+    : fileBuffers;
   const accessors = checkAccessors(root, buffers, budget);
   checkMaterials(root);
   checkTextures(root);
@@ -67,14 +100,17 @@ export function preflightJson(json: unknown, resources: ResourceLookup, bin: Uin
 }
 
 export type PreflightInput =
-  | Uint8Array
-  | { readonly json: unknown; readonly resources?: ResourceLookup; readonly bin?: Uint8Array | null };
+  Uint8Array | { readonly json: unknown; readonly resources?: ResourceLookup; readonly bin?: Uint8Array | null };
 
 /**
  * Convenience over both steps. `input` is GLB bytes, .gltf bytes (JSON text, resolved against `resources`),
  * or already parsed JSON with its resources. Returns the parsed JSON and the BIN chunk.
  */
-export function preflight(input: PreflightInput, resources: ResourceLookup = new Map(), options: PreflightOptions = {}): { json: unknown; bin: Uint8Array | null } {
+export function preflight(
+  input: PreflightInput,
+  resources: ResourceLookup = new Map(),
+  options: PreflightOptions = {},
+): { json: unknown; bin: Uint8Array | null } {
   if (input instanceof Uint8Array) {
     const { json, bin } = splitGltfBytes(input);
     preflightJson(json, resources, bin, options);
@@ -105,14 +141,17 @@ function startsLikeJson(bytes: Uint8Array): boolean {
 function checkShape(json: unknown): Json {
   if (!isObject(json)) throw new GltfError('bad-json', 'json', `the root must be an object, is ${describe(json)}`);
   const asset = objectAt(json.asset, 'asset');
-  if (typeof asset.version !== 'string') fail('bad-version', 'asset.version', `must be a string, is ${describe(asset.version)}`);
+  if (typeof asset.version !== 'string')
+    fail('bad-version', 'asset.version', `must be a string, is ${describe(asset.version)}`);
   if (asset.version !== '2.0') fail('bad-version', 'asset.version', `is "${asset.version}", not "2.0"`);
-  if (asset.minVersion !== undefined && asset.minVersion !== '2.0') fail('bad-version', 'asset.minVersion', `is ${describe(asset.minVersion)}, not "2.0"`);
+  if (asset.minVersion !== undefined && asset.minVersion !== '2.0')
+    fail('bad-version', 'asset.minVersion', `is ${describe(asset.minVersion)}, not "2.0"`);
   for (const key of COLLECTIONS) {
     if (json[key] === undefined) continue;
     arrayAt(json[key], key).forEach((item, i) => {
       const name = objectAt(item, `${key}[${i}]`).name;
-      if (name !== undefined && typeof name !== 'string') fail('invalid', `${key}[${i}].name`, `must be a string, is ${describe(name)}`);
+      if (name !== undefined && typeof name !== 'string')
+        fail('invalid', `${key}[${i}].name`, `must be a string, is ${describe(name)}`);
     });
   }
   for (const key of ['extensionsUsed', 'extensionsRequired']) {

@@ -15,7 +15,8 @@ export function describe(value: unknown): string {
   if (value === undefined) return 'missing';
   if (value === null) return 'null';
   if (Array.isArray(value)) return 'an array';
-  if (typeof value === 'string') return `the string ${JSON.stringify(value.length > 40 ? value.slice(0, 40) + '…' : value)}`;
+  if (typeof value === 'string')
+    return `the string ${JSON.stringify(value.length > 40 ? value.slice(0, 40) + '…' : value)}`;
   if (typeof value === 'object') return 'an object';
   return String(value);
 }
@@ -42,7 +43,8 @@ function isIndex(value: unknown): value is number {
 /** An index into `target` (a top-level collection name or a path such as `animations[0].samplers`). */
 export function indexAt(value: unknown, count: number, path: string, target: string): number {
   if (!isIndex(value)) fail('bad-reference', path, `must be an index into ${target}, is ${describe(value)}`);
-  if (value >= count) fail('bad-reference', path, `names ${target}[${value}] but there ${count === 1 ? 'is 1' : `are ${count}`}`);
+  if (value >= count)
+    fail('bad-reference', path, `names ${target}[${value}] but there ${count === 1 ? 'is 1' : `are ${count}`}`);
   return value;
 }
 
@@ -68,10 +70,17 @@ export function intAt(obj: Json, key: string, path: string, fallback?: number, m
   return value;
 }
 
-export function oneOf<T extends string | number>(obj: Json, key: string, allowed: readonly T[], path: string, code: GltfErrorCode = 'invalid'): T | undefined {
+export function oneOf<T extends string | number>(
+  obj: Json,
+  key: string,
+  allowed: readonly T[],
+  path: string,
+  code: GltfErrorCode = 'invalid',
+): T | undefined {
   const value = obj[key];
   if (value === undefined) return undefined;
-  if (!allowed.includes(value as T)) fail(code, `${path}.${key}`, `must be one of ${allowed.join(', ')}, is ${describe(value)}`);
+  if (!allowed.includes(value as T))
+    fail(code, `${path}.${key}`, `must be one of ${allowed.join(', ')}, is ${describe(value)}`);
   return value as T;
 }
 
@@ -81,15 +90,18 @@ export function numbersAt(obj: Json, key: string, path: string, length?: number)
   if (value === undefined) return;
   const at = `${path}.${key}`;
   const array = arrayAt(value, at);
-  if (length !== undefined && array.length !== length) fail('invalid', at, `must have ${length} numbers, has ${array.length}`);
+  if (length !== undefined && array.length !== length)
+    fail('invalid', at, `must have ${length} numbers, has ${array.length}`);
   for (let i = 0; i < array.length; i++) {
     const n = array[i];
-    if (typeof n !== 'number' || !Number.isFinite(n)) fail('invalid', `${at}[${i}]`, `must be a finite number, is ${describe(n)}`);
+    if (typeof n !== 'number' || !Number.isFinite(n))
+      fail('invalid', `${at}[${i}]`, `must be a finite number, is ${describe(n)}`);
   }
 }
 
 export function numberAt(obj: Json, key: string, path: string, required: boolean): void {
   const value = obj[key];
   if (value === undefined && !required) return;
-  if (typeof value !== 'number' || !Number.isFinite(value)) fail('invalid', `${path}.${key}`, `must be a finite number, is ${describe(value)}`);
+  if (typeof value !== 'number' || !Number.isFinite(value))
+    fail('invalid', `${path}.${key}`, `must be a finite number, is ${describe(value)}`);
 }

@@ -2,7 +2,21 @@
 // have the shape it expects.
 import { readAccessor, type AccessorLayout } from './accessors';
 import type { BufferData } from './buffers';
-import { arrayAt, describe, fail, indexAt, isObject, list, numberAt, numbersAt, objectAt, oneOf, optIndex, reqIndex, type Json } from './json';
+import {
+  arrayAt,
+  describe,
+  fail,
+  indexAt,
+  isObject,
+  list,
+  numberAt,
+  numbersAt,
+  objectAt,
+  oneOf,
+  optIndex,
+  reqIndex,
+  type Json,
+} from './json';
 
 export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], buffers: BufferData): void {
   const materialCount = list(root, 'materials').length;
@@ -22,12 +36,20 @@ export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], bu
         const a = indexAt(primitive.indices, accessors.length, `${at}.indices`, 'accessors');
         const layout = accessors[a];
         if (layout.type !== 'SCALAR' || ![5121, 5123, 5125].includes(layout.componentType)) {
-          fail('invalid', `${at}.indices`, `accessors[${a}] is ${layout.type} of componentType ${layout.componentType}, not unsigned integer scalars`);
+          fail(
+            'invalid',
+            `${at}.indices`,
+            `accessors[${a}] is ${layout.type} of componentType ${layout.componentType}, not unsigned integer scalars`,
+          );
         }
-        const restart = restartIndices && [2, 3, 5, 6].includes((primitive.mode as number | undefined) ?? 4) ? 2 ** (8 * layout.componentSize) - 1 : -1;
+        const restart =
+          restartIndices && [2, 3, 5, 6].includes((primitive.mode as number | undefined) ?? 4)
+            ? 2 ** (8 * layout.componentSize) - 1
+            : -1;
         if (vertexCount !== undefined) checkIndexValues(layout, buffers, vertexCount, restart, `${at}.indices`);
       }
-      if (primitive.targets === undefined && (targetCount ?? 0) > 0) fail('count-mismatch', `${at}.targets`, `is missing but primitives[0] has ${targetCount} morph targets`);
+      if (primitive.targets === undefined && (targetCount ?? 0) > 0)
+        fail('count-mismatch', `${at}.targets`, `is missing but primitives[0] has ${targetCount} morph targets`);
       targetCount ??= primitive.targets === undefined ? 0 : undefined;
       optIndex(primitive, 'material', materialCount, at, 'materials');
       oneOf(primitive, 'mode', [0, 1, 2, 3, 4, 5, 6], at);
@@ -35,9 +57,18 @@ export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], bu
         const targets = arrayAt(primitive.targets, `${at}.targets`);
         targets.forEach((target, t) => checkAttributes(target, accessors, `${at}.targets[${t}]`, vertexCount));
         targetCount ??= targets.length;
-        if (targets.length !== targetCount) fail('count-mismatch', `${at}.targets`, `has ${targets.length} morph targets but primitives[0] has ${targetCount}`);
+        if (targets.length !== targetCount)
+          fail(
+            'count-mismatch',
+            `${at}.targets`,
+            `has ${targets.length} morph targets but primitives[0] has ${targetCount}`,
+          );
         if (Array.isArray(mesh.weights) && mesh.weights.length !== targets.length) {
-          fail('count-mismatch', `${path}.weights`, `has ${mesh.weights.length} weights for ${targets.length} morph targets`);
+          fail(
+            'count-mismatch',
+            `${path}.weights`,
+            `has ${mesh.weights.length} weights for ${targets.length} morph targets`,
+          );
         }
       }
     });
@@ -45,11 +76,18 @@ export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], bu
 }
 
 /** Every vertex index of a primitive names a vertex: importers index attribute arrays with them. */
-function checkIndexValues(layout: AccessorLayout, buffers: BufferData, vertexCount: number, restart: number, path: string): void {
+function checkIndexValues(
+  layout: AccessorLayout,
+  buffers: BufferData,
+  vertexCount: number,
+  restart: number,
+  path: string,
+): void {
   const indices = readAccessor(layout, buffers);
   if (!indices) return;
   for (let i = 0; i < indices.length; i++) {
-    if (indices[i] >= vertexCount && indices[i] !== restart) fail('out-of-bounds', path, `index ${indices[i]} at position ${i} is not below the vertex count ${vertexCount}`);
+    if (indices[i] >= vertexCount && indices[i] !== restart)
+      fail('out-of-bounds', path, `index ${indices[i]} at position ${i} is not below the vertex count ${vertexCount}`);
   }
 }
 
@@ -64,7 +102,12 @@ const ATTRIBUTE_TYPES: readonly [RegExp, readonly string[]][] = [
 const TARGET_TYPES: readonly [RegExp, readonly string[]][] = [[/^(POSITION|NORMAL|TANGENT)$/, ['VEC3']]];
 
 /** Checks an attribute (or morph target) map; all its accessors must have the same count, which it returns. */
-function checkAttributes(value: unknown, accessors: readonly AccessorLayout[], path: string, expected: number | undefined): number | undefined {
+function checkAttributes(
+  value: unknown,
+  accessors: readonly AccessorLayout[],
+  path: string,
+  expected: number | undefined,
+): number | undefined {
   const attributes = objectAt(value, path);
   const types = expected === undefined ? ATTRIBUTE_TYPES : TARGET_TYPES;
   let count = expected;
@@ -73,7 +116,8 @@ function checkAttributes(value: unknown, accessors: readonly AccessorLayout[], p
     const at = `${path}.${name}`;
     const a = indexAt(index, accessors.length, at, 'accessors');
     const allowed = types.find(([pattern]) => pattern.test(name))?.[1];
-    if (allowed && !allowed.includes(accessors[a].type)) fail('invalid', at, `accessors[${a}] is ${accessors[a].type}, not ${allowed.join(' or ')}`);
+    if (allowed && !allowed.includes(accessors[a].type))
+      fail('invalid', at, `accessors[${a}] is ${accessors[a].type}, not ${allowed.join(' or ')}`);
     const n = accessors[a].count;
     if (count === undefined) {
       count = n;
@@ -91,7 +135,8 @@ export function checkMaterials(root: Json): void {
     const path = `materials[${m}]`;
     oneOf(material, 'alphaMode', ['OPAQUE', 'MASK', 'BLEND'], path);
     numberAt(material, 'alphaCutoff', path, false);
-    if (material.doubleSided !== undefined && typeof material.doubleSided !== 'boolean') fail('invalid', `${path}.doubleSided`, `must be a boolean, is ${describe(material.doubleSided)}`);
+    if (material.doubleSided !== undefined && typeof material.doubleSided !== 'boolean')
+      fail('invalid', `${path}.doubleSided`, `must be a boolean, is ${describe(material.doubleSided)}`);
     numbersAt(material, 'emissiveFactor', path, 3);
     if (material.pbrMetallicRoughness !== undefined) {
       const pbr = objectAt(material.pbrMetallicRoughness, `${path}.pbrMetallicRoughness`);
@@ -112,7 +157,9 @@ function texturesWithSource(root: Json): boolean[] {
   return list(root, 'textures').map((texture) => {
     if (texture.source !== undefined) return true;
     const extensions = isObject(texture.extensions) ? texture.extensions : {};
-    return SOURCE_EXTENSIONS.some((name) => used.has(name) && isObject(extensions[name]) && extensions[name].source !== undefined);
+    return SOURCE_EXTENSIONS.some(
+      (name) => used.has(name) && isObject(extensions[name]) && extensions[name].source !== undefined,
+    );
   });
 }
 
@@ -173,11 +220,17 @@ export function checkCameras(root: Json): void {
 
 export function checkNodes(root: Json): void {
   const nodeCount = list(root, 'nodes').length;
-  const counts = { meshes: list(root, 'meshes').length, skins: list(root, 'skins').length, cameras: list(root, 'cameras').length };
+  const counts = {
+    meshes: list(root, 'meshes').length,
+    skins: list(root, 'skins').length,
+    cameras: list(root, 'cameras').length,
+  };
   list(root, 'nodes').forEach((node, n) => {
     const path = `nodes[${n}]`;
     if (node.children !== undefined) {
-      arrayAt(node.children, `${path}.children`).forEach((child, i) => indexAt(child, nodeCount, `${path}.children[${i}]`, 'nodes'));
+      arrayAt(node.children, `${path}.children`).forEach((child, i) =>
+        indexAt(child, nodeCount, `${path}.children[${i}]`, 'nodes'),
+      );
     }
     optIndex(node, 'mesh', counts.meshes, path, 'meshes');
     optIndex(node, 'skin', counts.skins, path, 'skins');
@@ -185,12 +238,18 @@ export function checkNodes(root: Json): void {
     numbersAt(node, 'matrix', path, 16);
     numbersAt(node, 'translation', path, 3);
     numbersAt(node, 'rotation', path, 4);
-    if (Array.isArray(node.rotation) && node.rotation.every((q) => q === 0)) fail('invalid', `${path}.rotation`, 'is the zero quaternion');
+    if (Array.isArray(node.rotation) && node.rotation.every((q) => q === 0))
+      fail('invalid', `${path}.rotation`, 'is the zero quaternion');
     numbersAt(node, 'scale', path, 3);
     numbersAt(node, 'weights', path);
     if (Array.isArray(node.weights) && node.mesh !== undefined) {
       const targets = morphTargetCount(list(root, 'meshes')[node.mesh as number]);
-      if (node.weights.length !== targets) fail('count-mismatch', `${path}.weights`, `has ${node.weights.length} weights for ${targets} morph targets of meshes[${node.mesh}]`);
+      if (node.weights.length !== targets)
+        fail(
+          'count-mismatch',
+          `${path}.weights`,
+          `has ${node.weights.length} weights for ${targets} morph targets of meshes[${node.mesh}]`,
+        );
     }
   });
 }
@@ -218,8 +277,14 @@ export function checkSkins(root: Json, accessors: readonly AccessorLayout[], buf
     if (ibm !== undefined) {
       const layout = accessors[ibm];
       const at = `${path}.inverseBindMatrices`;
-      if (layout.type !== 'MAT4' || layout.componentType !== 5126) fail('invalid', at, `accessors[${ibm}] is ${layout.type} of componentType ${layout.componentType}, not float MAT4`);
-      if (layout.count < joints.length) fail('count-mismatch', at, `accessors[${ibm}] has ${layout.count} matrices for ${joints.length} joints`);
+      if (layout.type !== 'MAT4' || layout.componentType !== 5126)
+        fail(
+          'invalid',
+          at,
+          `accessors[${ibm}] is ${layout.type} of componentType ${layout.componentType}, not float MAT4`,
+        );
+      if (layout.count < joints.length)
+        fail('count-mismatch', at, `accessors[${ibm}] has ${layout.count} matrices for ${joints.length} joints`);
       const matrices = readAccessor(layout, buffers);
       if (matrices) {
         for (let i = 0; i < matrices.length; i++) {
@@ -241,7 +306,8 @@ export function checkScenes(root: Json, parent: Int32Array): void {
     arrayAt(scene.nodes, `${path}.nodes`).forEach((value, i) => {
       const at = `${path}.nodes[${i}]`;
       const node = indexAt(value, nodeCount, at, 'nodes');
-      if (parent[node] !== -1) fail('multiple-parents', at, `nodes[${node}] is a child of nodes[${parent[node]}], not a root`);
+      if (parent[node] !== -1)
+        fail('multiple-parents', at, `nodes[${node}] is a child of nodes[${parent[node]}], not a root`);
       if (seen.has(node)) fail('multiple-parents', at, `lists nodes[${node}] a second time`);
       seen.add(node);
     });

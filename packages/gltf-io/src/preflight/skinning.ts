@@ -22,21 +22,35 @@ export function checkSkinnedPrimitives(root: Json, accessors: readonly AccessorL
     let uses = jointUse.get(m);
     if (!uses) {
       uses = (meshes[m].primitives as Json[]).map((primitive, p) =>
-        checkPrimitive(primitive.attributes as Record<string, number>, accessors, buffers, `meshes[${m}].primitives[${p}].attributes`),
+        checkPrimitive(
+          primitive.attributes as Record<string, number>,
+          accessors,
+          buffers,
+          `meshes[${m}].primitives[${p}].attributes`,
+        ),
       );
       jointUse.set(m, uses);
     }
     const jointCount = (skins[node.skin as number].joints as unknown[]).length;
     for (const use of uses) {
       if (use && use.max >= jointCount) {
-        fail('joint-out-of-range', use.attribute, `vertex ${use.vertex} names joint ${use.max} but skins[${node.skin}] has ${jointCount} joints`);
+        fail(
+          'joint-out-of-range',
+          use.attribute,
+          `vertex ${use.vertex} names joint ${use.max} but skins[${node.skin}] has ${jointCount} joints`,
+        );
       }
     }
   }
 }
 
 /** Checks the weights of one primitive and returns its largest joint index (null without JOINTS_n data). */
-function checkPrimitive(attributes: Record<string, number>, accessors: readonly AccessorLayout[], buffers: BufferData, path: string): JointUse | null {
+function checkPrimitive(
+  attributes: Record<string, number>,
+  accessors: readonly AccessorLayout[],
+  buffers: BufferData,
+  path: string,
+): JointUse | null {
   let use: JointUse | null = null;
   let sets = 0;
   while (attributes[`JOINTS_${sets}`] !== undefined || attributes[`WEIGHTS_${sets}`] !== undefined) sets++;
@@ -47,12 +61,18 @@ function checkPrimitive(attributes: Record<string, number>, accessors: readonly 
   for (let set = 0; set < sets; set++) {
     const jointsName = `JOINTS_${set}`;
     const weightsName = `WEIGHTS_${set}`;
-    if (attributes[jointsName] === undefined) fail('invalid', `${path}.${weightsName}`, `has no matching ${jointsName}`);
-    if (attributes[weightsName] === undefined) fail('invalid', `${path}.${jointsName}`, `has no matching ${weightsName}`);
+    if (attributes[jointsName] === undefined)
+      fail('invalid', `${path}.${weightsName}`, `has no matching ${jointsName}`);
+    if (attributes[weightsName] === undefined)
+      fail('invalid', `${path}.${jointsName}`, `has no matching ${weightsName}`);
 
     const jointsLayout = accessors[attributes[jointsName]];
     if ((jointsLayout.componentType !== 5121 && jointsLayout.componentType !== 5123) || jointsLayout.normalized) {
-      fail('invalid', `${path}.${jointsName}`, `must be unsigned bytes or shorts, is componentType ${jointsLayout.componentType}${jointsLayout.normalized ? ' normalized' : ''}`);
+      fail(
+        'invalid',
+        `${path}.${jointsName}`,
+        `must be unsigned bytes or shorts, is componentType ${jointsLayout.componentType}${jointsLayout.normalized ? ' normalized' : ''}`,
+      );
     }
     const joints = readAccessor(jointsLayout, buffers);
     if (joints) {

@@ -14,11 +14,17 @@ export async function buildGlb(fill: (doc: Document) => void): Promise<Uint8Arra
   return gltfIO().writeBinary(doc);
 }
 
-export function accessor(doc: Document, type: 'SCALAR' | 'VEC2' | 'VEC3' | 'VEC4' | 'MAT4', array: Accessor['getArray'] extends () => infer A ? NonNullable<A> : never) {
+export function accessor(
+  doc: Document,
+  type: 'SCALAR' | 'VEC2' | 'VEC3' | 'VEC4' | 'MAT4',
+  array: Accessor['getArray'] extends () => infer A ? NonNullable<A> : never,
+) {
   return doc.createAccessor().setType(type).setArray(array).setBuffer(doc.getRoot().listBuffers()[0]);
 }
 
 /** A triangle, in three vertices. */
 export function triangle(doc: Document): Primitive {
-  return doc.createPrimitive().setAttribute('POSITION', accessor(doc, 'VEC3', new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0])));
+  return doc
+    .createPrimitive()
+    .setAttribute('POSITION', accessor(doc, 'VEC3', new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0])));
 }

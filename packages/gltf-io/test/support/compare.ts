@@ -19,7 +19,12 @@ export function expectClose(actual: unknown, expected: unknown, tolerance: numbe
     expect(actual, path).toBeTypeOf('object');
     expect(Object.keys(actual as object).sort(), path).toEqual(Object.keys(expected).sort());
     for (const key of Object.keys(expected)) {
-      expectClose((actual as Record<string, unknown>)[key], (expected as Record<string, unknown>)[key], tolerance, `${path}.${key}`);
+      expectClose(
+        (actual as Record<string, unknown>)[key],
+        (expected as Record<string, unknown>)[key],
+        tolerance,
+        `${path}.${key}`,
+      );
     }
     return;
   }

@@ -1,7 +1,16 @@
 // three.js as the test oracle: GLTFLoader.parse in Node, AnimationMixer, SkinnedMesh.getVertexPosition.
 import { readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
-import { AnimationMixer, LoopOnce, Matrix4, Quaternion, Vector3, type AnimationClip, type Object3D, type SkinnedMesh } from 'three';
+import {
+  AnimationMixer,
+  LoopOnce,
+  Matrix4,
+  Quaternion,
+  Vector3,
+  type AnimationClip,
+  type Object3D,
+  type SkinnedMesh,
+} from 'three';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
 
 export interface ThreeModel {
@@ -62,7 +71,10 @@ function readAsJson(path: string): { json: any; buffers: Uint8Array[] } {
   const jsonLength = view.getUint32(12, true);
   const json = JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + jsonLength)));
   const binStart = 20 + jsonLength;
-  const bin = binStart + 8 <= bytes.length ? bytes.subarray(binStart + 8, binStart + 8 + view.getUint32(binStart, true)) : new Uint8Array();
+  const bin =
+    binStart + 8 <= bytes.length
+      ? bytes.subarray(binStart + 8, binStart + 8 + view.getUint32(binStart, true))
+      : new Uint8Array();
   return { json, buffers: [bin] };
 }
 

@@ -25,7 +25,13 @@ export class InstancedShape {
     gl.bindBuffer(gl.ARRAY_BUFFER, this.instanceBuffer);
     gl.bufferData(gl.ARRAY_BUFFER, this.data.byteLength, gl.DYNAMIC_DRAW);
     const stride = FLOATS_PER_INSTANCE * 4;
-    const column = (k: number) => ({ buffer: this.instanceBuffer, numComponents: 4, stride, offset: 16 * k, divisor: 1 });
+    const column = (k: number) => ({
+      buffer: this.instanceBuffer,
+      numComponents: 4,
+      stride,
+      offset: 16 * k,
+      divisor: 1,
+    });
     const info = twgl.createBufferInfoFromArrays(gl, {
       a_position: { numComponents: 3, data: shape.positions },
       a_normal: { numComponents: 3, data: shape.normals },

@@ -3,7 +3,14 @@ import * as twgl from 'twgl.js';
 import { MESH_ATTRIBUTES, meshShaderSources, ShadeMode, SkinMode, type MeshVariant } from './meshShader';
 
 /** Uses every attribute, so VAOs made with it bind all of a primitive's buffers. */
-export const FULL_VARIANT: MeshVariant = { skin: SkinMode.Linear, eight: true, morph: true, shade: ShadeMode.Lit, flat: false, texture: true };
+export const FULL_VARIANT: MeshVariant = {
+  skin: SkinMode.Linear,
+  eight: true,
+  morph: true,
+  shade: ShadeMode.Lit,
+  flat: false,
+  texture: true,
+};
 
 export class MeshPrograms {
   private readonly cache = new Map<number, twgl.ProgramInfo>();
@@ -15,7 +22,12 @@ export class MeshPrograms {
     let program = this.cache.get(key);
     if (!program) {
       let log = '';
-      program = twgl.createProgramInfo(this.gl, meshShaderSources(v), MESH_ATTRIBUTES, (message: string) => (log += message));
+      program = twgl.createProgramInfo(
+        this.gl,
+        meshShaderSources(v),
+        MESH_ATTRIBUTES,
+        (message: string) => (log += message),
+      );
       if (!program) throw new Error(`mesh shader variant ${JSON.stringify(v)} failed: ${log}`);
       this.cache.set(key, program);
     }

@@ -46,7 +46,11 @@ export class PrimitiveGpu {
     const triangleIndices = primitive.indices ?? sequence(n);
     const triangleInfo = twgl.createBufferInfoFromArrays(gl, { ...arrays, indices: triangleIndices });
     this.triangles = twgl.createVertexArrayInfo(gl, program, triangleInfo);
-    const edgeInfo = twgl.createBufferInfoFromArrays(gl, { indices: uniqueEdges(triangleIndices) }, { ...triangleInfo, indices: undefined });
+    const edgeInfo = twgl.createBufferInfoFromArrays(
+      gl,
+      { indices: uniqueEdges(triangleIndices) },
+      { ...triangleInfo, indices: undefined },
+    );
     this.edges = twgl.createVertexArrayInfo(gl, program, edgeInfo);
     for (const info of [triangleInfo, edgeInfo]) {
       if (info.indices) this.buffers.push(info.indices);
@@ -81,7 +85,19 @@ export class PrimitiveGpu {
       [target.positions, target.normals].forEach((deltas, k) => {
         layer.fill(0);
         if (deltas) for (let v = 0; v < n; v++) layer.set(deltas.subarray(3 * v, 3 * v + 3), 4 * v);
-        gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, 2 * t + k, MORPH_TEXTURE_WIDTH, rows, 1, gl.RGBA, gl.FLOAT, layer);
+        gl.texSubImage3D(
+          gl.TEXTURE_2D_ARRAY,
+          0,
+          0,
+          0,
+          2 * t + k,
+          MORPH_TEXTURE_WIDTH,
+          rows,
+          1,
+          gl.RGBA,
+          gl.FLOAT,
+          layer,
+        );
       });
     });
     return texture;
@@ -120,8 +136,10 @@ export function uniqueEdges(indices: Uint32Array): Uint32Array {
   const out: number[] = [];
   for (let t = 0; t + 2 < indices.length; t += 3) {
     for (let e = 0; e < 3; e++) {
-      const a = indices[t + e], b = indices[t + ((e + 1) % 3)];
-      const lo = Math.min(a, b), hi = Math.max(a, b);
+      const a = indices[t + e],
+        b = indices[t + ((e + 1) % 3)];
+      const lo = Math.min(a, b),
+        hi = Math.max(a, b);
       const key = lo * 0x100000000 + hi;
       if (seen.has(key)) continue;
       seen.add(key);

@@ -25,10 +25,23 @@ function flatShape(vertices: readonly number[][], triangles: readonly number[][]
 /** Blender's octahedral bone: head at the origin, tail at (0, 1, 0), widest (0.1) at y = 0.1. */
 export function octahedron(): Shape {
   const w = 0.1;
-  const vertices = [[0, 0, 0], [w, w, w], [w, w, -w], [-w, w, -w], [-w, w, w], [0, 1, 0]];
+  const vertices = [
+    [0, 0, 0],
+    [w, w, w],
+    [w, w, -w],
+    [-w, w, -w],
+    [-w, w, w],
+    [0, 1, 0],
+  ];
   const triangles = [
-    [0, 2, 1], [0, 3, 2], [0, 4, 3], [0, 1, 4],
-    [5, 1, 2], [5, 2, 3], [5, 3, 4], [5, 4, 1],
+    [0, 2, 1],
+    [0, 3, 2],
+    [0, 4, 3],
+    [0, 1, 4],
+    [5, 1, 2],
+    [5, 2, 3],
+    [5, 3, 4],
+    [5, 4, 1],
   ];
   return flatShape(vertices, triangles);
 }
@@ -37,12 +50,28 @@ export function octahedron(): Shape {
 export function stick(): Shape {
   const w = 0.025;
   const vertices = [
-    [-w, 0, -w], [w, 0, -w], [w, 0, w], [-w, 0, w],
-    [-w, 1, -w], [w, 1, -w], [w, 1, w], [-w, 1, w],
+    [-w, 0, -w],
+    [w, 0, -w],
+    [w, 0, w],
+    [-w, 0, w],
+    [-w, 1, -w],
+    [w, 1, -w],
+    [w, 1, w],
+    [-w, 1, w],
   ];
   const triangles = [
-    [0, 1, 2], [0, 2, 3], [4, 6, 5], [4, 7, 6],
-    [0, 4, 5], [0, 5, 1], [1, 5, 6], [1, 6, 2], [2, 6, 7], [2, 7, 3], [3, 7, 4], [3, 4, 0],
+    [0, 1, 2],
+    [0, 2, 3],
+    [4, 6, 5],
+    [4, 7, 6],
+    [0, 4, 5],
+    [0, 5, 1],
+    [1, 5, 6],
+    [1, 6, 2],
+    [2, 6, 7],
+    [2, 7, 3],
+    [3, 7, 4],
+    [3, 4, 0],
   ];
   return flatShape(vertices, triangles);
 }
@@ -50,8 +79,24 @@ export function stick(): Shape {
 /** A unit-radius sphere (subdivided octahedron). */
 export function sphere(subdivisions = 2): Shape {
   let triangles: number[][][] = [];
-  const axes = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]];
-  const faces = [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
+  const axes = [
+    [1, 0, 0],
+    [-1, 0, 0],
+    [0, 1, 0],
+    [0, -1, 0],
+    [0, 0, 1],
+    [0, 0, -1],
+  ];
+  const faces = [
+    [0, 2, 4],
+    [2, 1, 4],
+    [1, 3, 4],
+    [3, 0, 4],
+    [2, 0, 5],
+    [1, 2, 5],
+    [3, 1, 5],
+    [0, 3, 5],
+  ];
   triangles = faces.map((f) => f.map((i) => axes[i]));
   const unit = (v: number[]) => {
     const l = Math.hypot(v[0], v[1], v[2]);
@@ -60,8 +105,15 @@ export function sphere(subdivisions = 2): Shape {
   const mid = (a: number[], b: number[]) => unit([(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2]);
   for (let s = 0; s < subdivisions; s++) {
     triangles = triangles.flatMap(([a, b, c]) => {
-      const ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-      return [[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]];
+      const ab = mid(a, b),
+        bc = mid(b, c),
+        ca = mid(c, a);
+      return [
+        [a, ab, ca],
+        [ab, b, bc],
+        [ca, bc, c],
+        [ab, bc, ca],
+      ];
     });
   }
   const positions = new Float32Array(triangles.flat(2));

@@ -76,7 +76,12 @@ export class TriangleBvh {
     const o = 6 * node;
     b[o] = b[o + 1] = b[o + 2] = Infinity;
     b[o + 3] = b[o + 4] = b[o + 5] = -Infinity;
-    let cmin0 = Infinity, cmin1 = Infinity, cmin2 = Infinity, cmax0 = -Infinity, cmax1 = -Infinity, cmax2 = -Infinity;
+    let cmin0 = Infinity,
+      cmin1 = Infinity,
+      cmin2 = Infinity,
+      cmax0 = -Infinity,
+      cmax1 = -Infinity,
+      cmax2 = -Infinity;
     for (let i = start; i < end; i++) {
       const t = this.order[i];
       for (let k = 0; k < 3; k++) {
@@ -87,10 +92,15 @@ export class TriangleBvh {
           if (x > b[o + 3 + a]) b[o + 3 + a] = x;
         }
       }
-      const cx = centroids[3 * t], cy = centroids[3 * t + 1], cz = centroids[3 * t + 2];
-      if (cx < cmin0) cmin0 = cx; if (cx > cmax0) cmax0 = cx;
-      if (cy < cmin1) cmin1 = cy; if (cy > cmax1) cmax1 = cy;
-      if (cz < cmin2) cmin2 = cz; if (cz > cmax2) cmax2 = cz;
+      const cx = centroids[3 * t],
+        cy = centroids[3 * t + 1],
+        cz = centroids[3 * t + 2];
+      if (cx < cmin0) cmin0 = cx;
+      if (cx > cmax0) cmax0 = cx;
+      if (cy < cmin1) cmin1 = cy;
+      if (cy > cmax1) cmax1 = cy;
+      if (cz < cmin2) cmin2 = cz;
+      if (cz > cmax2) cmax2 = cz;
     }
     const n = end - start;
     if (n <= LEAF_SIZE) {
@@ -100,10 +110,13 @@ export class TriangleBvh {
     }
     // Split at the middle of the centroid bounds along their longest axis; if that leaves one side
     // empty (coincident centroids), split the run in half instead.
-    const ex = cmax0 - cmin0, ey = cmax1 - cmin1, ez = cmax2 - cmin2;
+    const ex = cmax0 - cmin0,
+      ey = cmax1 - cmin1,
+      ez = cmax2 - cmin2;
     const axis = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
     const middle = axis === 0 ? (cmin0 + cmax0) / 2 : axis === 1 ? (cmin1 + cmax1) / 2 : (cmin2 + cmax2) / 2;
-    let i = start, j = end - 1;
+    let i = start,
+      j = end - 1;
     while (i <= j) {
       if (centroids[3 * this.order[i] + axis] < middle) i++;
       else {
@@ -124,10 +137,23 @@ export class TriangleBvh {
    * Nearest triangle hit with t in (tMin, hit.t) and the given facing (triangles wind counter-clockwise
    * seen from the front). Returns whether it found one; `hit` is updated only then.
    */
-  raycast(ox: number, oy: number, oz: number, dx: number, dy: number, dz: number, tMin: number, facing: Facing, hit: TriangleHit): boolean {
+  raycast(
+    ox: number,
+    oy: number,
+    oz: number,
+    dx: number,
+    dy: number,
+    dz: number,
+    tMin: number,
+    facing: Facing,
+    hit: TriangleHit,
+  ): boolean {
     if (!this.nodeCount) return false;
-    const ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
-    const b = this.bounds, p = this.positions;
+    const ix = 1 / dx,
+      iy = 1 / dy,
+      iz = 1 / dz;
+    const b = this.bounds,
+      p = this.positions;
     const stack = this.stack;
     let top = 0;
     stack[top++] = 0;
@@ -136,12 +162,18 @@ export class TriangleBvh {
       const node = stack[--top];
       const o = 6 * node;
       // Slab test against the node box, clipped to the current best t.
-      let t0 = (b[o] - ox) * ix, t1 = (b[o + 3] - ox) * ix;
-      let near = Math.min(t0, t1), far = Math.max(t0, t1);
-      t0 = (b[o + 1] - oy) * iy; t1 = (b[o + 4] - oy) * iy;
-      near = Math.max(near, Math.min(t0, t1)); far = Math.min(far, Math.max(t0, t1));
-      t0 = (b[o + 2] - oz) * iz; t1 = (b[o + 5] - oz) * iz;
-      near = Math.max(near, Math.min(t0, t1)); far = Math.min(far, Math.max(t0, t1));
+      let t0 = (b[o] - ox) * ix,
+        t1 = (b[o + 3] - ox) * ix;
+      let near = Math.min(t0, t1),
+        far = Math.max(t0, t1);
+      t0 = (b[o + 1] - oy) * iy;
+      t1 = (b[o + 4] - oy) * iy;
+      near = Math.max(near, Math.min(t0, t1));
+      far = Math.min(far, Math.max(t0, t1));
+      t0 = (b[o + 2] - oz) * iz;
+      t1 = (b[o + 5] - oz) * iz;
+      near = Math.max(near, Math.min(t0, t1));
+      far = Math.min(far, Math.max(t0, t1));
       // NaN (a zero direction component on a box face) must not cull the node: compare negatively.
       if (near > far || far < tMin || near > hit.t) continue;
       const count = this.count[node];
@@ -154,19 +186,31 @@ export class TriangleBvh {
       const first = this.offset[node];
       for (let i = first; i < first + count; i++) {
         const t = this.order[i];
-        const a = 3 * this.vertex(t, 0), bb = 3 * this.vertex(t, 1), c = 3 * this.vertex(t, 2);
+        const a = 3 * this.vertex(t, 0),
+          bb = 3 * this.vertex(t, 1),
+          c = 3 * this.vertex(t, 2);
         // Möller–Trumbore.
-        const e1x = p[bb] - p[a], e1y = p[bb + 1] - p[a + 1], e1z = p[bb + 2] - p[a + 2];
-        const e2x = p[c] - p[a], e2y = p[c + 1] - p[a + 1], e2z = p[c + 2] - p[a + 2];
-        const px = dy * e2z - dz * e2y, py = dz * e2x - dx * e2z, pz = dx * e2y - dy * e2x;
+        const e1x = p[bb] - p[a],
+          e1y = p[bb + 1] - p[a + 1],
+          e1z = p[bb + 2] - p[a + 2];
+        const e2x = p[c] - p[a],
+          e2y = p[c + 1] - p[a + 1],
+          e2z = p[c + 2] - p[a + 2];
+        const px = dy * e2z - dz * e2y,
+          py = dz * e2x - dx * e2z,
+          pz = dx * e2y - dy * e2x;
         const det = e1x * px + e1y * py + e1z * pz;
         // det > 0: the ray meets the counter-clockwise (front) side.
         if (Math.abs(det) < EPSILON || (facing === 'front' && det < 0) || (facing === 'back' && det > 0)) continue;
         const inv = 1 / det;
-        const sx = ox - p[a], sy = oy - p[a + 1], sz = oz - p[a + 2];
+        const sx = ox - p[a],
+          sy = oy - p[a + 1],
+          sz = oz - p[a + 2];
         const u = (sx * px + sy * py + sz * pz) * inv;
         if (u < 0 || u > 1) continue;
-        const qx = sy * e1z - sz * e1y, qy = sz * e1x - sx * e1z, qz = sx * e1y - sy * e1x;
+        const qx = sy * e1z - sz * e1y,
+          qy = sz * e1x - sx * e1z,
+          qz = sx * e1y - sy * e1x;
         const v = (dx * qx + dy * qy + dz * qz) * inv;
         if (v < 0 || u + v > 1) continue;
         const tt = (e2x * qx + e2y * qy + e2z * qz) * inv;

@@ -27,7 +27,12 @@ export class MeshPicker {
   constructor(private doc: RigDocument) {
     doc.instances.forEach((instance, i) => {
       doc.meshes[instance.mesh]?.primitives.forEach((primitive, p) => {
-        this.posed.push({ instance: i, primitive: p, positions: new Float32Array(3 * primitive.vertexCount), bvh: null });
+        this.posed.push({
+          instance: i,
+          primitive: p,
+          positions: new Float32Array(3 * primitive.vertexCount),
+          bvh: null,
+        });
       });
     });
   }
@@ -39,7 +44,14 @@ export class MeshPicker {
   setDocument(doc: RigDocument): void {
     const old = this.doc;
     this.doc = doc;
-    if (this.posed.some((e) => old.meshes[old.instances[e.instance].mesh]?.primitives[e.primitive]?.indices !== doc.meshes[doc.instances[e.instance].mesh]?.primitives[e.primitive]?.indices)) this.dirty = true;
+    if (
+      this.posed.some(
+        (e) =>
+          old.meshes[old.instances[e.instance].mesh]?.primitives[e.primitive]?.indices !==
+          doc.meshes[doc.instances[e.instance].mesh]?.primitives[e.primitive]?.indices,
+      )
+    )
+      this.dirty = true;
   }
 
   /** Forces a rebuild on the next pick (after the skin weights or geometry changed). */
@@ -75,7 +87,13 @@ export class MeshPicker {
   private update(runtime: RigRuntimeLike, methods: readonly ('linear' | 'dualQuaternion')[]): void {
     if (!this.poseChanged(runtime, methods)) return;
     for (const entry of this.posed) {
-      runtime.skinPrimitive(entry.instance, entry.primitive, entry.positions, null, methods[entry.instance] ?? 'linear');
+      runtime.skinPrimitive(
+        entry.instance,
+        entry.primitive,
+        entry.positions,
+        null,
+        methods[entry.instance] ?? 'linear',
+      );
       const primitive = this.doc.meshes[this.doc.instances[entry.instance].mesh].primitives[entry.primitive];
       entry.bvh = new TriangleBvh(entry.positions, primitive.indices);
     }
@@ -122,7 +140,9 @@ export class MeshPicker {
     for (const entry of this.posed) {
       if (entry.instance === best.instance) entry.bvh?.raycast(ox, oy, oz, dx, dy, dz, tMin, 'back', exit);
     }
-    const exitPoint: [number, number, number] | null = Number.isFinite(exit.t) ? [ox + dx * exit.t, oy + dy * exit.t, oz + dz * exit.t] : null;
+    const exitPoint: [number, number, number] | null = Number.isFinite(exit.t)
+      ? [ox + dx * exit.t, oy + dy * exit.t, oz + dz * exit.t]
+      : null;
     return {
       instance: best.instance,
       primitive: best.primitive,

@@ -11,7 +11,9 @@ import { slerpBetween } from './interpolate';
 export function blendPoses(a: PoseChannels, b: PoseChannels, weight: number, out: PoseChannels): void {
   lerpArray(a.translations, b.translations, weight, out.translations);
   lerpArray(a.scales, b.scales, weight, out.scales);
-  const ra = a.rotations, rb = b.rotations, ro = out.rotations;
+  const ra = a.rotations,
+    rb = b.rotations,
+    ro = out.rotations;
   for (let o = 0; o < ro.length; o += 4) slerpBetween(ra, o, rb, o, weight, ro, o); // along the shorter arc
   if (out.morphWeights.size > 0) blendMorphWeights(a, b, weight, out);
 }

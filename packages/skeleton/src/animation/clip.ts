@@ -34,13 +34,21 @@ export function validateTrack(track: Track, index = -1): void {
   const { times, values } = track;
   if (!PATHS.includes(track.path)) throw new AnimationError('unknown-path', `${label}: unknown path`, index);
   if (!INTERPOLATIONS.includes(track.interpolation)) {
-    throw new AnimationError('unknown-interpolation', `${label}: unknown interpolation "${track.interpolation}"`, index);
+    throw new AnimationError(
+      'unknown-interpolation',
+      `${label}: unknown interpolation "${track.interpolation}"`,
+      index,
+    );
   }
   if (times.length === 0) throw new AnimationError('empty-track', `${label}: no keys`, index);
   for (let k = 0; k < times.length; k++) {
     const t = times[k];
     if (!Number.isFinite(t) || (k > 0 && !(t > times[k - 1]))) {
-      throw new AnimationError('times-not-increasing', `${label}: times[${k}] = ${t} is not after times[${k - 1}]`, index);
+      throw new AnimationError(
+        'times-not-increasing',
+        `${label}: times[${k}] = ${t} is not after times[${k - 1}]`,
+        index,
+      );
     }
   }
   const components = trackComponents(track);

@@ -10,7 +10,8 @@ import { AnimationError } from './errors';
 export type CompactKey = readonly [number, readonly number[], (readonly number[])?, (readonly number[])?];
 
 /** Keys of one channel, or keys with an interpolation other than the clip's default. */
-export type CompactChannel = readonly CompactKey[] | { readonly interpolation: Interpolation; readonly keys: readonly CompactKey[] };
+export type CompactChannel =
+  readonly CompactKey[] | { readonly interpolation: Interpolation; readonly keys: readonly CompactKey[] };
 
 /**
  * Rotation as angles in degrees per axis, as the thesis writes it (`rotation: { z: sequence }`):
@@ -71,14 +72,18 @@ function eulerToKeys(euler: CompactEulerRotation, where: string): CompactKey[] {
 }
 
 function channelToTrack(
-  target: string, path: TrackPath, channel: CompactChannel | CompactEulerRotation, fallback: Interpolation,
+  target: string,
+  path: TrackPath,
+  channel: CompactChannel | CompactEulerRotation,
+  fallback: Interpolation,
 ): Track {
   const where = `${target}.${path}`;
   let keys: readonly CompactKey[];
   let interpolation = fallback;
   if (path === 'rotation' && isEuler(channel)) keys = eulerToKeys(channel, where);
   else if (Array.isArray(channel)) keys = channel;
-  else if ('keys' in channel) ({ keys, interpolation } = channel as { interpolation: Interpolation; keys: CompactKey[] });
+  else if ('keys' in channel)
+    ({ keys, interpolation } = channel as { interpolation: Interpolation; keys: CompactKey[] });
   else throw bad(where, 'expected an array of [time, value] keys');
   if (!Array.isArray(keys) || keys.length === 0) throw bad(where, 'expected a non-empty array of [time, value] keys');
 

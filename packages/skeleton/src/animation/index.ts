@@ -7,7 +7,14 @@ export { TrackSampler } from './trackSampler';
 export { compileClip, sampleClip, prepareMorphWeights } from './binding';
 export type { ClipBinding, BoundTrack, UnresolvedTrack, PoseChannels } from './binding';
 export { clipFromCompact, clipToCompact } from './compact';
-export type { CompactClip, CompactBone, CompactChannel, CompactKey, CompactEulerRotation, CompactOptions } from './compact';
+export type {
+  CompactClip,
+  CompactBone,
+  CompactChannel,
+  CompactKey,
+  CompactEulerRotation,
+  CompactOptions,
+} from './compact';
 export { blendPoses, copyPose } from './blend';
 export { Player } from './player';
 export type { PlayMode } from './player';

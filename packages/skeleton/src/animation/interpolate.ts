@@ -8,7 +8,13 @@ export function copyValue(values: Float32Array, from: number, components: number
 
 /** LINEAR for vectors and weights: (1 − u)·a + u·b. */
 export function lerpValues(
-  values: Float32Array, a: number, b: number, components: number, u: number, out: Float32Array, o: number,
+  values: Float32Array,
+  a: number,
+  b: number,
+  components: number,
+  u: number,
+  out: Float32Array,
+  o: number,
 ): void {
   for (let i = 0; i < components; i++) out[o + i] = values[a + i] + (values[b + i] - values[a + i]) * u;
 }
@@ -24,14 +30,29 @@ export function slerpValues(values: Float32Array, a: number, b: number, u: numbe
 
 /** Shortest-arc slerp from the quaternion at x[a..a+3] to the one at y[b..b+3], into out[o..o+3]. */
 export function slerpBetween(
-  x: Float32Array, a: number, y: Float32Array, b: number, u: number, out: Float32Array, o: number,
+  x: Float32Array,
+  a: number,
+  y: Float32Array,
+  b: number,
+  u: number,
+  out: Float32Array,
+  o: number,
 ): void {
-  const ax = x[a], ay = x[a + 1], az = x[a + 2], aw = x[a + 3];
-  let bx = y[b], by = y[b + 1], bz = y[b + 2], bw = y[b + 3];
+  const ax = x[a],
+    ay = x[a + 1],
+    az = x[a + 2],
+    aw = x[a + 3];
+  let bx = y[b],
+    by = y[b + 1],
+    bz = y[b + 2],
+    bw = y[b + 3];
   let cos = ax * bx + ay * by + az * bz + aw * bw;
   if (cos < 0) {
     cos = -cos;
-    bx = -bx; by = -by; bz = -bz; bw = -bw;
+    bx = -bx;
+    by = -by;
+    bz = -bz;
+    bw = -bw;
   }
   let sa = 1 - u;
   let sb = u;
@@ -54,7 +75,13 @@ export function slerpBetween(
  * interval `dt`:  p(u) = h00·v_k + h10·dt·b_k + h01·v_{k+1} + h11·dt·a_{k+1}.
  */
 export function hermiteValues(
-  values: Float32Array, k: number, components: number, u: number, dt: number, out: Float32Array, o: number,
+  values: Float32Array,
+  k: number,
+  components: number,
+  u: number,
+  dt: number,
+  out: Float32Array,
+  o: number,
 ): void {
   const u2 = u * u;
   const u3 = u2 * u;
@@ -74,7 +101,10 @@ export function hermiteValues(
 
 /** Scales the quaternion at out[o..o+3] to unit length (glTF: cubic rotations are normalized after). */
 export function normalizeQuatAt(out: Float32Array, o: number): void {
-  const x = out[o], y = out[o + 1], z = out[o + 2], w = out[o + 3];
+  const x = out[o],
+    y = out[o + 1],
+    z = out[o + 2],
+    w = out[o + 3];
   const length = Math.sqrt(x * x + y * y + z * z + w * w);
   if (length === 0) return;
   for (let i = 0; i < 4; i++) out[o + i] /= length;

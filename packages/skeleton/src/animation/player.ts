@@ -48,7 +48,10 @@ export class Player {
   /** Morph weight arrays this player added to the pose: Pose.resetToRest does not know them, we zero them. */
   private readonly addedMorphWeights: Float32Array[] = [];
 
-  constructor(readonly pose: Pose, clip: ClipBinding | null = null) {
+  constructor(
+    readonly pose: Pose,
+    clip: ClipBinding | null = null,
+  ) {
     this.scratchFrom = emptyChannels(pose);
     this.scratchTo = emptyChannels(pose);
     if (clip) this.setClip(clip);
@@ -153,7 +156,10 @@ export class Player {
 
   private setClip(binding: ClipBinding): void {
     if (binding.layout !== this.pose.layout) {
-      throw new AnimationError('layout-mismatch', `clip "${binding.clip.name}" was compiled for another skeleton than the pose's`);
+      throw new AnimationError(
+        'layout-mismatch',
+        `clip "${binding.clip.name}" was compiled for another skeleton than the pose's`,
+      );
     }
     this.prepareMorphWeights(binding);
     this.layer = { binding, time: this.speed < 0 ? binding.clip.duration : 0 };

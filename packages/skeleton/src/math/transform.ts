@@ -19,9 +19,7 @@ export function transformToMatrix<M extends Float64Array | Float32Array>(t: Tran
 const scratchRotation = new Float64Array(9);
 
 function determinant3(m: ArrayLike<number>): number {
-  return (
-    m[0] * (m[5] * m[10] - m[6] * m[9]) - m[4] * (m[1] * m[10] - m[2] * m[9]) + m[8] * (m[1] * m[6] - m[2] * m[5])
-  );
+  return m[0] * (m[5] * m[10] - m[6] * m[9]) - m[4] * (m[1] * m[10] - m[2] * m[9]) + m[8] * (m[1] * m[6] - m[2] * m[5]);
 }
 const scratchQuat = new Float64Array(4);
 
@@ -52,9 +50,15 @@ export function rotationOfMatrix(out: Float64Array | Float32Array, m: ArrayLike<
   const sz = Math.hypot(m[8], m[9], m[10]);
   if (determinant3(m) < 0) sx = -sx;
   const r = scratchRotation;
-  r[0] = m[0] / sx; r[1] = m[1] / sx; r[2] = m[2] / sx;
-  r[3] = m[4] / sy; r[4] = m[5] / sy; r[5] = m[6] / sy;
-  r[6] = m[8] / sz; r[7] = m[9] / sz; r[8] = m[10] / sz;
+  r[0] = m[0] / sx;
+  r[1] = m[1] / sx;
+  r[2] = m[2] / sx;
+  r[3] = m[4] / sy;
+  r[4] = m[5] / sy;
+  r[5] = m[6] / sy;
+  r[6] = m[8] / sz;
+  r[7] = m[9] / sz;
+  r[8] = m[10] / sz;
   quat.fromMat3(out, r);
   quat.normalize(out, out);
   return sx;

@@ -10,11 +10,18 @@ export interface BoundingBox {
  * when `points` is left out. Empty (min +∞, max −∞) for no points.
  */
 export function boundingBox(positions: ArrayLike<number>, points?: ArrayLike<number>, count?: number): BoundingBox {
-  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+  let minX = Infinity,
+    minY = Infinity,
+    minZ = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity,
+    maxZ = -Infinity;
   const n = points ? (count ?? points.length) : Math.floor(positions.length / 3);
   for (let i = 0; i < n; i++) {
     const o = 3 * (points ? points[i] : i);
-    const x = positions[o], y = positions[o + 1], z = positions[o + 2];
+    const x = positions[o],
+      y = positions[o + 1],
+      z = positions[o + 2];
     if (x < minX) minX = x;
     if (x > maxX) maxX = x;
     if (y < minY) minY = y;

@@ -35,7 +35,8 @@ function hashCell(x: number, y: number, z: number): number {
 export function buildVertexGrid<P extends GridPositions>(positions: P, options: VertexGridOptions = {}): VertexGrid<P> {
   const { points } = options;
   const n = points ? (options.count ?? points.length) : Math.floor(positions.length / 3);
-  const size = options.cellSize !== undefined && options.cellSize > 0 ? options.cellSize : defaultCellSize(positions, points, n);
+  const size =
+    options.cellSize !== undefined && options.cellSize > 0 ? options.cellSize : defaultCellSize(positions, points, n);
   let buckets = 1;
   while (buckets < n) buckets <<= 1;
   const mask = buckets - 1;
@@ -44,7 +45,9 @@ export function buildVertexGrid<P extends GridPositions>(positions: P, options: 
   const bucketStart = new Int32Array(buckets + 1);
   for (let i = 0; i < n; i++) {
     const o = 3 * (points ? points[i] : i);
-    const b = hashCell(Math.floor(positions[o] * inv), Math.floor(positions[o + 1] * inv), Math.floor(positions[o + 2] * inv)) & mask;
+    const b =
+      hashCell(Math.floor(positions[o] * inv), Math.floor(positions[o + 1] * inv), Math.floor(positions[o + 2] * inv)) &
+      mask;
     bucketOf[i] = b;
     bucketStart[b + 1]++;
   }
@@ -81,9 +84,12 @@ export function queryVertexGrid(
   const { positions, bucketStart, items, mask } = grid;
   const inv = 1 / grid.cellSize;
   const r2 = radius * radius;
-  const x0 = Math.floor((cx - radius) * inv), x1 = Math.floor((cx + radius) * inv);
-  const y0 = Math.floor((cy - radius) * inv), y1 = Math.floor((cy + radius) * inv);
-  const z0 = Math.floor((cz - radius) * inv), z1 = Math.floor((cz + radius) * inv);
+  const x0 = Math.floor((cx - radius) * inv),
+    x1 = Math.floor((cx + radius) * inv);
+  const y0 = Math.floor((cy - radius) * inv),
+    y1 = Math.floor((cy + radius) * inv);
+  const z0 = Math.floor((cz - radius) * inv),
+    z1 = Math.floor((cz + radius) * inv);
   let count = 0;
   const cells = (x1 - x0 + 1) * (y1 - y0 + 1) * (z1 - z0 + 1);
   if (!(cells <= items.length)) {
@@ -92,7 +98,9 @@ export function queryVertexGrid(
     const all = 3 * items.length === positions.length;
     for (let k = 0, n = items.length; k < n; k++) {
       const v = all ? k : items[k];
-      const dx = positions[3 * v] - cx, dy = positions[3 * v + 1] - cy, dz = positions[3 * v + 2] - cz;
+      const dx = positions[3 * v] - cx,
+        dy = positions[3 * v + 1] - cy,
+        dz = positions[3 * v + 2] - cz;
       const d2 = dx * dx + dy * dy + dz * dz;
       if (d2 <= r2) {
         out[count] = v;
@@ -107,8 +115,12 @@ export function queryVertexGrid(
         const b = hashCell(ix, iy, iz) & mask;
         for (let k = bucketStart[b], end = bucketStart[b + 1]; k < end; k++) {
           const v = items[k];
-          const px = positions[3 * v], py = positions[3 * v + 1], pz = positions[3 * v + 2];
-          const dx = px - cx, dy = py - cy, dz = pz - cz;
+          const px = positions[3 * v],
+            py = positions[3 * v + 1],
+            pz = positions[3 * v + 2];
+          const dx = px - cx,
+            dy = py - cy,
+            dz = pz - cz;
           const d2 = dx * dx + dy * dy + dz * dz;
           // Two cells of the range may share a bucket: a vertex counts only from its own cell.
           if (d2 <= r2 && Math.floor(px * inv) === ix && Math.floor(py * inv) === iy && Math.floor(pz * inv) === iz) {
@@ -128,7 +140,13 @@ export function queryVertexGrid(
  * vertex (a vertex found within r is the nearest of all, as every vertex within r was looked at).
  * Allocates nothing.
  */
-export function nearestVertex(grid: VertexGrid<GridPositions>, cx: number, cy: number, cz: number, radius = Infinity): number {
+export function nearestVertex(
+  grid: VertexGrid<GridPositions>,
+  cx: number,
+  cy: number,
+  cz: number,
+  radius = Infinity,
+): number {
   if (Number.isFinite(radius)) return nearestWithin(grid, cx, cy, cz, radius);
   for (let r = grid.cellSize; ; r *= 2) {
     // Once the sphere's cells outnumber the vertices, one scan of them all is the cheaper last step.
@@ -157,7 +175,9 @@ function nearestWithin(grid: VertexGrid<GridPositions>, cx: number, cy: number, 
     // More cells than vertices (or a sphere without bound): scanning the vertices is cheaper.
     for (let k = 0, n = items.length; k < n; k++) {
       const v = items[k];
-      const dx = positions[3 * v] - cx, dy = positions[3 * v + 1] - cy, dz = positions[3 * v + 2] - cz;
+      const dx = positions[3 * v] - cx,
+        dy = positions[3 * v + 1] - cy,
+        dz = positions[3 * v + 2] - cz;
       const d2 = dx * dx + dy * dy + dz * dz;
       if (d2 < bestD2 || (d2 === bestD2 && (best < 0 || v < best))) {
         best = v;
@@ -166,14 +186,18 @@ function nearestWithin(grid: VertexGrid<GridPositions>, cx: number, cy: number, 
     }
     return best;
   }
-  const x1 = Math.floor((cx + radius) * inv), y1 = Math.floor((cy + radius) * inv), z1 = Math.floor((cz + radius) * inv);
+  const x1 = Math.floor((cx + radius) * inv),
+    y1 = Math.floor((cy + radius) * inv),
+    z1 = Math.floor((cz + radius) * inv);
   for (let ix = Math.floor((cx - radius) * inv); ix <= x1; ix++) {
     for (let iy = Math.floor((cy - radius) * inv); iy <= y1; iy++) {
       for (let iz = Math.floor((cz - radius) * inv); iz <= z1; iz++) {
         const b = hashCell(ix, iy, iz) & mask;
         for (let k = bucketStart[b], end = bucketStart[b + 1]; k < end; k++) {
           const v = items[k];
-          const dx = positions[3 * v] - cx, dy = positions[3 * v + 1] - cy, dz = positions[3 * v + 2] - cz;
+          const dx = positions[3 * v] - cx,
+            dy = positions[3 * v + 1] - cy,
+            dz = positions[3 * v + 2] - cz;
           const d2 = dx * dx + dy * dy + dz * dz;
           if (d2 < bestD2 || (d2 === bestD2 && (best < 0 || v < best))) {
             best = v;

@@ -18,8 +18,13 @@ export interface VertexAdjacency {
  * Adjacency of the triangle mesh (`indices` null = non-indexed), with vertices within `weldEpsilon`
  * of each other treated as one (default: 1e-6 of the bounding box diagonal).
  */
-export function buildAdjacency(positions: Float32Array, indices: Uint32Array | null, weldEpsilon?: number): VertexAdjacency {
-  if (positions.length % 3 !== 0) throw new PaintError('bad-length', `positions length ${positions.length} is not a multiple of 3`);
+export function buildAdjacency(
+  positions: Float32Array,
+  indices: Uint32Array | null,
+  weldEpsilon?: number,
+): VertexAdjacency {
+  if (positions.length % 3 !== 0)
+    throw new PaintError('bad-length', `positions length ${positions.length} is not a multiple of 3`);
   const n = positions.length / 3;
   const epsilon = weldEpsilon ?? 1e-6 * diagonal(positions);
   const welded = weldByPosition(positions, indices, epsilon);
@@ -42,7 +47,9 @@ export function buildAdjacency(positions: Float32Array, indices: Uint32Array | n
   const fill = rowCount.slice(0, welded.count);
   const raw = new Int32Array(rowCount[welded.count]);
   for (let t = 0; t < tris.length; t += 3) {
-    const a = tris[t], b = tris[t + 1], c = tris[t + 2];
+    const a = tris[t],
+      b = tris[t + 1],
+      c = tris[t + 2];
     raw[fill[a]++] = b;
     raw[fill[a]++] = c;
     raw[fill[b]++] = a;
@@ -66,7 +73,8 @@ export function buildAdjacency(positions: Float32Array, indices: Uint32Array | n
 }
 
 function diagonal(positions: Float32Array): number {
-  let min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+  let min = [Infinity, Infinity, Infinity],
+    max = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < positions.length; i++) {
     const a = i % 3;
     if (positions[i] < min[a]) min[a] = positions[i];

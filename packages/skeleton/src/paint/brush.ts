@@ -22,7 +22,14 @@ export interface Brush {
   readonly falloff: Falloff;
 }
 
-export const defaultBrush: Brush = { tool: 'draw', blend: 'mix', weight: 1, radius: 0.1, strength: 0.5, falloff: 'smooth' };
+export const defaultBrush: Brush = {
+  tool: 'draw',
+  blend: 'mix',
+  weight: 1,
+  radius: 0.1,
+  strength: 0.5,
+  falloff: 'smooth',
+};
 
 /**
  * The falloff at distance `d` from the centre as a fraction of the radius (0..1):
@@ -45,12 +52,22 @@ export type VertexFilter = Uint8Array | ((vertex: number) => boolean) | null;
  * A mask of the vertices whose normal faces the eye: dot(n, eye − p) > 0. Pass `out` to reuse a mask
  * between frames.
  */
-export function frontFacingMask(positions: Float32Array, normals: Float32Array, eye: ArrayLike<number>, out?: Uint8Array): Uint8Array {
+export function frontFacingMask(
+  positions: Float32Array,
+  normals: Float32Array,
+  eye: ArrayLike<number>,
+  out?: Uint8Array,
+): Uint8Array {
   const n = positions.length / 3;
   const mask = out ?? new Uint8Array(n);
-  const ex = eye[0], ey = eye[1], ez = eye[2];
+  const ex = eye[0],
+    ey = eye[1],
+    ez = eye[2];
   for (let v = 0, i = 0; v < n; v++, i += 3) {
-    const d = normals[i] * (ex - positions[i]) + normals[i + 1] * (ey - positions[i + 1]) + normals[i + 2] * (ez - positions[i + 2]);
+    const d =
+      normals[i] * (ex - positions[i]) +
+      normals[i + 1] * (ey - positions[i + 1]) +
+      normals[i + 2] * (ez - positions[i + 2]);
     mask[v] = d > 0 ? 1 : 0;
   }
   return mask;
@@ -74,7 +91,11 @@ export interface SurfaceOptions {
   readonly withoutAdjacency?: boolean;
 }
 
-export function buildPaintSurface(positions: Float32Array, indices: Uint32Array | null, options: SurfaceOptions = {}): PaintSurface {
+export function buildPaintSurface(
+  positions: Float32Array,
+  indices: Uint32Array | null,
+  options: SurfaceOptions = {},
+): PaintSurface {
   return {
     positions,
     grid: buildVertexGrid(positions, options.cellSize),
@@ -85,7 +106,14 @@ export function buildPaintSurface(positions: Float32Array, indices: Uint32Array 
 /** The surface at new positions of the same mesh (same adjacency, new grid). */
 export function reposeSurface(surface: PaintSurface, positions: Float32Array, cellSize?: number): PaintSurface {
   if (positions.length !== surface.positions.length) {
-    throw new PaintError('bad-length', `positions of ${positions.length / 3} vertices for a surface of ${surface.positions.length / 3}`);
+    throw new PaintError(
+      'bad-length',
+      `positions of ${positions.length / 3} vertices for a surface of ${surface.positions.length / 3}`,
+    );
   }
-  return { positions, grid: buildVertexGrid(positions, cellSize ?? surface.grid.cellSize), adjacency: surface.adjacency };
+  return {
+    positions,
+    grid: buildVertexGrid(positions, cellSize ?? surface.grid.cellSize),
+    adjacency: surface.adjacency,
+  };
 }

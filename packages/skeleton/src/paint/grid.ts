@@ -11,6 +11,7 @@ export { nearestVertex, queryVertexGrid, type VertexGrid } from '../mesh/vertexG
  * per cell on a typical surface mesh.
  */
 export function buildVertexGrid(positions: Float32Array, cellSize?: number): VertexGrid {
-  if (positions.length % 3 !== 0) throw new PaintError('bad-length', `positions length ${positions.length} is not a multiple of 3`);
+  if (positions.length % 3 !== 0)
+    throw new PaintError('bad-length', `positions length ${positions.length} is not a multiple of 3`);
   return buildGrid(positions, { cellSize });
 }

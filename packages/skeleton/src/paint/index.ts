@@ -31,7 +31,15 @@ export {
   type PaintSurface,
   type SurfaceOptions,
 } from './brush';
-export { beginStroke, dab, endStroke, type StrokeSettings, type PaintStroke, type DabResult, type StrokeResult } from './stroke';
+export {
+  beginStroke,
+  dab,
+  endStroke,
+  type StrokeSettings,
+  type PaintStroke,
+  type DabResult,
+  type StrokeResult,
+} from './stroke';
 export { sampleWeight, sampleWeightOnTriangle, type WeightSample } from './sample';
 export { normalizeAll, limitTotal, cleanWeights, smoothAll, mirrorWeights } from './tools';
 export { vertexInfluences, setVertexWeight, recordEdit, type Influence } from './inspector';

@@ -1,6 +1,15 @@
 // The vertex inspector: one vertex's weights per bone, read and typed in.
 import { setJointWeight } from './edit';
-import { checkSkin, checkVertex, clonePaintable, copySkin, skinFromPaintable, writeVertex, type JointLocks, type PaintableWeights } from './paintable';
+import {
+  checkSkin,
+  checkVertex,
+  clonePaintable,
+  copySkin,
+  skinFromPaintable,
+  writeVertex,
+  type JointLocks,
+  type PaintableWeights,
+} from './paintable';
 import type { SkinWeights } from '../mesh/mesh.types';
 
 export interface Influence {
@@ -13,7 +22,8 @@ export function vertexInfluences(weights: PaintableWeights, v: number): Influenc
   checkVertex(weights, v);
   const o = v * weights.limit;
   const out: Influence[] = [];
-  for (let s = 0; s < weights.counts[v]; s++) out.push({ joint: weights.joints[o + s], weight: weights.weights[o + s] });
+  for (let s = 0; s < weights.counts[v]; s++)
+    out.push({ joint: weights.joints[o + s], weight: weights.weights[o + s] });
   return out.sort((x, y) => y.weight - x.weight || x.joint - y.joint);
 }
 
@@ -21,7 +31,14 @@ export function vertexInfluences(weights: PaintableWeights, v: number): Influenc
  * Types `weight` for `joint` on vertex v; the other unlocked weights rescale so the vertex sums to 1
  * (see setJointWeight for the limit and lock rules). Returns whether the vertex changed.
  */
-export function setVertexWeight(weights: PaintableWeights, v: number, joint: number, weight: number, locks: JointLocks = null, autoNormalize = true): boolean {
+export function setVertexWeight(
+  weights: PaintableWeights,
+  v: number,
+  joint: number,
+  weight: number,
+  locks: JointLocks = null,
+  autoNormalize = true,
+): boolean {
   checkVertex(weights, v);
   return setJointWeight(weights, v, joint, weight, locks, autoNormalize);
 }

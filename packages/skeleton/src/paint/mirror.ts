@@ -21,7 +21,12 @@ function swapLetter(c: string): string {
 }
 
 function swapWord(w: string): string {
-  return ({ Left: 'Right', Right: 'Left', LEFT: 'RIGHT', RIGHT: 'LEFT', left: 'right', right: 'left' } as Record<string, string>)[w];
+  return (
+    { Left: 'Right', Right: 'Left', LEFT: 'RIGHT', RIGHT: 'LEFT', left: 'right', right: 'left' } as Record<
+      string,
+      string
+    >
+  )[w];
 }
 
 /**
@@ -50,16 +55,23 @@ export function mirrorJointTable(jointNames: readonly string[]): Int32Array {
  * bounding box diagonal), or -1. Vertices on the plane are their own twins.
  */
 export function mirrorVertexTable(positions: Float32Array, tolerance?: number, grid?: VertexGrid): Int32Array {
-  if (positions.length % 3 !== 0) throw new PaintError('bad-length', `positions length ${positions.length} is not a multiple of 3`);
+  if (positions.length % 3 !== 0)
+    throw new PaintError('bad-length', `positions length ${positions.length} is not a multiple of 3`);
   const n = positions.length / 3;
   const tol = tolerance ?? 1e-4 * boundingDiagonal(positions);
-  const g = grid && grid.positions === positions ? grid : buildVertexGrid(positions, Math.max(tol * 4, Number.MIN_VALUE));
+  const g =
+    grid && grid.positions === positions ? grid : buildVertexGrid(positions, Math.max(tol * 4, Number.MIN_VALUE));
   const twins = new Int32Array(n);
-  for (let v = 0; v < n; v++) twins[v] = nearestVertex(g, -positions[3 * v], positions[3 * v + 1], positions[3 * v + 2], tol);
+  for (let v = 0; v < n; v++)
+    twins[v] = nearestVertex(g, -positions[3 * v], positions[3 * v + 1], positions[3 * v + 2], tol);
   return twins;
 }
 
 /** The mirror tables for `positions` and `jointNames`. */
-export function buildPaintMirror(positions: Float32Array, jointNames: readonly string[], tolerance?: number): PaintMirror {
+export function buildPaintMirror(
+  positions: Float32Array,
+  jointNames: readonly string[],
+  tolerance?: number,
+): PaintMirror {
   return { vertices: mirrorVertexTable(positions, tolerance), joints: mirrorJointTable(jointNames) };
 }

@@ -20,7 +20,8 @@ export interface PaintableWeights {
 export type JointLocks = Uint8Array | null;
 
 export function createPaintable(vertexCount: number, limit = 4): PaintableWeights {
-  if (!(Number.isInteger(limit) && limit >= 1 && limit <= 8)) throw new PaintError('bad-limit', `influence limit ${limit} is not 1..8`);
+  if (!(Number.isInteger(limit) && limit >= 1 && limit <= 8))
+    throw new PaintError('bad-limit', `influence limit ${limit} is not 1..8`);
   return {
     vertexCount,
     limit,
@@ -37,7 +38,10 @@ export function createPaintable(vertexCount: number, limit = 4): PaintableWeight
 export function paintableFromSkin(skin: SkinWeights, limit = 4): PaintableWeights {
   const inf = skin.influences;
   if (skin.joints.length !== skin.weights.length || skin.weights.length % inf !== 0) {
-    throw new PaintError('bad-length', `joints (${skin.joints.length}) and weights (${skin.weights.length}) must both be vertexCount × ${inf}`);
+    throw new PaintError(
+      'bad-length',
+      `joints (${skin.joints.length}) and weights (${skin.weights.length}) must both be vertexCount × ${inf}`,
+    );
   }
   const n = skin.weights.length / inf;
   const p = createPaintable(n, limit);
@@ -125,7 +129,13 @@ export function writeVertex(p: PaintableWeights, v: number, skin: SkinWeights): 
 
 /** A copy of `p` that shares no arrays with it. */
 export function clonePaintable(p: PaintableWeights): PaintableWeights {
-  return { vertexCount: p.vertexCount, limit: p.limit, counts: p.counts.slice(), joints: p.joints.slice(), weights: p.weights.slice() };
+  return {
+    vertexCount: p.vertexCount,
+    limit: p.limit,
+    counts: p.counts.slice(),
+    joints: p.joints.slice(),
+    weights: p.weights.slice(),
+  };
 }
 
 /** The weight of `joint` on vertex v (0 when it has none). */
@@ -144,7 +154,8 @@ export function vertexWeightSum(p: PaintableWeights, v: number): number {
 }
 
 export function checkVertex(p: PaintableWeights, v: number): void {
-  if (!(Number.isInteger(v) && v >= 0 && v < p.vertexCount)) throw new PaintError('bad-vertex', `vertex ${v} is not in 0..${p.vertexCount - 1}`);
+  if (!(Number.isInteger(v) && v >= 0 && v < p.vertexCount))
+    throw new PaintError('bad-vertex', `vertex ${v} is not in 0..${p.vertexCount - 1}`);
 }
 
 export function copySkin(skin: SkinWeights): SkinWeights {
@@ -154,9 +165,15 @@ export function copySkin(skin: SkinWeights): SkinWeights {
 /** `skin` can take `weights`' vertices: same vertex count, at least `limit` slots per vertex. */
 export function checkSkin(weights: PaintableWeights, skin: SkinWeights): void {
   if (skin.weights.length !== weights.vertexCount * skin.influences || skin.joints.length !== skin.weights.length) {
-    throw new PaintError('bad-length', `skin weights of ${skin.weights.length / skin.influences} vertices for paintable weights of ${weights.vertexCount}`);
+    throw new PaintError(
+      'bad-length',
+      `skin weights of ${skin.weights.length / skin.influences} vertices for paintable weights of ${weights.vertexCount}`,
+    );
   }
   if (skin.influences < weights.limit) {
-    throw new PaintError('bad-limit', `a skin of ${skin.influences} influences cannot hold the influence limit ${weights.limit}`);
+    throw new PaintError(
+      'bad-limit',
+      `a skin of ${skin.influences} influences cannot hold the influence limit ${weights.limit}`,
+    );
   }
 }

@@ -10,7 +10,13 @@ export interface WeightSample {
 }
 
 /** The weight of `joint` at the vertex nearest `point` within `radius`. */
-export function sampleWeight(weights: PaintableWeights, surface: PaintSurface, point: ArrayLike<number>, joint: number, radius: number): WeightSample {
+export function sampleWeight(
+  weights: PaintableWeights,
+  surface: PaintSurface,
+  point: ArrayLike<number>,
+  joint: number,
+  radius: number,
+): WeightSample {
   const vertex = nearestVertex(surface.grid, point[0], point[1], point[2], radius);
   return { vertex, weight: vertex < 0 ? 0 : jointWeight(weights, vertex, joint) };
 }
@@ -25,6 +31,8 @@ export function sampleWeightOnTriangle(
   joint: number,
 ): number {
   return (
-    barycentric[0] * jointWeight(weights, a, joint) + barycentric[1] * jointWeight(weights, b, joint) + barycentric[2] * jointWeight(weights, c, joint)
+    barycentric[0] * jointWeight(weights, a, joint) +
+    barycentric[1] * jointWeight(weights, b, joint) +
+    barycentric[2] * jointWeight(weights, c, joint)
   );
 }

@@ -33,7 +33,8 @@ export function smoothedVertex(
 ): number {
   const { limit, counts, joints, weights } = p;
   const r = adjacency.representative[v];
-  const start = adjacency.offsets[r], stop = adjacency.offsets[r + 1];
+  const start = adjacency.offsets[r],
+    stop = adjacency.offsets[r + 1];
   const share = stop > start ? f / (stop - start) : 0;
   let t = accumulate(p, v, stop > start ? 1 - f : 1, scratch, 0);
   for (let k = start; k < stop; k++) t = accumulate(p, adjacency.neighbours[k], share, scratch, t);
@@ -119,7 +120,14 @@ function grow(scratch: SmoothScratch): void {
 }
 
 /** Replaces v's influences by `count` pairs (weights > 0) and returns whether they differ from before. */
-export function storeVertex(p: PaintableWeights, v: number, joints: Uint16Array, weights: Float32Array, offset: number, count: number): boolean {
+export function storeVertex(
+  p: PaintableWeights,
+  v: number,
+  joints: Uint16Array,
+  weights: Float32Array,
+  offset: number,
+  count: number,
+): boolean {
   const o = v * p.limit;
   let same = count === p.counts[v];
   for (let k = 0; same && k < count; k++) {

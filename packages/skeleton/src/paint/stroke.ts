@@ -13,7 +13,15 @@ import { PaintError } from './errors';
 import { queryVertexGrid } from './grid';
 import { createSmoothScratch, smoothedVertex, storeVertex, type SmoothScratch } from './smooth';
 import type { PaintMirror } from './mirror';
-import { checkSkin, copySkin, jointWeight, skinFromPaintable, writeVertex, type JointLocks, type PaintableWeights } from './paintable';
+import {
+  checkSkin,
+  copySkin,
+  jointWeight,
+  skinFromPaintable,
+  writeVertex,
+  type JointLocks,
+  type PaintableWeights,
+} from './paintable';
 
 export interface StrokeSettings {
   /** The active bone: an index into the skin's joints. */
@@ -118,15 +126,20 @@ export function beginStroke(weights: PaintableWeights, settings: StrokeSettings,
 export function dab(stroke: PaintStroke, surface: PaintSurface, brush: Brush, centre: ArrayLike<number>): DabResult {
   const { weights, settings, hits, hitDistance2, opVertex, opJoint, opTarget, stamp, changed } = stroke;
   if (surface.positions.length !== 3 * weights.vertexCount) {
-    throw new PaintError('bad-length', `surface of ${surface.positions.length / 3} vertices for weights of ${weights.vertexCount}`);
+    throw new PaintError(
+      'bad-length',
+      `surface of ${surface.positions.length / 3} vertices for weights of ${weights.vertexCount}`,
+    );
   }
   const adjacency = surface.adjacency;
-  if (brush.tool === 'smooth' && adjacency === null) throw new PaintError('no-adjacency', 'the Smooth brush needs a surface built with adjacency');
+  if (brush.tool === 'smooth' && adjacency === null)
+    throw new PaintError('no-adjacency', 'the Smooth brush needs a surface built with adjacency');
   const { joint, locks, autoNormalize, mirror, filter } = settings;
   const mask = filter instanceof Uint8Array ? filter : null;
   const accept = typeof filter === 'function' ? filter : null;
   const radius = brush.radius;
-  const count = radius > 0 ? queryVertexGrid(surface.grid, centre[0], centre[1], centre[2], radius, hits, hitDistance2) : 0;
+  const count =
+    radius > 0 ? queryVertexGrid(surface.grid, centre[0], centre[1], centre[2], radius, hits, hitDistance2) : 0;
   const inverseRadius = 1 / radius;
   const mirrorJoint = mirror && joint < mirror.joints.length ? mirror.joints[joint] : joint;
 
@@ -143,11 +156,31 @@ export function dab(stroke: PaintStroke, surface: PaintSurface, brush: Brush, ce
     if (smooth) {
       // The whole weight vector is smoothed, so the twin needs no joint mapping.
       opVertex[ops] = v;
-      stroke.smoothCounts[ops] = smoothedVertex(weights, v, adjacency!, f, locks, stroke.smoothScratch, stroke.smoothJoints, stroke.smoothWeights, ops * weights.limit);
+      stroke.smoothCounts[ops] = smoothedVertex(
+        weights,
+        v,
+        adjacency!,
+        f,
+        locks,
+        stroke.smoothScratch,
+        stroke.smoothJoints,
+        stroke.smoothWeights,
+        ops * weights.limit,
+      );
       ops++;
       if (twin >= 0 && twin !== v) {
         opVertex[ops] = twin;
-        stroke.smoothCounts[ops] = smoothedVertex(weights, twin, adjacency!, f, locks, stroke.smoothScratch, stroke.smoothJoints, stroke.smoothWeights, ops * weights.limit);
+        stroke.smoothCounts[ops] = smoothedVertex(
+          weights,
+          twin,
+          adjacency!,
+          f,
+          locks,
+          stroke.smoothScratch,
+          stroke.smoothJoints,
+          stroke.smoothWeights,
+          ops * weights.limit,
+        );
         ops++;
       }
       continue;

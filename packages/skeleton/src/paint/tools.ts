@@ -112,9 +112,18 @@ export function cleanWeights(p: PaintableWeights, threshold: number, locks: Join
  * Smooth all: `iterations` Jacobi steps of w ← (1 − factor)·w + factor·(mean of the neighbours' w) on
  * every vertex's whole weight vector (see smooth.ts), keeping the limit, the sum of 1 and locked weights.
  */
-export function smoothAll(p: PaintableWeights, adjacency: VertexAdjacency, iterations = 1, factor = 0.5, locks: JointLocks = null): number {
+export function smoothAll(
+  p: PaintableWeights,
+  adjacency: VertexAdjacency,
+  iterations = 1,
+  factor = 0.5,
+  locks: JointLocks = null,
+): number {
   if (adjacency.vertexCount !== p.vertexCount) {
-    throw new PaintError('bad-length', `adjacency of ${adjacency.vertexCount} vertices for weights of ${p.vertexCount}`);
+    throw new PaintError(
+      'bad-length',
+      `adjacency of ${adjacency.vertexCount} vertices for weights of ${p.vertexCount}`,
+    );
   }
   const scratch = createSmoothScratch();
   const joints = new Uint16Array(p.limit);
@@ -151,7 +160,8 @@ export function mirrorWeights(
   for (let v = 0; v < p.vertexCount; v++) {
     const t = mirror.vertices[v];
     if (t < 0 || t === v || !(sign * positions[3 * v] < 0 && sign * positions[3 * t] > 0)) continue;
-    const o = v * limit, ot = t * limit;
+    const o = v * limit,
+      ot = t * limit;
     let c = 0;
     for (let s = 0; s < p.counts[t]; s++) {
       const source = p.joints[ot + s];

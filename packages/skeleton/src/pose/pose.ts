@@ -78,9 +78,16 @@ export class Pose {
     const { parents, count } = this.layout;
     const { translations: T, rotations: R, scales: S, local, t, r, s, worldViews, root } = this;
     for (let i = 0; i < count; i++) {
-      t[0] = T[3 * i]; t[1] = T[3 * i + 1]; t[2] = T[3 * i + 2];
-      r[0] = R[4 * i]; r[1] = R[4 * i + 1]; r[2] = R[4 * i + 2]; r[3] = R[4 * i + 3];
-      s[0] = S[3 * i]; s[1] = S[3 * i + 1]; s[2] = S[3 * i + 2];
+      t[0] = T[3 * i];
+      t[1] = T[3 * i + 1];
+      t[2] = T[3 * i + 2];
+      r[0] = R[4 * i];
+      r[1] = R[4 * i + 1];
+      r[2] = R[4 * i + 2];
+      r[3] = R[4 * i + 3];
+      s[0] = S[3 * i];
+      s[1] = S[3 * i + 1];
+      s[2] = S[3 * i + 2];
       mat4.fromRotationTranslationScale(local, r, t, s);
       const parent = parents[i];
       mat4.multiply(worldViews[i], parent < 0 ? root : worldViews[parent], local);

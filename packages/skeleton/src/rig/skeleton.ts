@@ -49,7 +49,8 @@ function requireParent(s: Skeleton, parent: string | null, child: string): numbe
 }
 
 function checkNewName(taken: ReadonlyMap<string, unknown>, name: string): void {
-  if (typeof name !== 'string' || name === '') throw new SkeletonError('empty-name', 'a bone name must be a non-empty string', name);
+  if (typeof name !== 'string' || name === '')
+    throw new SkeletonError('empty-name', 'a bone name must be a non-empty string', name);
   if (taken.has(name)) throw new SkeletonError('duplicate-name', `a bone named "${name}" already exists`, name);
 }
 

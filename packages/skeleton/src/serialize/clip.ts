@@ -2,7 +2,20 @@
 // interpolation, times, values}]}, values in glTF sampler layout (CUBICSPLINE: in, value, out per key).
 import { INTERPOLATIONS, PATHS, lastKeyTime, trackComponents } from '../animation/clip';
 import type { Clip, Interpolation, Track, TrackPath } from '../animation/clip.types';
-import { at, fail, member, parseJson, readArray, readHeader, readNumber, readNumbers, readObject, readOneOf, readString, toNumbers } from './json';
+import {
+  at,
+  fail,
+  member,
+  parseJson,
+  readArray,
+  readHeader,
+  readNumber,
+  readNumbers,
+  readObject,
+  readOneOf,
+  readString,
+  toNumbers,
+} from './json';
 
 export const CLIP_FORMAT = 'bonework.clip';
 export const CLIP_VERSION = 1;
@@ -68,7 +81,10 @@ function trackFromJson(value: unknown, path: string): Track {
   const components = trackComponents(track);
   if (!Number.isInteger(components) || components < 1 || values.length !== components * times.length * perKey) {
     const width = trackPath === 'weights' ? 'a multiple of' : `${components} ×`;
-    fail(valuesPath, `expected ${width} ${times.length} keys${perKey === 3 ? ' × 3 (in, value, out)' : ''} numbers, got ${values.length}`);
+    fail(
+      valuesPath,
+      `expected ${width} ${times.length} keys${perKey === 3 ? ' × 3 (in, value, out)' : ''} numbers, got ${values.length}`,
+    );
   }
   return track;
 }

@@ -31,7 +31,8 @@ function describe(value: unknown): string {
 }
 
 export function readObject(value: unknown, path: string): JsonObject {
-  if (typeof value !== 'object' || value === null || Array.isArray(value)) fail(path, `expected an object, got ${describe(value)}`);
+  if (typeof value !== 'object' || value === null || Array.isArray(value))
+    fail(path, `expected an object, got ${describe(value)}`);
   return value as JsonObject;
 }
 
@@ -79,7 +80,8 @@ export function readNumbers(value: unknown, path: string, count?: number): numbe
 }
 
 export function readOneOf<T extends string>(value: unknown, path: string, options: readonly T[]): T {
-  if (!options.includes(value as T)) fail(path, `expected one of ${options.map((o) => JSON.stringify(o)).join(', ')}, got ${describe(value)}`);
+  if (!options.includes(value as T))
+    fail(path, `expected one of ${options.map((o) => JSON.stringify(o)).join(', ')}, got ${describe(value)}`);
   return value as T;
 }
 

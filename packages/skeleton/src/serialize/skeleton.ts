@@ -4,7 +4,18 @@ import { SkeletonError } from '../errors';
 import { createSkeleton } from '../rig/skeleton';
 import type { Skeleton } from '../rig/skeleton.types';
 import type { Quat, Transform, Vec3 } from '../rig/transform';
-import { at, fail, member, parseJson, readArray, readHeader, readNullableString, readNumbers, readObject, readString } from './json';
+import {
+  at,
+  fail,
+  member,
+  parseJson,
+  readArray,
+  readHeader,
+  readNullableString,
+  readNumbers,
+  readObject,
+  readString,
+} from './json';
 
 export const SKELETON_FORMAT = 'bonework.skeleton';
 export const SKELETON_VERSION = 1;

@@ -5,7 +5,20 @@ import { SkinWeightsError } from '../errors';
 import type { SkinWeights } from '../mesh/mesh.types';
 import { validateWeights } from '../skin/skin';
 import type { Skin } from '../skin/skin.types';
-import { at, fail, member, parseJson, readArray, readHeader, readInteger, readNullableString, readNumbers, readObject, readString, toNumbers } from './json';
+import {
+  at,
+  fail,
+  member,
+  parseJson,
+  readArray,
+  readHeader,
+  readInteger,
+  readNullableString,
+  readNumbers,
+  readObject,
+  readString,
+  toNumbers,
+} from './json';
 
 export const SKIN_FORMAT = 'bonework.skin';
 export const SKIN_VERSION = 1;
@@ -40,7 +53,11 @@ export function skinToJson(skin: Skin, weights: readonly SkinWeights[] = []): Sk
     joints: [...skin.joints],
     skeletonRoot: skin.skeletonRoot,
     inverseBindMatrices: skin.joints.map((_, j) => toNumbers(skin.inverseBindMatrices.subarray(16 * j, 16 * j + 16))),
-    weights: weights.map((w) => ({ influences: w.influences, joints: toNumbers(w.joints), weights: toNumbers(w.weights) })),
+    weights: weights.map((w) => ({
+      influences: w.influences,
+      joints: toNumbers(w.joints),
+      weights: toNumbers(w.weights),
+    })),
   };
 }
 
@@ -52,7 +69,8 @@ function weightsFromJson(value: unknown, path: string, jointCount: number): Skin
   joints.forEach((j, i) => readInteger(j, at(at(path, 'joints'), i), 0, 65535));
   const weights = readNumbers(member(object, 'weights', path), at(path, 'weights'));
   if (joints.length % influences !== 0) fail(at(path, 'joints'), `expected a multiple of ${influences} numbers`);
-  if (weights.length !== joints.length) fail(at(path, 'weights'), `expected ${joints.length} numbers, as many as joints`);
+  if (weights.length !== joints.length)
+    fail(at(path, 'weights'), `expected ${joints.length} numbers, as many as joints`);
   const result: SkinWeights = { influences, joints: Uint16Array.from(joints), weights: Float32Array.from(weights) };
   try {
     return validateWeights(result, jointCount);
@@ -68,12 +86,14 @@ export function skinFromJson(value: unknown): SkinData {
   const joints = readArray(member(file, 'joints', ''), 'joints').map((j, i) => readString(j, at('joints', i)));
   const skeletonRoot = readNullableString(member(file, 'skeletonRoot', ''), 'skeletonRoot');
   const matrices = readArray(member(file, 'inverseBindMatrices', ''), 'inverseBindMatrices');
-  if (matrices.length !== joints.length) fail('inverseBindMatrices', `expected ${joints.length} matrices, one per joint`);
+  if (matrices.length !== joints.length)
+    fail('inverseBindMatrices', `expected ${joints.length} matrices, one per joint`);
   const inverseBindMatrices = new Float32Array(16 * joints.length);
   matrices.forEach((m, j) => inverseBindMatrices.set(readNumbers(m, at('inverseBindMatrices', j), 16), 16 * j));
-  const weights = 'weights' in file
-    ? readArray(file.weights, 'weights').map((w, i) => weightsFromJson(w, at('weights', i), joints.length))
-    : [];
+  const weights =
+    'weights' in file
+      ? readArray(file.weights, 'weights').map((w, i) => weightsFromJson(w, at('weights', i), joints.length))
+      : [];
   return { skin: { name, joints, inverseBindMatrices, skeletonRoot }, weights };
 }
 

@@ -126,7 +126,11 @@ export function validateWeights(w: SkinWeights, jointCount: number, options: Val
         weights[k] = 0;
       }
       if (joints[k] >= jointCount) {
-        fail('index-out-of-range', v, `joint index ${joints[k]} (influence ${k - o}) is not below the joint count ${jointCount}`);
+        fail(
+          'index-out-of-range',
+          v,
+          `joint index ${joints[k]} (influence ${k - o}) is not below the joint count ${jointCount}`,
+        );
         joints[k] = 0;
         weights[k] = 0;
       }

@@ -89,7 +89,8 @@ export function computeAutomaticWeights(given: BindInput, options: AutomaticWeig
   }
   const copyHidden = hiddenCount > 0 && hiddenCount < n && hasSurface(triangles, hidden);
   if (!copyHidden) {
-    for (let v = 0; v < n; v++) if (hidden[v]) assignHeat(v, positions, normals, segments, bvh, heat, scratch, minDistance, false);
+    for (let v = 0; v < n; v++)
+      if (hidden[v]) assignHeat(v, positions, normals, segments, bvh, heat, scratch, minDistance, false);
     hidden.fill(0);
   }
 
@@ -134,7 +135,8 @@ export function computeAutomaticWeights(given: BindInput, options: AutomaticWeig
 
   for (let j = 0; j < boneCount; j++) {
     if (signal?.aborted) throw new CancelledError(j);
-    const first = seeds.start[j], seedCount = seeds.start[j + 1] - first;
+    const first = seeds.start[j],
+      seedCount = seeds.start[j + 1] - first;
     region.grow(seeds.vertex.subarray(first, first + seedCount), seedCount, radius);
     const sub = region.submatrix();
     regionSize = sub.n;
@@ -143,7 +145,8 @@ export function computeAutomaticWeights(given: BindInput, options: AutomaticWeig
     b.fill(0, 0, regionSize);
     x.fill(0, 0, regionSize);
     for (let k = first; k < first + seedCount; k++) {
-      const v = seeds.vertex[k], i = region.localIndex(v);
+      const v = seeds.vertex[k],
+        i = region.localIndex(v);
       // Start from the nearest-bone indicator: the bone's share where it heats, 1 where an unheated vertex is nearest to it.
       x[i] = seeds.share[k];
       b[i] = heat.count[v] > 0 ? rhsScale[v] * seeds.share[k] : 0;
@@ -208,16 +211,30 @@ const closest = new Float64Array(3);
  * Blender's heat_source_distance: the distance to the bone, lengthened when the vertex normal points
  * towards the bone rather than away from it (so the inner side of an arm does not take the chest bone).
  */
-function effectiveDistance(v: number, j: number, positions: Float64Array, normals: Float64Array, segments: Float64Array): number {
-  const px = positions[3 * v], py = positions[3 * v + 1], pz = positions[3 * v + 2];
+function effectiveDistance(
+  v: number,
+  j: number,
+  positions: Float64Array,
+  normals: Float64Array,
+  segments: Float64Array,
+): number {
+  const px = positions[3 * v],
+    py = positions[3 * v + 1],
+    pz = positions[3 * v + 2];
   const d = closestOnSegment(segments, j, px, py, pz, closest);
   if (d === 0) return 0;
-  const cosine = ((px - closest[0]) * normals[3 * v] + (py - closest[1]) * normals[3 * v + 1] + (pz - closest[2]) * normals[3 * v + 2]) / d;
+  const cosine =
+    ((px - closest[0]) * normals[3 * v] +
+      (py - closest[1]) * normals[3 * v + 1] +
+      (pz - closest[2]) * normals[3 * v + 2]) /
+    d;
   return d / Math.max(0.05, 0.5 * (cosine + 1.001));
 }
 
 function visible(v: number, j: number, positions: Float64Array, segments: Float64Array, bvh: TriangleBvh): boolean {
-  const px = positions[3 * v], py = positions[3 * v + 1], pz = positions[3 * v + 2];
+  const px = positions[3 * v],
+    py = positions[3 * v + 1],
+    pz = positions[3 * v + 2];
   if (closestOnSegment(segments, j, px, py, pz, closest) === 0) return true;
   return !segmentCrossesMesh(bvh, px, py, pz, closest[0] - px, closest[1] - py, closest[2] - pz, v);
 }
@@ -270,7 +287,12 @@ function assignHeat(
  * the body around it has the blend that the heat found, and an eye, a tooth or a button should move with
  * the surface it sits in. Only vertices of triangles count as body (a loose vertex has no surface).
  */
-function copyFromNearestHeated(top: TopInfluences, positions: Float64Array, hidden: Uint8Array, triangles: Uint32Array): void {
+function copyFromNearestHeated(
+  top: TopInfluences,
+  positions: Float64Array,
+  hidden: Uint8Array,
+  triangles: Uint32Array,
+): void {
   const n = hidden.length;
   const onSurface = surfaceVertices(triangles, n);
   const body = new Int32Array(n);
@@ -304,10 +326,18 @@ function hasSurface(triangles: Uint32Array, hidden: Uint8Array): boolean {
 function vertexNormals(positions: Float64Array, n: number, triangles: Uint32Array): Float64Array {
   const normals = new Float64Array(3 * n);
   for (let f = 0; f < triangles.length; f += 3) {
-    const a = 3 * triangles[f], b = 3 * triangles[f + 1], c = 3 * triangles[f + 2];
-    const ux = positions[b] - positions[a], uy = positions[b + 1] - positions[a + 1], uz = positions[b + 2] - positions[a + 2];
-    const wx = positions[c] - positions[a], wy = positions[c + 1] - positions[a + 1], wz = positions[c + 2] - positions[a + 2];
-    const nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+    const a = 3 * triangles[f],
+      b = 3 * triangles[f + 1],
+      c = 3 * triangles[f + 2];
+    const ux = positions[b] - positions[a],
+      uy = positions[b + 1] - positions[a + 1],
+      uz = positions[b + 2] - positions[a + 2];
+    const wx = positions[c] - positions[a],
+      wy = positions[c + 1] - positions[a + 1],
+      wz = positions[c + 2] - positions[a + 2];
+    const nx = uy * wz - uz * wy,
+      ny = uz * wx - ux * wz,
+      nz = ux * wy - uy * wx;
     for (const i of [a, b, c]) {
       normals[i] += nx;
       normals[i + 1] += ny;
@@ -336,7 +366,8 @@ function components(matrix: CsrMatrix): Int32Array {
     for (let k = matrix.rowPtr[r]; k < matrix.rowPtr[r + 1]; k++) {
       const c = matrix.col[k];
       if (c > r && matrix.val[k] < 0) {
-        const a = find(r), b = find(c);
+        const a = find(r),
+          b = find(c);
         if (a !== b) parent[a < b ? b : a] = a < b ? a : b;
       }
     }

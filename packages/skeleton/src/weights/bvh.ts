@@ -25,9 +25,13 @@ export function buildTriangleBvh(positions: Float64Array, triangles: Uint32Array
   const box = new Float64Array(6 * t);
   const centroid = new Float64Array(3 * t);
   for (let f = 0; f < t; f++) {
-    const a = 3 * triangles[3 * f], b = 3 * triangles[3 * f + 1], c = 3 * triangles[3 * f + 2];
+    const a = 3 * triangles[3 * f],
+      b = 3 * triangles[3 * f + 1],
+      c = 3 * triangles[3 * f + 2];
     for (let axis = 0; axis < 3; axis++) {
-      const x = positions[a + axis], y = positions[b + axis], z = positions[c + axis];
+      const x = positions[a + axis],
+        y = positions[b + axis],
+        z = positions[c + axis];
       box[6 * f + axis] = Math.min(x, y, z);
       box[6 * f + 3 + axis] = Math.max(x, y, z);
       centroid[3 * f + axis] = (x + y + z) / 3;
@@ -46,19 +50,33 @@ export function buildTriangleBvh(positions: Float64Array, triangles: Uint32Array
   const work: number[] = [0];
   while (work.length) {
     const node = work.pop()!;
-    const s = start[node], c = count[node];
+    const s = start[node],
+      c = count[node];
     // Node bounds over its triangles' corners; split plane from its centroids.
-    let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
-    let cMinX = Infinity, cMinY = Infinity, cMinZ = Infinity, cMaxX = -Infinity, cMaxY = -Infinity, cMaxZ = -Infinity;
+    let minX = Infinity,
+      minY = Infinity,
+      minZ = Infinity,
+      maxX = -Infinity,
+      maxY = -Infinity,
+      maxZ = -Infinity;
+    let cMinX = Infinity,
+      cMinY = Infinity,
+      cMinZ = Infinity,
+      cMaxX = -Infinity,
+      cMaxY = -Infinity,
+      cMaxZ = -Infinity;
     for (let i = s; i < s + c; i++) {
-      const f = order[i], o = 6 * f;
+      const f = order[i],
+        o = 6 * f;
       if (box[o] < minX) minX = box[o];
       if (box[o + 1] < minY) minY = box[o + 1];
       if (box[o + 2] < minZ) minZ = box[o + 2];
       if (box[o + 3] > maxX) maxX = box[o + 3];
       if (box[o + 4] > maxY) maxY = box[o + 4];
       if (box[o + 5] > maxZ) maxZ = box[o + 5];
-      const x = centroid[3 * f], y = centroid[3 * f + 1], z = centroid[3 * f + 2];
+      const x = centroid[3 * f],
+        y = centroid[3 * f + 1],
+        z = centroid[3 * f + 2];
       if (x < cMinX) cMinX = x;
       if (x > cMaxX) cMaxX = x;
       if (y < cMinY) cMinY = y;
@@ -74,10 +92,13 @@ export function buildTriangleBvh(positions: Float64Array, triangles: Uint32Array
     bounds[b + 4] = maxY;
     bounds[b + 5] = maxZ;
     if (c <= LEAF_SIZE) continue;
-    const ex = cMaxX - cMinX, ey = cMaxY - cMinY, ez = cMaxZ - cMinZ;
+    const ex = cMaxX - cMinX,
+      ey = cMaxY - cMinY,
+      ez = cMaxZ - cMinZ;
     const axis = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
     const mid = axis === 0 ? (cMinX + cMaxX) / 2 : axis === 1 ? (cMinY + cMaxY) / 2 : (cMinZ + cMaxZ) / 2;
-    let i = s, j = s + c - 1;
+    let i = s,
+      j = s + c - 1;
     while (i <= j) {
       if (centroid[3 * order[i] + axis] < mid) i++;
       else {
@@ -136,8 +157,11 @@ export function segmentCrossesMesh(
   ignoreVertex: number,
 ): boolean {
   if (bvh.count.length === 0 || bvh.corners.length === 0) return false;
-  const tMin = 1e-5, tMax = 1 - 1e-5;
-  const ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
+  const tMin = 1e-5,
+    tMax = 1 - 1e-5;
+  const ix = 1 / dx,
+    iy = 1 / dy,
+    iz = 1 / dz;
   const { bounds, child, start, count, corners, vertices, stack } = bvh;
   let top = 0;
   stack[top++] = 0;
@@ -145,17 +169,33 @@ export function segmentCrossesMesh(
     const node = stack[--top];
     const b = 6 * node;
     // Slab test of the segment's parameter range against the box.
-    let t0 = tMin, t1 = tMax;
-    let lo = (bounds[b] - ax) * ix, hi = (bounds[b + 3] - ax) * ix;
-    if (lo > hi) { const s = lo; lo = hi; hi = s; }
+    let t0 = tMin,
+      t1 = tMax;
+    let lo = (bounds[b] - ax) * ix,
+      hi = (bounds[b + 3] - ax) * ix;
+    if (lo > hi) {
+      const s = lo;
+      lo = hi;
+      hi = s;
+    }
     if (lo > t0) t0 = lo;
     if (hi < t1) t1 = hi;
-    lo = (bounds[b + 1] - ay) * iy; hi = (bounds[b + 4] - ay) * iy;
-    if (lo > hi) { const s = lo; lo = hi; hi = s; }
+    lo = (bounds[b + 1] - ay) * iy;
+    hi = (bounds[b + 4] - ay) * iy;
+    if (lo > hi) {
+      const s = lo;
+      lo = hi;
+      hi = s;
+    }
     if (lo > t0) t0 = lo;
     if (hi < t1) t1 = hi;
-    lo = (bounds[b + 2] - az) * iz; hi = (bounds[b + 5] - az) * iz;
-    if (lo > hi) { const s = lo; lo = hi; hi = s; }
+    lo = (bounds[b + 2] - az) * iz;
+    hi = (bounds[b + 5] - az) * iz;
+    if (lo > hi) {
+      const s = lo;
+      lo = hi;
+      hi = s;
+    }
     if (lo > t0) t0 = lo;
     if (hi < t1) t1 = hi;
     if (!(t0 <= t1)) continue; // NaN (axis-parallel through a face plane) counts as a possible hit below
@@ -166,19 +206,34 @@ export function segmentCrossesMesh(
       continue;
     }
     for (let i = start[node], end = start[node] + count[node]; i < end; i++) {
-      if (vertices[3 * i] === ignoreVertex || vertices[3 * i + 1] === ignoreVertex || vertices[3 * i + 2] === ignoreVertex) continue;
+      if (
+        vertices[3 * i] === ignoreVertex ||
+        vertices[3 * i + 1] === ignoreVertex ||
+        vertices[3 * i + 2] === ignoreVertex
+      )
+        continue;
       // Möller–Trumbore, two-sided.
       const c = 9 * i;
-      const e1x = corners[c + 3] - corners[c], e1y = corners[c + 4] - corners[c + 1], e1z = corners[c + 5] - corners[c + 2];
-      const e2x = corners[c + 6] - corners[c], e2y = corners[c + 7] - corners[c + 1], e2z = corners[c + 8] - corners[c + 2];
-      const px = dy * e2z - dz * e2y, py = dz * e2x - dx * e2z, pz = dx * e2y - dy * e2x;
+      const e1x = corners[c + 3] - corners[c],
+        e1y = corners[c + 4] - corners[c + 1],
+        e1z = corners[c + 5] - corners[c + 2];
+      const e2x = corners[c + 6] - corners[c],
+        e2y = corners[c + 7] - corners[c + 1],
+        e2z = corners[c + 8] - corners[c + 2];
+      const px = dy * e2z - dz * e2y,
+        py = dz * e2x - dx * e2z,
+        pz = dx * e2y - dy * e2x;
       const det = e1x * px + e1y * py + e1z * pz;
       if (det === 0) continue;
       const inv = 1 / det;
-      const sx = ax - corners[c], sy = ay - corners[c + 1], sz = az - corners[c + 2];
+      const sx = ax - corners[c],
+        sy = ay - corners[c + 1],
+        sz = az - corners[c + 2];
       const u = (sx * px + sy * py + sz * pz) * inv;
       if (u < 0 || u > 1) continue;
-      const qx = sy * e1z - sz * e1y, qy = sz * e1x - sx * e1z, qz = sx * e1y - sy * e1x;
+      const qx = sy * e1z - sz * e1y,
+        qy = sz * e1x - sx * e1z,
+        qz = sx * e1y - sy * e1x;
       const v = (dx * qx + dy * qy + dz * qz) * inv;
       if (v < 0 || u + v > 1) continue;
       const t = (e2x * qx + e2y * qy + e2z * qz) * inv;

@@ -61,7 +61,8 @@ export function finishInfluences(
       for (let k = 0; k < SLOTS; k++) sum += w[k];
       // Strongest first (insertion sort of four).
       for (let i = 1; i < SLOTS; i++) {
-        const x = w[i], j = jj[i];
+        const x = w[i],
+          j = jj[i];
         let k = i - 1;
         while (k >= 0 && w[k] < x) {
           w[k + 1] = w[k];

@@ -35,13 +35,25 @@ export function cotangentLaplacian(positions: Float64Array, count: number, trian
   const cot = new Float64Array(triangles.length); // cotangent at each corner of each kept triangle
   let keptCount = 0;
   for (let f = 0; f < triangleCount; f++) {
-    const a = triangles[3 * f], b = triangles[3 * f + 1], c = triangles[3 * f + 2];
-    const abx = positions[3 * b] - positions[3 * a], aby = positions[3 * b + 1] - positions[3 * a + 1], abz = positions[3 * b + 2] - positions[3 * a + 2];
-    const acx = positions[3 * c] - positions[3 * a], acy = positions[3 * c + 1] - positions[3 * a + 1], acz = positions[3 * c + 2] - positions[3 * a + 2];
-    const bcx = acx - abx, bcy = acy - aby, bcz = acz - abz;
-    const nx = aby * acz - abz * acy, ny = abz * acx - abx * acz, nz = abx * acy - aby * acx;
+    const a = triangles[3 * f],
+      b = triangles[3 * f + 1],
+      c = triangles[3 * f + 2];
+    const abx = positions[3 * b] - positions[3 * a],
+      aby = positions[3 * b + 1] - positions[3 * a + 1],
+      abz = positions[3 * b + 2] - positions[3 * a + 2];
+    const acx = positions[3 * c] - positions[3 * a],
+      acy = positions[3 * c + 1] - positions[3 * a + 1],
+      acz = positions[3 * c + 2] - positions[3 * a + 2];
+    const bcx = acx - abx,
+      bcy = acy - aby,
+      bcz = acz - abz;
+    const nx = aby * acz - abz * acy,
+      ny = abz * acx - abx * acz,
+      nz = abx * acy - aby * acx;
     const doubleArea = Math.sqrt(nx * nx + ny * ny + nz * nz);
-    const ab2 = abx * abx + aby * aby + abz * abz, ac2 = acx * acx + acy * acy + acz * acz, bc2 = bcx * bcx + bcy * bcy + bcz * bcz;
+    const ab2 = abx * abx + aby * aby + abz * abz,
+      ac2 = acx * acx + acy * acy + acz * acz,
+      bc2 = bcx * bcx + bcy * bcy + bcz * bcz;
     const longest2 = Math.max(ab2, ac2, bc2);
     if (!(doubleArea > 2 * DEGENERATE_RATIO * longest2)) continue; // also rejects NaN
     const k = 3 * keptCount++;
@@ -76,7 +88,9 @@ export function cotangentLaplacian(positions: Float64Array, count: number, trian
     val[q] = -w;
   };
   for (let f = 0; f < keptCount; f++) {
-    const a = kept[3 * f], b = kept[3 * f + 1], c = kept[3 * f + 2];
+    const a = kept[3 * f],
+      b = kept[3 * f + 1],
+      c = kept[3 * f + 2];
     put(b, c, 0.5 * cot[3 * f]);
     put(a, c, 0.5 * cot[3 * f + 1]);
     put(a, b, 0.5 * cot[3 * f + 2]);
@@ -86,9 +100,11 @@ export function cotangentLaplacian(positions: Float64Array, count: number, trian
   const rowPtr = new Int32Array(count + 1);
   let out = 0;
   for (let v = 0; v < count; v++) {
-    const start = rowCount[v], end = rowCount[v + 1];
+    const start = rowCount[v],
+      end = rowCount[v + 1];
     for (let i = start + 1; i < end; i++) {
-      const c = col[i], w = val[i];
+      const c = col[i],
+        w = val[i];
       let j = i - 1;
       while (j >= start && col[j] > c) {
         col[j + 1] = col[j];

@@ -27,7 +27,10 @@ export function computeNearestBoneWeights(given: BindInput, options: NearestBone
   const closest = new Float64Array(3);
   const p = input.positions;
   for (let v = 0; v < n; v++) {
-    let d1 = Infinity, d2 = Infinity, j1 = 0, j2 = 0;
+    let d1 = Infinity,
+      d2 = Infinity,
+      j1 = 0,
+      j2 = 0;
     for (let j = 0; j < boneCount; j++) {
       const d = closestOnSegment(segments, j, p[3 * v], p[3 * v + 1], p[3 * v + 2], closest);
       if (d < d1) {

@@ -65,15 +65,18 @@ export class IncompleteCholesky implements Preconditioner {
     }
     lPtr[n] = p;
     for (let r = 0; r < n; r++) {
-      const rs = lPtr[r], re = lPtr[r + 1] - 1; // re: the diagonal
+      const rs = lPtr[r],
+        re = lPtr[r + 1] - 1; // re: the diagonal
       for (let q = rs; q < re; q++) {
         const k = lCol[q];
         // L_rk = (A_rk - Σ_{m<k} L_rm L_km) / L_kk, over the common pattern of rows r and k.
         let s = lVal[q];
-        let i = rs, j = lPtr[k];
+        let i = rs,
+          j = lPtr[k];
         const je = lPtr[k + 1] - 1;
         while (i < q && j < je) {
-          const ci = lCol[i], cj = lCol[j];
+          const ci = lCol[i],
+            cj = lCol[j];
           if (ci === cj) s -= lVal[i++] * lVal[j++];
           else if (ci < cj) i++;
           else j++;

@@ -20,12 +20,17 @@ export interface RefinedMesh {
  * smooth the true one is. Subdividing resolves the fall-off; the input's vertices keep their indices,
  * so their weights are read straight off the refined solve.
  */
-export function refineForHeat(positions: Float64Array, count: number, triangles: Uint32Array, segments: Float64Array): RefinedMesh {
+export function refineForHeat(
+  positions: Float64Array,
+  count: number,
+  triangles: Uint32Array,
+  segments: Float64Array,
+): RefinedMesh {
   let mesh: RefinedMesh = { count, positions, triangles };
   const boneDistance = meanBoneDistance(positions, count, segments);
   if (!(boneDistance > 0)) return mesh;
   let edge = meanEdgeLength(positions, triangles);
-  while (edge > COARSE_RATIO * boneDistance && 4 * mesh.triangles.length / 3 <= MAX_REFINED_TRIANGLES) {
+  while (edge > COARSE_RATIO * boneDistance && (4 * mesh.triangles.length) / 3 <= MAX_REFINED_TRIANGLES) {
     mesh = subdivideMidpoints(mesh);
     edge /= 2;
   }
@@ -39,7 +44,10 @@ function meanBoneDistance(positions: Float64Array, count: number, segments: Floa
   for (let v = 0; v < count; v++) {
     let best = Infinity;
     for (let j = 0; j < boneCount; j++) {
-      best = Math.min(best, closestOnSegment(segments, j, positions[3 * v], positions[3 * v + 1], positions[3 * v + 2], closest));
+      best = Math.min(
+        best,
+        closestOnSegment(segments, j, positions[3 * v], positions[3 * v + 1], positions[3 * v + 2], closest),
+      );
     }
     sum += best;
   }
@@ -50,8 +58,13 @@ function meanEdgeLength(positions: Float64Array, triangles: Uint32Array): number
   let sum = 0;
   for (let f = 0; f < triangles.length; f += 3) {
     for (let k = 0; k < 3; k++) {
-      const a = 3 * triangles[f + k], b = 3 * triangles[f + ((k + 1) % 3)];
-      sum += Math.hypot(positions[a] - positions[b], positions[a + 1] - positions[b + 1], positions[a + 2] - positions[b + 2]);
+      const a = 3 * triangles[f + k],
+        b = 3 * triangles[f + ((k + 1) % 3)];
+      sum += Math.hypot(
+        positions[a] - positions[b],
+        positions[a + 1] - positions[b + 1],
+        positions[a + 2] - positions[b + 2],
+      );
     }
   }
   return triangles.length ? sum / triangles.length : 0;
@@ -85,8 +98,12 @@ export function subdivideMidpoints(mesh: RefinedMesh): RefinedMesh {
     refined[t++] = z;
   };
   for (let f = 0; f < triangles.length; f += 3) {
-    const a = triangles[f], b = triangles[f + 1], c = triangles[f + 2];
-    const ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    const a = triangles[f],
+      b = triangles[f + 1],
+      c = triangles[f + 2];
+    const ab = midpoint(a, b),
+      bc = midpoint(b, c),
+      ca = midpoint(c, a);
     put(a, ab, ca);
     put(ab, b, bc);
     put(ca, bc, c);

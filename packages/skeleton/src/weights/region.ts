@@ -35,12 +35,15 @@ export class BoneRegion {
     /** 1/d per vertex: √H (0 where a vertex takes no heat). */
     inverseLength: Float64Array,
   ) {
-    const n = matrix.n, nnz = matrix.val.length;
+    const n = matrix.n,
+      nnz = matrix.val.length;
     this.edgeCost = new Float64Array(nnz);
     for (let v = 0; v < n; v++) {
       for (let k = matrix.rowPtr[v]; k < matrix.rowPtr[v + 1]; k++) {
         const u = matrix.col[k];
-        const dx = positions[3 * u] - positions[3 * v], dy = positions[3 * u + 1] - positions[3 * v + 1], dz = positions[3 * u + 2] - positions[3 * v + 2];
+        const dx = positions[3 * u] - positions[3 * v],
+          dy = positions[3 * u + 1] - positions[3 * v + 1],
+          dz = positions[3 * u + 2] - positions[3 * v + 2];
         this.edgeCost[k] = 0.5 * Math.sqrt(dx * dx + dy * dy + dz * dz) * (inverseLength[v] + inverseLength[u]);
       }
     }
@@ -84,9 +87,11 @@ export class BoneRegion {
       push(v, 0);
     }
     while (heapSize > 0) {
-      const v = heapVertex[0], key = heapKey[0];
+      const v = heapVertex[0],
+        key = heapKey[0];
       // Pop: move the last element down from the root.
-      const lastKey = heapKey[--heapSize], lastVertex = heapVertex[heapSize];
+      const lastKey = heapKey[--heapSize],
+        lastVertex = heapVertex[heapSize];
       let i = 0;
       for (;;) {
         let c = 2 * i + 1;

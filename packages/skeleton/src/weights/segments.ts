@@ -61,10 +61,13 @@ export function boneSegmentsFromSkeleton(
       const parent = parents[i];
       const parentLength = parent >= 0 ? distance(head, heads[parent]) : 0;
       if (Math.hypot(...dir) === 0 && parentLength > 0) dir = sub(head, heads[parent]);
-      const length =
-        options.leafLength ?? (parentLength > coincident ? 0.5 * parentLength : 0.1 * size);
+      const length = options.leafLength ?? (parentLength > coincident ? 0.5 * parentLength : 0.1 * size);
       const norm = Math.hypot(...dir) || 1;
-      tail = [head[0] + (dir[0] / norm) * length, head[1] + (dir[1] / norm) * length, head[2] + (dir[2] / norm) * length];
+      tail = [
+        head[0] + (dir[0] / norm) * length,
+        head[1] + (dir[1] / norm) * length,
+        head[2] + (dir[2] / norm) * length,
+      ];
     }
     segments.push({ name: names[i], head: [...head], tail: [...tail] });
   }
@@ -77,12 +80,20 @@ export function boneSegmentsFromSkeleton(
  * centroid, where the centroid says nothing about a direction).
  */
 function fitLeaf(i: number, heads: readonly Vec3[], positions: Float32Array, minLength: number): Vec3 | null {
-  let sx = 0, sy = 0, sz = 0, count = 0;
+  let sx = 0,
+    sy = 0,
+    sz = 0,
+    count = 0;
   for (let v = 0; v + 2 < positions.length; v += 3) {
-    const x = positions[v], y = positions[v + 1], z = positions[v + 2];
-    let nearest = -1, best = Infinity;
+    const x = positions[v],
+      y = positions[v + 1],
+      z = positions[v + 2];
+    let nearest = -1,
+      best = Infinity;
     for (let j = 0; j < heads.length; j++) {
-      const dx = x - heads[j][0], dy = y - heads[j][1], dz = z - heads[j][2];
+      const dx = x - heads[j][0],
+        dy = y - heads[j][1],
+        dz = z - heads[j][2];
       const d = dx * dx + dy * dy + dz * dz;
       if (d < best) {
         best = d;
@@ -98,7 +109,7 @@ function fitLeaf(i: number, heads: readonly Vec3[], positions: Float32Array, min
   }
   if (count === 0) return null;
   const head = heads[i];
-  const tail: Vec3 = [2 * sx / count - head[0], 2 * sy / count - head[1], 2 * sz / count - head[2]];
+  const tail: Vec3 = [(2 * sx) / count - head[0], (2 * sy) / count - head[1], (2 * sz) / count - head[2]];
   return distance(tail, head) > minLength ? tail : null;
 }
 
@@ -133,15 +144,23 @@ export function closestOnSegment(
   out: Float64Array,
 ): number {
   const o = 6 * j;
-  const ax = segments[o], ay = segments[o + 1], az = segments[o + 2];
-  const dx = segments[o + 3] - ax, dy = segments[o + 4] - ay, dz = segments[o + 5] - az;
+  const ax = segments[o],
+    ay = segments[o + 1],
+    az = segments[o + 2];
+  const dx = segments[o + 3] - ax,
+    dy = segments[o + 4] - ay,
+    dz = segments[o + 5] - az;
   const len2 = dx * dx + dy * dy + dz * dz;
   let t = len2 > 0 ? ((px - ax) * dx + (py - ay) * dy + (pz - az) * dz) / len2 : 0;
   t = t < 0 ? 0 : t > 1 ? 1 : t;
-  const cx = ax + t * dx, cy = ay + t * dy, cz = az + t * dz;
+  const cx = ax + t * dx,
+    cy = ay + t * dy,
+    cz = az + t * dz;
   out[0] = cx;
   out[1] = cy;
   out[2] = cz;
-  const ex = px - cx, ey = py - cy, ez = pz - cz;
+  const ex = px - cx,
+    ey = py - cy,
+    ez = pz - cz;
   return Math.sqrt(ex * ex + ey * ey + ez * ez); // not Math.hypot: this is the hot loop of every bind
 }

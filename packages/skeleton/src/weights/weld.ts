@@ -30,14 +30,20 @@ export function weldByPosition(positions: Float32Array, indices: Uint32Array | n
   let count = 0;
 
   for (let v = 0; v < n; v++) {
-    const x = positions[3 * v], y = positions[3 * v + 1], z = positions[3 * v + 2];
-    const cx = Math.floor(x / cell), cy = Math.floor(y / cell), cz = Math.floor(z / cell);
+    const x = positions[3 * v],
+      y = positions[3 * v + 1],
+      z = positions[3 * v + 2];
+    const cx = Math.floor(x / cell),
+      cy = Math.floor(y / cell),
+      cz = Math.floor(z / cell);
     let found = -1;
     search: for (let dx = -1; dx <= 1; dx++) {
       for (let dy = -1; dy <= 1; dy++) {
         for (let dz = -1; dz <= 1; dz++) {
           for (let w = heads[hashCell(cx + dx, cy + dy, cz + dz) & mask]; w >= 0; w = next[w]) {
-            const ex = welded[3 * w] - x, ey = welded[3 * w + 1] - y, ez = welded[3 * w + 2] - z;
+            const ex = welded[3 * w] - x,
+              ey = welded[3 * w + 1] - y,
+              ez = welded[3 * w + 2] - z;
             if (ex * ex + ey * ey + ez * ez <= eps2) {
               found = w;
               break search;

@@ -15,7 +15,8 @@ What could not be kept is printed as a warning.`,
     const { positional, options } = parseArgs(argv, ['max-influences'], []);
     if (positional.length !== 2) throw new UsageError('convert needs IN and OUT');
     const [input, out] = positional;
-    const format = extname(out).toLowerCase() === '.gltf' ? 'gltf' : extname(out).toLowerCase() === '.glb' ? 'glb' : null;
+    const format =
+      extname(out).toLowerCase() === '.gltf' ? 'gltf' : extname(out).toLowerCase() === '.glb' ? 'glb' : null;
     if (!format) throw new UsageError(`OUT must end in .glb or .gltf: ${out}`);
     const max = options.get('max-influences') ?? '4';
     if (max !== '4' && max !== '8') throw new UsageError('--max-influences must be 4 or 8');

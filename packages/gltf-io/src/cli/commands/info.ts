@@ -30,7 +30,11 @@ export interface Summary {
 
 export function summarize(document: RigDocument): Summary {
   return {
-    scenes: document.scenes.map((scene, i) => ({ name: scene.name, roots: scene.roots.length, default: i === document.scene })),
+    scenes: document.scenes.map((scene, i) => ({
+      name: scene.name,
+      roots: scene.roots.length,
+      default: i === document.scene,
+    })),
     nodes: document.skeleton.bones.length,
     skins: document.skins.map((skin) => ({ name: skin.name, joints: skin.joints.length, root: skin.skeletonRoot })),
     meshes: document.meshes.map((mesh) => ({
@@ -53,10 +57,14 @@ function formatSummary(s: Summary, warnings: readonly string[]): string {
   const lines: string[] = [];
   const quote = (name: string | null) => (name === null ? '-' : JSON.stringify(name));
   lines.push(`scenes: ${s.scenes.length}`);
-  s.scenes.forEach((scene, i) => lines.push(`  [${i}] ${quote(scene.name)}: ${scene.roots} root node(s)${scene.default ? ' (default)' : ''}`));
+  s.scenes.forEach((scene, i) =>
+    lines.push(`  [${i}] ${quote(scene.name)}: ${scene.roots} root node(s)${scene.default ? ' (default)' : ''}`),
+  );
   lines.push(`nodes: ${s.nodes}`);
   lines.push(`skins: ${s.skins.length}`);
-  s.skins.forEach((skin, i) => lines.push(`  [${i}] ${quote(skin.name)}: ${skin.joints} joints, root ${quote(skin.root)}`));
+  s.skins.forEach((skin, i) =>
+    lines.push(`  [${i}] ${quote(skin.name)}: ${skin.joints} joints, root ${quote(skin.root)}`),
+  );
   lines.push(`meshes: ${s.meshes.length}`);
   s.meshes.forEach((m, i) =>
     lines.push(
@@ -66,7 +74,9 @@ function formatSummary(s: Summary, warnings: readonly string[]): string {
   );
   lines.push(`clips: ${s.clips.length}`);
   s.clips.forEach((c, i) =>
-    lines.push(`  [${i}] ${quote(c.name)}: ${c.duration.toFixed(3)} s, ${c.channels} channel(s), ${c.interpolations.join('/') || '-'}`),
+    lines.push(
+      `  [${i}] ${quote(c.name)}: ${c.duration.toFixed(3)} s, ${c.channels} channel(s), ${c.interpolations.join('/') || '-'}`,
+    ),
   );
   for (const warning of warnings) lines.push(`warning: ${warning}`);
   return lines.join('\n');

@@ -15,7 +15,8 @@ none: the rest pose) is sampled at --time (default 0).`,
     const { positional, options } = parseArgs(argv, ['clip', 'time'], []);
     if (positional.length !== 1) throw new UsageError('pose needs exactly one FILE');
     const time = Number(options.get('time') ?? '0');
-    if (!Number.isFinite(time)) throw new UsageError(`--time must be a number of seconds, not "${options.get('time')}"`);
+    if (!Number.isFinite(time))
+      throw new UsageError(`--time must be a number of seconds, not "${options.get('time')}"`);
     const clipArg = options.get('clip');
     const { document, source } = await importGltfFile(positional[0]);
     let clip: number | null | undefined;

@@ -29,7 +29,9 @@ Khronos glTF validator, prints a summary, and exits with 1 when either finds an 
             validateWeights(primitive.skin, jointCount);
           } catch (error) {
             ownErrors++;
-            output.out(`bonework error: node "${instance.node}" mesh ${instance.mesh} primitive ${p}: ${(error as Error).message}`);
+            output.out(
+              `bonework error: node "${instance.node}" mesh ${instance.mesh} primitive ${p}: ${(error as Error).message}`,
+            );
           }
         });
       });
@@ -40,7 +42,9 @@ Khronos glTF validator, prints a summary, and exits with 1 when either finds an 
     output.out(`bonework: ${ownErrors} error(s)`);
     const khronos = await runKhronos(path);
     for (const message of khronos.messages) output.out(`khronos: ${message}`);
-    output.out(`khronos: ${khronos.errors} error(s), ${khronos.warnings} warning(s), ${khronos.infos} info(s), ${khronos.hints} hint(s)`);
+    output.out(
+      `khronos: ${khronos.errors} error(s), ${khronos.warnings} warning(s), ${khronos.infos} info(s), ${khronos.hints} hint(s)`,
+    );
     return ownErrors > 0 || khronos.errors > 0 ? 1 : 0;
   },
 };
@@ -49,7 +53,8 @@ async function runKhronos(path: string): Promise<KhronosReport> {
   if (extname(path).toLowerCase() !== '.gltf') return validateWithKhronos(new Uint8Array(await readFile(path)));
   const input = await readGltfInput(path);
   const files = new Map<string, Uint8Array>();
-  if (!(input instanceof Uint8Array) && input.resources instanceof Map) for (const [k, v] of input.resources) files.set(k, v);
+  if (!(input instanceof Uint8Array) && input.resources instanceof Map)
+    for (const [k, v] of input.resources) files.set(k, v);
   const main = basename(path);
   files.set(main, new Uint8Array(await readFile(path)));
   return validateWithKhronos({ files, main });

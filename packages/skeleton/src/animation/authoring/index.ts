@@ -1,9 +1,27 @@
 // Key authoring: per-key interpolation and bezier handles over glTF tracks, and key edits on clips.
 export * from './errors';
-export { keyedTrack, toGltfTrack, sampleKeyedTrack, autoTangent, segmentHandles, gltfInterpolationOf, holdTime } from './keyedTrack';
+export {
+  keyedTrack,
+  toGltfTrack,
+  sampleKeyedTrack,
+  autoTangent,
+  segmentHandles,
+  gltfInterpolationOf,
+  holdTime,
+} from './keyedTrack';
 export type { Key, KeyedTrack, KeyInterpolation } from './keyedTrack';
 export {
-  KEY_MERGE_DISTANCE, findTrack, insertKey, insertKeys, deleteKeys, moveKeys, earliestMove, setKeyInterpolation, setKeyHandles,
-  copyKeys, pasteKeys, keyTimes,
+  KEY_MERGE_DISTANCE,
+  findTrack,
+  insertKey,
+  insertKeys,
+  deleteKeys,
+  moveKeys,
+  earliestMove,
+  setKeyInterpolation,
+  setKeyHandles,
+  copyKeys,
+  pasteKeys,
+  keyTimes,
 } from './keyEdits';
 export type { KeyRef, NewKey, KeyClipboard } from './keyEdits';

@@ -42,7 +42,8 @@ function normalizedQuat(q: readonly number[]): number[] {
 /** Each rotation key in the hemisphere of the one before (so that cubic and linear paths take the short way). */
 function alignHemispheres(keys: Key[]): Key[] {
   for (let k = 1; k < keys.length; k++) {
-    const a = keys[k - 1].value, b = keys[k].value;
+    const a = keys[k - 1].value,
+      b = keys[k].value;
     if (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] >= 0) continue;
     const neg = (v: readonly number[] | null) => (v ? v.map((x) => -x) : null);
     const key = keys[k];
@@ -58,14 +59,20 @@ function tidy(path: TrackPath, keys: Key[]): Key[] {
 }
 
 /** Rebuilds the clip with some tracks replaced (null: removed, as a glTF track needs a key); duration = last key. */
-function withTracks(clip: Clip, changed: ReadonlyMap<number, readonly Key[] | null>, added: readonly KeyedTrack[] = []): Clip {
+function withTracks(
+  clip: Clip,
+  changed: ReadonlyMap<number, readonly Key[] | null>,
+  added: readonly KeyedTrack[] = [],
+): Clip {
   const tracks: Track[] = [];
   clip.tracks.forEach((track, i) => {
     if (!changed.has(i)) return tracks.push(track);
     const keys = changed.get(i);
-    if (keys && keys.length) tracks.push(toGltfTrack({ target: track.target, path: track.path, keys: tidy(track.path, [...keys]) }));
+    if (keys && keys.length)
+      tracks.push(toGltfTrack({ target: track.target, path: track.path, keys: tidy(track.path, [...keys]) }));
   });
-  for (const keyed of added) if (keyed.keys.length) tracks.push(toGltfTrack({ ...keyed, keys: tidy(keyed.path, [...keyed.keys]) }));
+  for (const keyed of added)
+    if (keyed.keys.length) tracks.push(toGltfTrack({ ...keyed, keys: tidy(keyed.path, [...keyed.keys]) }));
   return { name: clip.name, duration: lastKeyTime(tracks), tracks };
 }
 
@@ -89,7 +96,8 @@ function checkValue(path: TrackPath, value: readonly number[], width: number | u
   if (width !== undefined && value.length !== width) {
     throw new KeyEditError('bad-value', `a ${path} key has ${width} numbers, not ${value.length}`);
   }
-  if (value.length === 0 || !value.every(Number.isFinite)) throw new KeyEditError('bad-value', `${path} key value is not finite`);
+  if (value.length === 0 || !value.every(Number.isFinite))
+    throw new KeyEditError('bad-value', `${path} key value is not finite`);
   return path === 'rotation' ? normalizedQuat(value) : value;
 }
 
@@ -144,7 +152,10 @@ function byTrack(clip: Clip, refs: readonly KeyRef[]): Map<number, Set<number>> 
 export function deleteKeys(clip: Clip, refs: readonly KeyRef[]): Clip {
   const changed = new Map<number, Key[] | null>();
   for (const [track, picked] of byTrack(clip, refs)) {
-    changed.set(track, keyedTrack(clip.tracks[track]).keys.filter((_, k) => !picked.has(k)));
+    changed.set(
+      track,
+      keyedTrack(clip.tracks[track]).keys.filter((_, k) => !picked.has(k)),
+    );
   }
   return withTracks(clip, changed);
 }
@@ -161,7 +172,9 @@ export function moveKeys(clip: Clip, refs: readonly KeyRef[], dt: number): Clip 
   for (const [track, picked] of byTrack(clip, refs)) {
     const keys = keyedTrack(clip.tracks[track]).keys;
     const moved = keys.filter((_, k) => picked.has(k)).map((key) => ({ ...key, time: checkTime(key.time + dt) }));
-    const stay = keys.filter((key, k) => !picked.has(k) && !moved.some((m) => Math.abs(m.time - key.time) < KEY_MERGE_DISTANCE));
+    const stay = keys.filter(
+      (key, k) => !picked.has(k) && !moved.some((m) => Math.abs(m.time - key.time) < KEY_MERGE_DISTANCE),
+    );
     changed.set(track, [...stay, ...moved]);
   }
   return withTracks(clip, changed);
@@ -178,17 +191,26 @@ export function earliestMove(clip: Clip, refs: readonly KeyRef[]): number {
 export function setKeyInterpolation(clip: Clip, refs: readonly KeyRef[], interpolation: KeyInterpolation): Clip {
   const changed = new Map<number, Key[]>();
   for (const [track, picked] of byTrack(clip, refs)) {
-    changed.set(track, keyedTrack(clip.tracks[track]).keys.map((key, k) => (picked.has(k) ? { ...key, interpolation } : key)));
+    changed.set(
+      track,
+      keyedTrack(clip.tracks[track]).keys.map((key, k) => (picked.has(k) ? { ...key, interpolation } : key)),
+    );
   }
   return withTracks(clip, changed);
 }
 
 /** Sets the bezier handles of one key (null: automatic). */
-export function setKeyHandles(clip: Clip, ref: KeyRef, inHandle: readonly number[] | null, outHandle: readonly number[] | null): Clip {
+export function setKeyHandles(
+  clip: Clip,
+  ref: KeyRef,
+  inHandle: readonly number[] | null,
+  outHandle: readonly number[] | null,
+): Clip {
   const keys = keysOf(clip, ref);
   const width = keys[ref.key].value.length;
   for (const h of [inHandle, outHandle]) {
-    if (h && (h.length !== width || !h.every(Number.isFinite))) throw new KeyEditError('bad-value', `a handle has ${width} finite numbers`);
+    if (h && (h.length !== width || !h.every(Number.isFinite)))
+      throw new KeyEditError('bad-value', `a handle has ${width} finite numbers`);
   }
   const next = keys.map((key, k) => (k === ref.key ? { ...key, inHandle, outHandle } : key));
   return withTracks(clip, new Map([[ref.track, next]]));
@@ -196,13 +218,20 @@ export function setKeyHandles(clip: Clip, ref: KeyRef, inHandle: readonly number
 
 /** Copied keys, with times relative to the earliest of them: pasteKeys puts that one at the playhead. */
 export interface KeyClipboard {
-  readonly keys: readonly { readonly target: string; readonly path: TrackPath; readonly offset: number; readonly key: Key }[];
+  readonly keys: readonly {
+    readonly target: string;
+    readonly path: TrackPath;
+    readonly offset: number;
+    readonly key: Key;
+  }[];
 }
 
 export function copyKeys(clip: Clip, refs: readonly KeyRef[]): KeyClipboard {
   const picked = refs.map((ref) => ({ track: clip.tracks[ref.track], key: keysOf(clip, ref)[ref.key] }));
   const start = Math.min(...picked.map((p) => p.key.time));
-  return { keys: picked.map(({ track, key }) => ({ target: track.target, path: track.path, offset: key.time - start, key })) };
+  return {
+    keys: picked.map(({ track, key }) => ({ target: track.target, path: track.path, offset: key.time - start, key })),
+  };
 }
 
 /**
@@ -212,7 +241,13 @@ export function copyKeys(clip: Clip, refs: readonly KeyRef[]): KeyClipboard {
 export function pasteKeys(clip: Clip, clipboard: KeyClipboard, time: number): Clip {
   let next = insertKeys(
     clip,
-    clipboard.keys.map(({ target, path, offset, key }) => ({ target, path, time: time + offset, value: key.value, interpolation: key.interpolation })),
+    clipboard.keys.map(({ target, path, offset, key }) => ({
+      target,
+      path,
+      time: time + offset,
+      value: key.value,
+      interpolation: key.interpolation,
+    })),
   );
   // Handles are values beside the key: put them back on the pasted keys.
   const changed = new Map<number, Key[]>();

@@ -82,9 +82,15 @@ function decode(track: Track): KeyedTrack {
   const inTangent = (j: number) => j * stride;
   const outTangent = (j: number) => j * stride + 2 * width;
   const isHold = (j: number) =>
-    interpolation !== 'STEP' && j >= 1 && j + 1 < n && times[j] === holdTime(times[j + 1]) &&
+    interpolation !== 'STEP' &&
+    j >= 1 &&
+    j + 1 < n &&
+    times[j] === holdTime(times[j + 1]) &&
     equalAt(values, value(j), value(j - 1), width) &&
-    (!cubic || (zeroAt(values, outTangent(j - 1), width) && zeroAt(values, inTangent(j), width) && zeroAt(values, outTangent(j), width)));
+    (!cubic ||
+      (zeroAt(values, outTangent(j - 1), width) &&
+        zeroAt(values, inTangent(j), width) &&
+        zeroAt(values, outTangent(j), width)));
 
   const isLine = (j: number) => {
     const dt = times[j + 1] - times[j];
@@ -101,7 +107,8 @@ function decode(track: Track): KeyedTrack {
   if (cubic) for (let j = 0; j + 1 < n && !anyCurve; j++) anyCurve = !isHold(j + 1) && !isLine(j);
 
   const keys: Key[] = [];
-  const single: KeyInterpolation = interpolation === 'STEP' ? 'constant' : interpolation === 'LINEAR' ? 'linear' : 'bezier';
+  const single: KeyInterpolation =
+    interpolation === 'STEP' ? 'constant' : interpolation === 'LINEAR' ? 'linear' : 'bezier';
   let inHandle: number[] | null = null;
   for (let j = 0; j < n; j++) {
     const v = vectorAt(values, value(j), width);
@@ -141,10 +148,12 @@ function decode(track: Track): KeyedTrack {
 export function autoTangent(keys: readonly Key[], k: number): number[] {
   const v = keys[k].value;
   if (k === 0 || k === keys.length - 1) return v.map(() => 0);
-  const prev = keys[k - 1], next = keys[k + 1];
+  const prev = keys[k - 1],
+    next = keys[k + 1];
   const span = next.time - prev.time;
   return v.map((x, i) => {
-    const a = prev.value[i], b = next.value[i];
+    const a = prev.value[i],
+      b = next.value[i];
     if ((x >= a && x >= b) || (x <= a && x <= b)) return 0;
     return (b - a) / span;
   });
@@ -152,7 +161,8 @@ export function autoTangent(keys: readonly Key[], k: number): number[] {
 
 /** The Bezier control points of segment k → k + 1 (explicit handles, or automatic ones). */
 export function segmentHandles(keys: readonly Key[], k: number): [readonly number[], readonly number[]] {
-  const a = keys[k], b = keys[k + 1];
+  const a = keys[k],
+    b = keys[k + 1];
   const dt = b.time - a.time;
   const out = a.outHandle ?? autoTangent(keys, k).map((m, i) => a.value[i] + (m * dt) / 3);
   const inn = b.inHandle ?? autoTangent(keys, k + 1).map((m, i) => b.value[i] - (m * dt) / 3);
@@ -230,7 +240,8 @@ export function sampleKeyedTrack(keyed: KeyedTrack, time: number): number[] {
   if (time >= last.time) return [...last.value];
   let k = 0;
   while (keys[k + 1].time <= time) k++;
-  const a = keys[k], b = keys[k + 1];
+  const a = keys[k],
+    b = keys[k + 1];
   const u = (time - a.time) / (b.time - a.time);
   const rotation = keyed.path === 'rotation';
   switch (a.interpolation) {
@@ -244,7 +255,9 @@ export function sampleKeyedTrack(keyed: KeyedTrack, time: number): number[] {
     case 'bezier': {
       const [p1, p2] = segmentHandles(keys, k);
       const w = 1 - u;
-      const p = a.value.map((x, i) => w * w * w * x + 3 * w * w * u * p1[i] + 3 * w * u * u * p2[i] + u * u * u * b.value[i]);
+      const p = a.value.map(
+        (x, i) => w * w * w * x + 3 * w * w * u * p1[i] + 3 * w * u * u * p2[i] + u * u * u * b.value[i],
+      );
       return rotation ? normalized(p) : p;
     }
   }

@@ -99,7 +99,8 @@ export class WasmSkinner {
     outNormals: Float32Array | null,
   ): boolean {
     const vertexCount = positions.length / 3;
-    if (weights.weights.length !== vertexCount * weights.influences || weights.joints.length !== weights.weights.length) return false;
+    if (weights.weights.length !== vertexCount * weights.influences || weights.joints.length !== weights.weights.length)
+      return false;
     if (skinMatrices.length > MATRIX_SLOTS * 16) return false;
     const r = this.resident(weights, vertexCount);
     if (!r) return false;
@@ -133,11 +134,24 @@ export class WasmSkinner {
 
   private resident(weights: SkinWeights, vertexCount: number): Resident | null {
     const known = this.residents.get(weights.weights);
-    if (known && known.joints === weights.joints && known.vertexCount === vertexCount && known.influences === weights.influences) return known;
+    if (
+      known &&
+      known.joints === weights.joints &&
+      known.vertexCount === vertexCount &&
+      known.influences === weights.influences
+    )
+      return known;
     const inf = weights.influences;
     // Each vec3 output is written 16 bytes at a time: 4 spare bytes after it (align16 of 12n + 4).
     const vec3Bytes = align16(12 * vertexCount + 4);
-    const sizes = [align16(2 * inf * vertexCount), align16(4 * inf * vertexCount), vec3Bytes, vec3Bytes, vec3Bytes, vec3Bytes];
+    const sizes = [
+      align16(2 * inf * vertexCount),
+      align16(4 * inf * vertexCount),
+      vec3Bytes,
+      vec3Bytes,
+      vec3Bytes,
+      vec3Bytes,
+    ];
     const size = sizes.reduce((a, b) => a + b, 0);
     if (this.top + size - MATRIX_BYTES > RESIDENT_BUDGET) this.clear();
     if (!this.reserve(this.top + size)) return null;
