@@ -31,6 +31,8 @@ export type GltfErrorCode =
   | 'bad-uri'
   /** An `http(s)` (or other scheme) URI: nothing is fetched from the network. */
   | 'network-uri'
+  /** A relative URI that resolves outside the folder of the .gltf (`..`, an absolute path, a symlink out). */
+  | 'outside-folder'
   /** `extensionsRequired` names an extension the importer cannot read. */
   | 'unsupported-extension'
   /** A count no real file of this size could back (an accessor claiming 2³¹ elements). */

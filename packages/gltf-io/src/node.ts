@@ -1,17 +1,32 @@
 // Node-only helpers (file system): not exported from index.ts, so the browser bundle has no `fs`.
-import { readFile, mkdir, writeFile } from 'node:fs/promises';
-import { basename, dirname, extname, join } from 'node:path';
+// Every `rig` command reads and writes through these two, so that each stays inside the folders it is given:
+// it reads only files inside the input's folder and writes only OUT and the files named after it beside it.
+import { randomUUID } from 'node:crypto';
+import { lstat, mkdir, readFile, realpath, rename, rm, writeFile } from 'node:fs/promises';
+import { basename, dirname, extname, isAbsolute, join, relative, resolve, sep } from 'node:path';
 import { GltfError } from './errors';
 import { importGltf, type ImportOptions } from './import/importGltf';
 import type { ImportResult } from './import/convert';
 import type { ExportResult } from './export/exportGltf';
+import { isPlainFileName, outsideFolder } from './paths';
 import type { GltfInput } from './read';
+import { fileUrisOf, isDataUri, isNetworkUri } from './resources';
+
+/** A model file as read from disk. */
+export interface GltfFile {
+  readonly input: GltfInput;
+  /** The bytes of the model file itself. */
+  readonly bytes: Uint8Array;
+  /** The real paths of the files the model names that were read: what writing its export must not replace. */
+  readonly resources: readonly string[];
+}
 
 /**
- * A `.glb`, or a `.gltf` with the files its relative URIs name (read from beside it), as an importGltf input.
- * Files that cannot be read are left out: the import then reports them as missing, naming the part.
+ * A `.glb`, or a `.gltf` with the files its relative URIs name inside its folder. A URI that resolves
+ * outside that folder (`..`, `%2e%2e`, an absolute path, a symlink out of it) is a GltfError naming it;
+ * nothing outside is read. Files that cannot be read are left out: the import then reports them as missing.
  */
-export async function readGltfInput(path: string): Promise<GltfInput> {
+export async function readGltfFile(path: string): Promise<GltfFile> {
   let bytes: Uint8Array;
   try {
     bytes = new Uint8Array(await readFile(path));
@@ -22,61 +37,123 @@ export async function readGltfInput(path: string): Promise<GltfInput> {
       `cannot read ${path}: ${(error as NodeJS.ErrnoException).code ?? (error as Error).message}`,
     );
   }
-  if (extname(path).toLowerCase() !== '.gltf') return bytes;
-  const text = new TextDecoder().decode(bytes);
-  let json: { buffers?: { uri?: unknown }[]; images?: { uri?: unknown }[] };
+  if (extname(path).toLowerCase() !== '.gltf') return { input: bytes, bytes, resources: [] };
+  let json: unknown;
   try {
-    json = JSON.parse(text);
+    json = JSON.parse(new TextDecoder().decode(bytes));
   } catch (error) {
     throw new GltfError('bad-json', 'json', (error as Error).message);
   }
-  const uris = [
-    ...(Array.isArray(json?.buffers) ? json.buffers : []),
-    ...(Array.isArray(json?.images) ? json.images : []),
-  ]
-    .map((item) => item?.uri)
-    .filter(
-      (uri): uri is string => typeof uri === 'string' && !/^[a-z][a-z0-9+.-]*:/i.test(uri) && !uri.startsWith('/'),
-    );
+  const name = basename(path);
+  const uris = fileUrisOf(json, name);
+  const folder = await realpath(dirname(path));
   const resources = new Map<string, Uint8Array>();
-  await Promise.all(
-    [...new Set(uris)].map(async (uri) => {
-      try {
-        resources.set(uri, new Uint8Array(await readFile(join(dirname(path), safeDecode(uri)))));
-      } catch {
-        // Reported by the import as a missing file, with the part that names it.
-      }
-    }),
-  );
-  return { json, resources };
-}
-
-function safeDecode(uri: string): string {
-  try {
-    return decodeURIComponent(uri);
-  } catch {
-    return uri;
+  const read: string[] = [];
+  for (const { part, uri, path: inside } of uris) {
+    if (resources.has(uri) || inside === '') continue;
+    const real = await realpath(join(folder, ...inside.split('/'))).catch(() => null);
+    if (real === null) continue; // missing: reported by the import, with the part that names it
+    if (!isInside(folder, real)) throw outsideFolder(part, uri, 'through a symlink', name);
+    try {
+      resources.set(uri, new Uint8Array(await readFile(real)));
+      read.push(real);
+    } catch {
+      // a folder, or unreadable: reported by the import as missing
+    }
   }
+  return { input: { json, resources }, bytes, resources: read };
 }
 
-/** importGltf on a file path (`.glb`, or `.gltf` with its files beside it). */
-export async function importGltfFile(path: string, options: ImportOptions = {}): Promise<ImportResult> {
+/** readGltfFile's input alone. */
+export async function readGltfInput(path: string): Promise<GltfInput> {
+  return (await readGltfFile(path)).input;
+}
+
+/** importGltf on a file path (`.glb`, or `.gltf` with its files inside its folder), with the files it read. */
+export async function importGltfFile(
+  path: string,
+  options: ImportOptions = {},
+): Promise<ImportResult & Pick<GltfFile, 'resources'>> {
   const name = options.name ?? basename(path, extname(path));
-  return importGltf(await readGltfInput(path), { ...options, name });
+  const { input, resources } = await readGltfFile(path);
+  return { ...(await importGltf(input, { ...options, name })), resources };
 }
 
-/** Writes an export to disk: the GLB at `path`, or the `.gltf` at `path` and its files beside it. */
-export async function writeExport(result: ExportResult, path: string): Promise<string[]> {
+export interface WriteOptions {
+  /** Files the write must not replace (the input's resources, from readGltfFile): it is refused instead. */
+  readonly keep?: readonly string[];
+}
+
+/**
+ * Writes an export: the GLB at `path`, or the `.gltf` at `path` and the files it names beside it. Before
+ * anything is written, every file must be a plain name in `path`'s folder that the `.gltf` names, and none
+ * may be one of `keep`. Each file is written beside its target and renamed over it, so a symlink there is
+ * replaced, never written through. Each is read back before the paths written are returned.
+ */
+export async function writeExport(result: ExportResult, path: string, options: WriteOptions = {}): Promise<string[]> {
+  const files = plannedFiles(result, path);
   await mkdir(dirname(path), { recursive: true });
-  if (result.format === 'glb') {
-    await writeFile(path, result.glb);
-    return [path];
+  const folder = await realpath(dirname(path));
+  const keep = new Set(options.keep ?? []);
+  for (const file of files) {
+    if (keep.has(join(folder, basename(file.target))))
+      throw new Error(`would overwrite ${file.target}, a file the input reads; choose another OUT`);
   }
-  const written: string[] = [];
-  for (const [name, bytes] of result.files) {
-    const target = name.endsWith('.gltf') ? path : join(dirname(path), name);
-    await writeFile(target, bytes);
-    written.push(target);
+  for (const file of files) await replaceFile(file.target, file.bytes);
+  for (const file of files) {
+    const back = (await lstat(file.target)).isFile() ? new Uint8Array(await readFile(file.target)) : null;
+    if (!back || !sameBytes(back, file.bytes)) throw new Error(`${file.target} does not read back as written`);
   }
-  return written;
+  return files.map((file) => file.target);
+}
+
+/** The files to write, the `.gltf` last, after checking that they stay in the folder and the `.gltf` names them. */
+function plannedFiles(result: ExportResult, path: string): { target: string; bytes: Uint8Array }[] {
+  if (result.format === 'glb') return [{ target: path, bytes: result.glb }];
+  const names = [...result.files.keys()];
+  const mains = names.filter((name) => name.toLowerCase().endsWith('.gltf'));
+  if (mains.length !== 1) throw new Error(`the export holds ${mains.length} .gltf files, not 1; nothing written`);
+  const main = mains[0];
+  const others = names.filter((name) => name !== main);
+  for (const name of others) {
+    if (!isPlainFileName(name) || resolve(dirname(path), name) === resolve(path))
+      throw new Error(`the export names a file "${name}" that cannot go beside ${basename(path)}; nothing written`);
+  }
+  let json: { buffers?: { uri?: unknown }[]; images?: { uri?: unknown }[] };
+  try {
+    json = JSON.parse(new TextDecoder().decode(result.files.get(main)));
+  } catch {
+    throw new Error(`the exported ${main} is not JSON; nothing written`);
+  }
+  for (const item of [...(json.buffers ?? []), ...(json.images ?? [])]) {
+    const uri = item.uri;
+    if (typeof uri !== 'string' || isDataUri(uri) || isNetworkUri(uri)) continue;
+    if (!others.includes(uri))
+      throw new Error(`the exported ${main} names "${uri}", which is not among the files written; nothing written`);
+  }
+  return [
+    ...others.map((name) => ({ target: join(dirname(path), name), bytes: result.files.get(name)! })),
+    { target: path, bytes: result.files.get(main)! },
+  ];
+}
+
+/** Writes a new file beside `target` and renames it over `target`: a symlink there is replaced, not followed. */
+async function replaceFile(target: string, bytes: Uint8Array): Promise<void> {
+  const temp = join(dirname(target), `.${basename(target)}.${randomUUID().slice(0, 8)}.tmp`);
+  await writeFile(temp, bytes, { flag: 'wx' });
+  try {
+    await rename(temp, target);
+  } catch (error) {
+    await rm(temp, { force: true });
+    throw error;
+  }
+}
+
+function isInside(folder: string, path: string): boolean {
+  const rel = relative(folder, path);
+  return rel !== '' && !isAbsolute(rel) && rel.split(sep)[0] !== '..';
+}
+
+function sameBytes(a: Uint8Array, b: Uint8Array): boolean {
+  return Buffer.from(a.buffer, a.byteOffset, a.byteLength).equals(b);
 }

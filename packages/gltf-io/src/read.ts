@@ -1,7 +1,7 @@
 import type { Document, JSONDocument } from '@gltf-transform/core';
 import { gltfIO } from './io';
 import { GltfError } from './errors';
-import { isDataUri, isNetworkUri, lookupResource, type ResourceLookup } from './resources';
+import { fileUrisOf, isDataUri, isNetworkUri, lookupResource, type ResourceLookup } from './resources';
 import { preflightJson, splitGltfBytes, SUPPORTED_EXTENSIONS, type MeshoptDecoderLike } from './preflight';
 
 /**
@@ -46,6 +46,7 @@ export function checkInput(input: GltfInput): CheckedInput {
     input instanceof Uint8Array
       ? splitGltfBytes(input)
       : { json: typeof input.json === 'string' ? parseJsonText(input.json) : input.json, bin: null };
+  fileUrisOf(json); // a URI that resolves outside the folder names none of the files: refused, naming it
   const missingImages = findMissingImages(json, given);
   const resources = withEmptyImages(given, missingImages);
   preflightJson(json, resources, bin, { supportedExtensions: READABLE });

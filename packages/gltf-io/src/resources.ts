@@ -1,22 +1,52 @@
+import { folderPathOf, outsideFolder } from './paths';
+
 /**
- * External files a .gltf refers to. In Node these are the files beside the .gltf; in the browser, the set of
- * files the user dropped. Nothing is ever fetched.
+ * External files a .gltf refers to. In Node these are the files inside the .gltf's folder (node.ts reads
+ * them); in the browser, the set of files the user chose. Nothing is ever fetched.
  */
 export type ResourceLookup = ((uri: string) => Uint8Array | undefined) | ReadonlyMap<string, Uint8Array>;
 
 /**
- * The bytes for a relative URI as written in the glTF JSON, trying it verbatim, percent-decoded, and both
- * without a leading `./` (files dropped in a browser are keyed by their plain names).
+ * The bytes for a relative URI as written in the glTF JSON: the URI verbatim, or the path it resolves to
+ * inside the folder (percent-decoded, without `./`, `a/../b` as `b`: files chosen in a browser are keyed by
+ * their plain names). A URI that resolves outside the folder names none of the files, whatever the keys.
  */
 export function lookupResource(resources: ResourceLookup, uri: string): Uint8Array | undefined {
   const get = typeof resources === 'function' ? resources : (key: string) => resources.get(key);
-  const decoded = safeDecodeURIComponent(uri);
-  const keys = decoded !== null && decoded !== uri ? [uri, decoded] : [uri];
-  for (const key of keys) {
-    const bytes = get(key) ?? (key.startsWith('./') ? get(key.slice(2)) : undefined);
-    if (bytes) return bytes;
+  const inside = folderPathOf(uri);
+  if ('refused' in inside) return undefined;
+  return get(uri) ?? (inside.path === '' ? undefined : get(inside.path));
+}
+
+/** A buffer or image URI that names a file (not `data:`, not a network URL). */
+export interface FileUri {
+  /** The JSON path of the URI: `buffers[0].uri`, `images[2].uri`. */
+  readonly part: string;
+  readonly uri: string;
+  /** Where it is inside the .gltf's folder, `/`-separated ('' for none). */
+  readonly path: string;
+}
+
+/**
+ * Every buffer and image of a glTF JSON that names a file, as a path inside the folder. One that resolves
+ * outside it throws a GltfError (`outside-folder`) naming the part and the URI; `folder` names the .gltf in
+ * that message. What is not well-formed is left to the preflight, network URIs too (`network-uri`).
+ */
+export function fileUrisOf(json: unknown, folder?: string): FileUri[] {
+  const files: FileUri[] = [];
+  for (const kind of ['buffers', 'images'] as const) {
+    const items = (json as Record<string, unknown> | null)?.[kind];
+    if (!Array.isArray(items)) continue;
+    items.forEach((item: unknown, index) => {
+      const uri = (item as { uri?: unknown } | null)?.uri;
+      if (typeof uri !== 'string' || uri === '' || isDataUri(uri) || isNetworkUri(uri)) return;
+      const part = `${kind}[${index}].uri`;
+      const inside = folderPathOf(uri);
+      if ('refused' in inside) throw outsideFolder(part, uri, inside.refused, folder);
+      files.push({ part, uri, path: inside.path });
+    });
   }
-  return undefined;
+  return files;
 }
 
 export function isDataUri(uri: string): boolean {

@@ -94,12 +94,12 @@ describe('a GLB whose texture is an external file that was not given', () => {
 });
 
 describe('a texture whose bytes are not an image', () => {
-  it('imports, and warns with the bytes it found', async () => {
+  it('imports, and warns without showing its bytes', async () => {
     const input = cesiumMan((files) => files.set(IMAGE, new TextEncoder().encode('<html>Not found</html>')));
     const { document, warnings } = await importGltf(input);
     expect(document.images.length).toBe(1);
     expect(warnings).toContain(
-      'images[0]: is not a JPEG image (its first bytes are 3c 68 74 6d); the model is shown without this texture',
+      'images[0]: is not a JPEG image (22 bytes without its signature); the model is shown without this texture',
     );
   });
 

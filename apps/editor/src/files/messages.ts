@@ -22,6 +22,8 @@ export const ERROR_HINTS: Readonly<Record<GltfErrorCode, string>> = {
     'The model keeps its data in other files: open it together with the files it names (select them all, or drop them at once), or export it again as one self-contained .glb.',
   'bad-uri': 'Data embedded in the file is damaged: export it again.',
   'network-uri': 'Nothing is downloaded here: save the file it names next to the .gltf and open both together.',
+  'outside-folder':
+    'The .gltf names a file outside its own folder: move that file next to the .gltf, fix the path in the file (or export it again), and open them together.',
   'unsupported-extension':
     'The file needs a glTF extension this editor cannot read: export it again without that extension (for example without compression).',
   'absurd-count': DAMAGED,

@@ -29,7 +29,7 @@ and a root-chain joint outside the mesh (a root bone on the ground). Each mesh i
     const method = (options.get('method') ?? 'heat') as AutoWeightsMethod;
     if (!METHODS.includes(method)) throw new UsageError(`--method must be heat or nearest, not "${method}"`);
 
-    const { document, source, warnings } = await importGltfFile(input);
+    const { document, source, warnings, resources } = await importGltfFile(input);
     const bound = recomputeSkinWeights(document, { method });
     if (bound.meshes.length === 0) throw new Error(`${input} has no skinned mesh to weight`);
     const result = await exportGltf(bound.document, source, {
@@ -45,7 +45,7 @@ and a root-chain joint outside the mesh (a root bone on the ground). Each mesh i
           `joints${mesh.skin ? ` of skin "${mesh.skin}"` : ''} deform${skipped}; ${method}, ${mesh.ms.toFixed(0)} ms`,
       );
     }
-    const written = await writeExport(result, out);
+    const written = await writeExport(result, out, { keep: resources });
     output.out(`wrote ${written.join(', ')}`);
     return 0;
   },

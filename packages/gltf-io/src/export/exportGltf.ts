@@ -3,6 +3,7 @@ import { unpartition } from '@gltf-transform/functions';
 import { Format, type Document } from '@gltf-transform/core';
 import { gltfIO } from '../io';
 import type { GltfSource } from '../source';
+import { nameFilesAfter } from './fileNames';
 import { writeBack } from './writeBack';
 
 export interface ExportOptions {
@@ -52,6 +53,7 @@ export async function exportGltf(
     return { format: 'glb', glb: await io.writeBinary(gltf), warnings };
   }
   const basename = options.basename ?? 'model';
+  nameFilesAfter(gltf, basename);
   const { json, resources } = await io.writeJSON(gltf, { format: Format.GLTF, basename });
   const files = new Map<string, Uint8Array>();
   files.set(`${basename}.gltf`, new TextEncoder().encode(JSON.stringify(json, null, 2)));

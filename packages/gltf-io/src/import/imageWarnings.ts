@@ -28,17 +28,13 @@ export function imageWarnings(images: readonly Image[], missing: readonly Missin
     }
     const kind = SIGNATURES[image.mimeType];
     if (!kind || kind.test(image.data)) return;
-    const first =
-      image.data.length === 0 ? 'the file is empty' : `its first bytes are ${hex(image.data.subarray(0, 4))}`;
-    warnings.push(`${label}: is not a ${kind.name} image (${first}); the model is shown without this texture`);
+    // The bytes themselves are never shown: the file may be anything, a secret included.
+    const what = image.data.length === 0 ? 'the file is empty' : `${image.data.length} bytes without its signature`;
+    warnings.push(`${label}: is not a ${kind.name} image (${what}); the model is shown without this texture`);
   });
   return warnings;
 }
 
 function startsWith(bytes: Uint8Array, prefix: readonly number[]): boolean {
   return bytes.length >= prefix.length && prefix.every((value, i) => bytes[i] === value);
-}
-
-function hex(bytes: Uint8Array): string {
-  return [...bytes].map((b) => b.toString(16).padStart(2, '0')).join(' ');
 }

@@ -20,14 +20,14 @@ What could not be kept is printed as a warning.`,
     if (!format) throw new UsageError(`OUT must end in .glb or .gltf: ${out}`);
     const max = options.get('max-influences') ?? '4';
     if (max !== '4' && max !== '8') throw new UsageError('--max-influences must be 4 or 8');
-    const { document, source, warnings } = await importGltfFile(input);
+    const { document, source, warnings, resources } = await importGltfFile(input);
     const result = await exportGltf(document, source, {
       format,
       maxInfluences: max === '8' ? 8 : 4,
       basename: basename(out, extname(out)),
     });
     for (const warning of [...warnings, ...result.warnings]) output.err(`warning: ${warning}`);
-    const written = await writeExport(result, out);
+    const written = await writeExport(result, out, { keep: resources });
     output.out(`wrote ${written.join(', ')}`);
     return 0;
   },

@@ -1,7 +1,7 @@
-import { readFile } from 'node:fs/promises';
 import { basename, extname } from 'node:path';
 import { validateWeights } from '@bonework/skeleton';
-import { importGltfFile, readGltfInput } from '../../node';
+import { importGltf } from '../../import/importGltf';
+import { readGltfFile, type GltfFile } from '../../node';
 import { validateWithKhronos, type KhronosReport } from '../../validate';
 import { parseArgs, UsageError, type Command } from '../args';
 
@@ -16,9 +16,19 @@ Khronos glTF validator, prints a summary, and exits with 1 when either finds an 
     const { positional } = parseArgs(argv, [], []);
     if (positional.length !== 1) throw new UsageError('validate needs exactly one FILE');
     const path = positional[0];
+    let file: GltfFile;
+    try {
+      // Read once, for both checks: the Khronos validator sees only the files Bonework's rules let it read.
+      file = await readGltfFile(path);
+    } catch (error) {
+      output.out(`bonework error: ${(error as Error).message}`);
+      output.out('bonework: 1 error(s)');
+      output.out('khronos: not run, the file could not be read');
+      return 1;
+    }
     let ownErrors = 0;
     try {
-      const { document, warnings } = await importGltfFile(path);
+      const { document, warnings } = await importGltf(file.input, { name: basename(path, extname(path)) });
       for (const warning of warnings) output.out(`bonework warning: ${warning}`);
       document.instances.forEach((instance) => {
         if (instance.skin < 0) return;
@@ -40,7 +50,7 @@ Khronos glTF validator, prints a summary, and exits with 1 when either finds an 
       output.out(`bonework error: ${(error as Error).message}`);
     }
     output.out(`bonework: ${ownErrors} error(s)`);
-    const khronos = await runKhronos(path);
+    const khronos = await runKhronos(file, basename(path));
     for (const message of khronos.messages) output.out(`khronos: ${message}`);
     output.out(
       `khronos: ${khronos.errors} error(s), ${khronos.warnings} warning(s), ${khronos.infos} info(s), ${khronos.hints} hint(s)`,
@@ -49,13 +59,10 @@ Khronos glTF validator, prints a summary, and exits with 1 when either finds an 
   },
 };
 
-async function runKhronos(path: string): Promise<KhronosReport> {
-  if (extname(path).toLowerCase() !== '.gltf') return validateWithKhronos(new Uint8Array(await readFile(path)));
-  const input = await readGltfInput(path);
+async function runKhronos({ input, bytes }: GltfFile, main: string): Promise<KhronosReport> {
+  if (input instanceof Uint8Array) return validateWithKhronos(bytes);
   const files = new Map<string, Uint8Array>();
-  if (!(input instanceof Uint8Array) && input.resources instanceof Map)
-    for (const [k, v] of input.resources) files.set(k, v);
-  const main = basename(path);
-  files.set(main, new Uint8Array(await readFile(path)));
+  if (input.resources instanceof Map) for (const [k, v] of input.resources) files.set(k, v);
+  files.set(main, bytes);
   return validateWithKhronos({ files, main });
 }
