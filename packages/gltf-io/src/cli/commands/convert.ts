@@ -9,8 +9,9 @@ export const convert: Command = {
   usage: `rig convert IN OUT [--max-influences 4|8]
 
 Imports IN into the Bonework rig model and exports it to OUT: a .glb, or a .gltf with its .bin (and images)
-beside it. Up to --max-influences joint influences per vertex are kept (default 4, renormalized).
-What could not be kept is printed as a warning.`,
+beside it, named after OUT (out.bin, out_img0.png). Up to --max-influences joint influences per vertex are
+kept (default 4, renormalized). What could not be kept is printed as a warning.
+Only files inside IN's folder are read (a URI out of it is refused) and none of them is overwritten.`,
   async run(argv, output) {
     const { positional, options } = parseArgs(argv, ['max-influences'], []);
     if (positional.length !== 2) throw new UsageError('convert needs IN and OUT');
