@@ -92,13 +92,14 @@ export interface WriteOptions {
  */
 export async function writeExport(result: ExportResult, path: string, options: WriteOptions = {}): Promise<string[]> {
   const files = plannedFiles(result, path);
-  await mkdir(dirname(path), { recursive: true });
-  const folder = await realpath(dirname(path));
+  // A folder that does not exist yet holds none of the input's files.
+  const folder = await realpath(dirname(path)).catch(() => null);
   const keep = new Set(options.keep ?? []);
   for (const file of files) {
-    if (keep.has(join(folder, basename(file.target))))
+    if (folder !== null && keep.has(join(folder, basename(file.target))))
       throw new Error(`would overwrite ${file.target}, a file the input reads; choose another OUT`);
   }
+  await mkdir(dirname(path), { recursive: true });
   for (const file of files) await replaceFile(file.target, file.bytes);
   for (const file of files) {
     const back = (await lstat(file.target)).isFile() ? new Uint8Array(await readFile(file.target)) : null;
