@@ -188,7 +188,7 @@ describe('rig convert writes only inside the output folder', () => {
     };
     await expect(writeExport(escaping, join(dir, 'out', 'x.gltf'))).rejects.toThrow(/\.\.\/victim\.txt/);
     expect(readFileSync(join(dir, 'victim.txt'))).toEqual(Buffer.from(outside));
-    expect(existsSync(join(dir, 'out', 'x.gltf'))).toBe(false);
+    expect(existsSync(join(dir, 'out'))).toBe(false);
     // A .gltf naming a file the export does not hold would be broken on disk: refused, nothing written.
     const unnamed = { format: 'gltf' as const, files: new Map([['x.gltf', gltf('x.bin')]]), warnings: [] };
     await expect(writeExport(unnamed, join(dir, 'out', 'x.gltf'))).rejects.toThrow(/x\.bin/);
