@@ -2,7 +2,7 @@
 // Every `rig` command reads and writes through these two, so that each stays inside the folders it is given:
 // it reads only files inside the input's folder and writes only OUT and the files named after it beside it.
 import { randomUUID } from 'node:crypto';
-import { lstat, mkdir, readFile, realpath, rename, rm, writeFile } from 'node:fs/promises';
+import { lstat, mkdir, readFile, realpath, rename, rm, stat, writeFile } from 'node:fs/promises';
 import { basename, dirname, extname, isAbsolute, join, relative, resolve, sep } from 'node:path';
 import { GltfError } from './errors';
 import { importGltf, type ImportOptions } from './import/importGltf';
@@ -55,10 +55,12 @@ export async function readGltfFile(path: string): Promise<GltfFile> {
     if (real === null) continue; // missing: reported by the import, with the part that names it
     if (!isInside(folder, real)) throw outsideFolder(part, uri, 'through a symlink', name);
     try {
+      // Only regular files: a folder, a device or a named pipe (which would block the read forever) is missing.
+      if (!(await stat(real)).isFile()) continue;
       resources.set(uri, new Uint8Array(await readFile(real)));
       read.push(real);
     } catch {
-      // a folder, or unreadable: reported by the import as missing
+      // unreadable: reported by the import as missing
     }
   }
   return { input: { json, resources }, bytes, resources: read };

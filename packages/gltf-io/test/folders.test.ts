@@ -281,6 +281,14 @@ describe('every command reads only inside the input folder', () => {
     }
   });
 
+  it('does not hang on a named pipe inside the folder: only regular files are read', async () => {
+    const dir = folder();
+    expect(spawnSync('mkfifo', [join(dir, 'pipe.bin')]).status).toBe(0);
+    const { code, err } = await rig('info', model(join(dir, 'model.gltf'), 'pipe.bin'));
+    expect(code).toBe(1);
+    expect(err).toMatch(/buffers\[0\].*pipe\.bin.*missing/);
+  }, 20_000);
+
   it('keeps refusing absolute paths, file: and network URIs', async () => {
     const dir = besideSecret();
     for (const uri of [join(dir, 'secret.bin'), `file://${join(dir, 'secret.bin')}`, 'https://example.com/a.bin']) {
