@@ -88,8 +88,8 @@ export interface WriteOptions {
 
 /**
  * Writes an export: the GLB at `path`, or the `.gltf` at `path` and the files it names beside it. Before
- * anything is written, every file must be a plain name in `path`'s folder that the `.gltf` names, and none
- * may be one of `keep`. Each file is written beside its target and renamed over it, so a symlink there is
+ * anything is written, every file must have a plain name (so it lands in `path`'s folder), every file the
+ * `.gltf` names must be among them, and none may replace one of `keep`. Each file is written beside its target and renamed over it, so a symlink there is
  * replaced, never written through. Each is read back before the paths written are returned.
  */
 export async function writeExport(result: ExportResult, path: string, options: WriteOptions = {}): Promise<string[]> {
