@@ -1,4 +1,4 @@
-import { Accessor, type Buffer, type Document } from '@gltf-transform/core';
+import { Accessor, type Buffer, type Document, type TypedArray } from '@gltf-transform/core';
 import type { SkinWeights } from '@bonework/skeleton';
 
 type AccessorType = 'SCALAR' | 'VEC2' | 'VEC3' | 'VEC4' | 'MAT4';
@@ -40,7 +40,7 @@ export class AccessorWriter {
     };
   }
 
-  private create(array: Float32Array | Uint32Array | Uint16Array | Uint8Array, type: AccessorType): Accessor {
+  private create(array: TypedArray, type: AccessorType): Accessor {
     this.buffer ??= this.gltf.getRoot().listBuffers()[0] ?? this.gltf.createBuffer();
     return this.gltf.createAccessor().setType(type).setArray(array).setBuffer(this.buffer);
   }
