@@ -229,7 +229,9 @@ async function workerMain(seed: number, sabotage: Sabotage): Promise<void> {
     );
   }
   const port = parentPort!;
-  port.on('message', async ({ index }: ToWorker) => {
+  // A throw here must stay unhandled: it ends the worker, which the parent reports as the case's crash.
+  port.on('message', ({ index }: ToWorker) => void runOne(index));
+  async function runOne(index: number): Promise<void> {
     const t = performance.now();
     const m = mutant(samples, seed, index);
     port.postMessage({ type: 'start', index, sample: m.sample, op: m.op, bytes: m.bytes } satisfies FromWorker);
@@ -238,7 +240,7 @@ async function workerMain(seed: number, sabotage: Sabotage): Promise<void> {
     if (index === sabotage.crash) throw new TypeError('sabotaged case');
     const outcome = await runCase(m.input, onStage);
     port.postMessage({ type: 'done', index, outcome, ms: performance.now() - t } satisfies FromWorker);
-  });
+  }
   port.postMessage({ type: 'ready' } satisfies FromWorker);
 }
 
@@ -257,7 +259,7 @@ async function selftest(seed: number): Promise<void> {
   const report = await runFuzz({ count: 4, seed, timeLimitMs: 500, sabotageHang: 1, sabotageCrash: 2 });
   const ok = report.hangs.map((h) => h.index).join() === '1' && report.crashes.map((c) => c.index).join() === '2';
   console.log(
-    `fuzz-gltf selftest: hangs [${report.hangs.map((h) => h.index)}], crashes [${report.crashes.map((c) => c.index)}]: ${ok ? 'ok' : 'FAILED'}`,
+    `fuzz-gltf selftest: hangs [${report.hangs.map((h) => h.index).join()}], crashes [${report.crashes.map((c) => c.index).join()}]: ${ok ? 'ok' : 'FAILED'}`,
   );
   process.exitCode = ok ? 0 : 1;
 }

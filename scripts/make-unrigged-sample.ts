@@ -25,7 +25,8 @@ const CAP_RINGS = 5;
 function capsule({ from, to, radius }: Part, positions: number[], normals: number[], indices: number[]): void {
   const axis = vec3.sub(vec3.create(), to, from);
   const length = vec3.length(axis);
-  const turn = quat.rotationTo(quat.create(), [0, 1, 0], vec3.normalize(vec3.create(), axis));
+  // `as quat`: gl-matrix types rotationTo's result as any.
+  const turn = quat.rotationTo(quat.create(), [0, 1, 0], vec3.normalize(vec3.create(), axis)) as quat;
   // Profile: (height along the axis, ring radius, normal's axial part), bottom pole to top pole.
   const profile: [number, number, number][] = [];
   for (let i = 0; i <= CAP_RINGS; i++) {

@@ -1,4 +1,6 @@
 import { defineConfig } from 'vite';
+import { readFile } from 'node:fs/promises';
+import { join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const here = (path: string) => fileURLToPath(new URL(path, import.meta.url));
@@ -14,18 +16,16 @@ export default defineConfig({
       name: 'serve-shared-assets',
       configureServer(server) {
         const assets = here('../../../shared/assets/gltf');
-        server.middlewares.use('/assets', async (req, res, next) => {
-          const { readFile } = await import('node:fs/promises');
-          const { join, normalize } = await import('node:path');
+        server.middlewares.use('/assets', (req, res, next) => {
           const path = normalize(decodeURIComponent((req.url ?? '/').split('?')[0]));
           if (path.includes('..')) return next();
-          try {
-            const bytes = await readFile(join(assets, path));
-            res.setHeader('Content-Type', 'application/octet-stream');
-            res.end(bytes);
-          } catch {
-            next();
-          }
+          readFile(join(assets, path)).then(
+            (bytes) => {
+              res.setHeader('Content-Type', 'application/octet-stream');
+              res.end(bytes);
+            },
+            () => next(),
+          );
         });
       },
     },

@@ -91,7 +91,7 @@ export async function exportAs(
   await page.getByRole('button', { name: button }).click();
   const file = await download;
   const path = await file.path();
-  return { name: file.suggestedFilename(), bytes: readFileSync(path!) };
+  return { name: file.suggestedFilename(), bytes: readFileSync(path) };
 }
 
 export async function validate(bytes: Uint8Array): Promise<{ errors: number; messages: string[] }> {

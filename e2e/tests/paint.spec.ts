@@ -87,14 +87,13 @@ test('a stroke paints the active bone under the mouse only, keeps sums at 1, and
 
   // Far from every changed vertex (a fifth of the model's size), nothing changed.
   const P = a.positions;
-  let diag = 0;
   const min = [Infinity, Infinity, Infinity],
     max = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < P.length; i++) {
     min[i % 3] = Math.min(min[i % 3], P[i]);
     max[i % 3] = Math.max(max[i % 3], P[i]);
   }
-  diag = Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
+  const diag = Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
   const far = 0.2 * diag;
   let farChecked = 0;
   for (let v = 0; v < a.vertexCount; v++) {

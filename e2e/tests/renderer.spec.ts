@@ -129,8 +129,8 @@ test('the heat-map shows weight 1 red, weight 0 its own dark colour, small weigh
     const front = weights.map((w, v) => ({ w, v })).filter(({ v }) => v % 24 === 0 && v < 24 * 65);
     const pick = (test: (w: number) => boolean) =>
       front.filter(({ w }) => test(w))[2] ?? front.find(({ w }) => test(w));
-    const one = pick((w) => w === 1)!,
-      zero = pick((w) => w === 0)!;
+    const one = pick((w) => w === 1),
+      zero = pick((w) => w === 0);
     const small = front.find(({ w }) => w > 0.02 && w < 0.12)!;
     h.render({
       grid: false,

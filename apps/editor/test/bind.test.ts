@@ -59,8 +59,8 @@ describe('bind commands', () => {
       const b = boneIndex(bound.skeleton, name);
       const product = mat4.multiply(
         mat4.create(),
-        world.subarray(16 * b, 16 * b + 16) as unknown as mat4,
-        bound.skins[0].inverseBindMatrices.subarray(16 * j, 16 * j + 16) as unknown as mat4,
+        world.subarray(16 * b, 16 * b + 16),
+        bound.skins[0].inverseBindMatrices.subarray(16 * j, 16 * j + 16),
       );
       expect(mat4.equals(product, mat4.create())).toBe(true);
     });

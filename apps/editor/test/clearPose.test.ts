@@ -39,7 +39,7 @@ describe('clear location / rotation / scale (Alt+G / Alt+R / Alt+S)', () => {
     // Nothing hand-made is left, so the bone has no override at all.
     expect(s().edit.pose.Leg).toBeUndefined();
     s().undo();
-    expect(s().edit.pose.Leg!.scale).toEqual([2, 2, 2]);
+    expect(s().edit.pose.Leg.scale).toEqual([2, 2, 2]);
   });
 
   it('clears to what the clip gives at the playhead, and drops the override once it matches the clip', () => {

@@ -35,7 +35,7 @@ describe('modal pose drag', () => {
   it('rotate turns about the view axis and keeps a unit quaternion; scale is uniform', () => {
     const r = dragTransform('rotate', start, mat4.create(), basis, -50, 0);
     const axis = vec3.create();
-    const angle = quat.getAxisAngle(axis, r.rotation as unknown as quat);
+    const angle = quat.getAxisAngle(axis, r.rotation);
     expect(angle).toBeCloseTo(0.5, 6);
     expect(Math.abs(axis[2])).toBeCloseTo(1, 6);
     expect(Math.hypot(...r.rotation)).toBeCloseTo(1, 6);

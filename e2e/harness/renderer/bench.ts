@@ -162,7 +162,10 @@ const bench = {
   },
   /** Mean milliseconds per animated frame (animation + draw + GPU finish), after a warm-up. */
   run(frames: number): number {
-    for (let i = 0; i < 5; i++) (frame!(i / 30), finish());
+    for (let i = 0; i < 5; i++) {
+      frame!(i / 30);
+      finish();
+    }
     const start = performance.now();
     for (let i = 0; i < frames; i++) {
       frame!(i / 30);

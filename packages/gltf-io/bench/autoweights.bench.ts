@@ -43,14 +43,6 @@ interface Quality {
   readonly maxDeform: number;
 }
 
-interface BlenderResult {
-  readonly weights: WeightSet;
-  readonly seconds: number;
-  /** Share of our vertices found among Blender's by position. */
-  readonly matched: number;
-  readonly failedMessage: boolean;
-}
-
 interface ModelEvaluation {
   readonly vertices: number;
   readonly joints: number;

@@ -34,6 +34,9 @@ export async function openGltf(input: GltfInput): Promise<GltfFile> {
   return new LazyFile(await documentOf(checked));
 }
 
+type Named = { readonly name?: string };
+const nameOf = (item: Named): string => item.name ?? '';
+
 /** Reads only the accessors of the asset asked for, straight from the file's buffers. */
 class DirectLazyFile implements GltfFile {
   readonly nodes: readonly string[];
@@ -45,13 +48,10 @@ class DirectLazyFile implements GltfFile {
   private readonly warn = (message: string) => void this.warnings.push(message);
 
   constructor(private readonly file: DirectFile) {
-    const json = file.json;
-    this.nodes = uniqueNames(
-      file.nodes.map((node) => node.name ?? ''),
-      'node',
-    );
-    this.skins = (json.skins ?? []).map((skin: { name?: string }) => skin.name ?? '');
-    this.meshes = (json.meshes ?? []).map((mesh: { name?: string }) => mesh.name ?? '');
+    const json = file.json as { skins?: Named[]; meshes?: Named[] };
+    this.nodes = uniqueNames(file.nodes.map(nameOf), 'node');
+    this.skins = (json.skins ?? []).map(nameOf);
+    this.meshes = (json.meshes ?? []).map(nameOf);
     this.clips = file.clipNames();
   }
 

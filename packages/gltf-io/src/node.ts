@@ -26,7 +26,7 @@ export async function readGltfInput(path: string): Promise<GltfInput> {
   const text = new TextDecoder().decode(bytes);
   let json: { buffers?: { uri?: unknown }[]; images?: { uri?: unknown }[] };
   try {
-    json = JSON.parse(text);
+    json = JSON.parse(text) as typeof json; // checked below
   } catch (error) {
     throw new GltfError('bad-json', 'json', (error as Error).message);
   }

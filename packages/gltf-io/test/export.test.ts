@@ -45,10 +45,9 @@ function expectSameModel(back: RigDocument, original: RigDocument, weightToleran
         // Joints may be reordered only where weights are zero; compare the weight given to each joint.
         for (let v = 0; v < p.vertexCount; v++) {
           const per = (s: typeof o.skin, out = new Map<number, number>()) => {
-            for (let k = 0; k < s!.influences; k++) {
-              const w = s!.weights[v * s!.influences + k];
-              if (w > 0)
-                out.set(s!.joints[v * s!.influences + k], (out.get(s!.joints[v * s!.influences + k]) ?? 0) + w);
+            for (let k = 0; k < s.influences; k++) {
+              const w = s.weights[v * s.influences + k];
+              if (w > 0) out.set(s.joints[v * s.influences + k], (out.get(s.joints[v * s.influences + k]) ?? 0) + w);
             }
             return out;
           };

@@ -113,7 +113,11 @@ export function updateBoneSegments(layout: BoneLayout, world: Float32Array, fall
       yx = heads[3 * s] - heads[3 * p];
       yy = heads[3 * s + 1] - heads[3 * p + 1];
       yz = heads[3 * s + 2] - heads[3 * p + 2];
-      if (!(Math.hypot(yx, yy, yz) > 1e-6)) ((yx = world[m + 4]), (yy = world[m + 5]), (yz = world[m + 6]));
+      if (!(Math.hypot(yx, yy, yz) > 1e-6)) {
+        yx = world[m + 4];
+        yy = world[m + 5];
+        yz = world[m + 6];
+      }
     }
     const scale = length / (Math.hypot(yx, yy, yz) || 1);
     tails[3 * s] = heads[3 * s] + yx * scale;

@@ -167,7 +167,7 @@ export class Renderer {
       a_color: { numComponents: 4, data: grid.colors },
     });
     const floatTexture = (target: number) => {
-      const texture = gl.createTexture()!;
+      const texture = gl.createTexture();
       gl.bindTexture(target, texture);
       if (target === gl.TEXTURE_2D) gl.texStorage2D(target, 1, gl.RGBA32F, 1, 1);
       else gl.texStorage3D(target, 1, gl.RGBA32F, 1, 1, 2);
@@ -264,7 +264,7 @@ export class Renderer {
 
   private imageTexture(bitmap: ImageBitmap): WebGLTexture {
     const gl = this.gl;
-    const texture = gl.createTexture()!;
+    const texture = gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D, texture);
     gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, gl.RGBA, gl.UNSIGNED_BYTE, bitmap);
@@ -346,7 +346,6 @@ export class Renderer {
     if (!gpu || this.contextLost || this.gl.isContextLost()) return;
     const gl = this.gl;
     this.syncAspect();
-    const camera = this.camera;
     gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
     const silhouette = view.silhouette ?? false;
     const bg = silhouette ? [0, 0, 0, 1] : (view.background ?? [0.23, 0.23, 0.25, 1]);

@@ -17,10 +17,16 @@ function shaderDqs(dq: Float32Array, joints: number[], weights: number[], p: num
       d = texel(j, 1);
     for (let c = 0; c < 3; c++) for (let i = 0; i < 3; i++) stretch[3 * c + i] += texel(j, 2 + c)[i] * w;
     const wq = r.reduce((s, x, i) => s + x * pivot[i], 0) < 0 ? -w : w;
-    for (let i = 0; i < 4; i++) ((real[i] += r[i] * wq), (dual[i] += d[i] * wq));
+    for (let i = 0; i < 4; i++) {
+      real[i] += r[i] * wq;
+      dual[i] += d[i] * wq;
+    }
   });
   const len = Math.hypot(...real);
-  for (let i = 0; i < 4; i++) ((real[i] /= len), (dual[i] /= len));
+  for (let i = 0; i < 4; i++) {
+    real[i] /= len;
+    dual[i] /= len;
+  }
   const s = [0, 1, 2].map((i) => stretch[i] * p[0] + stretch[3 + i] * p[1] + stretch[6 + i] * p[2]);
   const [x, y, z, w] = real;
   const cross = (a: number[], b: number[]) => [

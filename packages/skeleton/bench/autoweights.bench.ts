@@ -1,5 +1,5 @@
 // Automatic weights: time on synthetic meshes, and quality against artist weights on sample models.
-import { readFileSync, existsSync } from 'node:fs';
+import { existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Benchmark, BenchResult } from '../../../scripts/bench-types';
 import type { SkinWeights } from '../src/mesh/mesh.types';

@@ -202,8 +202,7 @@ describe('compact form', () => {
     expect(Array.from(clip.tracks[0].times)).toEqual([0, 1, 2]);
     // two axes at once: x then y (fixed axes), i.e. q = qy · qx
     const both = clipFromCompact('XY', { B: { rotation: { x: [[0, 90]], y: [[0, 90]] } } });
-    const h = Math.SQRT1_2;
-    // qy·qx = (0, h, 0, h)·(h, 0, 0, h) = (h², h², −h², h²)
+    // qy·qx = (0, h, 0, h)·(h, 0, 0, h) = (h², h², −h², h²) with h = √½
     Array.from(both.tracks[0].values).forEach((x, i) => expect(x).toBeCloseTo([0.5, 0.5, -0.5, 0.5][i], 6));
   });
 

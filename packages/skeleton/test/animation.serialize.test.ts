@@ -80,9 +80,7 @@ describe('clip JSON', () => {
       edit(f);
       return problemAt(f);
     };
-    expect(broken((f) => ((f.tracks[0].times as number[]) = [0, 1, 1]))).toMatch(
-      /^tracks\[0\]\.times\[2\]: not increasing/,
-    );
+    expect(broken((f) => (f.tracks[0].times = [0, 1, 1]))).toMatch(/^tracks\[0\]\.times\[2\]: not increasing/);
     expect(broken((f) => (f.tracks[3].values.length = 3))).toMatch(/^tracks\[3\]\.values: /);
     expect(broken((f) => (f.tracks[2].values.length = 9))).toMatch(/^tracks\[2\]\.values: expected 3 × 2 keys × 3/);
     expect(broken((f) => ((f.tracks[1] as { path: string }).path = 'position'))).toMatch(
@@ -98,9 +96,7 @@ describe('clip JSON', () => {
     expect(broken((f) => delete (f.tracks[2] as Partial<(typeof f.tracks)[2]>).target)).toMatch(
       /^tracks\[2\]\.target: missing/,
     );
-    expect(broken((f) => ((f.tracks[0].times as number[]) = []))).toMatch(
-      /^tracks\[0\]\.times: expected at least one key/,
-    );
+    expect(broken((f) => (f.tracks[0].times = []))).toMatch(/^tracks\[0\]\.times: expected at least one key/);
     expect(broken((f) => (f.duration = 1))).toMatch(/^duration: 1 is before the last key at 2/);
     expect(broken((f) => ((f as { format: string }).format = 'bonework.skeleton'))).toMatch(/^format: /);
     expect(broken((f) => ((f as { version: number }).version = 2))).toMatch(/^version: /);

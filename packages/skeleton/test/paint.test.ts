@@ -87,7 +87,7 @@ function expectNormalized(p: PaintableWeights, tolerance = 1e-6): void {
     if (Math.abs(sum - 1) > tolerance) throw new Error(`vertex ${v} sums to ${sum}`);
     expect(p.counts[v]).toBeLessThanOrEqual(p.limit);
     const used = Array.from(p.joints.subarray(v * p.limit, v * p.limit + p.counts[v]));
-    if (new Set(used).size !== used.length) throw new Error(`vertex ${v} lists a joint twice: ${used}`);
+    if (new Set(used).size !== used.length) throw new Error(`vertex ${v} lists a joint twice: ${used.join(',')}`);
     for (let s = 0; s < p.counts[v]; s++)
       if (!(p.weights[v * p.limit + s] > 0)) throw new Error(`vertex ${v} keeps a zero slot`);
   }

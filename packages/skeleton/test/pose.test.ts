@@ -114,7 +114,7 @@ describe('Pose', () => {
           translation: [rand() * 0.2 - 0.1, 0.1 + rand() * 0.1, rand() * 0.2 - 0.1],
           rotation: quatOf(rand, 0.2),
           scale: [1, 1, 1],
-        } as Transform,
+        },
       })),
     );
     const layout = compileSkeleton(s);

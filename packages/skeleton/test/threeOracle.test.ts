@@ -57,7 +57,7 @@ function documentFromThree(
       parent: o === scene ? null : o.parent!.uuid,
       rest: {
         translation: o.position.toArray(),
-        rotation: o.quaternion.toArray() as [number, number, number, number],
+        rotation: o.quaternion.toArray(),
         scale: o.scale.toArray(),
       },
     }),

@@ -400,7 +400,7 @@ describe('computeAutomaticWeights on awkward meshes', () => {
       const bones: BoneSegment[] = Array.from({ length: 1 + (trial % 4) }, (_, j) => ({
         name: `b${j}`,
         head: [rand() * 3 - 1, rand() * 3 - 1, rand() * 3 - 1] as Vec3,
-        tail: (j === 0 ? [0.5, 0.5, 0.5] : [rand() * 3, rand() * 3, rand() * 3]) as Vec3, // one zero-length
+        tail: j === 0 ? [0.5, 0.5, 0.5] : [rand() * 3, rand() * 3, rand() * 3], // one zero-length
       }));
       if (trial === 4) bones[0] = { name: 'far', head: [100, 100, 100], tail: [100, 100, 100] };
       const w = computeAutomaticWeights({ positions, indices, bones });

@@ -18,7 +18,7 @@ import {
   type Vec3,
   type Quat,
 } from '@bonework/skeleton';
-import type { EditState, PoseEdits } from '../model/editState';
+import type { EditState } from '../model/editState';
 import type { Command } from './command';
 import { createClipIn } from './clipCommands';
 
@@ -87,7 +87,7 @@ function dropKeyedPoses(state: EditState, clip: number, time: number, bones: rea
       delete pose[bone];
     }
   }
-  return pose ? { ...state, pose: pose as PoseEdits } : state;
+  return pose ? { ...state, pose } : state;
 }
 
 function replaceClip(state: EditState, index: number, clip: Clip): EditState {

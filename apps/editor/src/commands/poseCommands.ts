@@ -1,6 +1,6 @@
 // Pose commands: the pose set by hand in Pose mode. Posing never touches the rest pose or the bind.
 import type { Transform } from '@bonework/skeleton';
-import type { EditState, PoseEdits } from '../model/editState';
+import type { EditState } from '../model/editState';
 import type { Command } from './command';
 import { clipPoseOf } from './keyCommands';
 
@@ -9,7 +9,7 @@ export function setBonePoseIn(state: EditState, name: string, pose: Transform | 
   const next: Record<string, Transform> = { ...state.pose };
   if (pose) next[name] = pose;
   else delete next[name];
-  return { ...state, pose: next as PoseEdits };
+  return { ...state, pose: next };
 }
 
 /** Every bone back to rest (or to the clip, when one plays). */
@@ -78,7 +78,7 @@ export function clearPoseChannelIn(
     if (fullySame(cleared, under)) delete next[bone];
     else next[bone] = cleared;
   }
-  return { ...state, pose: next as PoseEdits };
+  return { ...state, pose: next };
 }
 
 /** Blender's Alt+G / Alt+R / Alt+S on the selected bones, as one undo step. */

@@ -54,7 +54,7 @@ function sideOf(x: number, tolerance: number): '.L' | '.R' | '' {
 
 function worldOf(skeleton: Skeleton, name: string): mat4 {
   const i = boneIndex(skeleton, name);
-  return mat4.clone(restWorldMatrices(skeleton).subarray(16 * i, 16 * i + 16) as unknown as mat4);
+  return mat4.clone(restWorldMatrices(skeleton).subarray(16 * i, 16 * i + 16));
 }
 
 function parentWorldOf(skeleton: Skeleton, name: string): mat4 {
@@ -121,7 +121,8 @@ function addOne(state: EditState, name: string, parent: string | null, head: Vec
     if (!hasChild && vec3.length(dir) > 1e-9) {
       const world = worldOf(rig.skeleton, parent);
       const scale = mat4.getScaling(vec3.create(), world);
-      const turn = quat.rotationTo(quat.create(), [0, 1, 0], vec3.normalize(dir, dir));
+      // `as quat`: gl-matrix types rotationTo's result as any.
+      const turn = quat.rotationTo(quat.create(), [0, 1, 0], vec3.normalize(dir, dir)) as quat;
       const aimed = mat4.fromRotationTranslationScale(mat4.create(), turn, from, scale);
       const grand = rig.skeleton.bones[rig.skeleton.bones[boneIndex(rig.skeleton, parent)].parent]?.name ?? null;
       next = withRest(state, parent, localFor(rig.skeleton, grand, aimed));
@@ -247,7 +248,7 @@ export function boneRoll(skeleton: Skeleton, name: string): number {
   const r = mat4.getRotation(quat.create(), worldOf(skeleton, name));
   quat.normalize(r, r);
   const axis = vec3.transformQuat(vec3.create(), [0, 1, 0], r);
-  const swing = quat.rotationTo(quat.create(), [0, 1, 0], axis);
+  const swing = quat.rotationTo(quat.create(), [0, 1, 0], axis) as quat;
   const twist = quat.multiply(quat.create(), quat.invert(quat.create(), swing), r);
   const degrees = (2 * Math.atan2(twist[1], twist[3]) * 180) / Math.PI;
   return ((((degrees + 180) % 360) + 360) % 360) - 180;
@@ -260,7 +261,7 @@ export function setRollIn(state: EditState, name: string, degrees: number, optio
   const bone = skeleton.bones[i];
   const delta = ((degrees - boneRoll(skeleton, name)) * Math.PI) / 180;
   const spin = quat.setAxisAngle(quat.create(), [0, 1, 0], delta);
-  const rotation = quat.multiply(quat.create(), bone.rest.rotation as unknown as quat, spin);
+  const rotation = quat.multiply(quat.create(), bone.rest.rotation, spin);
   quat.normalize(rotation, rotation);
   const children = skeleton.bones
     .filter((b) => b.parent === i)
@@ -334,7 +335,7 @@ export function meshBounds(rig: RigDocument): Bounds | null {
   const max: Vec3 = [-Infinity, -Infinity, -Infinity];
   for (const inst of rig.instances) {
     const n = boneIndex(rig.skeleton, inst.node);
-    const m = (n >= 0 ? world.subarray(16 * n, 16 * n + 16) : mat4.create()) as unknown as mat4;
+    const m = n >= 0 ? world.subarray(16 * n, 16 * n + 16) : mat4.create();
     for (const prim of rig.meshes[inst.mesh]?.primitives ?? []) {
       const pos = prim.positions;
       for (let v = 0; v + 2 < pos.length; v += 3) {

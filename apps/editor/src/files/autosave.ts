@@ -26,7 +26,7 @@ function openDb(): Promise<IDBDatabase> {
     const request = indexedDB.open(DB_NAME, 1);
     request.onupgradeneeded = () => request.result.createObjectStore(STORE);
     request.onsuccess = () => resolve(request.result);
-    request.onerror = () => reject(request.error);
+    request.onerror = () => reject(request.error ?? new Error('the autosave database did not open'));
   });
 }
 
@@ -43,8 +43,8 @@ function transaction<T>(
         const tx = d.transaction(STORE, mode);
         const request = run(tx.objectStore(STORE));
         tx.oncomplete = () => resolve(request ? request.result : undefined);
-        tx.onerror = () => reject(tx.error);
-        tx.onabort = () => reject(tx.error);
+        tx.onerror = () => reject(tx.error ?? new Error('the autosave transaction failed'));
+        tx.onabort = () => reject(tx.error ?? new Error('the autosave transaction was aborted'));
       }),
   );
 }

@@ -91,7 +91,7 @@ export function embedResources(files: ReadonlyMap<string, Uint8Array>, main: str
     const type = image.mimeType ?? (/\.png$/i.test(image.uri ?? '') ? 'image/png' : 'image/jpeg');
     image.uri = embed(image.uri, type);
   }
-  return json as Record<string, unknown>;
+  return json;
 }
 
 function toBase64(bytes: Uint8Array): string {

@@ -57,11 +57,13 @@ export function Outliner() {
 
   // The rows as last drawn, for reveal() called a frame after a render that opened a subtree.
   const drawnRows = useRef(rows);
-  drawnRows.current = rows;
+  useEffect(() => {
+    drawnRows.current = rows;
+  }, [rows]);
 
   /** Scrolls a row into the panel's view; rows outside the window are not in the DOM, so by its index. */
   const reveal = (bone: string) => {
-    const row = document.querySelector(`[data-row="${CSS.escape(bone)}"]`) as HTMLElement | null;
+    const row = document.querySelector<HTMLElement>(`[data-row="${CSS.escape(bone)}"]`);
     if (row) return row.scrollIntoView?.({ block: 'nearest', inline: 'nearest' });
     const el = panel.current;
     const index = drawnRows.current.findIndex((r) => r.kind === 'bone' && r.bone === bone);
@@ -73,12 +75,13 @@ export function Outliner() {
   useEffect(() => {
     if (!active) return;
     const path = ancestorsOf(editorStore.getState().edit.rig, active);
+    // eslint-disable-next-line react-hooks/set-state-in-effect -- opens the subtree once per newly active bone
     setCollapsed((c) =>
       path.some((name) => c.has(name)) ? new Set([...c].filter((name) => !path.includes(name))) : c,
     );
     const frame = requestAnimationFrame(() => reveal(active));
     return () => cancelAnimationFrame(frame);
-  }, [active]); // eslint-disable-line react-hooks/exhaustive-deps -- only when the active bone changes
+  }, [active]);
 
   const collapseAll = () => setCollapsed(collapseAllExcept(rig, active));
 
@@ -98,7 +101,7 @@ export function Outliner() {
       // Two frames: the select scrolls a windowed list first, then the row exists to be focused.
       requestAnimationFrame(() =>
         requestAnimationFrame(() =>
-          (document.querySelector(`[data-row="${CSS.escape(target.bone)}"]`) as HTMLElement | null)?.focus(),
+          document.querySelector<HTMLElement>(`[data-row="${CSS.escape(target.bone)}"]`)?.focus(),
         ),
       );
     };

@@ -84,7 +84,12 @@ function InsertMenu() {
 
 function ClipName({ index, name }: { index: number; name: string }) {
   const [text, setText] = useState(name);
-  useEffect(() => setText(name), [name]);
+  // A rename elsewhere (undo, another field) shows at once: state adjusted while rendering, not in an effect.
+  const [shown, setShown] = useState(name);
+  if (shown !== name) {
+    setShown(name);
+    setText(name);
+  }
   const commit = () =>
     text.trim() && text !== name ? editorStore.getState().run(renameClipCommand(index, text)) : setText(name);
   return (
@@ -107,7 +112,7 @@ function Interpolation({ clipIndex }: { clipIndex: number }) {
   const clip = useEditor((s) => s.edit.rig.clips[clipIndex]);
   const selected = useTimeline((t) => t.selectedKeys);
   const refs = clip ? selectedRefs(clip, selected) : [];
-  const modes = new Set(refs.map((r) => keyedTrack(clip!.tracks[r.track]).keys[r.key].interpolation));
+  const modes = new Set(refs.map((r) => keyedTrack(clip.tracks[r.track]).keys[r.key].interpolation));
   const value = modes.size === 1 ? [...modes][0] : '';
   return (
     <label className="field">

@@ -66,6 +66,7 @@ export function Viewport() {
     try {
       renderer = new Renderer(canvas, { preserveDrawingBuffer: true });
     } catch (error) {
+      // eslint-disable-next-line react-hooks/set-state-in-effect -- WebGL2 can fail only once the canvas exists
       setFailure((error as Error).message);
       return;
     }

@@ -50,7 +50,7 @@ export function dragTransform(
   vec3.sub(axis, axis, vec3.transformMat4(vec3.create(), [0, 0, 0], inverseParent));
   vec3.normalize(axis, axis);
   const turn = quat.setAxisAngle(quat.create(), axis, -dx * 0.01);
-  const r = quat.multiply(quat.create(), turn, start.rotation as unknown as quat);
+  const r = quat.multiply(quat.create(), turn, start.rotation);
   quat.normalize(r, r);
   return { ...start, rotation: [r[0], r[1], r[2], r[3]] as Quat };
 }

@@ -54,7 +54,7 @@ if (isMain) {
     out: (text) => void process.stdout.write(text + '\n'),
     err: (text) => void process.stderr.write(text + '\n'),
   };
-  runRig(process.argv.slice(2), output).then((code) => {
+  void runRig(process.argv.slice(2), output).then((code) => {
     process.exitCode = code;
   });
 }

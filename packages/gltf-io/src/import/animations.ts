@@ -41,8 +41,8 @@ export function importAnimation(
     channels.push(channelIndex);
     tracks.push({
       target: context.boneName(node),
-      path: path as TrackPath,
-      interpolation: interpolation as Interpolation,
+      path,
+      interpolation,
       times,
       values: readFloats(output),
     });

@@ -18,7 +18,7 @@ export interface ImportOptions {
  */
 export async function importGltf(input: GltfInput, options: ImportOptions = {}): Promise<ImportResult> {
   const checked = checkInput(input);
-  const name = options.name ?? ((checked.json.scenes?.[0]?.name as string | undefined) || 'model');
+  const name = options.name ?? (checked.json.scenes?.[0]?.name || 'model');
   if (canReadDirectly(checked.json)) {
     const { document, mapping, warnings } = readDirectly(checked.json, checked.bin, checked.resources, name);
     let gltf: ReturnType<GltfSource['gltf']> | null = null;

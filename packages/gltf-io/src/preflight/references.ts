@@ -248,7 +248,7 @@ export function checkNodes(root: Json): void {
         fail(
           'count-mismatch',
           `${path}.weights`,
-          `has ${node.weights.length} weights for ${targets} morph targets of meshes[${node.mesh}]`,
+          `has ${node.weights.length} weights for ${targets} morph targets of meshes[${node.mesh as number}]`,
         );
     }
   });

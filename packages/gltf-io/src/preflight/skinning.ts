@@ -37,7 +37,7 @@ export function checkSkinnedPrimitives(root: Json, accessors: readonly AccessorL
         fail(
           'joint-out-of-range',
           use.attribute,
-          `vertex ${use.vertex} names joint ${use.max} but skins[${node.skin}] has ${jointCount} joints`,
+          `vertex ${use.vertex} names joint ${use.max} but skins[${node.skin as number}] has ${jointCount} joints`,
         );
       }
     }

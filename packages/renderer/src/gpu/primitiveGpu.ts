@@ -63,7 +63,7 @@ export class PrimitiveGpu {
 
   private makeBuffer(data: ArrayBufferView): WebGLBuffer {
     const gl = this.gl;
-    const buffer = gl.createBuffer()!;
+    const buffer = gl.createBuffer();
     gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
     gl.bufferData(gl.ARRAY_BUFFER, data, gl.DYNAMIC_DRAW);
     this.buffers.push(buffer);
@@ -75,7 +75,7 @@ export class PrimitiveGpu {
     const gl = this.gl;
     const n = primitive.vertexCount;
     const rows = Math.max(1, Math.ceil(n / MORPH_TEXTURE_WIDTH));
-    const texture = gl.createTexture()!;
+    const texture = gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D_ARRAY, texture);
     gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, gl.RGBA32F, MORPH_TEXTURE_WIDTH, rows, 2 * this.morphCount);
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MIN_FILTER, gl.NEAREST);

@@ -78,7 +78,7 @@ export function stick(): Shape {
 
 /** A unit-radius sphere (subdivided octahedron). */
 export function sphere(subdivisions = 2): Shape {
-  let triangles: number[][][] = [];
+  let triangles: number[][][];
   const axes = [
     [1, 0, 0],
     [-1, 0, 0],

@@ -47,6 +47,9 @@ function bad(where: string, problem: string): AnimationError {
   return new AnimationError('bad-compact', `${where}: ${problem}`);
 }
 
+/** Array.isArray for input that is typed but unchecked: it keeps the element type (Array.isArray makes it any). */
+const isList = (value: unknown): value is readonly unknown[] => Array.isArray(value);
+
 function isEuler(channel: CompactChannel | CompactEulerRotation): channel is CompactEulerRotation {
   return !Array.isArray(channel) && !('keys' in channel);
 }
@@ -58,7 +61,7 @@ function eulerToKeys(euler: CompactEulerRotation, where: string): CompactKey[] {
   const first = euler[axes[0]]!;
   for (const axis of axes) {
     const keys = euler[axis]!;
-    if (!Array.isArray(keys)) throw bad(`${where}.${axis}`, 'expected [time, degrees] keys');
+    if (!isList(keys)) throw bad(`${where}.${axis}`, 'expected [time, degrees] keys');
     if (keys.length !== first.length || keys.some((key, k) => key[0] !== first[k][0])) {
       throw bad(`${where}.${axis}`, `key times differ from those of ${where}.${axes[0]}`);
     }
@@ -85,15 +88,15 @@ function channelToTrack(
   else if ('keys' in channel)
     ({ keys, interpolation } = channel as { interpolation: Interpolation; keys: CompactKey[] });
   else throw bad(where, 'expected an array of [time, value] keys');
-  if (!Array.isArray(keys) || keys.length === 0) throw bad(where, 'expected a non-empty array of [time, value] keys');
+  if (!isList(keys) || keys.length === 0) throw bad(where, 'expected a non-empty array of [time, value] keys');
 
-  const width = WIDTH[path] ?? (Array.isArray(keys[0]?.[1]) ? keys[0][1].length : 0);
+  const width = WIDTH[path] ?? (isList(keys[0]?.[1]) ? keys[0][1].length : 0);
   const cubic = interpolation === 'CUBICSPLINE';
   const times = new Float32Array(keys.length);
   const values = new Float32Array(keys.length * width * (cubic ? 3 : 1));
   keys.forEach((key, k) => {
     const at = `${where}[${k}]`;
-    if (!Array.isArray(key) || typeof key[0] !== 'number') throw bad(at, 'expected [time, value]');
+    if (!isList(key) || typeof key[0] !== 'number') throw bad(at, 'expected [time, value]');
     const parts = cubic ? [key[2], key[1], key[3]] : [key[1]]; // glTF order: in-tangent, value, out-tangent
     parts.forEach((part, p) => {
       const vector = part ?? (p === 1 || !cubic ? undefined : new Array<number>(width).fill(0));

@@ -73,7 +73,7 @@ export function buildAdjacency(
 }
 
 function diagonal(positions: Float32Array): number {
-  let min = [Infinity, Infinity, Infinity],
+  const min = [Infinity, Infinity, Infinity],
     max = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < positions.length; i++) {
     const a = i % 3;

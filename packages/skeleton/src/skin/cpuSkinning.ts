@@ -3,7 +3,7 @@
 // (DQS keeps a per-joint scratch buffer that grows only when a skin with more joints comes along).
 // The inner vertex loops are written out by hand (no gl-matrix calls) because a function call and a
 // temporary per vertex would cost more than the arithmetic itself.
-import { mat3, mat4, quat, quat2 } from 'gl-matrix';
+import { mat3, mat4, quat2 } from 'gl-matrix';
 import type { SkinWeights } from '../mesh/mesh.types';
 import { rotationOfMatrix } from '../math/transform';
 import { WasmSkinner } from './wasm/wasmSkinner';

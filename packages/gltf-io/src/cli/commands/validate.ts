@@ -53,7 +53,7 @@ async function runKhronos(path: string): Promise<KhronosReport> {
   if (extname(path).toLowerCase() !== '.gltf') return validateWithKhronos(new Uint8Array(await readFile(path)));
   const input = await readGltfInput(path);
   const files = new Map<string, Uint8Array>();
-  if (!(input instanceof Uint8Array) && input.resources instanceof Map)
+  if (!(input instanceof Uint8Array) && input.resources && typeof input.resources !== 'function')
     for (const [k, v] of input.resources) files.set(k, v);
   const main = basename(path);
   files.set(main, new Uint8Array(await readFile(path)));
