@@ -2,7 +2,7 @@
 // fit the humanoid template and adjust two joints, bind with automatic weights, paint a correction, undo
 // and redo across the stroke and the bind, reload (autosave brings the work back), key three poses, scrub
 // and play, export a GLB, and check the file with the Khronos validator, `rig info`, and `rig pose`
-// against three.js. Each step saves a screenshot for docs/getting-started.md.
+// against three.js. Each step saves a screenshot for docs/getting-started.md (see SHOTS).
 import { test, expect, type Page } from '@playwright/test';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';

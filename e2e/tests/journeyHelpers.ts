@@ -8,10 +8,13 @@ import { promisify } from 'node:util';
 import { viewportImage } from './editorHelpers';
 
 export const REPO = fileURLToPath(new URL('../../', import.meta.url));
-/** Where the guide (docs/getting-started.md) finds its pictures: each run rewrites them. */
-export const SHOTS = fileURLToPath(new URL('../../docs/getting-started/', import.meta.url));
+/**
+ * The guide's pictures as this run took them, in Playwright's output folder (ignored by git, emptied at the start
+ * of each run); `npm run docs:screenshots` runs the journey and copies them into docs/getting-started/.
+ */
+export const SHOTS = fileURLToPath(new URL('../test-results/screenshots/', import.meta.url));
 
-/** Saves the whole window (1280×800) as docs/getting-started/<name>.png, with the mouse's paint circle hidden. */
+/** Saves the whole window (1280×800) as <SHOTS>/<name>.png, with the mouse's paint circle hidden. */
 export async function shoot(page: Page, name: string): Promise<void> {
   mkdirSync(SHOTS, { recursive: true });
   // The circle (paintViewport.ts) shows and hides itself by inline style, which only !important overrides.
