@@ -124,7 +124,7 @@ function plannedFiles(result: ExportResult, path: string): { target: string; byt
   }
   let json: { buffers?: { uri?: unknown }[]; images?: { uri?: unknown }[] };
   try {
-    json = JSON.parse(new TextDecoder().decode(result.files.get(main)));
+    json = JSON.parse(new TextDecoder().decode(result.files.get(main))) as typeof json; // checked by its use below
   } catch {
     throw new Error(`the exported ${main} is not JSON; nothing written`);
   }

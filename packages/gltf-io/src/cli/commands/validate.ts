@@ -62,7 +62,7 @@ Khronos glTF validator, prints a summary, and exits with 1 when either finds an 
 async function runKhronos({ input, bytes }: GltfFile, main: string): Promise<KhronosReport> {
   if (input instanceof Uint8Array) return validateWithKhronos(bytes);
   const files = new Map<string, Uint8Array>();
-  if (input.resources instanceof Map) for (const [k, v] of input.resources) files.set(k, v);
+  if (input.resources && typeof input.resources !== 'function') for (const [k, v] of input.resources) files.set(k, v);
   files.set(main, bytes);
   return validateWithKhronos({ files, main });
 }
