@@ -9,7 +9,8 @@ import {
   type Texture,
 } from '@gltf-transform/core';
 import { cloneDocument } from '@gltf-transform/functions';
-import { limitInfluences, type Clip, type Primitive, type RigDocument } from '@bonework/skeleton';
+import { limitInfluences, type Clip, type Primitive, type RigDocument, type Skin } from '@bonework/skeleton';
+import { commonRoot, isAncestorOrSelf } from '../skinRoot';
 import type { GltfSource } from '../source';
 import { AccessorWriter, disposeUnused } from './accessors';
 
@@ -174,7 +175,8 @@ class WriteContext {
       if (missing.length > 0) throw new RangeError(`skin "${skin.name}": joints ${missing.join(', ')} are not bones`);
       for (const joint of target.listJoints()) target.removeJoint(joint);
       for (const joint of skin.joints) target.addJoint(node(joint));
-      target.setSkeleton(skin.skeletonRoot && boneIndex.has(skin.skeletonRoot) ? node(skin.skeletonRoot) : null);
+      const root = this.skeletonRootOf(skin, boneIndex);
+      target.setSkeleton(root >= 0 ? this.boneNodes[root] : null);
       if (skin !== this.imported?.skins[i] || !target.getInverseBindMatrices()) {
         this.replaced.push(target.getInverseBindMatrices());
         target.setName(skin.name).setInverseBindMatrices(this.accessors.floats(skin.inverseBindMatrices, 'MAT4'));
@@ -182,6 +184,31 @@ class WriteContext {
       return target;
     });
     fileSkins.slice(skins.length).forEach((skin) => skin.dispose());
+  }
+
+  /**
+   * The bone written as the skin's `skeleton`: the document's root when it is above every joint (glTF requires
+   * a common root; the Khronos validator's SKIN_SKELETON_INVALID), else the joints' deepest common root, or
+   * none (-1) when the joints lie in different trees. Anything replaced is reported.
+   */
+  private skeletonRootOf(skin: Skin, boneIndex: ReadonlyMap<string, number>): number {
+    const parents = this.doc.skeleton.bones.map((bone) => bone.parent);
+    const common = commonRoot(
+      parents,
+      skin.joints.map((joint) => boneIndex.get(joint)!),
+    );
+    const named = skin.skeletonRoot === null ? undefined : boneIndex.get(skin.skeletonRoot);
+    if (common < 0) {
+      this.options.warn(
+        `skin "${skin.name}": its joints have no common root (they are in separate trees); written without a skeleton root`,
+      );
+      return -1;
+    }
+    if (named === undefined || isAncestorOrSelf(parents, named, common)) return named ?? -1;
+    this.options.warn(
+      `skin "${skin.name}": skeleton root "${skin.skeletonRoot}" is not above every joint; "${this.doc.skeleton.bones[common].name}", the joints' common root, written instead`,
+    );
+    return common;
   }
 
   writeMeshes(): void {
