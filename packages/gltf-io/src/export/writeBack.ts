@@ -189,24 +189,21 @@ class WriteContext {
   /**
    * The bone written as the skin's `skeleton`: the document's root when it is above every joint (glTF requires
    * a common root; the Khronos validator's SKIN_SKELETON_INVALID), else the joints' deepest common root, or
-   * none (-1) when the joints lie in different trees. Anything replaced is reported.
+   * none (-1) when the joints lie in separate trees. A root named by the document and not written is reported.
    */
   private skeletonRootOf(skin: Skin, boneIndex: ReadonlyMap<string, number>): number {
+    const named = skin.skeletonRoot === null ? undefined : boneIndex.get(skin.skeletonRoot);
+    if (named === undefined) return -1;
     const parents = this.doc.skeleton.bones.map((bone) => bone.parent);
     const common = commonRoot(
       parents,
       skin.joints.map((joint) => boneIndex.get(joint)!),
     );
-    const named = skin.skeletonRoot === null ? undefined : boneIndex.get(skin.skeletonRoot);
-    if (common < 0) {
-      this.options.warn(
-        `skin "${skin.name}": its joints have no common root (they are in separate trees); written without a skeleton root`,
-      );
-      return -1;
-    }
-    if (named === undefined || isAncestorOrSelf(parents, named, common)) return named ?? -1;
+    if (common >= 0 && isAncestorOrSelf(parents, named, common)) return named;
     this.options.warn(
-      `skin "${skin.name}": skeleton root "${skin.skeletonRoot}" is not above every joint; "${this.doc.skeleton.bones[common].name}", the joints' common root, written instead`,
+      common < 0
+        ? `skin "${skin.name}": skeleton root "${skin.skeletonRoot}" left out, the joints have no common root (they are in separate trees)`
+        : `skin "${skin.name}": skeleton root "${skin.skeletonRoot}" is not above every joint; "${this.doc.skeleton.bones[common].name}", the joints' common root, written instead`,
     );
     return common;
   }
