@@ -8,5 +8,5 @@ export type { ResourceLookup } from './resources';
 export { openGltf, type GltfFile } from './lazy';
 export { GltfError, isGltfError, type GltfErrorCode } from './errors';
 export { exportGltf, type ExportOptions, type ExportResult } from './export/exportGltf';
-export { validateWithKhronos, type KhronosReport } from './validate';
+export { skinErrors, validateWithKhronos, type KhronosReport } from './validate';
 export { posePrimitives, findClip, type PoseOptions, type PoseReport, type PosedPrimitive } from './pose';

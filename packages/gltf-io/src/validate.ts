@@ -1,3 +1,11 @@
+import type { GltfError } from './errors';
+import { checkAccessors } from './preflight/accessors';
+import { resolveBuffers } from './preflight/buffers';
+import { checkHierarchy } from './preflight/hierarchy';
+import type { Json } from './preflight/json';
+import { findSkinErrors } from './preflight/skinning';
+import { checkInput, type GltfInput } from './read';
+
 export interface KhronosReport {
   readonly errors: number;
   readonly warnings: number;
@@ -38,4 +46,18 @@ export async function validateWithKhronos(
       .slice(0, 20)
       .map((m) => `${m.code}${m.pointer ? ` at ${m.pointer}` : ''}: ${m.message}`),
   };
+}
+
+/**
+ * Bonework's own skin check for `rig validate`: the structural preflight (a GltfError is thrown for the first
+ * defect that stops import), then every skin error the Khronos validator reports that import tolerates (see
+ * findSkinErrors), as a list. A skeleton root that is not a common root, for one, is repaired on export.
+ */
+export function skinErrors(input: GltfInput): GltfError[] {
+  const checked = checkInput(input);
+  const root = checked.json as unknown as Json;
+  const buffers = resolveBuffers(root, checked.resources, checked.bin);
+  // The preflight has bounded the accessors already: no second budget.
+  const accessors = checkAccessors(root, buffers, Infinity);
+  return findSkinErrors(root, accessors, buffers, checkHierarchy(root));
 }

@@ -141,6 +141,41 @@ export function checkAccessors(root: Json, buffers: BufferData, budget: number):
   });
 }
 
+const FLOAT_TYPES: ReadonlySet<number> = new Set([5126, FLOAT16, FLOAT64]);
+
+/**
+ * Every float value is a number (the Khronos validator's ACCESSOR_INVALID_FLOAT): a NaN or infinite position,
+ * normal or key is drawn and exported as garbage by every loader, and no repair can guess what it meant.
+ * Runs after the checks that name the use (weights, keyframes, inverse bind matrices), for whatever they
+ * do not cover.
+ */
+export function checkFiniteFloats(accessors: readonly AccessorLayout[], buffers: BufferData): void {
+  accessors.forEach((layout, a) => {
+    if (!FLOAT_TYPES.has(layout.componentType) || (layout.byteOffset < 0 && !layout.sparse)) return; // zeros
+    const values = readAccessor(layout, buffers);
+    if (!values) return;
+    for (let i = 0; i < values.length; i++) {
+      const x = values[i];
+      // x - x is 0 for every finite number and NaN for NaN and ±Infinity: one comparison per value.
+      if (x - x !== 0) {
+        const element = Math.floor(i / layout.components);
+        fail(
+          'invalid',
+          `accessors[${a}]`,
+          `element ${element} is ${describeFloat(values, element, layout.components)}`,
+        );
+      }
+    }
+  });
+}
+
+function describeFloat(values: AccessorValues, element: number, components: number): string {
+  const parts = Array.from({ length: components }, (_, c) => values[element * components + c]);
+  const bad = parts.find((x) => x - x !== 0)!;
+  const shown = components === 1 ? '' : ` (${parts.join(', ')})`;
+  return `${Number.isNaN(bad) ? 'NaN' : bad > 0 ? 'Infinity' : '-Infinity'}${shown}; float values must be finite numbers`;
+}
+
 function checkSparse(
   value: unknown,
   accessorCount: number,
@@ -191,11 +226,12 @@ function sparseRange(
   return { buffer: view.buffer as number, byteOffset: viewOffset + offset };
 }
 
-/** Loaders write sparse values at these indices: each must be inside the accessor. */
+/** Loaders write sparse values at these indices: each must be inside the accessor, in increasing order. */
 function checkSparseIndices(sparse: SparseLayout, accessorCount: number, buffers: BufferData, path: string): void {
   const data = buffers[sparse.indices.buffer];
   if (!data) return;
   const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
+  let previous = -1;
   for (let s = 0; s < sparse.count; s++) {
     const index = readComponent(
       view,
@@ -205,6 +241,14 @@ function checkSparseIndices(sparse: SparseLayout, accessorCount: number, buffers
     );
     if (index >= accessorCount)
       fail('out-of-bounds', path, `element ${s} is ${index}, not below the accessor's count ${accessorCount}`);
+    // The spec requires strictly increasing indices; loaders that rely on it overwrite or skip elements otherwise.
+    if (index <= previous)
+      fail(
+        'invalid',
+        path,
+        `element ${s} is ${index}, not above element ${s - 1} (${previous}); sparse indices must strictly increase`,
+      );
+    previous = index;
   }
 }
 

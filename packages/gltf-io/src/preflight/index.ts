@@ -7,7 +7,7 @@
  */
 import { GltfError } from '../errors';
 import { type ResourceLookup } from '../resources';
-import { checkAccessors } from './accessors';
+import { checkAccessors, checkFiniteFloats } from './accessors';
 import { checkAnimations } from './animations';
 import { checkBufferViews, checkImages, resolveBuffers } from './buffers';
 import {
@@ -30,7 +30,7 @@ import {
   checkSkins,
   checkTextures,
 } from './references';
-import { checkSkinnedPrimitives } from './skinning';
+import { checkInverseBindMatrices, checkSkinnedPrimitives } from './skinning';
 
 export { preflightGlb, looksLikeGlb } from './glb';
 export { SUPPORTED_EXTENSIONS, type MeshoptDecoderLike } from './extensions';
@@ -96,7 +96,9 @@ export function preflightJson(
   checkScenes(root, checkHierarchy(root));
   checkExtensionReferences(root);
   checkSkinnedPrimitives(root, accessors, buffers);
+  checkInverseBindMatrices(root, accessors, buffers);
   checkAnimations(root, accessors, buffers);
+  checkFiniteFloats(accessors, buffers);
 }
 
 export type PreflightInput =

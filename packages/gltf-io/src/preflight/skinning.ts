@@ -1,5 +1,8 @@
-// Skinned primitives: every joint index names a joint of the skin, every weight is a usable number, and every
-// vertex is bound to something. Weights that merely do not sum to 1 are left to the importer to normalize.
+// Skins and skinned primitives: every joint index names a joint of the skin, every weight is a usable number,
+// every vertex is bound to something, every inverse bind matrix is affine. Weights that merely do not sum to 1
+// are left to the importer to normalize; findSkinErrors lists them, and the other skin errors import tolerates.
+import { GltfError } from '../errors';
+import { commonRoot, isAncestorOrSelf } from '../skinRoot';
 import { readAccessor, type AccessorLayout } from './accessors';
 import type { BufferData } from './buffers';
 import { fail, list, type Json } from './json';
@@ -111,4 +114,186 @@ function checkPrimitive(
   if (weightSums) unbound = weightSums.indexOf(0);
   if (unbound >= 0) fail('bad-weights', `${path}.${firstWeights}`, `vertex ${unbound} has all-zero weights`);
   return use;
+}
+
+/**
+ * Every inverse bind matrix is affine, its bottom row (0, 0, 0, 1) exactly as the Khronos validator requires
+ * (ACCESSOR_INVALID_IBM). An all-zero matrix (an exporter that had no bind pose) collapses every vertex it
+ * weighs onto one point, and no repair can know the pose it stood for.
+ */
+export function checkInverseBindMatrices(root: Json, accessors: readonly AccessorLayout[], buffers: BufferData): void {
+  list(root, 'skins').forEach((skin, s) => {
+    if (skin.inverseBindMatrices === undefined) return;
+    const matrices = readAccessor(accessors[skin.inverseBindMatrices as number], buffers);
+    if (!matrices) return;
+    for (let m = 0, o = 0; o < matrices.length; m++, o += 16) {
+      if (matrices[o + 3] === 0 && matrices[o + 7] === 0 && matrices[o + 11] === 0 && matrices[o + 15] === 1) continue;
+      let zero = true;
+      for (let c = 0; c < 16 && zero; c++) zero = matrices[o + c] === 0;
+      const row = [3, 7, 11, 15].map((c) => matrices[o + c]).join(', ');
+      fail(
+        'invalid',
+        `skins[${s}].inverseBindMatrices`,
+        zero
+          ? `matrix ${m} is all zero, not the inverse of a bind pose`
+          : `matrix ${m} has the bottom row (${row}), not (0, 0, 0, 1): an inverse bind matrix must be affine`,
+      );
+    }
+  });
+}
+
+/**
+ * The skin errors of the glTF spec (as the Khronos validator reports them) that import tolerates and export
+ * repairs or reports: a skeleton root that is not a common root of the joints, joints with no common root,
+ * joints in no scene with their mesh, a skin on a mesh without JOINTS_n, inverse bind matrices with a
+ * byteStride, a joint named twice by one vertex, weights that do not sum to 1. For `rig validate`; runs after
+ * the preflight passed, so every index is valid. `parent` comes from checkHierarchy.
+ */
+export function findSkinErrors(
+  root: Json,
+  accessors: readonly AccessorLayout[],
+  buffers: BufferData,
+  parent: Int32Array,
+): GltfError[] {
+  const errors: GltfError[] = [];
+  const nodes = list(root, 'nodes');
+  const views = list(root, 'bufferViews');
+  const topOf = (n: number) => {
+    while (parent[n] >= 0) n = parent[n];
+    return n;
+  };
+  const scenesOfRoot = new Map<number, Set<number>>();
+  list(root, 'scenes').forEach((scene, s) => {
+    for (const n of (scene.nodes as number[] | undefined) ?? []) {
+      let set = scenesOfRoot.get(n);
+      if (!set) scenesOfRoot.set(n, (set = new Set()));
+      set.add(s);
+    }
+  });
+
+  const commonRoots = list(root, 'skins').map((skin, s) => {
+    const path = `skins[${s}]`;
+    const joints = skin.joints as number[];
+    const common = commonRoot(parent, joints);
+    if (common < 0) {
+      const apart = joints.findIndex((j) => topOf(j) !== topOf(joints[0]));
+      errors.push(
+        new GltfError(
+          'invalid',
+          `${path}.joints`,
+          `have no common root: joints[0] (nodes[${joints[0]}]) and joints[${apart}] (nodes[${joints[apart]}]) are in separate trees`,
+        ),
+      );
+    } else if (skin.skeleton !== undefined && !isAncestorOrSelf(parent, skin.skeleton as number, common)) {
+      const below = joints.findIndex((j) => !isAncestorOrSelf(parent, skin.skeleton as number, j));
+      errors.push(
+        new GltfError(
+          'invalid',
+          `${path}.skeleton`,
+          `nodes[${skin.skeleton as number}] is not a common root of the joints: joints[${below}] (nodes[${joints[below]}]) is not below it`,
+        ),
+      );
+    }
+    if (skin.inverseBindMatrices !== undefined) {
+      const view = list(root, 'accessors')[skin.inverseBindMatrices as number].bufferView as number | undefined;
+      if (view !== undefined && views[view].byteStride !== undefined)
+        errors.push(
+          new GltfError(
+            'invalid',
+            `${path}.inverseBindMatrices`,
+            `accessors[${skin.inverseBindMatrices as number}] is in bufferViews[${view}], which has a byteStride; inverse bind matrices must be tightly packed`,
+          ),
+        );
+    }
+    return common;
+  });
+
+  const meshes = list(root, 'meshes');
+  nodes.forEach((node, n) => {
+    if (node.skin === undefined || node.mesh === undefined) return;
+    const s = node.skin as number;
+    const unskinned = (meshes[node.mesh as number].primitives as Json[]).findIndex(
+      (p) => (p.attributes as Json).JOINTS_0 === undefined,
+    );
+    if (unskinned >= 0)
+      errors.push(
+        new GltfError(
+          'invalid',
+          `nodes[${n}].skin`,
+          `is set but meshes[${node.mesh as number}].primitives[${unskinned}] has no JOINTS_0 to bind`,
+        ),
+      );
+    const common = commonRoots[s];
+    if (common < 0) return;
+    const jointScenes = scenesOfRoot.get(topOf(common));
+    const nodeScenes = scenesOfRoot.get(topOf(n));
+    if (!nodeScenes || !jointScenes || ![...nodeScenes].some((scene) => jointScenes.has(scene)))
+      errors.push(
+        new GltfError(
+          'invalid',
+          `nodes[${n}].skin`,
+          `skins[${s}]'s joints are in no scene with this node, so nothing poses its mesh`,
+        ),
+      );
+  });
+
+  meshes.forEach((mesh, m) =>
+    (mesh.primitives as Json[]).forEach((primitive, p) => {
+      const error = influenceError(
+        primitive.attributes as Record<string, number>,
+        accessors,
+        buffers,
+        `meshes[${m}].primitives[${p}].attributes`,
+      );
+      if (error) errors.push(error);
+    }),
+  );
+  return errors;
+}
+
+/**
+ * The first vertex of a primitive that names a joint twice with non-zero weights, or whose weights do not
+ * sum to 1. The sum and its tolerance are the Khronos validator's (float32 sums, 2e-7 per non-zero weight),
+ * so that the two agree on what "normalized" means; import normalizes such weights.
+ */
+function influenceError(
+  attributes: Record<string, number>,
+  accessors: readonly AccessorLayout[],
+  buffers: BufferData,
+  path: string,
+): GltfError | null {
+  const sets: { joints: ArrayLike<number>; weights: ArrayLike<number> }[] = [];
+  for (let set = 0; attributes[`JOINTS_${set}`] !== undefined && attributes[`WEIGHTS_${set}`] !== undefined; set++) {
+    const joints = readAccessor(accessors[attributes[`JOINTS_${set}`]], buffers);
+    const weights = readAccessor(accessors[attributes[`WEIGHTS_${set}`]], buffers);
+    if (!joints || !weights) return null;
+    sets.push({ joints, weights });
+  }
+  if (sets.length === 0) return null;
+  const vertices = sets[0].weights.length >> 2;
+  const used = new Set<number>();
+  for (let v = 0; v < vertices; v++) {
+    used.clear();
+    let sum = 0;
+    let tolerance = 0;
+    for (let set = 0; set < sets.length; set++) {
+      for (let k = 0; k < 4; k++) {
+        const w = sets[set].weights[4 * v + k];
+        if (w === 0) continue;
+        const joint = sets[set].joints[4 * v + k];
+        if (used.has(joint))
+          return new GltfError(
+            'bad-weights',
+            `${path}.JOINTS_${set}`,
+            `vertex ${v} names joint ${joint} twice with non-zero weights`,
+          );
+        used.add(joint);
+        sum = Math.fround(sum + w);
+        tolerance += 2e-7;
+      }
+    }
+    if (Math.abs(sum - 1) > tolerance)
+      return new GltfError('bad-weights', `${path}.WEIGHTS_0`, `vertex ${v}'s weights sum to ${sum}, not 1`);
+  }
+  return null;
 }

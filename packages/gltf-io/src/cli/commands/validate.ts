@@ -2,7 +2,7 @@ import { readFile } from 'node:fs/promises';
 import { basename, extname } from 'node:path';
 import { validateWeights } from '@bonework/skeleton';
 import { importGltfFile, readGltfInput } from '../../node';
-import { validateWithKhronos, type KhronosReport } from '../../validate';
+import { skinErrors, validateWithKhronos, type KhronosReport } from '../../validate';
 import { parseArgs, UsageError, type Command } from '../args';
 
 export const validate: Command = {
@@ -20,6 +20,10 @@ Khronos glTF validator, prints a summary, and exits with 1 when either finds an 
     try {
       const { document, warnings } = await importGltfFile(path);
       for (const warning of warnings) output.out(`bonework warning: ${warning}`);
+      for (const error of skinErrors(await readGltfInput(path))) {
+        ownErrors++;
+        output.out(`bonework error: ${error.message}`);
+      }
       document.instances.forEach((instance) => {
         if (instance.skin < 0) return;
         const jointCount = document.skins[instance.skin].joints.length;
