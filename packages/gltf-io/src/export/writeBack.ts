@@ -2,6 +2,8 @@ import {
   Document,
   type Accessor,
   type Animation,
+  type AnimationChannel,
+  type AnimationSampler,
   type Material as GltfMaterial,
   type Mesh as GltfMesh,
   type Node,
@@ -183,7 +185,10 @@ class WriteContext {
       }
       return target;
     });
-    fileSkins.slice(skins.length).forEach((skin) => skin.dispose());
+    fileSkins.slice(skins.length).forEach((skin) => {
+      this.replaced.push(skin.getInverseBindMatrices());
+      skin.dispose();
+    });
   }
 
   /**
@@ -221,11 +226,24 @@ class WriteContext {
         const where = `mesh "${mesh.name}" primitive ${k}`;
         keep.add(this.writePrimitive(target, existing, primitive, primitive === importedMesh?.primitives[k], where));
       });
-      for (const primitive of filePrimitives) if (!keep.has(primitive)) target.removePrimitive(primitive);
+      for (const primitive of filePrimitives) if (!keep.has(primitive)) this.disposePrimitive(primitive);
       if (mesh !== importedMesh) target.setName(mesh.name).setWeights([...mesh.morphWeights]);
       return target;
     });
-    fileMeshes.slice(this.meshes.length).forEach((mesh) => mesh.dispose());
+    fileMeshes.slice(this.meshes.length).forEach((mesh) => {
+      for (const primitive of mesh.listPrimitives()) this.disposePrimitive(primitive);
+      mesh.dispose();
+    });
+  }
+
+  /** Removes a primitive and its morph targets; their accessors go at the end if nothing else uses them. */
+  private disposePrimitive(primitive: GltfPrimitive): void {
+    this.replaced.push(primitive.getIndices(), ...primitive.listAttributes());
+    for (const target of primitive.listTargets()) {
+      this.replaced.push(...target.listAttributes());
+      target.dispose();
+    }
+    primitive.dispose();
   }
 
   private writePrimitive(
@@ -312,36 +330,68 @@ class WriteContext {
     }
   }
 
+  /**
+   * Clips → animations. A clip the editor did not touch (the same object as imported) keeps its animation as
+   * it was, wherever it now stands in the list; an edited clip rewrites the tracks of the animation it came
+   * from (the imported clip of its name, else of its index, when no untouched clip keeps that one), a new clip
+   * gets a new animation. Animations no clip keeps are removed with their samplers, and the accessors that
+   * only they used go too (a deleted clip leaves nothing behind).
+   */
   writeClips(): void {
     const fileAnimations = this.root.listAnimations();
+    const importedClips = this.imported?.clips ?? [];
+    const claimed = new Set<number>();
+    const untouched = this.doc.clips.map((clip) => {
+      const k = importedClips.indexOf(clip);
+      if (k < 0 || claimed.has(k)) return -1;
+      claimed.add(k);
+      return k;
+    });
+    const origins = this.doc.clips.map((clip, i) => {
+      if (untouched[i] >= 0) return untouched[i];
+      const byName = importedClips.findIndex((c, k) => c.name === clip.name && !claimed.has(k));
+      const k = byName >= 0 ? byName : i < importedClips.length && !claimed.has(i) ? i : -1;
+      if (k >= 0) claimed.add(k);
+      return k;
+    });
     const animations = this.doc.clips.map((clip, i) => {
-      const importedClip = this.imported?.clips[i];
-      const target = fileAnimations[i] ?? this.gltf.createAnimation();
-      if (clip === importedClip) return target;
+      const from = origins[i];
+      if (untouched[i] >= 0) return fileAnimations[from];
+      const target = from >= 0 ? fileAnimations[from] : this.gltf.createAnimation();
       const channels = target.listChannels();
-      const ours = importedClip ? this.source!.channelsOf[i].map((c) => channels[c]) : [];
-      for (const channel of ours) {
-        const sampler = channel.getSampler();
-        channel.dispose();
-        if (sampler) {
-          this.replaced.push(sampler.getInput(), sampler.getOutput());
-          sampler.dispose();
-        }
-      }
-      const fileName = importedClip && clip.name === importedClip.name ? this.source!.animationNames[i] : clip.name;
+      for (const channel of from >= 0 ? this.source!.channelsOf[from].map((c) => channels[c]) : [])
+        this.disposeChannel(channel);
+      const fileName =
+        from >= 0 && clip.name === importedClips[from].name ? this.source!.animationNames[from] : clip.name;
       this.writeTracks(target.setName(fileName), clip);
       return target;
     });
-    fileAnimations.slice(animations.length).forEach((animation) => animation.dispose());
+    fileAnimations.forEach((animation, k) => {
+      if (claimed.has(k)) return;
+      for (const channel of animation.listChannels()) this.disposeChannel(channel);
+      for (const sampler of animation.listSamplers()) this.disposeSampler(sampler);
+      animation.dispose();
+    });
     // A channel whose node the editor removed cannot be written.
     for (const animation of animations) {
       for (const channel of animation.listChannels()) {
         if (channel.getTargetNode()) continue;
         this.options.warn(`clip "${animation.getName()}": a ${channel.getTargetPath()} channel lost its node; dropped`);
-        channel.getSampler()?.dispose();
-        channel.dispose();
+        this.disposeChannel(channel);
       }
     }
+  }
+
+  /** Removes a channel and its sampler; their accessors are disposed at the end if nothing else uses them. */
+  private disposeChannel(channel: AnimationChannel): void {
+    const sampler = channel.getSampler();
+    channel.dispose();
+    if (sampler) this.disposeSampler(sampler);
+  }
+
+  private disposeSampler(sampler: AnimationSampler): void {
+    this.replaced.push(sampler.getInput(), sampler.getOutput());
+    sampler.dispose();
   }
 
   private writeTracks(animation: Animation, clip: Clip): void {
