@@ -19,6 +19,9 @@ class MemoryIO extends PlatformIO {
   }
 }
 
+/** What glTF-Transform keeps through import and export; any other extension is dropped when the file is read. */
+export const WRITABLE_EXTENSIONS: ReadonlySet<string> = new Set(ALL_EXTENSIONS.map((e) => e.EXTENSION_NAME));
+
 let shared: MemoryIO | null = null;
 
 /** The one shared, silent, extension-aware glTF-Transform I/O. */

@@ -11,6 +11,8 @@ export interface GltfSource extends SourceMapping {
   gltf(): Promise<Document>;
   /** The model exactly as importGltf returned it. */
   readonly imported: RigDocument;
+  /** The file's `extensionsUsed`: export reports those it cannot write back (absent: none known). */
+  readonly extensionsUsed?: readonly string[];
 }
 
 /** How the imported model maps onto the file's lists. */

@@ -1,7 +1,7 @@
 // Issue 13 §4: what the Khronos validator calls an error is refused with Bonework's own one-line error, not
 // imported silently and written out again. The validator is the oracle that each case really is an error.
 import { describe, expect, it } from 'vitest';
-import { GltfError, importGltf, validateWithKhronos } from '../src/index';
+import { exportGltf, GltfError, importGltf, validateWithKhronos } from '../src/index';
 import { open, packGlb, writeComponent, type Opened } from './fixtures/broken/glb';
 
 const RIGGED = 'RiggedSimple/glTF-Binary/RiggedSimple.glb';
@@ -95,5 +95,23 @@ describe('errors the Khronos validator reports are refused on import', () => {
   it('the unedited sample still imports (no false positive)', async () => {
     const file = open(RIGGED);
     await expect(importGltf(packGlb(file.json, file.bin))).resolves.toBeTruthy();
+  });
+});
+
+describe('export reports what it cannot keep', () => {
+  it('an unknown extension is named when the export drops it; a known one is kept without a word', async () => {
+    const file = open(RIGGED);
+    file.json.extensionsUsed = ['VENDOR_wobble', 'KHR_materials_emissive_strength'];
+    file.json.nodes[2].extensions = { VENDOR_wobble: { amount: 2 } };
+    file.json.materials[0].extensions = { KHR_materials_emissive_strength: { emissiveStrength: 2 } };
+    const { document, source } = await importGltf(packGlb(file.json, file.bin));
+    const result = await exportGltf(document, source, { format: 'gltf' });
+    expect(result.warnings).toEqual([
+      'extension "VENDOR_wobble" is not one Bonework can read or write; the export leaves it out',
+    ]);
+    if (result.format !== 'gltf') throw new Error('expected .gltf files');
+    const json = JSON.parse(new TextDecoder().decode(result.files.get('model.gltf')));
+    expect(json.extensionsUsed).toEqual(['KHR_materials_emissive_strength']);
+    expect(JSON.stringify(json)).not.toContain('VENDOR_wobble');
   });
 });

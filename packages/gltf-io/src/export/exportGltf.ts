@@ -1,7 +1,7 @@
 import type { RigDocument } from '@bonework/skeleton';
 import { unpartition } from '@gltf-transform/functions';
 import { Format, type Document } from '@gltf-transform/core';
-import { gltfIO } from '../io';
+import { gltfIO, WRITABLE_EXTENSIONS } from '../io';
 import type { GltfSource } from '../source';
 import { writeBack } from './writeBack';
 
@@ -44,6 +44,10 @@ export async function exportGltf(
     warn: (message) => warnings.push(message),
   });
   dropUnusedBuffers(gltf);
+  for (const name of source?.extensionsUsed ?? []) {
+    if (!WRITABLE_EXTENSIONS.has(name))
+      warnings.push(`extension "${name}" is not one Bonework can read or write; the export leaves it out`);
+  }
   gltf.getRoot().getAsset().generator = 'Bonework gltf-io (glTF-Transform)';
   const io = gltfIO();
   if ((options.format ?? 'glb') === 'glb') {

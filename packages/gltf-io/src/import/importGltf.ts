@@ -19,14 +19,20 @@ export interface ImportOptions {
 export async function importGltf(input: GltfInput, options: ImportOptions = {}): Promise<ImportResult> {
   const checked = checkInput(input);
   const name = options.name ?? ((checked.json.scenes?.[0]?.name as string | undefined) || 'model');
+  const extensionsUsed = checked.json.extensionsUsed ?? [];
   if (canReadDirectly(checked.json)) {
     const { document, mapping, warnings } = readDirectly(checked.json, checked.bin, checked.resources, name);
     let gltf: ReturnType<GltfSource['gltf']> | null = null;
-    const source: GltfSource = { ...mapping, imported: document, gltf: () => (gltf ??= documentOf(checked)) };
+    const source: GltfSource = {
+      ...mapping,
+      imported: document,
+      extensionsUsed,
+      gltf: () => (gltf ??= documentOf(checked)),
+    };
     return { document, source, warnings: [...warnings, ...imageWarnings(document.images, checked.missingImages)] };
   }
   const gltf = await documentOf(checked);
   const { document, mapping, warnings } = convertDocument(gltf, name);
-  const source: GltfSource = { ...mapping, imported: document, gltf: async () => gltf };
+  const source: GltfSource = { ...mapping, imported: document, extensionsUsed, gltf: async () => gltf };
   return { document, source, warnings: [...warnings, ...imageWarnings(document.images, checked.missingImages)] };
 }
