@@ -30,6 +30,17 @@ export const ERROR_HINTS: Readonly<Record<GltfErrorCode, string>> = {
   invalid: DAMAGED,
 };
 
+/** A .glb is opened by itself, with nothing beside it: where the .gltf hint says to open files with it, this. */
+const GLB_HINTS: Partial<Record<GltfErrorCode, string>> = {
+  'network-uri':
+    'Nothing is downloaded here, and this .glb names a file on the web: export the model again as one self-contained .glb, with its textures and data inside.',
+};
+
+/** The next step for an error in the file `fileName` (a .glb or a .gltf). */
+export function errorHint(code: GltfErrorCode, fileName: string): string {
+  return (/\.glb$/i.test(fileName) && GLB_HINTS[code]) || ERROR_HINTS[code];
+}
+
 /** A failed open: the exact cause (file name and gltf-io's message) and the hint for it. */
 export interface OpenError {
   readonly cause: string;
@@ -45,7 +56,7 @@ export function openErrorOf(
   fileName: string,
   isGltfError: (e: unknown) => e is { code: GltfErrorCode; message: string },
 ): OpenError {
-  if (isGltfError(error)) return { cause: `${fileName}: ${error.message}`, hint: ERROR_HINTS[error.code] };
+  if (isGltfError(error)) return { cause: `${fileName}: ${error.message}`, hint: errorHint(error.code, fileName) };
   if (error instanceof Error && error.name === 'NoModelError') return { cause: error.message, hint: NO_MODEL_HINT };
   return { cause: `${fileName}: ${error instanceof Error ? error.message : String(error)}`, hint: UNKNOWN_HINT };
 }
