@@ -154,19 +154,28 @@ export function checkFiniteFloats(accessors: readonly AccessorLayout[], buffers:
     if (!FLOAT_TYPES.has(layout.componentType) || (layout.byteOffset < 0 && !layout.sparse)) return; // zeros
     const values = readAccessor(layout, buffers);
     if (!values) return;
-    for (let i = 0; i < values.length; i++) {
-      const x = values[i];
-      // x - x is 0 for every finite number and NaN for NaN and ±Infinity: one comparison per value.
-      if (x - x !== 0) {
-        const element = Math.floor(i / layout.components);
-        fail(
-          'invalid',
-          `accessors[${a}]`,
-          `element ${element} is ${describeFloat(values, element, layout.components)}`,
-        );
-      }
+    const i = values instanceof Float32Array ? firstNonFinite32(values) : firstNonFinite(values);
+    if (i >= 0) {
+      const element = Math.floor(i / layout.components);
+      fail('invalid', `accessors[${a}]`, `element ${element} is ${describeFloat(values, element, layout.components)}`);
     }
   });
+}
+
+/** The common case in a loop of its own, so that it stays monomorphic. */
+function firstNonFinite32(values: Float32Array): number {
+  // An all-ones exponent is NaN or ±Infinity: one integer test per value on the raw bits.
+  const bits = new Uint32Array(values.buffer, values.byteOffset, values.length);
+  for (let i = 0; i < bits.length; i++) if ((bits[i] & 0x7f800000) === 0x7f800000) return i;
+  return -1;
+}
+
+function firstNonFinite(values: AccessorValues): number {
+  for (let i = 0; i < values.length; i++) {
+    const x = values[i];
+    if (x - x !== 0) return i; // 0 for every finite number, NaN for NaN and ±Infinity
+  }
+  return -1;
 }
 
 function describeFloat(values: AccessorValues, element: number, components: number): string {
