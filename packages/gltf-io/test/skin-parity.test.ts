@@ -7,7 +7,9 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import { runRig } from '../src/cli/rig';
+import { skinErrors, validateWithKhronos } from '../src/index';
 import { open, packGlb, writeComponent, type Opened } from './fixtures/broken/glb';
+import { loadSample, sampleNames } from './fixtures/broken/samples';
 
 const work = mkdtempSync(join(tmpdir(), 'bonework-skin-parity-'));
 afterAll(() => rmSync(work, { recursive: true, force: true }));
@@ -254,6 +256,24 @@ describe('rig validate reports every skin error the Khronos validator reports', 
         text,
       ).toBe(true);
       expect(result.code).toBe(1);
+    });
+  }
+});
+
+describe('no false positives', () => {
+  for (const name of sampleNames()) {
+    it(`${name}: neither reports a skin error`, async () => {
+      const sample = loadSample(name);
+      const main = name.replace(/^.*\//, '');
+      const report = await validateWithKhronos(
+        sample.kind === 'glb' ? sample.bytes : { files: new Map([...sample.resources, [main, sample.bytes]]), main },
+      );
+      expect(report.errors, report.messages.join('\n')).toBe(0);
+      const input =
+        sample.kind === 'glb'
+          ? sample.bytes
+          : { json: JSON.parse(new TextDecoder().decode(sample.bytes)), resources: sample.resources };
+      expect(skinErrors(input).map((e) => e.message)).toEqual([]);
     });
   }
 });
