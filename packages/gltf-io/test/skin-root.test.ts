@@ -12,6 +12,7 @@ import {
 } from '@bonework/skeleton';
 import { exportGltf, importGltf, validateWithKhronos, type ExportResult } from '../src/index';
 import { importGltfFile } from '../src/node';
+import { open, packGlb } from './fixtures/broken/glb';
 import { sampleFile } from './support/assets';
 
 const at = (x: number, y: number, z: number): Transform => ({
@@ -127,5 +128,23 @@ describe('a re-import of the repaired file', () => {
     if (result.format !== 'glb') throw new Error('expected a GLB');
     const back = await importGltf(result.glb);
     expect(back.document.skins[0].skeletonRoot).toBe('Skeleton_torso_joint_1');
+  });
+});
+
+describe('a file whose skeleton root is invalid', () => {
+  it('imports, and converts to a file the validator accepts', async () => {
+    // RiggedSimple with skins[0].skeleton on its leaf joint (Bone.001): SKIN_SKELETON_INVALID in the input.
+    const file = open('RiggedSimple/glTF-Binary/RiggedSimple.glb');
+    file.json.skins[0].skeleton = 4;
+    const input = packGlb(file.json, file.bin);
+    expect((await validateWithKhronos(input)).messages.join('\n')).toMatch(/^SKIN_SKELETON_INVALID/m);
+    const { document, source } = await importGltf(input);
+    const result = await exportGltf(document, source, { format: 'glb' });
+    const report = await khronos(result);
+    expect(report.errors, report.messages.join('\n')).toBe(0);
+    expect(exportedSkin(result).skeleton).toBe('Bone');
+    expect(result.warnings).toEqual([
+      'skin "Armature": skeleton root "Bone.001" is not above every joint; "Bone", the joints\' common root, written instead',
+    ]);
   });
 });
