@@ -120,3 +120,23 @@ describe('a removed bone', () => {
     expect(referencedAccessors(json).size).toBe(json.accessors.length);
   });
 });
+
+describe('clips in a new order', () => {
+  it('a clip duplicated in the middle of the list is exported in its place; the others keep their data', async () => {
+    const { document, source } = await importGltfFile(sampleFile('Fox').path);
+    const [survey, walk, run] = document.clips;
+    const copy = { ...survey, name: 'Survey.001' };
+    const edited: RigDocument = { ...document, clips: [survey, copy, walk, run] };
+    const result = await exportGltf(edited, source, { format: 'glb' });
+    if (result.format !== 'glb') throw new Error('expected a GLB');
+    expect((await validateWithKhronos(result.glb)).errors).toBe(0);
+    const back = (await importGltf(result.glb)).document;
+    expect(back.clips.map((c) => c.name)).toEqual(['Survey', 'Survey.001', 'Walk', 'Run']);
+    back.clips.forEach((clip, c) => {
+      const t = clip.duration * 0.61;
+      const got = sampledPose(back, c, t);
+      const want = sampledPose(edited, c, t);
+      got.forEach((x, i) => expect(Math.abs(x - want[i])).toBeLessThan(1e-6));
+    });
+  });
+});

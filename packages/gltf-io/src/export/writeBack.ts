@@ -380,6 +380,21 @@ class WriteContext {
         this.disposeChannel(channel);
       }
     }
+    this.inClipOrder(animations);
+  }
+
+  /**
+   * New animations are appended to the file's list: from the first one out of the clips' order on, each is
+   * moved to the end (a copy that takes over its channels and samplers), so the file lists them as the clips.
+   */
+  private inClipOrder(animations: readonly Animation[]): void {
+    const listed = this.root.listAnimations();
+    const first = animations.findIndex((animation, i) => listed[i] !== animation);
+    if (first < 0) return;
+    for (const animation of animations.slice(first)) {
+      this.gltf.createAnimation().copy(animation);
+      animation.dispose();
+    }
   }
 
   /** Removes a channel and its sampler; their accessors are disposed at the end if nothing else uses them. */
