@@ -2,6 +2,8 @@ import {
   Document,
   type Accessor,
   type Animation,
+  type AnimationChannel,
+  type AnimationSampler,
   type Material as GltfMaterial,
   type Mesh as GltfMesh,
   type Node,
@@ -9,7 +11,8 @@ import {
   type Texture,
 } from '@gltf-transform/core';
 import { cloneDocument } from '@gltf-transform/functions';
-import { limitInfluences, type Clip, type Primitive, type RigDocument } from '@bonework/skeleton';
+import { limitInfluences, type Clip, type Primitive, type RigDocument, type Skin } from '@bonework/skeleton';
+import { commonRoot, isAncestorOrSelf } from '../skinRoot';
 import type { GltfSource } from '../source';
 import { AccessorWriter, disposeUnused } from './accessors';
 
@@ -174,14 +177,40 @@ class WriteContext {
       if (missing.length > 0) throw new RangeError(`skin "${skin.name}": joints ${missing.join(', ')} are not bones`);
       for (const joint of target.listJoints()) target.removeJoint(joint);
       for (const joint of skin.joints) target.addJoint(node(joint));
-      target.setSkeleton(skin.skeletonRoot && boneIndex.has(skin.skeletonRoot) ? node(skin.skeletonRoot) : null);
+      const root = this.skeletonRootOf(skin, boneIndex);
+      target.setSkeleton(root >= 0 ? this.boneNodes[root] : null);
       if (skin !== this.imported?.skins[i] || !target.getInverseBindMatrices()) {
         this.replaced.push(target.getInverseBindMatrices());
         target.setName(skin.name).setInverseBindMatrices(this.accessors.floats(skin.inverseBindMatrices, 'MAT4'));
       }
       return target;
     });
-    fileSkins.slice(skins.length).forEach((skin) => skin.dispose());
+    fileSkins.slice(skins.length).forEach((skin) => {
+      this.replaced.push(skin.getInverseBindMatrices());
+      skin.dispose();
+    });
+  }
+
+  /**
+   * The bone written as the skin's `skeleton`: the document's root when it is above every joint (glTF requires
+   * a common root; the Khronos validator's SKIN_SKELETON_INVALID), else the joints' deepest common root, or
+   * none (-1) when the joints lie in separate trees. A root named by the document and not written is reported.
+   */
+  private skeletonRootOf(skin: Skin, boneIndex: ReadonlyMap<string, number>): number {
+    const named = skin.skeletonRoot === null ? undefined : boneIndex.get(skin.skeletonRoot);
+    if (named === undefined) return -1;
+    const parents = this.doc.skeleton.bones.map((bone) => bone.parent);
+    const common = commonRoot(
+      parents,
+      skin.joints.map((joint) => boneIndex.get(joint)!),
+    );
+    if (common >= 0 && isAncestorOrSelf(parents, named, common)) return named;
+    this.options.warn(
+      common < 0
+        ? `skin "${skin.name}": skeleton root "${skin.skeletonRoot}" left out, the joints have no common root (they are in separate trees)`
+        : `skin "${skin.name}": skeleton root "${skin.skeletonRoot}" is not above every joint; "${this.doc.skeleton.bones[common].name}", the joints' common root, written instead`,
+    );
+    return common;
   }
 
   writeMeshes(): void {
@@ -197,11 +226,24 @@ class WriteContext {
         const where = `mesh "${mesh.name}" primitive ${k}`;
         keep.add(this.writePrimitive(target, existing, primitive, primitive === importedMesh?.primitives[k], where));
       });
-      for (const primitive of filePrimitives) if (!keep.has(primitive)) target.removePrimitive(primitive);
+      for (const primitive of filePrimitives) if (!keep.has(primitive)) this.disposePrimitive(primitive);
       if (mesh !== importedMesh) target.setName(mesh.name).setWeights([...mesh.morphWeights]);
       return target;
     });
-    fileMeshes.slice(this.meshes.length).forEach((mesh) => mesh.dispose());
+    fileMeshes.slice(this.meshes.length).forEach((mesh) => {
+      for (const primitive of mesh.listPrimitives()) this.disposePrimitive(primitive);
+      mesh.dispose();
+    });
+  }
+
+  /** Removes a primitive and its morph targets; their accessors go at the end if nothing else uses them. */
+  private disposePrimitive(primitive: GltfPrimitive): void {
+    this.replaced.push(primitive.getIndices(), ...primitive.listAttributes());
+    for (const target of primitive.listTargets()) {
+      this.replaced.push(...target.listAttributes());
+      target.dispose();
+    }
+    primitive.dispose();
   }
 
   private writePrimitive(
@@ -288,36 +330,83 @@ class WriteContext {
     }
   }
 
+  /**
+   * Clips → animations. A clip the editor did not touch (the same object as imported) keeps its animation as
+   * it was, wherever it now stands in the list; an edited clip rewrites the tracks of the animation it came
+   * from (the imported clip of its name, else of its index, when no untouched clip keeps that one), a new clip
+   * gets a new animation. Animations no clip keeps are removed with their samplers, and the accessors that
+   * only they used go too (a deleted clip leaves nothing behind).
+   */
   writeClips(): void {
     const fileAnimations = this.root.listAnimations();
+    const importedClips = this.imported?.clips ?? [];
+    const claimed = new Set<number>();
+    const untouched = this.doc.clips.map((clip) => {
+      const k = importedClips.indexOf(clip);
+      if (k < 0 || claimed.has(k)) return -1;
+      claimed.add(k);
+      return k;
+    });
+    const origins = this.doc.clips.map((clip, i) => {
+      if (untouched[i] >= 0) return untouched[i];
+      const byName = importedClips.findIndex((c, k) => c.name === clip.name && !claimed.has(k));
+      const k = byName >= 0 ? byName : i < importedClips.length && !claimed.has(i) ? i : -1;
+      if (k >= 0) claimed.add(k);
+      return k;
+    });
     const animations = this.doc.clips.map((clip, i) => {
-      const importedClip = this.imported?.clips[i];
-      const target = fileAnimations[i] ?? this.gltf.createAnimation();
-      if (clip === importedClip) return target;
+      const from = origins[i];
+      if (untouched[i] >= 0) return fileAnimations[from];
+      const target = from >= 0 ? fileAnimations[from] : this.gltf.createAnimation();
       const channels = target.listChannels();
-      const ours = importedClip ? this.source!.channelsOf[i].map((c) => channels[c]) : [];
-      for (const channel of ours) {
-        const sampler = channel.getSampler();
-        channel.dispose();
-        if (sampler) {
-          this.replaced.push(sampler.getInput(), sampler.getOutput());
-          sampler.dispose();
-        }
-      }
-      const fileName = importedClip && clip.name === importedClip.name ? this.source!.animationNames[i] : clip.name;
+      for (const channel of from >= 0 ? this.source!.channelsOf[from].map((c) => channels[c]) : [])
+        this.disposeChannel(channel);
+      const fileName =
+        from >= 0 && clip.name === importedClips[from].name ? this.source!.animationNames[from] : clip.name;
       this.writeTracks(target.setName(fileName), clip);
       return target;
     });
-    fileAnimations.slice(animations.length).forEach((animation) => animation.dispose());
+    fileAnimations.forEach((animation, k) => {
+      if (claimed.has(k)) return;
+      for (const channel of animation.listChannels()) this.disposeChannel(channel);
+      for (const sampler of animation.listSamplers()) this.disposeSampler(sampler);
+      animation.dispose();
+    });
     // A channel whose node the editor removed cannot be written.
     for (const animation of animations) {
       for (const channel of animation.listChannels()) {
         if (channel.getTargetNode()) continue;
         this.options.warn(`clip "${animation.getName()}": a ${channel.getTargetPath()} channel lost its node; dropped`);
-        channel.getSampler()?.dispose();
-        channel.dispose();
+        this.disposeChannel(channel);
       }
     }
+    this.inClipOrder(animations);
+  }
+
+  /**
+   * New animations are appended to the file's list: from the first one out of the clips' order on, each is
+   * moved to the end (a copy that takes over its channels and samplers), so the file lists them as the clips.
+   */
+  private inClipOrder(animations: readonly Animation[]): void {
+    const listed = this.root.listAnimations();
+    const first = animations.findIndex((animation, i) => listed[i] !== animation);
+    if (first < 0) return;
+    for (const animation of animations.slice(first)) {
+      this.gltf.createAnimation().copy(animation);
+      animation.dispose();
+    }
+  }
+
+  /** Removes a channel and its sampler; their accessors are disposed at the end if nothing else uses them. */
+  private disposeChannel(channel: AnimationChannel): void {
+    const sampler = channel.getSampler();
+    channel.dispose();
+    if (sampler) this.disposeSampler(sampler);
+  }
+
+  private disposeSampler(sampler: AnimationSampler): void {
+    this.replaced.push(sampler.getInput(), sampler.getOutput());
+    sampler.dispose();
   }
 
   private writeTracks(animation: Animation, clip: Clip): void {
