@@ -19,3 +19,6 @@ export * from './animation';
 export * from './weights';
 export * from './templates';
 export * from './paint';
+export { matrixToTransform, rotationOfMatrix } from './math/transform';
+export * as edits from './edit';
+export { EditError, type EditErrorCode, type BindTarget, type BindMethod, type BindMode } from './edit';

@@ -1,8 +1,8 @@
 // Messages between the editor and the bind worker. Plain data and typed arrays only (structured clone).
-import type { BindInput, SkinWeights } from '@bonework/skeleton';
+import type { BindTarget, SkinWeights } from '@bonework/skeleton';
 
 export interface BindRequest {
-  readonly input: BindInput;
+  readonly target: BindTarget;
 }
 
 export type BindReply =

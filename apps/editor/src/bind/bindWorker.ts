@@ -1,7 +1,7 @@
-// The automatic bind (bone heat, packages/skeleton) off the main thread, so the editor stays responsive.
-// One request per worker; cancelling terminates the worker (the solver is synchronous in here).
+// The automatic bind (bone heat, packages/skeleton's bind pipeline) off the main thread, so the editor stays
+// responsive. One request per worker; cancelling terminates the worker (the solver is synchronous in here).
 /// <reference lib="webworker" />
-import { computeAutomaticWeights } from '@bonework/skeleton';
+import { edits } from '@bonework/skeleton';
 import type { BindReply, BindRequest } from './bindProtocol';
 
 const scope = self as unknown as DedicatedWorkerGlobalScope;
@@ -9,7 +9,7 @@ const reply = (message: BindReply, transfer: Transferable[] = []) => scope.postM
 
 scope.onmessage = (event: MessageEvent<BindRequest>) => {
   try {
-    const weights = computeAutomaticWeights(event.data.input, {
+    const weights = edits.bindWeights(event.data.target, 'automatic', {
       onProgress: (bone, count) => reply({ type: 'progress', bone, count }),
     });
     reply({ type: 'done', weights }, [weights.joints.buffer, weights.weights.buffer]);

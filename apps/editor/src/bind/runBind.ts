@@ -46,7 +46,7 @@ function automaticInWorker(target: BindTarget, onBone: () => void): { result: Pr
       fail(new Error(event.message || 'the bind worker failed'));
     };
   });
-  const request: BindRequest = { input: target.input };
+  const request: BindRequest = { target };
   worker.postMessage(request);
   return {
     result,

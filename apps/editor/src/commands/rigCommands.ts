@@ -1,12 +1,12 @@
 // Rig-building commands for Edit mode: add and extrude bones at points in the scene, move joints,
-// roll, X-mirror twins (.L/.R) and templates. Joints are placed by world position; rest transforms are
-// derived from it. Edits go through setBoneRestIn with rebind, so a mesh that is already bound keeps its shape.
+// roll, X-mirror twins (.L/.R) and templates. The document edits are packages/skeleton's (`edits`); these
+// add X-mirror, names and labels. Edits rebind, so a mesh that is already bound keeps its shape.
 import { mat4, quat, vec3 } from 'gl-matrix';
 import {
-  addBone,
   boneIndex,
+  edits,
+  matrixToTransform,
   restWorldMatrices,
-  templateSkeleton,
   type Quat,
   type RigDocument,
   type Skeleton,
@@ -25,6 +25,11 @@ export interface RigEditOptions {
   /** X-mirror: bones created or moved off-centre get (or move) a twin mirrored in the X = 0 plane. */
   readonly mirror: boolean;
   readonly centreTolerance?: number;
+  /**
+   * Moving a joint moves its whole subtree. Default false: the joint alone moves, its children keep their
+   * world rest and the bone above it gets longer or shorter (Edit mode's G).
+   */
+  readonly withChildren?: boolean;
 }
 
 // ——— names ———
@@ -39,12 +44,7 @@ export function mirrorName(name: string): string | null {
 }
 
 /** `stem`, `stem.001`, `stem.002`… + suffix, the first whose every suffixed form is free (Blender's scheme). */
-export function uniqueBoneName(taken: ReadonlySet<string>, stem: string, suffixes: readonly string[] = ['']): string {
-  for (let i = 0; ; i++) {
-    const candidate = i === 0 ? stem : `${stem}.${String(i).padStart(3, '0')}`;
-    if (suffixes.every((s) => !taken.has(candidate + s))) return candidate;
-  }
-}
+export const uniqueBoneName = edits.uniqueBoneName;
 
 function sideOf(x: number, tolerance: number): '.L' | '.R' | '' {
   return x > tolerance ? '.L' : x < -tolerance ? '.R' : ''; // the character's left is +X (it faces +Z)
@@ -68,19 +68,9 @@ export function restHead(skeleton: Skeleton, name: string): Vec3 {
   return [w[12], w[13], w[14]];
 }
 
-function transformOf(m: mat4): Transform {
-  const t = mat4.getTranslation(vec3.create(), m);
-  const r = mat4.getRotation(quat.create(), m);
-  quat.normalize(r, r);
-  const s = mat4.getScaling(vec3.create(), m);
-  return { translation: [t[0], t[1], t[2]], rotation: [r[0], r[1], r[2], r[3]], scale: [s[0], s[1], s[2]] };
-}
-
 /** The local rest that puts a bone's world matrix at `world`. */
 function localFor(skeleton: Skeleton, name: string | null, world: mat4): Transform {
-  const parent = name === null ? mat4.create() : worldOf(skeleton, name);
-  const inverse = mat4.invert(mat4.create(), parent) ?? mat4.create();
-  return transformOf(mat4.multiply(mat4.create(), inverse, world));
+  return edits.localFor(skeleton, name === null ? -1 : boneIndex(skeleton, name), world);
 }
 
 /** Reflection in the X = 0 plane applied on both sides: S·M·S is M's mirror image (a proper rigid motion). */
@@ -93,51 +83,9 @@ function withRest(state: EditState, name: string, rest: Transform): EditState {
   return setBoneRestIn(state, name, rest, true);
 }
 
-/** Adds a root to the shown scene, so that it is drawn and exported. */
-function withSceneRoot(rig: RigDocument, root: string): RigDocument {
-  const scenes = rig.scenes.length ? rig.scenes : [{ name: 'Scene', roots: [] }];
-  const index = Math.min(Math.max(rig.scene, 0), scenes.length - 1);
-  return {
-    ...rig,
-    scene: index,
-    scenes: scenes.map((s, i) => (i === index ? { ...s, roots: [...s.roots, root] } : s)),
-  };
-}
-
-// ——— add / extrude ———
-
-/**
- * Adds one bone whose joint is at world point `head`, under `parent` (null: a new root). Its world
- * rotation is its parent's. A parent that had no child yet is turned so its +Y points at the new joint
- * (Blender's convention: a bone points at its child), which gives roll and leaf directions a meaning.
- */
+/** Adds one bone whose joint is at world point `head`, under `parent` (null: a new root); see edits.addBone. */
 function addOne(state: EditState, name: string, parent: string | null, head: Vec3): EditState {
-  const { rig } = state;
-  let next = state;
-  if (parent !== null) {
-    const hasChild = rig.skeleton.bones.some((b) => b.parent === boneIndex(rig.skeleton, parent));
-    const from = restHead(rig.skeleton, parent);
-    const dir = vec3.sub(vec3.create(), head, from);
-    if (!hasChild && vec3.length(dir) > 1e-9) {
-      const world = worldOf(rig.skeleton, parent);
-      const scale = mat4.getScaling(vec3.create(), world);
-      const turn = quat.rotationTo(quat.create(), [0, 1, 0], vec3.normalize(dir, dir));
-      const aimed = mat4.fromRotationTranslationScale(mat4.create(), turn, from, scale);
-      const grand = rig.skeleton.bones[rig.skeleton.bones[boneIndex(rig.skeleton, parent)].parent]?.name ?? null;
-      next = withRest(state, parent, localFor(rig.skeleton, grand, aimed));
-    }
-  }
-  const skeleton0 = next.rig.skeleton;
-  const world = parent === null ? mat4.create() : worldOf(skeleton0, parent);
-  // Same world rotation and scale as the parent, joint at `head`.
-  const placed = mat4.clone(world);
-  placed[12] = head[0];
-  placed[13] = head[1];
-  placed[14] = head[2];
-  const rest = localFor(skeleton0, parent, placed);
-  const skeleton = addBone(skeleton0, { name, parent, rest });
-  const rig2 = { ...next.rig, skeleton };
-  return { ...next, rig: parent === null ? withSceneRoot(rig2, name) : rig2 };
+  return { ...state, rig: edits.addBone(state.rig, { name, parent, head }) };
 }
 
 export interface AddBoneSpec {
@@ -192,21 +140,35 @@ export const addBoneCommand = (
 
 // ——— move, rotate, mirror ———
 
-/** With X-mirror: puts the twin of `name` (if it exists) at the mirror image of `name`'s world rest. */
-export function mirrorTwinIn(state: EditState, name: string): EditState {
+/**
+ * With X-mirror: puts the twin of `name` (if it exists) at the mirror image of `name`'s world rest; with
+ * `keepChildren` the twin's children stay where they are (a joint-only move).
+ */
+export function mirrorTwinIn(state: EditState, name: string, keepChildren = false): EditState {
   const twin = mirrorName(name);
   const { skeleton } = state.rig;
   if (!twin || boneIndex(skeleton, twin) < 0) return state;
   const twinBone = skeleton.bones[boneIndex(skeleton, twin)];
   const parentName = twinBone.parent >= 0 ? skeleton.bones[twinBone.parent].name : null;
   if (parentName === name) return state; // a twin under its own original cannot mirror it
-  return withRest(state, twin, localFor(skeleton, parentName, mirrored(worldOf(skeleton, name))));
+  const rest = localFor(skeleton, parentName, mirrored(worldOf(skeleton, name)));
+  return { ...state, rig: edits.setRest(state.rig, twin, rest, { rebind: true, keepChildren }) };
 }
 
-/** Sets a bone's rest local transform in Edit mode (the mesh keeps its shape), mirrored to its twin. */
+/**
+ * Sets a bone's rest local transform in Edit mode (the mesh keeps its shape), mirrored to its twin. A change
+ * of the translation alone is a move of the joint: unless `options.withChildren`, its children (and its
+ * twin's) keep their world rest; a rotation or scale turns the subtree with the bone.
+ */
 export function setRestMirroredIn(state: EditState, name: string, rest: Transform, options: RigEditOptions): EditState {
-  const next = withRest(state, name, rest);
-  return options.mirror ? mirrorTwinIn(next, name) : next;
+  const bone = state.rig.skeleton.bones[boneIndex(state.rig.skeleton, name)];
+  const keepChildren = !options.withChildren && bone !== undefined && movesOnly(bone.rest, rest);
+  const next = { ...state, rig: edits.setRest(state.rig, name, rest, { rebind: true, keepChildren }) };
+  return options.mirror ? mirrorTwinIn(next, name, keepChildren) : next;
+}
+
+function movesOnly(from: Transform, to: Transform): boolean {
+  return from.rotation.every((x, i) => x === to.rotation[i]) && from.scale.every((x, i) => x === to.scale[i]);
 }
 
 /** A typed rest edit in Edit mode: the mesh keeps its shape, and with X-mirror the twin follows, as with G. */
@@ -221,7 +183,7 @@ export const setRestMirroredCommand = (
   return { label: `Set rest of ${what}`, apply: (s) => setRestMirroredIn(s, name, rest, options) };
 };
 
-/** Moves a joint to world point `head` (its subtree follows), mirrored to its twin. */
+/** Moves a joint to world point `head` (alone, or with its subtree with `options.withChildren`), mirrored to its twin. */
 export function moveJointIn(state: EditState, name: string, head: Vec3, options: RigEditOptions): EditState {
   const { skeleton } = state.rig;
   const bone = skeleton.bones[boneIndex(skeleton, name)];
@@ -244,8 +206,7 @@ export const moveJointCommand = (
 
 /** The bone's roll in degrees: its twist about its own +Y axis, relative to the shortest turn from world +Y. */
 export function boneRoll(skeleton: Skeleton, name: string): number {
-  const r = mat4.getRotation(quat.create(), worldOf(skeleton, name));
-  quat.normalize(r, r);
+  const r = matrixToTransform(worldOf(skeleton, name)).rotation as unknown as quat;
   const axis = vec3.transformQuat(vec3.create(), [0, 1, 0], r);
   const swing = quat.rotationTo(quat.create(), [0, 1, 0], axis);
   const twist = quat.multiply(quat.create(), quat.invert(quat.create(), swing), r);
@@ -294,32 +255,7 @@ export interface Bounds {
  * to its length along Z; centred over the box, standing on its floor. Names already taken get a number.
  */
 export function addTemplateIn(state: EditState, kind: TemplateKind, bounds: Bounds): EditState {
-  const { min, max } = bounds;
-  const origin: Vec3 = [(min[0] + max[0]) / 2, min[1], (min[2] + max[2]) / 2];
-  const height = Math.max(1e-6, max[1] - min[1]);
-  const template =
-    kind === 'quadruped'
-      ? templateSkeleton(kind, { length: Math.max(1e-6, max[2] - min[2]), origin })
-      : kind === 'chain'
-        ? templateSkeleton(kind, { length: height, origin })
-        : templateSkeleton(kind, { height, origin });
-  const taken = new Set(state.rig.skeleton.bones.map((b) => b.name));
-  const renamed = new Map<string, string>();
-  for (const bone of template.bones) {
-    const side = SIDE.exec(bone.name)?.[0] ?? '';
-    const stem = bone.name.slice(0, bone.name.length - side.length);
-    const name = taken.has(bone.name) ? uniqueBoneName(taken, stem, [side]) + side : bone.name;
-    taken.add(name);
-    renamed.set(bone.name, name);
-  }
-  let skeleton = state.rig.skeleton;
-  let rig = state.rig;
-  for (const bone of template.bones) {
-    const parent = bone.parent >= 0 ? renamed.get(template.bones[bone.parent].name)! : null;
-    skeleton = addBone(skeleton, { name: renamed.get(bone.name)!, parent, rest: bone.rest });
-    if (parent === null) rig = withSceneRoot(rig, renamed.get(bone.name)!);
-  }
-  return { ...state, rig: { ...rig, skeleton } };
+  return { ...state, rig: edits.applyTemplate(state.rig, kind, bounds) };
 }
 
 export const addTemplateCommand = (kind: TemplateKind, bounds: Bounds): Command => ({

@@ -1,0 +1,20 @@
+// Typed refusals of the document edits: callers branch on `code`; the message names the part and is fit to show.
+
+export type EditErrorCode =
+  | 'root-joint' // a root bone that deforms a mesh cannot be deleted: its vertices would follow nothing
+  | 'carries-mesh' // a bone that carries a mesh cannot be deleted: the mesh would lose its place
+  | 'no-mesh' // a bind needs a mesh with primitives
+  | 'no-bones' // a bind needs bones to bind to
+  | 'unknown-mesh' // no mesh (or instance) at that index
+  | 'unknown-clip'; // no clip at that index
+
+/** An edit the document refuses; the document it was given is unchanged. */
+export class EditError extends Error {
+  override readonly name = 'EditError';
+  constructor(
+    readonly code: EditErrorCode,
+    message: string,
+  ) {
+    super(message);
+  }
+}

@@ -1,0 +1,16 @@
+// Whole-document edits: plain RigDocument → RigDocument functions that keep skins, joint indices, weights,
+// inverse bind matrices, clips and scenes consistent (like glTF-Transform's prune() or weld()). The editor's
+// commands wrap them with a label; the `rig` CLI calls them directly. Exported as the `edits` namespace.
+export { EditError, type EditErrorCode } from './editError';
+export { addBone, localFor, type AddBoneAt } from './addBone';
+export { removeBone, mergeJoint } from './removeBone';
+export { renameBone } from './renameBone';
+export { reparentBone } from './reparentBone';
+export { setRest, type SetRestOptions } from './setRest';
+export { moveJoint, type MoveJointOptions } from './moveJoint';
+export { applyTemplate, uniqueBoneName } from './applyTemplate';
+export { deleteMesh } from './deleteMesh';
+export { deleteClip } from './deleteClip';
+export { bindTarget, bindJoints, type BindMode, type BindTarget } from './bindTarget';
+export { bind, bindWeights, applyBind, bindableInstances, type BindMethod, type BindOptions } from './bind';
+export { deformingJoints } from './deformingJoints';
