@@ -13,6 +13,7 @@ export * from './skin/cpuSkinning';
 export * from './runtime';
 export * from './skin/skin';
 export * from './skin/unboundBones';
+export { TriangleBvh, createHit, type Facing, type TriangleHit } from './mesh/triangleBvh';
 export * from './serialize/skeleton';
 export * from './serialize/skin';
 export * from './animation';

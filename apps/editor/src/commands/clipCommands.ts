@@ -1,6 +1,6 @@
 // Clip commands: create, rename, duplicate and delete clips, each one undo step. Which clip is active
 // is view state (ui.playback.clip), like the selection.
-import { createClip, type Clip } from '@bonework/skeleton';
+import { createClip, edits, type Clip } from '@bonework/skeleton';
 import type { EditState } from '../model/editState';
 import type { Command } from './command';
 
@@ -56,11 +56,5 @@ export const duplicateClipCommand = (index: number): Command => ({
 
 export const deleteClipCommand = (index: number): Command => ({
   label: 'Delete clip',
-  apply: (s) =>
-    s.rig.clips[index]
-      ? withClips(
-          s,
-          s.rig.clips.filter((_, i) => i !== index),
-        )
-      : s,
+  apply: (s) => (s.rig.clips[index] ? { ...s, rig: edits.deleteClip(s.rig, index) } : s),
 });

@@ -3,7 +3,7 @@
 import { boundingDiagonal } from '../mesh/bounds';
 import type { SkinWeights } from '../mesh/mesh.types';
 import { buildVertexGrid, nearestVertex } from '../mesh/vertexGrid';
-import { buildTriangleBvh, segmentCrossesMesh, type TriangleBvh } from './bvh';
+import { TriangleBvh } from '../mesh/triangleBvh';
 import type { CsrMatrix } from './csr';
 import { CancelledError } from './errors';
 import { createTopInfluences, finishInfluences, offerInfluence, type TopInfluences } from './influences';
@@ -63,7 +63,7 @@ export function computeAutomaticWeights(given: BindInput, options: AutomaticWeig
   const laplacian = cotangentLaplacian(positions, n, refined.triangles);
   const { stiffness, diagonal, areas, triangles } = laplacian;
   const normals = vertexNormals(positions, n, triangles);
-  const bvh = buildTriangleBvh(positions, triangles);
+  const bvh = new TriangleBvh(positions, triangles);
   const heat = new HeatSources(n, boneCount);
   const scratch = new Float64Array(boneCount);
   const nearest = new Uint16Array(n);
@@ -236,7 +236,7 @@ function visible(v: number, j: number, positions: Float64Array, segments: Float6
     py = positions[3 * v + 1],
     pz = positions[3 * v + 2];
   if (closestOnSegment(segments, j, px, py, pz, closest) === 0) return true;
-  return !segmentCrossesMesh(bvh, px, py, pz, closest[0] - px, closest[1] - py, closest[2] - pz, v);
+  return !bvh.segmentCrosses(px, py, pz, closest[0] - px, closest[1] - py, closest[2] - pz, v);
 }
 
 /**
