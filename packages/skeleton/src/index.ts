@@ -10,6 +10,7 @@ export * from './rig/layout';
 export * from './pose/pose';
 export * from './skin/skinMatrices';
 export * from './skin/cpuSkinning';
+export { writeDualQuaternion } from './skin/dualQuaternion';
 export * from './runtime';
 export * from './skin/skin';
 export * from './skin/unboundBones';

@@ -73,6 +73,8 @@ export function RigTools() {
   const clipPoses = useEditor((s) => clipPosesBones(s.edit, s.playback.clip));
   const mirror = useRigOptions((s) => s.mirror);
   const setMirror = useRigOptions((s) => s.setMirror);
+  const withChildren = useRigOptions((s) => s.withChildren ?? false);
+  const setWithChildren = useRigOptions((s) => s.setWithChildren);
   const bone = active && boneIndex(skeleton, active) >= 0 ? active : null;
   const run = editorStore.getState().run;
 
@@ -89,6 +91,10 @@ export function RigTools() {
           <label className="checkbox">
             <input type="checkbox" checked={mirror} onChange={(e) => setMirror(e.currentTarget.checked)} />
             X-mirror
+          </label>
+          <label className="checkbox" title="G on a joint moves its children with it (off: the children stay put)">
+            <input type="checkbox" checked={withChildren} onChange={(e) => setWithChildren(e.currentTarget.checked)} />
+            Move children too
           </label>
           <label>
             <span className="visually-hidden">Add template…</span>

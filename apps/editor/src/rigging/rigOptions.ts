@@ -1,19 +1,28 @@
-// Edit-mode options of the rigging tools (X-mirror): UI state, never in the document or its history.
+// Edit-mode options of the rigging tools (X-mirror, move children too): UI state, never in the document or
+// its history.
 import { createStore, useStore } from 'zustand';
 import type { RigEditOptions } from '../commands/rigCommands';
 
-export const rigOptionsStore = createStore<RigEditOptions & { setMirror(on: boolean): void }>()((set) => ({
+interface RigOptionsState extends RigEditOptions {
+  setMirror(on: boolean): void;
+  setWithChildren(on: boolean): void;
+}
+
+export const rigOptionsStore = createStore<RigOptionsState>()((set) => ({
   mirror: false,
+  withChildren: false,
   setMirror: (mirror) => set({ mirror }),
+  setWithChildren: (withChildren) => set({ withChildren }),
 }));
 
-export function useRigOptions<T>(selector: (s: RigEditOptions & { setMirror(on: boolean): void }) => T): T {
+export function useRigOptions<T>(selector: (s: RigOptionsState) => T): T {
   return useStore(rigOptionsStore, selector);
 }
 
 /** The options for a command now, with the centre tolerance scaled to the model. */
 export function rigOptions(size = 1): RigEditOptions {
-  return { mirror: rigOptionsStore.getState().mirror, centreTolerance: 0.01 * size };
+  const { mirror, withChildren } = rigOptionsStore.getState();
+  return { mirror, withChildren, centreTolerance: 0.01 * size };
 }
 
 /**

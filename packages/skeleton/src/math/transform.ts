@@ -49,16 +49,20 @@ export function rotationOfMatrix(out: Float64Array | Float32Array, m: ArrayLike<
   const sy = Math.hypot(m[4], m[5], m[6]);
   const sz = Math.hypot(m[8], m[9], m[10]);
   if (determinant3(m) < 0) sx = -sx;
+  // A zero-scale axis (a part scaled away by an animation) is divided by 1, so the rotation stays finite.
+  const dx = sx || 1,
+    dy = sy || 1,
+    dz = sz || 1;
   const r = scratchRotation;
-  r[0] = m[0] / sx;
-  r[1] = m[1] / sx;
-  r[2] = m[2] / sx;
-  r[3] = m[4] / sy;
-  r[4] = m[5] / sy;
-  r[5] = m[6] / sy;
-  r[6] = m[8] / sz;
-  r[7] = m[9] / sz;
-  r[8] = m[10] / sz;
+  r[0] = m[0] / dx;
+  r[1] = m[1] / dx;
+  r[2] = m[2] / dx;
+  r[3] = m[4] / dy;
+  r[4] = m[5] / dy;
+  r[5] = m[6] / dy;
+  r[6] = m[8] / dz;
+  r[7] = m[9] / dz;
+  r[8] = m[10] / dz;
   quat.fromMat3(out, r);
   quat.normalize(out, out);
   return sx;

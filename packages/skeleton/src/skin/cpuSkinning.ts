@@ -3,9 +3,8 @@
 // (DQS keeps a per-joint scratch buffer that grows only when a skin with more joints comes along).
 // The inner vertex loops are written out by hand (no gl-matrix calls) because a function call and a
 // temporary per vertex would cost more than the arithmetic itself.
-import { mat3, mat4, quat, quat2 } from 'gl-matrix';
 import type { SkinWeights } from '../mesh/mesh.types';
-import { rotationOfMatrix } from '../math/transform';
+import { writeDualQuaternion } from './dualQuaternion';
 import { WasmSkinner } from './wasm/wasmSkinner';
 
 /**
@@ -193,37 +192,17 @@ export function transformRigid(
 // remaining 3x3 "stretch" S_j with M_j = [R_j · S_j | t_j] (9, column-major).
 const JOINT_STRIDE = 17;
 let jointScratch = new Float64Array(0);
-const jointMatrix = new Float64Array(16);
-const rotation = new Float64Array(4);
-const translation = new Float64Array(3);
-const rotation3 = new Float64Array(9);
-const linear3 = new Float64Array(9);
-const dq = new Float64Array(8);
 
 /**
- * Splits every skin matrix into a rigid part (rotation + translation, as a unit dual quaternion) and
- * the 3x3 stretch S_j = R_jᵀ · A_j that is left of its linear part A_j. This is Kavan et al.'s
- * handling of scale: the stretch is blended linearly and applied first, the rigid part is blended
- * as dual quaternions. It is exact for one influence whatever the scale, and pure DQS when the skin
- * matrices are rigid. A mirrored skin matrix (negative determinant) is not supported by DQS.
+ * Every skin matrix as its rigid part (a unit dual quaternion) and the stretch left of its linear part
+ * (see writeDualQuaternion: Kavan et al.'s handling of scale). Returns whether any joint is stretched.
  */
 function prepareDualQuaternions(skinMatrices: Float32Array): boolean {
   let stretched = false;
   const count = skinMatrices.length >> 4;
   if (jointScratch.length < count * JOINT_STRIDE) jointScratch = new Float64Array(count * JOINT_STRIDE);
   for (let j = 0; j < count; j++) {
-    for (let k = 0; k < 16; k++) jointMatrix[k] = skinMatrices[16 * j + k];
-    rotationOfMatrix(rotation, jointMatrix);
-    mat4.getTranslation(translation, jointMatrix);
-    quat2.fromRotationTranslation(dq, rotation, translation);
-    mat3.fromQuat(rotation3, rotation);
-    mat3.transpose(rotation3, rotation3);
-    mat3.fromMat4(linear3, jointMatrix);
-    mat3.multiply(linear3, rotation3, linear3);
-    const o = j * JOINT_STRIDE;
-    jointScratch.set(dq, o);
-    jointScratch.set(linear3, o + 8);
-    for (let k = 0; k < 9; k++) stretched ||= Math.abs(linear3[k] - (k % 4 === 0 ? 1 : 0)) > 1e-6;
+    if (writeDualQuaternion(skinMatrices, 16 * j, jointScratch, j * JOINT_STRIDE, 3)) stretched = true;
   }
   return stretched;
 }
