@@ -95,6 +95,17 @@ describe('Edit-mode G on a joint', () => {
   });
 });
 
+describe('adding a bone under the node that carries a mesh', () => {
+  it('does not turn the node to point at the bone: the unbound mesh stays where it is', () => {
+    const s = editStateOf(unriggedHumanoid());
+    const carrier = s.rig.instances[0].node;
+    const rest = s.rig.skeleton.bones.find((b) => b.name === carrier)!.rest;
+    const next = addBonesIn(s, { parent: carrier, head: [0.3, 1.2, 0.1] }, OFF);
+    expect(next.rig.skeleton.bones.find((b) => b.name === carrier)!.rest).toEqual(rest);
+    close(restHead(next.rig.skeleton, 'Bone'), [0.3, 1.2, 0.1]);
+  });
+});
+
 describe('rig commands decompose matrices with matrixToTransform', () => {
   it('the roll of a bone under the non-uniform scale (2, 1, 1) is the roll it was given', () => {
     const roll = quat.setAxisAngle(quat.create(), [0, 1, 0], (30 * Math.PI) / 180);

@@ -19,7 +19,8 @@ export interface AddBoneAt {
 /**
  * Adds one bone with its joint at `head`. Its world rotation and scale are its parent's. A parent that had
  * no child yet is turned so its +Y points at the new joint (Blender's convention: a bone points at its
- * child), which gives roll and leaf directions a meaning. Throws SkeletonError for a taken name.
+ * child), which gives roll and leaf directions a meaning; a node that carries a mesh is left as it is.
+ * Throws SkeletonError for a taken name.
  */
 export function addBone(doc: RigDocument, spec: AddBoneAt): RigDocument {
   const { name, parent, head } = spec;
@@ -27,10 +28,12 @@ export function addBone(doc: RigDocument, spec: AddBoneAt): RigDocument {
   if (parent !== null) {
     const p = boneIndex(doc.skeleton, getBone(doc.skeleton, parent).name);
     const hasChild = doc.skeleton.bones.some((b) => b.parent === p);
+    // A node that carries a mesh is not turned: its rotation places the mesh (a rigid one would move).
+    const carries = doc.instances.some((inst) => inst.node === parent);
     const world = worldOf(doc.skeleton, p);
     const from: Vec3 = [world[12], world[13], world[14]];
     const dir = vec3.sub(vec3.create(), head, from);
-    if (!hasChild && vec3.length(dir) > 1e-9) {
+    if (!hasChild && !carries && vec3.length(dir) > 1e-9) {
       const scale = matrixToTransform(world).scale;
       const turn = quat.rotationTo(quat.create(), [0, 1, 0], vec3.normalize(dir, dir));
       const aimed = mat4.fromRotationTranslationScale(mat4.create(), turn, from, scale);
