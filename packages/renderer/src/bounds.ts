@@ -1,6 +1,5 @@
 // World-space bounds of a document, for framing the camera.
-import { mat4 } from 'gl-matrix';
-import type { RigDocument } from '@bonework/skeleton';
+import { restWorldMatrices, type RigDocument } from '@bonework/skeleton';
 import type { RigRuntimeLike } from './types';
 
 export interface Bounds {
@@ -24,20 +23,9 @@ function extend(b: Bounds, x: number, y: number, z: number): void {
   if (z > b.max[2]) b.max[2] = z;
 }
 
-/** Rest world matrices of the document's skeleton (16 per bone), parents before children. */
+/** Rest world matrices of the document's skeleton (16 per bone), parents before children: the skeleton's own. */
 export function restWorld(doc: RigDocument): Float32Array {
-  const bones = doc.skeleton.bones;
-  const out = new Float32Array(16 * bones.length);
-  const local = mat4.create();
-  for (let i = 0; i < bones.length; i++) {
-    const { translation, rotation, scale } = bones[i].rest;
-    mat4.fromRotationTranslationScale(local, rotation, translation, scale);
-    const self = out.subarray(16 * i, 16 * i + 16);
-    const p = bones[i].parent;
-    if (p < 0) self.set(local);
-    else mat4.multiply(self, out.subarray(16 * p, 16 * p + 16), local);
-  }
-  return out;
+  return restWorldMatrices(doc.skeleton);
 }
 
 /**
