@@ -208,7 +208,7 @@ function randomStep(doc: RigDocument, rand: () => number, serial: number): Step 
     const method = pick(['nearest', 'empty'] as const);
     const instances = doc.instances.length ? [Math.floor(rand() * doc.instances.length)] : [];
     return {
-      name: `bind ${method} ${instances}`,
+      name: `bind ${method} ${instances.join(',')}`,
       keepsShape: 'unbound',
       apply: (d) => edits.bind(d, { method, instances }),
     };
@@ -253,7 +253,9 @@ describe('whole-document edits keep the document consistent', () => {
           next = step.apply(doc);
         } catch (error) {
           // A refusal names the reason in a typed error; the document it was given is kept as it was.
-          expect(error instanceof EditError || error instanceof SkeletonError, `${step.name}: ${error}`).toBe(true);
+          expect(error instanceof EditError || error instanceof SkeletonError, `${step.name}: ${String(error)}`).toBe(
+            true,
+          );
           refused++;
           continue;
         }

@@ -47,11 +47,7 @@ describe('matrixToTransform: the one matrix → TRS decomposition', () => {
       const m = compose(sixty, [-1, 0.5, 2], s);
       const t = matrixToTransform(m);
       expect(Math.hypot(...t.rotation)).toBeCloseTo(1, 9);
-      const back = compose(
-        t.rotation as unknown as quat,
-        t.translation as [number, number, number],
-        t.scale as [number, number, number],
-      );
+      const back = compose(t.rotation, t.translation, t.scale);
       for (let k = 0; k < 16; k++) expect(back[k]).toBeCloseTo(m[k], 5);
       const position = new Vector3(),
         rotation = new Quaternion(),

@@ -35,7 +35,8 @@ export function addBone(doc: RigDocument, spec: AddBoneAt): RigDocument {
     const dir = vec3.sub(vec3.create(), head, from);
     if (!hasChild && !carries && vec3.length(dir) > 1e-9) {
       const scale = matrixToTransform(world).scale;
-      const turn = quat.rotationTo(quat.create(), [0, 1, 0], vec3.normalize(dir, dir));
+      // `as quat`: gl-matrix types rotationTo's result as any.
+      const turn = quat.rotationTo(quat.create(), [0, 1, 0], vec3.normalize(dir, dir)) as quat;
       const aimed = mat4.fromRotationTranslationScale(mat4.create(), turn, from, scale);
       const grand = doc.skeleton.bones[p].parent;
       next = setRest(doc, parent, localFor(doc.skeleton, grand, aimed), { rebind: true });
@@ -54,7 +55,7 @@ export function addBone(doc: RigDocument, spec: AddBoneAt): RigDocument {
 }
 
 function worldOf(skeleton: Skeleton, i: number): mat4 {
-  return mat4.clone(restWorldMatrices(skeleton).subarray(16 * i, 16 * i + 16) as unknown as mat4);
+  return mat4.clone(restWorldMatrices(skeleton).subarray(16 * i, 16 * i + 16));
 }
 
 /** The local rest that puts a bone under parent index `p` (-1: a root) at `world`. */
