@@ -15,6 +15,9 @@ export * from './skin/skin';
 export * from './skin/unboundBones';
 export * from './serialize/skeleton';
 export * from './serialize/skin';
+export { readRigDocument, readTransform } from './serialize/document';
+/** The readers the file formats are made of (field-path errors), for other stored formats to use. */
+export * as json from './serialize/json';
 export * from './animation';
 export * from './weights';
 export * from './templates';
