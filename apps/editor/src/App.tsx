@@ -1,5 +1,6 @@
 import { useEffect, useState } from 'react';
 import { openFiles } from './files/fileActions';
+import { AutosaveProblemAlert, DamagedSessionAlert, OtherTabDialog } from './panels/AutosaveAlerts';
 import { handleShortcut } from './keyboard/shortcuts';
 import { ConfirmDialog, ErrorBanner, LoadingProgress, PanelDialogs, WarningBanner } from './panels/Dialogs';
 import { Outliner } from './panels/Outliner';
@@ -8,6 +9,7 @@ import { StatusBar } from './panels/StatusBar';
 import { Timeline } from './panels/Timeline';
 import { Toolbar } from './panels/Toolbar';
 import { ViewOptions } from './panels/ViewOptions';
+import { editorStore } from './store/store';
 import { Viewport } from './viewport/Viewport';
 
 /** Drag-and-drop of files anywhere on the window: a .glb, or a .gltf with its .bin and images. */
@@ -36,6 +38,7 @@ function useFileDrop(): boolean {
       e.preventDefault();
       depth = 0;
       setOver(false);
+      if (editorStore.getState().editingTab !== 'here') return; // another tab edits
       void openFiles([...(e.dataTransfer?.files ?? [])]);
     };
     window.addEventListener('dragenter', enter);
@@ -56,6 +59,7 @@ export function App() {
   const dropping = useFileDrop();
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
+      if (editorStore.getState().editingTab !== 'here') return; // another tab edits
       if (handleShortcut(e)) e.preventDefault();
     };
     window.addEventListener('keydown', onKey);
@@ -67,6 +71,8 @@ export function App() {
       <h1 className="visually-hidden">Bonework</h1>
       <Toolbar />
       <div className="banners">
+        <DamagedSessionAlert />
+        <AutosaveProblemAlert />
         <ErrorBanner />
         <WarningBanner />
       </div>
@@ -87,6 +93,7 @@ export function App() {
         </div>
       )}
       <ConfirmDialog />
+      <OtherTabDialog />
       <PanelDialogs />
     </div>
   );

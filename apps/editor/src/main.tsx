@@ -1,8 +1,7 @@
 import { StrictMode } from 'react';
 import { createRoot } from 'react-dom/client';
 import { App } from './App';
-import { startAutosave } from './files/autosave';
-import { startSession } from './files/fileActions';
+import { flushAutosave, startEditor } from './files/session';
 import { editorStore } from './store/store';
 import './styles.css';
 
@@ -12,11 +11,8 @@ createRoot(document.getElementById('root')!).render(
   </StrictMode>,
 );
 
-// Restore the autosaved session (or open the sample), then keep saving after every edit.
-void startSession().then(() => {
-  const autosave = startAutosave(editorStore, (at) =>
-    editorStore.getState().setAutosave(at === null ? { state: 'failed', at: null } : { state: 'saved', at }),
-  );
+// Claim the autosave (one tab edits), restore the autosaved session (or open the sample), then keep saving.
+void startEditor().then(() => {
   // For tests and the benchmark: wait until everything pending is in IndexedDB.
-  (window as unknown as { bonework: unknown }).bonework = { store: editorStore, flushAutosave: autosave.flush };
+  (window as unknown as { bonework: unknown }).bonework = { store: editorStore, flushAutosave };
 });

@@ -1,119 +1,106 @@
-// Autosave: the edited state and the files it was opened from, in IndexedDB, so that a reload or a crash
-// loses nothing. The document is plain data with typed arrays, which IndexedDB stores by structured clone.
+// Autosave: the edited state and the files it was opened from, kept in the browser's storage so that a reload
+// or a crash loses nothing. Nothing is lost silently either: a session that cannot be read back is set aside
+// (and can be downloaded), and a write that fails is reported and tried again until it succeeds.
 import type { StoreApi } from 'zustand';
-import type { EditState } from '../model/editState';
 import type { FileSet } from '../model/fileSet';
 import type { EditorStore } from '../store/store';
+import {
+  problemOf,
+  readSessionRecords,
+  RECORD_VERSION,
+  type DocumentRecord,
+  type FilesRecord,
+  type SavedSession,
+} from './sessionRecord';
+import { isStorageFull, readRecords, setAside, writeRecords } from './sessionStorage';
 
-const DB_NAME = 'bonework';
-const STORE = 'session';
+export type { SavedSession } from './sessionRecord';
+
 const DEBOUNCE_MS = 300;
+/** After a failed write, how long until the next try (also without a new edit). */
+export const RETRY_MS = 3000;
 
-export interface SavedSession {
-  readonly edit: EditState;
-  /** The files the document was opened from (for export and "Revert to saved"), null for a new document. */
-  readonly origin: FileSet | null;
-  /** What "Revert to saved" reopens. */
-  readonly lastOpened: FileSet | null;
-  /** Whether it had changes not yet exported when it was saved. */
-  readonly dirty: boolean;
-  /** When it was written (ms since epoch); null in records written before this was kept. */
-  readonly savedAt?: number | null;
+const SESSION_KEYS = ['document', 'files'] as const;
+
+/** A stored session that could not be read back, moved aside under `key`. */
+export interface DamagedSession {
+  /** The field and what is wrong with it, e.g. "edit: expected an object, got null". */
+  readonly problem: string;
+  /** Where it was set aside; null when even that failed, and then `records` holds it for the download. */
+  readonly key: string | null;
+  readonly records?: Readonly<Record<string, unknown>>;
 }
 
-function openDb(): Promise<IDBDatabase> {
-  return new Promise((resolve, reject) => {
-    const request = indexedDB.open(DB_NAME, 1);
-    request.onupgradeneeded = () => request.result.createObjectStore(STORE);
-    request.onsuccess = () => resolve(request.result);
-    request.onerror = () => reject(request.error);
-  });
-}
-
-let db: Promise<IDBDatabase> | null = null;
-const database = () => (db ??= openDb());
-
-function transaction<T>(
-  mode: IDBTransactionMode,
-  run: (store: IDBObjectStore) => IDBRequest<T> | void,
-): Promise<T | undefined> {
-  return database().then(
-    (d) =>
-      new Promise((resolve, reject) => {
-        const tx = d.transaction(STORE, mode);
-        const request = run(tx.objectStore(STORE));
-        tx.oncomplete = () => resolve(request ? request.result : undefined);
-        tx.onerror = () => reject(tx.error);
-        tx.onabort = () => reject(tx.error);
-      }),
-  );
-}
-
-// Two records: the document (rewritten after every edit) and the files it came from (rewritten only when
-// another file is opened, so that editing a large model does not copy its file bytes again and again).
-/** Bumped when EditState changes shape: an older record is ignored rather than misread. */
-const RECORD_VERSION = 1;
-
-interface DocumentRecord {
-  readonly version: number;
-  readonly edit: EditState;
-  readonly dirty: boolean;
-  readonly savedAt?: number;
-}
-interface FilesRecord {
-  readonly origin: FileSet | null;
-  readonly lastOpened: FileSet | null;
-}
-
-export async function loadSession(): Promise<SavedSession | null> {
+/**
+ * The autosaved session, checked. One that fails the check is set aside (nothing writes over it) and returned as
+ * `damaged`, so that the app starts without it and says why.
+ */
+export async function loadSession(): Promise<{ session: SavedSession | null; damaged: DamagedSession | null }> {
+  let records: Record<(typeof SESSION_KEYS)[number], unknown>;
   try {
-    const doc = await transaction<DocumentRecord>('readonly', (s) => s.get('document') as IDBRequest<DocumentRecord>);
-    if (!doc || doc.version !== RECORD_VERSION) return null;
-    const files = await transaction<FilesRecord>('readonly', (s) => s.get('files') as IDBRequest<FilesRecord>);
-    return {
-      edit: doc.edit,
-      dirty: doc.dirty,
-      origin: files?.origin ?? null,
-      lastOpened: files?.lastOpened ?? null,
-      savedAt: doc.savedAt ?? null,
-    };
+    records = await readRecords(SESSION_KEYS);
   } catch {
-    return null;
+    return { session: null, damaged: null }; // no storage at all: each write will say so
+  }
+  try {
+    return { session: readSessionRecords(records.document, records.files), damaged: null };
+  } catch (error) {
+    const problem = problemOf(error);
+    try {
+      return { session: null, damaged: { problem, key: await setAside(SESSION_KEYS, problem) } };
+    } catch {
+      // It could not be moved (the storage fails): the download is offered from memory.
+      return { session: null, damaged: { problem, key: null, records } };
+    }
   }
 }
 
 /** Writes the document, and the files when `withFiles`, in one transaction; resolves with the time written. */
 export async function saveSession(session: SavedSession, withFiles = true): Promise<number> {
   const savedAt = Date.now();
-  await transaction('readwrite', (s) => {
-    if (withFiles) s.put({ origin: session.origin, lastOpened: session.lastOpened } satisfies FilesRecord, 'files');
-    s.put(
-      { version: RECORD_VERSION, edit: session.edit, dirty: session.dirty, savedAt } satisfies DocumentRecord,
-      'document',
-    );
-  });
+  const document: DocumentRecord = { version: RECORD_VERSION, edit: session.edit, dirty: session.dirty, savedAt };
+  const files: FilesRecord = { origin: session.origin, lastOpened: session.lastOpened };
+  await writeRecords(withFiles ? { files, document } : { document });
   return savedAt;
+}
+
+export type SaveOutcome =
+  | { readonly ok: true; readonly at: number }
+  /** `full`: the browser's storage for the site is full. */
+  | { readonly ok: false; readonly full: boolean; readonly message: string };
+
+export interface Autosave {
+  /** Resolves once everything pending is written (or has failed). */
+  flush(): Promise<void>;
+  stop(): void;
 }
 
 /**
  * Saves the session after every change of the document (debounced, and when the browser is idle, so that
- * dragging a field does not write on every step). Resolves `flush()` once everything pending is written.
- * `onSaved` gets the time written, or null when the write failed.
+ * dragging a field does not write on every step). A failed write is tried again every RETRY_MS until one succeeds.
  */
-export function startAutosave(
-  store: StoreApi<EditorStore>,
-  onSaved: (savedAt: number | null) => void,
-): { flush(): Promise<void>; stop(): void } {
+export function startAutosave(store: StoreApi<EditorStore>, report: (outcome: SaveOutcome) => void): Autosave {
   let timer: ReturnType<typeof setTimeout> | null = null;
   let writing: Promise<void> = Promise.resolve();
+  let stopped = false;
+  /** The files as last written; until a write succeeds they are written again with every document. */
   let filesWritten: { origin: FileSet | null; lastOpened: FileSet | null } | null = null;
   const write = () => {
     timer = null;
-    const s = store.getState();
-    const session: SavedSession = { edit: s.edit, origin: s.origin, lastOpened: s.lastOpened, dirty: s.isDirty() };
-    const withFiles = filesWritten?.origin !== s.origin || filesWritten?.lastOpened !== s.lastOpened;
-    filesWritten = { origin: s.origin, lastOpened: s.lastOpened };
-    writing = writing.then(() => saveSession(session, withFiles).then(onSaved, () => onSaved(null)));
+    writing = writing.then(async () => {
+      if (stopped) return;
+      const s = store.getState();
+      const session: SavedSession = { edit: s.edit, origin: s.origin, lastOpened: s.lastOpened, dirty: s.isDirty() };
+      const withFiles = filesWritten?.origin !== s.origin || filesWritten?.lastOpened !== s.lastOpened;
+      try {
+        const at = await saveSession(session, withFiles);
+        filesWritten = { origin: session.origin, lastOpened: session.lastOpened };
+        report({ ok: true, at });
+      } catch (error) {
+        report({ ok: false, full: isStorageFull(error), message: problemOf(error) });
+        if (!stopped && !timer) timer = setTimeout(write, RETRY_MS);
+      }
+    });
     return writing;
   };
   const schedule = () => {
@@ -149,6 +136,9 @@ export function startAutosave(
       await writing;
     },
     stop: () => {
+      stopped = true;
+      if (timer) clearTimeout(timer);
+      timer = null;
       unsubscribe();
       window.removeEventListener('pagehide', onHide);
     },

@@ -4,6 +4,7 @@ import { emptyDocument } from '../model/editState';
 import { documentNameOf, type FileSet, type NamedBytes } from '../model/fileSet';
 import { editorStore } from '../store/store';
 import { loadSession } from './autosave';
+import { showDamagedSession } from './damagedSession';
 import { warningTexts } from './messages';
 import {
   exportFiles,
@@ -173,8 +174,9 @@ export async function startSession(): Promise<void> {
   void loadGltfIo();
   const sample = fetchSample();
   sample.catch(() => undefined);
-  const saved = await loadSession();
+  const { session: saved, damaged } = await loadSession();
   performance.mark('bonework:session-checked');
+  if (damaged) showDamagedSession(damaged); // set aside: the app starts with the sample and says why
   if (saved) {
     let source = null;
     if (saved.origin) {

@@ -10,6 +10,10 @@ export function autosaveText(autosave: AutosaveState, timeOf: (ms: number) => st
       return at ? `Restored from autosave (saved at ${at})` : 'Restored from autosave';
     case 'failed':
       return 'Autosave failed: export to keep your work';
+    case 'full':
+      return at ? `Autosave failed: storage full (last saved at ${at})` : 'Autosave failed: storage full';
+    case 'elsewhere':
+      return 'Not autosaved here: another tab is editing';
     case 'none':
       return 'Not autosaved yet';
   }

@@ -40,10 +40,26 @@ export interface Playback {
 export type Panel = 'about' | 'shortcuts' | null;
 
 export interface AutosaveState {
-  readonly state: 'none' | 'saved' | 'restored' | 'failed';
-  /** When it was written (for a restored session: when it was last written before the reload), if known. */
+  /** `full`: the last write failed for want of storage; `elsewhere`: another tab edits and autosaves. */
+  readonly state: 'none' | 'saved' | 'restored' | 'failed' | 'full' | 'elsewhere';
+  /** When it was last written (for a restored session: before the reload), if known. */
   readonly at: number | null;
 }
+
+/** Why autosave writes fail (shown as an alert until a write succeeds again or it is dismissed); they are retried. */
+export type AutosaveProblem = { readonly kind: 'full' } | { readonly kind: 'failed'; readonly message: string };
+
+/** The stored session failed its check on start and was set aside (`key`: where, for its download). */
+export interface DamagedSessionNotice {
+  readonly problem: string;
+  readonly key: string | null;
+}
+
+/**
+ * Which tab edits: one tab at a time holds the autosave. `elsewhere`: another tab held it when this one opened;
+ * `moved`: another tab took it over; `taking-over`: this tab is asking for it.
+ */
+export type EditingTab = 'here' | 'elsewhere' | 'moved' | 'taking-over';
 
 /** A question that must be answered before something unsaved is lost (shown as a modal dialog). */
 export interface Confirmation {
@@ -78,6 +94,9 @@ export interface UiSlice {
   readonly renaming: string | null;
   /** The last autosave: none yet, written, restored on start, or failed; `at` is when (ms since epoch). */
   readonly autosave: AutosaveState;
+  readonly autosaveProblem: AutosaveProblem | null;
+  readonly damagedSession: DamagedSessionNotice | null;
+  readonly editingTab: EditingTab;
 
   select(bones: readonly string[], active?: string | null): void;
   toggleSelect(bone: string): void;
@@ -97,6 +116,9 @@ export interface UiSlice {
   answer(ok: boolean): void;
   setRenaming(bone: string | null): void;
   setAutosave(autosave: AutosaveState): void;
+  setAutosaveProblem(problem: AutosaveProblem | null): void;
+  setDamagedSession(notice: DamagedSessionNotice | null): void;
+  setEditingTab(tab: EditingTab): void;
 }
 
 // The pending confirmation's resolver: a function, so it stays out of the (plain-data) state.
@@ -177,4 +199,10 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
   setRenaming: (renaming) => set({ renaming }),
   autosave: { state: 'none', at: null },
   setAutosave: (autosave) => set({ autosave }),
+  autosaveProblem: null,
+  setAutosaveProblem: (autosaveProblem) => set({ autosaveProblem }),
+  damagedSession: null,
+  setDamagedSession: (damagedSession) => set({ damagedSession }),
+  editingTab: 'here',
+  setEditingTab: (editingTab) => set({ editingTab }),
 });
