@@ -14,29 +14,32 @@ export interface EditingLock {
  * `steal` takes it whatever the holder does. `onLost` is called if another tab steals it later.
  * Without Web Locks (an insecure origin, an old browser) every tab edits, as before.
  */
-export function claimEditing(options: {
+export async function claimEditing(options: {
   waitMs: number;
   steal?: boolean;
   onLost(): void;
 }): Promise<EditingLock | null> {
   const locks = typeof navigator !== 'undefined' ? navigator.locks : undefined;
-  if (!locks) return Promise.resolve({ release() {} });
+  if (!locks) return { release() {} };
+  // A free lock is taken at once, whatever the load (no timer races it); only a held one is waited for.
+  if (options.steal) return request(locks, { steal: true }, options.onLost);
+  const lock = await request(locks, { ifAvailable: true }, options.onLost);
+  if (lock || options.waitMs <= 0) return lock;
+  return request(locks, { signal: AbortSignal.timeout(options.waitMs) }, options.onLost);
+}
+
+function request(locks: LockManager, options: LockOptions, onLost: () => void): Promise<EditingLock | null> {
   return new Promise((resolve) => {
     let held = false;
-    const request: LockOptions = options.steal
-      ? { steal: true }
-      : options.waitMs > 0
-        ? { signal: AbortSignal.timeout(options.waitMs) }
-        : { ifAvailable: true };
     locks
-      .request(NAME, request, (lock) => {
+      .request(NAME, options, (lock) => {
         if (!lock) return resolve(null);
         held = true;
         return new Promise<void>((release) => resolve({ release }));
       })
       .catch(() => {
         if (held)
-          options.onLost(); // stolen by another tab
+          onLost(); // stolen by another tab
         else resolve(null); // timed out
       });
   });

@@ -8,7 +8,7 @@ import { startSession } from './fileActions';
 
 const store = editorStore;
 /** On start, how long a tab that holds the autosave has to let go (a reload's old page does within this). */
-const START_WAIT_MS = 500;
+const START_WAIT_MS = 3000;
 /** How long a tab that is asked to hand over has to write what it has and let go before the lock is stolen. */
 const HAND_OVER_WAIT_MS = 3000;
 
