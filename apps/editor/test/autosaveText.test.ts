@@ -12,4 +12,9 @@ describe('the status bar on the autosave', () => {
     expect(autosaveText({ state: 'failed', at: null }, at)).toMatch(/^Autosave failed: export/);
     expect(autosaveText({ state: 'none', at: null }, at)).toBe('Not autosaved yet');
   });
+  it('says when storage is full (with the last time it saved) and when another tab edits', () => {
+    expect(autosaveText({ state: 'full', at: 9 }, at)).toBe('Autosave failed: storage full (last saved at t9)');
+    expect(autosaveText({ state: 'full', at: null }, at)).toBe('Autosave failed: storage full');
+    expect(autosaveText({ state: 'elsewhere', at: 3 }, at)).toBe('Not autosaved here: another tab is editing');
+  });
 });
