@@ -80,13 +80,22 @@ export interface Autosave {
  * dragging a field does not write on every step). A failed write is tried again every RETRY_MS until one succeeds.
  */
 export function startAutosave(store: StoreApi<EditorStore>, report: (outcome: SaveOutcome) => void): Autosave {
+  /** A change not yet handed to a write (waiting for the pause, for the idle time, or for a retry). */
+  let pending = false;
   let timer: ReturnType<typeof setTimeout> | null = null;
+  let idle: number | null = null;
   let writing: Promise<void> = Promise.resolve();
   let stopped = false;
   /** The files as last written; until a write succeeds they are written again with every document. */
   let filesWritten: { origin: FileSet | null; lastOpened: FileSet | null } | null = null;
+  const cancel = () => {
+    if (timer) clearTimeout(timer);
+    if (idle !== null) cancelIdleCallback(idle);
+    timer = idle = null;
+  };
   const write = () => {
-    timer = null;
+    cancel();
+    pending = false;
     writing = writing.then(async () => {
       if (stopped) return;
       const s = store.getState();
@@ -98,15 +107,18 @@ export function startAutosave(store: StoreApi<EditorStore>, report: (outcome: Sa
         report({ ok: true, at });
       } catch (error) {
         report({ ok: false, full: isStorageFull(error), message: problemOf(error) });
-        if (!stopped && !timer) timer = setTimeout(write, RETRY_MS);
+        pending = true;
+        if (!stopped && !timer && idle === null) timer = setTimeout(write, RETRY_MS);
       }
     });
     return writing;
   };
   const schedule = () => {
-    if (timer) clearTimeout(timer);
+    cancel();
+    pending = true;
     timer = setTimeout(() => {
-      if ('requestIdleCallback' in window) requestIdleCallback(() => void write(), { timeout: 1000 });
+      timer = null;
+      if ('requestIdleCallback' in window) idle = requestIdleCallback(() => void write(), { timeout: 1000 });
       else void write();
     }, DEBOUNCE_MS);
   };
@@ -121,24 +133,17 @@ export function startAutosave(store: StoreApi<EditorStore>, report: (outcome: Sa
   });
   // Write what is pending when the page goes away.
   const onHide = () => {
-    if (timer) {
-      clearTimeout(timer);
-      void write();
-    }
+    if (pending) void write();
   };
   window.addEventListener('pagehide', onHide);
   return {
     flush: async () => {
-      if (timer) {
-        clearTimeout(timer);
-        await write();
-      }
+      if (pending) await write();
       await writing;
     },
     stop: () => {
       stopped = true;
-      if (timer) clearTimeout(timer);
-      timer = null;
+      cancel();
       unsubscribe();
       window.removeEventListener('pagehide', onHide);
     },
