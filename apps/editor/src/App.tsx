@@ -9,7 +9,7 @@ import { StatusBar } from './panels/StatusBar';
 import { Timeline } from './panels/Timeline';
 import { Toolbar } from './panels/Toolbar';
 import { ViewOptions } from './panels/ViewOptions';
-import { editorStore } from './store/store';
+import { editorStore, useEditor } from './store/store';
 import { Viewport } from './viewport/Viewport';
 
 /** Drag-and-drop of files anywhere on the window: a .glb, or a .gltf with its .bin and images. */
@@ -57,6 +57,8 @@ function useFileDrop(): boolean {
 
 export function App() {
   const dropping = useFileDrop();
+  // While another tab edits, nothing here can be reached (not even by Tab): only the dialog that says so.
+  const elsewhere = useEditor((s) => s.editingTab !== 'here');
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
       if (editorStore.getState().editingTab !== 'here') return; // another tab edits
@@ -67,34 +69,36 @@ export function App() {
   }, []);
 
   return (
-    <div className="app">
-      <h1 className="visually-hidden">Bonework</h1>
-      <Toolbar />
-      <div className="banners">
-        <DamagedSessionAlert />
-        <AutosaveProblemAlert />
-        <ErrorBanner />
-        <WarningBanner />
+    <>
+      <div className="app" inert={elsewhere}>
+        <h1 className="visually-hidden">Bonework</h1>
+        <Toolbar />
+        <div className="banners">
+          <DamagedSessionAlert />
+          <AutosaveProblemAlert />
+          <ErrorBanner />
+          <WarningBanner />
+        </div>
+        <main className="workspace">
+          <Outliner />
+          <div className="center" id="viewport-panel" role="tabpanel" aria-label="Viewport area">
+            <ViewOptions />
+            <Viewport />
+          </div>
+          <Properties />
+        </main>
+        <Timeline />
+        <StatusBar />
+        <LoadingProgress />
+        {dropping && (
+          <div className="drop-overlay" aria-hidden="true">
+            Drop a .glb, or a .gltf with its .bin and images
+          </div>
+        )}
+        <ConfirmDialog />
+        <PanelDialogs />
       </div>
-      <main className="workspace">
-        <Outliner />
-        <div className="center" id="viewport-panel" role="tabpanel" aria-label="Viewport area">
-          <ViewOptions />
-          <Viewport />
-        </div>
-        <Properties />
-      </main>
-      <Timeline />
-      <StatusBar />
-      <LoadingProgress />
-      {dropping && (
-        <div className="drop-overlay" aria-hidden="true">
-          Drop a .glb, or a .gltf with its .bin and images
-        </div>
-      )}
-      <ConfirmDialog />
       <OtherTabDialog />
-      <PanelDialogs />
-    </div>
+    </>
   );
 }
