@@ -34,7 +34,6 @@ async function storage(page: Page, change: string | null = null): Promise<{ keys
         request.onsuccess = () => resolve(request.result);
         request.onerror = () => reject(request.error);
       });
-    // eslint-disable-next-line @typescript-eslint/no-explicit-any
     const doc = (await run('readonly', (s) => s.get('document'))) as any;
     if (change) {
       const damaged =
