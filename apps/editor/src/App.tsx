@@ -1,5 +1,6 @@
 import { useEffect, useState } from 'react';
 import { openFiles } from './files/fileActions';
+import { AutosaveProblemAlert, DamagedSessionAlert, OtherTabDialog } from './panels/AutosaveAlerts';
 import { handleShortcut } from './keyboard/shortcuts';
 import { ConfirmDialog, ErrorBanner, LoadingProgress, PanelDialogs, WarningBanner } from './panels/Dialogs';
 import { Outliner } from './panels/Outliner';
@@ -8,6 +9,7 @@ import { StatusBar } from './panels/StatusBar';
 import { Timeline } from './panels/Timeline';
 import { Toolbar } from './panels/Toolbar';
 import { ViewOptions } from './panels/ViewOptions';
+import { editorStore, useEditor } from './store/store';
 import { Viewport } from './viewport/Viewport';
 
 /** Drag-and-drop of files anywhere on the window: a .glb, or a .gltf with its .bin and images. */
@@ -36,6 +38,7 @@ function useFileDrop(): boolean {
       e.preventDefault();
       depth = 0;
       setOver(false);
+      if (editorStore.getState().editingTab !== 'here') return; // another tab edits
       void openFiles([...(e.dataTransfer?.files ?? [])]);
     };
     window.addEventListener('dragenter', enter);
@@ -54,8 +57,11 @@ function useFileDrop(): boolean {
 
 export function App() {
   const dropping = useFileDrop();
+  // While another tab edits, nothing here can be reached (not even by Tab): only the dialog that says so.
+  const elsewhere = useEditor((s) => s.editingTab !== 'here');
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
+      if (editorStore.getState().editingTab !== 'here') return; // another tab edits
       if (handleShortcut(e)) e.preventDefault();
     };
     window.addEventListener('keydown', onKey);
@@ -63,31 +69,36 @@ export function App() {
   }, []);
 
   return (
-    <div className="app">
-      <h1 className="visually-hidden">Bonework</h1>
-      <Toolbar />
-      <div className="banners">
-        <ErrorBanner />
-        <WarningBanner />
+    <>
+      <div className="app" inert={elsewhere}>
+        <h1 className="visually-hidden">Bonework</h1>
+        <Toolbar />
+        <div className="banners">
+          <DamagedSessionAlert />
+          <AutosaveProblemAlert />
+          <ErrorBanner />
+          <WarningBanner />
+        </div>
+        <main className="workspace">
+          <Outliner />
+          <div className="center" id="viewport-panel" role="tabpanel" aria-label="Viewport area">
+            <ViewOptions />
+            <Viewport />
+          </div>
+          <Properties />
+        </main>
+        <Timeline />
+        <StatusBar />
+        <LoadingProgress />
+        {dropping && (
+          <div className="drop-overlay" aria-hidden="true">
+            Drop a .glb, or a .gltf with its .bin and images
+          </div>
+        )}
+        <ConfirmDialog />
+        <PanelDialogs />
       </div>
-      <main className="workspace">
-        <Outliner />
-        <div className="center" id="viewport-panel" role="tabpanel" aria-label="Viewport area">
-          <ViewOptions />
-          <Viewport />
-        </div>
-        <Properties />
-      </main>
-      <Timeline />
-      <StatusBar />
-      <LoadingProgress />
-      {dropping && (
-        <div className="drop-overlay" aria-hidden="true">
-          Drop a .glb, or a .gltf with its .bin and images
-        </div>
-      )}
-      <ConfirmDialog />
-      <PanelDialogs />
-    </div>
+      <OtherTabDialog />
+    </>
   );
 }

@@ -17,6 +17,9 @@ export * from './skin/unboundBones';
 export { TriangleBvh, createHit, type Facing, type TriangleHit } from './mesh/triangleBvh';
 export * from './serialize/skeleton';
 export * from './serialize/skin';
+export { readRigDocument, readTransform } from './serialize/document';
+/** The readers the file formats are made of (field-path errors), for other stored formats to use. */
+export * as json from './serialize/json';
 export * from './animation';
 export * from './weights';
 export * from './templates';
