@@ -259,6 +259,37 @@ test('painted weights re-upload: the GPU follows the edited weights, and picking
   expect(r.after).not.toBeNull();
 });
 
+test('an edit re-uploads only what it changed: a rename nothing, new weights the weights, new positions the primitive', async () => {
+  const r = await page.evaluate(async () => {
+    const h = window.harness;
+    await h.loadModel('/assets/CesiumMan/glTF-Binary/CesiumMan.glb');
+    h.pose(0, 0.5);
+    h.frame();
+    h.render({});
+    const before = h.pixels();
+    const rename = h.edit('rename');
+    h.render({});
+    const renamedChanged = h.changedPixels(before);
+    const weights = h.edit('weights');
+    const weightsIoU = h.silhouetteIoU('linear').iou;
+    const geometry = h.edit('geometry');
+    const geometryIoU = h.silhouetteIoU('linear').iou;
+    return { rename, renamedChanged, total: before.length / 4, weights, weightsIoU, geometry, geometryIoU };
+  });
+  const delta = (e: typeof r.rename) => ({
+    primitives: e.after.primitivesUploaded - e.before.primitivesUploaded,
+    skins: e.after.skinsReuploaded - e.before.skinsReuploaded,
+    images: e.after.imagesDecoded - e.before.imagesDecoded,
+  });
+  expect(r.rename.before.imagesDecoded).toBeGreaterThan(0); // CesiumMan's texture was decoded on load
+  expect(delta(r.rename)).toEqual({ primitives: 0, skins: 0, images: 0 });
+  expect(r.renamedChanged / r.total).toBeLessThan(0.001); // the same picture
+  expect(delta(r.weights)).toEqual({ primitives: 0, skins: 1, images: 0 });
+  expect(r.weightsIoU).toBeGreaterThanOrEqual(0.99);
+  expect(delta(r.geometry)).toEqual({ primitives: 1, skins: 0, images: 0 });
+  expect(r.geometryIoU).toBeGreaterThanOrEqual(0.99);
+});
+
 test('a rigid mesh hanging under a bone follows it', async () => {
   const r = await page.evaluate(() => {
     const h = window.harness;

@@ -2,7 +2,14 @@
 // `window.harness` for e2e/tests/renderer.spec.ts.
 import { importGltf } from '@bonework/gltf-io';
 import { RigRuntime, type RigDocument } from '@bonework/skeleton';
-import { DEFAULT_VIEW, Renderer, attachCameraControls, type MeshHit, type ViewState } from '@bonework/renderer';
+import {
+  DEFAULT_VIEW,
+  Renderer,
+  attachCameraControls,
+  type MeshHit,
+  type SyncCounts,
+  type ViewState,
+} from '@bonework/renderer';
 import { quat } from 'gl-matrix';
 import { cylinder, rigidBox, type CylinderOptions } from './synthetic';
 import { iou, rasterizeSilhouette } from './raster';
@@ -265,6 +272,52 @@ const harness = {
     runtime.pose.scales.set(oldRuntime.pose.scales);
     runtime.pose.computeWorld();
     renderer.updateSkinWeights(instance.mesh, 0, 0, primitive.vertexCount, doc);
+  },
+  /**
+   * Shows an edited copy of the document through setDocument, as the editor does after a command, and
+   * returns what the renderer uploaded for it: `rename` renames the first joint (nothing to upload),
+   * `weights` gives the first primitive new weight arrays (its weights only), `geometry` new positions.
+   */
+  edit(kind: 'rename' | 'weights' | 'geometry'): { before: SyncCounts; after: SyncCounts } {
+    const { doc: old, runtime: oldRuntime } = need();
+    const before = renderer.uploadCounts();
+    let next: RigDocument;
+    if (kind === 'rename') {
+      const from = old.skins[0].joints[0];
+      const to = `${from}-renamed`;
+      const rename = (name: string) => (name === from ? to : name);
+      next = {
+        ...old,
+        skeleton: { bones: old.skeleton.bones.map((b) => (b.name === from ? { ...b, name: to } : b)) },
+        skins: old.skins.map((skin) => ({ ...skin, joints: skin.joints.map(rename) })),
+        instances: old.instances.map((i) => (i.node === from ? { ...i, node: to } : i)),
+        clips: old.clips.map((c) => ({ ...c, tracks: c.tracks.map((t) => ({ ...t, target: rename(t.target) })) })),
+      };
+    } else {
+      const instance = old.instances[0];
+      const primitive = old.meshes[instance.mesh].primitives[0];
+      const skin = primitive.skin!;
+      // New weights: everything on the skin's first joint, so a stale GPU copy would draw another shape.
+      const joints = new Uint16Array(skin.joints.length);
+      const weights = new Float32Array(skin.weights.length);
+      for (let v = 0; v < primitive.vertexCount; v++) weights[v * skin.influences] = 1;
+      const changed =
+        kind === 'weights'
+          ? { ...primitive, skin: { ...skin, joints, weights } }
+          : { ...primitive, positions: primitive.positions.slice() };
+      const mesh = {
+        ...old.meshes[instance.mesh],
+        primitives: [changed, ...old.meshes[instance.mesh].primitives.slice(1)],
+      };
+      next = { ...old, meshes: old.meshes.map((m, i) => (i === instance.mesh ? mesh : m)) };
+    }
+    doc = next;
+    runtime = new RigRuntime(next);
+    runtime.pose.rotations.set(oldRuntime.pose.rotations);
+    runtime.pose.translations.set(oldRuntime.pose.translations);
+    runtime.pose.computeWorld();
+    renderer.setDocument(next);
+    return { before, after: renderer.uploadCounts() };
   },
   frameBones(names: string[]): boolean {
     return renderer.frameBones(names, need().runtime);

@@ -1,5 +1,6 @@
 // @bonework/renderer: WebGL2 viewport for the rig model (twgl.js). See README.md.
 export { Renderer, RendererError, type RendererOptions } from './renderer';
+export type { SyncCounts } from './gpu/documentGpu';
 export { OrbitCamera } from './camera';
 export { attachCameraControls, type CameraControlOptions } from './controls';
 export { documentBounds, restWorld, type Bounds } from './bounds';

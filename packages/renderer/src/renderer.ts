@@ -1,13 +1,12 @@
 // The viewport renderer: draws a RigDocument posed by a RigRuntime into a WebGL2 canvas.
 import * as twgl from 'twgl.js';
 import { mat3, mat4, vec3 } from 'gl-matrix';
-import type { RigDocument } from '@bonework/skeleton';
+import type { Primitive, RigDocument, Skeleton } from '@bonework/skeleton';
 import { OrbitCamera } from './camera';
 import { documentBounds } from './bounds';
 import { createBoneLayout, updateBoneSegments, type BoneLayout } from './boneLayout';
-import { DUAL_QUATERNION_FLOATS, matricesToDualQuaternions } from './gpu/dualQuaternion';
-import { SkinTexture } from './gpu/skinTexture';
-import { PrimitiveGpu } from './gpu/primitiveGpu';
+import { matricesToDualQuaternions } from './gpu/dualQuaternion';
+import { DocumentGpu, type SyncCounts } from './gpu/documentGpu';
 import { InstancedShape } from './gpu/boneGpu';
 import { octahedron, sphere, stick } from './gpu/shapes';
 import { MAX_MORPH_TARGETS, MESH_ATTRIBUTES, ShadeMode, SkinMode, type MeshVariant } from './gpu/meshShader';
@@ -34,16 +33,6 @@ export class RendererError extends Error {
   }
 }
 
-/** GPU state of one skinned instance. */
-interface InstanceGpu {
-  readonly node: number;
-  readonly jointCount: number;
-  readonly matrices: SkinTexture | null;
-  readonly dualQuaternions: SkinTexture | null;
-  readonly dqScratch: Float32Array;
-  readonly jointIndex: ReadonlyMap<string, number>;
-}
-
 interface Gpu {
   readonly meshes: MeshPrograms;
   /** The variant using every attribute: primitives' VAOs are made with it. */
@@ -60,14 +49,6 @@ interface Gpu {
   readonly emptyMorphs: WebGLTexture;
 }
 
-interface DocumentGpu {
-  /** [mesh][primitive] */
-  readonly primitives: PrimitiveGpu[][];
-  readonly instances: InstanceGpu[];
-  /** GL texture per document image, null until decoded (or when decoding failed). */
-  readonly textures: (WebGLTexture | null)[];
-}
-
 const GRID_HALF_LINES = 10;
 const BONE_COLOR = [0.62, 0.62, 0.66] as const;
 const SELECTED_COLOR = [0.36, 0.62, 1.0] as const;
@@ -82,9 +63,9 @@ export class Renderer {
   private gpu: Gpu | null = null;
   private doc: RigDocument | null = null;
   private docGpu: DocumentGpu | null = null;
-  /** Decoded images, kept so a restored context can re-upload them without decoding again. */
-  private bitmaps: (ImageBitmap | null)[] = [];
   private imagesReady: Promise<void> = Promise.resolve();
+  /** What the scene radius was computed from: vertex arrays, and the skeleton where a rigid mesh hangs. */
+  private boundsKey: { positions: Float32Array[]; skeleton: Skeleton | null } | null = null;
   private boneLayout: BoneLayout | null = null;
   private picker: MeshPicker | null = null;
   private nodeIndex = new Map<string, number>();
@@ -129,12 +110,12 @@ export class Renderer {
       event.preventDefault(); // allows the browser to restore the context
       this.contextLost = true;
       this.gpu = null;
-      this.docGpu = null;
     };
     const restored = () => {
       this.contextLost = false;
       this.createGpu();
-      if (this.doc) this.uploadDocument(this.doc);
+      // The GL objects are gone, the decoded images are not: upload again from them.
+      if (this.doc && this.docGpu) this.docGpu.restore(this.gpu!.mesh, this.doc, this.nodeIndex);
     };
     this.listen('webglcontextlost', lost);
     this.listen('webglcontextrestored', restored);
@@ -204,14 +185,42 @@ export class Renderer {
     if (uv >= 0) gl.vertexAttrib4f(uv, 0, 0, 0, 0);
   }
 
-  /** Uploads geometry, skins, materials and textures of `doc` (replacing the previous document). */
+  /**
+   * Shows `doc`. Derived state follows identity, as export does: what `doc` shares with the previous
+   * document (primitives, skins, images, vertex arrays) keeps its GPU copy, BVHs and bounds, so a rename
+   * uploads nothing and a joint move in Edit mode only the skeleton's matrices (as every frame does).
+   */
   setDocument(doc: RigDocument): void {
-    this.releaseDocument();
+    const previous = this.doc;
+    if (doc === previous) return;
     this.doc = doc;
     this.nodeIndex = new Map(doc.skeleton.bones.map((b, i) => [b.name, i]));
     this.boneLayout = createBoneLayout(doc);
-    this.picker = new MeshPicker(doc);
+    if (this.picker && previous && sameStructure(previous, doc)) this.picker.setDocument(doc);
+    else this.picker = new MeshPicker(doc);
     this.drawnMethods = doc.instances.map(() => 'linear');
+    this.updateSceneRadius(doc);
+    if (this.gpu && !this.contextLost) {
+      this.docGpu ??= new DocumentGpu(this.gl, this.gpu.mesh);
+      this.imagesReady = this.docGpu.sync(doc, this.nodeIndex);
+    }
+  }
+
+  private updateSceneRadius(doc: RigDocument): void {
+    const positions = doc.instances.flatMap(
+      (instance) => doc.meshes[instance.mesh]?.primitives.map((p) => p.positions) ?? [],
+    );
+    const rigid = doc.instances.some((instance) => instance.skin < 0);
+    const key = { positions, skeleton: rigid ? doc.skeleton : null };
+    const old = this.boundsKey;
+    if (
+      old &&
+      old.skeleton === key.skeleton &&
+      old.positions.length === positions.length &&
+      old.positions.every((p, i) => p === positions[i])
+    )
+      return;
+    this.boundsKey = key;
     const bounds = documentBounds(doc);
     this.sceneRadius = Math.max(
       1e-3,
@@ -219,21 +228,6 @@ export class Renderer {
     );
     // Grid lines at a power of ten, about a fifth of the model's size apart.
     this.gridSpacing = Math.pow(10, Math.round(Math.log10(this.sceneRadius / 2.5)));
-    this.bitmaps = doc.images.map(() => null);
-    this.imagesReady = Promise.all(
-      doc.images.map(async (image, i) => {
-        try {
-          const blob = new Blob([image.data as Uint8Array<ArrayBuffer>], { type: image.mimeType });
-          const bitmap = await createImageBitmap(blob, { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
-          if (this.doc !== doc) return bitmap.close();
-          this.bitmaps[i] = bitmap;
-          if (this.docGpu) this.docGpu.textures[i] = this.imageTexture(bitmap);
-        } catch {
-          // An undecodable image draws as white (the material factor alone).
-        }
-      }),
-    ).then(() => undefined);
-    this.uploadDocument(doc);
   }
 
   /** Resolves when every image of the current document is decoded and uploaded. */
@@ -241,49 +235,9 @@ export class Renderer {
     return this.imagesReady;
   }
 
-  private uploadDocument(doc: RigDocument): void {
-    if (!this.gpu || this.contextLost) return;
-    const gl = this.gl;
-    const program = this.gpu.mesh;
-    const primitives = doc.meshes.map((mesh) => mesh.primitives.map((p) => new PrimitiveGpu(gl, program, p)));
-    const instances = doc.instances.map((instance): InstanceGpu => {
-      const skin = instance.skin >= 0 ? doc.skins[instance.skin] : null;
-      const jointCount = skin ? skin.joints.length : 0;
-      return {
-        node: this.nodeIndex.get(instance.node) ?? -1,
-        jointCount,
-        matrices: skin ? new SkinTexture(gl, 4 * jointCount) : null,
-        dualQuaternions: skin ? new SkinTexture(gl, (DUAL_QUATERNION_FLOATS / 4) * jointCount) : null,
-        dqScratch: new Float32Array(DUAL_QUATERNION_FLOATS * jointCount),
-        jointIndex: new Map(skin ? skin.joints.map((name, j) => [name, j]) : []),
-      };
-    });
-    const textures = this.bitmaps.map((bitmap) => (bitmap ? this.imageTexture(bitmap) : null));
-    this.docGpu = { primitives, instances, textures };
-  }
-
-  private imageTexture(bitmap: ImageBitmap): WebGLTexture {
-    const gl = this.gl;
-    const texture = gl.createTexture()!;
-    gl.bindTexture(gl.TEXTURE_2D, texture);
-    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, gl.RGBA, gl.UNSIGNED_BYTE, bitmap);
-    gl.generateMipmap(gl.TEXTURE_2D);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
-    return texture;
-  }
-
-  private releaseDocument(): void {
-    const d = this.docGpu;
-    if (d && !this.contextLost) {
-      d.primitives.flat().forEach((p) => p.dispose());
-      d.instances.forEach((i) => (i.matrices?.dispose(), i.dualQuaternions?.dispose()));
-      d.textures.forEach((t) => t && this.gl.deleteTexture(t));
-    }
-    this.bitmaps.forEach((b) => b?.close());
-    this.bitmaps = [];
-    this.docGpu = null;
+  /** How many primitives, skins and images the GPU copy has (re)made since the renderer was created. */
+  uploadCounts(): Readonly<SyncCounts> {
+    return { ...(this.docGpu?.counts ?? { primitivesUploaded: 0, skinsReuploaded: 0, imagesDecoded: 0 }) };
   }
 
   /**
@@ -303,19 +257,12 @@ export class Renderer {
       this.doc = document;
       this.picker?.setDocument(document);
     }
-    const primitive = this.doc?.meshes[meshIndex]?.primitives[primitiveIndex];
-    const gpu = this.docGpu?.primitives[meshIndex]?.[primitiveIndex];
+    const primitive: Primitive | undefined = this.doc?.meshes[meshIndex]?.primitives[primitiveIndex];
     // The picking BVH stays: weights alone do not move the surface of the pose it was built for (a paint
     // stroke paints on the pose at its start); the next pose or runtime change re-skins with the new weights.
-    if (!primitive || !gpu) return;
+    if (!primitive || !this.docGpu) return;
     const count = vertexCount ?? primitive.vertexCount - firstVertex;
-    if ((primitive.skin?.influences ?? 0) !== gpu.influences) {
-      // Influence count changed (4 ↔ 8, or a skin appeared): the vertex layout changes, so re-create.
-      gpu.dispose();
-      this.docGpu!.primitives[meshIndex][primitiveIndex] = new PrimitiveGpu(this.gl, this.gpu!.mesh, primitive);
-      return;
-    }
-    gpu.updateSkinWeights(primitive, firstVertex, count);
+    this.docGpu.updateSkinWeights(meshIndex, primitiveIndex, primitive, firstVertex, count);
   }
 
   /** Matches the drawing buffer to the canvas's CSS size × devicePixelRatio. */
@@ -669,7 +616,8 @@ export class Renderer {
   }
 
   dispose(): void {
-    this.releaseDocument();
+    if (!this.contextLost) this.docGpu?.dispose();
+    this.docGpu = null;
     for (const [type, listener] of this.listeners) this.canvas.removeEventListener(type, listener);
     const gpu = this.gpu;
     if (gpu && !this.contextLost) {
@@ -705,4 +653,21 @@ function gridLines(): { positions: Float32Array; colors: Float32Array } {
     }
   }
   return { positions: new Float32Array(positions), colors: new Float32Array(colors) };
+}
+
+/** Same instances of the same meshes with the same vertex arrays: the picker can keep its entries. */
+function sameStructure(a: RigDocument, b: RigDocument): boolean {
+  return (
+    a.instances.length === b.instances.length &&
+    a.instances.every((instance, i) => {
+      const other = b.instances[i];
+      const before = a.meshes[instance.mesh]?.primitives ?? [];
+      const after = b.meshes[other.mesh]?.primitives ?? [];
+      return (
+        instance.mesh === other.mesh &&
+        before.length === after.length &&
+        before.every((p, k) => p.positions === after[k].positions && p.vertexCount === after[k].vertexCount)
+      );
+    })
+  );
 }

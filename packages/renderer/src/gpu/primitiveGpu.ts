@@ -1,6 +1,6 @@
 // GPU copy of one primitive: vertex buffers, triangle and edge index buffers, morph target texture.
 import * as twgl from 'twgl.js';
-import type { Primitive } from '@bonework/skeleton';
+import type { Primitive, SkinWeights } from '@bonework/skeleton';
 import { MORPH_TEXTURE_WIDTH } from './meshShader';
 
 export class PrimitiveGpu {
@@ -10,6 +10,8 @@ export class PrimitiveGpu {
   readonly morphTexture: WebGLTexture | null;
   readonly morphCount: number;
   readonly influences: 0 | 4 | 8;
+  /** The skin weights the buffers hold (replaced, never edited in place: see @bonework/skeleton). */
+  skin: SkinWeights | null;
   private readonly jointBuffer: WebGLBuffer | null;
   private readonly weightBuffer: WebGLBuffer | null;
   private readonly buffers: WebGLBuffer[] = [];
@@ -22,6 +24,7 @@ export class PrimitiveGpu {
     const n = primitive.vertexCount;
     const skin = primitive.skin;
     this.influences = skin ? skin.influences : 0;
+    this.skin = skin;
     const arrays: twgl.Arrays = {
       a_position: { numComponents: 3, data: primitive.positions },
     };
@@ -108,6 +111,7 @@ export class PrimitiveGpu {
     const gl = this.gl;
     const skin = primitive.skin;
     if (!skin || !this.jointBuffer || !this.weightBuffer) return;
+    this.skin = skin;
     const k = skin.influences;
     gl.bindBuffer(gl.ARRAY_BUFFER, this.jointBuffer);
     gl.bufferSubData(gl.ARRAY_BUFFER, first * k * 2, skin.joints, first * k, count * k);
