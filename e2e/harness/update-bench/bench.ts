@@ -3,7 +3,7 @@
 // does (a new RigRuntime, renderer.setDocument keeping by identity what did not change, or the painted range
 // for a dab). Peer: the full rebuild (a new runtime, every mesh and image uploaded again). Both end with
 // gl.finish(), so the GPU process's upload work is counted; the draw is not.
-import { RigRuntime, type Primitive, type RigDocument } from '@bonework/skeleton';
+import { RigRuntime, type Primitive, type RigDocument, type Vec3 } from '@bonework/skeleton';
 import { DEFAULT_VIEW, Renderer, type ViewState } from '@bonework/renderer';
 import { cylinder } from '../renderer/synthetic';
 
@@ -73,7 +73,7 @@ function edited(doc: RigDocument, kind: Edit): { doc: RigDocument; range?: [numb
   if (kind === 'move-joint') {
     const k = 50;
     const bones = doc.skeleton.bones.map((b, i) =>
-      i === k ? { ...b, rest: { ...b.rest, translation: [1e-4 * (serial % 7), b.rest.translation[1], 0] } } : b,
+      i === k ? { ...b, rest: { ...b.rest, translation: [1e-4 * (serial % 7), b.rest.translation[1], 0] as Vec3 } } : b,
     );
     return { doc: { ...doc, skeleton: { bones } } };
   }
