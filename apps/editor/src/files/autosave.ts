@@ -4,15 +4,9 @@
 import type { StoreApi } from 'zustand';
 import type { FileSet } from '../model/fileSet';
 import type { EditorStore } from '../store/store';
-import {
-  problemOf,
-  readSessionRecords,
-  RECORD_VERSION,
-  type DocumentRecord,
-  type FilesRecord,
-  type SavedSession,
-} from './sessionRecord';
-import { isStorageFull, readRecords, setAside, writeRecords } from './sessionStorage';
+import { problemOf, readSessionRecords, RECORD_VERSION, type FilesRecord, type SavedSession } from './sessionRecord';
+import { PART_PREFIX, SessionParts } from './sessionParts';
+import { isStorageFull, listKeys, readRecords, setAside, writeRecords } from './sessionStorage';
 
 export type { SavedSession } from './sessionRecord';
 
@@ -21,6 +15,9 @@ const DEBOUNCE_MS = 300;
 export const RETRY_MS = 3000;
 
 const SESSION_KEYS = ['document', 'files'] as const;
+
+/** The meshes, images and clips in storage as this tab last read or wrote them: a save writes only new ones. */
+let parts = new SessionParts();
 
 /** A stored session that could not be read back, moved aside under `key`. */
 export interface DamagedSession {
@@ -36,18 +33,31 @@ export interface DamagedSession {
  * `damaged`, so that the app starts without it and says why.
  */
 export async function loadSession(): Promise<{ session: SavedSession | null; damaged: DamagedSession | null }> {
-  let records: Record<(typeof SESSION_KEYS)[number], unknown>;
+  let records: Record<string, unknown>;
+  let referenced: string[];
   try {
+    // Every part in storage is this session's (orphans too: the next save deletes what it does not use).
+    parts = new SessionParts(await listKeys(PART_PREFIX));
     records = await readRecords(SESSION_KEYS);
+    referenced = SessionParts.referenced((records.document as { edit?: unknown } | null)?.edit);
+    Object.assign(records, await readRecords(referenced));
   } catch {
     return { session: null, damaged: null }; // no storage at all: each write will say so
   }
   try {
-    return { session: readSessionRecords(records.document, records.files), damaged: null };
+    const document = records.document as { edit?: unknown } | undefined;
+    const joined =
+      typeof document === 'object' && document !== null && 'edit' in document
+        ? { ...document, edit: parts.join(document.edit, records) }
+        : document;
+    return { session: readSessionRecords(joined, records.files), damaged: null };
   } catch (error) {
     const problem = problemOf(error);
+    // Set aside with the parts it references; nothing else may write over them.
+    const keys = [...SESSION_KEYS, ...referenced];
+    parts = new SessionParts();
     try {
-      return { session: null, damaged: { problem, key: await setAside(SESSION_KEYS, problem) } };
+      return { session: null, damaged: { problem, key: await setAside(keys, problem) } };
     } catch {
       // It could not be moved (the storage fails): the download is offered from memory.
       return { session: null, damaged: { problem, key: null, records } };
@@ -55,13 +65,24 @@ export async function loadSession(): Promise<{ session: SavedSession | null; dam
   }
 }
 
-/** Writes the document, and the files when `withFiles`, in one transaction; resolves with the time written. */
+/**
+ * Writes the document, and the files when `withFiles`, in one transaction; resolves with the time written.
+ * Meshes, images and clips already in storage are not written again, and those the document no longer has
+ * are deleted in the same transaction.
+ */
 export async function saveSession(session: SavedSession, withFiles = true): Promise<number> {
   const savedAt = Date.now();
-  const document: DocumentRecord = { version: RECORD_VERSION, edit: session.edit, dirty: session.dirty, savedAt };
+  const split = parts.split(session.edit);
+  const document = { version: RECORD_VERSION, edit: split.edit, dirty: session.dirty, savedAt };
   const files: FilesRecord = { origin: session.origin, lastOpened: session.lastOpened };
-  await writeRecords(withFiles ? { files, document } : { document });
+  await writeRecords({ ...split.put, ...(withFiles ? { files } : {}), document }, split.remove);
+  parts.committed(split);
   return savedAt;
+}
+
+/** Forgets what this tab knows is in storage, so that the next save writes every part (benchmarks, tests). */
+export function forgetStoredParts(): void {
+  parts = new SessionParts();
 }
 
 export type SaveOutcome =

@@ -6,8 +6,12 @@ import { json, readRigDocument, readTransform, SerializeError } from '@bonework/
 import type { EditState, PoseEdits } from '../model/editState';
 import type { FileSet } from '../model/fileSet';
 
-/** Bumped when the records change shape: a record of another version is set aside, never misread. */
-export const RECORD_VERSION = 1;
+/**
+ * Bumped when the records change shape: a record of a newer version is set aside, never misread. Version 2
+ * keeps meshes, images and clips in records of their own (see sessionParts.ts); version 1 held them inline
+ * and is still read.
+ */
+export const RECORD_VERSION = 2;
 
 export interface DocumentRecord {
   readonly version: number;

@@ -82,10 +82,18 @@ export async function setAside(keys: readonly string[], problem: string): Promis
   return key;
 }
 
+/** The keys that start with `prefix`. */
+export async function listKeys(prefix: string): Promise<string[]> {
+  const keys = await transaction('readonly', (s) =>
+    resultOf(s.getAllKeys(IDBKeyRange.bound(prefix, `${prefix}\uffff`))),
+  );
+  return keys.value as string[];
+}
+
 /** The keys of the sessions set aside, oldest first. */
 export async function listAside(): Promise<string[]> {
-  const keys = await transaction('readonly', (s) => resultOf(s.getAllKeys(IDBKeyRange.bound(ASIDE, `${ASIDE}\uffff`))));
-  return (keys.value as string[]).sort((a, b) => Number(a.slice(ASIDE.length)) - Number(b.slice(ASIDE.length)));
+  const keys = await listKeys(ASIDE);
+  return keys.sort((a, b) => Number(a.slice(ASIDE.length)) - Number(b.slice(ASIDE.length)));
 }
 
 /** A record set aside: why, when, and the records as they were stored. */
