@@ -119,15 +119,16 @@ function bounds(positions: Float32Array): { min: number[]; max: number[] } {
 
 const identityIbm = () => new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
 
-/** One 1M-vertex POSITION accessor, drawn by 2,000 primitives: 12 MB that a loader expands to 24 GB. */
+/** One 1M-vertex POSITION accessor, drawn as triangles by 2,000 primitives: 12 MB that a loader expands to 24 GB. */
 function reusedPosition(): Uint8Array {
   const bin = new BinBuilder();
-  const { positions, min, max } = gridPositions(1_000_000);
+  const count = 1_000_002; // whole triangles
+  const { positions, min, max } = gridPositions(count);
   const view = bin.view(positions, ARRAY_BUFFER);
-  const primitives = Array.from({ length: 2000 }, () => ({ attributes: { POSITION: 0 }, mode: 0 }));
+  const primitives = Array.from({ length: 2000 }, () => ({ attributes: { POSITION: 0 } }));
   return glbOf(
     {
-      accessors: [{ bufferView: view, componentType: FLOAT, count: 1_000_000, type: 'VEC3', min, max }],
+      accessors: [{ bufferView: view, componentType: FLOAT, count, type: 'VEC3', min, max }],
       meshes: [{ name: 'reused', primitives }],
       nodes: [{ name: 'mesh', mesh: 0 }],
       scenes: [{ nodes: [0] }],
@@ -140,7 +141,7 @@ function reusedPosition(): Uint8Array {
 /** 3,000 accessors over the same 4 MB of vertices, each drawn by its own primitive. */
 function overlappingAccessors(): Uint8Array {
   const bin = new BinBuilder();
-  const count = 350_000;
+  const count = 349_998; // whole triangles
   const { positions, min, max } = gridPositions(count);
   // Vertex views shared by several accessors must give their stride.
   const view = bin.view(positions, ARRAY_BUFFER, 12);
@@ -152,7 +153,7 @@ function overlappingAccessors(): Uint8Array {
     min,
     max,
   }));
-  const primitives = accessors.map((_, i) => ({ attributes: { POSITION: i }, mode: 0 }));
+  const primitives = accessors.map((_, i) => ({ attributes: { POSITION: i } }));
   return glbOf(
     {
       accessors,

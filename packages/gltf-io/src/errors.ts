@@ -37,6 +37,8 @@ export type GltfErrorCode =
   | 'absurd-count'
   /** Two counts that must agree do not (IBM count vs joints, animation output vs input, attribute counts). */
   | 'count-mismatch'
+  /** Nesting no real file reaches (a node chain 50,000 deep, extras nested 200,000 deep): refused before anything recurses. */
+  | 'too-deep'
   /** Animation data a sampler cannot use (times not finite or decreasing, wrong output type). */
   | 'bad-animation'
   /** Anything else that breaks the glTF 2.0 schema in a way a loader would trip over. */

@@ -26,6 +26,8 @@ export const ERROR_HINTS: Readonly<Record<GltfErrorCode, string>> = {
     'The file needs a glTF extension this editor cannot read: export it again without that extension (for example without compression).',
   'absurd-count': DAMAGED,
   'count-mismatch': DAMAGED,
+  'too-deep':
+    'The file nests its nodes or extras deeper than any real model, so it is damaged or made to break loaders: export it again from your 3D tool.',
   'bad-animation': 'An animation in the file is broken: fix or remove it in your 3D tool and export again.',
   invalid: DAMAGED,
 };

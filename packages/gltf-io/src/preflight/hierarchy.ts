@@ -1,5 +1,13 @@
-// The node hierarchy is a forest: no node has two parents and none is its own ancestor.
+// The node hierarchy is a forest: no node has two parents, none is its own ancestor, and none is absurdly deep.
 import { fail, list, type Json } from './json';
+
+/**
+ * The deepest node chain a file may have. Real rigs are a few dozen bones deep (a long tail or rope chain a
+ * few hundred); Bonework walks hierarchies without recursion, but other tools do not (the Khronos validator
+ * overflows its stack near 8,000, three.js recurses per level): 10,000 is far beyond any real file and refuses
+ * the hostile ones before anything else reads them.
+ */
+export const MAX_NODE_DEPTH = 10_000;
 
 /** Returns each node's parent (-1 for roots). Run after checkNodes, so every child index is valid. */
 export function checkHierarchy(root: Json): Int32Array {
@@ -31,7 +39,32 @@ export function checkHierarchy(root: Json): Int32Array {
       fail('node-cycle', `nodes[${n}]`, `is its own ancestor (${describeCycle(parent, n)})`);
     for (let m = start; m !== -1 && state[m] === ON_WALK; m = parent[m]) state[m] = DONE;
   }
+  checkDepth(parent);
   return parent;
+}
+
+/** Depth of every node (roots 1), each walk up stopping at the first node already known: linear time. */
+function checkDepth(parent: Int32Array): void {
+  const depth = new Int32Array(parent.length);
+  const walk: number[] = [];
+  for (let start = 0; start < parent.length; start++) {
+    let n = start;
+    while (n !== -1 && depth[n] === 0) {
+      walk.push(n);
+      n = parent[n];
+    }
+    let d = n === -1 ? 0 : depth[n];
+    while (walk.length > 0) {
+      const m = walk.pop()!;
+      depth[m] = ++d;
+      if (d > MAX_NODE_DEPTH)
+        fail(
+          'too-deep',
+          `nodes[${m}]`,
+          `is ${d} levels deep in the node hierarchy, more than the ${MAX_NODE_DEPTH} any real file reaches`,
+        );
+    }
+  }
 }
 
 function describeCycle(parent: Int32Array, start: number): string {

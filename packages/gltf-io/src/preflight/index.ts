@@ -20,7 +20,7 @@ import {
 } from './extensions';
 import { looksLikeGlb, parseJsonBytes, preflightGlb } from './glb';
 import { checkHierarchy } from './hierarchy';
-import { arrayAt, describe, fail, isObject, objectAt, type Json } from './json';
+import { arrayAt, checkJsonDepth, describe, fail, isObject, objectAt, type Json } from './json';
 import {
   checkCameras,
   checkMaterials,
@@ -64,6 +64,11 @@ const COLLECTIONS = [
 /** Loaders copy accessors out of their buffers: allow generous slack over the file, never orders of magnitude. */
 const BUDGET_SLACK_BYTES = 64 * 2 ** 20;
 const BUDGET_FACTOR = 16;
+/**
+ * Primitives that share accessors (submeshes over one vertex list are common) each get their own arrays: what
+ * they expand to may exceed the file's budget up to this much, which a tab or the CLI still holds comfortably.
+ */
+const EXPANSION_FLOOR_BYTES = 512 * 2 ** 20;
 
 /**
  * Checks a parsed glTF JSON document and the bytes it refers to. `bin` is the GLB BIN chunk (or null),
@@ -75,6 +80,7 @@ export function preflightJson(
   bin: Uint8Array | null,
   options: PreflightOptions = {},
 ): void {
+  checkJsonDepth(json);
   const root = checkShape(json);
   checkRequiredExtensions(root, options.supportedExtensions ?? SUPPORTED_EXTENSIONS);
   const fileBuffers = resolveBuffers(root, resources, bin);
@@ -90,7 +96,7 @@ export function preflightJson(
   checkMaterials(root);
   checkTextures(root);
   checkCameras(root);
-  checkMeshes(root, accessors, buffers);
+  checkMeshes(root, accessors, buffers, Math.max(budget, EXPANSION_FLOOR_BYTES));
   checkNodes(root);
   checkSkins(root, accessors, buffers);
   checkScenes(root, checkHierarchy(root));

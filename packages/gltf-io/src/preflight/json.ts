@@ -105,3 +105,45 @@ export function numberAt(obj: Json, key: string, path: string, required: boolean
   if (typeof value !== 'number' || !Number.isFinite(value))
     fail('invalid', `${path}.${key}`, `must be a finite number, is ${describe(value)}`);
 }
+
+/**
+ * How deep JSON may nest. glTF itself nests about 8 levels (a texture in a material extension); `extras` can
+ * hold anything, but no tool writes more than a few dozen levels. Loaders copy extras recursively
+ * (JSON.stringify), which overflows the stack somewhere between 10,000 and 200,000 levels depending on the engine.
+ */
+export const MAX_JSON_DEPTH = 1000;
+
+/** Refuses JSON nested deeper than MAX_JSON_DEPTH, walking it without recursion. */
+export function checkJsonDepth(root: unknown): void {
+  type Entry = {
+    readonly value: unknown;
+    readonly depth: number;
+    readonly key: string | number;
+    readonly up: Entry | null;
+  };
+  const stack: Entry[] = [{ value: root, depth: 0, key: '', up: null }];
+  while (stack.length > 0) {
+    const entry = stack.pop()!;
+    const { value, depth } = entry;
+    if (typeof value !== 'object' || value === null) continue;
+    if (depth >= MAX_JSON_DEPTH)
+      fail('too-deep', pathOf(entry), `nests more than ${MAX_JSON_DEPTH} levels of JSON, deeper than any real file`);
+    if (Array.isArray(value)) {
+      for (let i = 0; i < value.length; i++) stack.push({ value: value[i], depth: depth + 1, key: i, up: entry });
+    } else {
+      for (const key in value) stack.push({ value: (value as Json)[key], depth: depth + 1, key, up: entry });
+    }
+  }
+
+  /** The first levels of the path (`nodes[0].extras.a…`): that is where the user can find it. */
+  function pathOf(entry: Entry): string {
+    const keys: (string | number)[] = [];
+    for (let e: Entry | null = entry; e && e.up; e = e.up) keys.push(e.key);
+    keys.reverse();
+    const head = keys
+      .slice(0, 4)
+      .map((k, i) => (typeof k === 'number' ? `[${k}]` : i === 0 ? k : `.${k}`))
+      .join('');
+    return keys.length > 4 ? `${head}…` : head;
+  }
+}

@@ -18,10 +18,23 @@ import {
   type Json,
 } from './json';
 
-export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], buffers: BufferData): void {
+/**
+ * Checks every mesh. `budget` bounds the bytes a loader copies for the primitives: an accessor counts once for
+ * every primitive that reads it, since each primitive gets its own arrays (a 12 MB file whose one accessor
+ * 2,000 primitives share expands to 24 GB).
+ */
+export function checkMeshes(
+  root: Json,
+  accessors: readonly AccessorLayout[],
+  buffers: BufferData,
+  budget: number,
+): void {
   const materialCount = list(root, 'materials').length;
   // KHR_mesh_primitive_restart: the largest index value of strips, loops and fans restarts the primitive.
   const restartIndices = ((root.extensionsUsed as string[] | undefined) ?? []).includes('KHR_mesh_primitive_restart');
+  // Index values checked once per accessor, vertex count and restart value, however many primitives share them.
+  const checkedIndices = new Set<string>();
+  const expansion = { bytes: 0, budget };
   list(root, 'meshes').forEach((mesh, m) => {
     const path = `meshes[${m}]`;
     const primitives = arrayAt(mesh.primitives, `${path}.primitives`);
@@ -32,6 +45,7 @@ export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], bu
       const at = `${path}.primitives[${p}]`;
       const primitive = objectAt(value, at);
       const vertexCount = checkAttributes(primitive.attributes, accessors, `${at}.attributes`, undefined);
+      countExpansion(primitive, accessors, expansion, at);
       if (primitive.indices !== undefined) {
         const a = indexAt(primitive.indices, accessors.length, `${at}.indices`, 'accessors');
         const layout = accessors[a];
@@ -46,7 +60,11 @@ export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], bu
           restartIndices && [2, 3, 5, 6].includes((primitive.mode as number | undefined) ?? 4)
             ? 2 ** (8 * layout.componentSize) - 1
             : -1;
-        if (vertexCount !== undefined) checkIndexValues(layout, buffers, vertexCount, restart, `${at}.indices`);
+        const key = `${a} ${vertexCount} ${restart}`;
+        if (vertexCount !== undefined && !checkedIndices.has(key)) {
+          checkIndexValues(layout, buffers, vertexCount, restart, `${at}.indices`);
+          checkedIndices.add(key);
+        }
       }
       if (primitive.targets === undefined && (targetCount ?? 0) > 0)
         fail('count-mismatch', `${at}.targets`, `is missing but primitives[0] has ${targetCount} morph targets`);
@@ -73,6 +91,37 @@ export function checkMeshes(root: Json, accessors: readonly AccessorLayout[], bu
       }
     });
   });
+}
+
+/**
+ * Adds the bytes a primitive's accessors expand to (attributes, indices, morph targets; indices and attribute
+ * maps must be valid already, targets are skipped when malformed: they are checked next).
+ */
+function countExpansion(
+  primitive: Json,
+  accessors: readonly AccessorLayout[],
+  expansion: { bytes: number; readonly budget: number },
+  path: string,
+): void {
+  const sizeOf = (index: unknown) => {
+    const layout = typeof index === 'number' ? accessors[index] : undefined;
+    return layout ? layout.count * layout.components * layout.componentSize : 0;
+  };
+  let bytes = sizeOf(primitive.indices);
+  for (const index of Object.values(primitive.attributes as Json)) bytes += sizeOf(index);
+  if (Array.isArray(primitive.targets))
+    for (const target of primitive.targets)
+      if (isObject(target)) for (const i of Object.values(target)) bytes += sizeOf(i);
+  expansion.bytes += bytes;
+  if (expansion.bytes > expansion.budget) {
+    const mb = (n: number) => `${Math.round(n / 2 ** 20)} MB`;
+    fail(
+      'absurd-count',
+      path,
+      `the primitives up to here read ${mb(expansion.bytes)} of vertex data (an accessor counts once for each ` +
+        `primitive that uses it), far beyond the ${mb(expansion.budget)} this file can back`,
+    );
+  }
 }
 
 /** Every vertex index of a primitive names a vertex: importers index attribute arrays with them. */

@@ -1,6 +1,7 @@
 import { readFile } from 'node:fs/promises';
 import { basename, extname } from 'node:path';
-import { validateWeights } from '@bonework/skeleton';
+import { validateWeights, type Skeleton } from '@bonework/skeleton';
+import { isGltfError } from '../../errors';
 import { importGltfFile, readGltfInput } from '../../node';
 import { validateWithKhronos, type KhronosReport } from '../../validate';
 import { parseArgs, UsageError, type Command } from '../args';
@@ -17,8 +18,13 @@ Khronos glTF validator, prints a summary, and exits with 1 when either finds an 
     if (positional.length !== 1) throw new UsageError('validate needs exactly one FILE');
     const path = positional[0];
     let ownErrors = 0;
+    // Why the Khronos validator is not run, when it would overflow its stack or take minutes.
+    let skipKhronos = '';
     try {
       const { document, warnings } = await importGltfFile(path);
+      const depth = hierarchyDepth(document.skeleton);
+      if (depth > KHRONOS_MAX_DEPTH)
+        skipKhronos = `the node hierarchy is ${depth} levels deep; the validator's time grows with the square of the depth (49 s at 5,000) and it overflows its stack near 8,000`;
       for (const warning of warnings) output.out(`bonework warning: ${warning}`);
       document.instances.forEach((instance) => {
         if (instance.skin < 0) return;
@@ -38,9 +44,21 @@ Khronos glTF validator, prints a summary, and exits with 1 when either finds an 
     } catch (error) {
       ownErrors++;
       output.out(`bonework error: ${(error as Error).message}`);
+      if (isGltfError(error) && error.code === 'too-deep')
+        skipKhronos = 'the file nests deeper than the validator can follow without overflowing its stack';
     }
     output.out(`bonework: ${ownErrors} error(s)`);
-    const khronos = await runKhronos(path);
+    if (skipKhronos) {
+      output.out(`khronos: not run: ${skipKhronos}`);
+      return 1;
+    }
+    let khronos: KhronosReport;
+    try {
+      khronos = await runKhronos(path);
+    } catch (error) {
+      output.out(`khronos: the validator failed: ${String((error as Error)?.message ?? error).split('\n')[0]}`);
+      return 1;
+    }
     for (const message of khronos.messages) output.out(`khronos: ${message}`);
     output.out(
       `khronos: ${khronos.errors} error(s), ${khronos.warnings} warning(s), ${khronos.infos} info(s), ${khronos.hints} hint(s)`,
@@ -48,6 +66,20 @@ Khronos glTF validator, prints a summary, and exits with 1 when either finds an 
     return ownErrors > 0 || khronos.errors > 0 ? 1 : 0;
   },
 };
+
+/** Deeper than this, `rig validate` does not run the Khronos validator (1.8 s at 1,000 levels, 49 s at 5,000). */
+const KHRONOS_MAX_DEPTH = 1000;
+
+/** Levels of the deepest bone (bones come parents first). */
+function hierarchyDepth(skeleton: Skeleton): number {
+  const depth = new Int32Array(skeleton.bones.length);
+  let deepest = 0;
+  skeleton.bones.forEach((bone, i) => {
+    depth[i] = bone.parent < 0 ? 1 : depth[bone.parent] + 1;
+    deepest = Math.max(deepest, depth[i]);
+  });
+  return deepest;
+}
 
 async function runKhronos(path: string): Promise<KhronosReport> {
   if (extname(path).toLowerCase() !== '.gltf') return validateWithKhronos(new Uint8Array(await readFile(path)));
