@@ -22,6 +22,7 @@ import type {
 } from '@bonework/skeleton';
 import { decodeDataUri, lookupResource, type ResourceLookup } from '../resources';
 import { mapNodes, uniqueNames, type NodeDescription } from './nodes';
+import { planKeyTimeRepairs, type KeyTimeRepairs } from './keyTimes';
 import { identityMatrices, toTriangleList } from './shared';
 import type { SourceMapping } from './convert';
 
@@ -51,6 +52,7 @@ export class DirectFile {
   readonly nodes: Json[];
   readonly reader: AccessorReader;
   private mapping: ReturnType<typeof mapNodes> | null = null;
+  private repairs: KeyTimeRepairs<number> | null = null;
 
   constructor(
     readonly json: Json,
@@ -65,6 +67,15 @@ export class DirectFile {
   skeleton(): ReturnType<typeof mapNodes> {
     this.mapping ??= mapNodes(this.nodes.map(describeNode(this.nodes)));
     return this.mapping;
+  }
+
+  /** Key times before 0 s or repeated, repaired for every animation (planned once; see keyTimes.ts). */
+  keyTimeRepairs(): KeyTimeRepairs<number> {
+    this.repairs ??= planKeyTimeRepairs(
+      (this.json.animations ?? []).map((a: Json) => a.samplers.map((s: Json) => s.input as number)),
+      (input) => this.reader.floats(input),
+    );
+    return this.repairs;
   }
 
   readonly boneName = (node: number): string => {
@@ -175,7 +186,7 @@ export class DirectFile {
       const interpolation = sampler.interpolation ?? 'LINEAR';
       if (!INTERPOLATIONS.has(interpolation))
         return warn(`${where}: interpolation ${interpolation} is unknown; kept unchanged on export`);
-      const times = this.reader.floats(sampler.input);
+      const times = this.keyTimeRepairs().times.get(sampler.input)?.slice() ?? this.reader.floats(sampler.input);
       if (times.length > 0) duration = Math.max(duration, times[times.length - 1]);
       channels.push(c);
       tracks.push({
@@ -221,6 +232,7 @@ export function readDirectly(
   }
 
   const clipNames = file.clipNames();
+  file.keyTimeRepairs().warnings.forEach(warn);
   const clipMappings = indices('animations').map((i) => file.clip(i, clipNames[i], warn));
   const scenes: Scene[] = (json.scenes ?? []).map((scene: Json) => ({
     name: scene.name ?? '',

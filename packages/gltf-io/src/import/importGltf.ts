@@ -3,6 +3,7 @@ import type { GltfSource } from '../source';
 import { convertDocument, type ImportResult } from './convert';
 import { canReadDirectly, readDirectly } from './direct';
 import { imageWarnings } from './imageWarnings';
+import { repairDocumentKeyTimes } from './keyTimes';
 
 export interface ImportOptions {
   /** Name of the model (default: the glTF's first scene name, else "model"). */
@@ -22,11 +23,22 @@ export async function importGltf(input: GltfInput, options: ImportOptions = {}):
   if (canReadDirectly(checked.json)) {
     const { document, mapping, warnings } = readDirectly(checked.json, checked.bin, checked.resources, name);
     let gltf: ReturnType<GltfSource['gltf']> | null = null;
-    const source: GltfSource = { ...mapping, imported: document, gltf: () => (gltf ??= documentOf(checked)) };
+    // The Document export writes back from gets the key-time repairs the model has (warned about once, above).
+    const repaired = async () => {
+      const parsed = await documentOf(checked);
+      repairDocumentKeyTimes(parsed);
+      return parsed;
+    };
+    const source: GltfSource = { ...mapping, imported: document, gltf: () => (gltf ??= repaired()) };
     return { document, source, warnings: [...warnings, ...imageWarnings(document.images, checked.missingImages)] };
   }
   const gltf = await documentOf(checked);
+  const repairs = repairDocumentKeyTimes(gltf);
   const { document, mapping, warnings } = convertDocument(gltf, name);
   const source: GltfSource = { ...mapping, imported: document, gltf: async () => gltf };
-  return { document, source, warnings: [...warnings, ...imageWarnings(document.images, checked.missingImages)] };
+  return {
+    document,
+    source,
+    warnings: [...repairs, ...warnings, ...imageWarnings(document.images, checked.missingImages)],
+  };
 }
