@@ -53,8 +53,9 @@ async function rig(name: string, command: string, ...extra: string[]) {
 
 /** The imported model exported back (the file it came from as the source), checked by the Khronos validator. */
 async function exportErrors(result: ImportResult): Promise<{ errors: number; messages: readonly string[] }> {
-  const { glb } = await exportGltf(result.document, result.source);
-  const report = await validateWithKhronos(glb);
+  const exported = await exportGltf(result.document, result.source);
+  if (exported.format !== 'glb') throw new Error('expected a .glb export');
+  const report = await validateWithKhronos(exported.glb);
   return { errors: report.errors, messages: report.messages };
 }
 
