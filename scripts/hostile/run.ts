@@ -23,6 +23,8 @@ export interface CaseRun {
   readonly cpuMs: number;
   /** Peak resident memory of the whole child (generation included), from /proc or resourceUsage. */
   readonly peakRssMb: number;
+  /** What an opened file holds, to compare the tools: vertices of all triangle primitives, and clips. */
+  readonly summary?: { readonly vertices: number; readonly clips: number };
 }
 
 export interface RunLimits {
@@ -63,7 +65,7 @@ export function runInChild(caseName: string, tool: Tool, limits: RunLimits): Pro
       clearTimeout(timer);
       const wallMs = performance.now() - started;
       const line = stdout.trim().split('\n').at(-1) ?? '';
-      let report: { outcome: CaseRun['outcome']; message: string; ms: number; cpuMs: number; maxRssKb: number };
+      let report: Omit<CaseRun, 'peakRssMb'> & { maxRssKb: number };
       try {
         report = JSON.parse(line);
       } catch {
@@ -71,7 +73,8 @@ export function runInChild(caseName: string, tool: Tool, limits: RunLimits): Pro
         done({ outcome: killed ? 'killed' : 'crash', message, ms: wallMs, cpuMs: NaN, peakRssMb: peakKb / 1024 });
         return;
       }
-      done({ ...report, peakRssMb: Math.max(peakKb, report.maxRssKb) / 1024 });
+      const { maxRssKb, ...rest } = report;
+      done({ ...rest, peakRssMb: Math.max(peakKb, maxRssKb) / 1024 });
     });
   });
 }
@@ -100,25 +103,37 @@ async function child(caseName: string, tool: Tool): Promise<void> {
   const t0 = performance.now();
   let outcome: CaseRun['outcome'];
   let message = '';
+  let summary: CaseRun['summary'];
   try {
-    message = await runTool(found, files, tool);
+    const result = await runTool(found, files, tool);
+    message = typeof result === 'string' ? result : result.message;
+    if (typeof result !== 'string') summary = result.summary;
     outcome = 'opened';
   } catch (error) {
     const { GltfError } = await import('../../packages/gltf-io/src/errors');
     outcome = error instanceof GltfError || error instanceof RefusedError ? 'refused' : 'crash';
-    message = String((error as Error)?.message ?? error).split('\n')[0]!.slice(0, 300);
+    message = String((error as Error)?.message ?? error)
+      .split('\n')[0]!
+      .slice(0, 300);
     if (outcome === 'crash') message = `${(error as Error)?.name ?? 'throw'}: ${message}`;
   }
   const ms = performance.now() - t0;
   const cpu = process.cpuUsage(cpu0);
   const maxRssKb = process.resourceUsage().maxRSS;
-  process.stdout.write(JSON.stringify({ outcome, message, ms, cpuMs: (cpu.user + cpu.system) / 1000, maxRssKb }) + '\n');
+  const cpuMs = (cpu.user + cpu.system) / 1000;
+  process.stdout.write(JSON.stringify({ outcome, message, ms, cpuMs, maxRssKb, summary }) + '\n');
 }
 
 /** A CLI exit 1 with its one-line message. */
 class RefusedError extends Error {}
 
-async function runTool(found: HostileCase, files: { name: string; bytes: Uint8Array }[], tool: Tool): Promise<string> {
+type ToolResult = string | { readonly message: string; readonly summary: NonNullable<CaseRun['summary']> };
+
+async function runTool(
+  found: HostileCase,
+  files: { name: string; bytes: Uint8Array }[],
+  tool: Tool,
+): Promise<ToolResult> {
   if (tool === 'import') {
     const { importGltf } = await import('../../packages/gltf-io/src/index');
     const [main, ...rest] = files;
@@ -126,7 +141,11 @@ async function runTool(found: HostileCase, files: { name: string; bytes: Uint8Ar
       ? main!.bytes
       : { json: new TextDecoder().decode(main!.bytes), resources: new Map(rest.map((f) => [f.name, f.bytes])) };
     const { document, warnings } = await importGltf(input);
-    return `${document.skeleton.bones.length} bones, ${document.clips.length} clips${warnings.length ? `; warning: ${warnings[0]}` : ''}`;
+    const vertices = document.meshes.reduce((n, m) => n + m.primitives.reduce((k, p) => k + p.vertexCount, 0), 0);
+    return {
+      message: `${document.skeleton.bones.length} bones, ${document.clips.length} clips${warnings.length ? `; warning: ${warnings[0]}` : ''}`,
+      summary: { vertices, clips: document.clips.length },
+    };
   }
   if (tool === 'three') return runThree(files);
   const command = tool.slice(4);
@@ -162,7 +181,7 @@ async function runTool(found: HostileCase, files: { name: string; bytes: Uint8Ar
 }
 
 /** three.js GLTFLoader.parse, as a user of three would open the file (a .gltf is handed over as one GLB). */
-async function runThree(files: { name: string; bytes: Uint8Array }[]): Promise<string> {
+async function runThree(files: { name: string; bytes: Uint8Array }[]): Promise<ToolResult> {
   const { GLTFLoader } = await import('three/examples/jsm/loaders/GLTFLoader.js');
   const [main, ...rest] = files;
   let bytes = main!.bytes;
@@ -174,8 +193,16 @@ async function runThree(files: { name: string; bytes: Uint8Array }[]): Promise<s
   }
   const gltf = await new GLTFLoader().parseAsync(bytes.slice().buffer, '');
   let objects = 0;
-  gltf.scene.traverse(() => void objects++);
-  return `${objects} objects, ${gltf.animations.length} clips`;
+  let vertices = 0;
+  gltf.scene.traverse((object) => {
+    objects++;
+    const mesh = object as import('three').Mesh;
+    if (mesh.isMesh && mesh.geometry.attributes.position) vertices += mesh.geometry.attributes.position.count;
+  });
+  return {
+    message: `${objects} objects, ${gltf.animations.length} clips`,
+    summary: { vertices, clips: gltf.animations.length },
+  };
 }
 
 function packGlb(text: string, bin: Uint8Array): Uint8Array {
