@@ -174,6 +174,20 @@ describe('the rig CLI', () => {
     ]);
   });
 
+  it('validate on a 2,000-deep chain opens it but does not run the Khronos validator (minutes), saying why', async () => {
+    const depth = 2000;
+    const nodes = Array.from({ length: depth }, (_, i) => (i + 1 < depth ? { children: [i + 1] } : {}));
+    const path = join(work, 'chain-2000.gltf');
+    writeFileSync(path, JSON.stringify({ asset: { version: '2.0' }, nodes, scenes: [{ nodes: [0] }] }));
+    const out: string[] = [];
+    const code = await runRig(['validate', path], { out: (t) => out.push(t), err: (t) => out.push(t) });
+    expect(out).toEqual([
+      'bonework: 0 error(s)',
+      expect.stringMatching(/^khronos: not run: the node hierarchy is 2000 levels deep; /),
+    ]);
+    expect(code).toBe(1);
+  });
+
   it('convert of extras nested 200,000 deep: exit 1 with the part named', async () => {
     const { code, err } = await rig('extras-deep-200k', 'convert', '{dir}/out.glb');
     expect(code).toBe(1);

@@ -12,7 +12,8 @@ export const validate: Command = {
   usage: `rig validate FILE
 
 Runs Bonework's checks (structure, references, skins and weights, the import into the rig model) and the
-Khronos glTF validator, prints a summary, and exits with 1 when either finds an error.`,
+Khronos glTF validator, prints a summary, and exits with 1 when either finds an error. The Khronos validator is
+not run on a node hierarchy deeper than 1,000 levels (its time grows with the square of the depth); that exits 1.`,
   async run(argv, output) {
     const { positional } = parseArgs(argv, [], []);
     if (positional.length !== 1) throw new UsageError('validate needs exactly one FILE');
