@@ -35,7 +35,7 @@ export interface RunLimits {
 /** Spawns a child for `caseName` × `tool` and resolves to what happened; never rejects. */
 export function runInChild(caseName: string, tool: Tool, limits: RunLimits): Promise<CaseRun> {
   const script = resolve(import.meta.dirname, 'run.ts');
-  const child = spawn(process.execPath, ['--import', 'tsx', '--stack-size=984', script, caseName, tool], {
+  const child = spawn(process.execPath, ['--import', 'tsx', script, caseName, tool], {
     stdio: ['ignore', 'pipe', 'pipe'],
     cwd: resolve(import.meta.dirname, '../..'),
   });
