@@ -1,5 +1,6 @@
 // A modal G/R drag ends where the user expects: a click in the viewport confirms it, a click on a panel or a mode
-// switch cancels it (the value comes back exactly, no undo step) and the clicked control still acts.
+// switch cancels it (the value comes back exactly, no undo step) and the clicked control still acts. The brush
+// radius / strength drag of Weight Paint mode (F / Shift+F) ends the same way.
 // Run against the built app: the dev server would reload the page when files change during a drag.
 import { test, expect, type Page } from '@playwright/test';
 import { STATIC_BASE, STATIC_PORT } from '../playwright.config';
@@ -98,4 +99,65 @@ test('G, then a left click in the viewport: the move is one undo step', async ({
   expect(await poseValues(page)).toEqual(moved);
   await undo(page).click();
   expect(await poseValues(page)).toEqual(before);
+});
+
+const radius = (page: Page) => page.getByLabel('Brush radius');
+const strength = (page: Page) => page.getByLabel('Brush strength');
+
+/** Fox, Weight Paint mode, the mouse in the middle of the focused viewport. */
+async function readyToPaint(page: Page): Promise<{ x: number; y: number }> {
+  await openEditor(page, APP);
+  await page.getByRole('tab', { name: 'Weight Paint' }).click();
+  await expect(page.getByRole('tab', { name: 'Weight Paint' })).toHaveAttribute('aria-selected', 'true');
+  const box = (await viewport(page).boundingBox())!;
+  const centre = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  await page.mouse.move(centre.x, centre.y);
+  await viewport(page).focus();
+  return centre;
+}
+
+test('F (brush radius), then a click on an outliner row, Tab or Esc: the radius comes back and the row is selected', async ({
+  page,
+}) => {
+  const centre = await readyToPaint(page);
+  const before = await radius(page).inputValue();
+  const undoTitle = await undo(page).getAttribute('title');
+
+  await page.keyboard.press('f');
+  await page.mouse.move(centre.x + 30, centre.y, { steps: 3 });
+  await expect(radius(page)).toHaveValue(String(Number(before) + 30));
+  const row = page.getByRole('treeitem', { name: OTHER });
+  const rowBox = (await row.boundingBox())!;
+  await page.mouse.move(rowBox.x + rowBox.width / 2, rowBox.y + rowBox.height / 2, { steps: 6 });
+  await page.mouse.down();
+  await page.mouse.up();
+  await expect(row).toHaveAttribute('aria-selected', 'true');
+  await expect(radius(page)).toHaveValue(before);
+  await expect(undo(page)).toHaveAttribute('title', undoTitle!);
+  // Moving the mouse afterwards changes nothing: the drag is over.
+  await page.mouse.move(centre.x + 60, centre.y, { steps: 3 });
+  await expect(radius(page)).toHaveValue(before);
+
+  // Tab switches mode and cancels the drag.
+  await page.mouse.move(centre.x, centre.y);
+  await viewport(page).focus();
+  await page.keyboard.press('f');
+  await page.mouse.move(centre.x + 40, centre.y, { steps: 3 });
+  await expect(radius(page)).toHaveValue(String(Number(before) + 40));
+  await page.keyboard.press('Tab');
+  await expect(page.getByRole('tab', { name: 'Edit' })).toHaveAttribute('aria-selected', 'true');
+  await page.mouse.move(centre.x + 70, centre.y, { steps: 3 });
+  await page.getByRole('tab', { name: 'Weight Paint' }).click();
+  await expect(radius(page)).toHaveValue(before);
+
+  // Shift+F drags the strength; Esc puts it back.
+  const strengthBefore = await strength(page).inputValue();
+  await page.mouse.move(centre.x, centre.y);
+  await viewport(page).focus();
+  await page.keyboard.press('Shift+F');
+  await page.mouse.move(centre.x + 50, centre.y, { steps: 3 });
+  await expect(strength(page)).not.toHaveValue(strengthBefore);
+  await page.keyboard.press('Escape');
+  await expect(strength(page)).toHaveValue(strengthBefore);
+  await expect(undo(page)).toHaveAttribute('title', undoTitle!);
 });

@@ -4,9 +4,9 @@ import type { Command } from '../commands/command';
 import type { EditState } from '../model/editState';
 import { openInsertMenu, timelineArrow } from '../timeline/actions';
 import { editorStore } from '../store/store';
-import { startEditDrag } from '../rigging/rigViewport';
 import { viewportBridge } from '../viewport/viewportBridge';
 import { clearPoseChannel } from './clearPose';
+import { isTypingInField } from './typing';
 import type { PoseChannel } from '../commands/poseCommands';
 
 export interface Shortcut {
@@ -58,13 +58,6 @@ function deleteBones(names: readonly string[]): Command {
   };
 }
 
-function isTextInput(target: EventTarget | null): boolean {
-  if (!(target instanceof HTMLElement)) return false;
-  if (target.isContentEditable || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement)
-    return true;
-  return target instanceof HTMLInputElement && !['checkbox', 'radio', 'button', 'range', 'file'].includes(target.type);
-}
-
 /** Handles a keydown on the window; returns true when it was a shortcut. */
 export function handleShortcut(e: KeyboardEvent): boolean {
   const s = editorStore.getState();
@@ -74,7 +67,7 @@ export function handleShortcut(e: KeyboardEvent): boolean {
     if (e.key === 'Escape') s.openPanel(null);
     return e.key === 'Escape';
   }
-  if (isTextInput(e.target)) return false;
+  if (isTypingInField(e.target)) return false;
   const ctrl = e.ctrlKey || e.metaKey;
   const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
 
@@ -108,7 +101,7 @@ export function handleShortcut(e: KeyboardEvent): boolean {
       return true;
     case 'e':
       if (s.mode !== 'edit') return false;
-      startEditDrag('grab', true);
+      viewportBridge.startPoseDrag('grab', true);
       return true;
     case 'x':
     case 'Delete':

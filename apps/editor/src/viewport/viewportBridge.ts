@@ -1,17 +1,24 @@
-// What the keyboard shortcuts ask of the mounted viewport (the renderer and camera live there).
+// The mounted viewport's session, for what lives outside the viewport and asks it for something: the keyboard
+// shortcuts (G/R/S/E) and the Rig tools panel (Snap to centre). Null while no viewport is mounted.
+import { editorStore, type EditorStore } from '../store/store';
 import type { PoseDragKind } from './poseDrag';
+import type { ViewportSession } from '../tools/viewportSession';
 
-export interface ViewportActions {
-  startPoseDrag(kind: PoseDragKind): void;
-}
-
-let current: ViewportActions | null = null;
+let current: ViewportSession | null = null;
 
 export const viewportBridge = {
-  attach(actions: ViewportActions | null): void {
-    current = actions;
+  attach(session: ViewportSession | null): void {
+    current = session;
   },
-  startPoseDrag(kind: PoseDragKind): void {
-    current?.startPoseDrag(kind);
+  get session(): ViewportSession | null {
+    return current;
+  },
+  /** The store of the mounted session (the app's store when none is). */
+  store(): EditorStore {
+    return (current?.deps.store ?? editorStore).getState();
+  },
+  /** G / R / S; `extrude`: E in Edit mode (a child of the active bone, then G). */
+  startPoseDrag(kind: PoseDragKind, extrude = false): void {
+    current?.startTransform(kind, extrude);
   },
 };

@@ -1,0 +1,23 @@
+// Pose mode: as Object mode, plus G / R / S on the active bone (the Transforming tool).
+import { ObjectMode } from './objectMode';
+import { Transforming } from './transforming';
+import type { StateNode } from './stateNode';
+import type { PoseDragKind } from '../viewport/poseDrag';
+import type { ViewportSession } from './viewportSession';
+
+export class PoseMode extends ObjectMode {
+  override readonly id = 'pose';
+
+  constructor(session: ViewportSession, parent: StateNode | null) {
+    super(session, parent);
+    this.adopt([Transforming]);
+  }
+
+  override startTransform(kind: PoseDragKind): void {
+    const s = this.store;
+    if (!s.active) return s.setStatus('Select a bone first (click it in the outliner or the viewport)');
+    const { runtime, rig } = this.session;
+    if (!runtime || !rig || s.draft || runtime.layout.indexOf(s.active) < 0) return;
+    this.transition('transforming', kind);
+  }
+}

@@ -1,0 +1,294 @@
+// One viewport session: it owns the renderer, the runtime, the input tracker and the tree of tools (one state per
+// mode, a child state per modal action). Frames are drawn on demand (something changed) or every frame while a
+// clip plays; the document is uploaded to the GPU only when it changes. The DOM is not here (see domInput.ts):
+// events arrive as plain objects, so every tool runs in unit tests without a browser.
+import { vec3 } from 'gl-matrix';
+import type { ViewState } from '@bonework/renderer';
+import { RigRuntime, type RigDocument, type Transform, type Vec3 } from '@bonework/skeleton';
+import { shownState } from '../store/documentSlice';
+import type { EditorStore } from '../store/store';
+import type { Mode } from '../store/uiSlice';
+import { advancePlayback, onlyClipsChanged } from '../timeline/playback';
+import type { PoseDragKind } from '../viewport/poseDrag';
+import type { SessionDeps } from './deps';
+import { InputTracker } from './input';
+import { ModeState } from './modeState';
+import { ViewportRoot } from './viewportRoot';
+import type { Handled, StateNode, ToolKeyEvent, ToolPointerEvent, ToolWheelEvent } from './stateNode';
+
+/** What the renderer is told to show, from the editor's UI state. */
+export function viewStateOf(s: EditorStore): ViewState {
+  return {
+    skinning: s.view.skinning,
+    weights: s.mode === 'weight-paint' && s.active ? { mode: 'bone', bone: s.active } : { mode: 'off' },
+    bones: {
+      visible: s.view.bonesVisible,
+      xray: s.view.xray,
+      style: s.view.boneStyle,
+      selected: s.selection,
+      active: s.active,
+    },
+    wireframe: s.view.wireframe,
+    flatShading: s.view.flatShading,
+    grid: s.view.grid,
+  };
+}
+
+/** Writes hand-set local transforms over the sampled pose (bones by name). */
+function applyPose(runtime: RigRuntime, pose: Readonly<Record<string, Transform>>): void {
+  const { translations, rotations, scales } = runtime.pose;
+  for (const [name, t] of Object.entries(pose)) {
+    const i = runtime.layout.indexOf(name);
+    if (i < 0) continue;
+    translations.set(t.translation, 3 * i);
+    rotations.set(t.rotation, 4 * i);
+    scales.set(t.scale, 3 * i);
+  }
+}
+
+/** Store changes that change the picture. */
+function redraws(s: EditorStore, prev: EditorStore): boolean {
+  return (
+    s.edit !== prev.edit ||
+    s.view !== prev.view ||
+    s.selection !== prev.selection ||
+    s.active !== prev.active ||
+    s.mode !== prev.mode ||
+    s.draft !== prev.draft ||
+    s.frameRequest !== prev.frameRequest ||
+    s.playback.clip !== prev.playback.clip ||
+    s.playback.playing !== prev.playback.playing ||
+    (!s.playback.playing && s.playback.time !== prev.playback.time)
+  );
+}
+
+export class ViewportSession {
+  readonly input: InputTracker;
+  readonly root: ViewportRoot;
+  /** The document last drawn, and its runtime (null before the first frame or when it cannot be drawn). */
+  rig: RigDocument | null = null;
+  runtime: RigRuntime | null = null;
+  private frameId = 0;
+  private lastNow: number | null = null;
+  private frameSerial = -1;
+  private framed = false;
+  private readonly unsubscribe: (() => void)[] = [];
+
+  constructor(readonly deps: SessionDeps) {
+    this.input = new InputTracker(deps.surface);
+    this.root = new ViewportRoot(this, null);
+  }
+
+  /** Enters the tool of the current mode and draws the first frame. */
+  start(): void {
+    const { store, paint } = this.deps;
+    this.root.transition(store.getState().mode);
+    this.unsubscribe.push(
+      store.subscribe((s, prev) => {
+        if (s.mode !== prev.mode && this.root.current?.id !== s.mode) this.switchMode(s.mode);
+        this.deepest().onStoreChange?.(s, prev);
+        if (redraws(s, prev)) this.schedule();
+      }),
+      paint.subscribe((p, prev) => {
+        if (p.restPose !== prev.restPose) this.schedule();
+      }),
+    );
+    this.schedule();
+  }
+
+  /** Leaves every tool (a modal one is cancelled) and stops drawing. */
+  dispose(): void {
+    this.root.transition(null);
+    for (const u of this.unsubscribe.splice(0)) u();
+    if (this.frameId) this.deps.clock.cancelFrame(this.frameId);
+    this.frameId = 0;
+  }
+
+  /** A mode switch exits the mode's tools: a modal one is cancelled, exactly as Esc would. */
+  private switchMode(mode: Mode): void {
+    this.root.transition(mode);
+  }
+
+  /** The mode's state (a ModeState), or null before start. */
+  get mode(): ModeState | null {
+    const m = this.root.current;
+    return m instanceof ModeState ? m : null;
+  }
+
+  /** The deepest active state: the tool that gets events first. */
+  deepest(): StateNode {
+    let node: StateNode = this.root;
+    while (node.current) node = node.current;
+    return node;
+  }
+
+  /** Whether a modal tool owns the viewport now. */
+  get modal(): boolean {
+    for (let node: StateNode | null = this.root; node; node = node.current) if (node.modal) return true;
+    return false;
+  }
+
+  /** Sends an event to the deepest active state with a handler for it. */
+  private dispatch<K extends 'onPointerDown' | 'onPointerMove' | 'onPointerUp' | 'onWheel' | 'onKeyDown'>(
+    name: K,
+    event: Parameters<NonNullable<StateNode[K]>>[0],
+  ): boolean {
+    for (let node: StateNode | null = this.deepest(); node; node = node.parent) {
+      const handler = node[name] as ((e: typeof event) => Handled) | undefined;
+      if (handler) return handler.call(node, event) === true;
+    }
+    return false;
+  }
+
+  // ——— input, from domInput.ts or a test ———
+
+  /** A button went down; `onCanvas` says whether it was pressed on the canvas itself (not on a panel over it). */
+  pointerDown(e: ToolPointerEvent, onCanvas: boolean): boolean {
+    this.input.track(e, true);
+    if (!this.modal) {
+      if (!onCanvas) return false;
+      this.deps.surface.focus();
+    }
+    const handled = this.dispatch('onPointerDown', e);
+    this.input.changed();
+    return handled;
+  }
+
+  pointerMove(e: ToolPointerEvent): boolean {
+    this.input.track(e);
+    const handled = this.dispatch('onPointerMove', e);
+    this.input.changed();
+    return handled;
+  }
+
+  pointerUp(e: ToolPointerEvent): boolean {
+    this.input.track(e, false);
+    const handled = this.dispatch('onPointerUp', e);
+    this.input.changed();
+    return handled;
+  }
+
+  hover(over: boolean): void {
+    this.input.over = over;
+    this.input.changed();
+  }
+
+  wheel(e: ToolWheelEvent): boolean {
+    return this.dispatch('onWheel', e);
+  }
+
+  keyDown(e: ToolKeyEvent): boolean {
+    this.input.trackModifiers(e);
+    return this.dispatch('onKeyDown', e);
+  }
+
+  // ——— actions the keyboard shortcuts and panels ask for ———
+
+  /** G / R / S (and E: extrude, then G): the current mode decides what they do. */
+  startTransform(kind: PoseDragKind, extrude = false): void {
+    if (this.modal) return;
+    this.mode?.startTransform(kind, extrude);
+  }
+
+  // ——— the view ———
+
+  /** World units per CSS pixel at `distance` from the eye. */
+  worldPerPixel(distance: number): number {
+    return (2 * distance * Math.tan(this.deps.renderer.camera.fov / 2)) / Math.max(1, this.deps.surface.height);
+  }
+
+  /** World units per CSS pixel at a world point's depth. */
+  worldPerPixelAt(p: ArrayLike<number>): number {
+    return this.worldPerPixel(Math.max(1e-4, vec3.distance(p as Vec3, this.deps.renderer.camera.eye)));
+  }
+
+  /** A world point in CSS pixels of the canvas. */
+  toScreen(p: ArrayLike<number>): [number, number] {
+    const clip = vec3.transformMat4(vec3.create(), p as Vec3, this.deps.renderer.camera.viewProjection);
+    return [((clip[0] + 1) / 2) * this.deps.surface.width, ((1 - clip[1]) / 2) * this.deps.surface.height];
+  }
+
+  /** Asks for a frame. */
+  schedule = (): void => {
+    if (!this.frameId) this.frameId = this.deps.clock.requestFrame(this.frame);
+  };
+
+  private frameCamera(kind: 'selected' | 'all'): void {
+    const { rig, runtime } = this;
+    if (!rig || !runtime) return;
+    const camera = this.deps.renderer.camera;
+    const s = this.deps.store.getState();
+    if (kind !== 'selected' || s.selection.length === 0) return camera.frameAll(rig, runtime);
+    const min = [Infinity, Infinity, Infinity];
+    const max = [-Infinity, -Infinity, -Infinity];
+    const world = runtime.pose.world;
+    const bones = rig.skeleton.bones;
+    for (const name of s.selection) {
+      const i = runtime.layout.indexOf(name);
+      // The bone from its head to its children's heads.
+      const points = [i, ...bones.flatMap((b, c) => (b.parent === i ? [c] : []))];
+      for (const p of points) {
+        for (let k = 0; k < 3; k++) {
+          min[k] = Math.min(min[k], world[16 * p + 12 + k]);
+          max[k] = Math.max(max[k], world[16 * p + 12 + k]);
+        }
+      }
+    }
+    const pad = 0.15 * Math.max(1e-3, Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]));
+    camera.frameBounds(
+      min.map((v) => v - pad),
+      max.map((v) => v + pad),
+    );
+  }
+
+  /** Draws one frame (brings the runtime up to the shown document first). */
+  frame = (now: number): void => {
+    this.frameId = 0;
+    const { renderer, store, paint, surface } = this.deps;
+    const s = store.getState();
+    const shown = shownState(s);
+    if (shown.rig !== this.rig) {
+      const keyEdit = onlyClipsChanged(this.rig, shown.rig); // the GPU copy of the meshes stays
+      this.rig = shown.rig;
+      try {
+        this.runtime = new RigRuntime(this.rig);
+      } catch (error) {
+        this.runtime = null;
+        s.showError(`This document cannot be drawn: ${(error as Error).message}`);
+      }
+      if (!keyEdit) {
+        renderer.setDocument(this.rig);
+        void renderer.whenReady().then(this.schedule);
+      }
+    }
+    const { rig, runtime } = this;
+    if (!runtime || !rig) return;
+
+    const { playback } = s;
+    const clip = playback.clip !== null ? rig.clips[playback.clip] : undefined;
+    let time = playback.time;
+    if (playback.playing && clip) {
+      const dt = this.lastNow === null ? 0 : Math.min(0.1, (now - this.lastNow) / 1000);
+      this.lastNow = now;
+      const next = advancePlayback(clip, time, dt); // the timeline's play range and loop
+      time = next.time;
+      s.setPlayback(next);
+    } else {
+      this.lastNow = null;
+    }
+    // Edit mode shows and edits the rest pose: no clip, no hand-set pose; Weight Paint may paint on it too.
+    const editing = s.mode === 'edit' || (s.mode === 'weight-paint' && paint.getState().restPose);
+    runtime.evaluate(clip && !editing ? playback.clip : null, time);
+    if (!editing) applyPose(runtime, shown.pose);
+    runtime.pose.computeWorld();
+
+    if (!this.framed || s.frameRequest.serial !== this.frameSerial) {
+      this.frameCamera(this.framed ? s.frameRequest.kind : 'all');
+      this.framed = true;
+      this.frameSerial = s.frameRequest.serial;
+    }
+    renderer.render(runtime, viewStateOf(s));
+    surface.drawn(rig.meshes.length > 0);
+    if (playback.playing && clip) this.schedule();
+  };
+}
