@@ -13,6 +13,13 @@ export abstract class DraftDrag extends ModalTool {
   /** Said in the status bar when cancelled: "<cancelName> cancelled". */
   protected cancelName = '';
   private origin = { x: 0, y: 0 };
+  /** Whether the draft is shown yet (a store change while the tool prepares it is not the draft ending). */
+  private drafting = false;
+
+  override onEnter(info?: unknown): void {
+    this.drafting = false;
+    super.onEnter(info);
+  }
 
   /** The document for a mouse offset of (dx, dy) CSS pixels since the drag began. */
   protected abstract stateAt(dx: number, dy: number): EditState;
@@ -24,6 +31,7 @@ export abstract class DraftDrag extends ModalTool {
     const { clientX, clientY } = this.session.input.pointer;
     this.origin = { x: clientX, y: clientY };
     this.store.setDraft(title, first);
+    this.drafting = true;
     this.store.setStatus(
       `${title}: move the mouse; click in the view or Enter to confirm, Esc or a click elsewhere cancels`,
     );
@@ -50,6 +58,6 @@ export abstract class DraftDrag extends ModalTool {
   }
 
   override onStoreChange(s: EditorStore): void {
-    if (s.draft?.label !== this.title) this.end();
+    if (this.drafting && s.draft?.label !== this.title) this.end();
   }
 }

@@ -148,6 +148,7 @@ export class ViewportSession {
     if (!this.modal) {
       if (!onCanvas) return false;
       this.deps.surface.focus();
+      this.catchUp();
     }
     const handled = this.dispatch('onPointerDown', e);
     this.input.changed();
@@ -206,6 +207,16 @@ export class ViewportSession {
   toScreen(p: ArrayLike<number>): [number, number] {
     const clip = vec3.transformMat4(vec3.create(), p as Vec3, this.deps.renderer.camera.viewProjection);
     return [((clip[0] + 1) / 2) * this.deps.surface.width, ((1 - clip[1]) / 2) * this.deps.surface.height];
+  }
+
+  /**
+   * Draws the frame asked for now if the document changed since the last one: a click right after a file opens
+   * picks in the new document, seen by the camera framing it, not in the one still on screen.
+   */
+  private catchUp(): void {
+    if (!this.frameId || shownState(this.deps.store.getState()).rig === this.rig) return;
+    this.deps.clock.cancelFrame(this.frameId);
+    this.frame(this.lastNow ?? 0);
   }
 
   /** Asks for a frame. */
