@@ -343,3 +343,56 @@ test('Edit mode on an empty document: a click says there is no mesh to put bones
   ).toBeVisible();
   await expect(page.getByRole('treeitem')).toHaveCount(0);
 });
+
+test('Edit mode with X-mirror: a click a few pixels off the centre line makes one centre bone on the mirror plane; further off, a .L/.R pair', async ({
+  page,
+}) => {
+  test.setTimeout(150_000);
+  await openUnriggedSample(page);
+  await page.getByLabel('Grid').uncheck();
+  const viewport = page.getByRole('application', { name: 'Viewport' });
+  const box = (await viewport.boundingBox())!;
+  // Zoomed out, a few pixels are a good part of the figure: more than a fixed share of its size.
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  for (let i = 0; i < 2; i++) await page.mouse.wheel(0, 400);
+  const empty = await stableSnapshot(page);
+  const bg = Buffer.from(empty.rgb.subarray(0, 3));
+  const { y: armY, left, right } = widestRow(empty, bg);
+  const at = (f: number) => ({ x: (left + f * (right - left)) / SCALE, y: (armY + 1) / SCALE });
+  const click = (p: { x: number; y: number }) => page.mouse.click(box.x + p.x, box.y + p.y);
+  const restX = page.getByRole('spinbutton', { name: 'Rest location X' });
+  const undo = page.getByRole('button', { name: 'Undo' });
+
+  // Where the centre line is on screen: two root bones on the arm give world X against screen x.
+  const a = at(0.65),
+    b = at(0.85);
+  await click(a);
+  await expect(page.getByRole('treeitem', { name: 'Bone', exact: true })).toBeVisible();
+  const xa = Number(await restX.inputValue());
+  await click({ x: 4, y: 4 }); // selects nothing: the next bone is a root too
+  await click(b);
+  await expect(page.getByRole('treeitem', { name: 'Bone.001', exact: true })).toBeVisible();
+  const xb = Number(await restX.inputValue());
+  const perPixel = (xb - xa) / (b.x - a.x);
+  expect(perPixel).toBeGreaterThan(0);
+  const centreX = a.x - xa / perPixel;
+  await viewport.focus();
+  await page.keyboard.press('Control+z');
+  await page.keyboard.press('Control+z');
+  await expect(page.getByRole('treeitem', { name: 'Bone', exact: true })).toHaveCount(0);
+
+  // The chest, a little below the arms: 5 px right of the centre line is one centre bone, on the plane.
+  await page.getByLabel('X-mirror').check();
+  const chest = { x: centreX + 5, y: (armY + 0.15 * (right - left)) / SCALE };
+  await click(chest);
+  await expect(page.getByRole('treeitem', { name: 'Bone', exact: true })).toBeVisible();
+  await expect(undo).toHaveAttribute('title', /Add bone "Bone" \(/);
+  await expect(page.getByRole('treeitem', { name: /^Bone\.(L|R)$/ })).toHaveCount(0);
+  expect(Number(await restX.inputValue())).toBe(0);
+
+  // Further out on the arm: a mirrored pair.
+  await click({ x: 4, y: 4 });
+  await click(at(0.75));
+  await expect(page.getByRole('treeitem', { name: 'Bone.L', exact: true })).toBeVisible();
+  await expect(page.getByRole('treeitem', { name: 'Bone.R', exact: true })).toBeVisible();
+});
