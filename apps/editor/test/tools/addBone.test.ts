@@ -5,7 +5,7 @@ import { meshBounds } from '../../src/commands/rigCommands';
 import { MIRROR_SNAP_PIXELS } from '../../src/rigging/rigViewport';
 import { rigOptionsStore } from '../../src/rigging/rigOptions';
 import { makeRig } from '../fixtures';
-import { click, fakeSession, meshHit } from './fakes';
+import { at, click, fakeSession, meshHit } from './fakes';
 import type { Vec3 } from '@bonework/skeleton';
 
 function editing() {
@@ -62,9 +62,9 @@ describe('AddBone (a click in Edit mode)', () => {
     click(f.session, 400, 300);
     expect(f.store.getState().selection).toEqual(['Spine']);
     f.picks.joint = null;
-    f.session.pointerDown({ ...atPoint(400, 300) }, true);
-    f.session.pointerMove(atPoint(440, 300));
-    f.session.pointerUp(atPoint(440, 300));
+    f.session.pointerDown(at(400, 300), true);
+    f.session.pointerMove(at(440, 300));
+    f.session.pointerUp(at(440, 300));
     expect(names(f)).toHaveLength(count);
   });
 
@@ -76,7 +76,3 @@ describe('AddBone (a click in Edit mode)', () => {
     expect(f.session.deepest().id).toBe('edit');
   });
 });
-
-function atPoint(x: number, y: number) {
-  return { pointerId: 1, button: 0, clientX: x, clientY: y, x, y, inside: true, shift: false, ctrl: false, alt: false };
-}

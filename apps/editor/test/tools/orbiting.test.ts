@@ -2,7 +2,7 @@
 // a left press that hardly moves is the mode's click.
 import { describe, expect, it } from 'vitest';
 import { makeRig } from '../fixtures';
-import { at, click, fakeSession } from './fakes';
+import { at, click, fakeSession, meshHit } from './fakes';
 
 describe('Orbiting', () => {
   it('a left drag orbits the camera (captured pointer) and selects nothing', () => {
@@ -30,17 +30,7 @@ describe('Orbiting', () => {
     click(f.session, 400, 300, { shift: true });
     expect(f.store.getState().selection).toEqual(['Spine', 'Head']);
     f.picks.bone = null;
-    f.picks.mesh = { ...f.picks.mesh!, instance: 0 } as never;
-    f.picks.mesh = {
-      instance: 0,
-      primitive: 0,
-      triangle: 0,
-      barycentric: [1, 0, 0],
-      point: [0, 2, 0],
-      nearestVertex: 0,
-      exitPoint: null,
-      distance: 3,
-    };
+    f.picks.mesh = meshHit([0, 2, 0]);
     click(f.session, 400, 300);
     expect(f.store.getState().selection).toEqual(['Body']);
     f.picks.mesh = null;
