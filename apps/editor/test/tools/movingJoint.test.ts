@@ -51,7 +51,8 @@ describe('MovingJoint (G / R / E in Edit mode)', () => {
     f.store.getState().select(['Head']);
     // Looking down -Z at Head's joint, Spine's is at the same depth: a mouse offset on screen is the same in the world.
     Object.assign(f.camera, { yaw: 0, pitch: 0 });
-    f.camera.target.set(f.session.runtime!.pose.world.slice(16 * 4 + 12, 16 * 4 + 15));
+    const head = f.session.runtime!.pose.world.subarray(16 * 4 + 12, 16 * 4 + 15);
+    for (let k = 0; k < 3; k++) f.camera.target[k] = head[k];
     f.camera.update();
     f.session.pointerMove(at(400, 300));
     f.session.startTransform('grab');
