@@ -19,3 +19,4 @@ export * from './animation';
 export * from './weights';
 export * from './templates';
 export * from './paint';
+export * from './ik';

@@ -1,0 +1,4 @@
+// Inverse kinematics on a Pose: solvers that write ordinary local rotations (glTF keys rotations, not IK).
+export type { IkStatus } from './world';
+export { IkError, type IkErrorCode } from './errors';
+export { TwoBoneChain, createTwoBoneChain, type TwoBoneOptions } from './twoBone';
