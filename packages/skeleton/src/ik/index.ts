@@ -2,3 +2,4 @@
 export type { IkStatus } from './world';
 export { IkError, type IkErrorCode } from './errors';
 export { TwoBoneChain, createTwoBoneChain, type TwoBoneOptions } from './twoBone';
+export { Chain, createChain, type ChainOptions, type JointLimit } from './chain';
