@@ -51,6 +51,8 @@ export class Chain {
   private readonly min: Float64Array;
   private readonly max: Float64Array;
   private readonly below: Int32Array;
+  /** Some joint has a limit (FABRIK alone may then stop short). */
+  private readonly limited: boolean;
 
   // Scratch, so that solve allocates nothing.
   private readonly rotations: Float64Array;
@@ -102,6 +104,7 @@ export class Chain {
       }
     });
     this.below = subtreeOf(layout, this.bones[0]);
+    this.limited = this.kind.some((kind) => kind !== FREE);
     this.rotations = new Float64Array(4 * length);
     this.restRotations = new Float64Array(4 * length);
     this.bones.forEach((bone, k) => {
@@ -150,7 +153,9 @@ export class Chain {
     this.arc(pose, target, Math.min(reach, total));
     this.forwardPass(pose, total);
     if (reach < total) {
-      for (let pass = 0; pass < this.iterations && this.error(target) > tolerance; pass++) {
+      // Limits can leave FABRIK (which moves joints, not angles) short: then CCD passes finish within them.
+      const fabrik = this.limited ? Math.min(8, this.iterations) : this.iterations;
+      for (let pass = 0; pass < fabrik && this.error(target) > tolerance; pass++) {
         // Backward: the tip on the target, each joint pulled toward where it was, at its bone's length.
         for (let c = 0; c < 3; c++) wanted[3 * n + c] = target[c];
         for (let k = n - 1; k >= 0; k--) {
@@ -175,6 +180,8 @@ export class Chain {
         // Forward: from the fixed root, each bone turned toward its child's wanted joint, within its limit.
         this.forwardPass(pose, total);
       }
+      for (let pass = fabrik; pass < this.iterations && this.error(target) > tolerance; pass++)
+        this.ccdPass(pose, target, total);
     }
 
     for (let k = 0; k < n; k++) {
@@ -313,6 +320,53 @@ export class Chain {
       }
     }
     this.placeTip(pose);
+  }
+
+  /**
+   * One CCD pass, tip to root: each joint turned (within its limit) so that the line from it to the tip
+   * swings onto the line from it to the target.
+   */
+  private ccdPass(pose: Pose, target: ArrayLike<number>, total: number): void {
+    const { bones, joints, own: a, local: b, turned: axis, rest, rel, q } = this;
+    const n = bones.length;
+    for (let k = n - 1; k >= 0; k--) {
+      if (!(this.lengths[k] > EPS * total)) continue;
+      const parent = k === 0 ? parentWorld(pose, bones[0]) : this.worlds[k - 1];
+      for (let c = 0; c < 3; c++) {
+        this.dir[c] = joints[3 * n + c] - joints[3 * k + c];
+        this.spare[c] = target[c] - joints[3 * k + c];
+      }
+      if (!solveLinear(a, parent, this.dir) || !solveLinear(b, parent, this.spare)) continue;
+      if (!normalizeSafe(a) || !normalizeSafe(b)) continue;
+      const current = this.quatAt(k);
+      if (this.kind[k] === HINGE) {
+        // Turning about the hinge axis (in the parent frame: rest · axis) adds to the hinge angle.
+        this.restOf(pose, bones[k]);
+        vec3.transformQuat(axis, this.axisOf[k], rest);
+        if (!perpendicularSafe(a, axis) || !perpendicularSafe(b, axis)) continue;
+        vec3.cross(this.dir, a, b);
+        const delta = Math.atan2(vec3.dot(this.dir, axis), vec3.dot(a, b));
+        quat.conjugate(rel, rest);
+        quat.multiply(rel, rel, current);
+        let angle =
+          2 * Math.atan2(rel[0] * this.axisOf[k][0] + rel[1] * this.axisOf[k][1] + rel[2] * this.axisOf[k][2], rel[3]);
+        angle += delta;
+        while (angle > Math.PI) angle -= 2 * Math.PI;
+        while (angle < -Math.PI) angle += 2 * Math.PI;
+        angle = Math.min(this.max[k], Math.max(this.min[k], angle));
+        quat.setAxisAngle(rel, this.axisOf[k], angle);
+        quat.multiply(q, rest, rel);
+      } else {
+        quatFromTo(this.swing, a, b, this.spare);
+        quat.multiply(q, this.swing, current);
+        quat.normalize(q, q);
+        const child = k + 1 < n ? bones[k + 1] : this.tip;
+        if (this.kind[k] === CONE) this.limitCone(q, pose, k, child);
+      }
+      current.set(q);
+      for (let j = k; j < n; j++) this.place(pose, j);
+      this.placeTip(pose);
+    }
   }
 
   /** The hinge angle that brings the bone nearest `dir`, clamped to its range: rest · (axis, angle). */
