@@ -3,3 +3,4 @@ export type { IkStatus } from './world';
 export { IkError, type IkErrorCode } from './errors';
 export { TwoBoneChain, createTwoBoneChain, type TwoBoneOptions } from './twoBone';
 export { Chain, createChain, type ChainOptions, type JointLimit } from './chain';
+export { Pin, createPin, type IkChain } from './pin';
