@@ -27,3 +27,4 @@ export * from './paint';
 export { matrixToTransform, rotationOfMatrix } from './math/transform';
 export * as edits from './edit';
 export { EditError, type EditErrorCode, type BindTarget, type BindMethod, type BindMode } from './edit';
+export * from './ik';

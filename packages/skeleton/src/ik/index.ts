@@ -1,0 +1,6 @@
+// Inverse kinematics on a Pose: solvers that write ordinary local rotations (glTF keys rotations, not IK).
+export type { IkStatus } from './world';
+export { IkError, type IkErrorCode } from './errors';
+export { TwoBoneChain, createTwoBoneChain, type TwoBoneOptions } from './twoBone';
+export { Chain, createChain, type ChainOptions, type JointLimit } from './chain';
+export { Pin, createPin, type IkChain } from './pin';
