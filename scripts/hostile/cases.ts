@@ -109,10 +109,10 @@ function bounds(positions: Float32Array): { min: number[]; max: number[] } {
   const min = [Infinity, Infinity, Infinity];
   const max = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < positions.length; i++) {
-    const v = positions[i]!;
+    const v = positions[i];
     const c = i % 3;
-    if (v < min[c]!) min[c] = v;
-    if (v > max[c]!) max[c] = v;
+    if (v < min[c]) min[c] = v;
+    if (v > max[c]) max[c] = v;
   }
   return { min, max };
 }

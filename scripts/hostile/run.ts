@@ -67,7 +67,7 @@ export function runInChild(caseName: string, tool: Tool, limits: RunLimits): Pro
       const line = stdout.trim().split('\n').at(-1) ?? '';
       let report: Omit<CaseRun, 'peakRssMb'> & { maxRssKb: number };
       try {
-        report = JSON.parse(line);
+        report = JSON.parse(line) as typeof report;
       } catch {
         const message = killed || `exit ${code}: ${stderr.trim().split('\n').slice(-3).join(' ').slice(0, 200)}`;
         done({ outcome: killed ? 'killed' : 'crash', message, ms: wallMs, cpuMs: NaN, peakRssMb: peakKb / 1024 });
@@ -102,7 +102,7 @@ async function child(caseName: string, tool: Tool): Promise<void> {
   const cpu0 = process.cpuUsage();
   const t0 = performance.now();
   let outcome: CaseRun['outcome'];
-  let message = '';
+  let message: string;
   let summary: CaseRun['summary'];
   try {
     const result = await runTool(found, files, tool);
@@ -113,7 +113,7 @@ async function child(caseName: string, tool: Tool): Promise<void> {
     const { GltfError } = await import('../../packages/gltf-io/src/errors');
     outcome = error instanceof GltfError || error instanceof RefusedError ? 'refused' : 'crash';
     message = String((error as Error)?.message ?? error)
-      .split('\n')[0]!
+      .split('\n')[0]
       .slice(0, 300);
     if (outcome === 'crash') message = `${(error as Error)?.name ?? 'throw'}: ${message}`;
   }
@@ -137,9 +137,9 @@ async function runTool(
   if (tool === 'import') {
     const { importGltf } = await import('../../packages/gltf-io/src/index');
     const [main, ...rest] = files;
-    const input = main!.name.endsWith('.glb')
-      ? main!.bytes
-      : { json: new TextDecoder().decode(main!.bytes), resources: new Map(rest.map((f) => [f.name, f.bytes])) };
+    const input = main.name.endsWith('.glb')
+      ? main.bytes
+      : { json: new TextDecoder().decode(main.bytes), resources: new Map(rest.map((f) => [f.name, f.bytes])) };
     const { document, warnings } = await importGltf(input);
     const vertices = document.meshes.reduce((n, m) => n + m.primitives.reduce((k, p) => k + p.vertexCount, 0), 0);
     return {
@@ -152,7 +152,7 @@ async function runTool(
   const dir = mkdtempSync(join(tmpdir(), `hostile-${found.name}-`));
   try {
     for (const file of files) writeFileSync(join(dir, file.name), file.bytes);
-    const input = join(dir, files[0]!.name);
+    const input = join(dir, files[0].name);
     const argv =
       command === 'convert'
         ? [command, input, join(dir, 'out.glb')]
@@ -184,9 +184,9 @@ async function runTool(
 async function runThree(files: { name: string; bytes: Uint8Array }[]): Promise<ToolResult> {
   const { GLTFLoader } = await import('three/examples/jsm/loaders/GLTFLoader.js');
   const [main, ...rest] = files;
-  let bytes = main!.bytes;
-  if (main!.name.endsWith('.gltf')) {
-    const json = JSON.parse(new TextDecoder().decode(bytes));
+  let bytes = main.bytes;
+  if (main.name.endsWith('.gltf')) {
+    const json = JSON.parse(new TextDecoder().decode(bytes)) as { buffers: { uri?: string }[] };
     const bin = rest.find((f) => f.name === json.buffers[0].uri)!.bytes;
     delete json.buffers[0].uri;
     bytes = packGlb(JSON.stringify(json), bin);
@@ -229,13 +229,13 @@ if (isMain) {
   const [caseName, tool] = process.argv.slice(2);
   if (process.argv.includes('--parent')) {
     // Probe from a shell: `npx tsx scripts/hostile/run.ts CASE|all TOOL --parent`
-    const names = caseName === 'all' ? HOSTILE_CASES.map((c) => c.name) : [caseName!];
+    const names = caseName === 'all' ? HOSTILE_CASES.map((c) => c.name) : [caseName];
     for (const name of names) {
       const r = await runInChild(name, tool as Tool, { timeoutMs: 60_000, rssLimitMb: 3000 });
       console.log(
-        `${name.padEnd(34)} ${tool!.padEnd(16)} ${r.outcome.padEnd(8)} ${(r.ms / 1000).toFixed(2).padStart(6)} s ` +
+        `${name.padEnd(34)} ${tool.padEnd(16)} ${r.outcome.padEnd(8)} ${(r.ms / 1000).toFixed(2).padStart(6)} s ` +
           `${r.peakRssMb.toFixed(0).padStart(5)} MB  ${r.message}`,
       );
     }
-  } else await child(caseName!, tool as Tool);
+  } else await child(caseName, tool as Tool);
 }

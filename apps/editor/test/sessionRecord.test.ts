@@ -33,7 +33,7 @@ function damaged(change: (doc: { version: unknown; edit: any }) => void) {
     rig: makeRig(),
     pose: { Hip: { translation: [0, 1, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1] } },
   });
-  change(document as { version: unknown; edit: any });
+  change(document);
   return { document, files };
 }
 

@@ -173,7 +173,10 @@ function measure(a: Side, b: Side, batches = 40, framesPerBatch = 2 * FRAMES): [
   const run = (side: Side) => {
     for (let i = 0; i < framesPerBatch; i++) side.frame(i % FRAMES);
   };
-  for (let w = 0; w < 5; w++) (run(a), run(b));
+  for (let w = 0; w < 5; w++) {
+    run(a);
+    run(b);
+  }
   for (let k = 0; k < batches; k++) {
     [a, b].forEach((side, s) => {
       const start = process.cpuUsage();

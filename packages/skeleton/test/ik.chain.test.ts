@@ -133,8 +133,8 @@ describe('chain IK', () => {
     for (let k = 0; k < 500; k++) {
       chain.solve(pose, randomPoint(rand, root, 1.2 * length));
       chain.bones.forEach((bone, j) => {
-        quat.conjugate(rest, layout.restRotations.subarray(4 * bone, 4 * bone + 4) as unknown as quat);
-        quat.multiply(rel, rest, pose.rotations.subarray(4 * bone, 4 * bone + 4) as unknown as quat);
+        quat.conjugate(rest, layout.restRotations.subarray(4 * bone, 4 * bone + 4));
+        quat.multiply(rel, rest, pose.rotations.subarray(4 * bone, 4 * bone + 4));
         const limit = options.joints![j]!;
         if (limit.hinge) {
           const axis = limit.hinge;
@@ -161,10 +161,7 @@ describe('chain IK', () => {
     for (let k = 0; k < 50; k++) {
       const free = new Pose(layout);
       for (const bone of chain.bones)
-        free.rotations.set(
-          quat.setAxisAngle(quat.create(), [0, 0, 1], (rand() * 2 - 1) * 0.6) as Float32Array,
-          4 * bone,
-        );
+        free.rotations.set(quat.setAxisAngle(quat.create(), [0, 0, 1], (rand() * 2 - 1) * 0.6), 4 * bone);
       free.computeWorld();
       const target = at(free, tip);
       const pose = new Pose(layout);
@@ -190,7 +187,7 @@ describe('chain IK', () => {
   });
 
   it('meets bad input gracefully: a NaN target, a target at the root, a zero-length bone in the chain', () => {
-    const { layout, tip, length } = tail(4);
+    const { layout, tip } = tail(4);
     const chain = createChain(layout, tip, 4);
     const pose = new Pose(layout);
     const root = at(pose, chain.bones[0]);

@@ -39,7 +39,7 @@ describe('IK pins', () => {
           quat.create(),
           axis.map((x) => x / n),
           ((rand() * 2 - 1) * 15 * Math.PI) / 180,
-        ) as Float32Array,
+        ),
         4 * hips,
       );
       pose.computeWorld();
@@ -71,7 +71,7 @@ describe('IK pins', () => {
     pin.pole = Float64Array.of(shoulder[0] + 0.3, shoulder[1], shoulder[2] - 1);
     const held = at(pose, hand);
     for (let k = 0; k < 20; k++) {
-      pose.rotations.set(quat.setAxisAngle(quat.create(), [1, 0, 0], 0.02 * k) as Float32Array, 4 * chest);
+      pose.rotations.set(quat.setAxisAngle(quat.create(), [1, 0, 0], 0.02 * k), 4 * chest);
       pose.computeWorld();
       expect(pin.solve(pose)).toBe('reached');
       expect(dist(at(pose, hand), held)).toBeLessThan(1e-5);

@@ -242,8 +242,7 @@ describe('two-bone IK', () => {
   });
 
   it('meets bad input gracefully: NaN target, target at the root, degenerate or NaN pole, zero-length bone', () => {
-    const { layout, hand, l1, l2 } = limb(11);
-    const full = l1 + l2;
+    const { layout, hand } = limb(11);
     const chain = createTwoBoneChain(layout, hand);
     const pose = new Pose(layout);
     const root = at(pose, chain.upper);
@@ -280,6 +279,6 @@ describe('two-bone IK', () => {
     expect(flatChain.solve(flatPose, [0, 1, 0])).toBe('out-of-reach');
     expect([...flatPose.rotations, ...flatPose.world].every(Number.isFinite)).toBe(true);
     const elbow = at(flatPose, 1);
-    expect(vec3.distance(elbow as unknown as vec3, [0, 0.3, 0])).toBeLessThan(1e-6);
+    expect(vec3.distance(elbow, [0, 0.3, 0])).toBeLessThan(1e-6);
   });
 });

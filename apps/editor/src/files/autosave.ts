@@ -129,7 +129,7 @@ export function startAutosave(store: StoreApi<EditorStore>, report: (outcome: Sa
       } catch (error) {
         report({ ok: false, full: isStorageFull(error), message: problemOf(error) });
         pending = true;
-        if (!stopped && !timer && idle === null) timer = setTimeout(write, RETRY_MS);
+        if (!stopped && !timer && idle === null) timer = setTimeout(() => void write(), RETRY_MS);
       }
     });
     return writing;

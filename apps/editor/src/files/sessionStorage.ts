@@ -14,7 +14,7 @@ function openDb(): Promise<IDBDatabase> {
     const request = indexedDB.open(DB_NAME, 1);
     request.onupgradeneeded = () => request.result.createObjectStore(STORE);
     request.onsuccess = () => resolve(request.result);
-    request.onerror = () => reject(request.error);
+    request.onerror = () => reject(request.error ?? new Error('the autosave database did not open'));
   });
 }
 
@@ -36,11 +36,11 @@ function transaction<T>(mode: IDBTransactionMode, run: (store: IDBObjectStore) =
         } catch (error) {
           // A put that throws (a value that cannot be cloned, storage full) must not commit the puts before it.
           tx.abort();
-          reject(error);
+          reject(error instanceof Error ? error : new Error(String(error)));
           return;
         }
         tx.oncomplete = () => resolve(result);
-        tx.onerror = () => reject(tx.error);
+        tx.onerror = () => reject(tx.error ?? new Error('the autosave write failed'));
         tx.onabort = () => reject(tx.error ?? new DOMException('The write was aborted', 'AbortError'));
       }),
   );

@@ -38,6 +38,7 @@ export interface ToolWheelEvent {
 export type Handled = boolean | void;
 
 /** The handlers a state may have; a missing one lets the event go to the state's parent. */
+// eslint-disable-next-line @typescript-eslint/no-unsafe-declaration-merging -- optional handlers of the class below
 export interface StateNode {
   onEnter?(info: unknown): void;
   onExit?(): void;

@@ -236,7 +236,7 @@ function disposeInstance(gpu: InstanceGpu): void {
 }
 
 function imageTexture(gl: WebGL2RenderingContext, bitmap: ImageBitmap): WebGLTexture {
-  const texture = gl.createTexture()!;
+  const texture = gl.createTexture();
   gl.bindTexture(gl.TEXTURE_2D, texture);
   gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
   gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, gl.RGBA, gl.UNSIGNED_BYTE, bitmap);
