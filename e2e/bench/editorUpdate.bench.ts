@@ -55,6 +55,7 @@ const EDITS: { name: string; edit: Edit; what: string }[] = [
   { name: 'rename', edit: 'rename', what: 'rename a bone' },
   { name: 'move-joint', edit: 'move-joint', what: 'one pointer move of an Edit-mode joint drag' },
   { name: 'paint-dab', edit: 'paint-dab', what: 'one dab, 2,000 vertices repainted' },
+  { name: 'autosave', edit: 'autosave', what: 'the autosave write after a rename (IndexedDB)' },
 ];
 
 /** One browser for the rows that run together; closed after the last. */
@@ -87,7 +88,7 @@ export const benchmarks: Benchmark[] = EDITS.map(({ name, edit, what }): Benchma
       peer: r.peer,
       unit: 'ms',
       higherIsBetter: false,
-      note: `${what}; peer: full rebuild of runtime + GPU upload + image decode; ${r.vertices.toLocaleString('en')} verts, ${r.bones} bones, 1,024² texture; medians of ${r.samples[0]}/${r.samples[1]} interleaved; same picture (${r.differing} px differ); target ≤ 5 %, ≤ 4 ms`,
+      note: `${what}; peer: ${edit === 'autosave' ? 'the whole document written again' : 'full rebuild of runtime + GPU upload + image decode'}; ${r.vertices.toLocaleString('en')} verts, ${r.bones} bones, 1,024² texture; medians of ${r.samples[0]}/${r.samples[1]} interleaved; same picture (${r.differing} px differ); target ≤ 5 %, ≤ 4 ms`,
     };
   },
 }));

@@ -6,8 +6,11 @@
 import { RigRuntime, type Primitive, type RigDocument, type Vec3 } from '@bonework/skeleton';
 import { DEFAULT_VIEW, Renderer, type ViewState } from '@bonework/renderer';
 import { cylinder } from '../renderer/synthetic';
+import { SessionParts } from '../../../apps/editor/src/files/sessionParts';
+import { RECORD_VERSION } from '../../../apps/editor/src/files/sessionRecord';
+import { listKeys, writeRecords } from '../../../apps/editor/src/files/sessionStorage';
 
-export type Edit = 'rename' | 'move-joint' | 'paint-dab';
+export type Edit = 'rename' | 'move-joint' | 'paint-dab' | 'autosave';
 
 const canvas = document.getElementById('viewport') as HTMLCanvasElement;
 const renderer = new Renderer(canvas, { antialias: false, preserveDrawingBuffer: true });
@@ -123,6 +126,48 @@ function pixels(): Uint8Array {
   return out;
 }
 
+/** What this page knows is in storage (as the editor's autosave keeps it). */
+let parts = new SessionParts();
+
+/** The autosave write of `next`, as the editor's saveSession does it: only the parts not yet stored. */
+async function save(next: RigDocument, known: SessionParts): Promise<void> {
+  const split = known.split({ rig: next, pose: {} });
+  const document = { version: RECORD_VERSION, edit: split.edit, dirty: true, savedAt: Date.now() };
+  await writeRecords({ ...split.put, document }, split.remove);
+  known.committed(split);
+}
+
+/** The autosave of a renamed document: ours writes what changed, the peer every mesh, image and clip again. */
+async function autosaveRun(batches: number, perBatch: number) {
+  const oursMs: number[] = [];
+  const peerMs: number[] = [];
+  await save(doc, parts);
+  for (let b = 0; b < batches; b++) {
+    for (let i = 0; i < perBatch; i++) {
+      doc = edited(doc, 'rename').doc;
+      const t0 = performance.now();
+      await save(doc, parts);
+      oursMs.push(performance.now() - t0);
+    }
+    for (let i = 0; i < Math.max(1, perBatch >> 2); i++) {
+      doc = edited(doc, 'rename').doc;
+      // A writer that knows nothing is stored: every part again (the old ones deleted in the same transaction).
+      const full = new SessionParts(await listKeys('part:'));
+      const t0 = performance.now();
+      await save(doc, full);
+      peerMs.push(performance.now() - t0);
+      parts = full;
+    }
+  }
+  // Both left storage holding the same document: one mesh, one image, no orphans.
+  const stored = await listKeys('part:');
+  return {
+    oursMs,
+    peerMs,
+    differing: stored.length === doc.meshes.length + doc.images.length + doc.clips.length ? 0 : 1,
+  };
+}
+
 const median = (values: number[]) => values.slice().sort((a, b) => a - b)[values.length >> 1];
 
 const bench = {
@@ -133,6 +178,18 @@ const bench = {
   },
   /** Interleaved batches of ours and the peer's update for `kind`; medians in ms and a check that both draw alike. */
   async run(kind: Edit, batches: number, perBatch: number) {
+    if (kind === 'autosave') {
+      const r = await autosaveRun(batches, perBatch);
+      return {
+        ours: median(r.oursMs),
+        peer: median(r.peerMs),
+        samples: [r.oursMs.length, r.peerMs.length],
+        differing: r.differing,
+        lit: 1,
+        vertices: doc.meshes[0].primitives[0].vertexCount,
+        bones: doc.skeleton.bones.length,
+      };
+    }
     const oursMs: number[] = [];
     const peerMs: number[] = [];
     for (let b = 0; b < batches; b++) {
