@@ -39,6 +39,25 @@ describe('outliner rows', () => {
     expect(rowsOf(rig, new Set(['b0']))).toHaveLength(1);
   });
 
+  it('a chain 50,000 deep gives its rows in order without recursing (a stack overflow killed the page)', () => {
+    const depth = 50_000;
+    const bones = Array.from({ length: depth }, (_, i) => ({ name: `b${i}`, parent: i ? `b${i - 1}` : null }));
+    const rig = {
+      ...makeRig(),
+      skeleton: createSkeleton(bones),
+      instances: [{ node: 'b49999', mesh: 0, skin: -1, morphWeights: null }],
+      skins: [],
+    };
+    const rows = rowsOf(rig, new Set());
+    expect(rows).toHaveLength(depth + 1);
+    expect(rows.slice(0, depth).every((r, i) => r.kind === 'bone' && r.bone === `b${i}` && r.level === i + 1)).toBe(
+      true,
+    );
+    expect(rows[depth]).toMatchObject({ kind: 'mesh', bone: 'b49999', level: depth + 1 });
+    expect(ancestorsOf(rig, 'b49999')).toHaveLength(depth - 1);
+    expect(rowsOf(rig, collapseAllExcept(rig, null))).toHaveLength(1);
+  });
+
   it('draws every row of a normal file, and only the rows in view (plus a margin) of a huge one', () => {
     expect(rowWindow(WINDOW_FROM_ROWS, 5000, 600)).toEqual({ first: 0, end: WINDOW_FROM_ROWS });
     const count = 20_000;

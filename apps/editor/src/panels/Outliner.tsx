@@ -72,9 +72,9 @@ export function Outliner() {
   // (only when the active bone changes, so that collapsing its parent afterwards is still possible).
   useEffect(() => {
     if (!active) return;
-    const path = ancestorsOf(editorStore.getState().edit.rig, active);
+    const path = new Set(ancestorsOf(editorStore.getState().edit.rig, active)); // 50,000 in a deep chain
     setCollapsed((c) =>
-      path.some((name) => c.has(name)) ? new Set([...c].filter((name) => !path.includes(name))) : c,
+      [...path].some((name) => c.has(name)) ? new Set([...c].filter((name) => !path.has(name))) : c,
     );
     const frame = requestAnimationFrame(() => reveal(active));
     return () => cancelAnimationFrame(frame);

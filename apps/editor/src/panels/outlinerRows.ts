@@ -42,7 +42,12 @@ export function rowsOf(rig: RigDocument, collapsed: ReadonlySet<string>): Row[] 
   }
   const joints = new Set(rig.skins.flatMap((s) => s.joints));
   const rows: Row[] = [];
-  const visit = (i: number, level: number) => {
+  // Depth first with an explicit stack (a file can nest its nodes 50,000 deep): children are pushed in
+  // reverse so that they come off in order.
+  const stack: { bone: number; level: number }[] = [];
+  for (let r = roots.length - 1; r >= 0; r--) stack.push({ bone: roots[r], level: 1 });
+  while (stack.length > 0) {
+    const { bone: i, level } = stack.pop()!;
     const name = bones[i].name;
     const meshes = meshesOf.get(name) ?? [];
     rows.push({
@@ -53,12 +58,11 @@ export function rowsOf(rig: RigDocument, collapsed: ReadonlySet<string>): Row[] 
       hasChildren: children[i].length + meshes.length > 0,
       isJoint: joints.has(name),
     });
-    if (collapsed.has(name)) return;
+    if (collapsed.has(name)) continue;
     for (const m of meshes)
       rows.push({ kind: 'mesh', bone: name, label: m, level: level + 1, hasChildren: false, isJoint: false });
-    for (const c of children[i]) visit(c, level + 1);
-  };
-  roots.forEach((r) => visit(r, 1));
+    for (let c = children[i].length - 1; c >= 0; c--) stack.push({ bone: children[i][c], level: level + 1 });
+  }
   return rows;
 }
 
