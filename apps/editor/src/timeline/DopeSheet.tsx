@@ -21,7 +21,8 @@ import {
   setTime,
 } from './actions';
 import { EMPTY_CLIP_SPAN, playRange, snapToFrame } from './playback';
-import { sameKey, timelineStore, useTimeline, type KeyId } from './timelineStore';
+import { frameLabel, rulerLabel, rulerTicks } from './ruler';
+import { timelineStore, useTimeline, type KeyId } from './timelineStore';
 
 const PATH_LABEL: Record<TrackPath, string> = {
   translation: 'location',
@@ -44,6 +45,9 @@ interface Row {
   readonly diamonds: readonly Diamond[];
 }
 
+/** A key as one string, for set lookups (the same fields sameKey compares). */
+const keyIdText = (k: KeyId) => `${k.target}\u0000${k.path}\u0000${k.time}`;
+
 function rowsOf(clip: Clip | undefined, bones: readonly string[], expanded: readonly string[]): Row[] {
   const rows: Row[] = [];
   for (const bone of bones) {
@@ -65,7 +69,9 @@ function rowsOf(clip: Clip | undefined, bones: readonly string[], expanded: read
         })),
       });
       for (const k of keys) {
-        byTime.set(k.time, [...(byTime.get(k.time) ?? []), { target: bone, path: track.path, time: k.time }]);
+        const atTime = byTime.get(k.time) ?? [];
+        atTime.push({ target: bone, path: track.path, time: k.time });
+        byTime.set(k.time, atTime);
         modes.set(k.time, (modes.get(k.time) ?? new Set()).add(k.interpolation));
       }
     }
@@ -82,13 +88,6 @@ function rowsOf(clip: Clip | undefined, bones: readonly string[], expanded: read
     if (expanded.includes(bone)) rows.push(...channels);
   }
   return rows;
-}
-
-/** Tick spacing in frames: the smallest "round" step (in frames, or in seconds at this rate) at least `minPx` apart. */
-function tickStep(pxPerFrame: number, fps: number, minPx: number): number {
-  const seconds = [0.25, 0.5, 1, 2, 5, 10, 30, 60, 300].map((s) => s * fps).filter(Number.isInteger);
-  const steps = [...new Set([1, 2, 5, 10, ...seconds])].sort((a, b) => a - b);
-  return steps.find((step) => step * pxPerFrame >= minPx) ?? steps[steps.length - 1];
 }
 
 export function DopeSheet() {
@@ -112,10 +111,11 @@ export function DopeSheet() {
     return () => observer.disconnect();
   }, []);
 
+  const selectedBones = useMemo(() => new Set(selection), [selection]);
   const bones = useMemo(() => {
     const keyed = new Set(clip?.tracks.map((t) => t.target));
-    return skeleton.bones.map((b) => b.name).filter((name) => keyed.has(name) || selection.includes(name));
-  }, [clip, skeleton, selection]);
+    return skeleton.bones.map((b) => b.name).filter((name) => keyed.has(name) || selectedBones.has(name));
+  }, [clip, skeleton, selectedBones]);
   const rows = useMemo(() => rowsOf(clip, bones, expanded), [clip, bones, expanded]);
   const span = playRange(clip, { range });
   const viewEnd = Math.max(span.end, clip?.duration ?? 0, EMPTY_CLIP_SPAN) * 1.08; // at least 2 s: room to key ahead
@@ -125,8 +125,8 @@ export function DopeSheet() {
     const rect = rulerRef.current!.getBoundingClientRect();
     return Math.max(0, snapToFrame(((clientX - rect.left) / rect.width) * viewEnd, fps));
   };
-  const isSelected = (keys: readonly KeyId[]) =>
-    keys.length > 0 && keys.every((k) => selectedKeys.some((s) => sameKey(s, k)));
+  const selectedKeyIds = useMemo(() => new Set(selectedKeys.map(keyIdText)), [selectedKeys]);
+  const isSelected = (keys: readonly KeyId[]) => keys.length > 0 && keys.every((k) => selectedKeyIds.has(keyIdText(k)));
 
   // A diamond: select it (Shift: toggle), and drag the selection in time.
   const pressDiamond = (e: ReactPointerEvent<HTMLButtonElement>, diamond: Diamond) => {
@@ -232,7 +232,7 @@ export function DopeSheet() {
         {rows.map((row) => (
           <div
             key={`${row.bone}/${row.path ?? ''}`}
-            className={`ds-row${row.path ? ' channel' : ''}${selection.includes(row.bone) && !row.path ? ' selected-bone' : ''}`}
+            className={`ds-row${row.path ? ' channel' : ''}${selectedBones.has(row.bone) && !row.path ? ' selected-bone' : ''}`}
           >
             <div className="ds-label">
               {row.path === null ? (
@@ -315,10 +315,7 @@ function Ruler({ rulerRef, viewEnd, pxPerSecond, fps, span, timeAt }: RulerProps
     setTime(timeAt(e.clientX));
   };
 
-  const frameStep = tickStep(pxPerSecond / fps, fps, 7);
-  const labelStep = tickStep(pxPerSecond / fps, fps, 56);
-  const ticks: number[] = [];
-  for (let f = 0; f / fps <= viewEnd; f += frameStep) ticks.push(f);
+  const ticks = rulerTicks(viewEnd, pxPerSecond, fps);
   return (
     <div
       ref={rulerRef}
@@ -343,11 +340,12 @@ function Ruler({ rulerRef, viewEnd, pxPerSecond, fps, span, timeAt }: RulerProps
       }}
     >
       <div className="ds-range" style={{ left: x(span.start), width: x(span.end) - x(span.start) }} />
-      {ticks.map((f) => (
-        <div key={f} className={`ds-tick${f % labelStep === 0 ? ' major' : ''}`} style={{ left: x(f / fps) }}>
-          {f % labelStep === 0 && (
+      {ticks.map((tick) => (
+        <div key={tick.frame} className={`ds-tick${tick.major ? ' major' : ''}`} style={{ left: x(tick.time) }}>
+          {tick.major && (
             <span>
-              {Number((f / fps).toFixed(2))} s<small>{f}</small>
+              {rulerLabel(tick.time)}
+              <small>{frameLabel(tick.frame)}</small>
             </span>
           )}
         </div>
