@@ -2,7 +2,7 @@
 // Node file helpers are in ./node.ts. See README.md.
 export { importGltf, type ImportOptions } from './import/importGltf';
 export type { ImportResult } from './import/convert';
-export type { GltfInput } from './read';
+export { readDocument, type GltfInput } from './read';
 export type { GltfSource } from './source';
 export type { ResourceLookup } from './resources';
 export { openGltf, type GltfFile } from './lazy';

@@ -5,11 +5,12 @@ import { documentNameOf, type FileSet, type NamedBytes } from '../model/fileSet'
 import { editorStore } from '../store/store';
 import { loadSession } from './autosave';
 import { warningTexts } from './messages';
+import type { ImportResult } from '@bonework/gltf-io';
+import { ImportCancelled, importInWorker } from './importInWorker';
+import type { ImportStage } from './importProtocol';
 import {
   exportFiles,
   importErrorMessage,
-  importFileSet,
-  loadGltfIo,
   noModelAmong,
   otherModelFiles,
   readFiles,
@@ -31,17 +32,38 @@ async function confirmDiscard(action: string): Promise<boolean> {
   });
 }
 
-/** Yields to the browser so that the progress bar is painted before a long synchronous step. */
-const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+/** The open in progress: a newer one cancels it (the last file chosen is the one that opens). */
+let runningImport: { cancel(): void } | null = null;
+
+const STAGE_PROGRESS: Record<ImportStage, { progress: number; doing: string }> = {
+  loading: { progress: 0.55, doing: 'starting the reader' },
+  reading: { progress: 0.65, doing: 'checking and reading the file' },
+  sending: { progress: 0.9, doing: 'building the scene' },
+};
+
+/** Imports a file set in the import worker, the progress bar following its stages. */
+async function importWithProgress(set: FileSet): Promise<ImportResult> {
+  runningImport?.cancel();
+  const job = importInWorker(set, (stage) => {
+    if (runningImport !== job) return;
+    store.getState().setProgress(STAGE_PROGRESS[stage].progress);
+    store.getState().setStatus(`Opening ${set.name}… (${STAGE_PROGRESS[stage].doing})`);
+  });
+  runningImport = job;
+  try {
+    return await job.result;
+  } finally {
+    if (runningImport === job) runningImport = null;
+  }
+}
 
 /** Opens a file set; on a bad file the banner shows gltf-io's message and the open document stays. */
 async function openSet(set: FileSet): Promise<boolean> {
   const s = store.getState();
-  s.setProgress(0.6);
+  s.setProgress(0.5);
   s.setStatus(`Opening ${set.name}…`);
-  await nextFrame();
   try {
-    const result = await importFileSet(set);
+    const result = await importWithProgress(set);
     performance.mark('bonework:imported');
     store.getState().load(result.document, result.source, set);
     store.getState().showWarnings(warningTexts(result.warnings));
@@ -56,12 +78,13 @@ async function openSet(set: FileSet): Promise<boolean> {
           (others.length ? `; ${others.join(', ')} not opened (one model at a time)` : ''),
       );
     store.getState().requestFrame('all');
+    store.getState().setProgress(null);
     return true;
   } catch (error) {
+    if (error instanceof ImportCancelled) return false; // a newer open took over, with its own progress
+    store.getState().setProgress(null);
     await showOpenError(error, set.files.find((f) => /\.(glb|gltf)$/i.test(f.name))?.name ?? set.name);
     return false;
-  } finally {
-    store.getState().setProgress(null);
   }
 }
 
@@ -169,8 +192,8 @@ function download(file: NamedBytes): void {
 
 /** First start opens the sample; a reload (or a crash) restores the autosaved session instead. */
 export async function startSession(): Promise<void> {
-  // gltf-io and the sample load while IndexedDB is asked (most starts that need the sample are first starts).
-  void loadGltfIo();
+  // The sample loads while IndexedDB is asked (most starts that need the sample are first starts); gltf-io loads
+  // in the import worker, and on the page only when an export or an error message needs it.
   const sample = fetchSample();
   sample.catch(() => undefined);
   const saved = await loadSession();
@@ -179,7 +202,7 @@ export async function startSession(): Promise<void> {
     let source = null;
     if (saved.origin) {
       try {
-        source = (await importFileSet(saved.origin)).source;
+        source = (await importInWorker(saved.origin).result).source;
       } catch {
         source = null; // export then writes the document without the file's extras
       }

@@ -1,8 +1,9 @@
 // The one place the editor talks to @bonework/gltf-io: file sets in, downloads out.
 // gltf-io (with glTF-Transform) is loaded as its own chunk, so that the editor shell draws while it loads.
-import type { GltfSource, ImportResult } from '@bonework/gltf-io';
+import type { GltfInput, GltfSource, ImportResult } from '@bonework/gltf-io';
 import type { RigDocument } from '@bonework/skeleton';
 import { documentNameOf, type FileSet, type NamedBytes } from '../model/fileSet';
+import type { SourceMapping } from './importProtocol';
 import { openErrorOf, type OpenError } from './messages';
 
 let gltfIo: Promise<typeof import('@bonework/gltf-io')> | null = null;
@@ -26,12 +27,31 @@ export function otherModelFiles(set: FileSet): string[] {
 /** A .glb, or a .gltf with the files it refers to (matched by file name). */
 export async function importFileSet(set: FileSet): Promise<ImportResult> {
   const { importGltf } = await loadGltfIo();
+  return importGltf(gltfInputOf(set), { name: set.name });
+}
+
+/** What gltf-io reads for a file set: the .glb's bytes, or the .gltf's text with the other files by name. */
+function gltfInputOf(set: FileSet): GltfInput {
   const main = modelFileOf(set);
   if (!main) throw new NoModelError(set.files.map((f) => f.name));
-  if (/\.glb$/i.test(main.name)) return importGltf(main.bytes, { name: set.name });
+  if (/\.glb$/i.test(main.name)) return main.bytes;
   const resources = new Map<string, Uint8Array>();
   for (const f of set.files) if (f !== main) resources.set(baseName(f.name), f.bytes);
-  return importGltf({ json: new TextDecoder().decode(main.bytes), resources }, { name: set.name });
+  return { json: new TextDecoder().decode(main.bytes), resources };
+}
+
+/**
+ * The source of a model imported elsewhere (in the import worker), from its files and mapping: export compares
+ * `document` by identity as usual, and the glTF-Transform Document is parsed from the files when first asked
+ * for, as importGltf itself does for most files.
+ */
+export function sourceOf(set: FileSet, document: RigDocument, mapping: SourceMapping): GltfSource {
+  let gltf: ReturnType<GltfSource['gltf']> | null = null;
+  return {
+    ...mapping,
+    imported: document,
+    gltf: () => (gltf ??= loadGltfIo().then(({ readDocument }) => readDocument(gltfInputOf(set)))),
+  };
 }
 
 /** The user gave no .glb or .gltf. */

@@ -1,0 +1,37 @@
+// Import (preflight and conversion to the rig model) off the main thread: a huge or hostile file keeps the
+// worker busy, never the page. One request per worker; cancelling terminates it.
+/// <reference lib="webworker" />
+import type { GltfSource } from '@bonework/gltf-io';
+import { importFileSet, loadGltfIo } from './gltfFiles';
+import { transferablesOf, type ImportReply, type ImportRequest, type SourceMapping } from './importProtocol';
+
+const scope = self as unknown as DedicatedWorkerGlobalScope;
+const reply = (message: ImportReply, transfer: Transferable[] = []) => scope.postMessage(message, transfer);
+
+scope.onmessage = async (event: MessageEvent<ImportRequest>) => {
+  try {
+    reply({ type: 'progress', stage: 'loading' });
+    await loadGltfIo();
+    reply({ type: 'progress', stage: 'reading' });
+    const { document, source, warnings } = await importFileSet(event.data.set);
+    reply({ type: 'progress', stage: 'sending' });
+    // The model's arrays move to the page instead of being copied; this worker ends after the reply.
+    reply({ type: 'done', document, mapping: mappingOf(source), warnings }, transferablesOf(document));
+  } catch (error) {
+    const e = error as { name?: unknown; message?: unknown; code?: unknown; path?: unknown };
+    reply({
+      type: 'error',
+      error: {
+        name: typeof e?.name === 'string' ? e.name : 'Error',
+        message: typeof e?.message === 'string' ? e.message : String(error),
+        ...(typeof e?.code === 'string' ? { code: e.code } : {}),
+        ...(typeof e?.path === 'string' ? { path: e.path } : {}),
+      },
+    });
+  }
+};
+
+function mappingOf(source: GltfSource): SourceMapping {
+  const { nodeOfBone, nodeNames, primitiveOf, channelsOf, animationNames } = source;
+  return { nodeOfBone, nodeNames, primitiveOf, channelsOf, animationNames };
+}
