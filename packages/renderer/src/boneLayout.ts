@@ -35,10 +35,16 @@ export function createBoneLayout(doc: RigDocument): BoneLayout {
   list.forEach((b, s) => slot.set(b, s));
   const tailChild = new Int32Array(list.length).fill(-1);
   const parentSlot = new Int32Array(list.length).fill(-1);
+  // The nearest drawn ancestor of every bone, parents first (one pass: walking up from each drawn bone was
+  // quadratic in a deep chain of undrawn nodes).
+  const drawnAbove = new Int32Array(bones.length).fill(-1);
+  bones.forEach((bone, i) => {
+    const p = bone.parent;
+    if (p >= 0) drawnAbove[i] = slot.has(p) ? p : drawnAbove[p];
+  });
   list.forEach((b, s) => {
     // The nearest drawn ancestor is this bone's parent in the drawn hierarchy.
-    let p = bones[b].parent;
-    while (p >= 0 && !slot.has(p)) p = bones[p].parent;
+    const p = drawnAbove[b];
     if (p < 0) return;
     const ps = slot.get(p)!;
     parentSlot[s] = ps;

@@ -132,19 +132,35 @@ function sequence(n: number): Uint32Array {
 
 /** Each triangle edge once, as pairs of vertex indices. */
 export function uniqueEdges(indices: Uint32Array): Uint32Array {
-  const seen = new Set<number>();
-  const out: number[] = [];
-  for (let t = 0; t + 2 < indices.length; t += 3) {
+  // Linear time and typed arrays only: the edges grouped by their lower vertex (counting sort), then each
+  // group deduplicated with a stamp per vertex. A Set of numeric keys took 10 s on a 1M-vertex mesh.
+  const triangles = Math.floor(indices.length / 3);
+  let vertices = 0;
+  for (let i = 0; i < 3 * triangles; i++) vertices = Math.max(vertices, indices[i] + 1);
+  const start = new Uint32Array(vertices + 1);
+  for (let t = 0; t < 3 * triangles; t += 3)
+    for (let e = 0; e < 3; e++) start[Math.min(indices[t + e], indices[t + ((e + 1) % 3)]) + 1]++;
+  for (let v = 0; v < vertices; v++) start[v + 1] += start[v];
+  const fill = start.slice(0, vertices);
+  const higher = new Uint32Array(3 * triangles);
+  for (let t = 0; t < 3 * triangles; t += 3) {
     for (let e = 0; e < 3; e++) {
       const a = indices[t + e],
         b = indices[t + ((e + 1) % 3)];
-      const lo = Math.min(a, b),
-        hi = Math.max(a, b);
-      const key = lo * 0x100000000 + hi;
-      if (seen.has(key)) continue;
-      seen.add(key);
-      out.push(lo, hi);
+      higher[fill[Math.min(a, b)]++] = Math.max(a, b);
     }
   }
-  return new Uint32Array(out);
+  const stamp = new Int32Array(vertices).fill(-1);
+  const out = new Uint32Array(2 * higher.length);
+  let n = 0;
+  for (let lo = 0; lo < vertices; lo++) {
+    for (let k = start[lo]; k < start[lo + 1]; k++) {
+      const hi = higher[k];
+      if (stamp[hi] === lo) continue;
+      stamp[hi] = lo;
+      out[n++] = lo;
+      out[n++] = hi;
+    }
+  }
+  return out.slice(0, n);
 }
