@@ -73,6 +73,8 @@ const BONE_COLOR = [0.62, 0.62, 0.66] as const;
 const SELECTED_COLOR = [0.36, 0.62, 1.0] as const;
 const ACTIVE_COLOR = [1.0, 0.72, 0.3] as const;
 const BONE_PICK_PIXELS = 10;
+/** Joint spheres are drawn on rigs of up to this many drawn bones; bigger ones show the bones alone. */
+const JOINT_SPHERES_UP_TO = 5000;
 const DEFAULT_BASE_COLOR = [0.8, 0.8, 0.8, 1];
 const WIRE_COLOR = [0.05, 0.05, 0.06, 1];
 
@@ -544,9 +546,11 @@ export class Renderer {
       m[15] = 1;
       const [r, g, bl] = this.boneColor(bones[b].name, view.bones.active);
       shapes.set(s, m, r, g, bl, 1);
-      // Joint spheres at the head, and at the tail of bones without a drawn child.
+      // Joint spheres at the head, and at the tail of bones without a drawn child (not for huge rigs: 128
+      // triangles each, 200k of them held a software-rendered page for seconds a frame).
       const radius = 0.07 * length;
-      for (let end = 0; end < (layout.tailChild[s] === -1 ? 2 : 1); end++) {
+      const ends = layout.bones.length > JOINT_SPHERES_UP_TO ? 0 : layout.tailChild[s] === -1 ? 2 : 1;
+      for (let end = 0; end < ends; end++) {
         m.fill(0);
         m[0] = m[5] = m[10] = radius;
         m[15] = 1;
