@@ -144,7 +144,16 @@ export function Viewport() {
       }
       // Edit mode shows and edits the rest pose: no clip, no hand-set pose; Weight Paint may paint on it too.
       const editing = s.mode === 'edit' || (s.mode === 'weight-paint' && paintSettings.getState().restPose);
-      runtime.evaluate(clip && !editing ? playback.clip : null, time);
+      try {
+        runtime.evaluate(clip && !editing ? playback.clip : null, time);
+      } catch (error) {
+        // A clip that cannot play (key times out of order in an old autosave): the rest pose, said once.
+        runtime.evaluate(null, time);
+        if (s.playback.playing) {
+          s.setPlayback({ playing: false });
+          s.showError(`The clip "${clip?.name}" cannot play: ${(error as Error).message}`);
+        }
+      }
       if (!editing) applyPose(runtime, shown.pose);
       runtime.pose.computeWorld();
 
