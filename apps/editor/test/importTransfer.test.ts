@@ -4,7 +4,10 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { renameBone } from '@bonework/skeleton';
 import { exportFiles, importFileSet, sourceOf } from '../src/files/gltfFiles';
-import { transferablesOf, type SourceMapping } from '../src/files/importProtocol';
+import { failureOf, transferablesOf, type SourceMapping } from '../src/files/importProtocol';
+import { errorOf } from '../src/files/importInWorker';
+import { importErrorMessage } from '../src/files/gltfFiles';
+import { isGltfError } from '@bonework/gltf-io';
 import type { FileSet } from '../src/model/fileSet';
 
 const ASSETS = fileURLToPath(new URL('../../../../shared/assets/gltf/', import.meta.url));
@@ -63,5 +66,19 @@ describe('the import worker reply', () => {
     );
     expect(json).toContain('"Renamed"');
     expect(JSON.parse(json).images).toHaveLength(1);
+  });
+
+  it('a refused file gives the page the same GltfError: code, path, message and hint', async () => {
+    const set: FileSet = { name: 'CesiumMan', files: [file('CesiumMan/glTF/CesiumMan.gltf')] }; // its .bin is missing
+    const thrown = await importFileSet(set).catch((e) => e);
+    expect(isGltfError(thrown)).toBe(true);
+    const received = await errorOf(structuredClone(failureOf(thrown)));
+    expect(isGltfError(received)).toBe(true);
+    expect(received).toMatchObject({ code: thrown.code, path: thrown.path, message: thrown.message });
+    expect(await importErrorMessage(received, 'CesiumMan.gltf')).toEqual(
+      await importErrorMessage(thrown, 'CesiumMan.gltf'),
+    );
+    const other = await errorOf(structuredClone(failureOf(new RangeError('Maximum call stack size exceeded'))));
+    expect(other).toMatchObject({ name: 'RangeError', message: 'Maximum call stack size exceeded' });
   });
 });

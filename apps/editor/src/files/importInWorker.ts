@@ -49,7 +49,7 @@ export function importInWorker(
 }
 
 /** The worker's error as the error the import would have thrown here. */
-async function errorOf(failure: ImportFailure): Promise<Error> {
+export async function errorOf(failure: ImportFailure): Promise<Error> {
   if (failure.name === 'GltfError' && failure.code !== undefined) {
     const { GltfError } = await loadGltfIo();
     const path = failure.path ?? '';

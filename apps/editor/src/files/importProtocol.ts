@@ -53,3 +53,14 @@ export function transferablesOf(value: unknown): ArrayBuffer[] {
   }
   return [...buffers];
 }
+
+/** An error as plain data for the page (an Error's own fields, and a GltfError's code and path). */
+export function failureOf(error: unknown): ImportFailure {
+  const e = error as { name?: unknown; message?: unknown; code?: unknown; path?: unknown } | null;
+  return {
+    name: typeof e?.name === 'string' ? e.name : 'Error',
+    message: typeof e?.message === 'string' ? e.message : String(error),
+    ...(typeof e?.code === 'string' ? { code: e.code } : {}),
+    ...(typeof e?.path === 'string' ? { path: e.path } : {}),
+  };
+}

@@ -3,7 +3,7 @@
 /// <reference lib="webworker" />
 import type { GltfSource } from '@bonework/gltf-io';
 import { importFileSet, loadGltfIo } from './gltfFiles';
-import { transferablesOf, type ImportReply, type ImportRequest, type SourceMapping } from './importProtocol';
+import { failureOf, transferablesOf, type ImportReply, type ImportRequest, type SourceMapping } from './importProtocol';
 
 const scope = self as unknown as DedicatedWorkerGlobalScope;
 const reply = (message: ImportReply, transfer: Transferable[] = []) => scope.postMessage(message, transfer);
@@ -18,16 +18,7 @@ scope.onmessage = async (event: MessageEvent<ImportRequest>) => {
     // The model's arrays move to the page instead of being copied; this worker ends after the reply.
     reply({ type: 'done', document, mapping: mappingOf(source), warnings }, transferablesOf(document));
   } catch (error) {
-    const e = error as { name?: unknown; message?: unknown; code?: unknown; path?: unknown };
-    reply({
-      type: 'error',
-      error: {
-        name: typeof e?.name === 'string' ? e.name : 'Error',
-        message: typeof e?.message === 'string' ? e.message : String(error),
-        ...(typeof e?.code === 'string' ? { code: e.code } : {}),
-        ...(typeof e?.path === 'string' ? { path: e.path } : {}),
-      },
-    });
+    reply({ type: 'error', error: failureOf(error) });
   }
 };
 
