@@ -65,6 +65,8 @@ async function openSet(set: FileSet): Promise<boolean> {
   try {
     const result = await importWithProgress(set);
     performance.mark('bonework:imported');
+    // A task of its own for building the scene: receiving a huge model is one already.
+    await new Promise<void>((resolve) => setTimeout(resolve, 0));
     store.getState().load(result.document, result.source, set);
     store.getState().showWarnings(warningTexts(result.warnings));
     const others = otherModelFiles(set);
