@@ -10,23 +10,31 @@ import { nodeCount, openEditor } from './editorHelpers';
 
 const APP = `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`;
 
-/** Records the name of every Web Worker the page starts (the import worker is named "import"). */
-async function recordWorkers(page: Page): Promise<void> {
+/** Counts the messages the page posts to each Web Worker, by the worker's name (the import worker is "import"). */
+async function recordWorkerMessages(page: Page): Promise<void> {
   await page.addInitScript(() => {
-    const started: string[] = [];
-    (window as unknown as { startedWorkers: string[] }).startedWorkers = started;
+    const posted: string[] = [];
+    (window as unknown as { postedToWorkers: string[] }).postedToWorkers = posted;
     const Original = window.Worker;
+    const names = new WeakMap<Worker, string>();
     window.Worker = class extends Original {
       constructor(url: string | URL, options?: WorkerOptions) {
         super(url, options);
-        started.push(options?.name ?? String(url));
+        names.set(this, options?.name ?? String(url));
       }
     };
+    const post = Original.prototype.postMessage as (...args: unknown[]) => void;
+    Original.prototype.postMessage = function (this: Worker, ...args: unknown[]) {
+      posted.push(names.get(this) ?? '');
+      post.apply(this, args);
+    } as Worker['postMessage'];
   });
 }
 
-const startedWorkers = (page: Page) =>
-  page.evaluate(() => (window as unknown as { startedWorkers: string[] }).startedWorkers.slice());
+const importRequests = (page: Page) =>
+  page.evaluate(
+    () => (window as unknown as { postedToWorkers: string[] }).postedToWorkers.filter((n) => n === 'import').length,
+  );
 
 for (const hostile of HOSTILE_CASES) {
   test(`${hostile.name}: opens or says what is wrong, off the main thread, and the page still answers`, async ({
@@ -44,11 +52,11 @@ for (const hostile of HOSTILE_CASES) {
     const main = paths[0].replace(/^.*\//, '');
     const pageErrors: string[] = [];
     page.on('pageerror', (error) => pageErrors.push(error.message));
-    await recordWorkers(page);
+    await recordWorkerMessages(page);
     await openEditor(page, APP);
     await expect(page.getByRole('status').filter({ hasText: 'Opened Fox' })).toBeVisible();
     const foxNodes = await nodeCount(page);
-    const workersBefore = (await startedWorkers(page)).length;
+    const requestsBefore = await importRequests(page);
 
     await page.getByLabel('Import', { exact: true }).setInputFiles(paths);
     const opened = page.getByRole('status').filter({ hasText: `Opened ${main.replace(/\.[^.]+$/, '')}` });
@@ -56,7 +64,7 @@ for (const hostile of HOSTILE_CASES) {
     await expect(opened.or(alert).first()).toBeVisible({ timeout: 150_000 });
 
     // The import ran in its worker, not on the page.
-    expect((await startedWorkers(page)).slice(workersBefore)).toContain('import');
+    expect(await importRequests(page)).toBe(requestsBefore + 1);
     if (await alert.isVisible()) {
       await expect(alert).toContainText(main); // names the file, and gltf-io's message names the part
       expect(await nodeCount(page)).toBe(foxNodes); // the open document stays as it was

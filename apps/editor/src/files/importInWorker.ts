@@ -9,19 +9,33 @@ export class ImportCancelled extends Error {
   override readonly name = 'ImportCancelled';
 }
 
-/** Imports `set` in a fresh worker; `onStage` as it goes. `cancel()` stops it and rejects with ImportCancelled. */
+/**
+ * The worker between imports: it keeps gltf-io loaded (parsing it again for every open cost seconds on a busy
+ * machine, more with the dev server's unbundled modules). A cancelled or crashed worker is not kept.
+ */
+let idle: Worker | null = null;
+
+const startWorker = () => new Worker(new URL('./importWorker.ts', import.meta.url), { type: 'module', name: 'import' });
+
+/** Imports `set` in the import worker; `onStage` as it goes. `cancel()` stops it and rejects with ImportCancelled. */
 export function importInWorker(
   set: FileSet,
   onStage: (stage: ImportStage) => void = () => undefined,
 ): { result: Promise<ImportResult>; cancel(): void } {
-  const worker = new Worker(new URL('./importWorker.ts', import.meta.url), { type: 'module', name: 'import' });
+  const worker = idle ?? startWorker();
+  idle = null;
+  const release = () => {
+    worker.onmessage = worker.onerror = null;
+    if (idle) worker.terminate();
+    else idle = worker;
+  };
   let reject: (e: Error) => void = () => undefined;
   const result = new Promise<ImportResult>((resolve, fail) => {
     reject = fail;
     worker.onmessage = (event: MessageEvent<ImportReply>) => {
       const m = event.data;
       if (m.type === 'progress') return onStage(m.stage);
-      worker.terminate();
+      release();
       if (m.type === 'done')
         resolve({ document: m.document, source: sourceOf(set, m.document, m.mapping), warnings: m.warnings });
       else void errorOf(m.error).then(fail);

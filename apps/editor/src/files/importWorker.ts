@@ -1,5 +1,6 @@
 // Import (preflight and conversion to the rig model) off the main thread: a huge or hostile file keeps the
-// worker busy, never the page. One request per worker; cancelling terminates it.
+// worker busy, never the page. One request at a time; the page reuses the worker for the next one, and
+// cancelling terminates it.
 /// <reference lib="webworker" />
 import type { GltfSource } from '@bonework/gltf-io';
 import { importFileSet, loadGltfIo } from './gltfFiles';
@@ -15,7 +16,7 @@ scope.onmessage = async (event: MessageEvent<ImportRequest>) => {
     reply({ type: 'progress', stage: 'reading' });
     const { document, source, warnings } = await importFileSet(event.data.set);
     reply({ type: 'progress', stage: 'sending' });
-    // The model's arrays move to the page instead of being copied; this worker ends after the reply.
+    // The model's arrays move to the page instead of being copied (the worker keeps nothing of an import).
     reply({ type: 'done', document, mapping: mappingOf(source), warnings }, transferablesOf(document));
   } catch (error) {
     reply({ type: 'error', error: failureOf(error) });
