@@ -26,15 +26,15 @@ async function storage(page: Page, change: string | null = null): Promise<{ keys
     const db = await new Promise<IDBDatabase>((resolve, reject) => {
       const request = indexedDB.open('bonework');
       request.onsuccess = () => resolve(request.result);
-      request.onerror = () => reject(request.error);
+      request.onerror = () => reject(request.error ?? new Error('IndexedDB failed'));
     });
     const run = <T>(mode: IDBTransactionMode, f: (s: IDBObjectStore) => IDBRequest<T>) =>
       new Promise<T>((resolve, reject) => {
         const request = f(db.transaction('session', mode).objectStore('session'));
         request.onsuccess = () => resolve(request.result);
-        request.onerror = () => reject(request.error);
+        request.onerror = () => reject(request.error ?? new Error('IndexedDB failed'));
       });
-    const doc = (await run('readonly', (s) => s.get('document'))) as any;
+    const doc = await run<any>('readonly', (s) => s.get('document'));
     if (change) {
       const damaged =
         change === 'string'
@@ -131,7 +131,7 @@ for (const [damage, problem] of [
     await alert.getByRole('button', { name: 'Download damaged session' }).click();
     const file = await download;
     expect(file.suggestedFilename()).toMatch(/^bonework-autosave-set-aside-.*\.json$/);
-    const saved = JSON.parse(readFileSync((await file.path())!, 'utf8'));
+    const saved = JSON.parse(readFileSync(await file.path(), 'utf8'));
     expect(saved.problem).toMatch(problem);
     const text = JSON.stringify(saved.records.document);
     if (damage === 'string') expect(saved.records.document).toBe('not a session');

@@ -174,7 +174,7 @@ const bench = {
   async setup(): Promise<void> {
     await peer({ doc: await baseDocument() });
     runtime!.evaluate(null, 0);
-    renderer.camera.frameAll(doc, runtime!);
+    renderer.camera.frameAll(doc, runtime);
   },
   /** Interleaved batches of ours and the peer's update for `kind`; medians in ms and a check that both draw alike. */
   async run(kind: Edit, batches: number, perBatch: number) {

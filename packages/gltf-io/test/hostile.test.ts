@@ -33,7 +33,7 @@ async function refusal(name: string): Promise<GltfError> {
     await importGltf(input(name));
   } catch (error) {
     if (error instanceof GltfError) return error;
-    throw new Error(`${name}: not a GltfError: ${(error as Error).message}`);
+    throw new Error(`${name}: not a GltfError: ${(error as Error).message}`, { cause: error });
   }
   throw new Error(`${name}: opened, expected a refusal`);
 }
