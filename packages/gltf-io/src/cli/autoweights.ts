@@ -36,6 +36,7 @@ and a root-chain joint outside the mesh (a root bone on the ground). Each mesh i
       format,
       maxInfluences: 4,
       basename: basename(out, extname(out)),
+      lastUseOfSource: true,
     });
     for (const warning of [...warnings, ...bound.warnings, ...result.warnings]) output.err(`warning: ${warning}`);
     for (const mesh of bound.meshes) {

@@ -12,6 +12,11 @@ export interface ExportOptions {
   readonly maxInfluences?: 4 | 8;
   /** File name stem for `.gltf` output and its `.bin` (default "model"). */
   readonly basename?: string;
+  /**
+   * The source is not exported again (a `rig` command): write into its glTF-Transform Document instead of a
+   * copy, which on a 100,000-node file saves seconds. The editor exports the same source many times: not there.
+   */
+  readonly lastUseOfSource?: boolean;
 }
 
 export type ExportResult =
@@ -43,6 +48,7 @@ export async function exportGltf(
   const gltf = await writeBack(document, source, {
     maxInfluences: options.maxInfluences ?? 4,
     warn: (message) => warnings.push(message),
+    inPlace: options.lastUseOfSource ?? false,
   });
   dropUnusedBuffers(gltf);
   for (const name of source?.extensionsUsed ?? []) {

@@ -19,6 +19,8 @@ import { AccessorWriter, disposeUnused } from './accessors';
 export interface WriteOptions {
   readonly maxInfluences: 4 | 8;
   readonly warn: (message: string) => void;
+  /** Write into the source's Document itself (its last use) rather than a copy. */
+  readonly inPlace?: boolean;
 }
 
 /**
@@ -28,7 +30,7 @@ export interface WriteOptions {
  */
 export async function writeBack(doc: RigDocument, source: GltfSource | null, options: WriteOptions): Promise<Document> {
   const original = source ? await source.gltf() : null;
-  const gltf = original ? cloneDocument(original) : new Document();
+  const gltf = original ? (options.inPlace ? original : cloneDocument(original)) : new Document();
   const context = new WriteContext(gltf, doc, source, options, !original?.getRoot().getDefaultScene());
   context.writeNodes();
   context.writeScenes();
@@ -90,11 +92,14 @@ class WriteContext {
       const node = fileIndex >= 0 ? fileNodes[fileIndex] : this.gltf.createNode();
       used.add(node);
       const renamed = from < 0 || importedBones[from].name !== bone.name;
-      node.setName(renamed ? bone.name : this.source!.nodeNames[fileIndex]);
-      node
-        .setTranslation([...bone.rest.translation])
-        .setRotation([...bone.rest.rotation])
-        .setScale([...bone.rest.scale]);
+      const name = renamed ? bone.name : this.source!.nodeNames[fileIndex];
+      if (node.getName() !== name) node.setName(name);
+      // A rest the editor did not replace keeps the file's values (and costs no graph event per node).
+      if (fileIndex < 0 || bone.rest !== importedBones[from].rest)
+        node
+          .setTranslation([...bone.rest.translation])
+          .setRotation([...bone.rest.rotation])
+          .setScale([...bone.rest.scale]);
       return node;
     });
     fileNodes.forEach((node, i) => {
@@ -109,9 +114,14 @@ class WriteContext {
         this.options.warn(`nodes[${i}] "${node.getName()}" was removed with its ${carried.join(', ')}`);
       node.dispose();
     });
-    for (const node of this.boneNodes) for (const child of node.listChildren()) node.removeChild(child);
+    // Re-parent only what moved: a 100,000-node file that was not restructured is not rebuilt edge by edge.
     this.doc.skeleton.bones.forEach((bone, i) => {
-      if (bone.parent >= 0) this.boneNodes[bone.parent].addChild(this.boneNodes[i]);
+      const node = this.boneNodes[i];
+      const parent = bone.parent >= 0 ? this.boneNodes[bone.parent] : null;
+      const current = node.getParentNode();
+      if (current === parent) return;
+      current?.removeChild(node);
+      parent?.addChild(node);
     });
   }
 
@@ -175,8 +185,12 @@ class WriteContext {
       const target = fileSkins[i] ?? this.gltf.createSkin();
       const missing = skin.joints.filter((joint) => !boneIndex.has(joint));
       if (missing.length > 0) throw new RangeError(`skin "${skin.name}": joints ${missing.join(', ')} are not bones`);
-      for (const joint of target.listJoints()) target.removeJoint(joint);
-      for (const joint of skin.joints) target.addJoint(node(joint));
+      const joints = skin.joints.map(node);
+      const written = target.listJoints();
+      if (written.length !== joints.length || written.some((joint, j) => joint !== joints[j])) {
+        for (const joint of written) target.removeJoint(joint);
+        for (const joint of joints) target.addJoint(joint);
+      }
       const root = this.skeletonRootOf(skin, boneIndex);
       target.setSkeleton(root >= 0 ? this.boneNodes[root] : null);
       if (skin !== this.imported?.skins[i] || !target.getInverseBindMatrices()) {

@@ -26,6 +26,7 @@ Only files inside IN's folder are read (a URI out of it is refused) and none of 
       format,
       maxInfluences: max === '8' ? 8 : 4,
       basename: basename(out, extname(out)),
+      lastUseOfSource: true,
     });
     for (const warning of [...warnings, ...result.warnings]) output.err(`warning: ${warning}`);
     const written = await writeExport(result, out, { keep: resources });
