@@ -6,6 +6,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { STATIC_BASE, STATIC_PORT } from '../playwright.config';
 import { openEditor } from './editorHelpers';
+import { RECORD_VERSION } from '../../apps/editor/src/files/sessionRecord';
 
 const APP = `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`;
 
@@ -106,7 +107,12 @@ for (const [damage, problem] of [
   ['bad parent', /edit\.rig\.skeleton\.bones\[3\]\.parent: expected an integer in -1\.\.2, got number 99/],
   ['edit: null', /edit: expected an object, got null/],
   ['string', /not a Bonework session: the record is a string \("not a session"\)/],
-  ['future version', /version: written by a newer Bonework \(session version 2; this one reads up to 1\)/],
+  [
+    'future version',
+    new RegExp(
+      `version: written by a newer Bonework \\(session version ${RECORD_VERSION + 1}; this one reads up to ${RECORD_VERSION}\\)`,
+    ),
+  ],
 ] as const) {
   test(`a stored session with ${damage} is set aside: the app starts with the sample, says why and offers it for download`, async ({
     page,
@@ -135,7 +141,8 @@ for (const [damage, problem] of [
     expect(saved.problem).toMatch(problem);
     const text = JSON.stringify(saved.records.document);
     if (damage === 'string') expect(saved.records.document).toBe('not a session');
-    else if (damage === 'edit: null') expect(saved.records.document).toMatchObject({ version: 1, edit: null });
+    else if (damage === 'edit: null')
+      expect(saved.records.document).toMatchObject({ version: RECORD_VERSION, edit: null });
     else expect(text).toContain('Tail_Damaged');
     if (damage === 'bad parent') expect(saved.records.document.edit.rig.skeleton.bones[3].parent).toBe(99);
     expect(saved.records.files.origin.files[0].name).toBe('Fox.glb');
