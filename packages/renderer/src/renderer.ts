@@ -528,7 +528,7 @@ export class Renderer {
    * Frames the named bones (head to tail, as drawn) in the current pose: the editor's frame-selected.
    * Returns false (camera unchanged) when none of them is drawn.
    */
-  frameBones(names: readonly string[], runtime: RigRuntimeLike): boolean {
+  frameBones(names: readonly string[], runtime: RigRuntimeLike, pad = 0): boolean {
     const layout = this.boneLayout;
     if (!layout || !this.doc) return false;
     updateBoneSegments(layout, runtime.pose.world, this.sceneRadius * 0.1);
@@ -545,8 +545,12 @@ export class Renderer {
       }
     });
     if (!(min[0] <= max[0])) return false;
+    const margin = pad * Math.max(1e-3, Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]));
     this.syncAspect();
-    this.camera.frameBounds(min, max);
+    this.camera.frameBounds(
+      min.map((v) => v - margin),
+      max.map((v) => v + margin),
+    );
     return true;
   }
 

@@ -2,7 +2,7 @@
 // Rig tools panel: the middle of the limb under a point, the model's size, which bones can take children, the
 // shortest bone, X-mirror's centre line, and Snap to centre.
 import { mat4 } from 'gl-matrix';
-import { boneIndex, type RigDocument, type Skeleton, type Vec3 } from '@bonework/skeleton';
+import { boneIndex, restWorldMatrices, type RigDocument, type Skeleton, type Vec3 } from '@bonework/skeleton';
 import { meshBounds, moveJointCommand, restHead } from '../commands/rigCommands';
 import type { EditorStore } from '../store/store';
 import type { ViewportSession } from '../tools/viewportSession';
@@ -59,13 +59,7 @@ export const tooShortMessage = (parent: string) =>
 
 /** A bone's world rest matrix. */
 export function restWorldOf(sk: Skeleton, i: number): mat4 {
-  const m = mat4.create();
-  for (let j = i; j >= 0; j = sk.bones[j].parent) {
-    const r = sk.bones[j].rest;
-    const local = mat4.fromRotationTranslationScale(mat4.create(), r.rotation, r.translation, r.scale);
-    mat4.multiply(m, local, m);
-  }
-  return m;
+  return mat4.clone(restWorldMatrices(sk).subarray(16 * i, 16 * i + 16)); // the skeleton's one rest pass
 }
 
 /** Moves the active joint to the middle of the mesh under it (seen from the camera). */

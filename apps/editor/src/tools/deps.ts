@@ -20,6 +20,8 @@ export interface ViewRenderer {
   setDocument(doc: RigDocument): void;
   whenReady(): Promise<void>;
   render(runtime: RigRuntimeLike, view: ViewState): void;
+  /** Frames the named bones (head to tail, as drawn), `pad` × their size around; false when none is drawn. */
+  frameBones(names: readonly string[], runtime: RigRuntimeLike, pad?: number): boolean;
   updateSkinWeights(mesh: number, primitive: number, first?: number, count?: number, doc?: RigDocument): void;
 }
 

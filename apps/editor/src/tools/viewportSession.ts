@@ -227,29 +227,11 @@ export class ViewportSession {
   private frameCamera(kind: 'selected' | 'all'): void {
     const { rig, runtime } = this;
     if (!rig || !runtime) return;
-    const camera = this.deps.renderer.camera;
-    const s = this.deps.store.getState();
-    if (kind !== 'selected' || s.selection.length === 0) return camera.frameAll(rig, runtime);
-    const min = [Infinity, Infinity, Infinity];
-    const max = [-Infinity, -Infinity, -Infinity];
-    const world = runtime.pose.world;
-    const bones = rig.skeleton.bones;
-    for (const name of s.selection) {
-      const i = runtime.layout.indexOf(name);
-      // The bone from its head to its children's heads.
-      const points = [i, ...bones.flatMap((b, c) => (b.parent === i ? [c] : []))];
-      for (const p of points) {
-        for (let k = 0; k < 3; k++) {
-          min[k] = Math.min(min[k], world[16 * p + 12 + k]);
-          max[k] = Math.max(max[k], world[16 * p + 12 + k]);
-        }
-      }
-    }
-    const pad = 0.15 * Math.max(1e-3, Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]));
-    camera.frameBounds(
-      min.map((v) => v - pad),
-      max.map((v) => v + pad),
-    );
+    const { renderer, store } = this.deps;
+    const selection = store.getState().selection;
+    // The renderer's one frame-selected rule (the bones as drawn, head to tail); a selection of no drawn bone frames all.
+    if (kind === 'selected' && selection.length > 0 && renderer.frameBones(selection, runtime, 0.15)) return;
+    renderer.camera.frameAll(rig, runtime);
   }
 
   /** Draws one frame (brings the runtime up to the shown document first). */

@@ -49,6 +49,7 @@ export function fakeSession(rig: RigDocument, mode: Mode) {
     setDocument: vi.fn(),
     whenReady: () => new Promise<void>(() => {}),
     render: vi.fn(),
+    frameBones: vi.fn(() => false),
     updateSkinWeights: vi.fn(),
   };
   const picker = {
