@@ -6,6 +6,7 @@
 import { RigRuntime, type Primitive, type RigDocument, type Vec3 } from '@bonework/skeleton';
 import { DEFAULT_VIEW, Renderer, type ViewState } from '@bonework/renderer';
 import { cylinder } from '../renderer/synthetic';
+import { emptyDocument } from '../../../apps/editor/src/model/editState';
 import { SessionParts } from '../../../apps/editor/src/files/sessionParts';
 import { RECORD_VERSION } from '../../../apps/editor/src/files/sessionRecord';
 import { listKeys, writeRecords } from '../../../apps/editor/src/files/sessionStorage';
@@ -14,18 +15,7 @@ export type Edit = 'rename' | 'move-joint' | 'paint-dab' | 'autosave';
 
 const canvas = document.getElementById('viewport') as HTMLCanvasElement;
 const renderer = new Renderer(canvas, { antialias: false, preserveDrawingBuffer: true });
-const EMPTY: RigDocument = {
-  name: 'empty',
-  skeleton: { bones: [] },
-  skins: [],
-  meshes: [],
-  instances: [],
-  materials: [],
-  images: [],
-  clips: [],
-  scenes: [],
-  scene: -1,
-};
+const EMPTY: RigDocument = emptyDocument('empty');
 const VIEW: ViewState = { ...DEFAULT_VIEW, grid: false, bones: { ...DEFAULT_VIEW.bones, visible: false } };
 
 async function texturePng(size: number): Promise<Uint8Array> {
