@@ -80,11 +80,6 @@ export async function saveSession(session: SavedSession, withFiles = true): Prom
   return savedAt;
 }
 
-/** Forgets what this tab knows is in storage, so that the next save writes every part (benchmarks, tests). */
-export function forgetStoredParts(): void {
-  parts = new SessionParts();
-}
-
 export type SaveOutcome =
   | { readonly ok: true; readonly at: number }
   /** `full`: the browser's storage for the site is full. */
