@@ -290,6 +290,18 @@ test('an edit re-uploads only what it changed: a rename nothing, new weights the
   expect(r.geometryIoU).toBeGreaterThanOrEqual(0.99);
 });
 
+test('a cancelled paint stroke draws the weights the document has again, not the stroke’s', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    h.loadCylinder({ bones: 2 });
+    h.rotateBone('B1', [0, 0, 1], 90);
+    h.setCamera({ yaw: 0, pitch: 0, target: [0, 1, 0], distance: 5 });
+    h.paintAndCancel(0); // the stroke would stand the cylinder straight; cancelled, it is bent again
+    return h.silhouetteIoU('linear');
+  });
+  expect(r.iou).toBeGreaterThanOrEqual(0.99);
+});
+
 test('a rigid mesh hanging under a bone follows it', async () => {
   const r = await page.evaluate(() => {
     const h = window.harness;

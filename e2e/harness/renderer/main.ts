@@ -319,6 +319,14 @@ const harness = {
     renderer.setDocument(next);
     return { before, after: renderer.uploadCounts() };
   },
+  /** A stroke (paintAll's weights, uploaded as a draft) that is then cancelled: the document goes back. */
+  paintAndCancel(joint: number): void {
+    const { doc: old, runtime: oldRuntime } = need();
+    harness.paintAll(joint);
+    doc = old;
+    runtime = oldRuntime;
+    renderer.setDocument(old);
+  },
   frameBones(names: string[]): boolean {
     return renderer.frameBones(names, need().runtime);
   },

@@ -264,7 +264,7 @@ export class Renderer {
     // stroke paints on the pose at its start); the next pose or runtime change re-skins with the new weights.
     if (!primitive || !this.docGpu) return;
     const count = vertexCount ?? primitive.vertexCount - firstVertex;
-    this.docGpu.updateSkinWeights(meshIndex, primitiveIndex, primitive, firstVertex, count);
+    this.docGpu.updateSkinWeights(meshIndex, primitiveIndex, primitive, firstVertex, count, this.doc!);
   }
 
   /** Matches the drawing buffer to the canvas's CSS size × devicePixelRatio. */

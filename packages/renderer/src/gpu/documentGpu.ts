@@ -146,14 +146,24 @@ export class DocumentGpu {
    * Uploads the weights of vertices [first, first + count) of `primitive` (painting), which takes the place
    * of the primitive drawn at [mesh][index]: a later sync that brings `primitive` again uploads nothing.
    */
-  updateSkinWeights(mesh: number, index: number, primitive: Primitive, first: number, count: number): void {
+  updateSkinWeights(
+    mesh: number,
+    index: number,
+    primitive: Primitive,
+    first: number,
+    count: number,
+    doc: RigDocument,
+  ): void {
     const gpu = this.primitives[mesh]?.[index];
     if (!gpu) return;
+    // The buffer now holds `primitive`'s weights, not those of the primitive it was made for: a later sync that
+    // brings that one back (a cancelled stroke, an undo) must upload its weights again.
+    for (const [key, value] of this.byPrimitive) if (value === gpu) this.byPrimitive.delete(key);
+    this.doc = doc;
     if (influencesOf(primitive) !== gpu.influences) {
       // Influence count changed (4 ↔ 8, or a skin appeared): the vertex layout changes, so re-create.
       const fresh = new PrimitiveGpu(this.gl, this.program, primitive);
       this.counts.primitivesUploaded++;
-      for (const [key, value] of this.byPrimitive) if (value === gpu) this.byPrimitive.set(key, fresh);
       gpu.dispose();
       this.primitives[mesh][index] = fresh;
       this.byPrimitive.set(primitive, fresh);
@@ -182,18 +192,12 @@ export class DocumentGpu {
    */
   restore(program: twgl.ProgramInfo, doc: RigDocument, nodeIndex: ReadonlyMap<string, number>): void {
     this.program = program;
-    const bitmaps = new Map([...this.byImage].map(([image, gpu]) => [image, gpu.bitmap]));
     this.byPrimitive.clear();
+    this.primitives = [];
     this.instances = [];
-    this.byImage.clear();
     this.doc = null;
-    for (const [image, bitmap] of bitmaps) {
-      this.byImage.set(image, {
-        bitmap,
-        texture: bitmap ? imageTexture(this.gl, bitmap) : null,
-        decoded: Promise.resolve(),
-      });
-    }
+    // The same entries, so that an image still decoding when the context was lost lands in the new context.
+    for (const gpu of this.byImage.values()) gpu.texture = gpu.bitmap ? imageTexture(this.gl, gpu.bitmap) : null;
     void this.sync(doc, nodeIndex);
   }
 }
