@@ -103,6 +103,18 @@ describe('autosave writes what changed', () => {
     expect(part).toBeDefined();
   });
 
+  it('a part deleted behind its back (another tab) is written again, never referenced while gone', async () => {
+    const first = editStateOf(makeRig());
+    await saveSession(session(first));
+    const document = (await readRecords(['document'])).document as { edit: { rig: { meshes: { $part: string }[] } } };
+    await writeRecords({}, [document.edit.rig.meshes[0].$part]); // as a late write of another tab would
+    const renamed = renameBoneIn(first, 'Spine', 'Chest');
+    await saveSession(session(renamed), false);
+    const { session: back, damaged } = await loadSession();
+    expect(damaged).toBeNull();
+    expect(back?.edit).toEqual(renamed);
+  });
+
   it('still reads a version 1 record that holds everything inline', async () => {
     const edit = editStateOf(makeRig());
     expect(RECORD_VERSION).toBe(2);

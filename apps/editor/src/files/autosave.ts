@@ -6,7 +6,7 @@ import type { FileSet } from '../model/fileSet';
 import type { EditorStore } from '../store/store';
 import { problemOf, readSessionRecords, RECORD_VERSION, type FilesRecord, type SavedSession } from './sessionRecord';
 import { PART_PREFIX, SessionParts } from './sessionParts';
-import { isStorageFull, listKeys, readRecords, setAside, writeRecords } from './sessionStorage';
+import { isStorageFull, listKeys, MissingRecordsError, readRecords, setAside, writeRecords } from './sessionStorage';
 
 export type { SavedSession } from './sessionRecord';
 
@@ -75,7 +75,16 @@ export async function saveSession(session: SavedSession, withFiles = true): Prom
   const split = parts.split(session.edit);
   const document = { version: RECORD_VERSION, edit: split.edit, dirty: session.dirty, savedAt };
   const files: FilesRecord = { origin: session.origin, lastOpened: session.lastOpened };
-  await writeRecords({ ...split.put, ...(withFiles ? { files } : {}), document }, split.remove);
+  const kept = split.keys.filter((key) => !(key in split.put));
+  try {
+    await writeRecords({ ...split.put, ...(withFiles ? { files } : {}), document }, split.remove, kept);
+  } catch (error) {
+    if (!(error instanceof MissingRecordsError)) throw error;
+    // Another tab deleted parts this one thought stored (its write landed after the lock moved): write every
+    // part again, under new keys, rather than a document that refers to records that are gone.
+    parts = new SessionParts(await listKeys(PART_PREFIX));
+    return saveSession(session, withFiles);
+  }
   parts.committed(split);
   return savedAt;
 }

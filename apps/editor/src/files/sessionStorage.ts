@@ -58,14 +58,46 @@ export async function readRecords<K extends string>(keys: readonly K[]): Promise
   return Object.fromEntries(keys.map((k, i) => [k, requests[i].value])) as Record<K, unknown>;
 }
 
-/** Writes `put` and deletes `remove`, all or nothing. */
+/** A write that needed records another writer had deleted (see writeRecords' `require`). */
+export class MissingRecordsError extends Error {
+  override readonly name = 'MissingRecordsError';
+  constructor(readonly keys: readonly string[]) {
+    super(`records ${keys.join(', ')} are no longer stored`);
+  }
+}
+
+/**
+ * Writes `put` and deletes `remove`, all or nothing. `require`: keys that must still be stored for the write to
+ * make sense (records the new ones refer to); when one is gone the write is not made (MissingRecordsError).
+ */
 export async function writeRecords(
   put: Readonly<Record<string, unknown>>,
   remove: readonly string[] = [],
+  require: readonly string[] = [],
 ): Promise<void> {
-  await transaction('readwrite', (s) => {
+  let missing: string[] = [];
+  let failure: unknown = null;
+  const write = (s: IDBObjectStore) => {
     for (const key of remove) s.delete(key);
     for (const [key, value] of Object.entries(put)) s.put(value, key);
+  };
+  await transaction('readwrite', (s) => {
+    if (require.length === 0) return write(s);
+    // Checked in the same transaction as the write, so no other writer comes between.
+    const keys = s.getAllKeys();
+    keys.onsuccess = () => {
+      const present = new Set(keys.result);
+      missing = require.filter((key) => !present.has(key));
+      try {
+        if (missing.length > 0) s.transaction.abort();
+        else write(s);
+      } catch (error) {
+        failure = error;
+        s.transaction.abort();
+      }
+    };
+  }).catch((error: unknown) => {
+    throw failure ?? (missing.length > 0 ? new MissingRecordsError(missing) : error);
   });
 }
 
