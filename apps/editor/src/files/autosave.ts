@@ -35,9 +35,11 @@ export interface DamagedSession {
 export async function loadSession(): Promise<{ session: SavedSession | null; damaged: DamagedSession | null }> {
   let records: Record<string, unknown>;
   let referenced: string[];
+  let present: string[];
   try {
     // Every part in storage is this session's (orphans too: the next save deletes what it does not use).
-    parts = new SessionParts(await listKeys(PART_PREFIX));
+    present = await listKeys(PART_PREFIX);
+    parts = new SessionParts(present);
     records = await readRecords(SESSION_KEYS);
     referenced = SessionParts.referenced((records.document as { edit?: unknown } | null)?.edit);
     Object.assign(records, await readRecords(referenced));
@@ -55,7 +57,7 @@ export async function loadSession(): Promise<{ session: SavedSession | null; dam
     const problem = problemOf(error);
     // Set aside with the parts it references; nothing else may write over them.
     const keys = [...SESSION_KEYS, ...referenced];
-    parts = new SessionParts();
+    parts = new SessionParts(present.filter((key) => !referenced.includes(key))); // orphans: the next save deletes them
     try {
       return { session: null, damaged: { problem, key: await setAside(keys, problem) } };
     } catch {
