@@ -1,7 +1,11 @@
 // Per frame: pose evaluation (clip sampling + world matrices) and CPU skinning of every vertex.
-// Ours: RigRuntime.evaluate + skinPrimitive (LBS, positions). Peer, in the same run: three.js
-// AnimationMixer.update + updateMatrixWorld + SkinnedMesh.getVertexPosition over all vertices
-// (getVertexPosition reads bone.matrixWorld directly, so skeleton.update() is not needed).
+// Ours: RigRuntime.evaluate + skinPrimitive (LBS, positions, world space). Peer of skinning.lbs.*, in the same
+// run: what a three.js user skinning on the CPU would write — AnimationMixer.update + updateMatrixWorld +
+// skeleton.update(), then their own loop over skeleton.boneMatrices (each bone's matrix folded once per frame
+// with the mesh's bind matrices, then one affine 3×4 transform per influence), not three's slowest API.
+// Before timing, both are set to the same clip time and their world positions compared (max difference in the
+// note). skinning.lbs-getvertexposition.* keeps the older comparison with SkinnedMesh.getVertexPosition (a full
+// 4×4 multiply per influence per vertex; it reads bone.matrixWorld directly, so skeleton.update() is not needed).
 //
 // skinning.lbs.* runs the production skinLinear (the wasm SIMD kernel where it is used, see
 // linearSkinningKernel). skinning.kernel.* times the skinning alone (no pose evaluation) on the
@@ -164,6 +168,116 @@ function peerCase(root: THREE.Object3D, clip: THREE.AnimationClip): PeerCase {
   };
 }
 
+/**
+ * The fastest CPU skinning a three.js user would write: per frame, the mixer, the world matrices and
+ * skeleton.update() (boneMatrices = matrixWorld · boneInverse), then per bone one matrix
+ * M = mesh.matrixWorld · bindMatrixInverse · boneMatrix · bindMatrix (what three's shader applies, folded), and
+ * per vertex Σ w · M_j · p in world space, with M as 3×4 affine in one Float32Array.
+ */
+interface LoopPeer extends PeerCase {
+  readonly meshes: readonly { readonly rest: ArrayLike<number>; readonly out: Float32Array }[];
+  setTime(seconds: number): void;
+}
+
+function loopPeerCase(root: THREE.Object3D, clip: THREE.AnimationClip): LoopPeer {
+  const meshes: THREE.SkinnedMesh[] = [];
+  root.traverse((o) => {
+    if ((o as THREE.SkinnedMesh).isSkinnedMesh) meshes.push(o as THREE.SkinnedMesh);
+  });
+  const mixer = new THREE.AnimationMixer(root);
+  const action = mixer.clipAction(clip);
+  action.play();
+  const folded = new THREE.Matrix4();
+  const jobs = meshes.map((mesh) => ({
+    mesh,
+    positions: mesh.geometry.attributes.position.array,
+    joints: mesh.geometry.attributes.skinIndex.array,
+    weights: mesh.geometry.attributes.skinWeight.array,
+    affine: new Float32Array(12 * mesh.skeleton.bones.length),
+    out: new Float32Array(3 * mesh.geometry.attributes.position.count),
+  }));
+  const skin = () => {
+    root.updateMatrixWorld(true);
+    for (const job of jobs) {
+      const { mesh, positions, joints, weights, affine, out } = job;
+      mesh.skeleton.update();
+      const bones = mesh.skeleton.boneMatrices;
+      for (let b = 0; b < mesh.skeleton.bones.length; b++) {
+        folded
+          .fromArray(bones, 16 * b)
+          .premultiply(mesh.bindMatrixInverse)
+          .premultiply(mesh.matrixWorld);
+        folded.multiply(mesh.bindMatrix);
+        const e = folded.elements;
+        affine.set([e[0], e[1], e[2], e[4], e[5], e[6], e[8], e[9], e[10], e[12], e[13], e[14]], 12 * b);
+      }
+      for (let v = 0, n = out.length / 3; v < n; v++) {
+        const x = positions[3 * v],
+          y = positions[3 * v + 1],
+          z = positions[3 * v + 2];
+        let ox = 0,
+          oy = 0,
+          oz = 0;
+        for (let k = 0; k < 4; k++) {
+          const w = weights[4 * v + k];
+          if (w === 0) continue;
+          const m = 12 * joints[4 * v + k];
+          ox += w * (affine[m] * x + affine[m + 3] * y + affine[m + 6] * z + affine[m + 9]);
+          oy += w * (affine[m + 1] * x + affine[m + 4] * y + affine[m + 7] * z + affine[m + 10]);
+          oz += w * (affine[m + 2] * x + affine[m + 5] * y + affine[m + 8] * z + affine[m + 11]);
+        }
+        out[3 * v] = ox;
+        out[3 * v + 1] = oy;
+        out[3 * v + 2] = oz;
+      }
+    }
+  };
+  return {
+    vertices: jobs.reduce((sum, j) => sum + j.out.length / 3, 0),
+    meshes: jobs.map((j) => ({ rest: j.positions, out: j.out })),
+    frame() {
+      mixer.update(FRAME);
+      skin();
+    },
+    setTime(seconds) {
+      mixer.setTime(seconds);
+      skin();
+    },
+  };
+}
+
+/**
+ * The largest distance between ours and the peer's world positions at the same clip time, as a share of the
+ * model's size. Three.js makes one SkinnedMesh per primitive: each is matched to our primitive with the same
+ * rest positions.
+ */
+function maxDifference(doc: RigDocument, peer: LoopPeer, seconds: number): number {
+  const runtime = new RigRuntime(doc).evaluate(0, seconds);
+  peer.setTime(seconds);
+  let worst = 0;
+  let lo = Infinity,
+    hi = -Infinity;
+  for (const { rest, out } of peer.meshes) {
+    let match: Float32Array | null = null;
+    doc.instances.forEach((instance, i) =>
+      doc.meshes[instance.mesh].primitives.forEach((p, k) => {
+        if (match || p.vertexCount * 3 !== out.length) return;
+        for (let c = 0; c < Math.min(30, out.length); c++) if (p.positions[c] !== rest[c]) return;
+        match = new Float32Array(out.length);
+        runtime.skinPrimitive(i, k, match, null, 'linear');
+      }),
+    );
+    if (!match) throw new Error('a three.js skinned mesh has no primitive of ours with the same rest positions');
+    const ours: Float32Array = match;
+    for (let c = 0; c < out.length; c++) {
+      worst = Math.max(worst, Math.abs(ours[c] - out[c]));
+      lo = Math.min(lo, out[c]);
+      hi = Math.max(hi, out[c]);
+    }
+  }
+  return worst / (hi - lo);
+}
+
 /** GLTFLoader in Node cannot decode images: drop textures from the GLB before parsing. */
 function withoutTextures(glb: Uint8Array): ArrayBuffer {
   const view = new DataView(glb.buffer, glb.byteOffset, glb.byteLength);
@@ -198,8 +312,10 @@ function withoutTextures(glb: Uint8Array): ArrayBuffer {
 
 interface Case {
   readonly label: string;
+  document(): Promise<RigDocument>;
   ours(method?: SkinningMethod): Promise<OursCase>;
   peer(): Promise<PeerCase>;
+  loopPeer(): Promise<LoopPeer>;
 }
 
 function modelCase(model: string): Case {
@@ -208,15 +324,21 @@ function modelCase(model: string): Case {
     if (!existsSync(file)) throw new Error(`missing ${file}`);
     return new Uint8Array(readFileSync(file));
   };
+  const document = async () => (await importGltf(bytes())).document;
+  const three = () => new GLTFLoader().parseAsync(withoutTextures(bytes()), '');
   return {
     label: model,
+    document,
     async ours(method) {
-      const { document } = await importGltf(bytes());
-      return oursCase(document, 0, method);
+      return oursCase(await document(), 0, method);
     },
     async peer() {
-      const gltf = await new GLTFLoader().parseAsync(withoutTextures(bytes()), '');
+      const gltf = await three();
       return peerCase(gltf.scene, gltf.animations[0]);
+    },
+    async loopPeer() {
+      const gltf = await three();
+      return loopPeerCase(gltf.scene, gltf.animations[0]);
     },
   };
 }
@@ -335,6 +457,10 @@ function syntheticThree(doc: RigDocument): { root: THREE.Object3D; clip: THREE.A
 let synthetic: RigDocument | null = null;
 const syntheticCase: Case = {
   label: 'synthetic-100k',
+  async document() {
+    synthetic ??= syntheticDocument();
+    return synthetic;
+  },
   async ours(method) {
     synthetic ??= syntheticDocument();
     return oursCase(synthetic, 0, method);
@@ -344,21 +470,61 @@ const syntheticCase: Case = {
     const { root, clip } = syntheticThree(synthetic);
     return peerCase(root, clip);
   },
+  async loopPeer() {
+    synthetic ??= syntheticDocument();
+    const { root, clip } = syntheticThree(synthetic);
+    return loopPeerCase(root, clip);
+  },
 };
 
+/**
+ * Ours against three.js with the user's own loop over boneMatrices, after checking both put the vertices in the
+ * same place. Measured in interleaved batches (ours, peer, ours, …) so a busy moment of the shared machine falls
+ * on both; each side's figure is the median of its batches.
+ */
 async function lbs(c: Case): Promise<BenchResult> {
+  const ours = await c.ours();
+  const peer = await c.loopPeer();
+  if (ours.vertices !== peer.vertices)
+    throw new Error(`vertex counts differ: ours ${ours.vertices}, three.js ${peer.vertices}`);
+  const document = await c.document();
+  const duration = document.clips[0].duration || 1;
+  const difference = Math.max(...[0.25, 0.5, 0.75].map((f) => maxDifference(document, peer, f * duration)));
+  if (!(difference < 1e-4)) throw new Error(`ours and the three.js loop differ by ${difference} of the size`);
+  const oursRates: number[] = [];
+  const peerRates: number[] = [];
+  for (let batch = 0; batch < 5; batch++) {
+    oursRates.push(framesPerSecond(ours.frame, 600) * ours.vertices);
+    peerRates.push(framesPerSecond(() => peer.frame(), 600) * peer.vertices);
+  }
+  return {
+    ours: median(oursRates),
+    peer: median(peerRates),
+    unit: 'vertices/s',
+    higherIsBetter: true,
+    note:
+      `${ours.vertices} vertices; peer three.js AnimationMixer + skeleton.update + a loop over boneMatrices; ` +
+      `max difference ${difference.toExponential(1)} of the size; 5 interleaved batches, CPU time; target ≥ 8×`,
+  };
+}
+
+function median(values: number[]): number {
+  const sorted = [...values].sort((a, b) => a - b);
+  return sorted[sorted.length >> 1];
+}
+
+/** The older comparison: three.js's SkinnedMesh.getVertexPosition over every vertex. */
+async function lbsGetVertexPosition(c: Case): Promise<BenchResult> {
   const ours = await c.ours();
   const peer = await c.peer();
   if (ours.vertices !== peer.vertices)
     throw new Error(`vertex counts differ: ours ${ours.vertices}, three.js ${peer.vertices}`);
-  const oursRate = framesPerSecond(ours.frame) * ours.vertices;
-  const peerRate = framesPerSecond(() => peer.frame()) * peer.vertices;
   return {
-    ours: oursRate,
-    peer: peerRate,
+    ours: framesPerSecond(ours.frame) * ours.vertices,
+    peer: framesPerSecond(() => peer.frame()) * peer.vertices,
     unit: 'vertices/s',
     higherIsBetter: true,
-    note: `${ours.vertices} vertices; peer three.js AnimationMixer + getVertexPosition; target ≥ 10×`,
+    note: `${ours.vertices} vertices; peer three.js AnimationMixer + getVertexPosition (its slowest path)`,
   };
 }
 
@@ -410,6 +576,10 @@ export const benchmarks: Benchmark[] = [
   ...[syntheticCase, modelCase('CesiumMan'), modelCase('Fox'), modelCase('BrainStem')].map((c): Benchmark => ({
     name: `skinning.lbs.${c.label.toLowerCase()}`,
     run: () => lbs(c),
+  })),
+  ...[syntheticCase, modelCase('CesiumMan'), modelCase('Fox'), modelCase('BrainStem')].map((c): Benchmark => ({
+    name: `skinning.lbs-getvertexposition.${c.label.toLowerCase()}`,
+    run: () => lbsGetVertexPosition(c),
   })),
   {
     name: 'skinning.dqs.synthetic-100k',
