@@ -321,6 +321,33 @@ test('a rigid mesh hanging under a bone follows it', async () => {
   expect(r.changed).toBeGreaterThan(300);
 });
 
+test('back faces are culled unless the material is double-sided; a mirroring node turns the front side', async () => {
+  const covered = await page.evaluate(() => {
+    const h = window.harness;
+    const seen = (options: { doubleSided: boolean; mirrored: boolean }, yaw: number) => {
+      h.loadQuad(options);
+      h.setCamera({ yaw, pitch: 0, target: [0, 0, 0], distance: 3 });
+      h.render({ silhouette: true, grid: false });
+      let n = 0;
+      const px = h.pixels();
+      for (let i = 0; i < px.length; i += 4) if (px[i] > 128) n++;
+      return n;
+    };
+    return {
+      front: seen({ doubleSided: false, mirrored: false }, 0),
+      back: seen({ doubleSided: false, mirrored: false }, Math.PI),
+      doubleBack: seen({ doubleSided: true, mirrored: false }, Math.PI),
+      mirroredFront: seen({ doubleSided: false, mirrored: true }, 0),
+      mirroredBack: seen({ doubleSided: false, mirrored: true }, Math.PI),
+    };
+  });
+  expect(covered.front).toBeGreaterThan(2000);
+  expect(covered.back).toBe(0);
+  expect(covered.doubleBack).toBe(covered.front);
+  expect(covered.mirroredFront).toBe(covered.front);
+  expect(covered.mirroredBack).toBe(0);
+});
+
 test('bones draw over the mesh in x-ray, the active bone highlighted; frame-selected fits a bone', async () => {
   const r = await page.evaluate(() => {
     const h = window.harness;

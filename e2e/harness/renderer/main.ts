@@ -11,7 +11,7 @@ import {
   type ViewState,
 } from '@bonework/renderer';
 import { quat } from 'gl-matrix';
-import { cylinder, rigidBox, type CylinderOptions } from './synthetic';
+import { cylinder, quad, rigidBox, type CylinderOptions } from './synthetic';
 import { iou, rasterizeSilhouette } from './raster';
 
 // A hot-updated copy of this module (see the end) must not take the canvas: it gets a detached one.
@@ -91,6 +91,9 @@ const harness = {
   },
   loadBox(): DocumentInfo {
     return use(rigidBox());
+  },
+  loadQuad(options: { doubleSided: boolean; mirrored: boolean }): DocumentInfo {
+    return use(quad(options));
   },
   /** Rest pose (clip null) or a clip at a time; keeps the camera. */
   pose(clip: number | null, time: number): void {

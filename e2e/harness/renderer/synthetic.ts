@@ -249,3 +249,41 @@ export function rigidBox(): RigDocument {
     'box',
   );
 }
+
+/**
+ * A unit quad at the origin facing +Z (counter-clockwise seen from +Z), its material single- or double-sided,
+ * on a node that may mirror it (scale x −1: the same quad, its triangles now clockwise seen from +Z).
+ */
+export function quad(options: { doubleSided: boolean; mirrored: boolean }): RigDocument {
+  const skeleton = createSkeleton([
+    {
+      name: 'Holder',
+      parent: null,
+      rest: { ...IDENTITY_TRANSFORM, scale: options.mirrored ? [-1, 1, 1] : [1, 1, 1] },
+    },
+  ]);
+  const primitive: Primitive = {
+    vertexCount: 4,
+    positions: Float32Array.of(-0.5, -0.5, 0, 0.5, -0.5, 0, 0.5, 0.5, 0, -0.5, 0.5, 0),
+    normals: Float32Array.of(0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1),
+    uvs: null,
+    indices: Uint32Array.of(0, 1, 2, 0, 2, 3),
+    skin: null,
+    morphTargets: [],
+    material: 0,
+  };
+  return {
+    ...documentOf(
+      {
+        skeleton,
+        skins: [],
+        meshes: [{ name: 'quad', primitives: [primitive], morphWeights: [] }],
+        instances: [{ node: 'Holder', mesh: 0, skin: -1, morphWeights: null }],
+      },
+      'quad',
+    ),
+    materials: [
+      { name: 'quad', baseColorFactor: [1, 1, 1, 1], baseColorTexture: -1, doubleSided: options.doubleSided },
+    ],
+  };
+}

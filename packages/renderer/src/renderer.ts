@@ -352,6 +352,8 @@ export class Renderer {
       if (node >= 0) this.scratchModel.set(world.subarray(16 * node, 16 * node + 16));
       else mat4.identity(this.scratchModel);
       mat3.normalFromMat4(this.scratchNormal, this.scratchModel);
+      // glTF: a mirroring node transform (negative determinant) turns the front faces clockwise.
+      gl.frontFace(mat4.determinant(this.scratchModel) < 0 ? gl.CW : gl.CCW);
       u.u_model = this.scratchModel;
       u.u_normalMatrix = this.scratchNormal;
 
@@ -398,6 +400,9 @@ export class Renderer {
         const prim = docGpu.primitives[instance.mesh][p];
         const material = primitive.material >= 0 ? doc.materials[primitive.material] : undefined;
         const texture = material && material.baseColorTexture >= 0 ? docGpu.textures[material.baseColorTexture] : null;
+        // glTF: back faces are culled unless the material is double-sided (the default material is not).
+        if (material?.doubleSided) gl.disable(gl.CULL_FACE);
+        else gl.enable(gl.CULL_FACE);
         const variant = this.variant;
         variant.skin = prim.influences ? skinMode : SkinMode.None;
         variant.eight = prim.influences === 8;
@@ -425,6 +430,8 @@ export class Renderer {
       }
     }
     gl.disable(gl.POLYGON_OFFSET_FILL);
+    gl.disable(gl.CULL_FACE);
+    gl.frontFace(gl.CCW);
   }
 
   private boneColor(name: string, active: string | null): readonly [number, number, number] {
