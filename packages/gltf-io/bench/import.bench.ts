@@ -1,5 +1,8 @@
 // Import of BrainStem.glb and Fox.glb into the Bonework model (preflight + direct read) against
 // three.js GLTFLoader.parse of the same bytes, in the same run. Lower is better; target ratio ≤ 1.0.
+// Each import is timed in CPU time (process.cpuUsage: the machine is shared, and another process taking the
+// core would count against whichever side ran then), ours and the peer alternating, and both are checked to
+// have read the same vertices.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
@@ -8,9 +11,11 @@ import { importGltf } from '../src/index';
 import { preflight } from '../src/preflight';
 import { checkInput } from '../src/read';
 import { readDirectly } from '../src/import/direct';
+import type { RigDocument } from '@bonework/skeleton';
+import type { BufferGeometry, Object3D } from 'three';
 
 const ASSETS = fileURLToPath(new URL('../../../../shared/assets/gltf/', import.meta.url));
-const RUNS = 31;
+const RUNS = 61;
 const WARMUP = 10;
 
 /**
@@ -25,9 +30,10 @@ async function medians(ours: () => Promise<unknown>, peer: () => Promise<unknown
   const times: [number[], number[]] = [[], []];
   for (let i = 0; i < RUNS; i++) {
     for (const [k, run] of [ours, peer].entries()) {
-      const start = performance.now();
+      const start = process.cpuUsage();
       await run();
-      times[k].push(performance.now() - start);
+      const used = process.cpuUsage(start);
+      times[k].push((used.user + used.system) / 1000);
     }
   }
   const median = (t: number[]) => t.sort((a, b) => a - b)[t.length >> 1];
@@ -75,6 +81,41 @@ async function breakdown(bytes: Uint8Array): Promise<string> {
   return `preflight ${checks.toFixed(1)} + reading ${reading.toFixed(1)} ms`;
 }
 
+/** Vertex count and the sum of every position, over all primitives: equal when both read the same geometry. */
+function oursGeometry(doc: RigDocument): [number, number] {
+  let count = 0,
+    sum = 0;
+  for (const mesh of doc.meshes)
+    for (const p of mesh.primitives) {
+      count += p.vertexCount;
+      for (const x of p.positions) sum += x;
+    }
+  return [count, sum];
+}
+
+function peerGeometry(scene: Object3D): [number, number] {
+  let count = 0,
+    sum = 0;
+  const seen = new Set<BufferGeometry>();
+  scene.traverse((o) => {
+    const geometry = (o as { geometry?: BufferGeometry }).geometry;
+    if (!geometry || seen.has(geometry)) return;
+    seen.add(geometry);
+    const position = geometry.attributes.position;
+    count += position.count;
+    for (let i = 0; i < position.count; i++) sum += position.getX(i) + position.getY(i) + position.getZ(i);
+  });
+  return [count, sum];
+}
+
+async function sameGeometry(bytes: Uint8Array, loader: GLTFLoader, buffer: ArrayBuffer): Promise<string> {
+  const [count, sum] = oursGeometry((await importGltf(bytes)).document);
+  const [peerCount, peerSum] = peerGeometry((await loader.parseAsync(buffer, '')).scene);
+  if (count !== peerCount || Math.abs(sum - peerSum) > 1e-6 * Math.max(1, Math.abs(sum)))
+    throw new Error(`ours read ${count} vertices (sum ${sum}), three.js ${peerCount} (sum ${peerSum})`);
+  return `both read ${count} vertices`;
+}
+
 function importBench(model: string): Benchmark {
   return {
     name: `gltf-io.import.${model.toLowerCase()}`,
@@ -82,6 +123,7 @@ function importBench(model: string): Benchmark {
       const bytes = withoutImages(new Uint8Array(readFileSync(`${ASSETS}${model}/glTF-Binary/${model}.glb`)));
       const loader = new GLTFLoader();
       const buffer = bytes.slice().buffer;
+      const same = await sameGeometry(bytes, loader, buffer);
       const [ours, peer] = await medians(
         () => importGltf(bytes),
         () => loader.parseAsync(buffer, ''),
@@ -91,7 +133,7 @@ function importBench(model: string): Benchmark {
         peer,
         unit: 'ms',
         higherIsBetter: false,
-        note: `${await breakdown(bytes)}; ${model}.glb (${(bytes.length / 1024).toFixed(0)} KiB, images stripped) median of ${RUNS}, alternating; peer: three.js GLTFLoader.parse; target ratio ≤ 1.0`,
+        note: `${await breakdown(bytes)}; ${model}.glb (${(bytes.length / 1024).toFixed(0)} KiB, images stripped), ${same}; median CPU time of ${RUNS}, alternating; peer: three.js GLTFLoader.parse; target ratio ≤ 1.0`,
       };
     },
   };

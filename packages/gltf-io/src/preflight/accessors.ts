@@ -149,12 +149,17 @@ const FLOAT_TYPES: ReadonlySet<number> = new Set([5126, FLOAT16, FLOAT64]);
  * Runs after the checks that name the use (weights, keyframes, inverse bind matrices), for whatever they
  * do not cover.
  */
-export function checkFiniteFloats(accessors: readonly AccessorLayout[], buffers: BufferData): void {
+export function checkFiniteFloats(
+  accessors: readonly AccessorLayout[],
+  buffers: BufferData,
+  alreadyChecked: ReadonlySet<number>,
+): void {
   accessors.forEach((layout, a) => {
+    if (alreadyChecked.has(a)) return;
     if (!FLOAT_TYPES.has(layout.componentType) || (layout.byteOffset < 0 && !layout.sparse)) return; // zeros
     const values = readAccessor(layout, buffers);
     if (!values) return;
-    const i = values instanceof Float32Array ? firstNonFinite32(values) : firstNonFinite(values);
+    const i = firstNonFinite(values);
     if (i >= 0) {
       const element = Math.floor(i / layout.components);
       fail('invalid', `accessors[${a}]`, `element ${element} is ${describeFloat(values, element, layout.components)}`);
@@ -170,7 +175,9 @@ function firstNonFinite32(values: Float32Array): number {
   return -1;
 }
 
-function firstNonFinite(values: AccessorValues): number {
+/** The index of the first NaN or ±Infinity, or −1. */
+export function firstNonFinite(values: AccessorValues): number {
+  if (values instanceof Float32Array) return firstNonFinite32(values);
   for (let i = 0; i < values.length; i++) {
     const x = values[i];
     if (x - x !== 0) return i; // 0 for every finite number, NaN for NaN and ±Infinity

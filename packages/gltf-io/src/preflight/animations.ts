@@ -1,6 +1,6 @@
 // Animations: channels point at samplers and nodes that exist, keyframe times are finite and never go back,
 // and each sampler has exactly the outputs its interpolation and target need.
-import { readAccessor, type AccessorLayout } from './accessors';
+import { firstNonFinite, readAccessor, type AccessorLayout } from './accessors';
 import type { BufferData } from './buffers';
 import { arrayAt, describe, fail, indexAt, list, objectAt, oneOf, reqIndex, type Json } from './json';
 import { morphTargetCount } from './references';
@@ -15,7 +15,12 @@ const OUTPUT_TYPE: Readonly<Record<string, string>> = {
 };
 const NORMALIZED_INTS = [5120, 5121, 5122, 5123];
 
-export function checkAnimations(root: Json, accessors: readonly AccessorLayout[], buffers: BufferData): void {
+/** Returns the accessors whose every value it found finite (key times and outputs), for checkFiniteFloats to skip. */
+export function checkAnimations(
+  root: Json,
+  accessors: readonly AccessorLayout[],
+  buffers: BufferData,
+): ReadonlySet<number> {
   const nodes = list(root, 'nodes');
   const meshes = list(root, 'meshes');
   const checkedInputs = new Set<number>();
@@ -91,16 +96,15 @@ export function checkAnimations(root: Json, accessors: readonly AccessorLayout[]
       }
     });
   });
+  return new Set([...checkedInputs, ...checkedOutputs]);
 }
 
 /** A NaN or infinite keyframe value would poison every pose sampled near it. */
 function checkFinite(layout: AccessorLayout, buffers: BufferData, path: string): void {
   const values = readAccessor(layout, buffers);
   if (!values) return;
-  for (let i = 0; i < values.length; i++) {
-    if (!Number.isFinite(values[i]))
-      fail('bad-animation', path, `keyframe ${Math.floor(i / layout.components)} has the value ${values[i]}`);
-  }
+  const i = firstNonFinite(values);
+  if (i >= 0) fail('bad-animation', path, `keyframe ${Math.floor(i / layout.components)} has the value ${values[i]}`);
 }
 
 function checkTimes(layout: AccessorLayout, buffers: BufferData, path: string, index: number): void {

@@ -103,8 +103,8 @@ export function preflightJson(
   checkExtensionReferences(root);
   checkSkinnedPrimitives(root, accessors, buffers);
   checkInverseBindMatrices(root, accessors, buffers);
-  checkAnimations(root, accessors, buffers);
-  checkFiniteFloats(accessors, buffers);
+  const keysChecked = checkAnimations(root, accessors, buffers);
+  checkFiniteFloats(accessors, buffers, keysChecked);
 }
 
 export type PreflightInput =
