@@ -1,6 +1,8 @@
 // Clip sampling into bone TRS: 100 bones × (translation, rotation, scale) LINEAR tracks of 61 keys.
 // Ours: sampleClip into a Pose. Peer, in the same run: three.js AnimationMixer on 100 Object3Ds with
-// the same keys (mixer.update for playback, mixer.setTime for scrubbing). Unit: track samples/s.
+// the same keys (mixer.update for playback, mixer.setTime for scrubbing). Unit: track samples/s, per CPU
+// second, in interleaved batches (ours, peer, ours, …; the median of each side), after checking that both
+// sample the same values at the same times.
 import * as THREE from 'three';
 import type { Benchmark, BenchResult } from '../../../scripts/bench-types';
 import { compileClip, compileSkeleton, createClip, createSkeleton, Pose, sampleClip, type Track } from '../src/index';
@@ -36,21 +38,44 @@ const keys = Array.from({ length: BONES }, () => ({
 const name = (b: number) => `bone${b}`;
 const TRACKS = 3 * BONES;
 
-/** Calls per second of `frame` after a warm-up, over at least `ms` milliseconds. */
-function perSecond(frame: (i: number) => void, ms = 1000): number {
+const scrubTimes = Float64Array.from({ length: 4096 }, () => random() * DURATION);
+
+/** Calls per CPU second of `frame` (process.cpuUsage: the machine is shared) after a warm-up, over `ms` of wall time. */
+function perSecond(frame: (i: number) => void, ms = 300): number {
   let i = 0;
-  const warmUp = performance.now() + 200;
+  const warmUp = performance.now() + 100;
   while (performance.now() < warmUp) frame(i++);
   const start = performance.now();
+  const cpu = process.cpuUsage();
   let frames = 0;
   while (performance.now() - start < ms) {
     frame(i++);
     frames++;
   }
-  return frames / ((performance.now() - start) / 1000);
+  const used = process.cpuUsage(cpu);
+  return frames / ((used.user + used.system) / 1e6);
 }
 
-function ours(): { playback(i: number): void; scrub(i: number): void } {
+/** Medians of ours and the peer over interleaved batches, so a busy moment of the machine falls on both. */
+function interleaved(ours: (i: number) => void, peer: (i: number) => void): [number, number] {
+  const a: number[] = [];
+  const b: number[] = [];
+  for (let batch = 0; batch < 7; batch++) {
+    a.push(perSecond(ours));
+    b.push(perSecond(peer));
+  }
+  const median = (v: number[]) => v.sort((x, y) => x - y)[v.length >> 1];
+  return [median(a), median(b)];
+}
+
+interface Side {
+  playback(i: number): void;
+  scrub(i: number): void;
+  /** Translation, rotation and scale of every bone at `time`, bone after bone. */
+  valuesAt(time: number): Float64Array;
+}
+
+function ours(): Side {
   const layout = compileSkeleton(
     createSkeleton(Array.from({ length: BONES }, (_, b) => ({ name: name(b), parent: b ? name(b - 1) : null }))),
   );
@@ -65,14 +90,24 @@ function ours(): { playback(i: number): void; scrub(i: number): void } {
   );
   const binding = compileClip(createClip('bench', tracks), layout);
   const pose = new Pose(layout);
-  const scrubTimes = Float64Array.from({ length: 4096 }, () => random() * DURATION);
   return {
     playback: (i) => sampleClip(binding, (i * FRAME) % DURATION, pose),
     scrub: (i) => sampleClip(binding, scrubTimes[i & 4095], pose),
+    valuesAt(time) {
+      sampleClip(binding, time, pose);
+      const out = new Float64Array(10 * BONES);
+      for (let b = 0; b < BONES; b++) {
+        const j = layout.indexOf(name(b));
+        out.set(pose.translations.subarray(3 * j, 3 * j + 3), 10 * b);
+        out.set(pose.rotations.subarray(4 * j, 4 * j + 4), 10 * b + 3);
+        out.set(pose.scales.subarray(3 * j, 3 * j + 3), 10 * b + 7);
+      }
+      return out;
+    },
   };
 }
 
-function three(): { playback(i: number): void; scrub(i: number): void } {
+function three(): Side {
   const root = new THREE.Object3D();
   let parent = root;
   for (let b = 0; b < BONES; b++) {
@@ -89,38 +124,61 @@ function three(): { playback(i: number): void; scrub(i: number): void } {
   ]);
   const mixer = new THREE.AnimationMixer(root);
   mixer.clipAction(new THREE.AnimationClip('bench', DURATION, tracks)).play();
-  const scrubTimes = Float64Array.from({ length: 4096 }, () => random() * DURATION);
   return {
     playback: () => mixer.update(FRAME),
     scrub: (i) => mixer.setTime(scrubTimes[i & 4095]),
+    valuesAt(time) {
+      mixer.setTime(time);
+      const out = new Float64Array(10 * BONES);
+      for (let b = 0; b < BONES; b++) {
+        const bone = root.getObjectByName(name(b))!;
+        out.set(bone.position.toArray(), 10 * b);
+        out.set(bone.quaternion.toArray(), 10 * b + 3);
+        out.set(bone.scale.toArray(), 10 * b + 7);
+      }
+      return out;
+    },
   };
 }
 
-function result(oursPerSecond: number, peerPerSecond: number, what: string): BenchResult {
+/** The largest difference between the two sides' values at a few times (quaternions compared up to sign). */
+function maxDifference(a: Side, b: Side): number {
+  let worst = 0;
+  for (const time of [0.13, 0.71, 1.37, 1.99]) {
+    const x = a.valuesAt(time);
+    const y = b.valuesAt(time);
+    for (let bone = 0; bone < BONES; bone++) {
+      const o = 10 * bone;
+      const sign = x[o + 3] * y[o + 3] + x[o + 4] * y[o + 4] + x[o + 5] * y[o + 5] + x[o + 6] * y[o + 6] < 0 ? -1 : 1;
+      for (let c = 0; c < 10; c++)
+        worst = Math.max(worst, Math.abs(x[o + c] - (c >= 3 && c < 7 ? sign : 1) * y[o + c]));
+    }
+  }
+  if (!(worst < 1e-5)) throw new Error(`ours and three.js sample values ${worst} apart`);
+  return worst;
+}
+
+function result(o: Side, p: Side, what: 'playback' | 'scrub'): BenchResult {
+  const difference = maxDifference(o, p);
+  const [oursPerSecond, peerPerSecond] = interleaved(o[what], p[what]);
   return {
     ours: oursPerSecond * TRACKS,
     peer: peerPerSecond * TRACKS,
     unit: 'track samples/s',
     higherIsBetter: true,
-    note: `${BONES} bones × T/R/S LINEAR, ${KEYS} keys, ${what}; peer three.js AnimationMixer`,
+    note:
+      `${BONES} bones × T/R/S LINEAR, ${KEYS} keys, ${what === 'playback' ? 'sequential 60 Hz playback' : 'random-access scrubbing'}; ` +
+      `peer three.js AnimationMixer; max difference ${difference.toExponential(1)}; CPU time, 7 interleaved batches`,
   };
 }
 
 export const benchmarks: Benchmark[] = [
   {
     name: 'animation.sample.playback',
-    run: () => {
-      const o = ours(),
-        p = three();
-      return result(perSecond(o.playback), perSecond(p.playback), 'sequential 60 Hz playback');
-    },
+    run: () => result(ours(), three(), 'playback'),
   },
   {
     name: 'animation.sample.scrub',
-    run: () => {
-      const o = ours(),
-        p = three();
-      return result(perSecond(o.scrub), perSecond(p.scrub), 'random-access scrubbing');
-    },
+    run: () => result(ours(), three(), 'scrub'),
   },
 ];
