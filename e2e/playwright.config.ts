@@ -24,6 +24,9 @@ export default defineConfig({
   reporter: [['list']],
   use: {
     browserName: 'chromium',
+    // The built app's service worker would answer requests that tests route or count: only the offline spec
+    // lets it run.
+    serviceWorkers: 'block',
     viewport: { width: 1280, height: 800 },
     launchOptions: {
       executablePath,

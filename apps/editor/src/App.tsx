@@ -1,6 +1,7 @@
 import { useEffect, useState } from 'react';
 import { openFiles } from './files/fileActions';
 import { AutosaveProblemAlert, DamagedSessionAlert, OtherTabDialog } from './panels/AutosaveAlerts';
+import { StorageWarningBanner, UpdateReadyBanner } from './panels/OfflineBanners';
 import { handleShortcut } from './keyboard/shortcuts';
 import { ConfirmDialog, ErrorBanner, LoadingProgress, PanelDialogs, WarningBanner } from './panels/Dialogs';
 import { Outliner } from './panels/Outliner';
@@ -76,6 +77,8 @@ export function App() {
         <div className="banners">
           <DamagedSessionAlert />
           <AutosaveProblemAlert />
+          <StorageWarningBanner />
+          <UpdateReadyBanner />
           <ErrorBanner />
           <WarningBanner />
         </div>

@@ -2,6 +2,7 @@ import { StrictMode } from 'react';
 import { createRoot } from 'react-dom/client';
 import { App } from './App';
 import { flushAutosave, startEditor } from './files/session';
+import { registerOfflineApp } from './offline/serviceWorker';
 import { editorStore } from './store/store';
 import './styles.css';
 
@@ -15,4 +16,5 @@ createRoot(document.getElementById('root')!).render(
 void startEditor().then(() => {
   // For tests and the benchmark: wait until everything pending is in IndexedDB.
   (window as unknown as { bonework: unknown }).bonework = { store: editorStore, flushAutosave };
+  registerOfflineApp();
 });

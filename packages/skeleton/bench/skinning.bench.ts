@@ -204,7 +204,7 @@ function loopPeerCase(root: THREE.Object3D, clip: THREE.AnimationClip): LoopPeer
       const bones = mesh.skeleton.boneMatrices;
       for (let b = 0; b < mesh.skeleton.bones.length; b++) {
         folded
-          .fromArray(bones, 16 * b)
+          .fromArray(bones!, 16 * b)
           .premultiply(mesh.bindMatrixInverse)
           .premultiply(mesh.matrixWorld);
         folded.multiply(mesh.bindMatrix);

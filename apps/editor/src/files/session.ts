@@ -5,6 +5,7 @@ import { editorStore } from '../store/store';
 import { startAutosave, type Autosave, type SaveOutcome } from './autosave';
 import { askToLetGo, claimEditing, onAskedToLetGo, type EditingLock } from './editingTab';
 import { startSession } from './fileActions';
+import { watchStorage } from '../offline/storage';
 
 const store = editorStore;
 /** On start, how long a tab that holds the autosave has to let go (a reload's old page does within this). */
@@ -81,6 +82,7 @@ function reportOutcome(outcome: SaveOutcome): void {
   const failing = was === 'full' || was === 'failed';
   if (outcome.ok) {
     s.setAutosave({ state: 'saved', at: outcome.at });
+    void watchStorage();
     if (failing) {
       s.setAutosaveProblem(null);
       s.setStatus('Autosave works again: your changes are saved in this browser');

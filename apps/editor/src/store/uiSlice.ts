@@ -97,6 +97,10 @@ export interface UiSlice {
   readonly autosaveProblem: AutosaveProblem | null;
   readonly damagedSession: DamagedSessionNotice | null;
   readonly editingTab: EditingTab;
+  /** A new version of the app is installed and waits for the user to reload (offline/serviceWorker.ts). */
+  readonly updateReady: boolean;
+  /** The site's storage is nearly full (offline/storage.ts): bytes used and the quota. */
+  readonly storageWarning: { readonly usage: number; readonly quota: number } | null;
 
   select(bones: readonly string[], active?: string | null): void;
   toggleSelect(bone: string): void;
@@ -119,6 +123,8 @@ export interface UiSlice {
   setAutosaveProblem(problem: AutosaveProblem | null): void;
   setDamagedSession(notice: DamagedSessionNotice | null): void;
   setEditingTab(tab: EditingTab): void;
+  setUpdateReady(ready: boolean): void;
+  setStorageWarning(warning: { readonly usage: number; readonly quota: number } | null): void;
 }
 
 // The pending confirmation's resolver: a function, so it stays out of the (plain-data) state.
@@ -205,4 +211,8 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
   setDamagedSession: (damagedSession) => set({ damagedSession }),
   editingTab: 'here',
   setEditingTab: (editingTab) => set({ editingTab }),
+  updateReady: false,
+  setUpdateReady: (updateReady) => set({ updateReady }),
+  storageWarning: null,
+  setStorageWarning: (storageWarning) => set({ storageWarning }),
 });
