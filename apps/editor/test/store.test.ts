@@ -14,13 +14,13 @@ describe('history', () => {
     const c = { ...a, pose: {} };
     let h = record(EMPTY_HISTORY, { label: 'ab', before: a, after: b });
     h = record(h, { label: 'bc', before: b, after: c });
-    const u = undo(h)!;
+    const u = undo(h, c)!;
     expect(u.state).toBe(b);
-    const r = redo(u.history)!;
+    const r = redo(u.history, b)!;
     expect(r.state).toBe(c);
     expect(record(u.history, { label: 'bx', before: b, after: a }).future).toHaveLength(0);
-    expect(undo(EMPTY_HISTORY)).toBeNull();
-    expect(redo(h)).toBeNull();
+    expect(undo(EMPTY_HISTORY, a)).toBeNull();
+    expect(redo(h, c)).toBeNull();
   });
 
   it('keeps at most the limit of steps, dropping the oldest', () => {

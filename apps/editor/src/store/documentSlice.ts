@@ -6,7 +6,7 @@ import type { Command } from '../commands/command';
 import { editStateOf, emptyDocument, type EditState } from '../model/editState';
 import type { FileSet } from '../model/fileSet';
 import { withAutoKey } from '../timeline/autoKey';
-import { EMPTY_HISTORY, record } from './history';
+import { EMPTY_HISTORY, HISTORY_BYTES, HISTORY_LIMIT, record } from './history';
 import type { EditorStore } from './store';
 import { modeFor } from './uiSlice';
 
@@ -100,11 +100,14 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
       return false;
     }
     if (after === before) return true;
+    const history = record(get().history, { label: command.label, before, after });
     set({
       edit: after,
-      history: record(get().history, { label: command.label, before, after }),
+      history,
       revision: get().revision + 1,
-      status: command.label,
+      status: history.dropped
+        ? `${command.label} (the oldest undo step was dropped: undo keeps ${HISTORY_LIMIT} steps and ${HISTORY_BYTES / 2 ** 20} MB of weight edits)`
+        : command.label,
       error: null,
       errorHint: null,
       ...selectionWithin(get(), after),

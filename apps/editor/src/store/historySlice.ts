@@ -13,7 +13,7 @@ export interface HistorySlice {
 export const createHistorySlice: StateCreator<EditorStore, [], [], HistorySlice> = (set, get) => {
   const step = (f: typeof undo, verb: string) => {
     if (get().draft) return; // finish the edit in progress first
-    const result = f(get().history);
+    const result = f(get().history, get().edit);
     if (!result) return;
     set({
       history: result.history,
