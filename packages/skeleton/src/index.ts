@@ -8,6 +8,8 @@ export * from './errors';
 export * from './rig/skeleton';
 export * from './rig/layout';
 export * from './pose/pose';
+export { relativePose, absolutePose } from './pose/relative';
+export { mirrorQuat, mirrorFrameOffset, mirrorRelativePose, mirrorRelativePoses, mirrorTarget } from './pose/mirror';
 export * from './skin/skinMatrices';
 export * from './skin/cpuSkinning';
 export { writeDualQuaternion } from './skin/dualQuaternion';
