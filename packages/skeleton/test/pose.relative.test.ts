@@ -31,6 +31,8 @@ const maxDiff = (a: ArrayLike<number>, b: ArrayLike<number>) =>
   Array.from(a).reduce((m, v, i) => Math.max(m, Math.abs(v - b[i])), 0);
 /** q and −q are the same rotation. */
 const sameRotation = (a: Quat, b: Quat) => Math.abs(Math.abs(quat.dot(a, b)) - 1) < 1e-9;
+/** The inverse of a rigid matrix (never singular here). */
+const invert = (m: ArrayLike<number>) => mat4.invert(new Float64Array(16), m as mat4) as mat4;
 const S = mat4.fromScaling(new Float64Array(16), [-1, 1, 1]);
 const reflect = (w: ArrayLike<number>) => {
   const out = new Float64Array(16);
@@ -144,7 +146,7 @@ function mirrorRig(seed: number, offsetOf: (rand: () => number) => Quat): Mirror
     ['Spine', 'Hips', [0, 1.3, 0.05]],
   ] as const) {
     const w = mat4.fromRotationTranslation(new Float64Array(16), randomRotation(rand), at as Vec3);
-    add(name, parent, w, name, mat4.multiply(new Float64Array(16), mat4.invert(new Float64Array(16), reflect(w)), w));
+    add(name, parent, w, name, mat4.multiply(new Float64Array(16), invert(reflect(w)), w));
   }
   let parent = 'Spine';
   let at: Vec3 = [0.1, 1.5, 0];
@@ -154,20 +156,12 @@ function mirrorRig(seed: number, offsetOf: (rand: () => number) => Quat): Mirror
     const e = mat4.fromQuat(new Float64Array(16), offsetOf(rand));
     const right = mat4.multiply(new Float64Array(16), reflect(left), e);
     // W_L = S·W_R·S·E_L with W_R = S·W_L·S·e gives E_L = S·e⁻¹·S.
-    add(
-      `${stem}.L`,
-      parent === 'Spine' ? 'Spine' : `${parent}.L`,
-      left,
-      `${stem}.R`,
-      reflect(mat4.invert(new Float64Array(16), e)),
-    );
+    add(`${stem}.L`, parent === 'Spine' ? 'Spine' : `${parent}.L`, left, `${stem}.R`, reflect(invert(e)));
     add(`${stem}.R`, parent === 'Spine' ? 'Spine' : `${parent}.R`, right, `${stem}.L`, e);
     parent = stem;
   }
   const bones: BoneSpec[] = specs.map(({ name, parent: p }) => {
-    const local = p
-      ? mat4.multiply(new Float64Array(16), mat4.invert(new Float64Array(16), world.get(p)!), world.get(name)!)
-      : world.get(name)!;
+    const local = p ? mat4.multiply(new Float64Array(16), invert(world.get(p)!), world.get(name)!) : world.get(name)!;
     return { name, parent: p, rest: matrixToTransform(local) };
   });
   return { skeleton: createSkeleton(bones), twin, offset };
