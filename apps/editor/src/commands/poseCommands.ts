@@ -41,7 +41,8 @@ function sameChannel(channel: PoseChannel, a: Transform, b: Transform): boolean 
   return x.every((v, i) => Math.abs(v - sign * y[i]) < 1e-5);
 }
 
-const fullySame = (a: Transform, b: Transform) =>
+/** Whether two local poses are the same (within 1e-5; q and −q are one rotation). */
+export const samePose = (a: Transform, b: Transform) =>
   sameChannel('translation', a, b) && sameChannel('rotation', a, b) && sameChannel('scale', a, b);
 
 /** The bones of `bones` whose hand-set pose differs in `channel` from what the clip (or rest) gives them. */
@@ -75,7 +76,7 @@ export function clearPoseChannelIn(
   for (const bone of posed) {
     const under = clipPoseOf(state, clip, time, bone);
     const cleared = { ...next[bone], [channel]: under[channel] };
-    if (fullySame(cleared, under)) delete next[bone];
+    if (samePose(cleared, under)) delete next[bone];
     else next[bone] = cleared;
   }
   return { ...state, pose: next };

@@ -6,6 +6,7 @@ import { openInsertMenu, timelineArrow } from '../timeline/actions';
 import { editorStore } from '../store/store';
 import { viewportBridge } from '../viewport/viewportBridge';
 import { clearPoseChannel } from './clearPose';
+import { copyPose, pastePose, selectMirror } from './poseTools';
 import { isTypingInField } from './typing';
 import type { PoseChannel } from '../commands/poseCommands';
 
@@ -24,6 +25,9 @@ export const SHORTCUTS: readonly Shortcut[] = [
     action:
       "Clear the location / rotation / scale of the selected bones' hand-made pose — Pose mode (a clip's keys are edited on the timeline)",
   },
+  { keys: 'Ctrl+C / Ctrl+V', action: 'Copy / paste the pose of the selected bones — Pose mode' },
+  { keys: 'Ctrl+Shift+V', action: 'Paste the copied pose flipped onto the .L/.R twins — Pose mode' },
+  { keys: 'Ctrl+Shift+M', action: 'Select the mirror (.L/.R twin) of the selected bones' },
   { keys: 'E', action: 'Extrude a child from the active bone — Edit mode (G and R move and rotate joints there)' },
   { keys: 'X / Delete', action: 'Delete the selected bones (children move up to the parent)' },
   { keys: 'Tab', action: 'Toggle Edit / Object mode (with the viewport focused; Shift+Tab moves the focus on)' },
@@ -80,6 +84,13 @@ export function handleShortcut(e: KeyboardEvent): boolean {
     if (!onCanvas || ctrl || e.shiftKey) return false;
     s.setMode(s.mode === 'edit' ? 'object' : 'edit');
     return true;
+  }
+  if (ctrl && !e.altKey) {
+    if (key === 'm' && e.shiftKey) return (selectMirror(s), true);
+    // A text selection on the page is copied as text, as anywhere else.
+    const textSelected = !(document.getSelection()?.isCollapsed ?? true);
+    if (s.mode === 'pose' && key === 'c' && !e.shiftKey && !textSelected) return (copyPose(s), true);
+    if (s.mode === 'pose' && key === 'v') return (pastePose(s, e.shiftKey), true);
   }
   const clearing = e.altKey && !ctrl && !e.shiftKey ? CLEAR_KEYS[altLetter(e, key)] : undefined;
   if (clearing) return (clearPoseChannel(s, clearing), true);

@@ -1,7 +1,16 @@
 // The properties panel: the active bone's rest and pose transforms as numeric fields (rotation as
-// Euler degrees, stored as quaternions), and the meshes' vertex and influence counts.
+// Euler degrees, stored as quaternions), and the meshes' vertex and influence counts. The pose reads relative
+// to the rest, as in Blender (0, 0, 1 at rest for every bone); the document keeps absolute local TRS.
 import { useLayoutEffect, useMemo, useRef } from 'react';
-import { boneIndex, type Mesh, type RigDocument, type Transform, type Vec3 } from '@bonework/skeleton';
+import {
+  absolutePose,
+  boneIndex,
+  relativePose,
+  type Mesh,
+  type RigDocument,
+  type Transform,
+  type Vec3,
+} from '@bonework/skeleton';
 import { setBoneRestCommand } from '../commands/boneCommands';
 import { setRestMirroredCommand } from '../commands/rigCommands';
 import { setBonePoseCommand } from '../commands/poseCommands';
@@ -184,15 +193,26 @@ export function Properties() {
               ? 'Edit mode: the mesh keeps its shape (rebind).'
               : 'The mesh follows the rest pose; in Edit mode it keeps its shape.'}
           </p>
-          <p className="hint">
-            Pose: set by hand in Pose mode (G/R/S or these fields); it never changes the rest or the bind.
-          </p>
-          <TransformFields
-            title="Pose"
-            transform={pose[bone.name] ?? clipPoseOf({ rig, pose }, playback.clip, playback.time, bone.name)}
-            onChange={(t) => run(setBonePoseCommand(bone.name, t))}
-          />
-          {pose[bone.name] && (
+          {mode === 'edit' ? (
+            // Edit mode shows and edits the rest pose: a pose typed here would change nothing in sight.
+            <p className="hint">The pose is set in Pose mode.</p>
+          ) : (
+            <>
+              <p className="hint">
+                Pose: relative to the rest (0, 0, 1 at rest), set by hand in Pose mode (G/R/S or these fields); it never
+                changes the rest or the bind.
+              </p>
+              <TransformFields
+                title="Pose"
+                transform={relativePose(
+                  bone.rest,
+                  pose[bone.name] ?? clipPoseOf({ rig, pose }, playback.clip, playback.time, bone.name),
+                )}
+                onChange={(t) => run(setBonePoseCommand(bone.name, absolutePose(bone.rest, t)))}
+              />
+            </>
+          )}
+          {mode !== 'edit' && pose[bone.name] && (
             <button
               type="button"
               onClick={() => run(setBonePoseCommand(bone.name, null, `Clear pose of "${bone.name}"`))}

@@ -1,9 +1,9 @@
-// The rigging panel: Edit-mode tools (X-mirror, templates, snap, roll), the binds, and Reset pose in Pose
-// mode; and the bind's progress bar, which the Properties panel pins at its top.
+// The rigging panel: Edit-mode tools (X-mirror, templates, snap, roll), the binds, and the pose tools in Pose
+// mode (copy, paste, clear, Reset pose); and the bind's progress bar, which the Properties panel pins at its top.
 import { boneIndex, type TemplateKind } from '@bonework/skeleton';
 import { addTemplateCommand, boneRoll, meshBounds, setRollCommand } from '../commands/rigCommands';
-import { clipPosesBones, resetPoseCommand } from '../commands/poseCommands';
 import { NumberField } from '../panels/NumberField';
+import { PoseTools } from '../panels/PoseTools';
 import { shownState } from '../store/documentSlice';
 import { editorStore, useEditor } from '../store/store';
 import { useBind } from '../bind/bindState';
@@ -69,8 +69,6 @@ export function RigTools() {
   const mode = useEditor((s) => s.mode);
   const skeleton = useEditor((s) => shownState(s).rig.skeleton);
   const active = useEditor((s) => s.active);
-  const hasPose = useEditor((s) => Object.keys(s.edit.pose).length > 0);
-  const clipPoses = useEditor((s) => clipPosesBones(s.edit, s.playback.clip));
   const mirror = useRigOptions((s) => s.mirror);
   const setMirror = useRigOptions((s) => s.setMirror);
   const withChildren = useRigOptions((s) => s.withChildren ?? false);
@@ -130,22 +128,7 @@ export function RigTools() {
           )}
         </>
       )}
-      {mode === 'pose' && (
-        <button
-          type="button"
-          disabled={!hasPose}
-          title={
-            hasPose
-              ? 'Every bone back to the clip (or rest): drops the hand-made pose'
-              : clipPoses
-                ? 'No hand-made pose to reset; the clip poses the bones'
-                : 'No hand-made pose to reset; every bone is at rest'
-          }
-          onClick={() => run(resetPoseCommand())}
-        >
-          Reset pose
-        </button>
-      )}
+      {mode === 'pose' && <PoseTools />}
       <BindControls />
     </section>
   );

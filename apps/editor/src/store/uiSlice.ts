@@ -1,6 +1,7 @@
 // UI state: what the user looks at and has selected. Never part of the document or its history.
 import type { StateCreator } from 'zustand';
 import type { RigDocument } from '@bonework/skeleton';
+import type { PoseClipboard } from '../commands/poseClipboard';
 import type { EditorStore } from './store';
 
 export type Mode = 'object' | 'edit' | 'pose' | 'weight-paint';
@@ -97,6 +98,8 @@ export interface UiSlice {
   readonly autosaveProblem: AutosaveProblem | null;
   readonly damagedSession: DamagedSessionNotice | null;
   readonly editingTab: EditingTab;
+  /** Pose mode's Copy pose (Ctrl+C), for Paste pose and Paste flipped; null until something is copied. */
+  readonly poseClipboard: PoseClipboard | null;
 
   select(bones: readonly string[], active?: string | null): void;
   toggleSelect(bone: string): void;
@@ -119,6 +122,7 @@ export interface UiSlice {
   setAutosaveProblem(problem: AutosaveProblem | null): void;
   setDamagedSession(notice: DamagedSessionNotice | null): void;
   setEditingTab(tab: EditingTab): void;
+  setPoseClipboard(clipboard: PoseClipboard | null): void;
 }
 
 // The pending confirmation's resolver: a function, so it stays out of the (plain-data) state.
@@ -145,6 +149,8 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
   status: 'Ready',
   progress: null,
   frameRequest: { kind: 'all', serial: 0 },
+  poseClipboard: null,
+  setPoseClipboard: (poseClipboard) => set({ poseClipboard }),
 
   select: (bones, active = bones[bones.length - 1] ?? null) => set({ selection: [...bones], active }),
   toggleSelect: (bone) => {
