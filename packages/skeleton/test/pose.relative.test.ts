@@ -145,7 +145,7 @@ function mirrorRig(seed: number, offsetOf: (rand: () => number) => Quat): Mirror
     ['Hips', null, [0, 1, 0]],
     ['Spine', 'Hips', [0, 1.3, 0.05]],
   ] as const) {
-    const w = mat4.fromRotationTranslation(new Float64Array(16), randomRotation(rand), at as Vec3);
+    const w = mat4.fromRotationTranslation(new Float64Array(16), randomRotation(rand), at);
     add(name, parent, w, name, mat4.multiply(new Float64Array(16), invert(reflect(w)), w));
   }
   let parent = 'Spine';
