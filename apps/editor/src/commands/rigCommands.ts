@@ -6,6 +6,7 @@ import {
   boneIndex,
   edits,
   matrixToTransform,
+  mirrorBoneName,
   restWorldMatrices,
   type Quat,
   type RigDocument,
@@ -34,14 +35,11 @@ export interface RigEditOptions {
 
 // ——— names ———
 
-const SIDE = /\.(L|R)$/;
-
-/** The mirrored counterpart's name: `Arm.L` ↔ `Arm.R`; null for a name without a side. */
-export function mirrorName(name: string): string | null {
-  const m = SIDE.exec(name);
-  if (!m) return null;
-  return name.slice(0, -1) + (m[1] === 'L' ? 'R' : 'L');
-}
+/**
+ * The mirrored counterpart's name (`Arm.L` ↔ `Arm.R`, `LeftArm` ↔ `RightArm`…); null for a name without a side.
+ * The painting's rule, so that X-mirror, mirrored weights and paste flipped pair the same bones.
+ */
+export const mirrorName = mirrorBoneName;
 
 /** `stem`, `stem.001`, `stem.002`… + suffix, the first whose every suffixed form is free (Blender's scheme). */
 export const uniqueBoneName = edits.uniqueBoneName;
