@@ -5,6 +5,7 @@ import { StorageWarningBanner, UpdateReadyBanner } from './panels/OfflineBanners
 import { handleShortcut } from './keyboard/shortcuts';
 import { ConfirmDialog, ErrorBanner, LoadingProgress, PanelDialogs, WarningBanner } from './panels/Dialogs';
 import { Outliner } from './panels/Outliner';
+import { HiddenPanelStrip } from './panels/PanelToggle';
 import { Properties } from './panels/Properties';
 import { StatusBar } from './panels/StatusBar';
 import { Timeline } from './panels/Timeline';
@@ -60,6 +61,7 @@ export function App() {
   const dropping = useFileDrop();
   // While another tab edits, nothing here can be reached (not even by Tab): only the dialog that says so.
   const elsewhere = useEditor((s) => s.editingTab !== 'here');
+  const layout = useEditor((s) => s.panelLayout);
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
       if (editorStore.getState().editingTab !== 'here') return; // another tab edits
@@ -82,13 +84,15 @@ export function App() {
           <ErrorBanner />
           <WarningBanner />
         </div>
-        <main className="workspace">
-          <Outliner />
+        <main
+          className={`workspace${layout.outliner ? '' : ' no-outliner'}${layout.properties ? '' : ' no-properties'}`}
+        >
+          {layout.outliner ? <Outliner /> : <HiddenPanelStrip panel="outliner" />}
           <div className="center" id="viewport-panel" role="tabpanel" aria-label="Viewport area">
             <ViewOptions />
             <Viewport />
           </div>
-          <Properties />
+          {layout.properties ? <Properties /> : <HiddenPanelStrip panel="properties" />}
         </main>
         <Timeline />
         <StatusBar />

@@ -1,6 +1,7 @@
 // The outliner: the node/bone hierarchy as an ARIA tree (flat rows with aria-level), with the meshes
 // hanging under their nodes. Click selects, double-click or F2 renames, drag and drop reparents; subtrees
 // collapse, deep ones indent less and scroll sideways, and the active bone is kept in sight.
+import { HidePanelButton } from './PanelToggle';
 import { useEffect, useMemo, useRef, useState, type DragEvent, type KeyboardEvent } from 'react';
 import { renameBoneCommand, reparentBoneCommand } from '../commands/boneCommands';
 import { editorStore, useEditor } from '../store/store';
@@ -133,6 +134,7 @@ export function Outliner() {
   return (
     <nav className="outliner panel" aria-label="Outliner panel" ref={panel}>
       <div className="panel-head outliner-head">
+        <HidePanelButton panel="outliner" />
         <h2 className="panel-title">Outliner</h2>
         <button
           type="button"

@@ -1,6 +1,7 @@
 // The properties panel: the active bone's rest and pose transforms as numeric fields (rotation as
 // Euler degrees, stored as quaternions), and the meshes' vertex and influence counts. The pose reads relative
 // to the rest, as in Blender (0, 0, 1 at rest for every bone); the document keeps absolute local TRS.
+import { HidePanelButton } from './PanelToggle';
 import { useLayoutEffect, useMemo, useRef } from 'react';
 import {
   absolutePose,
@@ -165,6 +166,7 @@ export function Properties() {
     <aside className="properties panel" aria-label="Properties" ref={panel}>
       <div className="panel-head">
         <h2 className="panel-title">Properties</h2>
+        <HidePanelButton panel="properties" />
         <BindProgressBar />
       </div>
       {/* In Weight Paint mode the brush comes first (it is what the mode is for); in the others PaintPanel is empty. */}

@@ -3,6 +3,7 @@ import type { StateCreator } from 'zustand';
 import type { RigDocument } from '@bonework/skeleton';
 import type { PoseClipboard } from '../commands/poseClipboard';
 import type { EditorStore } from './store';
+import { loadPanelLayout, savePanelLayout, type PanelLayout } from '../panels/panelLayout';
 
 export type Mode = 'object' | 'edit' | 'pose' | 'weight-paint';
 export const MODES: readonly { id: Mode; label: string }[] = [
@@ -100,6 +101,8 @@ export interface UiSlice {
   readonly editingTab: EditingTab;
   /** A new version of the app is installed and waits for the user to reload (offline/serviceWorker.ts). */
   readonly updateReady: boolean;
+  /** The side panels shown (kept per device). */
+  readonly panelLayout: PanelLayout;
   /** The site's storage is nearly full (offline/storage.ts): bytes used and the quota. */
   readonly storageWarning: { readonly usage: number; readonly quota: number } | null;
   /** Pose mode's Copy pose (Ctrl+C), for Paste pose and Paste flipped; null until something is copied. */
@@ -127,6 +130,7 @@ export interface UiSlice {
   setDamagedSession(notice: DamagedSessionNotice | null): void;
   setEditingTab(tab: EditingTab): void;
   setUpdateReady(ready: boolean): void;
+  setPanelLayout(patch: Partial<PanelLayout>): void;
   setStorageWarning(warning: { readonly usage: number; readonly quota: number } | null): void;
   setPoseClipboard(clipboard: PoseClipboard | null): void;
 }
@@ -219,6 +223,12 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
   setEditingTab: (editingTab) => set({ editingTab }),
   updateReady: false,
   setUpdateReady: (updateReady) => set({ updateReady }),
+  panelLayout: loadPanelLayout(),
+  setPanelLayout: (patch) => {
+    const panelLayout = { ...get().panelLayout, ...patch };
+    savePanelLayout(panelLayout);
+    set({ panelLayout });
+  },
   storageWarning: null,
   setStorageWarning: (storageWarning) => set({ storageWarning }),
 });
