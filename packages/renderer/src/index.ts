@@ -8,3 +8,5 @@ export { DEFAULT_VIEW, type ViewState, type MeshHit, type ViewSkinningMethod, ty
 export { TriangleBvh, createHit, type Facing, type TriangleHit } from './picking/bvh';
 export { createRay, rayFromCanvas, projectToCanvas, distanceToSegment2d, type Ray } from './picking/ray';
 export { matricesToDualQuaternions } from './gpu/dualQuaternion';
+export * from './gizmo/layout';
+export * from './gizmo/drag';

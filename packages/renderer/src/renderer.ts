@@ -8,6 +8,8 @@ import { createBoneLayout, updateBoneSegments, type BoneLayout } from './boneLay
 import { matricesToDualQuaternions } from './gpu/dualQuaternion';
 import { DocumentGpu, type SyncCounts } from './gpu/documentGpu';
 import { InstancedShape } from './gpu/boneGpu';
+import { GizmoGpu } from './gpu/gizmoGpu';
+import { layoutGizmo } from './gizmo/layout';
 import { octahedron, sphere, stick } from './gpu/shapes';
 import { MAX_MORPH_TARGETS, MESH_ATTRIBUTES, ShadeMode, SkinMode, type MeshVariant } from './gpu/meshShader';
 import { FULL_VARIANT, MeshPrograms } from './gpu/meshPrograms';
@@ -44,6 +46,7 @@ interface Gpu {
   readonly octahedra: InstancedShape;
   readonly sticks: InstancedShape;
   readonly spheres: InstancedShape;
+  readonly gizmo: GizmoGpu;
   readonly white: WebGLTexture;
   readonly emptyJoints: WebGLTexture;
   readonly emptyMorphs: WebGLTexture;
@@ -168,6 +171,7 @@ export class Renderer {
       octahedra: new InstancedShape(gl, bone, octahedron(), 64),
       sticks: new InstancedShape(gl, bone, stick(), 64),
       spheres: new InstancedShape(gl, bone, sphere(2), 128),
+      gizmo: new GizmoGpu(gl, line),
       white: twgl.createTexture(gl, { src: [255, 255, 255, 255], width: 1, height: 1, minMag: gl.NEAREST }),
       emptyJoints: floatTexture(gl.TEXTURE_2D),
       emptyMorphs: floatTexture(gl.TEXTURE_2D_ARRAY),
@@ -309,6 +313,9 @@ export class Renderer {
     if (view.grid && !silhouette) this.drawGrid(gpu);
     if (this.doc && this.docGpu) this.drawMeshes(gpu, this.doc, this.docGpu, runtime, view, silhouette);
     if (view.bones.visible && !silhouette && this.boneLayout) this.drawBones(gpu, runtime, view);
+    const [width, height] = this.cssSize();
+    const gizmo = view.gizmo && !silhouette && layoutGizmo(view.gizmo, { ...this.camera, width, height });
+    if (gizmo) gpu.gizmo.draw(gizmo, this.camera.viewProjection, mat4.identity(this.scratchModel));
     gl.bindVertexArray(null);
   }
 
@@ -631,7 +638,7 @@ export class Renderer {
       const gl = this.gl;
       gpu.meshes.dispose();
       [gpu.line, gpu.bone].forEach((p) => gl.deleteProgram(p.program));
-      [gpu.octahedra, gpu.sticks, gpu.spheres].forEach((s) => s.dispose());
+      [gpu.octahedra, gpu.sticks, gpu.spheres, gpu.gizmo].forEach((s) => s.dispose());
       gl.deleteVertexArray(gpu.grid.vertexArrayObject ?? null);
       [gpu.white, gpu.emptyJoints, gpu.emptyMorphs].forEach((t) => gl.deleteTexture(t));
     }

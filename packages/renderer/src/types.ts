@@ -1,4 +1,5 @@
 import type { Vec3 } from '@bonework/skeleton';
+import type { GizmoSpec } from './gizmo/layout';
 
 /** Named apart from @bonework/skeleton's SkinningMethod ('dualQuaternion'); the viewport spells it 'dual-quaternion'. */
 export type ViewSkinningMethod = 'linear' | 'dual-quaternion';
@@ -20,6 +21,8 @@ export interface ViewState {
   readonly wireframe: boolean;
   readonly flatShading: boolean;
   readonly grid: boolean;
+  /** The transform gizmo, drawn over everything at a constant screen size (gizmo/layout.ts); none when absent. */
+  readonly gizmo?: GizmoSpec | null;
   /**
    * Addition for tests and thumbnails: draw every mesh flat white and unlit on black, nothing else
    * (no grid, bones, wireframe), so the canvas holds the exact silhouette.
