@@ -1,12 +1,14 @@
 // Edit mode: the rest pose. A click adds a bone or selects a joint (AddBone), G / R move and turn the active joint
-// and E extrudes a child that follows the mouse (MovingJoint); dragging orbits the camera.
+// and E extrudes a child that follows the mouse (MovingJoint), the gizmo moves and turns it (GizmoDrag); dragging
+// orbits the camera.
 import type { PoseDragKind } from '../viewport/poseDrag';
 import { extrudable } from '../rigging/rigViewport';
 import { AddBone } from './addBone';
 import { ModeState } from './modeState';
 import { MovingJoint } from './movingJoint';
+import { GizmoDrag, hoverGizmo, pressGizmo } from './gizmoDrag';
 import { Orbiting } from './orbiting';
-import type { StateNode, ToolPointerEvent } from './stateNode';
+import type { Handled, StateNode, ToolPointerEvent } from './stateNode';
 import type { ViewportSession } from './viewportSession';
 
 export class EditMode extends ModeState {
@@ -14,7 +16,15 @@ export class EditMode extends ModeState {
 
   constructor(session: ViewportSession, parent: StateNode | null) {
     super(session, parent);
-    this.adopt([Orbiting, AddBone, MovingJoint]);
+    this.adopt([Orbiting, AddBone, MovingJoint, GizmoDrag]);
+  }
+
+  override onPointerDown(e: ToolPointerEvent): Handled {
+    return pressGizmo(this, e) || super.onPointerDown(e);
+  }
+
+  override onPointerMove(e: ToolPointerEvent): Handled {
+    return hoverGizmo(this.session, e);
   }
 
   override onClick(e: ToolPointerEvent): void {

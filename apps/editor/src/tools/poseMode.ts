@@ -1,7 +1,8 @@
-// Pose mode: as Object mode, plus G / R / S on the active bone (the Transforming tool).
+// Pose mode: as Object mode, plus G / R / S on the active bone (the Transforming tool) and its gizmo (GizmoDrag).
 import { ObjectMode } from './objectMode';
 import { Transforming } from './transforming';
-import type { StateNode } from './stateNode';
+import { GizmoDrag, hoverGizmo, pressGizmo } from './gizmoDrag';
+import type { Handled, StateNode, ToolPointerEvent } from './stateNode';
 import type { PoseDragKind } from '../viewport/poseDrag';
 import type { ViewportSession } from './viewportSession';
 
@@ -10,7 +11,15 @@ export class PoseMode extends ObjectMode {
 
   constructor(session: ViewportSession, parent: StateNode | null) {
     super(session, parent);
-    this.adopt([Transforming]);
+    this.adopt([Transforming, GizmoDrag]);
+  }
+
+  override onPointerDown(e: ToolPointerEvent): Handled {
+    return pressGizmo(this, e) || super.onPointerDown(e);
+  }
+
+  override onPointerMove(e: ToolPointerEvent): Handled {
+    return hoverGizmo(this.session, e);
   }
 
   override startTransform(kind: PoseDragKind): void {

@@ -14,6 +14,8 @@ import type { SessionDeps } from './deps';
 import { InputTracker } from './input';
 import { ModeState } from './modeState';
 import { ViewportRoot } from './viewportRoot';
+import { gizmoSpecOf } from './gizmoDrag';
+import { gizmoOptions } from '../viewport/gizmoOptions';
 import type { Handled, StateNode, ToolKeyEvent, ToolPointerEvent, ToolWheelEvent } from './stateNode';
 
 /** What the renderer is told to show, from the editor's UI state. */
@@ -89,6 +91,7 @@ export class ViewportSession {
         this.deepest().onStoreChange?.(s, prev);
         if (redraws(s, prev)) this.schedule();
       }),
+      gizmoOptions.subscribe(this.schedule),
       paint.subscribe((p, prev) => {
         if (p.restPose !== prev.restPose) this.schedule();
       }),
@@ -289,7 +292,7 @@ export class ViewportSession {
       this.framed = true;
       this.frameSerial = s.frameRequest.serial;
     }
-    renderer.render(runtime, viewStateOf(s));
+    renderer.render(runtime, { ...viewStateOf(s), gizmo: gizmoSpecOf(this) });
     surface.drawn(rig.meshes.length > 0);
     if (playback.playing && clip) this.schedule();
   };
