@@ -9,6 +9,7 @@ import { StatusBar } from './panels/StatusBar';
 import { Timeline } from './panels/Timeline';
 import { Toolbar } from './panels/Toolbar';
 import { ViewOptions } from './panels/ViewOptions';
+import { GizmoOptions } from './panels/GizmoOptions';
 import { editorStore, useEditor } from './store/store';
 import { Viewport } from './viewport/Viewport';
 
@@ -83,6 +84,7 @@ export function App() {
           <Outliner />
           <div className="center" id="viewport-panel" role="tabpanel" aria-label="Viewport area">
             <ViewOptions />
+            <GizmoOptions />
             <Viewport />
           </div>
           <Properties />
