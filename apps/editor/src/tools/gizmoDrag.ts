@@ -22,9 +22,9 @@ import {
 } from '@bonework/renderer';
 import { boneIndex, type Quat, type Transform, type Vec3 } from '@bonework/skeleton';
 import { setBonePoseIn } from '../commands/poseCommands';
-import { setRestMirroredIn, type RigEditOptions } from '../commands/rigCommands';
+import { restHead, setRestMirroredIn, type RigEditOptions } from '../commands/rigCommands';
 import type { EditState } from '../model/editState';
-import { extrudable, modelSize, restWorldOf } from '../rigging/rigViewport';
+import { extrudable, modelSize, restWorldOf, tooShort } from '../rigging/rigViewport';
 import { rigOptions } from '../rigging/rigOptions';
 import { gizmoOptions, type GizmoOrientation } from '../viewport/gizmoOptions';
 import { DraftDrag } from './draftDrag';
@@ -260,6 +260,16 @@ export class GizmoDrag extends DraftDrag {
   override onPointerUp(e?: ToolPointerEvent): Handled {
     if (e && e.pointerId === this.pointerId && e.button === 0) this.confirm();
     return true;
+  }
+
+  /** As G in Edit mode: a joint dropped onto its parent's joint would leave the parent a bone of no length. */
+  protected override refuse(): string | null {
+    const shown = this.store.draft?.state.rig.skeleton;
+    if (!this.options || this.g.mode !== 'move' || !shown) return null;
+    const i = boneIndex(shown, this.target.bone);
+    const parent = i >= 0 ? shown.bones[shown.bones[i].parent]?.name : undefined;
+    if (!parent || !tooShort(shown, parent, restHead(shown, this.target.bone), modelSize(this.base.rig))) return null;
+    return `"${this.target.bone}" is on the joint of "${parent}": move it further away, so that "${parent}" keeps some length`;
   }
 
   protected override commit(): void {

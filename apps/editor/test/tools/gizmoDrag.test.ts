@@ -283,6 +283,30 @@ describe('GizmoDrag in Edit mode', () => {
     expect(f.store.getState().edit.pose).toEqual({}); // the rest moved, not a pose
   });
 
+  it('refuses to drop a joint onto its parent’s joint, as G does; Esc then cancels', () => {
+    const f = setup('edit', 'move', 'parent', 'Head');
+    const g = laidOut(f);
+    // Head sits one unit along Spine's Y: the same drag along the parent's Y arrow, one unit back.
+    const spineHead = head(worldOf(f, 'Spine'));
+    const from = toCanvas(viewOf(f), along(g, 1, 0.5))!;
+    const y = g.axes[1];
+    const to = toCanvas(viewOf(f), [
+      spineHead[0] + 0.5 * g.size * y[0],
+      spineHead[1] + 0.5 * g.size * y[1],
+      spineHead[2] + 0.5 * g.size * y[2],
+    ])!;
+    f.session.pointerMove(at(from[0], from[1]));
+    f.session.pointerDown(at(from[0], from[1]), true);
+    f.session.pointerMove(at(to[0], to[1]));
+    f.session.pointerUp(at(to[0], to[1]));
+    expect(f.store.getState().status).toMatch(/"Head" is on the joint of "Spine"/);
+    expect(f.session.deepest().id).toBe('gizmoDrag');
+    expect(f.store.getState().history.past).toHaveLength(0);
+    f.session.keyDown(key('Escape'));
+    expect(f.store.getState().draft).toBeNull();
+    expect(f.session.deepest().id).toBe('edit');
+  });
+
   it('the view ring turns the joint at rest', () => {
     const f = setup('edit', 'rotate', 'global', 'Head');
     const g = laidOut(f);
