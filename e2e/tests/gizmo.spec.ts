@@ -63,19 +63,24 @@ async function ready(page: Page, gizmo: 'move' | 'rotate'): Promise<void> {
   await page.getByRole('tab', { name: 'Pose' }).click();
   await page.getByRole('treeitem', { name: BONE }).click();
   await expect(page.getByRole('treeitem', { name: BONE })).toHaveAttribute('aria-selected', 'true');
-  await page.getByLabel('Gizmo', { exact: true }).selectOption(gizmo);
+  await showGizmo(page, gizmo);
+}
+
+/** Sets the gizmo choice and waits until a frame with it is drawn. */
+async function showGizmo(page: Page, choice: string): Promise<void> {
+  const frames = async () => Number(await viewport(page).getAttribute('data-frames'));
+  const before = await frames();
+  await page.getByLabel('Gizmo', { exact: true }).selectOption(choice);
+  await expect.poll(frames).toBeGreaterThan(before);
 }
 
 /** The viewport pixels of `colour` that the gizmo drew (they differ with the gizmo off), in page coordinates. */
 async function gizmoPixels(page: Page, colours: number[][]): Promise<{ x: number; y: number }[][]> {
+  const was = await page.getByLabel('Gizmo', { exact: true }).inputValue();
   const on = await viewportImage(page, { scale: 1 });
-  const choice = page.getByLabel('Gizmo', { exact: true });
-  const was = await choice.inputValue();
-  await choice.selectOption('off');
-  await page.waitForTimeout(200);
+  await showGizmo(page, 'off');
   const off = await viewportImage(page, { scale: 1 });
-  await choice.selectOption(was);
-  await page.waitForTimeout(200);
+  await showGizmo(page, was);
   const box = (await viewport(page).boundingBox())!;
   return colours.map((c) => {
     const out: { x: number; y: number }[] = [];
