@@ -11,6 +11,7 @@ import { StatusBar } from './panels/StatusBar';
 import { Timeline } from './panels/Timeline';
 import { Toolbar } from './panels/Toolbar';
 import { ViewOptions } from './panels/ViewOptions';
+import { GizmoOptions } from './panels/GizmoOptions';
 import { editorStore, useEditor } from './store/store';
 import { Viewport } from './viewport/Viewport';
 
@@ -90,6 +91,7 @@ export function App() {
           {layout.outliner ? <Outliner /> : <HiddenPanelStrip panel="outliner" />}
           <div className="center" id="viewport-panel" role="tabpanel" aria-label="Viewport area">
             <ViewOptions />
+            <GizmoOptions />
             <Viewport />
           </div>
           {layout.properties ? <Properties /> : <HiddenPanelStrip panel="properties" />}
