@@ -1,5 +1,6 @@
-import { PlatformIO, Logger, Verbosity } from '@gltf-transform/core';
+import { PlatformIO, Logger, Verbosity, type Document, type JSONDocument } from '@gltf-transform/core';
 import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
+import { keepWhatTheWriterDrops } from './fidelity';
 
 /**
  * An I/O for glTF-Transform that never touches the network or the file system: bytes in, bytes out.
@@ -16,6 +17,16 @@ class MemoryIO extends PlatformIO {
   protected override dirname(uri: string): string {
     const slash = uri.lastIndexOf('/');
     return slash < 0 ? '' : uri.slice(0, slash);
+  }
+  /** Every write (writeBinary goes through here too) keeps what glTF-Transform's writer drops (fidelity.ts). */
+  override async writeJSON(
+    document: Document,
+    options?: Parameters<PlatformIO['writeJSON']>[1],
+  ): Promise<JSONDocument> {
+    const finish = keepWhatTheWriterDrops(document);
+    const written = await super.writeJSON(document, options);
+    finish(written.json);
+    return written;
   }
 }
 

@@ -1,5 +1,6 @@
 import type { Document, JSONDocument } from '@gltf-transform/core';
 import { gltfIO } from './io';
+import { keepWhatTheReaderDefaults } from './fidelity';
 import { GltfError } from './errors';
 import { fileUrisOf, isDataUri, isNetworkUri, lookupResource, type ResourceLookup } from './resources';
 import { preflightJson, splitGltfBytes, SUPPORTED_EXTENSIONS, type MeshoptDecoderLike } from './preflight';
@@ -90,7 +91,9 @@ export async function documentOf({
       const meshoptDecoder = await registerMeshopt();
       preflightJson(json, resources, bin, { supportedExtensions: READABLE, meshoptDecoder });
     }
-    return await gltfIO().readJSON(jsonDoc);
+    const document = await gltfIO().readJSON(jsonDoc);
+    keepWhatTheReaderDefaults(json, document);
+    return document;
   } catch (error) {
     if (error instanceof GltfError) throw error;
     throw new GltfError('invalid', 'gltf', (error as Error).message);

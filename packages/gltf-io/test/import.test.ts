@@ -132,8 +132,8 @@ describe('mapping', () => {
     expect(skin.weights[4]).toBeCloseTo(25 / 255, 7);
     expect(skin.joints[16 + 4]).toBe(7);
 
-    // Export keeps 4 by default (largest, renormalized) and reports it; 8 on request.
-    const four = await exportGltf(document, source);
+    // A limit of 4 keeps the largest, renormalized, and reports it; 8 (or no limit, round-trip.test.ts) keeps all.
+    const four = await exportGltf(document, source, { maxInfluences: 4 });
     expect(four.warnings.join()).toMatch(/8 influences limited to 4/);
     const back4 = (await importGltf((four as { glb: Uint8Array }).glb)).document.meshes[0].primitives[0].skin!;
     expect(back4.influences).toBe(4);

@@ -8,7 +8,10 @@ import { writeBack } from './writeBack';
 
 export interface ExportOptions {
   readonly format?: 'glb' | 'gltf';
-  /** 4 (default: the rest is dropped and the weights renormalized) or 8 (JOINTS_1/WEIGHTS_1). */
+  /**
+   * A limit on joint influences per vertex: 4 drops the rest and renormalizes. Absent (default): each
+   * primitive keeps the count it has, 8 as JOINTS_1/WEIGHTS_1 (a file keeps its influences unless asked).
+   */
   readonly maxInfluences?: 4 | 8;
   /** File name stem for `.gltf` output and its `.bin` (default "model"). */
   readonly basename?: string;
@@ -46,7 +49,7 @@ export async function exportGltf(
 ): Promise<ExportResult> {
   const warnings: string[] = [];
   const gltf = await writeBack(document, source, {
-    maxInfluences: options.maxInfluences ?? 4,
+    maxInfluences: options.maxInfluences,
     warn: (message) => warnings.push(message),
     inPlace: options.lastUseOfSource ?? false,
   });

@@ -10,14 +10,15 @@ import {
   type Primitive as GltfPrimitive,
   type Texture,
 } from '@gltf-transform/core';
-import { cloneDocument } from '@gltf-transform/functions';
 import { limitInfluences, type Clip, type Primitive, type RigDocument, type Skin } from '@bonework/skeleton';
+import { cloneKeepingFileFacts } from '../fidelity';
 import { commonRoot, isAncestorOrSelf } from '../skinRoot';
 import type { GltfSource } from '../source';
 import { AccessorWriter, disposeUnused } from './accessors';
 
 export interface WriteOptions {
-  readonly maxInfluences: 4 | 8;
+  /** Influences per vertex written at most; absent: as many as the model has (4 or 8). */
+  readonly maxInfluences?: 4 | 8;
   readonly warn: (message: string) => void;
   /** Write into the source's Document itself (its last use) rather than a copy. */
   readonly inPlace?: boolean;
@@ -30,7 +31,7 @@ export interface WriteOptions {
  */
 export async function writeBack(doc: RigDocument, source: GltfSource | null, options: WriteOptions): Promise<Document> {
   const original = source ? await source.gltf() : null;
-  const gltf = original ? (options.inPlace ? original : cloneDocument(original)) : new Document();
+  const gltf = original ? (options.inPlace ? original : cloneKeepingFileFacts(original)) : new Document();
   const context = new WriteContext(gltf, doc, source, options, !original?.getRoot().getDefaultScene());
   context.writeNodes();
   context.writeScenes();
@@ -267,7 +268,8 @@ class WriteContext {
     untouched: boolean,
     where: string,
   ): GltfPrimitive {
-    const tooMany = primitive.skin !== null && primitive.skin.influences > this.options.maxInfluences;
+    const limit = this.options.maxInfluences ?? 8;
+    const tooMany = primitive.skin !== null && primitive.skin.influences > limit;
     if (existing && untouched && !tooMany) return existing;
     const target = existing ?? this.gltf.createPrimitive();
     if (!existing) mesh.addPrimitive(target);
@@ -297,20 +299,22 @@ class WriteContext {
     target.setIndices(primitive.indices ? this.accessors.indices(primitive.indices, primitive.vertexCount) : null);
     target.setMode(4);
     target.setMaterial(this.materials[primitive.material] ?? null);
+    // The model does not carry target names (mesh.extras.targetNames): rewritten targets keep the file's.
+    const names = target.listTargets().map((old) => old.getName());
     for (const old of target.listTargets()) {
       target.removeTarget(old);
       this.replaced.push(...old.listAttributes());
       old.dispose();
     }
-    for (const morph of primitive.morphTargets) {
-      const t = this.gltf.createPrimitiveTarget();
+    for (const [k, morph] of primitive.morphTargets.entries()) {
+      const t = this.gltf.createPrimitiveTarget(names[k] ?? '');
       if (morph.positions) t.setAttribute('POSITION', this.accessors.floats(morph.positions, 'VEC3'));
       if (morph.normals) t.setAttribute('NORMAL', this.accessors.floats(morph.normals, 'VEC3'));
       target.addTarget(t);
     }
   }
 
-  /** JOINTS_0/WEIGHTS_0, and _1 when 8 influences are kept; above the limit, the largest ones, renormalized. */
+  /** JOINTS_0/WEIGHTS_0, and _1 when the model has 8; above a limit asked for, the largest ones, renormalized. */
   private writeSkinWeights(target: GltfPrimitive, primitive: Primitive, where: string): void {
     for (const semantic of ['JOINTS_0', 'WEIGHTS_0', 'JOINTS_1', 'WEIGHTS_1']) {
       this.replaced.push(target.getAttribute(semantic));
@@ -318,11 +322,10 @@ class WriteContext {
     }
     let skin = primitive.skin;
     if (!skin) return;
-    if (skin.influences > this.options.maxInfluences) {
-      this.options.warn(
-        `${where}: ${skin.influences} influences limited to ${this.options.maxInfluences} and renormalized`,
-      );
-      skin = limitInfluences(skin, this.options.maxInfluences);
+    const limit = this.options.maxInfluences ?? 8;
+    if (skin.influences > limit) {
+      this.options.warn(`${where}: ${skin.influences} influences limited to ${limit} and renormalized`);
+      skin = limitInfluences(skin, limit);
     }
     const sets: (0 | 1)[] = skin.influences === 8 ? [0, 1] : [0];
     for (const set of sets) {
