@@ -3,8 +3,9 @@
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { afterAll, describe, expect, it } from 'vitest';
-import { exportGltf, importGltf, type ExportResult } from '../src/index';
+import { exportGltf, importGltf, posePrimitives, type ExportResult } from '../src/index';
 import { runRig } from '../src/cli/rig';
 import { readJson, sampleFiles } from './support/assets';
 import { accessor, buildGlb, triangle } from './support/build';
@@ -176,6 +177,48 @@ describe('influences: a file keeps its count unless a limit is asked for', () =>
     expect(Object.keys(readJson(join(work, 'four.glb')).meshes[0].primitives[0].attributes)).not.toContain('JOINTS_1');
   });
 });
+
+describe('a Blender export with all influences (scripts/blender/eight-influences.py)', () => {
+  const blenderFile = fileURLToPath(new URL('./fixtures/blender/eight-influences.glb', import.meta.url));
+  /** Posed world positions of the first clip at its middle, and the rest pose's bounding-box diagonal. */
+  const posed = async (path: string) => {
+    const { document, source } = await importGltf(readFileSync(path));
+    const positions = posePrimitives(document, source, { time: 0.5 }).primitives[0].positions;
+    const rest = posePrimitives(document, source, { clip: null }).primitives[0].positions;
+    return { positions, diagonal: diagonalOf(rest), influences: document.meshes[0].primitives[0].skin!.influences };
+  };
+
+  it('poses the same after rig convert (all 8 kept); a limit of 4 would change the deformation', async () => {
+    const original = await posed(blenderFile);
+    expect(original.influences).toBe(8);
+    for (const [name, extra, same] of [
+      ['kept', [], true],
+      ['limited', ['--max-influences', '4'], false],
+    ] as const) {
+      const out = join(work, `blender-${name}.glb`);
+      expect(await runRig(['convert', blenderFile, out, ...extra], { out: () => {}, err: () => {} })).toBe(0);
+      const again = await posed(out);
+      const worst = Math.max(...again.positions.map((v, i) => Math.abs(v - original.positions[i])));
+      if (same) {
+        expect(again.influences).toBe(8);
+        expect(worst).toBeLessThan(1e-6 * original.diagonal);
+      } else {
+        expect(again.influences).toBe(4);
+        expect(worst).toBeGreaterThan(1e-4 * original.diagonal);
+      }
+    }
+  });
+});
+
+function diagonalOf(positions: readonly number[]): number {
+  const min = [Infinity, Infinity, Infinity];
+  const max = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < positions.length; i++) {
+    min[i % 3] = Math.min(min[i % 3], positions[i]);
+    max[i % 3] = Math.max(max[i % 3], positions[i]);
+  }
+  return Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
+}
 
 describe('three generations of rig convert', () => {
   const chunk = (path: string) => {
