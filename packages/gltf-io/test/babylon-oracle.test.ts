@@ -19,10 +19,9 @@ import {
   type TransformNode,
 } from '@babylonjs/core';
 import '@babylonjs/loaders/glTF/index.js';
-import { RigRuntime } from '@bonework/skeleton';
-import { importGltf } from '../src/index';
 import { runRig } from '../src/cli/rig';
 import { sampleFile, sampleFiles } from './support/assets';
+import { loadInBonework } from './support/scenePoses';
 
 Logger.LogLevels = Logger.ErrorLogLevel;
 const work = mkdtempSync(join(tmpdir(), 'bonework-babylon-'));
@@ -122,38 +121,6 @@ async function loadInBabylon(bytes: Uint8Array) {
       return out;
     },
     dispose: () => scene.getEngine().dispose(),
-  };
-}
-
-/** Ours: world positions of every mesh instance of the default scene, by glTF node and primitive. */
-async function loadInBonework(bytes: Uint8Array) {
-  const { document, source } = await importGltf(bytes);
-  const runtime = new RigRuntime(document);
-  const bones = document.skeleton.bones;
-  const boneIndex = new Map(bones.map((bone, i) => [bone.name, i]));
-  const scene = document.scenes[document.scene] ?? document.scenes[0];
-  const roots = new Set((scene?.roots ?? []).map((name) => boneIndex.get(name)));
-  const inScene = (bone: number): boolean => {
-    let b = bone;
-    while (bones[b].parent >= 0) b = bones[b].parent;
-    return !scene || roots.has(b);
-  };
-  return {
-    clips: document.clips,
-    pose(clip: number | null, time: number): Map<string, Float32Array> {
-      runtime.evaluate(clip, time);
-      const out = new Map<string, Float32Array>();
-      document.instances.forEach((instance, i) => {
-        const bone = boneIndex.get(instance.node)!;
-        if (!inScene(bone)) return;
-        document.meshes[instance.mesh].primitives.forEach((primitive, p) => {
-          const positions = new Float32Array(primitive.vertexCount * 3);
-          runtime.skinPrimitive(i, p, positions, null);
-          out.set(`${source.nodeOfBone[bone]}/${source.primitiveOf[instance.mesh][p]}`, positions);
-        });
-      });
-      return out;
-    },
   };
 }
 

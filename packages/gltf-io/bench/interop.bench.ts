@@ -1,0 +1,141 @@
+// Blender as a real client of our exports (issue 21 §1): each Khronos sample after `rig convert` is imported by
+// Blender's glTF importer headless (scripts/blender/pose.py), and its evaluated, deformed meshes at three times
+// of the first clip (the rest pose for a file without clips), turned back to Y-up, are compared with our
+// runtime's world positions: the farthest vertex of either side from the other side's nearest, over the
+// bounding-box diagonal, must stay within 1e-3. Blender splits and reorders vertices, so the sides are matched
+// by position, not by index. Skipped, with a line saying so, where Blender is not installed.
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import type { Benchmark, BenchResult } from '../../../scripts/bench-types';
+import { runRig } from '../src/cli/rig';
+import { sampleFile, sampleFiles } from '../test/support/assets';
+import { loadInBonework } from '../test/support/scenePoses';
+
+const ROOT = resolve(import.meta.dirname, '../../..');
+const SCRIPT = join(ROOT, 'scripts/blender/pose.py');
+const TOLERANCE = 1e-3;
+const FRACTIONS = [0.13, 0.5, 0.87];
+
+interface BlenderPoses {
+  readonly fps: number;
+  readonly poses: { readonly time: number; readonly objects: { name: string; positions: number[] }[] }[];
+}
+
+let work: string | null = null;
+
+function blenderAvailable(): boolean {
+  return !spawnSync('blender', ['--version'], { encoding: 'utf8' }).error;
+}
+
+/** The largest distance from a point of `from` to the nearest point of `to` (a uniform grid of `cell`). */
+function farthestFromNearest(from: ArrayLike<number>, to: ArrayLike<number>, cell: number): number {
+  const grid = new Map<string, number[]>();
+  const key = (x: number, y: number, z: number) => `${x},${y},${z}`;
+  for (let i = 0; i < to.length; i += 3) {
+    const k = key(Math.floor(to[i] / cell), Math.floor(to[i + 1] / cell), Math.floor(to[i + 2] / cell));
+    const list = grid.get(k) ?? [];
+    list.push(i);
+    grid.set(k, list);
+  }
+  let worst = 0;
+  for (let i = 0; i < from.length; i += 3) {
+    const [x, y, z] = [from[i], from[i + 1], from[i + 2]];
+    const [cx, cy, cz] = [Math.floor(x / cell), Math.floor(y / cell), Math.floor(z / cell)];
+    let best = Infinity;
+    // Nearest within one cell around (anything farther counts as one cell: already over the tolerance).
+    for (let dx = -1; dx <= 1; dx++)
+      for (let dy = -1; dy <= 1; dy++)
+        for (let dz = -1; dz <= 1; dz++)
+          for (const j of grid.get(key(cx + dx, cy + dy, cz + dz)) ?? [])
+            best = Math.min(best, Math.hypot(to[j] - x, to[j + 1] - y, to[j + 2] - z));
+    worst = Math.max(worst, Math.min(best, cell));
+  }
+  return worst;
+}
+
+function flatten(parts: Iterable<ArrayLike<number>>): Float64Array {
+  const list = [...parts];
+  const out = new Float64Array(list.reduce((n, p) => n + p.length, 0));
+  let o = 0;
+  for (const p of list) {
+    out.set(Array.from(p), o);
+    o += p.length;
+  }
+  return out;
+}
+
+function diagonalOf(points: ArrayLike<number>): number {
+  const min = [Infinity, Infinity, Infinity];
+  const max = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < points.length; i++) {
+    min[i % 3] = Math.min(min[i % 3], points[i]);
+    max[i % 3] = Math.max(max[i % 3], points[i]);
+  }
+  return Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
+}
+
+function interopBench(model: string): Benchmark {
+  return {
+    name: `interop.blender.${model}`,
+    async run(): Promise<BenchResult> {
+      const unit = '‰ of diagonal';
+      if (!blenderAvailable())
+        return {
+          ours: NaN,
+          peer: null,
+          unit,
+          higherIsBetter: false,
+          note: 'skipped: Blender is not installed (apt-get install blender python3-numpy)',
+        };
+      work ??= mkdtempSync(join(tmpdir(), 'bonework-interop-'));
+      const exported = join(work, `${model}.glb`);
+      const code = await runRig(['convert', sampleFile(model).path, exported], { out: () => {}, err: () => {} });
+      if (code !== 0) throw new Error(`rig convert failed on ${model}`);
+      const ours = await loadInBonework(new Uint8Array(readFileSync(exported)));
+      const first = ours.clips[0];
+      const duration = first ? Math.max(0, ...first.tracks.map((t) => t.times[t.times.length - 1] ?? 0)) : 0;
+      const times = first ? FRACTIONS.map((f) => f * duration) : [0];
+      const report = join(work, `${model}.json`);
+      const run = spawnSync(
+        'blender',
+        ['-b', '--factory-startup', '--python', SCRIPT, '--', exported, report, ...times.map(String)],
+        {
+          encoding: 'utf8',
+          timeout: 10 * 60 * 1000,
+          maxBuffer: 64 << 20,
+        },
+      );
+      if (run.status !== 0)
+        throw new Error(
+          `Blender failed (exit ${run.status}): ${(run.stderr || run.stdout).trim().split('\n').slice(-1)[0]}`,
+        );
+      const blender = JSON.parse(readFileSync(report, 'utf8')) as BlenderPoses;
+      let worst = 0;
+      blender.poses.forEach((pose, k) => {
+        const mine = flatten(ours.pose(first ? 0 : null, times[k]).values());
+        const theirs = flatten(pose.objects.map((o) => o.positions));
+        const diagonal = diagonalOf(mine);
+        const cell = TOLERANCE * diagonal * 4;
+        const deviation =
+          Math.max(farthestFromNearest(mine, theirs, cell), farthestFromNearest(theirs, mine, cell)) / diagonal;
+        if (deviation > TOLERANCE)
+          throw new Error(
+            `${model} at ${times[k].toFixed(3)} s: Blender's mesh is ${(deviation * 1000).toFixed(2)}‰ of the diagonal from ours (over 1‰)`,
+          );
+        worst = Math.max(worst, deviation);
+      });
+      const what = first ? `"${first.name}" at ${times.map((t) => t.toFixed(2)).join(', ')} s` : 'rest pose';
+      return {
+        ours: worst * 1000,
+        peer: null,
+        unit,
+        higherIsBetter: false,
+        note: `Blender's importer, ${what}; ≤ 1 passes`,
+      };
+    },
+  };
+}
+
+export const benchmarks: Benchmark[] = [...new Set(sampleFiles().map((f) => f.model))].map(interopBench);
