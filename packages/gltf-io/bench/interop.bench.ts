@@ -8,6 +8,7 @@ import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
+import type { RigDocument } from '@bonework/skeleton';
 import type { Benchmark, BenchResult } from '../../../scripts/bench-types';
 import { runRig } from '../src/cli/rig';
 import { sampleFile, sampleFiles } from '../test/support/assets';
@@ -76,6 +77,45 @@ function diagonalOf(points: ArrayLike<number>): number {
   return Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]);
 }
 
+/**
+ * Blender's quirk: its importer keys a quaternion's four components as separate curves, so between two keys it
+ * interpolates them linearly and normalizes (nlerp), where glTF's LINEAR is slerp; far-apart keys (AnimatedCube:
+ * 180° per key) turn at another speed. The same clip with each LINEAR rotation interval cut into 64 nlerped
+ * keys is what Blender plays: the row's figure is against that, its note gives the figure against slerp.
+ */
+function withBlenderQuaternions(document: RigDocument): RigDocument {
+  const STEPS = 64;
+  const clips = document.clips.map((clip) => ({
+    ...clip,
+    tracks: clip.tracks.map((track) => {
+      if (track.path !== 'rotation' || track.interpolation !== 'LINEAR' || track.times.length < 2) return track;
+      const n = track.times.length;
+      // The importer first makes the keys continuous (a key negated when its dot with the one before is < 0).
+      const keys = Float32Array.from(track.values);
+      for (let i = 1; i < n; i++) {
+        let dot = 0;
+        for (let c = 0; c < 4; c++) dot += keys[4 * i + c] * keys[4 * i - 4 + c];
+        if (dot < 0) for (let c = 0; c < 4; c++) keys[4 * i + c] = -keys[4 * i + c];
+      }
+      const times = new Float32Array((n - 1) * STEPS + 1);
+      const values = new Float32Array(times.length * 4);
+      for (let k = 0; k < times.length; k++) {
+        const i = Math.min(Math.floor(k / STEPS), n - 2);
+        const f = k / STEPS - i;
+        times[k] = track.times[i] + f * (track.times[i + 1] - track.times[i]);
+        const q = [0, 1, 2, 3].map((c) => (1 - f) * keys[4 * i + c] + f * keys[4 * i + 4 + c]);
+        const length = Math.hypot(...q) || 1;
+        values.set(
+          q.map((c) => c / length),
+          4 * k,
+        );
+      }
+      return { ...track, times, values };
+    }),
+  }));
+  return { ...document, clips };
+}
+
 function interopBench(model: string): Benchmark {
   return {
     name: `interop.blender.${model}`,
@@ -93,7 +133,9 @@ function interopBench(model: string): Benchmark {
       const exported = join(work, `${model}.glb`);
       const code = await runRig(['convert', sampleFile(model).path, exported], { out: () => {}, err: () => {} });
       if (code !== 0) throw new Error(`rig convert failed on ${model}`);
-      const ours = await loadInBonework(new Uint8Array(readFileSync(exported)));
+      const bytes = new Uint8Array(readFileSync(exported));
+      const ours = await loadInBonework(bytes);
+      const nlerped = await loadInBonework(bytes, withBlenderQuaternions);
       const first = ours.clips[0];
       const duration = first ? Math.max(0, ...first.tracks.map((t) => t.times[t.times.length - 1] ?? 0)) : 0;
       const times = first ? FRACTIONS.map((f) => f * duration) : [0];
@@ -113,26 +155,32 @@ function interopBench(model: string): Benchmark {
         );
       const blender = JSON.parse(readFileSync(report, 'utf8')) as BlenderPoses;
       let worst = 0;
+      let worstSlerp = 0;
       blender.poses.forEach((pose, k) => {
-        const mine = flatten(ours.pose(first ? 0 : null, times[k]).values());
         const theirs = flatten(pose.objects.map((o) => o.positions));
-        const diagonal = diagonalOf(mine);
-        const cell = TOLERANCE * diagonal * 4;
-        const deviation =
-          Math.max(farthestFromNearest(mine, theirs, cell), farthestFromNearest(theirs, mine, cell)) / diagonal;
-        if (deviation > TOLERANCE)
+        const deviation = (reference: typeof ours) => {
+          const mine = flatten(reference.pose(first ? 0 : null, times[k]).values());
+          const diagonal = diagonalOf(mine);
+          const cell = TOLERANCE * diagonal * 4;
+          return Math.max(farthestFromNearest(mine, theirs, cell), farthestFromNearest(theirs, mine, cell)) / diagonal;
+        };
+        const d = deviation(nlerped);
+        if (d > TOLERANCE)
           throw new Error(
-            `${model} at ${times[k].toFixed(3)} s: Blender's mesh is ${(deviation * 1000).toFixed(2)}‰ of the diagonal from ours (over 1‰)`,
+            `${model} at ${times[k].toFixed(3)} s: Blender's mesh is ${(d * 1000).toFixed(2)}‰ of the diagonal from ours (over 1‰)`,
           );
-        worst = Math.max(worst, deviation);
+        worst = Math.max(worst, d);
+        worstSlerp = Math.max(worstSlerp, deviation(ours));
       });
       const what = first ? `"${first.name}" at ${times.map((t) => t.toFixed(2)).join(', ')} s` : 'rest pose';
+      // Against glTF's slerp itself; past the tolerance only where keys are far apart (Blender's quirk).
+      const slerp = `${(worstSlerp * 1000).toPrecision(2)}‰ against slerp${worstSlerp > TOLERANCE ? ", Blender's quirk" : ''}`;
       return {
         ours: worst * 1000,
         peer: null,
         unit,
         higherIsBetter: false,
-        note: `Blender's importer, ${what}; ≤ 1 passes`,
+        note: `Blender's importer, ${what}; ≤ 1 passes; ${slerp}`,
       };
     },
   };

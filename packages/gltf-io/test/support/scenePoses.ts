@@ -1,11 +1,13 @@
 // Our runtime's world positions of every mesh of a file's default scene, keyed as other clients' results are:
 // by glTF node and primitive index. The Babylon.js oracle test and the Blender interop bench compare with it.
-import { RigRuntime } from '@bonework/skeleton';
+import { RigRuntime, type RigDocument } from '@bonework/skeleton';
 import { importGltf } from '../../src/index';
 
 /** World positions of every mesh instance of the default scene, by glTF node and primitive. */
-export async function loadInBonework(bytes: Uint8Array) {
-  const { document, source } = await importGltf(bytes);
+export async function loadInBonework(bytes: Uint8Array, adapt: (document: RigDocument) => RigDocument = (d) => d) {
+  const imported = await importGltf(bytes);
+  const { source } = imported;
+  const document = adapt(imported.document);
   const runtime = new RigRuntime(document);
   const bones = document.skeleton.bones;
   const boneIndex = new Map(bones.map((bone, i) => [bone.name, i]));
