@@ -2,6 +2,7 @@ import type { Skeleton } from './rig/skeleton.types';
 import type { Skin } from './skin/skin.types';
 import type { Mesh, Material, Image } from './mesh/mesh.types';
 import type { Clip } from './animation/clip.types';
+import type { IkChainSpec } from './ik/ikChain.types';
 
 /** A mesh placed in the scene: it hangs under a bone (its node) and may be skinned. */
 export interface MeshInstance {
@@ -37,4 +38,6 @@ export interface RigDocument {
   readonly scenes: readonly Scene[];
   /** Index into scenes of the scene shown and posed by default. */
   readonly scene: number;
+  /** IK chains for posing (absent in documents from before IK: none). */
+  readonly ikChains?: readonly IkChainSpec[];
 }

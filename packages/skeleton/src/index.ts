@@ -18,6 +18,7 @@ export { TriangleBvh, createHit, type Facing, type TriangleHit } from './mesh/tr
 export * from './serialize/skeleton';
 export * from './serialize/skin';
 export { readRigDocument, readTransform } from './serialize/document';
+export { readIkChains, ikChainsToJson } from './serialize/ikChains';
 /** The readers the file formats are made of (field-path errors), for other stored formats to use. */
 export * as json from './serialize/json';
 export * from './animation';

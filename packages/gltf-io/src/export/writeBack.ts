@@ -15,6 +15,7 @@ import { limitInfluences, type Clip, type Primitive, type RigDocument, type Skin
 import { commonRoot, isAncestorOrSelf } from '../skinRoot';
 import type { GltfSource } from '../source';
 import { AccessorWriter, disposeUnused } from './accessors';
+import { extrasWithIkChains } from '../ikExtras';
 
 export interface WriteOptions {
   readonly maxInfluences: 4 | 8;
@@ -39,6 +40,7 @@ export async function writeBack(doc: RigDocument, source: GltfSource | null, opt
   context.writeMeshes();
   context.writeInstances();
   context.writeClips();
+  gltf.getRoot().setExtras(extrasWithIkChains(gltf.getRoot().getExtras(), doc));
   disposeUnused(context.replaced);
   return gltf;
 }

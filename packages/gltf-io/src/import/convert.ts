@@ -5,6 +5,7 @@ import { describeNodes, mapNodes, uniqueNames } from './nodes';
 import { importMesh, type MeshMapping } from './meshes';
 import { importAnimation } from './animations';
 import { importSkin } from './skins';
+import { ikChainsFromExtras } from '../ikExtras';
 import { importImage, importMaterial } from './materials';
 
 export interface ImportResult {
@@ -82,7 +83,7 @@ export function convertDocument(
   const defaultScene = root.getDefaultScene();
   const scene = defaultScene ? root.listScenes().indexOf(defaultScene) : scenes.length > 0 ? 0 : -1;
 
-  const document: RigDocument = {
+  let document: RigDocument = {
     name,
     skeleton,
     skins,
@@ -94,6 +95,8 @@ export function convertDocument(
     scenes,
     scene,
   };
+  const ikChains = ikChainsFromExtras(root.getExtras(), document, warn);
+  if (ikChains) document = { ...document, ikChains };
   const mapping: SourceMapping = {
     nodeOfBone,
     nodeNames: nodes.map((node) => node.getName()),

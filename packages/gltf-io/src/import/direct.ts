@@ -20,6 +20,7 @@ import type {
   Track,
   TrackPath,
 } from '@bonework/skeleton';
+import { ikChainsFromExtras } from '../ikExtras';
 import { decodeDataUri, lookupResource, type ResourceLookup } from '../resources';
 import { mapNodes, uniqueNames, type NodeDescription } from './nodes';
 import { planKeyTimeRepairs, type KeyTimeRepairs } from './keyTimes';
@@ -239,7 +240,7 @@ export function readDirectly(
     roots: (scene.nodes ?? []).map(file.boneName),
   }));
   const scene = json.scene ?? (scenes.length > 0 ? 0 : -1);
-  const document: RigDocument = {
+  let document: RigDocument = {
     name,
     skeleton,
     skins,
@@ -251,6 +252,8 @@ export function readDirectly(
     scenes,
     scene,
   };
+  const ikChains = ikChainsFromExtras(json.extras, document, warn);
+  if (ikChains) document = { ...document, ikChains };
   const mapping: SourceMapping = {
     nodeOfBone,
     nodeNames: file.nodes.map((n) => n.name ?? ''),

@@ -1,9 +1,10 @@
-// Add a template skeleton (humanoid, quadruped, chain) fitted to a box, next to the bones already there.
+// Add a template skeleton (humanoid, quadruped, chain) fitted to a box, next to the bones already there,
+// with its IK chains.
 import type { RigDocument } from '../document';
 import type { BoundingBox } from '../mesh/bounds';
 import { addBone } from '../rig/skeleton';
 import type { Vec3 } from '../rig/transform';
-import { templateSkeleton, type TemplateKind } from '../templates';
+import { templateIkChains, templateSkeleton, type TemplateKind } from '../templates';
 import { withSceneRoot } from './shared';
 
 const SIDE = /\.(L|R)$/;
@@ -42,7 +43,8 @@ export function applyTemplate(
     skeleton = addBone(skeleton, { name: renamed.get(bone.name)!, parent, rest: bone.rest });
     if (parent === null) next = withSceneRoot(next, renamed.get(bone.name)!);
   }
-  return { ...next, skeleton };
+  const ikChains = templateIkChains(kind, template, (name) => renamed.get(name)!);
+  return { ...next, skeleton, ikChains: [...(doc.ikChains ?? []), ...ikChains] };
 }
 
 /** `stem`, `stem.001`, `stem.002`… + suffix, the first whose every suffixed form is free (Blender's scheme). */

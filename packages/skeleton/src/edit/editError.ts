@@ -6,7 +6,12 @@ export type EditErrorCode =
   | 'no-mesh' // a bind needs a mesh with primitives
   | 'no-bones' // a bind needs bones to bind to
   | 'unknown-mesh' // no mesh (or instance) at that index
-  | 'unknown-clip'; // no clip at that index
+  | 'unknown-clip' // no clip at that index
+  | 'unknown-bone' // no bone of that name
+  | 'unknown-ik-chain' // no IK chain ends at that bone
+  | 'chain-too-long' // an IK chain longer than the bones above its tip
+  | 'zero-length-bone' // an IK chain through a bone with no length
+  | 'bad-ik-chain'; // an IK chain's length, kind, pole or pin is not valid
 
 /** An edit the document refuses; the document it was given is unchanged. */
 export class EditError extends Error {

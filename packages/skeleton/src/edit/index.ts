@@ -14,3 +14,13 @@ export { deleteClip } from './deleteClip';
 export { bindTarget, bindJoints, type BindMode, type BindTarget } from './bindTarget';
 export { bind, bindWeights, applyBind, bindableInstances, type BindMethod, type BindOptions } from './bind';
 export { deformingJoints } from './deformingJoints';
+export {
+  addIkChain,
+  removeIkChain,
+  setIkPin,
+  setIkPole,
+  setIkMode,
+  pruneIkChains,
+  ikChainProblem,
+  type NewIkChain,
+} from './ikChains';

@@ -5,6 +5,7 @@ import type { RigDocument } from '../document';
 import type { Mesh, SkinWeights } from '../mesh/mesh.types';
 import { boneIndex, removeBone as removeFromSkeleton } from '../rig/skeleton';
 import { EditError } from './editError';
+import { pruneIkChains } from './ikChains';
 import { replaceAt, scenesAfter } from './shared';
 
 /**
@@ -64,7 +65,7 @@ export function removeBone(doc: RigDocument, name: string): RigDocument {
     return { ...skin, joints: skin.joints.filter((n) => n !== name), inverseBindMatrices, skeletonRoot };
   });
 
-  return {
+  return pruneIkChains({
     ...doc,
     skeleton,
     skins,
@@ -75,7 +76,7 @@ export function removeBone(doc: RigDocument, name: string): RigDocument {
         : clip,
     ),
     scenes: scenesAfter(doc, skeleton),
-  };
+  });
 }
 
 /** Indices of the meshes drawn with skin `skinIndex`. */

@@ -1,6 +1,7 @@
 // Rename a bone everywhere the document names it: skeleton, skin joints and roots, mesh nodes, clip targets, scenes.
 import type { RigDocument } from '../document';
 import { renameBone as renameInSkeleton } from '../rig/skeleton';
+import { renameInIkChains } from './ikChains';
 
 /** Throws SkeletonError for an unknown bone or a name that is taken; the same document when `from === to`. */
 export function renameBone(doc: RigDocument, from: string, to: string): RigDocument {
@@ -24,5 +25,6 @@ export function renameBone(doc: RigDocument, from: string, to: string): RigDocum
     scenes: doc.scenes.map((scene) =>
       scene.roots.includes(from) ? { ...scene, roots: scene.roots.map(rename) } : scene,
     ),
+    ...(doc.ikChains ? { ikChains: renameInIkChains(doc.ikChains, from, to) } : {}),
   };
 }

@@ -12,6 +12,7 @@ import type { Image, Material, Mesh, MorphTarget, Primitive, SkinWeights } from 
 import type { Bone } from '../rig/skeleton.types';
 import type { Transform } from '../rig/transform';
 import type { Skin } from '../skin/skin.types';
+import { readIkChains } from './ikChains';
 import {
   at,
   fail,
@@ -224,5 +225,7 @@ export function readRigDocument(value: unknown, path = ''): RigDocument {
     return scene as unknown as Scene;
   });
   field(doc, 'scene', path, (v, p) => readInteger(v, p, -1, scenes.length - 1));
+  // Optional: documents from before IK have no chains.
+  if (doc.ikChains !== undefined) readIkChains(doc.ikChains, at(path, 'ikChains'), bones);
   return doc as unknown as RigDocument;
 }

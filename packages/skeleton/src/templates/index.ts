@@ -107,3 +107,5 @@ export function templateSkeleton(kind: TemplateKind, options: TemplateOptions = 
     }
   }
 }
+
+export { templateIkChains } from './ikChains';
