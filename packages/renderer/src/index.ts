@@ -4,7 +4,14 @@ export type { SyncCounts } from './gpu/documentGpu';
 export { OrbitCamera } from './camera';
 export { attachCameraControls, type CameraControlOptions } from './controls';
 export { documentBounds, restWorld, type Bounds } from './bounds';
-export { DEFAULT_VIEW, type ViewState, type MeshHit, type ViewSkinningMethod, type RigRuntimeLike } from './types';
+export {
+  DEFAULT_VIEW,
+  type ViewState,
+  type IkHandleView,
+  type MeshHit,
+  type ViewSkinningMethod,
+  type RigRuntimeLike,
+} from './types';
 export { TriangleBvh, createHit, type Facing, type TriangleHit } from './picking/bvh';
 export { createRay, rayFromCanvas, projectToCanvas, distanceToSegment2d, type Ray } from './picking/ray';
 export { matricesToDualQuaternions } from './gpu/dualQuaternion';

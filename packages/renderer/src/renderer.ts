@@ -14,7 +14,7 @@ import { FULL_VARIANT, MeshPrograms } from './gpu/meshPrograms';
 import { boneFragmentShader, boneVertexShader, lineFragmentShader, lineVertexShader } from './gpu/overlayShaders';
 import { MeshPicker } from './picking/meshPicker';
 import { createRay, distanceToSegment2d, projectToCanvas, rayFromCanvas } from './picking/ray';
-import type { MeshHit, RigRuntimeLike, ViewSkinningMethod, ViewState } from './types';
+import type { IkHandleView, MeshHit, RigRuntimeLike, ViewSkinningMethod, ViewState } from './types';
 
 export interface RendererOptions {
   /** Keep the drawn frame readable after compositing (tests, screenshots). */
@@ -53,6 +53,9 @@ const GRID_HALF_LINES = 10;
 const BONE_COLOR = [0.62, 0.62, 0.66] as const;
 const SELECTED_COLOR = [0.36, 0.62, 1.0] as const;
 const ACTIVE_COLOR = [1.0, 0.72, 0.3] as const;
+const IK_TIP_COLOR = [0.25, 0.9, 0.45] as const;
+const IK_PINNED_COLOR = [0.95, 0.25, 0.25] as const;
+const IK_POLE_COLOR = [0.75, 0.45, 1.0] as const;
 const BONE_PICK_PIXELS = 10;
 /** Joint spheres are drawn on rigs of up to this many drawn bones; bigger ones show the bones alone. */
 const JOINT_SPHERES_UP_TO = 5000;
@@ -309,6 +312,7 @@ export class Renderer {
     if (view.grid && !silhouette) this.drawGrid(gpu);
     if (this.doc && this.docGpu) this.drawMeshes(gpu, this.doc, this.docGpu, runtime, view, silhouette);
     if (view.bones.visible && !silhouette && this.boneLayout) this.drawBones(gpu, runtime, view);
+    if (view.ikHandles?.length && !silhouette) this.drawIkHandles(gpu, view.ikHandles);
     gl.bindVertexArray(null);
   }
 
@@ -522,6 +526,32 @@ export class Renderer {
     shapes.draw(layout.bones.length);
     gpu.spheres.draw(sphereCount);
     gl.disable(gl.BLEND);
+  }
+
+  /** IK handles over everything (depth cleared): tips green (pinned: red), poles violet and smaller. */
+  private drawIkHandles(gpu: Gpu, handles: readonly IkHandleView[]): void {
+    const gl = this.gl;
+    const m = this.scratchBone;
+    handles.forEach((h, i) => {
+      const radius = (h.kind === 'pole' ? 0.014 : 0.02) * this.sceneRadius;
+      m.fill(0);
+      m[0] = m[5] = m[10] = radius;
+      m[12] = h.position[0];
+      m[13] = h.position[1];
+      m[14] = h.position[2];
+      m[15] = 1;
+      const [r, g, b] = h.kind === 'pole' ? IK_POLE_COLOR : h.pinned ? IK_PINNED_COLOR : IK_TIP_COLOR;
+      gpu.spheres.set(i, m, r, g, b, 1);
+    });
+    gl.clear(gl.DEPTH_BUFFER_BIT);
+    gl.useProgram(gpu.bone.program);
+    const v = this.camera.view;
+    const bu = this.boneUniforms;
+    bu.u_viewProjection = this.camera.viewProjection;
+    vec3.set(bu.u_viewDir, v[2], v[6], v[10]);
+    bu.u_alpha = 1;
+    twgl.setUniforms(gpu.bone, bu);
+    gpu.spheres.draw(handles.length);
   }
 
   /**

@@ -25,8 +25,16 @@ export interface ViewState {
    * (no grid, bones, wireframe), so the canvas holds the exact silhouette.
    */
   readonly silhouette?: boolean;
+  /** IK handles (Pose mode): small spheres drawn over everything at world points; a pinned tip is red. */
+  readonly ikHandles?: readonly IkHandleView[];
   /** Addition: clear colour (linear RGBA 0..1); a dark grey by default. */
   readonly background?: readonly [number, number, number, number];
+}
+
+export interface IkHandleView {
+  readonly position: ArrayLike<number>;
+  readonly kind: 'tip' | 'pole';
+  readonly pinned: boolean;
 }
 
 export const DEFAULT_VIEW: ViewState = {

@@ -10,6 +10,7 @@ import { eulerDegreesToQuat, quatToEulerDegrees } from '../model/euler';
 import { shownState } from '../store/documentSlice';
 import { editorStore, useEditor } from '../store/store';
 import { BindProgressBar, RigTools } from '../rigging/RigTools';
+import { IkPanel } from './IkPanel';
 import { rigOptions } from '../rigging/rigOptions';
 import { PaintPanel } from '../paint/PaintPanel';
 import { NumberField } from './NumberField';
@@ -206,6 +207,7 @@ export function Properties() {
       )}
       <MeshInfo rig={rig} node={bone?.name ?? null} />
       <RigTools />
+      <IkPanel />
     </aside>
   );
 }

@@ -6,6 +6,7 @@ import type { Command } from '../commands/command';
 import { editStateOf, emptyDocument, type EditState } from '../model/editState';
 import type { FileSet } from '../model/fileSet';
 import { withAutoKey } from '../timeline/autoKey';
+import { withPinsHeld } from '../ik/ikPose';
 import { EMPTY_HISTORY, record } from './history';
 import type { EditorStore } from './store';
 import { modeFor } from './uiSlice';
@@ -93,7 +94,9 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
     let after: EditState;
     let keyed: ReturnType<typeof withAutoKey>;
     try {
-      keyed = withAutoKey(before, command.apply(before), get().playback); // auto key: a pose change also keys its bones
+      const { clip, time } = get().playback;
+      const held = withPinsHeld(before, command.apply(before), clip, time); // pinned hands and feet stay put
+      keyed = withAutoKey(before, held, get().playback); // auto key: a pose change also keys its bones
       after = keyed.edit;
     } catch (e) {
       set({ error: e instanceof Error ? e.message : String(e), errorHint: null });
@@ -113,7 +116,8 @@ export const createDocumentSlice: StateCreator<EditorStore, [], [], DocumentSlic
     return true;
   },
 
-  setDraft: (label, state) => set({ draft: { label, state } }),
+  setDraft: (label, state) =>
+    set({ draft: { label, state: withPinsHeld(get().edit, state, get().playback.clip, get().playback.time) } }),
   commitDraft: () => {
     const draft = get().draft;
     if (!draft) return;

@@ -1,7 +1,9 @@
-// Pose mode: as Object mode, plus G / R / S on the active bone (the Transforming tool).
+// Pose mode: as Object mode, plus G / R / S on the active bone (the Transforming tool) and IK handle drags
+// (IkDrag: a press on a hand's or foot's handle; Alt held poses by FK instead).
 import { ObjectMode } from './objectMode';
 import { Transforming } from './transforming';
-import type { StateNode } from './stateNode';
+import { IkDrag, ikHandleAt } from './ikDrag';
+import type { Handled, StateNode, ToolPointerEvent } from './stateNode';
 import type { PoseDragKind } from '../viewport/poseDrag';
 import type { ViewportSession } from './viewportSession';
 
@@ -10,7 +12,14 @@ export class PoseMode extends ObjectMode {
 
   constructor(session: ViewportSession, parent: StateNode | null) {
     super(session, parent);
-    this.adopt([Transforming]);
+    this.adopt([Transforming, IkDrag]);
+  }
+
+  override onPointerDown(e: ToolPointerEvent): Handled {
+    const handle = e.button === 0 && !e.alt ? ikHandleAt(this.session, e.x, e.y) : null;
+    if (!handle) return super.onPointerDown(e);
+    this.transition('ikDrag', { handle, event: e });
+    return true;
   }
 
   override startTransform(kind: PoseDragKind): void {

@@ -5,6 +5,7 @@
 import { vec3 } from 'gl-matrix';
 import type { ViewState } from '@bonework/renderer';
 import { RigRuntime, type RigDocument, type Transform, type Vec3 } from '@bonework/skeleton';
+import { ikHandlesOf } from '../ik/ikPose';
 import { shownState } from '../store/documentSlice';
 import type { EditorStore } from '../store/store';
 import type { Mode } from '../store/uiSlice';
@@ -289,7 +290,8 @@ export class ViewportSession {
       this.framed = true;
       this.frameSerial = s.frameRequest.serial;
     }
-    renderer.render(runtime, viewStateOf(s));
+    const ikHandles = s.mode === 'pose' ? ikHandlesOf(rig, runtime) : undefined; // IK handles: Pose mode only
+    renderer.render(runtime, ikHandles ? { ...viewStateOf(s), ikHandles } : viewStateOf(s));
     surface.drawn(rig.meshes.length > 0);
     if (playback.playing && clip) this.schedule();
   };

@@ -6,3 +6,4 @@ export { Chain, createChain, type ChainOptions, type JointLimit } from './chain'
 export { Pin, createPin, type IkChain } from './pin';
 export type { IkChainSpec, IkChainKind, IkPin } from './ikChain.types';
 export { IkRig, type IkRigChain } from './ikRig';
+export { bakeIk, BakeIkError, type BakeIkOptions } from './bake';
