@@ -10,7 +10,7 @@ import { join } from 'node:path';
 import { mat4, vec3 } from 'gl-matrix';
 import { AnimationMixer, LoopOnce, Vector3, type Object3D } from 'three';
 import { STATIC_BASE, STATIC_PORT } from '../playwright.config';
-import { exportAs, insertKey, openEditor, setField } from './editorHelpers';
+import { exportAs, insertKey, openEditor, setField, validate } from './editorHelpers';
 import { REPO } from './journeyHelpers';
 import { loadThree, type ThreeModel } from '../../packages/gltf-io/test/support/three-oracle';
 
@@ -119,7 +119,18 @@ test('drag the left hand by IK, key, 12 frames on drag again, key, export: three
   await page.getByLabel('Add template…').selectOption({ label: 'Humanoid' });
   await expect(page.getByRole('treeitem', { name: 'Hand.L', exact: true })).toBeVisible();
   await page.getByRole('tab', { name: 'Pose' }).click();
-  await expect(page.getByRole('region', { name: 'IK chains' })).toContainText('Hand.L (2 bones)');
+  const panel = page.getByRole('region', { name: 'IK chains' });
+  await expect(panel).toContainText('Hand.L (2 bones)');
+  // The panel removes a chain and makes one from the selection (the active bone is its tip).
+  await panel.getByRole('button', { name: 'Remove IK chain Hand.R' }).click();
+  await expect(panel).not.toContainText('Hand.R');
+  await page.getByRole('treeitem', { name: 'Hand.R', exact: true }).click();
+  await panel.getByRole('button', { name: 'Add IK chain' }).click();
+  await expect(panel).toContainText('Hand.R (2 bones)');
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute(
+    'title',
+    'Undo Add IK chain "Hand.R" (Ctrl+Z)',
+  );
 
   const rest = await viewOf(page, ['Hand.L', 'UpperArm.L', 'Head', 'Toe.L']);
   const height = rest.joints['Head'][1] - rest.joints['Toe.L'][1];
@@ -137,6 +148,8 @@ test('drag the left hand by IK, key, 12 frames on drag again, key, export: three
   const dir = mkdtempSync(join(tmpdir(), 'bonework-ik-'));
   try {
     const glb = await exportAs(page, 'Export GLB');
+    const report = await validate(glb.bytes);
+    expect(report.messages).toEqual([]);
     const file = join(dir, 'ik.glb');
     writeFileSync(file, glb.bytes);
     const model = await loadThree(file);

@@ -123,6 +123,22 @@ describe('IK handle drag', () => {
   });
 });
 
+describe('IK handles drawn', () => {
+  it('are given to the renderer in Pose mode only: tips and poles, a pinned tip marked', () => {
+    const s = fakeSession(
+      edits.setIkPin(figure(), 'Foot.L', { position: [0.1, 0.07, 0], rotation: [0, 0, 0, 1] }),
+      'pose',
+    );
+    const view = s.renderer.render.mock.calls.at(-1)![1] as { ikHandles?: { kind: string; pinned: boolean }[] };
+    expect(view.ikHandles!.filter((h) => h.kind === 'tip')).toHaveLength(5);
+    expect(view.ikHandles!.filter((h) => h.kind === 'pole')).toHaveLength(4); // the spine chain has no pole
+    expect(view.ikHandles!.filter((h) => h.pinned)).toHaveLength(1);
+    s.store.getState().setMode('object');
+    s.flush();
+    expect((s.renderer.render.mock.calls.at(-1)![1] as { ikHandles?: unknown }).ikHandles).toBeUndefined();
+  });
+});
+
 describe('IK pins in the editor', () => {
   it('a pinned foot stays in world space while the hips are moved and turned (draft and commit)', () => {
     const s = fakeSession(figure(), 'pose');
