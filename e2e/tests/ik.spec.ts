@@ -10,7 +10,7 @@ import { join } from 'node:path';
 import { mat4, vec3 } from 'gl-matrix';
 import { AnimationMixer, LoopOnce, Vector3, type Object3D } from 'three';
 import { STATIC_BASE, STATIC_PORT } from '../playwright.config';
-import { exportAs, insertKey, openEditor, setField, validate } from './editorHelpers';
+import { exportAs, insertKey, openEditor, setField, validate, viewportImage } from './editorHelpers';
 import { REPO } from './journeyHelpers';
 import { loadThree, type ThreeModel } from '../../packages/gltf-io/test/support/three-oracle';
 
@@ -133,6 +133,12 @@ test('drag the left hand by IK, key, 12 frames on drag again, key, export: three
   );
 
   const rest = await viewOf(page, ['Hand.L', 'UpperArm.L', 'Head', 'Toe.L']);
+  // The hand's handle is drawn: green over everything at its joint.
+  const image = await viewportImage(page, { scale: 1 });
+  const [px, py] = [Math.round(rest.screen['Hand.L'][0] - rest.left), Math.round(rest.screen['Hand.L'][1] - rest.top)];
+  const o = 4 * (py * image.width + px);
+  const [r, g, b] = [image.data[o], image.data[o + 1], image.data[o + 2]];
+  expect(g - Math.max(r, b), `handle pixel ${r},${g},${b}`).toBeGreaterThan(40);
   const height = rest.joints['Head'][1] - rest.joints['Toe.L'][1];
   const shoulder = rest.joints['UpperArm.L'];
   const reach = dist(shoulder, rest.joints['Hand.L']);
