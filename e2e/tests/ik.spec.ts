@@ -66,19 +66,19 @@ async function viewOf(page: Page, bones: string[]): Promise<View> {
 
 /** Page point of a world point. */
 function project(v: View, p: number[]): number[] {
-  const c = vec3.transformMat4(vec3.create(), p as vec3, v.viewProjection as unknown as mat4);
+  const c = vec3.transformMat4(vec3.create(), p, v.viewProjection);
   return [v.left + ((c[0] + 1) / 2) * v.width, v.top + ((1 - c[1]) / 2) * v.height];
 }
 
 /** The world point under a page point on the plane through `through` facing the camera (what the drag aims at). */
 function unproject(v: View, page: number[], through: number[]): number[] {
-  const inv = mat4.invert(mat4.create(), v.viewProjection as unknown as mat4)!;
+  const inv = mat4.invert(mat4.create(), v.viewProjection)!;
   const ndc = [(2 * (page[0] - v.left)) / v.width - 1, 1 - (2 * (page[1] - v.top)) / v.height];
   const near = vec3.transformMat4(vec3.create(), [ndc[0], ndc[1], -1], inv);
   const far = vec3.transformMat4(vec3.create(), [ndc[0], ndc[1], 1], inv);
   const dir = vec3.sub(vec3.create(), far, near);
   const n = vec3.fromValues(v.view[2], v.view[6], v.view[10]);
-  const t = vec3.dot(vec3.sub(vec3.create(), through as vec3, near), n) / vec3.dot(dir, n);
+  const t = vec3.dot(vec3.sub(vec3.create(), through, near), n) / vec3.dot(dir, n);
   return Array.from(vec3.scaleAndAdd(vec3.create(), near, dir, t));
 }
 
@@ -183,7 +183,7 @@ test('drag the left hand by IK, key, 12 frames on drag again, key, export: three
       model.gltf.scene.updateMatrixWorld(true);
       const at = (o: Object3D) => o.getWorldPosition(new Vector3()).toArray();
       const h = at(hand);
-      expect(dist(h, target) / height, `hand at ${time} s: ${h} vs ${target}`).toBeLessThan(0.01);
+      expect(dist(h, target) / height, `hand at ${time} s: ${h.join()} vs ${target.join()}`).toBeLessThan(0.01);
       // The elbow is on the pole's side of the shoulder→hand line.
       const pole = new Vector3(...(chain.pole as [number, number, number])).applyMatrix4(shoulderBone.matrixWorld);
       const s = new Vector3(...at(upper)),

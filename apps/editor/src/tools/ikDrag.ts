@@ -42,7 +42,7 @@ export class IkDrag extends ModalTool {
   private pointOnHandlePlane(x: number, y: number): Vec3 | null {
     const { renderer } = this.session.deps;
     const { width, height } = this.session.deps.surface;
-    if (!mat4.invert(inverse, renderer.camera.viewProjection as mat4)) return null;
+    if (!mat4.invert(inverse, renderer.camera.viewProjection)) return null;
     const ndc = [(2 * x) / Math.max(1, width) - 1, 1 - (2 * y) / Math.max(1, height)];
     const near = vec3.transformMat4(vec3.create(), [ndc[0], ndc[1], -1], inverse);
     const far = vec3.transformMat4(vec3.create(), [ndc[0], ndc[1], 1], inverse);

@@ -25,14 +25,14 @@ function jointOf(s: Session, bone: string): number[] {
 
 /** The world point under canvas (x, y) on the plane through `through` facing the camera. */
 function unproject(s: Session, x: number, y: number, through: number[]): number[] {
-  const inv = mat4.invert(mat4.create(), s.camera.viewProjection as mat4)!;
+  const inv = mat4.invert(mat4.create(), s.camera.viewProjection)!;
   const ndc = [(2 * x) / 800 - 1, 1 - (2 * y) / 600];
   const near = vec3.transformMat4(vec3.create(), [ndc[0], ndc[1], -1], inv);
   const far = vec3.transformMat4(vec3.create(), [ndc[0], ndc[1], 1], inv);
   const dir = vec3.sub(vec3.create(), far, near);
   const v = s.camera.view;
   const n = vec3.fromValues(v[2], v[6], v[10]);
-  const t = vec3.dot(vec3.sub(vec3.create(), through as vec3, near), n) / vec3.dot(dir, n);
+  const t = vec3.dot(vec3.sub(vec3.create(), through, near), n) / vec3.dot(dir, n);
   return Array.from(vec3.scaleAndAdd(vec3.create(), near, dir, t));
 }
 

@@ -70,7 +70,7 @@ export class IkRig {
       return true;
     }
     if (!spec.pole) return false;
-    vec3.transformMat4(this.pole, spec.pole, parentWorld(pose, chain.bones[0]) as unknown as mat4);
+    vec3.transformMat4(this.pole, spec.pole, parentWorld(pose, chain.bones[0]));
     out[0] = this.pole[0];
     out[1] = this.pole[1];
     out[2] = this.pole[2];
@@ -79,7 +79,7 @@ export class IkRig {
 
   /** A world point as a chain's stored pole: in the frame of its first bone's parent (null if that frame is singular). */
   poleLocal(pose: Pose, chain: IkRigChain, world: ArrayLike<number>): [number, number, number] | null {
-    if (!mat4.invert(inverse, parentWorld(pose, chain.bones[0]) as unknown as mat4)) return null;
+    if (!mat4.invert(inverse, parentWorld(pose, chain.bones[0]))) return null;
     const p = vec3.transformMat4(vec3.create(), [world[0], world[1], world[2]], inverse);
     return Number.isFinite(p[0] + p[1] + p[2]) ? [p[0], p[1], p[2]] : null;
   }
