@@ -1,7 +1,9 @@
-// Pose mode: as Object mode, plus G / R / S on the active bone (the Transforming tool) and its gizmo (GizmoDrag).
+// Pose mode: as Object mode, plus G / R / S on the active bone (the Transforming tool), its gizmo (GizmoDrag) and IK
+// handle drags (IkDrag: a press on a hand's or foot's handle; Alt held poses by FK instead).
 import { ObjectMode } from './objectMode';
 import { Transforming } from './transforming';
 import { GizmoDrag, hoverGizmo, pressGizmo } from './gizmoDrag';
+import { IkDrag, ikHandleAt } from './ikDrag';
 import type { Handled, StateNode, ToolPointerEvent } from './stateNode';
 import type { PoseDragKind } from '../viewport/poseDrag';
 import type { ViewportSession } from './viewportSession';
@@ -11,11 +13,15 @@ export class PoseMode extends ObjectMode {
 
   constructor(session: ViewportSession, parent: StateNode | null) {
     super(session, parent);
-    this.adopt([Transforming, GizmoDrag]);
+    this.adopt([Transforming, GizmoDrag, IkDrag]);
   }
 
   override onPointerDown(e: ToolPointerEvent): Handled {
-    return pressGizmo(this, e) || super.onPointerDown(e);
+    if (pressGizmo(this, e)) return true;
+    const handle = e.button === 0 && !e.alt ? ikHandleAt(this.session, e.x, e.y) : null;
+    if (!handle) return super.onPointerDown(e);
+    this.transition('ikDrag', { handle, event: e });
+    return true;
   }
 
   override onPointerMove(e: ToolPointerEvent): Handled {

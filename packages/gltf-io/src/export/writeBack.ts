@@ -15,6 +15,7 @@ import { cloneKeepingFileFacts } from '../fidelity';
 import { commonRoot, isAncestorOrSelf } from '../skinRoot';
 import type { GltfSource } from '../source';
 import { AccessorWriter, disposeUnused } from './accessors';
+import { extrasWithIkChains } from '../ikExtras';
 
 export interface WriteOptions {
   /** Influences per vertex written at most; absent: as many as the model has (4 or 8). */
@@ -40,6 +41,7 @@ export async function writeBack(doc: RigDocument, source: GltfSource | null, opt
   context.writeMeshes();
   context.writeInstances();
   context.writeClips();
+  gltf.getRoot().setExtras(extrasWithIkChains(gltf.getRoot().getExtras(), doc));
   disposeUnused(context.replaced);
   return gltf;
 }
