@@ -28,3 +28,4 @@ export { matrixToTransform, rotationOfMatrix } from './math/transform';
 export * as edits from './edit';
 export { EditError, type EditErrorCode, type BindTarget, type BindMethod, type BindMode } from './edit';
 export * from './ik';
+export * from './retarget';

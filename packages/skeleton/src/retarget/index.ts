@@ -1,0 +1,17 @@
+// Retargeting: clips from any humanoid rig onto another (bone map, rest-pose correction, proportions, feet).
+export { Retargeter, retargetClip, type RetargetOptions } from './retarget';
+export {
+  findBoneMap,
+  humanoidRoles,
+  readBoneMap,
+  type BoneMap,
+  type BoneMapReport,
+  type MappedBone,
+  type UnmappedBone,
+  type FoundBy,
+  type RoleAssignment,
+} from './boneMap';
+export { readBoneName, nameWords } from './names';
+export { rolesByStructure } from './structure';
+export { HUMANOID_ROLES, type Side } from './roles';
+export { RetargetError, type RetargetErrorCode } from './errors';
