@@ -7,9 +7,10 @@ import { validate } from './commands/validate';
 import { convert } from './commands/convert';
 import { pose } from './commands/pose';
 import { autoweights } from './autoweights';
+import { retarget } from './commands/retarget';
 
 /** Commands by name. */
-export const COMMANDS: readonly Command[] = [info, validate, convert, pose, autoweights];
+export const COMMANDS: readonly Command[] = [info, validate, convert, pose, autoweights, retarget];
 
 const HELP = `rig: Bonework's glTF tool
 
