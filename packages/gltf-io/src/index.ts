@@ -10,3 +10,5 @@ export { GltfError, isGltfError, type GltfErrorCode } from './errors';
 export { exportGltf, type ExportOptions, type ExportResult } from './export/exportGltf';
 export { skinErrors, validateWithKhronos, type KhronosReport } from './validate';
 export { posePrimitives, findClip, type PoseOptions, type PoseReport, type PosedPrimitive } from './pose';
+export { readBvh, type BvhResult } from './bvh/readBvh';
+export { BvhError, checkBvh, type BvhErrorCode } from './bvh/checkBvh';

@@ -85,6 +85,25 @@ describe('rig retarget', { timeout: 240_000 }, () => {
     }
   });
 
+  it('takes a BVH source: its clip named after the file, the hips moving as the capture does', async () => {
+    const bvh = fileURLToPath(new URL('./fixtures/bvh/walk_zxy_30fps_cm.bvh', import.meta.url));
+    const out = join(work, 'figure-bvh.glb');
+    const { code, err } = await rigHere('retarget', bvh, figure, out, '--print-map');
+    expect(code, err).toBe(0);
+    const clip = (await importGltfFile(out)).document.clips.at(-1)!;
+    expect(clip.name).toBe('walk_zxy_30fps_cm');
+    expect(clip.duration).toBeCloseTo(1, 3);
+    const hips = clip.tracks.find((t) => t.path === 'translation')!;
+    expect(hips.target).toBe('torso_joint_1');
+    expect(hips.times).toHaveLength(31);
+    const broken = join(work, 'broken.bvh');
+    writeFileSync(broken, 'HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 9999 Xposition\n');
+    const refused = await rigHere('retarget', broken, figure, join(work, 'never.glb'));
+    expect(refused.code).toBe(1);
+    expect(refused.err).toMatch(/BVH joint "Hips": CHANNELS 9999/);
+    expect(existsSync(join(work, 'never.glb'))).toBe(false);
+  });
+
   it('refuses a target without a skeleton in a real process: exit 1, one line, nothing written', () => {
     const out = join(work, 'never.glb');
     const { code, err } = rig('retarget', motion, box, out);

@@ -11,6 +11,7 @@ import {
 } from '@bonework/skeleton';
 import { exportGltf } from '../../export/exportGltf';
 import { importGltfFile, writeExport } from '../../node';
+import { readBvh } from '../../bvh/readBvh';
 import { parseArgs, UsageError, type Command } from '../args';
 
 export const retarget: Command = {
@@ -20,7 +21,7 @@ export const retarget: Command = {
 
 Writes TARGET to OUT with SOURCE's clips retargeted onto TARGET's skeleton and appended after TARGET's own
 clips, named as in SOURCE. TARGET's meshes, skeleton and clips are kept as they are. SOURCE is a glTF/GLB
-with clips or a BVH motion capture file. The bone map is found automatically (by the bones' names in the
+with clips or a BVH motion capture file (its one clip named after the file). The bone map is found automatically (by the bones' names in the
 common conventions, else by the skeleton's shape), or read from FILE: a JSON object of TARGET bone name →
 SOURCE bone name (the "map" that --print-map prints is one). --clip NAME retargets that clip only;
 --in-place removes the motion across the ground; --plant-feet holds the feet where the source's rest on the
@@ -86,8 +87,19 @@ interface Motion {
   readonly warnings: readonly string[];
 }
 
-/** A glTF/GLB's skeleton (every node) and clips. */
+/** A glTF/GLB's skeleton (every node) and clips, or a BVH's (its clip named after the file). */
 async function readMotion(path: string): Promise<Motion> {
+  if (extname(path).toLowerCase() === '.bvh') {
+    let text: string;
+    try {
+      text = await readFile(path, 'utf8');
+    } catch (error) {
+      throw new Error(`cannot read ${path}: ${(error as NodeJS.ErrnoException).code ?? (error as Error).message}`, {
+        cause: error,
+      });
+    }
+    return readBvh(text, basename(path, extname(path)));
+  }
   const { document, warnings } = await importGltfFile(path);
   return { skeleton: document.skeleton, clips: document.clips, warnings };
 }
