@@ -133,31 +133,39 @@ export class Retargeter {
 
     const sRot = new Float64Array(4 * source.count);
     const world = new Float64Array(4 * target.count);
+    // Views made once: the frame loop below allocates nothing.
+    const view = (a: Float64Array, n: number) => Array.from({ length: n }, (_, i) => a.subarray(4 * i, 4 * i + 4));
+    const sQ = view(sRot, source.count);
+    const wQ = view(world, target.count);
+    const offsetQ = view(this.offset, target.count);
+    const restQ = view(this.restRelative, target.count);
+    const drivers = [...new Set(mapped.map((t) => driver[t]))];
     const inv = quat.create();
     const local = quat.create();
-    const parentInverse = mat4.create();
     const h = vec3.create();
     const p = vec3.create();
-    const scratch = new Float64Array(4);
+    // The hips' parent moves only if a mapped bone is above it; otherwise its rest world is inverted once.
+    const hipsParent = target.parents[this.hips];
+    let movingParent = false;
+    for (let a = hipsParent; a >= 0; a = target.parents[a]) if (driver[a] >= 0) movingParent = true;
+    const parentInverse = mat4.create();
+    if (hipsParent >= 0 && !mat4.invert(parentInverse, tPose.worldViews[hipsParent])) mat4.identity(parentInverse);
     for (let f = 0; f < frames; f++) {
       sPose.resetToRest();
       sampleClip(binding, times[f], sPose);
       sPose.computeWorld();
-      for (let s = 0; s < source.count; s++) {
-        rotationOfMatrix(scratch, sPose.worldViews[s]);
-        sRot.set(scratch, 4 * s);
-      }
+      for (const s of drivers) rotationOfMatrix(sQ[s], sPose.worldViews[s]);
       tPose.resetToRest();
       for (let t = 0; t < target.count; t++) {
-        const w = world.subarray(4 * t, 4 * t + 4);
+        const w = wQ[t];
         const parent = target.parents[t];
         const s = driver[t];
-        if (s >= 0) quat.multiply(w, sRot.subarray(4 * s, 4 * s + 4), this.offset.subarray(4 * t, 4 * t + 4));
-        else if (parent < 0) quat.copy(w, this.restRelative.subarray(4 * t, 4 * t + 4));
-        else quat.multiply(w, world.subarray(4 * parent, 4 * parent + 4), this.restRelative.subarray(4 * t, 4 * t + 4));
+        if (s >= 0) quat.multiply(w, sQ[s], offsetQ[t]);
+        else if (parent < 0) quat.copy(w, restQ[t]);
+        else quat.multiply(w, wQ[parent], restQ[t]);
         if (s < 0) continue;
         if (parent < 0) quat.copy(local, w);
-        else quat.multiply(local, quat.invert(inv, world.subarray(4 * parent, 4 * parent + 4)), w);
+        else quat.multiply(local, quat.invert(inv, wQ[parent]), w);
         quat.normalize(local, local);
         tPose.rotations.set(local, 4 * t);
       }
@@ -167,11 +175,12 @@ export class Retargeter {
       if (options.inPlace) vec3.set(h, this.sourceGround[0], h[1], this.sourceGround[2]);
       vec3.sub(h, h, this.sourceGround);
       vec3.scaleAndAdd(h, this.targetGround, h, this.scale);
-      tPose.computeWorld();
-      const parent = target.parents[this.hips];
-      if (parent >= 0) {
-        if (mat4.invert(parentInverse, tPose.worldViews[parent])) vec3.transformMat4(p, h, parentInverse);
-        else vec3.copy(p, h);
+      if (hipsParent >= 0) {
+        if (movingParent) {
+          tPose.computeWorld();
+          if (!mat4.invert(parentInverse, tPose.worldViews[hipsParent])) mat4.identity(parentInverse);
+        }
+        vec3.transformMat4(p, h, parentInverse);
       } else vec3.copy(p, h);
       tPose.translations.set(p, 3 * this.hips);
       if (planter) {
