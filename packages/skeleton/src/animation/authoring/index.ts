@@ -25,3 +25,21 @@ export {
   keyTimes,
 } from './keyEdits';
 export type { KeyRef, NewKey, KeyClipboard } from './keyEdits';
+export {
+  simplifyClip,
+  cleanClip,
+  CLEAN_TOLERANCE,
+  bakeClip,
+  snapKeysToFrames,
+  scaleKeys,
+  reverseKeys,
+  loopMatch,
+} from './keyTools';
+export type {
+  SimplifyOptions,
+  SimplifyResult,
+  SimplifyTolerance,
+  BakeOptions,
+  ChannelSampler,
+  TimeRange,
+} from './keyTools';

@@ -59,7 +59,7 @@ function tidy(path: TrackPath, keys: Key[]): Key[] {
 }
 
 /** Rebuilds the clip with some tracks replaced (null: removed, as a glTF track needs a key); duration = last key. */
-function withTracks(
+export function withTracks(
   clip: Clip,
   changed: ReadonlyMap<number, readonly Key[] | null>,
   added: readonly KeyedTrack[] = [],
