@@ -90,9 +90,10 @@ const LARGEST: Metric = {
 const ANGLE: Metric = {
   distance(a, i, b, j) {
     const dot = a[i] * b[j] + a[i + 1] * b[j + 1] + a[i + 2] * b[j + 2] + a[i + 3] * b[j + 3];
-    const na = Math.hypot(a[i], a[i + 1], a[i + 2], a[i + 3]);
-    const nb = Math.hypot(b[j], b[j + 1], b[j + 2], b[j + 3]);
-    return 1 - Math.min(1, Math.abs(dot) / (na * nb || 1));
+    // Norms by hand: Math.hypot is several times slower, and this runs for every key of every segment tried.
+    const na = a[i] * a[i] + a[i + 1] * a[i + 1] + a[i + 2] * a[i + 2] + a[i + 3] * a[i + 3];
+    const nb = b[j] * b[j] + b[j + 1] * b[j + 1] + b[j + 2] * b[j + 2] + b[j + 3] * b[j + 3];
+    return 1 - Math.min(1, Math.abs(dot) / (Math.sqrt(na * nb) || 1));
   },
   fromUnits: (degrees) => 1 - Math.cos((degrees * Math.PI) / 360),
   toUnits: (d) => (360 / Math.PI) * Math.acos(Math.max(-1, Math.min(1, 1 - d))),
