@@ -165,7 +165,8 @@ export function autoKeyIn(before: EditState, after: EditState, clip: number | nu
 
 const keyWord = (refs: readonly KeyRef[]) => (refs.length === 1 ? 'key' : `${refs.length} keys`);
 
-function onClip(clip: number, label: string, edit: (c: Clip) => Clip): Command {
+/** A command that edits one clip; an edit that returns the same clip changes nothing (and records no undo step). */
+export function onClip(clip: number, label: string, edit: (c: Clip) => Clip): Command {
   return {
     label,
     apply: (s) => {

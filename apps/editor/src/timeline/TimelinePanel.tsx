@@ -20,6 +20,7 @@ import {
   stepFrame,
 } from './actions';
 import { DopeSheet } from './DopeSheet';
+import { KeyToolsMenu } from './KeyToolsMenu';
 import { playRange } from './playback';
 import { timelineStore, useTimeline } from './timelineStore';
 import './timeline.css';
@@ -251,6 +252,7 @@ export function TimelinePanel() {
           key
         </label>
         {clip && <Interpolation clipIndex={playback.clip!} />}
+        <KeyToolsMenu />
         <span className="hint">
           I insert key · ←/→ frame · ↓/↑ key · X delete · Ctrl+C/V copy/paste keys (dope sheet focused)
         </span>
