@@ -6,7 +6,7 @@ import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { Quaternion, Vector3, type AnimationClip, type Interpolant, type KeyframeTrack } from 'three';
-import { STATIC_BASE, STATIC_PORT } from '../playwright.config';
+import { EDITOR_PORT, STATIC_BASE, STATIC_PORT } from '../playwright.config';
 import { ASSETS, exportAs, openEditor } from './editorHelpers';
 import { loadThree } from '../../packages/gltf-io/test/support/three-oracle';
 
@@ -93,4 +93,32 @@ test('Simplify the Fox’s clip from the Key menu: fewer keys, three.js plays th
   const back = largestError(original, restored);
   expect(back.degrees).toBeLessThan(1e-3);
   expect(back.distance).toBeLessThan(1e-5);
+});
+
+test('graph editor: the selected bone’s Euler curves; dragging a key up changes it in one undo step', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  await openEditor(page, `http://localhost:${EDITOR_PORT}/`);
+  await page.getByRole('button', { name: 'Pause' }).click();
+  await page.getByRole('treeitem', { name: 'b_Head_05' }).click();
+  await page.getByRole('button', { name: 'Graph editor' }).click();
+  await expect(page.getByRole('button', { name: 'Graph editor' })).toHaveAttribute('aria-pressed', 'true');
+  const graph = page.getByRole('group', { name: 'Graph editor' });
+  for (const axis of ['X', 'Y', 'Z'])
+    await expect(graph.getByRole('group', { name: `b_Head_05 rotation ${axis}` })).toBeVisible();
+  const key = graph.getByRole('button', { name: /^Key b_Head_05 rotation Z at / }).nth(3);
+  const name = (await key.getAttribute('aria-label'))!;
+  const before = Number(await key.getAttribute('cy'));
+  const box = (await key.boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2 - 20, { steps: 4 });
+  await page.mouse.up();
+  const moved = graph.getByRole('button', { name, exact: true });
+  await expect(moved).toHaveAttribute('aria-pressed', 'true');
+  await expect.poll(async () => Number(await moved.getAttribute('cy'))).toBeLessThan(before - 5);
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Undo Edit key/);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect.poll(async () => Number(await moved.getAttribute('cy'))).toBeCloseTo(before, 0);
 });

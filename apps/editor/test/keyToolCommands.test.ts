@@ -5,6 +5,7 @@ import { TrackSampler, createClip, keyedTrack, type Clip, type Track } from '@bo
 import {
   bakeRangeCommand,
   cleanKeysCommand,
+  editKeyCommand,
   loopMatchCommand,
   reverseKeysCommand,
   scaleKeysCommand,
@@ -132,5 +133,22 @@ describe('Key menu actions', () => {
     snapKeys(); // Spine's keys are on frames already; Head's are not, but Head is not selected
     expect(editorStore.getState().status).toBe('Snap to frames: nothing to change');
     expect(editorStore.getState().history.past).toHaveLength(0);
+  });
+});
+
+describe('graph editor edit', () => {
+  it('a drag (new value and a move in time) is one undo step; a drag that moves nothing records none', () => {
+    const store = opened();
+    const s = () => store.getState();
+    const original = s().edit.rig.clips[0];
+    s().run(editKeyCommand(0, { track: 1, key: 1 }, [0, 2, 0], 1 / 24));
+    const head = keyedTrack(s().edit.rig.clips[0].tracks[1]).keys;
+    expect(head[1].value).toEqual([0, 2, 0]);
+    expect(head[1].time).toBeCloseTo(0.52 + 1 / 24, 6);
+    expect(s().history.past).toHaveLength(1);
+    s().run(editKeyCommand(0, { track: 1, key: 1 }, null, 0));
+    expect(s().history.past).toHaveLength(1);
+    s().undo();
+    expect(s().edit.rig.clips[0]).toBe(original);
   });
 });

@@ -11,6 +11,7 @@ import {
   reverseKeys,
   scaleKeys,
   simplifyClip,
+  setKeyValues,
   snapKeysToFrames,
   toGltfTrack,
   KeyEditError,
@@ -439,5 +440,26 @@ describe('loopMatch', () => {
     expect(degreesBetween(Array.from(v.subarray(8, 12)), q)).toBeLessThan(1e-4);
     expect(v[4] * v[8] + v[5] * v[9] + v[6] * v[10] + v[7] * v[11]).toBeGreaterThan(0);
     expect(loopMatch(matched)).toBe(matched);
+  });
+});
+
+describe('setKeyValues', () => {
+  it('sets a key’s value and moves its bezier handles with it; a bad reference throws', () => {
+    const clip = createClip('Set', [
+      toGltfTrack({
+        target: 'Hip',
+        path: 'translation',
+        keys: [
+          { time: 0, value: [0, 0, 0], interpolation: 'bezier', inHandle: null, outHandle: [0.3, 0, 0] },
+          { time: 1, value: [1, 0, 0], interpolation: 'bezier', inHandle: [0.7, 0.5, 0], outHandle: null },
+        ],
+      }),
+    ]);
+    const next = setKeyValues(clip, [{ ref: { track: 0, key: 1 }, value: [1, 2, 0] }]);
+    const key = keyedTrack(next.tracks[0]).keys[1];
+    expect(key.value).toEqual([1, 2, 0]);
+    expect(key.inHandle?.map((x) => Math.fround(x))).toEqual([0.7, 2.5, 0].map(Math.fround));
+    expect(sampleTrack(next.tracks[0], 1)).toEqual([1, 2, 0]);
+    expect(() => setKeyValues(clip, [{ ref: { track: 0, key: 5 }, value: [0, 0, 0] }])).toThrow(KeyEditError);
   });
 });

@@ -8,7 +8,10 @@ import {
   reverseKeys,
   scaleKeys,
   simplifyClip,
+  moveKeys,
+  setKeyValues,
   snapKeysToFrames,
+  type KeyRef,
   type SimplifyResult,
   type SimplifyTolerance,
   type TimeRange,
@@ -62,3 +65,10 @@ export const bakeRangeCommand = (clip: number, range: TimeRange, fps: number, ta
   onClip(clip, `Bake ${scope(targets)} from ${seconds(range.start)} to ${seconds(range.end)} at ${fps} fps`, (c) =>
     bakeClip(c, { ...range, fps, targets }),
   );
+
+/** The graph editor's drag: a key's new value and a move in time, as one undo step. */
+export const editKeyCommand = (clip: number, ref: KeyRef, value: readonly number[] | null, dt: number): Command =>
+  onClip(clip, `Edit key${dt ? ` (${dt >= 0 ? '+' : ''}${dt.toFixed(2)} s)` : ''}`, (c) => {
+    const valued = value ? setKeyValues(c, [{ ref, value }]) : c;
+    return dt ? moveKeys(valued, [ref], dt) : valued;
+  });

@@ -20,6 +20,7 @@ import {
   stepFrame,
 } from './actions';
 import { DopeSheet } from './DopeSheet';
+import { GraphEditor } from './GraphEditor';
 import { KeyToolsMenu } from './KeyToolsMenu';
 import { playRange } from './playback';
 import { timelineStore, useTimeline } from './timelineStore';
@@ -138,7 +139,7 @@ export function TimelinePanel() {
   const clips = useEditor((s) => s.edit.rig.clips);
   const playback = useEditor((s) => s.playback);
   const togglePlay = useEditor((s) => s.togglePlay);
-  const { fps, loop, autoKey, range } = useTimeline((t) => t);
+  const { fps, loop, autoKey, range, view } = useTimeline((t) => t);
   const clip = playback.clip !== null ? clips[playback.clip] : undefined;
   const span = playRange(clip, { range });
   const frame = playback.time * fps;
@@ -253,11 +254,23 @@ export function TimelinePanel() {
         </label>
         {clip && <Interpolation clipIndex={playback.clip!} />}
         <KeyToolsMenu />
+        <span className="separator" />
+        <button type="button" aria-pressed={view === 'dopesheet'} onClick={() => t.set({ view: 'dopesheet' })}>
+          Dope sheet
+        </button>
+        <button
+          type="button"
+          aria-pressed={view === 'graph'}
+          title="The selected bones' curves"
+          onClick={() => t.set({ view: 'graph' })}
+        >
+          Graph editor
+        </button>
         <span className="hint">
           I insert key · ←/→ frame · ↓/↑ key · X delete · Ctrl+C/V copy/paste keys (dope sheet focused)
         </span>
       </div>
-      <DopeSheet />
+      {view === 'graph' ? <GraphEditor /> : <DopeSheet />}
     </section>
   );
 }

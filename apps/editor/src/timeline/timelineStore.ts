@@ -23,6 +23,8 @@ export interface TimelineState {
   readonly clipboard: KeyClipboard | null;
   /** The Insert keyframe menu is open. */
   readonly insertMenu: boolean;
+  /** The dope sheet, or the graph editor (the selected bones' curves) in its place. */
+  readonly view: 'dopesheet' | 'graph';
   set(patch: Partial<Omit<TimelineState, 'set'>>): void;
 }
 
@@ -35,6 +37,7 @@ export const timelineStore = createStore<TimelineState>()((set) => ({
   selectedKeys: [],
   clipboard: null,
   insertMenu: false,
+  view: 'dopesheet',
   set: (patch) => set(patch),
 }));
 

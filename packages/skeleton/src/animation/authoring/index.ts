@@ -34,6 +34,7 @@ export {
   scaleKeys,
   reverseKeys,
   loopMatch,
+  setKeyValues,
 } from './keyTools';
 export type {
   SimplifyOptions,

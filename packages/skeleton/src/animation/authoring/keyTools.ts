@@ -13,7 +13,7 @@ import { hermiteValues, lerpValues, normalizeQuatAt, slerpBetween } from '../int
 import { TrackSampler } from '../trackSampler';
 import { KeyEditError } from './errors';
 import { keyedTrack, type Key, type KeyInterpolation } from './keyedTrack';
-import { KEY_MERGE_DISTANCE, withTracks } from './keyEdits';
+import { KEY_MERGE_DISTANCE, withTracks, type KeyRef } from './keyEdits';
 
 /** Largest error allowed per channel kind: degrees for rotations, scene units for translations and scale. */
 export interface SimplifyTolerance {
@@ -453,6 +453,43 @@ export function loopMatch(clip: Clip, targets?: ReadonlySet<string>): Clip {
       ...keys.slice(0, -1),
       { ...lastKey, value, inHandle: moved(lastKey.inHandle), outHandle: moved(lastKey.outHandle) },
     ];
+  });
+}
+
+/**
+ * Sets the values of keys (addressed as in keyEdits.ts); bezier handles move with their key, so the curve
+ * keeps its shape around it. Rotations are normalized and land in the hemisphere of the key before.
+ */
+export function setKeyValues(
+  clip: Clip,
+  edits: readonly { readonly ref: KeyRef; readonly value: readonly number[] }[],
+): Clip {
+  const byTrack = new Map<number, Map<number, readonly number[]>>();
+  for (const { ref, value } of edits) {
+    const track = clip.tracks[ref.track];
+    const keys = track ? keyedTrack(track).keys : undefined;
+    if (!keys || !(ref.key >= 0 && ref.key < keys.length))
+      throw new KeyEditError('bad-key-ref', `clip "${clip.name}" has no key ${ref.key} in track ${ref.track}`);
+    if (value.length !== keys[ref.key].value.length || !value.every(Number.isFinite))
+      throw new KeyEditError('bad-value', `a ${track.path} key has ${keys[ref.key].value.length} finite numbers`);
+    let v = value;
+    if (track.path === 'rotation') {
+      const length = Math.hypot(...value);
+      if (!(length > 0)) throw new KeyEditError('bad-value', 'a rotation key must be a non-zero quaternion');
+      v = value.map((x) => x / length);
+    }
+    if (!byTrack.has(ref.track)) byTrack.set(ref.track, new Map());
+    byTrack.get(ref.track)!.set(ref.key, v);
+  }
+  return editTracks(clip, undefined, (keys, track) => {
+    const picked = byTrack.get(clip.tracks.indexOf(track));
+    if (!picked) return null;
+    return keys.map((key, k) => {
+      const value = picked.get(k);
+      if (!value) return key;
+      const moved = (h: readonly number[] | null) => h && h.map((x, i) => x + value[i] - key.value[i]);
+      return { ...key, value, inHandle: moved(key.inHandle), outHandle: moved(key.outHandle) };
+    });
   });
 }
 
