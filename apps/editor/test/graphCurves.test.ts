@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { createClip, type Quat } from '@bonework/skeleton';
+import { createClip } from '@bonework/skeleton';
 import { channelCurves, continuousEuler, keyValueWith } from '../src/timeline/graphCurves';
 import { eulerDegreesToQuat } from '../src/model/euler';
 
@@ -32,10 +32,10 @@ describe('graph curves', () => {
 
   it('of the two Euler triples of a rotation, shows the one next to the previous sample', () => {
     const near: [number, number, number] = [170, 10, 0];
-    const q = eulerDegreesToQuat([178, 12, 3]) as Quat;
+    const q = eulerDegreesToQuat([178, 12, 3]);
     const e = continuousEuler(q, near);
     e.forEach((x, i) => expect(x).toBeCloseTo([178, 12, 3][i], 3));
-    const across = continuousEuler(eulerDegreesToQuat([-178, 12, 3]) as Quat, near);
+    const across = continuousEuler(eulerDegreesToQuat([-178, 12, 3]), near);
     expect(across[0]).toBeCloseTo(182, 3); // −178 + 360: no jump across ±180
   });
 
