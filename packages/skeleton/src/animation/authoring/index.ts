@@ -25,3 +25,22 @@ export {
   keyTimes,
 } from './keyEdits';
 export type { KeyRef, NewKey, KeyClipboard } from './keyEdits';
+export {
+  simplifyClip,
+  cleanClip,
+  CLEAN_TOLERANCE,
+  bakeClip,
+  snapKeysToFrames,
+  scaleKeys,
+  reverseKeys,
+  loopMatch,
+  setKeyValues,
+} from './keyTools';
+export type {
+  SimplifyOptions,
+  SimplifyResult,
+  SimplifyTolerance,
+  BakeOptions,
+  ChannelSampler,
+  TimeRange,
+} from './keyTools';
