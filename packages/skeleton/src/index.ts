@@ -23,6 +23,7 @@ export * as json from './serialize/json';
 export * from './animation';
 export * from './weights';
 export * from './templates';
+export * from './fit';
 export * from './paint';
 export { matrixToTransform, rotationOfMatrix } from './math/transform';
 export * as edits from './edit';

@@ -9,6 +9,7 @@ export { reparentBone } from './reparentBone';
 export { setRest, type SetRestOptions } from './setRest';
 export { moveJoint, type MoveJointOptions } from './moveJoint';
 export { applyTemplate, uniqueBoneName } from './applyTemplate';
+export { applyFit } from './applyFit';
 export { deleteMesh } from './deleteMesh';
 export { deleteClip } from './deleteClip';
 export { bindTarget, bindJoints, type BindMode, type BindTarget } from './bindTarget';

@@ -1,0 +1,40 @@
+// Add a fitted skeleton (see fit/) to a document: its joints become bones with the template's names, every
+// rest rotation identity as the templates have, next to the bones already there. One edit, one undo step.
+import type { RigDocument } from '../document';
+import type { SkeletonFit } from '../fit/fitSkeleton';
+import { addBone } from '../rig/skeleton';
+import { IDENTITY_TRANSFORM, type Vec3 } from '../rig/transform';
+import { uniqueBoneName } from './applyTemplate';
+import { withSceneRoot } from './shared';
+
+const SIDE = /\.(L|R)$/;
+
+/** The fit's joints as bones; names already taken get a number (`Hips.001`), as applyTemplate does. */
+export function applyFit(doc: RigDocument, fit: SkeletonFit): RigDocument {
+  const taken = new Set(doc.skeleton.bones.map((b) => b.name));
+  const renamed = new Map<string, string>();
+  for (const joint of fit.joints) {
+    const side = SIDE.exec(joint.name)?.[0] ?? '';
+    const stem = joint.name.slice(0, joint.name.length - side.length);
+    const name = taken.has(joint.name) ? uniqueBoneName(taken, stem, [side]) + side : joint.name;
+    taken.add(name);
+    renamed.set(joint.name, name);
+  }
+  const at = new Map(fit.joints.map((j) => [j.name, j.at]));
+  let skeleton = doc.skeleton;
+  let next = doc;
+  for (const joint of fit.joints) {
+    const p = joint.parent === null ? null : at.get(joint.parent)!;
+    const translation: Vec3 = p
+      ? [joint.at[0] - p[0], joint.at[1] - p[1], joint.at[2] - p[2]]
+      : [joint.at[0], joint.at[1], joint.at[2]];
+    const parent = joint.parent === null ? null : renamed.get(joint.parent)!;
+    skeleton = addBone(skeleton, {
+      name: renamed.get(joint.name)!,
+      parent,
+      rest: { ...IDENTITY_TRANSFORM, translation },
+    });
+    if (parent === null) next = withSceneRoot(next, renamed.get(joint.name)!);
+  }
+  return { ...next, skeleton };
+}
