@@ -127,7 +127,7 @@ function humanoid(rand: (lo: number, hi: number) => number, armDrop: number) {
     { a: upperArm, b: lowerArm, ra: 0.042 * k, rb: 0.032 * k },
     { a: lowerArm, b: handJoint, ra: 0.032 * k, rb: 0.022 * k },
     { a: add(handJoint, scale(foreDir, 0.025)), b: add(handTip, scale(foreDir, -0.025)), ra: 0.027, rb: 0.024 },
-    { a: add(upperLeg, [0, 0.01, 0]), b: lowerLeg, ra: 0.058 * k, rb: 0.042 * k },
+    { a: add(upperLeg, [0, 0.03, 0]), b: lowerLeg, ra: 0.058 * k, rb: 0.042 * k },
     { a: lowerLeg, b: foot, ra: 0.042 * k, rb: 0.03 * k },
     { a: heel, b: add(toe, [0, 0.004, 0.015]), ra: 0.024 * k, rb: 0.018 * k },
   ];

@@ -6,6 +6,9 @@ import { placeHumanoid, type PlacedJoints } from './humanoid';
 import { placeQuadruped } from './quadruped';
 import { distanceToOutside, voxelize, type FitSurface } from './voxels';
 import { pullInside } from './inside';
+import { FitError } from './errors';
+
+export { FitError };
 
 export type FitKind = 'humanoid' | 'quadruped';
 
@@ -47,17 +50,6 @@ export interface SkeletonFit {
   readonly frame: CharacterFrame;
   /** Feet (lowest point) to the top, along up. */
   readonly height: number;
-}
-
-/** Why a mesh cannot be fitted. */
-export class FitError extends Error {
-  constructor(
-    readonly code: 'no-mesh' | 'flat' | 'no-limbs',
-    message: string,
-  ) {
-    super(message);
-    this.name = 'FitError';
-  }
 }
 
 /** The template's bones: centre bones, then each left bone and its right twin (`.L`, `.R`). */
@@ -121,9 +113,10 @@ export function fitSkeleton(surfaces: readonly FitSurface[], kind: FitKind, opti
     }
   const height = hi[1] - lo[1];
   const resolution = options.resolution ?? 96;
-  const voxels = voxelize(parts, lo as Vec3, hi as Vec3, height / resolution, (x, y, z, out) =>
-    toFrame(frame, x, y, z, out),
-  );
+  // At most ~400k cells, whatever the box's shape: a wide or deep body gets coarser cells.
+  const volume = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+  const cell = Math.max(height / resolution, Math.cbrt(volume / 4e5));
+  const voxels = voxelize(parts, lo as Vec3, hi as Vec3, cell, (x, y, z, out) => toFrame(frame, x, y, z, out));
   progress(0.5);
   const distance = distanceToOutside(voxels);
   let solidCells = 0;

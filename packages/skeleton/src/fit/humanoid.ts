@@ -11,6 +11,7 @@
 import { pathTo, shortestPaths, medialWeight } from './paths';
 import { cellCentre, voxelIndex, type Voxels } from './voxels';
 import type { Vec3 } from './frame';
+import { FitError } from './errors';
 
 export interface PlacedJoints {
   /** Centre and left joints by template name without side, in the character's frame. */
@@ -103,7 +104,7 @@ function alongPolyline(points: readonly Vec3[], t: number): Vec3 {
 }
 
 /** Tuning of the placement, as shares of the height (measured on the generated characters and CesiumMan). */
-const HIP_ABOVE_CROTCH = 0.045;
+const HIP_ABOVE_CROTCH = 0.005;
 const HIPS_ABOVE_HIP = 0.03;
 
 export function placeHumanoid(v: Voxels, distance: Float32Array, height: number): PlacedJoints {
@@ -163,9 +164,9 @@ export function placeHumanoid(v: Voxels, distance: Float32Array, height: number)
   let ankleRow = leg.findIndex((s, i) => i > 0 && s.depth < 0.62 * footDepth);
   const ankleFound = ankleRow > 0;
   if (!ankleFound) ankleRow = Math.round((0.045 * height) / h);
-  const ankleY = yOf(ankleRow);
+  const ankleY = yOf(ankleRow) + 0.006 * height;
   // Where thick thighs touch far down, the crotch seen is too low: a hip is within a standard chart's range.
-  const hipY = Math.min(0.55 * height, Math.max(0.46 * height, yOf(crotch) + HIP_ABOVE_CROTCH * height));
+  const hipY = Math.min(0.55 * height, Math.max(0.4 * height, yOf(crotch) + HIP_ABOVE_CROTCH * height));
   const centreAt = (y: number) => leg[Math.max(0, Math.min(leg.length - 1, row(y)))]?.centre ?? [0.06 * height, y, 0];
   // The leg's centre line from just below the crotch to the ankle, and the hip straight above its top.
   const top = centreAt(yOf(crotch) - 0.03 * height);
@@ -243,7 +244,7 @@ export function placeHumanoid(v: Voxels, distance: Float32Array, height: number)
     const q = voxelIndex(v, i0, chestRow, k);
     if (v.solid[q] && (source < 0 || distance[q] > distance[source])) source = q;
   }
-  if (source < 0) throw new Error('the body has no chest on its mirror plane');
+  if (source < 0) throw new FitError('no-limbs', 'the body has no chest on its mirror plane');
   const geodesic = shortestPaths(v, source);
   let tip = -1;
   const minY = row(ankleY);
@@ -302,6 +303,9 @@ export function placeHumanoid(v: Voxels, distance: Float32Array, height: number)
       shoulder = i;
       break;
     }
+  // A limb reaches far from the chest for the body's thickness; a blob (a sphere, a box) does not.
+  const reach = geodesic.cost[tip] / Math.max(1e-9, distance[source]);
+  if (!(reach > 2.5)) throw new FitError('no-limbs', 'no arms or legs found: the mesh does not look like a humanoid');
   const elbow = indexAt(arc[wrist] + 0.47 * (arc[shoulder] - arc[wrist]));
   at.set('Hand', smooth[wrist]);
   at.set('LowerArm', smooth[elbow]);

@@ -3,6 +3,7 @@
 // until they join the body; the spine is the middle of the body's slices across z between the legs; the
 // head and the tail are the body's front and back ends on the centre line.
 import type { Vec3 } from './frame';
+import { FitError } from './errors';
 import type { PlacedJoints } from './humanoid';
 import { voxelIndex, type Voxels } from './voxels';
 
@@ -74,7 +75,7 @@ export function placeQuadruped(v: Voxels, distance: Float32Array, height: number
     .sort((a, b) => b.count - a.count)
     .slice(0, 2)
     .sort((a, b) => b.z - a.z);
-  if (feet.length < 2) throw new Error('no four legs found: fit this model as a humanoid or with markers');
+  if (feet.length < 2) throw new FitError('no-limbs', 'no four legs found: the mesh does not look like a quadruped');
   const legs = feet.map((foot) => {
     const track: Piece[] = [foot];
     for (let j = start + 1; j < v.ny; j++) {
@@ -103,7 +104,8 @@ export function placeQuadruped(v: Voxels, distance: Float32Array, height: number
   legs.forEach((leg, n) => {
     const topPiece = leg.track[leg.track.length - 1];
     const body = bodyMiddle(kOf(topPiece.z));
-    const upperY = body ? Math.min(body.y, yOf(leg.top) + 0.1 * height) : yOf(leg.top);
+    // The leg's top joint sits inside the body, halfway up from where the leg joins it to the spine.
+    const upperY = body ? Math.max(yOf(leg.top), (yOf(leg.top) + body.y) / 2) : yOf(leg.top);
     const upper: Vec3 = [topPiece.x, upperY, topPiece.z];
     const footPiece = leg.track[Math.min(leg.track.length - 1, 1)];
     const foot: Vec3 = [footPiece.x, 0.06 * height, footPiece.z];
@@ -129,7 +131,7 @@ export function placeQuadruped(v: Voxels, distance: Float32Array, height: number
   for (let k = tailK; k >= 0; k--) if (bodyMiddle(k)) tailK = k;
   const zOf = (k: number) => v.min[2] + (k + 0.5) * h;
   const reach = zOf(noseK) - chest[2];
-  const headZ = chest[2] + 0.62 * reach;
+  const headZ = chest[2] + 0.5 * reach;
   const neckZ = chest[2] + 0.3 * reach;
   at.set('Neck', [0, bodyMiddle(kOf(neckZ))?.y ?? chest[1], neckZ]);
   at.set('Head', [0, bodyMiddle(kOf(headZ))?.y ?? chest[1], headZ]);
