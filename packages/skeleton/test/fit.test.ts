@@ -7,6 +7,7 @@ import { fitSkeleton, FitError, insideTest, jointsOutside, type SkeletonFit } fr
 import { restWorldMatrices } from '../src/rig/skeleton';
 import { templateSkeleton } from '../src/templates';
 import { makeCharacter, surfaceNets, type Character } from './characters';
+import { cellAt, voxelize } from '../src/fit/voxels';
 import { createSkeleton } from '../src/rig/skeleton';
 import type { RigDocument } from '../src/document';
 import { fitSurfaces } from '../src/fit';
@@ -145,6 +146,22 @@ describe('fitSkeleton (quadruped)', () => {
     const template = templateSkeleton('quadruped');
     expect(fit.joints.map((j) => j.name).sort()).toEqual(template.bones.map((b) => b.name).sort());
     expect(jointsOutside(surface(c), fit.joints)).toEqual([]);
+  });
+});
+
+describe('voxelize', () => {
+  it('fills overlapping closed parts of one primitive as a union (parity alone would hollow the overlap)', () => {
+    const ball = (cx: number) =>
+      surfaceNets((x, y, z) => Math.hypot(x - cx, y, z) - 1, [cx - 1.2, -1.2, -1.2], [2.4, 2.4, 2.4], 0.1);
+    const a = ball(0),
+      b = ball(1);
+    const offset = a.positions.length / 3;
+    const positions = new Float32Array([...a.positions, ...b.positions]);
+    const indices = Uint32Array.from([...a.indices, ...Array.from(b.indices, (i) => i + offset)]);
+    const grid = voxelize([{ positions, indices }], [-1, -1, -1], [2, 1, 1], 0.05);
+    expect(grid.solid[cellAt(grid, 0.5, 0.01, 0.01)]).toBe(1);
+    expect(grid.solid[cellAt(grid, -0.5, 0.01, 0.01)]).toBe(1);
+    expect(grid.solid[cellAt(grid, 0.5, 0.99, 0.01)]).toBe(0);
   });
 });
 

@@ -7,9 +7,10 @@ import { validate } from './commands/validate';
 import { convert } from './commands/convert';
 import { pose } from './commands/pose';
 import { autoweights } from './autoweights';
+import { autorig } from './commands/autorig';
 
 /** Commands by name. */
-export const COMMANDS: readonly Command[] = [info, validate, convert, pose, autoweights];
+export const COMMANDS: readonly Command[] = [info, validate, convert, pose, autoweights, autorig];
 
 const HELP = `rig: Bonework's glTF tool
 

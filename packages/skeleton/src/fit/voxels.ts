@@ -65,8 +65,6 @@ export function voxelize(
   const n = [0, 1, 2].map((a) => Math.max(1, Math.ceil((max[a] - min[a]) / cell) + 2));
   const [nx, ny, nz] = n;
   const grid: Voxels = { nx, ny, nz, min: lo, cell, solid: new Uint8Array(nx * ny * nz) };
-  const votes = new Uint8Array(nx * ny * nz);
-  const stride = [1, nx, nx * ny];
   const p = [0, 0, 0];
   for (const surface of surfaces) {
     const count = Math.floor(surface.positions.length / 3);
@@ -76,59 +74,125 @@ export function voxelize(
       map(surface.positions[3 * v], surface.positions[3 * v + 1], surface.positions[3 * v + 2], p);
       for (let a = 0; a < 3; a++) g[3 * v + a] = (p[a] - lo[a]) / cell;
     }
-    const idx = surface.indices;
-    const triangles = Math.floor((idx ? idx.length : count) / 3);
-    votes.fill(0);
-    for (let axis = 0; axis < 3; axis++) {
-      const b = (axis + 1) % 3,
-        c = (axis + 2) % 3;
-      // Per scanline (a row of cells along `axis`, at cell centre (jb, jc)): the crossings along it.
-      const rows: number[][] = Array.from({ length: n[b] * n[c] }, () => []);
-      for (let f = 0; f < triangles; f++) {
-        const v0 = 3 * (idx ? idx[3 * f] : 3 * f),
-          v1 = 3 * (idx ? idx[3 * f + 1] : 3 * f + 1),
-          v2 = 3 * (idx ? idx[3 * f + 2] : 3 * f + 2);
-        const b0 = g[v0 + b],
-          c0 = g[v0 + c],
-          b1 = g[v1 + b],
-          c1 = g[v1 + c],
-          b2 = g[v2 + b],
-          c2 = g[v2 + c];
-        const area = (b1 - b0) * (c2 - c0) - (c1 - c0) * (b2 - b0);
-        if (area === 0) continue;
-        // Scanline centres are offset by a tiny odd amount so that none passes exactly through an edge.
-        const jb0 = Math.max(0, Math.ceil(Math.min(b0, b1, b2) - 0.5000123)),
-          jb1 = Math.min(n[b] - 1, Math.floor(Math.max(b0, b1, b2) - 0.5000123));
-        const jc0 = Math.max(0, Math.ceil(Math.min(c0, c1, c2) - 0.5000071)),
-          jc1 = Math.min(n[c] - 1, Math.floor(Math.max(c0, c1, c2) - 0.5000071));
-        for (let jc = jc0; jc <= jc1; jc++) {
-          const sc = jc + 0.5000071;
-          for (let jb = jb0; jb <= jb1; jb++) {
-            const sb = jb + 0.5000123;
-            const w0 = ((b1 - sb) * (c2 - sc) - (c1 - sc) * (b2 - sb)) / area;
-            const w1 = ((b2 - sb) * (c0 - sc) - (c2 - sc) * (b0 - sb)) / area;
-            const w2 = 1 - w0 - w1;
-            if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-            rows[jb + n[b] * jc].push(w0 * g[v0 + axis] + w1 * g[v1 + axis] + w2 * g[v2 + axis]);
-          }
-        }
-      }
-      for (let jc = 0; jc < n[c]; jc++)
-        for (let jb = 0; jb < n[b]; jb++) {
-          const hits = rows[jb + n[b] * jc];
-          if (hits.length < 2) continue;
-          hits.sort((x, y) => x - y);
-          const base = jb * stride[b] + jc * stride[c];
-          for (let h = 0; h + 1 < hits.length; h += 2) {
-            const from = Math.max(0, Math.ceil(hits[h] - 0.5)),
-              to = Math.min(n[axis] - 1, Math.floor(hits[h + 1] - 0.5));
-            for (let i = from; i <= to; i++) votes[base + i * stride[axis]]++;
-          }
-        }
-    }
-    for (let q = 0; q < votes.length; q++) if (votes[q] >= 2) grid.solid[q] = 1;
+    for (const part of closedParts(surface, count)) fillPart(grid, g, part);
   }
   return grid;
+}
+
+/** A part's triangles as corner vertex indices (3 per triangle). */
+type Part = Uint32Array;
+
+/**
+ * The surface's connected parts, each filled on its own so that overlapping parts (a capsule through a
+ * capsule, an eye in a head) add up instead of cancelling by parity. Vertices at the same position are one
+ * (UV and normal seams split them; they would cut a closed body into open pieces).
+ */
+function closedParts(surface: FitSurface, count: number): Part[] {
+  const idx = surface.indices;
+  const triangles = Math.floor((idx ? idx.length : count) / 3);
+  const corner = (k: number) => (idx ? idx[k] : k);
+  // Weld: sort the vertices by position, and each takes the first of its run of equal positions.
+  const pos = surface.positions;
+  const order = Array.from({ length: count }, (_, v) => v);
+  order.sort((a, b) => pos[3 * a] - pos[3 * b] || pos[3 * a + 1] - pos[3 * b + 1] || pos[3 * a + 2] - pos[3 * b + 2]);
+  const weld = new Int32Array(count);
+  for (let r = 0; r < count; r++) {
+    const v = order[r],
+      u = order[r - 1];
+    const same =
+      r > 0 && pos[3 * v] === pos[3 * u] && pos[3 * v + 1] === pos[3 * u + 1] && pos[3 * v + 2] === pos[3 * u + 2];
+    weld[v] = same ? weld[u] : v;
+  }
+  const parent = new Int32Array(count);
+  for (let v = 0; v < count; v++) parent[v] = v;
+  const find = (v: number): number => {
+    while (parent[v] !== v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (let f = 0; f < triangles; f++) {
+    const a = find(weld[corner(3 * f)]);
+    for (let k = 1; k < 3; k++) {
+      const b = find(weld[corner(3 * f + k)]);
+      if (a !== b) parent[b] = a;
+    }
+  }
+  const byRoot = new Map<number, number[]>();
+  for (let f = 0; f < triangles; f++) {
+    const root = find(weld[corner(3 * f)]);
+    let list = byRoot.get(root);
+    if (!list) byRoot.set(root, (list = []));
+    list.push(corner(3 * f), corner(3 * f + 1), corner(3 * f + 2));
+  }
+  return [...byRoot.values()].filter((list) => list.length >= 12).map((list) => Uint32Array.from(list));
+}
+
+/** Ray parity along the three axes over the part's own box; a cell is inside when two of three agree. */
+function fillPart(grid: Voxels, g: Float64Array, part: Part): void {
+  const n = [grid.nx, grid.ny, grid.nz];
+  const from = [Infinity, Infinity, Infinity],
+    to = [-Infinity, -Infinity, -Infinity];
+  for (const v of part)
+    for (let a = 0; a < 3; a++) {
+      from[a] = Math.min(from[a], g[3 * v + a]);
+      to[a] = Math.max(to[a], g[3 * v + a]);
+    }
+  const o = [0, 1, 2].map((a) => Math.max(0, Math.floor(from[a])));
+  const m = [0, 1, 2].map((a) => Math.min(n[a], Math.ceil(to[a]) + 1) - o[a]);
+  if (m.some((x) => x <= 0)) return;
+  const votes = new Uint8Array(m[0] * m[1] * m[2]);
+  const stride = [1, m[0], m[0] * m[1]];
+  for (let axis = 0; axis < 3; axis++) {
+    const b = (axis + 1) % 3,
+      c = (axis + 2) % 3;
+    // Per scanline (a row of cells along `axis`, at cell centre (jb, jc)): the crossings along it.
+    const rows: number[][] = Array.from({ length: m[b] * m[c] }, () => []);
+    for (let t = 0; t < part.length; t += 3) {
+      const v0 = 3 * part[t],
+        v1 = 3 * part[t + 1],
+        v2 = 3 * part[t + 2];
+      const b0 = g[v0 + b] - o[b],
+        c0 = g[v0 + c] - o[c],
+        b1 = g[v1 + b] - o[b],
+        c1 = g[v1 + c] - o[c],
+        b2 = g[v2 + b] - o[b],
+        c2 = g[v2 + c] - o[c];
+      const area = (b1 - b0) * (c2 - c0) - (c1 - c0) * (b2 - b0);
+      if (area === 0) continue;
+      // Scanline centres are offset by a tiny odd amount so that none passes exactly through an edge.
+      const jb0 = Math.max(0, Math.ceil(Math.min(b0, b1, b2) - 0.5000123)),
+        jb1 = Math.min(m[b] - 1, Math.floor(Math.max(b0, b1, b2) - 0.5000123));
+      const jc0 = Math.max(0, Math.ceil(Math.min(c0, c1, c2) - 0.5000071)),
+        jc1 = Math.min(m[c] - 1, Math.floor(Math.max(c0, c1, c2) - 0.5000071));
+      for (let jc = jc0; jc <= jc1; jc++) {
+        const sc = jc + 0.5000071;
+        for (let jb = jb0; jb <= jb1; jb++) {
+          const sb = jb + 0.5000123;
+          const w0 = ((b1 - sb) * (c2 - sc) - (c1 - sc) * (b2 - sb)) / area;
+          const w1 = ((b2 - sb) * (c0 - sc) - (c2 - sc) * (b0 - sb)) / area;
+          const w2 = 1 - w0 - w1;
+          if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+          rows[jb + m[b] * jc].push(w0 * g[v0 + axis] + w1 * g[v1 + axis] + w2 * g[v2 + axis] - o[axis]);
+        }
+      }
+    }
+    for (let jc = 0; jc < m[c]; jc++)
+      for (let jb = 0; jb < m[b]; jb++) {
+        const hits = rows[jb + m[b] * jc];
+        if (hits.length < 2) continue;
+        hits.sort((x, y) => x - y);
+        const base = jb * stride[b] + jc * stride[c];
+        for (let h = 0; h + 1 < hits.length; h += 2) {
+          const first = Math.max(0, Math.ceil(hits[h] - 0.5)),
+            last = Math.min(m[axis] - 1, Math.floor(hits[h + 1] - 0.5));
+          for (let i = first; i <= last; i++) votes[base + i * stride[axis]]++;
+        }
+      }
+  }
+  for (let k = 0; k < m[2]; k++)
+    for (let j = 0; j < m[1]; j++)
+      for (let i = 0; i < m[0]; i++)
+        if (votes[i + m[0] * (j + m[1] * k)] >= 2)
+          grid.solid[i + o[0] + grid.nx * (j + o[1] + grid.ny * (k + o[2]))] = 1;
 }
 
 /**
