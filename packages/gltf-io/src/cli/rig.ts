@@ -8,9 +8,10 @@ import { convert } from './commands/convert';
 import { pose } from './commands/pose';
 import { autoweights } from './autoweights';
 import { retarget } from './commands/retarget';
+import { autorig } from './commands/autorig';
 
 /** Commands by name. */
-export const COMMANDS: readonly Command[] = [info, validate, convert, pose, autoweights, retarget];
+export const COMMANDS: readonly Command[] = [info, validate, convert, pose, autoweights, autorig, retarget];
 
 const HELP = `rig: Bonework's glTF tool
 
