@@ -3,6 +3,7 @@
 // inside the mesh (ray parity on the mesh itself), the document edit, and the meshes it refuses.
 import { describe, expect, it } from 'vitest';
 import { applyFit } from '../src/edit/applyFit';
+import { ikChainProblem } from '../src/edit/ikChains';
 import { fitSkeleton, FitError, insideTest, jointsOutside, type SkeletonFit } from '../src/fit';
 import { restWorldMatrices } from '../src/rig/skeleton';
 import { templateSkeleton } from '../src/templates';
@@ -208,5 +209,30 @@ describe('applyFit', () => {
     // A second fit next to the first takes numbered names, as templates do.
     const twice = applyFit(doc, fit);
     expect(twice.skeleton.bones.some((b) => b.name === 'Hips.001')).toBe(true);
+  });
+
+  it("carries the template's IK chains, each fitting the fitted bones (the second fit's on its renamed bones)", () => {
+    const fit = fitSkeleton(surface(CHARACTERS[1][1]), 'humanoid');
+    const empty = applyFit(
+      {
+        name: 'Test',
+        skeleton: createSkeleton([]),
+        skins: [],
+        meshes: [],
+        instances: [],
+        materials: [],
+        images: [],
+        clips: [],
+        scenes: [{ name: 'Scene', roots: [] }],
+        scene: 0,
+      },
+      fit,
+    );
+    const tips = (empty.ikChains ?? []).map((c) => c.tip);
+    expect(tips).toEqual(expect.arrayContaining(['Hand.L', 'Hand.R', 'Foot.L', 'Foot.R']));
+    const twice = applyFit(empty, fit);
+    expect(twice.ikChains).toHaveLength(2 * tips.length);
+    expect((twice.ikChains ?? []).map((c) => c.tip)).toEqual(expect.arrayContaining(['Hand.001.L', 'Foot.001.R']));
+    for (const chain of twice.ikChains ?? []) expect(ikChainProblem(twice.skeleton, chain)).toBeNull();
   });
 });
