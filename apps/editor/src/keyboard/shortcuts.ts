@@ -20,6 +20,11 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { keys: 'R', action: 'Rotate the active bone — Pose mode' },
   { keys: 'S', action: 'Scale the active bone — Pose mode' },
   {
+    keys: 'X / Y / Z, digits',
+    action:
+      'During G / R / S: constrain to an axis (twice: local), type the value (R Z 45 Enter); Shift precise, Ctrl snaps',
+  },
+  {
     keys: 'Alt+G / Alt+R / Alt+S',
     action:
       "Clear the location / rotation / scale of the selected bones' hand-made pose — Pose mode (a clip's keys are edited on the timeline)",

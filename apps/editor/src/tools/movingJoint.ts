@@ -7,24 +7,19 @@ import { addBonesIn, plannedNames, restHead, setRestMirroredIn, type RigEditOpti
 import type { EditState } from '../model/editState';
 import { extrudable, modelSize, restWorldOf, tooShort } from '../rigging/rigViewport';
 import { rigOptions } from '../rigging/rigOptions';
-import { dragTransform, type PoseDragKind, type ViewBasis } from '../viewport/poseDrag';
-import { DraftDrag } from './draftDrag';
+import type { PoseDragKind } from '../viewport/poseDrag';
+import { ModalTransform } from './modalTransform';
 
-export class MovingJoint extends DraftDrag {
+export class MovingJoint extends ModalTransform {
   readonly id = 'movingJoint';
-  private kind: PoseDragKind = 'grab';
   private bone = '';
   private parentName: string | null = null;
   private base!: EditState;
-  private start!: Transform;
-  private parentWorld!: mat4;
-  private basis!: ViewBasis;
   private options!: RigEditOptions;
 
   protected begin(info: unknown): void {
     const { kind, extrude } = info as { kind: PoseDragKind; extrude: boolean };
     const s = this.store;
-    this.kind = kind;
     let base = s.edit;
     let bone = s.active!; // Edit mode checked that it can move
     const size = modelSize(base.rig);
@@ -52,18 +47,20 @@ export class MovingJoint extends DraftDrag {
     const world = restWorldOf(sk, i);
     this.bone = bone;
     this.base = base;
-    this.start = sk.bones[i].rest;
-    this.parentWorld = parentIndex >= 0 ? restWorldOf(sk, parentIndex) : mat4.create();
-    this.basis = {
-      view: this.session.deps.renderer.camera.view,
-      worldPerPixel: this.session.worldPerPixelAt([world[12], world[13], world[14]]),
-    };
     this.parentName = parentIndex >= 0 ? extrudable(this.store, sk.bones[parentIndex].name) : null;
-    this.startDraft(title, title, base);
+    this.beginTransform({
+      kind,
+      start: sk.bones[i].rest,
+      parentWorld: parentIndex >= 0 ? restWorldOf(sk, parentIndex) : mat4.create(),
+      pivot: [world[12], world[13], world[14]],
+      title,
+      cancelName: title,
+      first: base,
+      changesAnyway: extrude,
+    });
   }
 
-  protected stateAt(dx: number, dy: number): EditState {
-    const t = dragTransform(this.kind, this.start, this.parentWorld, this.basis, dx, dy);
+  protected stateFor(t: Transform): EditState {
     return setRestMirroredIn(this.base, this.bone, t, this.options);
   }
 

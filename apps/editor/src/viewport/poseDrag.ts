@@ -1,9 +1,10 @@
-// The math of Blender-style modal G/R/S on a pose bone: a mouse delta becomes a new local transform.
-// Grab moves in the view plane, Rotate turns about the view axis, Scale scales uniformly.
-import { mat4, quat, vec3 } from 'gl-matrix';
-import type { Quat, Transform, Vec3 } from '@bonework/skeleton';
+// A mouse delta as a new local transform, for a drag that has no pivot on screen: grab moves in the view plane,
+// rotate turns about the view axis (0.01 rad per pixel), scale scales uniformly. The keyboard's G / R / S are
+// Blender's instead (tools/modalTransform.ts); both apply their result with tools/transformMath.ts.
+import type { Transform } from '@bonework/skeleton';
+import { applyGrab, applyRotate, applyScale, type TransformKind } from '../tools/transformMath';
 
-export type PoseDragKind = 'grab' | 'rotate' | 'scale';
+export type PoseDragKind = TransformKind;
 
 export interface ViewBasis {
   /** The camera's view matrix (its rows are the right, up and back axes in world space). */
@@ -25,32 +26,14 @@ export function dragTransform(
   dy: number,
 ): Transform {
   const v = basis.view;
-  if (kind === 'scale') {
-    const f = Math.exp(dx * 0.01);
-    return { ...start, scale: start.scale.map((s) => s * f) as Vec3 };
-  }
-  const inverseParent = mat4.invert(mat4.create(), parentWorld as mat4) ?? mat4.create();
+  if (kind === 'scale') return applyScale(start, Math.exp(dx * 0.01));
   if (kind === 'grab') {
-    const world = vec3.fromValues(
-      (v[0] * dx - v[1] * dy) * basis.worldPerPixel,
-      (v[4] * dx - v[5] * dy) * basis.worldPerPixel,
-      (v[8] * dx - v[9] * dy) * basis.worldPerPixel,
+    const w = basis.worldPerPixel;
+    return applyGrab(
+      start,
+      parentWorld,
+      [0, 1, 2].map((k) => (v[4 * k] * dx - v[4 * k + 1] * dy) * w),
     );
-    const local = vec3.transformMat4(vec3.create(), world, inverseParent);
-    const origin = vec3.transformMat4(vec3.create(), [0, 0, 0], inverseParent);
-    const t = start.translation;
-    return {
-      ...start,
-      translation: [t[0] + local[0] - origin[0], t[1] + local[1] - origin[1], t[2] + local[2] - origin[2]],
-    };
   }
-  // Rotate about the view axis (towards the viewer), expressed in the parent's space.
-  const axisWorld = vec3.fromValues(v[2], v[6], v[10]);
-  const axis = vec3.transformMat4(vec3.create(), axisWorld, inverseParent);
-  vec3.sub(axis, axis, vec3.transformMat4(vec3.create(), [0, 0, 0], inverseParent));
-  vec3.normalize(axis, axis);
-  const turn = quat.setAxisAngle(quat.create(), axis, -dx * 0.01);
-  const r = quat.multiply(quat.create(), turn, start.rotation);
-  quat.normalize(r, r);
-  return { ...start, rotation: [r[0], r[1], r[2], r[3]] as Quat };
+  return applyRotate(start, parentWorld, [v[2], v[6], v[10]], -dx * 0.01);
 }
