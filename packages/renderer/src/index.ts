@@ -1,7 +1,7 @@
 // @bonework/renderer: WebGL2 viewport for the rig model (twgl.js). See README.md.
 export { Renderer, RendererError, type RendererOptions } from './renderer';
 export type { SyncCounts } from './gpu/documentGpu';
-export { OrbitCamera } from './camera';
+export { OrbitCamera, ORBIT_RADIANS_PER_PIXEL, type ViewSide } from './camera';
 export { attachCameraControls, type CameraControlOptions } from './controls';
 export { documentBounds, restWorld, type Bounds } from './bounds';
 export { DEFAULT_VIEW, type ViewState, type MeshHit, type ViewSkinningMethod, type RigRuntimeLike } from './types';

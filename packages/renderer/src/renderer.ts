@@ -13,7 +13,7 @@ import { MAX_MORPH_TARGETS, MESH_ATTRIBUTES, ShadeMode, SkinMode, type MeshVaria
 import { FULL_VARIANT, MeshPrograms } from './gpu/meshPrograms';
 import { boneFragmentShader, boneVertexShader, lineFragmentShader, lineVertexShader } from './gpu/overlayShaders';
 import { MeshPicker } from './picking/meshPicker';
-import { createRay, distanceToSegment2d, projectToCanvas, rayFromCanvas } from './picking/ray';
+import { createRay, distanceToSegment2d, projectToCanvas } from './picking/ray';
 import type { MeshHit, RigRuntimeLike, ViewSkinningMethod, ViewState } from './types';
 
 export interface RendererOptions {
@@ -51,6 +51,8 @@ interface Gpu {
 
 const GRID_HALF_LINES = 10;
 const BONE_COLOR = [0.62, 0.62, 0.66] as const;
+/** The dark rim around every drawn bone and joint, in CSS pixels. */
+const OUTLINE_PIXELS = 1.5;
 const SELECTED_COLOR = [0.36, 0.62, 1.0] as const;
 const ACTIVE_COLOR = [1.0, 0.72, 0.3] as const;
 const BONE_PICK_PIXELS = 10;
@@ -89,6 +91,9 @@ export class Renderer {
     u_viewProjection: this.camera.viewProjection,
     u_viewDir: vec3.create(),
     u_alpha: 1,
+    u_outline: 0,
+    u_pixel: new Float32Array(2),
+    u_centre: new Float32Array(3),
   };
   private readonly listeners: [string, EventListener][] = [];
   /** The shader variant of the primitive being drawn (reused, no allocation per draw). */
@@ -443,6 +448,7 @@ export class Renderer {
     const world = runtime.pose.world;
     updateBoneSegments(layout, world, this.sceneRadius * 0.1);
     const shapes = view.bones.style === 'stick' ? gpu.sticks : gpu.octahedra;
+    const size = view.bones.size ?? 1;
     const m = this.scratchBone;
     const x = this.scratchVec;
     let sphereCount = 0;
@@ -474,17 +480,19 @@ export class Renderer {
       const zx = x[1] * uz - x[2] * uy,
         zy = x[2] * ux - x[0] * uz,
         zz = x[0] * uy - x[1] * ux;
-      m[0] = x[0] * length;
-      m[1] = x[1] * length;
-      m[2] = x[2] * length;
+      // The width follows the length (times the view's bone size); the length goes head to tail.
+      const width = length * size;
+      m[0] = x[0] * width;
+      m[1] = x[1] * width;
+      m[2] = x[2] * width;
       m[3] = 0;
       m[4] = dx;
       m[5] = dy;
       m[6] = dz;
       m[7] = 0;
-      m[8] = zx * length;
-      m[9] = zy * length;
-      m[10] = zz * length;
+      m[8] = zx * width;
+      m[9] = zy * width;
+      m[10] = zz * width;
       m[11] = 0;
       m[12] = hx;
       m[13] = hy;
@@ -494,7 +502,7 @@ export class Renderer {
       shapes.set(s, m, r, g, bl, 1);
       // Joint spheres at the head, and at the tail of bones without a drawn child (not for huge rigs: 128
       // triangles each, 200k of them held a software-rendered page for seconds a frame).
-      const radius = 0.07 * length;
+      const radius = 0.07 * width;
       const ends = layout.bones.length > JOINT_SPHERES_UP_TO ? 0 : layout.tailChild[s] === -1 ? 2 : 1;
       for (let end = 0; end < ends; end++) {
         m.fill(0);
@@ -518,9 +526,25 @@ export class Renderer {
     bu.u_viewProjection = this.camera.viewProjection;
     vec3.set(bu.u_viewDir, v[2], v[6], v[10]);
     bu.u_alpha = view.bones.xray ? 0.7 : 1;
+    bu.u_outline = 0;
     twgl.setUniforms(gpu.bone, bu);
     shapes.draw(layout.bones.length);
     gpu.spheres.draw(sphereCount);
+    // Then a dark rim, so that bones show on grey and white meshes too: each shape again, grown a little on
+    // screen and pushed back in depth, so it is seen only around the bones drawn above (on their neighbours too).
+    const dpr = typeof devicePixelRatio === 'number' ? devicePixelRatio : 1;
+    bu.u_outline = OUTLINE_PIXELS * dpr;
+    bu.u_pixel[0] = 2 / Math.max(1, gl.drawingBufferWidth);
+    bu.u_pixel[1] = 2 / Math.max(1, gl.drawingBufferHeight);
+    gl.enable(gl.POLYGON_OFFSET_FILL);
+    gl.polygonOffset(2, 8);
+    bu.u_centre.set(view.bones.style === 'stick' ? [0, 0.5, 0] : [0, 0.3, 0]);
+    twgl.setUniforms(gpu.bone, bu);
+    shapes.draw(layout.bones.length);
+    bu.u_centre.fill(0);
+    twgl.setUniforms(gpu.bone, bu);
+    gpu.spheres.draw(sphereCount);
+    gl.disable(gl.POLYGON_OFFSET_FILL);
     gl.disable(gl.BLEND);
   }
 
@@ -564,9 +588,7 @@ export class Renderer {
     if (!this.picker) return null;
     this.syncAspect();
     const [width, height] = this.cssSize();
-    const ray = rayFromCanvas(this.camera.inverseViewProjection, x, y, width, height, this.ray);
-    // Perspective rays all pass through the eye: start there so `distance` is the distance from the camera.
-    ray.origin.set(this.camera.eye);
+    const ray = this.camera.rayAt(x, y, width, height, this.ray);
     return this.picker.pick(ray, runtime, this.drawnMethods);
   }
 

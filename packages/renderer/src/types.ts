@@ -14,6 +14,8 @@ export interface ViewState {
     /** Bones drawn over the mesh (depth cleared before the bone pass). */
     readonly xray: boolean;
     readonly style: 'octahedral' | 'stick';
+    /** Width of the drawn bones and joints, times the usual (1 when absent). */
+    readonly size?: number;
     readonly selected: readonly string[];
     readonly active: string | null;
   };

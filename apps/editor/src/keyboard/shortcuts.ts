@@ -34,7 +34,12 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { keys: 'Tab', action: 'Toggle Edit / Object mode (with the viewport focused; Shift+Tab moves the focus on)' },
   { keys: 'A', action: 'Select all bones' },
   { keys: 'Alt+A', action: 'Select none' },
-  { keys: 'F', action: 'Frame the selection' },
+  { keys: 'F / Numpad .', action: 'Frame the selection' },
+  {
+    keys: 'Numpad 1 / 3 / 7',
+    action: 'Front / right / top view, orthographic (Ctrl: back / left / bottom); orbiting goes back to perspective',
+  },
+  { keys: 'Numpad 5', action: 'Perspective / orthographic' },
   { keys: 'Home', action: 'Frame everything' },
   { keys: 'Space', action: 'Play / pause the clip' },
   { keys: 'I', action: 'Insert keyframe for the selected bones (menu: location, rotation, scale, all)' },
@@ -53,6 +58,23 @@ const CLEAR_KEYS: Readonly<Record<string, PoseChannel>> = { g: 'translation', r:
 /** The letter pressed with Alt: on a Mac, Option turns G into ©, so the key's place names it then. */
 function altLetter(e: KeyboardEvent, key: string): string {
   return /^[a-z]$/.test(key) ? key : /^Key[A-Z]$/.test(e.code) ? e.code.slice(3).toLowerCase() : key;
+}
+
+/** The numpad's views by `code` (Num Lock on or off), as in Blender; Ctrl looks from the opposite side. */
+function numpadView(code: string, ctrl: boolean): (() => void) | null {
+  switch (code) {
+    case 'Numpad1':
+      return () => viewportBridge.viewFrom(ctrl ? 'back' : 'front');
+    case 'Numpad3':
+      return () => viewportBridge.viewFrom(ctrl ? 'left' : 'right');
+    case 'Numpad7':
+      return () => viewportBridge.viewFrom(ctrl ? 'bottom' : 'top');
+    case 'Numpad5':
+      return () => viewportBridge.toggleProjection();
+    case 'NumpadDecimal':
+      return () => editorStore.getState().requestFrame('selected');
+  }
+  return null;
 }
 
 /** Several bones deleted as one undo step. */
@@ -88,6 +110,8 @@ export function handleShortcut(e: KeyboardEvent): boolean {
   }
   const clearing = e.altKey && !ctrl && !e.shiftKey ? CLEAR_KEYS[altLetter(e, key)] : undefined;
   if (clearing) return (clearPoseChannel(s, clearing), true);
+  const view = e.altKey || e.shiftKey ? null : numpadView(e.code, ctrl);
+  if (view) return (view(), true);
   if (ctrl || (e.altKey && key !== 'a')) return false;
   const onButton = e.target instanceof HTMLButtonElement || e.target instanceof HTMLAnchorElement;
 

@@ -28,6 +28,10 @@ export interface ViewOptions {
   readonly wireframe: boolean;
   readonly flatShading: boolean;
   readonly grid: boolean;
+  /** A parallel projection (numpad 5; the numpad views switch to it). */
+  readonly orthographic: boolean;
+  /** How thick bones are drawn, times their usual width (the view bar's slider). */
+  readonly boneSize: number;
 }
 
 export interface Playback {
@@ -136,6 +140,8 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
     wireframe: false,
     flatShading: false,
     grid: true,
+    orthographic: false,
+    boneSize: 1,
   },
   playback: { clip: null, time: 0, playing: false },
   panel: null,

@@ -1,4 +1,4 @@
-// Orbiting: a drag with the left or middle button turns the camera about its target, with the right button or
+// Orbiting: a drag with the left or middle button turns the camera about the selection (else its target), with the right button or
 // Shift+middle it pans; the wheel zooms (the root). A left press released within a few pixels is a click: the
 // mode's onClick gets it (select, add a bone).
 import type { ModeState } from './modeState';
@@ -14,6 +14,7 @@ export class Orbiting extends StateNode {
   private pan = false;
   private start = { x: 0, y: 0 };
   private last = { x: 0, y: 0 };
+  private pivot: [number, number, number] | null = null;
 
   override onEnter(info: unknown): void {
     const e = info as ToolPointerEvent;
@@ -22,6 +23,7 @@ export class Orbiting extends StateNode {
     this.pan = e.button === 2 || (e.button === 1 && e.shift);
     this.start = { x: e.x, y: e.y };
     this.last = { x: e.clientX, y: e.clientY };
+    this.pivot = this.session.selectionCentre(); // the view turns around the selection
     this.session.input.capture(e.pointerId);
   }
 
@@ -36,7 +38,14 @@ export class Orbiting extends StateNode {
     this.last = { x: e.clientX, y: e.clientY };
     const camera = this.session.deps.renderer.camera;
     if (this.pan) camera.pan(dx, dy, this.session.deps.surface.height);
-    else camera.orbit(dx, dy);
+    else {
+      const { session } = this;
+      if (session.autoPerspective && (dx || dy)) {
+        session.autoPerspective = false; // orbiting out of a numpad view: back to perspective, as in Blender
+        session.deps.store.getState().setView({ orthographic: false });
+      }
+      camera.orbit(dx, dy, this.pivot ?? undefined);
+    }
     this.session.schedule();
     return false; // the pointer's position is tracked by others too (the brush circle)
   }

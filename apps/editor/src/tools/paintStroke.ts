@@ -2,6 +2,7 @@
 // skinned positions of the current pose become the paint surface, and the draft shows the document with the
 // stroke's `live` arrays; each move dabs at the picked point and re-uploads the changed range; the release
 // commits `after` as one "Paint stroke" undo step. Esc, Tab or a mode switch drop the stroke: nothing is recorded.
+import { vec3 } from 'gl-matrix';
 import {
   beginStroke,
   dab,
@@ -97,7 +98,7 @@ export class PaintStroke extends ModalTool {
     runtime.skinPrimitive(target.instance, target.primitive, posed, normals, method);
     const surface = surfaceFor(primitive, posed);
     const skinJoints = s.edit.rig.skins[s.edit.rig.instances[target.instance].skin].joints;
-    const eye = this.session.deps.renderer.camera.eye;
+    const eye = this.session.deps.renderer.camera.viewpoint(vec3.create()); // far back in orthographic
     const stroke = beginStroke(
       paintableFromSkin(skin),
       {

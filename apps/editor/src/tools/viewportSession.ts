@@ -3,7 +3,7 @@
 // clip plays; the document is uploaded to the GPU only when it changes. The DOM is not here (see domInput.ts):
 // events arrive as plain objects, so every tool runs in unit tests without a browser.
 import { vec3 } from 'gl-matrix';
-import type { ViewState } from '@bonework/renderer';
+import type { ViewSide, ViewState } from '@bonework/renderer';
 import { RigRuntime, type RigDocument, type Transform, type Vec3 } from '@bonework/skeleton';
 import { shownState } from '../store/documentSlice';
 import type { EditorStore } from '../store/store';
@@ -25,6 +25,7 @@ export function viewStateOf(s: EditorStore): ViewState {
       visible: s.view.bonesVisible,
       xray: s.view.xray,
       style: s.view.boneStyle,
+      size: s.view.boneSize,
       selected: s.selection,
       active: s.active,
     },
@@ -73,6 +74,8 @@ export class ViewportSession {
   private frameSerial = -1;
   private framed = false;
   private readonly unsubscribe: (() => void)[] = [];
+  /** A numpad view switched to orthographic: the next orbit switches back (Blender's Auto Perspective). */
+  autoPerspective = false;
 
   constructor(readonly deps: SessionDeps) {
     this.input = new InputTracker(deps.surface);
@@ -193,9 +196,42 @@ export class ViewportSession {
 
   // ——— the view ———
 
-  /** World units per CSS pixel at `distance` from the eye. */
+  /** Numpad 1 / 3 / 7 (Ctrl: back, left, bottom): looks from that side, orthographic (Blender's Auto Perspective). */
+  viewFrom(side: ViewSide): void {
+    this.deps.renderer.camera.viewFrom(side);
+    const s = this.deps.store.getState();
+    if (!s.view.orthographic) {
+      this.autoPerspective = true;
+      s.setView({ orthographic: true });
+    }
+    this.schedule();
+  }
+
+  /** Numpad 5: perspective ↔ orthographic. */
+  toggleProjection(): void {
+    this.autoPerspective = false;
+    const s = this.deps.store.getState();
+    s.setView({ orthographic: !s.view.orthographic });
+  }
+
+  /** The centre of the selected bones' heads in the pose drawn (the orbit's pivot), or null. */
+  selectionCentre(): [number, number, number] | null {
+    const { runtime } = this;
+    if (!runtime) return null;
+    const c: [number, number, number] = [0, 0, 0];
+    let n = 0;
+    for (const name of this.deps.store.getState().selection) {
+      const i = runtime.layout.indexOf(name);
+      if (i < 0) continue;
+      for (let k = 0; k < 3; k++) c[k] += runtime.pose.world[16 * i + 12 + k];
+      n++;
+    }
+    return n ? [c[0] / n, c[1] / n, c[2] / n] : null;
+  }
+
+  /** World units per CSS pixel at `distance` from the eye (the same at any distance in orthographic). */
   worldPerPixel(distance: number): number {
-    return (2 * distance * Math.tan(this.deps.renderer.camera.fov / 2)) / Math.max(1, this.deps.surface.height);
+    return this.deps.renderer.camera.worldPerPixel(distance, this.deps.surface.height);
   }
 
   /** World units per CSS pixel at a world point's depth. */
@@ -284,6 +320,10 @@ export class ViewportSession {
     if (!editing) applyPose(runtime, shown.pose);
     runtime.pose.computeWorld();
 
+    if (renderer.camera.orthographic !== s.view.orthographic) {
+      renderer.camera.orthographic = s.view.orthographic;
+      renderer.camera.update();
+    }
     if (!this.framed || s.frameRequest.serial !== this.frameSerial) {
       this.frameCamera(this.framed ? s.frameRequest.kind : 'all');
       this.framed = true;

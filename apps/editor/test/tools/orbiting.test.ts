@@ -1,6 +1,7 @@
 // The camera tool every mode shares: left/middle drag orbits, right or Shift+middle drag pans, the wheel zooms, and
 // a left press that hardly moves is the mode's click.
 import { describe, expect, it } from 'vitest';
+import { ORBIT_RADIANS_PER_PIXEL } from '@bonework/renderer';
 import { makeRig } from '../fixtures';
 import { at, click, fakeSession, meshHit } from './fakes';
 
@@ -14,7 +15,7 @@ describe('Orbiting', () => {
     expect(f.session.deepest().id).toBe('orbiting');
     expect(f.surface.capturePointer).toHaveBeenCalledWith(1);
     f.session.pointerMove(at(450, 300));
-    expect(f.camera.yaw).toBeCloseTo(yaw - 0.5, 6);
+    expect(f.camera.yaw).toBeCloseTo(yaw - 50 * ORBIT_RADIANS_PER_PIXEL, 6); // Blender's 0.4° per pixel
     f.session.pointerUp(at(450, 300));
     expect(f.surface.releasePointer).toHaveBeenCalledWith(1);
     expect(f.session.deepest().id).toBe('object');

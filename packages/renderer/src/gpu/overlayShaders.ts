@@ -29,13 +29,25 @@ in vec4 a_m2;
 in vec4 a_m3;
 in vec4 a_color;
 uniform mat4 u_viewProjection;
+// The outline pass: every vertex moves u_outline pixels away from the shape's centre on screen
+// (u_pixel: clip units per pixel), so the shape drawn behind the bones shows as a dark rim around each.
+uniform float u_outline;
+uniform vec2 u_pixel;
+uniform vec3 u_centre;
 out vec3 v_normal;
 out vec4 v_color;
 void main() {
   mat4 m = mat4(a_m0, a_m1, a_m2, a_m3);
   v_normal = mat3(m) * a_normal;
   v_color = a_color;
-  gl_Position = u_viewProjection * m * vec4(a_position, 1.0);
+  vec4 clip = u_viewProjection * m * vec4(a_position, 1.0);
+  if (u_outline > 0.0) {
+    vec4 centre = u_viewProjection * m * vec4(u_centre, 1.0);
+    vec2 away = (clip.xy / clip.w - centre.xy / centre.w) / u_pixel;
+    float len = length(away);
+    if (len > 1e-4) clip.xy += away / len * u_outline * u_pixel * clip.w;
+  }
+  gl_Position = clip;
 }
 `;
 
@@ -45,8 +57,13 @@ in vec3 v_normal;
 in vec4 v_color;
 uniform vec3 u_viewDir;
 uniform float u_alpha;
+uniform float u_outline;
 out vec4 outColor;
 void main() {
+  if (u_outline > 0.0) {
+    outColor = vec4(0.04, 0.04, 0.06, u_alpha);
+    return;
+  }
   vec3 n = normalize(v_normal);
   float light = 0.55 + 0.45 * abs(dot(n, u_viewDir));
   outColor = vec4(v_color.rgb * light, v_color.a * u_alpha);
