@@ -3,6 +3,7 @@ import { createRoot } from 'react-dom/client';
 import { App } from './App';
 import { flushAutosave, startEditor } from './files/session';
 import { editorStore } from './store/store';
+import { viewportBridge } from './viewport/viewportBridge';
 import './styles.css';
 
 createRoot(document.getElementById('root')!).render(
@@ -13,6 +14,11 @@ createRoot(document.getElementById('root')!).render(
 
 // Claim the autosave (one tab edits), restore the autosaved session (or open the sample), then keep saving.
 void startEditor().then(() => {
-  // For tests and the benchmark: wait until everything pending is in IndexedDB.
-  (window as unknown as { bonework: unknown }).bonework = { store: editorStore, flushAutosave };
+  // For tests and the benchmark: wait until everything pending is in IndexedDB; read the viewport (its camera, the
+  // pose drawn).
+  (window as unknown as { bonework: unknown }).bonework = {
+    store: editorStore,
+    flushAutosave,
+    viewport: viewportBridge,
+  };
 });

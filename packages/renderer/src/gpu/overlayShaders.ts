@@ -57,7 +57,7 @@ in vec3 v_normal;
 in vec4 v_color;
 uniform vec3 u_viewDir;
 uniform float u_alpha;
-uniform float u_outline;
+uniform highp float u_outline; // shared with the vertex shader: the same precision
 out vec4 outColor;
 void main() {
   if (u_outline > 0.0) {

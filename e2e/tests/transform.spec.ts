@@ -1,0 +1,145 @@
+// Blender's R in the built app: a vertical mouse move around the bone's head rotates it by the angle swept;
+// `R Z 45 Enter` turns it exactly 45° about Z; R and Enter without moving records no undo step; numpad 1 gives
+// the front view, orthographic. Read through window.bonework.viewport (the pose drawn, the camera).
+import { test, expect, type Page } from '@playwright/test';
+import { mat3, mat4, quat } from 'gl-matrix';
+import { STATIC_BASE, STATIC_PORT } from '../playwright.config';
+import { openEditor } from './editorHelpers';
+
+const APP = `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`;
+const BONE = 'b_Neck_04';
+
+const viewport = (page: Page) => page.getByRole('application', { name: 'Viewport' });
+const undo = (page: Page) => page.getByRole('button', { name: 'Undo' });
+
+interface Seen {
+  /** The bone's head on the page (CSS pixels). */
+  head: [number, number];
+  /** The bone's world matrix as drawn. */
+  world: number[];
+  camera: { yaw: number; pitch: number; orthographic: boolean; view: number[] };
+}
+
+/** What the viewport drew last: BONE's head on the page and world matrix, and the camera. */
+async function seen(page: Page): Promise<Seen> {
+  const box = (await viewport(page).boundingBox())!;
+  const s = await page.evaluate((bone) => {
+    interface Session {
+      runtime: { layout: { indexOf(n: string): number }; pose: { world: Float32Array } };
+      toScreen(p: number[]): [number, number];
+      deps: { renderer: { camera: { yaw: number; pitch: number; orthographic: boolean; view: Float32Array } } };
+    }
+    const session = (window as unknown as { bonework: { viewport: { session: Session } } }).bonework.viewport.session;
+    const i = session.runtime.layout.indexOf(bone);
+    const world = Array.from(session.runtime.pose.world.slice(16 * i, 16 * i + 16));
+    const { yaw, pitch, orthographic, view } = session.deps.renderer.camera;
+    return {
+      head: session.toScreen(world.slice(12, 15)),
+      world,
+      camera: { yaw, pitch, orthographic, view: Array.from(view) },
+    };
+  }, BONE);
+  return { ...s, head: [box.x + s.head[0], box.y + s.head[1]] };
+}
+
+/** The turn from world matrix a to b, as a unit quaternion (w ≥ 0). */
+function turnBetween(a: number[], b: number[]): quat {
+  const rotation = (m: number[]) => {
+    const q = mat4.getRotation(quat.create(), m as unknown as mat4);
+    return quat.normalize(q, q);
+  };
+  const d = quat.multiply(quat.create(), rotation(b), quat.invert(quat.create(), rotation(a)));
+  return d[3] < 0 ? quat.scale(d, d, -1) : d;
+}
+
+/** Fox, paused, Pose mode, BONE selected and framed in the front view, the viewport focused. */
+async function ready(page: Page): Promise<void> {
+  await openEditor(page, APP);
+  await page.getByRole('button', { name: 'Pause' }).click();
+  await page.getByRole('tab', { name: 'Pose' }).click();
+  await page.getByRole('treeitem', { name: BONE }).click();
+  await expect(page.getByRole('treeitem', { name: BONE })).toHaveAttribute('aria-selected', 'true');
+  await viewport(page).focus();
+  await page.keyboard.press('Numpad1');
+  await page.keyboard.press('NumpadDecimal');
+  await expect(page.getByRole('button', { name: 'Orthographic' })).toHaveAttribute('aria-pressed', 'true');
+}
+
+/** Waits for the frame after a change: the drawn world matrix of BONE differs from `before`. */
+async function changed(page: Page, before: number[]): Promise<Seen> {
+  let now!: Seen;
+  await expect
+    .poll(async () => {
+      now = await seen(page);
+      return now.world.some((v, k) => Math.abs(v - before[k]) > 1e-6);
+    })
+    .toBe(true);
+  return now;
+}
+
+test('numpad 1 looks from the front, orthographic; Ctrl+numpad 1 from the back; numpad 5 toggles', async ({ page }) => {
+  await ready(page);
+  await expect.poll(async () => (await seen(page)).camera.orthographic).toBe(true); // from the next frame on
+  const front = await seen(page);
+  expect(front.camera).toMatchObject({ yaw: 0, pitch: 0, orthographic: true });
+  // The view matrix looks down −Z with +Y up: its rotation is the identity.
+  const rotation = mat3.fromMat4(mat3.create(), front.camera.view as unknown as mat4);
+  expect(Array.from(rotation).map((v) => Math.round(v * 1e6) / 1e6 + 0)).toEqual([1, 0, 0, 0, 1, 0, 0, 0, 1]);
+  await page.keyboard.press('Control+Numpad1');
+  await expect.poll(async () => (await seen(page)).camera.yaw).toBeCloseTo(Math.PI, 6);
+  await page.keyboard.press('Numpad5');
+  await expect(page.getByRole('button', { name: 'Orthographic' })).toHaveAttribute('aria-pressed', 'false');
+  await expect.poll(async () => (await seen(page)).camera.orthographic).toBe(false);
+  await page.getByRole('button', { name: 'Top view' }).click();
+  await expect.poll(async () => (await seen(page)).camera.pitch).toBeCloseTo(Math.PI / 2, 6);
+  await expect(page.getByRole('button', { name: 'Orthographic' })).toHaveAttribute('aria-pressed', 'true');
+});
+
+test('R: a vertical move around the head rotates the bone by the angle swept, about the view axis', async ({
+  page,
+}) => {
+  await ready(page);
+  const before = await seen(page);
+  const [hx, hy] = before.head;
+  await page.mouse.move(hx + 80, hy);
+  await page.keyboard.press('r');
+  // Straight up, 80 px: the mouse sweeps 45° counter-clockwise around the head.
+  await page.mouse.move(hx + 80, hy - 80, { steps: 8 });
+  const after = await changed(page, before.world);
+  await page.keyboard.press('Enter');
+  await expect(undo(page)).toHaveAttribute('title', `Undo Rotate "${BONE}" (Ctrl+Z)`);
+  const turn = turnBetween(before.world, after.world);
+  const axis = [0, 0, 0] as unknown as Float32Array;
+  const angle = quat.getAxisAngle(axis, turn);
+  expect((angle * 180) / Math.PI).toBeCloseTo(45, 0);
+  expect(axis[2]).toBeCloseTo(1, 2); // towards the viewer in the front view: counter-clockwise on screen
+});
+
+test('R Z 45 Enter turns the bone 45° about Z; R Enter without moving adds no undo step', async ({ page }) => {
+  await ready(page);
+  const undoTitle = await undo(page).getAttribute('title');
+  const before = await seen(page);
+  const [hx, hy] = before.head;
+  await page.mouse.move(hx + 60, hy + 20);
+  await page.keyboard.press('r');
+  await page.keyboard.press('Enter');
+  await expect(page.getByRole('status').filter({ hasText: 'nothing changed' })).toBeVisible();
+  await expect(undo(page)).toHaveAttribute('title', undoTitle!);
+
+  // Orbit off the front view first: the typed axis, not the view, decides the turn.
+  await page.mouse.move(hx + 60, hy + 20);
+  await page.mouse.down({ button: 'middle' });
+  await page.mouse.move(hx + 130, hy - 20, { steps: 4 });
+  await page.mouse.up({ button: 'middle' });
+  const turned = await seen(page);
+  expect(turned.camera.yaw).not.toBeCloseTo(0, 2);
+  await page.keyboard.press('r');
+  for (const k of ['z', '4', '5']) await page.keyboard.press(k);
+  await expect(page.getByRole('status').filter({ hasText: 'Rot: [45|]° about global Z' })).toBeVisible();
+  await page.keyboard.press('Enter');
+  await expect(undo(page)).toHaveAttribute('title', `Undo Rotate "${BONE}" (Ctrl+Z)`);
+  const after = await changed(page, before.world);
+  const turn = turnBetween(before.world, after.world);
+  const half = Math.PI / 8;
+  [0, 0, Math.sin(half), Math.cos(half)].forEach((v, k) => expect(turn[k]).toBeCloseTo(v, 4));
+});
