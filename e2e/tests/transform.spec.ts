@@ -45,7 +45,7 @@ async function seen(page: Page): Promise<Seen> {
 /** The turn from world matrix a to b, as a unit quaternion (w ≥ 0). */
 function turnBetween(a: number[], b: number[]): quat {
   const rotation = (m: number[]) => {
-    const q = mat4.getRotation(quat.create(), m as unknown as mat4);
+    const q = mat4.getRotation(quat.create(), m);
     return quat.normalize(q, q);
   };
   const d = quat.multiply(quat.create(), rotation(b), quat.invert(quat.create(), rotation(a)));
@@ -83,7 +83,7 @@ test('numpad 1 looks from the front, orthographic; Ctrl+numpad 1 from the back; 
   const front = await seen(page);
   expect(front.camera).toMatchObject({ yaw: 0, pitch: 0, orthographic: true });
   // The view matrix looks down −Z with +Y up: its rotation is the identity.
-  const rotation = mat3.fromMat4(mat3.create(), front.camera.view as unknown as mat4);
+  const rotation = mat3.fromMat4(mat3.create(), front.camera.view);
   expect(Array.from(rotation).map((v) => Math.round(v * 1e6) / 1e6 + 0)).toEqual([1, 0, 0, 0, 1, 0, 0, 0, 1]);
   await page.keyboard.press('Control+Numpad1');
   await expect.poll(async () => (await seen(page)).camera.yaw).toBeCloseTo(Math.PI, 6);
