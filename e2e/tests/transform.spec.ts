@@ -4,7 +4,7 @@
 import { test, expect, type Page } from '@playwright/test';
 import { mat3, mat4, quat } from 'gl-matrix';
 import { STATIC_BASE, STATIC_PORT } from '../playwright.config';
-import { openEditor } from './editorHelpers';
+import { openEditor, viewportImage } from './editorHelpers';
 
 const APP = `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`;
 const BONE = 'b_Neck_04';
@@ -142,4 +142,40 @@ test('R Z 45 Enter turns the bone 45° about Z; R Enter without moving adds no u
   const turn = turnBetween(before.world, after.world);
   const half = Math.PI / 8;
   [0, 0, Math.sin(half), Math.cos(half)].forEach((v, k) => expect(turn[k]).toBeCloseTo(v, 4));
+});
+
+test('bones have a dark rim over a light mesh, and the bone-size slider makes them wider', async ({ page }) => {
+  await openEditor(page, APP);
+  await page.getByRole('button', { name: 'Pause' }).click();
+  await viewport(page).focus();
+  await page.keyboard.press('Numpad1');
+  const bones = page.getByRole('checkbox', { name: 'Bones' });
+  const frames = async () => Number(await viewport(page).getAttribute('data-frames'));
+  /** The viewport once a frame is drawn after `change`. */
+  const imageAfter = async (change: () => Promise<void>) => {
+    const before = await frames();
+    await change();
+    await expect.poll(frames).toBeGreaterThan(before);
+    return (await viewportImage(page, { scale: 1 })).data;
+  };
+  const lightness = (d: Buffer, i: number) => Math.max(d[4 * i], d[4 * i + 1], d[4 * i + 2]);
+  await bones.uncheck();
+  const without = await imageAfter(() => page.getByRole('button', { name: 'Frame all' }).click());
+  const background = lightness(without, 0);
+  const withBones = await imageAfter(() => bones.check());
+  // Over the light parts of the mesh, pixels the bones made less than half as light: their dark rim (x-ray draws
+  // it at 70 %: over white it is ~83 of 255). A grey bone there is at least 80 % as light as the mesh.
+  let rim = 0,
+    changed = 0;
+  for (let i = 0; i < without.length / 4; i++) {
+    const light = lightness(without, i) > Math.max(120, background + 25);
+    if (light && lightness(withBones, i) < 0.45 * lightness(without, i)) rim++;
+    if (Math.abs(lightness(withBones, i) - lightness(without, i)) > 20) changed++;
+  }
+  expect(rim).toBeGreaterThan(40);
+  const big = await imageAfter(() => page.getByLabel('Bone size').fill('2.5'));
+  let changedBig = 0;
+  for (let i = 0; i < without.length / 4; i++)
+    if (Math.abs(lightness(big, i) - lightness(without, i)) > 20) changedBig++;
+  expect(changedBig).toBeGreaterThan(1.5 * changed);
 });
