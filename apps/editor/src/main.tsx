@@ -15,7 +15,8 @@ createRoot(document.getElementById('root')!).render(
 
 // Claim the autosave (one tab edits), restore the autosaved session (or open the sample), then keep saving.
 void startEditor().then(() => {
-  // For tests and the benchmark: wait until everything pending is in IndexedDB; the viewport's projection.
+  // For tests and the benchmark: wait until everything pending is in IndexedDB; read the viewport (its camera, the
+  // pose drawn).
   (window as unknown as { bonework: unknown }).bonework = {
     store: editorStore,
     flushAutosave,
