@@ -132,6 +132,9 @@ test('drag the left hand by IK, key, 12 frames on drag again, key, export: three
     'Undo Add IK chain "Hand.R" (Ctrl+Z)',
   );
 
+  // Pose in the front view (numpad 1: orthographic), as an animator would.
+  await page.keyboard.press('Numpad1');
+  await expect(page.getByRole('button', { name: 'Orthographic' })).toHaveAttribute('aria-pressed', 'true');
   const rest = await viewOf(page, ['Hand.L', 'UpperArm.L', 'Head', 'Toe.L']);
   // The hand's handle is drawn: green over everything at its joint.
   const image = await viewportImage(page, { scale: 1 });

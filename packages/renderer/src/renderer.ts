@@ -588,6 +588,7 @@ export class Renderer {
     bu.u_viewProjection = this.camera.viewProjection;
     vec3.set(bu.u_viewDir, v[2], v[6], v[10]);
     bu.u_alpha = 1;
+    bu.u_outline = 0; // the bones' rim pass leaves it set
     twgl.setUniforms(gpu.bone, bu);
     gpu.spheres.draw(handles.length);
   }
