@@ -6,22 +6,15 @@ import type { SkeletonFit } from '../fit/fitSkeleton';
 import { addBone, createSkeleton } from '../rig/skeleton';
 import { templateIkChains } from '../templates';
 import { IDENTITY_TRANSFORM, type Vec3 } from '../rig/transform';
-import { uniqueBoneName } from './applyTemplate';
+import { freeNames } from './applyTemplate';
 import { withSceneRoot } from './shared';
-
-const SIDE = /\.(L|R)$/;
 
 /** The fit's joints as bones; names already taken get a number (`Hips.001`), as applyTemplate does. */
 export function applyFit(doc: RigDocument, fit: SkeletonFit): RigDocument {
-  const taken = new Set(doc.skeleton.bones.map((b) => b.name));
-  const renamed = new Map<string, string>();
-  for (const joint of fit.joints) {
-    const side = SIDE.exec(joint.name)?.[0] ?? '';
-    const stem = joint.name.slice(0, joint.name.length - side.length);
-    const name = taken.has(joint.name) ? uniqueBoneName(taken, stem, [side]) + side : joint.name;
-    taken.add(name);
-    renamed.set(joint.name, name);
-  }
+  const renamed = freeNames(
+    doc,
+    fit.joints.map((j) => j.name),
+  );
   const at = new Map(fit.joints.map((j) => [j.name, j.at]));
   const restOf = (joint: SkeletonFit['joints'][number]) => {
     const p = joint.parent === null ? null : at.get(joint.parent)!;

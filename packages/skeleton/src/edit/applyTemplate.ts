@@ -10,6 +10,23 @@ import { withSceneRoot } from './shared';
 const SIDE = /\.(L|R)$/;
 
 /**
+ * The names new bones get beside the document's: each as it is, or numbered when taken (`Hips.001`, `Arm.001.L`:
+ * Blender's scheme, the side kept last). Templates and fits add their bones under these.
+ */
+export function freeNames(doc: RigDocument, names: readonly string[]): Map<string, string> {
+  const taken = new Set(doc.skeleton.bones.map((b) => b.name));
+  const renamed = new Map<string, string>();
+  for (const wanted of names) {
+    const side = SIDE.exec(wanted)?.[0] ?? '';
+    const stem = wanted.slice(0, wanted.length - side.length);
+    const name = taken.has(wanted) ? uniqueBoneName(taken, stem, [side]) + side : wanted;
+    taken.add(name);
+    renamed.set(wanted, name);
+  }
+  return renamed;
+}
+
+/**
  * A humanoid or chain is scaled to the box's height, a quadruped to its length along Z; centred over the
  * box, standing on its floor. Names already taken get a number (`Hips.001`, `Hand.001.L`, as Blender does).
  */
@@ -27,15 +44,10 @@ export function applyTemplate(
       : kind === 'chain'
         ? templateSkeleton(kind, { length: height, origin })
         : templateSkeleton(kind, { height, origin });
-  const taken = new Set(doc.skeleton.bones.map((b) => b.name));
-  const renamed = new Map<string, string>();
-  for (const bone of template.bones) {
-    const side = SIDE.exec(bone.name)?.[0] ?? '';
-    const stem = bone.name.slice(0, bone.name.length - side.length);
-    const name = taken.has(bone.name) ? uniqueBoneName(taken, stem, [side]) + side : bone.name;
-    taken.add(name);
-    renamed.set(bone.name, name);
-  }
+  const renamed = freeNames(
+    doc,
+    template.bones.map((b) => b.name),
+  );
   let skeleton = doc.skeleton;
   let next = doc;
   for (const bone of template.bones) {
