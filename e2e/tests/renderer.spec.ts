@@ -399,8 +399,10 @@ test('mouse controls orbit, pan and zoom the camera', async () => {
   await page.mouse.move(cx + 40, cy + 20, { steps: 4 });
   await page.mouse.up();
   const orbited = await page.evaluate(() => window.harness.camera());
-  expect(orbited.yaw).toBeCloseTo(start.yaw - 0.4, 5);
-  expect(orbited.pitch).toBeCloseTo(start.pitch + 0.2, 5);
+  // Blender's orbit rate, 0.4° per pixel: the 40 px right turns 16°, the 20 px down tilts 8°.
+  const degree = Math.PI / 180;
+  expect(orbited.yaw).toBeCloseTo(start.yaw - 40 * 0.4 * degree, 5);
+  expect(orbited.pitch).toBeCloseTo(start.pitch + 20 * 0.4 * degree, 5);
   expect(orbited.target).toEqual(start.target);
   await page.mouse.move(cx, cy);
   await page.mouse.down({ button: 'right' });
