@@ -1,6 +1,7 @@
 // Runs a bind for every mesh of the document and commits the result as one undo step.
 // Automatic weights run in a Web Worker with progress per bone and can be cancelled; the fast binds run here.
-import type { SkinWeights } from '@bonework/skeleton';
+// The automatic skeleton fit (runFit) runs the same way, in its own worker, with the same progress bar and Cancel.
+import type { FitKind, SkinWeights } from '@bonework/skeleton';
 import {
   applyBindIn,
   bindableInstances,
@@ -10,6 +11,7 @@ import {
   type BindKind,
   type BindTarget,
 } from '../commands/bindCommands';
+import { fitCommand, fitRequestOf, FIT_LABELS, type FitReply } from '../commands/fitCommands';
 import type { EditState } from '../model/editState';
 import { editorStore } from '../store/store';
 import type { BindReply, BindRequest } from './bindProtocol';
@@ -26,27 +28,33 @@ class BindCancelled extends Error {
   override readonly name = 'BindCancelled';
 }
 
-/** Automatic weights of one target in a fresh worker; `onBone` after every bone solved. */
-function automaticInWorker(target: BindTarget, onBone: () => void): { result: Promise<SkinWeights>; cancel(): void } {
-  const worker = new Worker(new URL('./bindWorker.ts', import.meta.url), { type: 'module' });
+/**
+ * One request in a fresh worker (`create` names the worker's module, so Vite bundles it); every reply but the
+ * last goes to `onProgress`, the last resolves (`done`) or rejects (`error`).
+ */
+function inWorker<Reply extends { readonly type: string }, Done extends Reply>(
+  create: () => Worker,
+  request: unknown,
+  onProgress: (m: Reply) => void,
+): { result: Promise<Done>; cancel(): void } {
+  const worker = create();
   let reject: (e: Error) => void = () => undefined;
-  const result = new Promise<SkinWeights>((resolve, fail) => {
+  const result = new Promise<Done>((resolve, fail) => {
     reject = fail;
-    worker.onmessage = (event: MessageEvent<BindReply>) => {
+    worker.onmessage = (event: MessageEvent<Reply>) => {
       const m = event.data;
-      if (m.type === 'progress') onBone();
+      if (m.type === 'progress') onProgress(m);
       else {
         worker.terminate();
-        if (m.type === 'done') resolve(m.weights);
-        else fail(new Error(m.message));
+        if (m.type === 'done') resolve(m as Done);
+        else fail(new Error((m as unknown as { message: string }).message));
       }
     };
     worker.onerror = (event) => {
       worker.terminate();
-      fail(new Error(event.message || 'the bind worker failed'));
+      fail(new Error(event.message || 'the worker failed'));
     };
   });
-  const request: BindRequest = { target };
   worker.postMessage(request);
   return {
     result,
@@ -55,6 +63,58 @@ function automaticInWorker(target: BindTarget, onBone: () => void): { result: Pr
       reject(new BindCancelled('cancelled'));
     },
   };
+}
+
+/** Automatic weights of one target in a fresh worker; `onBone` after every bone solved. */
+function automaticInWorker(target: BindTarget, onBone: () => void): { result: Promise<SkinWeights>; cancel(): void } {
+  const request: BindRequest = { target };
+  const job = inWorker<BindReply, Extract<BindReply, { type: 'done' }>>(
+    () => new Worker(new URL('./bindWorker.ts', import.meta.url), { type: 'module' }),
+    request,
+    onBone,
+  );
+  return { result: job.result.then((m) => m.weights), cancel: job.cancel };
+}
+
+/**
+ * Fits the template of `kind` to the document's meshes in a worker and adds its bones and IK chains as one undo
+ * step; a fit that fails shows why and leaves the document as it was. Resolves true when the fit was committed.
+ */
+export async function runFit(kind: FitKind): Promise<boolean> {
+  const store = editorStore.getState();
+  if (cancelRunning || store.draft) return false;
+  const request = fitRequestOf(store.edit.rig, kind);
+  bindStore.setState({ progress: { done: 0, total: 100, task: 'fit' } });
+  store.setStatus(`${FIT_LABELS[kind]}…`);
+  let reply: Extract<FitReply, { type: 'done' }>;
+  try {
+    const job = inWorker<FitReply, Extract<FitReply, { type: 'done' }>>(
+      () => new Worker(new URL('./fitWorker.ts', import.meta.url), { type: 'module' }),
+      request,
+      (m) => {
+        if (m.type === 'progress')
+          bindStore.setState({ progress: { done: Math.round(100 * m.done), total: 100, task: 'fit' } });
+      },
+    );
+    cancelRunning = job.cancel;
+    reply = await job.result;
+  } catch (error) {
+    if (error instanceof BindCancelled) editorStore.getState().setStatus('Fit cancelled');
+    else {
+      editorStore.getState().showError(`${FIT_LABELS[kind]} failed: ${(error as Error).message}`);
+      editorStore.getState().setStatus('Fit failed: the document is as it was');
+    }
+    return false;
+  } finally {
+    cancelRunning = null;
+    bindStore.setState({ progress: null });
+  }
+  const committed = editorStore.getState().run(fitCommand(reply.fit));
+  if (committed && reply.outside.length > 0)
+    editorStore
+      .getState()
+      .showWarnings([`${reply.outside.length} fitted joint(s) outside the mesh: ${reply.outside.join(', ')}`]);
+  return committed;
 }
 
 /** Binds every mesh of the document with `kind`; resolves true when the bind was committed. */

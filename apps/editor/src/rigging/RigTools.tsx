@@ -7,7 +7,7 @@ import { PoseTools } from '../panels/PoseTools';
 import { shownState } from '../store/documentSlice';
 import { editorStore, useEditor } from '../store/store';
 import { useBind } from '../bind/bindState';
-import { cancelBind, runBind } from '../bind/runBind';
+import { cancelBind, runBind, runFit } from '../bind/runBind';
 import { rigOptions, useRigOptions } from './rigOptions';
 import { snapToCentre } from './rigViewport';
 
@@ -21,6 +21,23 @@ function addTemplate(kind: TemplateKind): void {
   const s = editorStore.getState();
   const bounds = meshBounds(s.edit.rig) ?? { min: [-0.5, 0, -0.5], max: [0.5, 1.8, 0.5] };
   s.run(addTemplateCommand(kind, bounds));
+}
+
+/** The automatic skeleton fit: the template's bones placed inside the open document's meshes. */
+function FitButtons() {
+  const busy = useBind((s) => s.progress !== null);
+  const hasMesh = useEditor((s) => s.edit.rig.meshes.length > 0);
+  const title = "Place the template's bones inside the mesh automatically (one undo step)";
+  return (
+    <div className="button-row">
+      <button type="button" title={title} disabled={!hasMesh || busy} onClick={() => void runFit('humanoid')}>
+        Fit humanoid
+      </button>
+      <button type="button" title={title} disabled={!hasMesh || busy} onClick={() => void runFit('quadruped')}>
+        Fit quadruped
+      </button>
+    </div>
+  );
 }
 
 function BindControls() {
@@ -52,12 +69,18 @@ export function BindProgressBar() {
   const progress = useBind((s) => s.progress);
   if (!progress) return null;
   return (
-    <div className="bind-progress" role="group" aria-label="Binding in progress">
-      <span>Binding</span>
-      <progress aria-label="Binding" max={progress.total} value={progress.done} />
-      <span>
-        {progress.done} / {progress.total} bones
-      </span>
+    <div
+      className="bind-progress"
+      role="group"
+      aria-label={progress.task === 'fit' ? 'Fitting in progress' : 'Binding in progress'}
+    >
+      <span>{progress.task === 'fit' ? 'Fitting' : 'Binding'}</span>
+      <progress
+        aria-label={progress.task === 'fit' ? 'Fitting' : 'Binding'}
+        max={progress.total}
+        value={progress.done}
+      />
+      <span>{progress.task === 'fit' ? `${progress.done} %` : `${progress.done} / ${progress.total} bones`}</span>
       <button type="button" onClick={cancelBind}>
         Cancel
       </button>
@@ -112,6 +135,7 @@ export function RigTools() {
               ))}
             </select>
           </label>
+          <FitButtons />
           {bone && (
             <div className="vector-row">
               <span className="vector-label">Roll °</span>
