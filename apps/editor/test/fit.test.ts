@@ -1,0 +1,117 @@
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { boneIndex, type RigDocument } from '@bonework/skeleton';
+import { fitRequestOf, handleFit, type FitReply, type FitRequest } from '../src/commands/fitCommands';
+import { meshBounds } from '../src/commands/rigCommands';
+import { bindStore } from '../src/bind/bindState';
+import { cancelBind, runFit } from '../src/bind/runBind';
+import { editorStore } from '../src/store/store';
+import { unriggedHumanoid } from '../../../scripts/make-unrigged-sample';
+
+/** The sample squashed to z = 0: a flat plane the fit must refuse. */
+function flatHumanoid(): RigDocument {
+  const doc = unriggedHumanoid();
+  const meshes = doc.meshes.map((m) => ({
+    ...m,
+    primitives: m.primitives.map((p) => ({
+      ...p,
+      positions: Float32Array.from(p.positions, (v, i) => (i % 3 === 2 ? 0 : v)),
+    })),
+  }));
+  return { ...doc, meshes };
+}
+
+/** Stands in for the browser's Worker in Node: runs the fit worker's handler on the next tick. */
+class FakeWorker {
+  onmessage: ((event: { data: FitReply }) => void) | null = null;
+  onerror: ((event: { message: string }) => void) | null = null;
+  terminated = false;
+  static made: URL[] = [];
+  constructor(url: URL) {
+    FakeWorker.made.push(url);
+  }
+  postMessage(request: FitRequest): void {
+    setTimeout(() => {
+      const send = (data: FitReply) => {
+        if (!this.terminated) this.onmessage?.({ data });
+      };
+      send(handleFit(structuredClone(request), (done) => send({ type: 'progress', done })));
+    }, 0);
+  }
+  terminate(): void {
+    this.terminated = true;
+  }
+}
+
+describe('the fit worker’s handler', () => {
+  it('fits the humanoid inside the shipped unrigged sample with the template’s names, every joint in its box', () => {
+    const doc = unriggedHumanoid();
+    const reply = handleFit(fitRequestOf(doc, 'humanoid'));
+    if (reply.type !== 'done') throw new Error(`expected a fit, got ${JSON.stringify(reply)}`);
+    const names = reply.fit.joints.map((j) => j.name);
+    for (const n of ['Hips', 'Spine', 'Head', 'Hand.L', 'Hand.R', 'Foot.L', 'Foot.R']) expect(names).toContain(n);
+    const box = meshBounds(doc)!;
+    for (const j of reply.fit.joints)
+      for (let a = 0; a < 3; a++) {
+        expect(j.at[a]).toBeGreaterThanOrEqual(box.min[a]);
+        expect(j.at[a]).toBeLessThanOrEqual(box.max[a]);
+      }
+    expect(Array.isArray(reply.outside)).toBe(true);
+  });
+
+  it('names why a mesh cannot be fitted: a flat plane, no mesh at all', () => {
+    const flat = handleFit(fitRequestOf(flatHumanoid(), 'humanoid'));
+    expect(flat).toEqual({ type: 'error', message: expect.stringMatching(/flat/) });
+    const none = handleFit({ kind: 'quadruped', surfaces: [] });
+    expect(none).toEqual({ type: 'error', message: expect.stringMatching(/no mesh/) });
+  });
+});
+
+describe('runFit', () => {
+  beforeEach(() => {
+    FakeWorker.made = [];
+    vi.stubGlobal('Worker', FakeWorker);
+  });
+  afterEach(() => vi.unstubAllGlobals());
+
+  it('adds the fitted bones and the template’s IK chains as one undo step named for the fit; Undo removes them', async () => {
+    const s = () => editorStore.getState();
+    s().load(unriggedHumanoid(), null, null);
+    const before = s().edit;
+    const bones = before.rig.skeleton.bones.length;
+    const running = runFit('humanoid');
+    expect(bindStore.getState().progress).toMatchObject({ task: 'fit' });
+    expect(await running).toBe(true);
+    expect(FakeWorker.made[0].pathname).toMatch(/fitWorker\.ts$/);
+    expect(bindStore.getState().progress).toBeNull();
+    expect(s().history.past.map((h) => h.label)).toEqual(['Fit humanoid']);
+    const skeleton = s().edit.rig.skeleton;
+    for (const n of ['Hips', 'Hand.L', 'Foot.R']) expect(boneIndex(skeleton, n)).toBeGreaterThanOrEqual(0);
+    expect(s().edit.rig.ikChains?.length ?? 0).toBeGreaterThan(before.rig.ikChains?.length ?? 0);
+    s().undo();
+    expect(s().edit.rig.skeleton.bones.length).toBe(bones);
+    expect(boneIndex(s().edit.rig.skeleton, 'Hips')).toBe(-1);
+  });
+
+  it('a fit that fails shows why in the error banner and leaves the document and its history as they were', async () => {
+    const s = () => editorStore.getState();
+    s().load(flatHumanoid(), null, null);
+    s().showError(null);
+    const before = s().edit;
+    expect(await runFit('humanoid')).toBe(false);
+    expect(s().error).toMatch(/^Fit humanoid failed: .*flat/);
+    expect(s().edit).toBe(before);
+    expect(s().history.past).toHaveLength(0);
+    expect(bindStore.getState().progress).toBeNull();
+  });
+
+  it('Cancel stops the fit: nothing is added', async () => {
+    const s = () => editorStore.getState();
+    s().load(unriggedHumanoid(), null, null);
+    const before = s().edit;
+    const running = runFit('quadruped');
+    cancelBind();
+    expect(await running).toBe(false);
+    expect(s().edit).toBe(before);
+    expect(s().status).toBe('Fit cancelled');
+  });
+});
