@@ -55,9 +55,12 @@ test('Fit humanoid on the unrigged sample: the template’s bones inside the mes
           }
     const world = restWorldMatrices(document.skeleton);
     const names = document.skeleton.bones.map((b) => b.name);
-    for (const name of BONES) {
+    const meshNodes = new Set(document.instances.map((i) => i.node));
+    const fitted = names.filter((n) => !meshNodes.has(n));
+    for (const name of BONES) expect(fitted).toContain(name);
+    expect(fitted.length).toBeGreaterThanOrEqual(21); // the template's bones, all of them fitted
+    for (const name of fitted) {
       const b = names.indexOf(name);
-      expect(b, name).toBeGreaterThanOrEqual(0);
       for (let a = 0; a < 3; a++) {
         expect(world[16 * b + 12 + a], `${name}[${a}]`).toBeGreaterThanOrEqual(min[a]);
         expect(world[16 * b + 12 + a], `${name}[${a}]`).toBeLessThanOrEqual(max[a]);
