@@ -3,7 +3,14 @@ import { openFiles } from './files/fileActions';
 import { AutosaveProblemAlert, DamagedSessionAlert, OtherTabDialog } from './panels/AutosaveAlerts';
 import { StorageWarningBanner, UpdateReadyBanner } from './panels/OfflineBanners';
 import { handleShortcut } from './keyboard/shortcuts';
-import { ConfirmDialog, ErrorBanner, LoadingProgress, PanelDialogs, WarningBanner } from './panels/Dialogs';
+import {
+  ConfirmDialog,
+  ErrorBanner,
+  ImportAnimationsDialog,
+  LoadingProgress,
+  PanelDialogs,
+  WarningBanner,
+} from './panels/Dialogs';
 import { Outliner } from './panels/Outliner';
 import { HiddenPanelStrip } from './panels/PanelToggle';
 import { Properties } from './panels/Properties';
@@ -106,6 +113,7 @@ export function App() {
         )}
         <ConfirmDialog />
         <PanelDialogs />
+        <ImportAnimationsDialog />
       </div>
       <OtherTabDialog />
     </>

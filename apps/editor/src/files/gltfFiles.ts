@@ -1,7 +1,7 @@
 // The one place the editor talks to @bonework/gltf-io: file sets in, downloads out.
 // gltf-io (with glTF-Transform) is loaded as its own chunk, so that the editor shell draws while it loads.
 import type { GltfInput, GltfSource, ImportResult } from '@bonework/gltf-io';
-import type { RigDocument } from '@bonework/skeleton';
+import type { Clip, RigDocument, Skeleton } from '@bonework/skeleton';
 import { documentNameOf, type FileSet, type NamedBytes } from '../model/fileSet';
 import type { SourceMapping } from './importProtocol';
 import { openErrorOf, type OpenError } from './messages';
@@ -52,6 +52,32 @@ export function sourceOf(set: FileSet, document: RigDocument, mapping: SourceMap
     imported: document,
     gltf: () => (gltf ??= loadGltfIo().then(({ readDocument }) => readDocument(gltfInputOf(set)))),
   };
+}
+
+/** The skeleton and clips of a file to take animations from (Import animations…). */
+export interface Motion {
+  readonly name: string;
+  readonly skeleton: Skeleton;
+  readonly clips: readonly Clip[];
+  readonly warnings: readonly string[];
+}
+
+/**
+ * A .bvh (its one clip named after the file), or a .glb / .gltf with its files (every node a bone, as
+ * `rig retarget` reads a SOURCE): read on the page, only their skeleton and clips are kept.
+ */
+export async function readMotion(set: FileSet): Promise<Motion> {
+  const bvh = set.files.find((f) => /\.bvh$/i.test(f.name));
+  if (bvh) {
+    const { readBvh } = await loadGltfIo();
+    const name = baseName(bvh.name).replace(/\.bvh$/i, '');
+    const result = await readBvh(new TextDecoder().decode(bvh.bytes), name);
+    return { name: bvh.name, skeleton: result.skeleton, clips: result.clips, warnings: result.warnings };
+  }
+  const main = modelFileOf(set);
+  if (!main) throw new Error(`No .glb, .gltf or .bvh file among ${set.files.map((f) => `"${f.name}"`).join(', ')}`);
+  const { document, warnings } = await importFileSet(set);
+  return { name: main.name, skeleton: document.skeleton, clips: document.clips, warnings };
 }
 
 /** The user gave no .glb or .gltf. */

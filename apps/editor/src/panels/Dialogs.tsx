@@ -1,5 +1,11 @@
-// Modal dialogs: the confirmation before losing unsaved work, the shortcut list, and About.
+// Modal dialogs: the confirmation before losing unsaved work, the shortcut list, About, and Import animations.
 import { useEffect, useRef, type ReactNode } from 'react';
+import {
+  applyAnimationImport,
+  cancelAnimationImport,
+  setImportOptions,
+  usePendingImport,
+} from '../files/animationImport';
 import { SHORTCUTS } from '../keyboard/shortcuts';
 import { useEditor } from '../store/store';
 
@@ -123,6 +129,98 @@ export function PanelDialogs() {
     );
   }
   return null;
+}
+
+/** Import animations…: the file's clips and the bone map found, for checking before Apply. */
+export function ImportAnimationsDialog() {
+  const pending = usePendingImport();
+  if (!pending) return null;
+  const { motion, report, inPlace, plantFeet } = pending;
+  return (
+    <Dialog label="Import animations" onClose={cancelAnimationImport} initialFocus=".apply">
+      <h2>Import animations from {motion.name}</h2>
+      <h3>Clips</h3>
+      <ul aria-label="Clips to import">
+        {motion.clips.map((clip, i) => (
+          <li key={i}>
+            {clip.name || `clip ${i}`} <span className="hint">({clip.duration.toFixed(2)} s)</span>
+          </li>
+        ))}
+      </ul>
+      <h3>
+        Bone map: {report.mapped.length} mapped, {report.unmapped.length} unmapped
+      </h3>
+      <div className="bone-map">
+        <table aria-label="Mapped bones">
+          <thead>
+            <tr>
+              <th scope="col">Source bone</th>
+              <th scope="col">Target bone</th>
+              <th scope="col">Found by</th>
+            </tr>
+          </thead>
+          <tbody>
+            {report.mapped.map((m) => (
+              <tr key={m.target}>
+                <td>{m.source}</td>
+                <td>{m.target}</td>
+                <td>{m.role ? `${m.by} (${m.role})` : m.by}</td>
+              </tr>
+            ))}
+          </tbody>
+        </table>
+        {report.unmapped.length > 0 && (
+          <table aria-label="Unmapped bones">
+            <thead>
+              <tr>
+                <th scope="col">Unmapped target bone</th>
+                <th scope="col">Why</th>
+              </tr>
+            </thead>
+            <tbody>
+              {report.unmapped.map((u) => (
+                <tr key={u.bone}>
+                  <td>{u.bone}</td>
+                  <td>{u.reason}</td>
+                </tr>
+              ))}
+            </tbody>
+          </table>
+        )}
+      </div>
+      {motion.warnings.length > 0 && (
+        <ul className="hint" aria-label="Warnings about the file">
+          {motion.warnings.map((w, i) => (
+            <li key={i}>{w}</li>
+          ))}
+        </ul>
+      )}
+      <label className="field">
+        <input
+          type="checkbox"
+          checked={inPlace}
+          onChange={(e) => setImportOptions({ inPlace: e.currentTarget.checked })}
+        />
+        In place
+      </label>
+      <label className="field">
+        <input
+          type="checkbox"
+          checked={plantFeet}
+          onChange={(e) => setImportOptions({ plantFeet: e.currentTarget.checked })}
+        />
+        Plant feet
+      </label>
+      <div className="dialog-buttons">
+        <button type="button" className="cancel" onClick={cancelAnimationImport}>
+          Cancel
+        </button>
+        <button type="button" className="apply" onClick={() => applyAnimationImport()}>
+          Apply
+        </button>
+      </div>
+    </Dialog>
+  );
 }
 
 export function ErrorBanner() {

@@ -3,6 +3,7 @@
 import { useEffect, useRef, useState } from 'react';
 import { keyedTrack, type KeyInterpolation } from '@bonework/skeleton';
 import { renameClipCommand } from '../commands/clipCommands';
+import { chooseAnimationFiles, MOTION_FILE_TYPES } from '../files/animationImport';
 import type { KeyChannels } from '../commands/keyCommands';
 import { NumberField } from '../panels/NumberField';
 import { editorStore, useEditor } from '../store/store';
@@ -173,6 +174,20 @@ export function TimelinePanel() {
         <button type="button" onClick={deleteActiveClip} disabled={!clip}>
           Delete clip
         </button>
+        <label className="button file-button" title="Clips of a .glb, .gltf or .bvh, retargeted onto this skeleton">
+          Import animations…
+          <input
+            type="file"
+            multiple
+            accept={MOTION_FILE_TYPES}
+            aria-label="Import animations"
+            onChange={(e) => {
+              const files = [...(e.currentTarget.files ?? [])];
+              e.currentTarget.value = ''; // the same file can be chosen again
+              void chooseAnimationFiles(files);
+            }}
+          />
+        </label>
         <span className="separator" />
         <button type="button" aria-label="Jump to start" title="Jump to start" onClick={() => jumpToEdge('start')}>
           |◀
