@@ -71,7 +71,7 @@ export function cancelAnimationImport(): void {
   editorStore.getState().setStatus('Import animations cancelled');
 }
 
-/** Appends the retargeted clips (one undo step) and makes the first of them the timeline's clip. */
+/** Appends the retargeted clips (one undo step), makes the first of them the timeline's clip (in Pose mode if in Edit). */
 export function applyAnimationImport(): boolean {
   const pending = animationImportStore.getState().pending;
   if (!pending) return false;
@@ -82,6 +82,8 @@ export function applyAnimationImport(): boolean {
   const command = retargetClipsCommand(motion.skeleton, motion.clips, report.map, { inPlace, plantFeet });
   if (!s.run(command)) return false;
   pickClip(first);
+  // Edit mode shows the rest pose: show the imported motion.
+  if (editorStore.getState().mode === 'edit') editorStore.getState().setMode('pose');
   editorStore.getState().setStatus(`${command.label} from ${motion.name}: ${report.mapped.length} bones mapped`);
   return true;
 }
