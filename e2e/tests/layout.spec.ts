@@ -55,7 +55,9 @@ for (const size of [
   });
 }
 
-test('the side panels hide and show, and stay as they were left after a reload', async ({ browser }) => {
+test('the side panels and the timeline keys hide and show, and stay as they were left after a reload', async ({
+  browser,
+}) => {
   const page = await browser.newPage({ viewport: { width: 1024, height: 700 } });
   await openEditor(page, APP);
   const before = await viewportShare(page);
@@ -70,6 +72,19 @@ test('the side panels hide and show, and stay as they were left after a reload',
   expect(await viewportShare(page)).toBeCloseTo(wide, 2);
   await page.getByRole('button', { name: 'Show Outliner' }).click();
   await expect(page.getByRole('tree', { name: 'Outliner' })).toBeVisible();
+
+  // The timeline's keys fold away (the transport stays) and the viewport grows taller; kept across a reload too.
+  const view = page.getByRole('application', { name: 'Viewport' });
+  const tall = (await view.boundingBox())!.height;
+  await page.getByRole('button', { name: 'Hide keys' }).click();
+  await expect(page.getByRole('button', { name: 'Insert keyframe' })).toHaveCount(0);
+  await expect(page.getByRole('button', { name: 'Jump to start' })).toBeVisible();
+  await expect.poll(async () => (await view.boundingBox())!.height).toBeGreaterThan(tall + 100);
+  await page.reload();
+  await page.waitForFunction(() => 'bonework' in window);
+  await expect(page.getByRole('button', { name: 'Show keys' })).toHaveAttribute('aria-expanded', 'false');
+  await page.getByRole('button', { name: 'Show keys' }).click();
+  await expect(page.getByRole('button', { name: 'Insert keyframe' })).toBeVisible();
   await page.close();
 });
 

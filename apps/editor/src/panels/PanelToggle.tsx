@@ -1,10 +1,10 @@
 // Hide and show the side panels: a button in each panel's head, and a slim strip where a hidden panel was.
-import type { PanelLayout } from './panelLayout';
 import { useEditor } from '../store/store';
 
-const NAMES: Record<keyof PanelLayout, string> = { outliner: 'Outliner', properties: 'Properties' };
+type SidePanel = 'outliner' | 'properties';
+const NAMES: Record<SidePanel, string> = { outliner: 'Outliner', properties: 'Properties' };
 
-export function HidePanelButton({ panel }: { panel: keyof PanelLayout }) {
+export function HidePanelButton({ panel }: { panel: SidePanel }) {
   const setLayout = useEditor((s) => s.setPanelLayout);
   return (
     <button
@@ -19,7 +19,7 @@ export function HidePanelButton({ panel }: { panel: keyof PanelLayout }) {
   );
 }
 
-export function HiddenPanelStrip({ panel }: { panel: keyof PanelLayout }) {
+export function HiddenPanelStrip({ panel }: { panel: SidePanel }) {
   const setLayout = useEditor((s) => s.setPanelLayout);
   return (
     <div className={`panel-strip strip-${panel}`}>

@@ -145,9 +145,11 @@ export function TimelinePanel() {
   const span = playRange(clip, { range });
   const frame = playback.time * fps;
   const t = timelineStore.getState();
+  const keysShown = useEditor((s) => s.panelLayout.timeline);
+  const setLayout = useEditor((s) => s.setPanelLayout);
 
   return (
-    <section className="timeline panel" aria-label="Timeline">
+    <section className={`timeline panel${keysShown ? '' : ' keys-hidden'}`} aria-label="Timeline">
       <div className="timeline-bar">
         <label className="field">
           <span>Clip</span>
@@ -260,32 +262,48 @@ export function TimelinePanel() {
         <output className="time-readout" aria-label="Current time">
           {playback.time.toFixed(2)} s · frame {Math.round(frame)}
         </output>
-      </div>
-      <div className="timeline-bar">
-        <InsertMenu />
-        <label className="check">
-          <input type="checkbox" checked={autoKey} onChange={(e) => t.set({ autoKey: e.currentTarget.checked })} /> Auto
-          key
-        </label>
-        {clip && <Interpolation clipIndex={playback.clip!} />}
-        <KeyToolsMenu />
-        <span className="separator" />
-        <button type="button" aria-pressed={view === 'dopesheet'} onClick={() => t.set({ view: 'dopesheet' })}>
-          Dope sheet
-        </button>
         <button
           type="button"
-          aria-pressed={view === 'graph'}
-          title="The selected bones' curves"
-          onClick={() => t.set({ view: 'graph' })}
+          className="keys-toggle"
+          aria-expanded={keysShown}
+          aria-label={keysShown ? 'Hide keys' : 'Show keys'}
+          title={
+            keysShown ? 'Hide the keys (the viewport takes the room)' : 'Show the keys: dope sheet or graph editor'
+          }
+          onClick={() => setLayout({ timeline: !keysShown })}
         >
-          Graph editor
+          <span aria-hidden="true">{keysShown ? '▾ Keys' : '▸ Keys'}</span>
         </button>
-        <span className="hint">
-          I insert key · ←/→ frame · ↓/↑ key · X delete · Ctrl+C/V copy/paste keys (dope sheet focused)
-        </span>
       </div>
-      {view === 'graph' ? <GraphEditor /> : <DopeSheet />}
+      {keysShown && (
+        <>
+          <div className="timeline-bar">
+            <InsertMenu />
+            <label className="check">
+              <input type="checkbox" checked={autoKey} onChange={(e) => t.set({ autoKey: e.currentTarget.checked })} />{' '}
+              Auto key
+            </label>
+            {clip && <Interpolation clipIndex={playback.clip!} />}
+            <KeyToolsMenu />
+            <span className="separator" />
+            <button type="button" aria-pressed={view === 'dopesheet'} onClick={() => t.set({ view: 'dopesheet' })}>
+              Dope sheet
+            </button>
+            <button
+              type="button"
+              aria-pressed={view === 'graph'}
+              title="The selected bones' curves"
+              onClick={() => t.set({ view: 'graph' })}
+            >
+              Graph editor
+            </button>
+            <span className="hint">
+              I insert key · ←/→ frame · ↓/↑ key · X delete · Ctrl+C/V copy/paste keys (dope sheet focused)
+            </span>
+          </div>
+          {view === 'graph' ? <GraphEditor /> : <DopeSheet />}
+        </>
+      )}
     </section>
   );
 }
