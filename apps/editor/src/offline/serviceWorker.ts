@@ -14,6 +14,9 @@ export function registerOfflineApp(delayMs = 2000): void {
   setTimeout(() => {
     activateWaiting = registerSW({
       onNeedRefresh: () => editorStore.getState().setUpdateReady(true),
+      // The new version took over (this tab's Reload, or another tab's): save this tab's work before reloading
+      // into it; without this the plugin reloads every open tab at once, unsaved edits and all.
+      onNeedReload: () => void flushAutosave().finally(() => window.location.reload()),
       onRegisterError: (error: unknown) => console.warn('Bonework: offline use is not available:', error),
     });
   }, delayMs);

@@ -170,26 +170,12 @@ export function TimelinePanel() {
         <button type="button" onClick={newClip} title="A new, empty clip">
           Add clip
         </button>
-        <button type="button" onClick={duplicateActiveClip} disabled={!clip}>
-          Duplicate clip
+        <button type="button" onClick={duplicateActiveClip} disabled={!clip} aria-label="Duplicate clip">
+          Duplicate
         </button>
         <button type="button" onClick={deleteActiveClip} disabled={!clip}>
           Delete clip
         </button>
-        <label className="button file-button" title="Clips of a .glb, .gltf or .bvh, retargeted onto this skeleton">
-          Import animations…
-          <input
-            type="file"
-            multiple
-            accept={MOTION_FILE_TYPES}
-            aria-label="Import animations"
-            onChange={(e) => {
-              const files = [...(e.currentTarget.files ?? [])];
-              e.currentTarget.value = ''; // the same file can be chosen again
-              void chooseAnimationFiles(files);
-            }}
-          />
-        </label>
         <span className="separator" />
         <button type="button" aria-label="Jump to start" title="Jump to start" onClick={() => jumpToEdge('start')}>
           |◀
@@ -272,7 +258,7 @@ export function TimelinePanel() {
           }
           onClick={() => setLayout({ timeline: !keysShown })}
         >
-          <span aria-hidden="true">{keysShown ? '▾ Keys' : '▸ Keys'}</span>
+          <span aria-hidden="true">{keysShown ? '▾' : '▸'}</span>
         </button>
       </div>
       {keysShown && (
@@ -285,6 +271,20 @@ export function TimelinePanel() {
             </label>
             {clip && <Interpolation clipIndex={playback.clip!} />}
             <KeyToolsMenu />
+            <label className="button file-button" title="Clips of a .glb, .gltf or .bvh, retargeted onto this skeleton">
+              Import animations…
+              <input
+                type="file"
+                multiple
+                accept={MOTION_FILE_TYPES}
+                aria-label="Import animations"
+                onChange={(e) => {
+                  const files = [...(e.currentTarget.files ?? [])];
+                  e.currentTarget.value = ''; // the same file can be chosen again
+                  void chooseAnimationFiles(files);
+                }}
+              />
+            </label>
             <span className="separator" />
             <button type="button" aria-pressed={view === 'dopesheet'} onClick={() => t.set({ view: 'dopesheet' })}>
               Dope sheet
