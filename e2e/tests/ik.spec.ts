@@ -133,8 +133,12 @@ test('drag the left hand by IK, key, 12 frames on drag again, key, export: three
   );
 
   // Pose in the front view (numpad 1: orthographic), as an animator would.
+  const frames = async () =>
+    Number(await page.getByRole('application', { name: 'Viewport' }).getAttribute('data-frames'));
+  const framesBefore = await frames();
   await page.keyboard.press('Numpad1');
   await expect(page.getByRole('button', { name: 'Orthographic' })).toHaveAttribute('aria-pressed', 'true');
+  await expect.poll(frames).toBeGreaterThan(framesBefore); // the handle's pixel is read from the front view's frame
   const rest = await viewOf(page, ['Hand.L', 'UpperArm.L', 'Head', 'Toe.L']);
   // The hand's handle is drawn: green over everything at its joint.
   const image = await viewportImage(page, { scale: 1 });
