@@ -4,27 +4,23 @@ import { downloadDamagedSession } from '../files/damagedSession';
 import { exportDocument } from '../files/fileActions';
 import { takeOver } from '../files/session';
 import { useEditor } from '../store/store';
+import { Banner } from './Banner';
 
 export function DamagedSessionAlert() {
   const notice = useEditor((s) => s.damagedSession);
   const dismiss = useEditor((s) => s.setDamagedSession);
   if (!notice) return null;
   return (
-    <div className="banner error" role="alert" aria-label="Autosaved session set aside">
-      <div className="banner-text">
-        <span className="cause">The autosaved session could not be restored: {notice.problem}.</span>
-        <span className="hint">
-          It was set aside, not overwritten, and Bonework started without it. Download it to keep it or to report the
-          problem.
-        </span>
-      </div>
-      <button type="button" onClick={() => void downloadDamagedSession()}>
-        Download damaged session
-      </button>
-      <button type="button" onClick={() => dismiss(null)}>
-        Dismiss
-      </button>
-    </div>
+    <Banner
+      label="Autosaved session set aside"
+      urgent
+      cause={<>The autosaved session could not be restored: {notice.problem}.</>}
+      hint="It was set aside, not overwritten, and Bonework started without it. Download it to keep it or to report the problem."
+      actions={[
+        ['Download damaged session', () => void downloadDamagedSession()],
+        ['Dismiss', () => dismiss(null)],
+      ]}
+    />
   );
 }
 
@@ -33,27 +29,24 @@ export function AutosaveProblemAlert() {
   const dismiss = useEditor((s) => s.setAutosaveProblem);
   if (!problem) return null;
   return (
-    <div className="banner error" role="alert" aria-label="Autosave problem">
-      <div className="banner-text">
-        <span className="cause">
-          {problem.kind === 'full'
-            ? "Autosave failed: the browser's storage for this site is full, so your latest changes are not saved."
-            : `Autosave failed (${problem.message}): your latest changes are not saved in this browser.`}
-        </span>
-        <span className="hint">
-          {problem.kind === 'full'
-            ? 'Export now to keep your work, and free space (close other tabs of large sites, or clear the data of sites you no longer need in the browser settings). '
-            : 'Export now to keep your work. '}
-          Autosave tries again every few seconds.
-        </span>
-      </div>
-      <button type="button" onClick={() => void exportDocument('glb')}>
-        Export GLB now
-      </button>
-      <button type="button" onClick={() => dismiss(null)}>
-        Dismiss
-      </button>
-    </div>
+    <Banner
+      label="Autosave problem"
+      urgent
+      cause={
+        problem.kind === 'full'
+          ? "Autosave failed: the browser's storage for this site is full, so your latest changes are not saved."
+          : `Autosave failed (${problem.message}): your latest changes are not saved in this browser.`
+      }
+      hint={
+        (problem.kind === 'full'
+          ? 'Export now to keep your work, and free space (close other tabs of large sites, or clear the data of sites you no longer need in the browser settings). '
+          : 'Export now to keep your work. ') + 'Autosave tries again every few seconds.'
+      }
+      actions={[
+        ['Export GLB now', () => void exportDocument('glb')],
+        ['Dismiss', () => dismiss(null)],
+      ]}
+    />
   );
 }
 

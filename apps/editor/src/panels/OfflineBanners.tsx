@@ -2,24 +2,23 @@
 import { exportDocument } from '../files/fileActions';
 import { reloadIntoUpdate } from '../offline/serviceWorker';
 import { useEditor } from '../store/store';
+import { Banner } from './Banner';
 
 export function UpdateReadyBanner() {
   const ready = useEditor((s) => s.updateReady);
   const later = useEditor((s) => s.setUpdateReady);
   if (!ready) return null;
   return (
-    <div className="banner" role="status" aria-label="Update ready">
-      <div className="banner-text">
-        <span className="cause">A new version of Bonework is ready.</span>
-        <span className="hint">Your work is saved before the page reloads into it.</span>
-      </div>
-      <button type="button" onClick={() => void reloadIntoUpdate()}>
-        Reload
-      </button>
-      <button type="button" onClick={() => later(false)}>
-        Later
-      </button>
-    </div>
+    <Banner
+      label="Update ready"
+      urgent={false}
+      cause="A new version of Bonework is ready."
+      hint="Your work is saved before the page reloads into it."
+      actions={[
+        ['Reload', () => void reloadIntoUpdate()],
+        ['Later', () => later(false)],
+      ]}
+    />
   );
 }
 
@@ -30,20 +29,15 @@ export function StorageWarningBanner() {
   const dismiss = useEditor((s) => s.setStorageWarning);
   if (!warning) return null;
   return (
-    <div className="banner error" role="alert" aria-label="Storage nearly full">
-      <div className="banner-text">
-        <span className="cause">
-          The browser's storage for Bonework is nearly full ({megabytes(warning.usage)} of {megabytes(warning.quota)}):
-          autosave may soon fail.
-        </span>
-        <span className="hint">Export your work to keep a copy, and free space in the browser's site settings.</span>
-      </div>
-      <button type="button" onClick={() => void exportDocument('glb')}>
-        Export GLB now
-      </button>
-      <button type="button" onClick={() => dismiss(null)}>
-        Dismiss
-      </button>
-    </div>
+    <Banner
+      label="Storage nearly full"
+      urgent
+      cause={`The browser's storage for Bonework is nearly full (${megabytes(warning.usage)} of ${megabytes(warning.quota)}): autosave may soon fail.`}
+      hint="Export your work to keep a copy, and free space in the browser's site settings."
+      actions={[
+        ['Export GLB now', () => void exportDocument('glb')],
+        ['Dismiss', () => dismiss(null)],
+      ]}
+    />
   );
 }
