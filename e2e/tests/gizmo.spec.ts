@@ -2,13 +2,14 @@
 // by their colours in the viewport (drawn minus not drawn), then dragged with the mouse. The bone's world
 // transform is computed here from the document (rest and hand-set pose) with gl-matrix, independently of the app.
 import { test, expect, type Page } from '@playwright/test';
-import { mat4 } from 'gl-matrix';
+import { mat4, quat, vec3 } from 'gl-matrix';
 import { STATIC_BASE, STATIC_PORT } from '../playwright.config';
 import { openEditor, viewportImage } from './editorHelpers';
 
 const APP = `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`;
 const BONE = 'b_Neck_04';
 const X_RED = [237, 69, 84];
+const Z_BLUE = [61, 135, 245];
 const WHITE = [235, 235, 235];
 
 const viewport = (page: Page) => page.getByRole('application', { name: 'Viewport' });
@@ -34,6 +35,15 @@ async function doc(page: Page): Promise<Doc> {
       past: s.history.past.length,
     };
   });
+}
+
+async function draftLabel(page: Page): Promise<string | null> {
+  return page.evaluate(
+    () =>
+      (
+        window as unknown as { bonework: { store: { getState(): { draft: { label: string } | null } } } }
+      ).bonework.store.getState().draft?.label ?? null,
+  );
 }
 
 /** The bone's world matrix: the rest pose with the hand-set pose over it (no clip is shown). */
@@ -89,6 +99,22 @@ const centroid = (ps: { x: number; y: number }[]) => ({
   y: ps.reduce((s, p) => s + p.y, 0) / ps.length,
 });
 
+/** The rotation taking world matrix `a` to `b`: unit axis and angle in degrees. */
+function turn(a: mat4, b: mat4): { axis: vec3; degrees: number } {
+  const q = quat.multiply(
+    quat.create(),
+    mat4.getRotation(quat.create(), b),
+    quat.invert(quat.create(), mat4.getRotation(quat.create(), a)),
+  );
+  const axis = vec3.create();
+  let angle = quat.getAxisAngle(axis, q);
+  if (angle > Math.PI) {
+    angle = 2 * Math.PI - angle;
+    vec3.negate(axis, axis);
+  }
+  return { axis, degrees: (angle * 180) / Math.PI };
+}
+
 test('dragging the move gizmo’s X arrow moves the pose bone along world X only, as one undo step', async ({ page }) => {
   await ready(page, 'move');
   const [red, white] = await gizmoPixels(page, [X_RED, WHITE]);
@@ -120,4 +146,56 @@ test('dragging the move gizmo’s X arrow moves the pose bone along world X only
 
   await undo(page).click();
   expect((await doc(page)).pose[BONE]).toBeUndefined();
+});
+
+test('a drag on the Z ring rotates about Z by the angle swept; Esc during a drag cancels it exactly', async ({
+  page,
+}) => {
+  await ready(page, 'rotate');
+  const [blue, white] = await gizmoPixels(page, [Z_BLUE, WHITE]);
+  expect(blue.length).toBeGreaterThan(40);
+  const centre = centroid(white); // the view ring, a circle about the pivot
+  const radius = (p: { x: number; y: number }) => Math.hypot(p.x - centre.x, p.y - centre.y);
+  const start = blue.reduce((best, p) => (radius(p) > radius(best) ? p : best));
+  const r = radius(start);
+  const a0 = Math.atan2(start.y - centre.y, start.x - centre.x);
+  // 40° counter-clockwise on screen (canvas y points down), along the ring.
+  const at = (degrees: number) => ({
+    x: centre.x + r * Math.cos(a0 - (degrees * Math.PI) / 180),
+    y: centre.y + r * Math.sin(a0 - (degrees * Math.PI) / 180),
+  });
+  const before = await doc(page);
+
+  await page.mouse.move(start.x, start.y, { steps: 3 });
+  await page.mouse.down();
+  for (let d = 5; d <= 40; d += 5) await page.mouse.move(at(d).x, at(d).y);
+  await page.mouse.up();
+
+  await expect(undo(page)).toHaveAttribute('title', `Undo Rotate "${BONE}" (Ctrl+Z)`);
+  const after = await doc(page);
+  expect(after.past).toBe(before.past + 1);
+  const { axis, degrees } = turn(world(before, BONE), world(after, BONE));
+  expect(Math.abs(axis[2])).toBeGreaterThan(0.9999);
+  expect(degrees).toBeGreaterThan(38.5);
+  expect(degrees).toBeLessThan(41.5);
+  // Counter-clockwise as seen, about a Z that points at the viewer: a positive turn about +Z.
+  expect(axis[2]).toBeGreaterThan(0);
+  const a = world(before, BONE),
+    b = world(after, BONE);
+  expect(Math.hypot(b[12] - a[12], b[13] - a[13], b[14] - a[14])).toBeLessThan(1e-4);
+
+  // Esc while dragging: back exactly as it was, no undo step; the release afterwards does nothing.
+  const title = await undo(page).getAttribute('title');
+  await page.mouse.move(at(40).x, at(40).y);
+  await page.mouse.down();
+  for (let d = 35; d >= 0; d -= 5) await page.mouse.move(at(d).x, at(d).y);
+  await expect.poll(() => draftLabel(page)).toBe(`Rotate "${BONE}"`);
+  await page.keyboard.press('Escape');
+  await page.mouse.up();
+  await expect(page.getByRole('status').filter({ hasText: 'Rotate cancelled' })).toBeVisible();
+  expect(await draftLabel(page)).toBeNull();
+  const cancelled = await doc(page);
+  expect(cancelled.pose).toEqual(after.pose);
+  expect(cancelled.past).toBe(after.past);
+  await expect(undo(page)).toHaveAttribute('title', title!);
 });

@@ -95,6 +95,31 @@ test('numpad 1 looks from the front, orthographic; Ctrl+numpad 1 from the back; 
   await expect(page.getByRole('button', { name: 'Orthographic' })).toHaveAttribute('aria-pressed', 'true');
 });
 
+test('R: a vertical move around the head rotates the bone by the angle swept, about the view axis', async ({
+  page,
+}) => {
+  await ready(page);
+  const before = await seen(page);
+  const [hx, hy] = before.head;
+  await page.mouse.move(hx + 80, hy);
+  await page.keyboard.press('r');
+  // Straight up, 80 px: the mouse sweeps 45° counter-clockwise around the head.
+  await page.mouse.move(hx + 80, hy - 80, { steps: 8 });
+  // Chromium hands the page its pointer moves once per frame, so a frame drawn now may show only the first of
+  // them: wait for the frame that shows the turn (one that never comes is the failure).
+  const turnSeen = async () => {
+    const turn = turnBetween(before.world, (await seen(page)).world);
+    const axis = [0, 0, 0] as unknown as Float32Array;
+    return { degrees: (quat.getAxisAngle(axis, turn) * 180) / Math.PI, axis: Array.from(axis) };
+  };
+  await expect.poll(async () => (await turnSeen()).degrees).toBeCloseTo(45, 0);
+  await page.keyboard.press('Enter');
+  await expect(undo(page)).toHaveAttribute('title', `Undo Rotate "${BONE}" (Ctrl+Z)`);
+  const { degrees, axis } = await turnSeen();
+  expect(degrees).toBeCloseTo(45, 0);
+  expect(axis[2]).toBeCloseTo(1, 2); // towards the viewer in the front view: counter-clockwise on screen
+});
+
 test('R Z 45 Enter turns the bone 45° about Z; R Enter without moving adds no undo step', async ({ page }) => {
   await ready(page);
   const undoTitle = await undo(page).getAttribute('title');

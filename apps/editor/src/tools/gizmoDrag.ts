@@ -2,7 +2,7 @@
 // canvas point is over, and the drag on a handle (GizmoDrag) — press, move, release is one undo step; Esc or a
 // right click cancels exactly; a drag that changes nothing records nothing. Pose mode moves, turns and scales the
 // pose bone (the same command as G/R/S), Edit mode moves and turns the joint at rest (the same as G/R there).
-import { mat4, quat, vec3 } from 'gl-matrix';
+import { mat4, vec3 } from 'gl-matrix';
 import {
   axisIndex,
   axisOnCanvas,
@@ -20,7 +20,7 @@ import {
   type GizmoView,
   type Vec3Like,
 } from '@bonework/renderer';
-import { boneIndex, type Quat, type Transform, type Vec3 } from '@bonework/skeleton';
+import { boneIndex, type Transform, type Vec3 } from '@bonework/skeleton';
 import { setBonePoseIn } from '../commands/poseCommands';
 import { restHead, setRestMirroredIn, type RigEditOptions } from '../commands/rigCommands';
 import type { EditState } from '../model/editState';
@@ -30,6 +30,7 @@ import { gizmoOptions, type GizmoOrientation } from '../viewport/gizmoOptions';
 import { DraftDrag } from './draftDrag';
 import type { StateNode, Handled, ToolPointerEvent } from './stateNode';
 import { localOf } from './transforming';
+import { applyGrab, applyRotate } from './transformMath';
 import type { ViewportSession } from './viewportSession';
 
 type Axes = [Vec3Like, Vec3Like, Vec3Like];
@@ -145,7 +146,6 @@ export class GizmoDrag extends DraftDrag {
   private target!: Target;
   private base!: EditState;
   private start!: Transform;
-  private inverseParent = mat4.create();
   private options: RigEditOptions | null = null;
   /** The ring's angle so far, summed move by move so a sweep past half a turn goes on. */
   private angle = 0;
@@ -165,7 +165,6 @@ export class GizmoDrag extends DraftDrag {
     this.target = t;
     this.base = s.edit;
     this.pointerId = e.pointerId;
-    mat4.invert(this.inverseParent, t.parentWorld);
     if (t.edit) {
       const sk = this.base.rig.skeleton;
       this.start = sk.bones[boneIndex(sk, t.bone)].rest;
@@ -179,16 +178,6 @@ export class GizmoDrag extends DraftDrag {
     const title = `${LABEL[layout.mode]} "${t.bone}"`;
     this.startDraft(title, LABEL[layout.mode], this.base);
     this.store.setStatus(`${title}: drag; release to confirm, Esc or a right click cancels`);
-  }
-
-  /** A world direction in the parent's space. */
-  private toParent(d: ArrayLike<number>): vec3 {
-    const m = this.inverseParent;
-    return vec3.fromValues(
-      m[0] * d[0] + m[4] * d[1] + m[8] * d[2],
-      m[1] * d[0] + m[5] * d[1] + m[9] * d[2],
-      m[2] * d[0] + m[6] * d[1] + m[10] * d[2],
-    );
   }
 
   /** The bone's transform for the pointer at `to`. */
@@ -205,9 +194,7 @@ export class GizmoDrag extends DraftDrag {
               this.from,
               to,
             );
-      const d = this.toParent(delta);
-      const t = start.translation;
-      return { ...start, translation: [t[0] + d[0], t[1] + d[1], t[2] + d[2]] };
+      return applyGrab(start, this.target.parentWorld, delta);
     }
     if (g.mode === 'rotate') {
       let axis: Vec3Like;
@@ -220,11 +207,7 @@ export class GizmoDrag extends DraftDrag {
         this.last = to;
         angle = this.angle;
       }
-      if (angle === 0) return start;
-      const local = vec3.normalize(vec3.create(), this.toParent(axis));
-      const turn = quat.setAxisAngle(quat.create(), local, angle);
-      const r = quat.normalize(quat.create(), quat.multiply(quat.create(), turn, start.rotation));
-      return { ...start, rotation: [r[0], r[1], r[2], r[3]] as Quat };
+      return applyRotate(start, this.target.parentWorld, axis, angle);
     }
     // Scale: the centre scales uniformly; an axis handle scales the bone's own axis nearest to it.
     const k: number = handle === 'view' ? -1 : axisIndex(handle as 'x');

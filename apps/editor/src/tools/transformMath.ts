@@ -30,18 +30,8 @@ export function snap(value: number, step: number): number {
   return Math.round(value / step) * step;
 }
 
-/**
- * The signed angle (radians, in (-π, π]) from `from` to `to` around `pivot`, counter-clockwise as seen on screen
- * positive (screen y points down). Summing it over mouse moves gives the angle swept, whole turns included.
- */
-export function sweptAngle(pivot: readonly number[], from: readonly number[], to: readonly number[]): number {
-  const ax = from[0] - pivot[0],
-    ay = from[1] - pivot[1];
-  const bx = to[0] - pivot[0],
-    by = to[1] - pivot[1];
-  if ((ax === 0 && ay === 0) || (bx === 0 && by === 0)) return 0;
-  return Math.atan2(ay * bx - ax * by, ax * bx + ay * by);
-}
+// The angle swept around the pivot is the gizmo rings' rule (one algorithm, in the renderer).
+export { sweptAngle } from '@bonework/renderer';
 
 /** Blender's scale factor: the distance from the pivot now over the distance when the scale began. */
 export function scaleFactor(pivot: readonly number[], start: readonly number[], now: readonly number[]): number {

@@ -26,7 +26,7 @@ const type = (keys: string[]): TypedValue => keys.reduce((v, k) => typeKey(v, k)
 
 describe('transform math', () => {
   it('the angle swept around the pivot is counter-clockwise-positive on a y-down screen, and sums past a turn', () => {
-    const pivot = [100, 100];
+    const pivot: [number, number] = [100, 100];
     // Right of the pivot to above it: a quarter turn counter-clockwise as seen.
     expect(sweptAngle(pivot, [200, 100], [100, 0])).toBeCloseTo(Math.PI / 2, 12);
     expect(sweptAngle(pivot, [200, 100], [100, 200])).toBeCloseTo(-Math.PI / 2, 12);

@@ -52,8 +52,13 @@ export function translationInPlane(v: GizmoView, origin: Vec3Like, normal: Vec3L
   return a && b ? [b[0] - a[0], b[1] - a[1], b[2] - a[2]] : [0, 0, 0];
 }
 
-/** The angle from `from` to `to` about `centre` on the canvas, counter-clockwise as seen, in (-π, π]. */
+/**
+ * The angle from `from` to `to` about `centre` on the canvas, counter-clockwise as seen, in (-π, π]; 0 when
+ * either is on the centre (no direction). Summed over pointer moves it is the angle swept, whole turns included:
+ * the gizmo's rings and the keyboard's R both turn by it.
+ */
 export function sweptAngle(centre: Point, from: Point, to: Point): number {
+  if ((from[0] === centre[0] && from[1] === centre[1]) || (to[0] === centre[0] && to[1] === centre[1])) return 0;
   // Canvas y points down: negate it so counter-clockwise on screen is positive.
   const a0 = Math.atan2(centre[1] - from[1], from[0] - centre[0]);
   const a1 = Math.atan2(centre[1] - to[1], to[0] - centre[0]);
