@@ -321,17 +321,20 @@ test('a rigid mesh hanging under a bone follows it', async () => {
   expect(r.changed).toBeGreaterThan(300);
 });
 
-test('back faces are culled unless the material is double-sided; a mirroring node turns the front side', async () => {
+test('back faces are culled unless the material is double-sided; a mirroring node or skin turns the front side; picking hits what is drawn', async () => {
   const covered = await page.evaluate(() => {
     const h = window.harness;
-    const seen = (options: { doubleSided: boolean; mirrored: boolean }, yaw: number) => {
+    const seen = (options: { doubleSided: boolean; mirrored: boolean; skinned?: boolean }, yaw: number) => {
       h.loadQuad(options);
       h.setCamera({ yaw, pitch: 0, target: [0, 0, 0], distance: 3 });
       h.render({ silhouette: true, grid: false });
       let n = 0;
       const px = h.pixels();
       for (let i = 0; i < px.length; i += 4) if (px[i] > 128) n++;
-      return n;
+      // A click on the middle of the canvas: the quad's centre.
+      const canvas = document.querySelector('canvas')!;
+      const hit = h.pick(canvas.clientWidth / 2, canvas.clientHeight / 2) !== null;
+      return { n, hit };
     };
     return {
       front: seen({ doubleSided: false, mirrored: false }, 0),
@@ -339,13 +342,27 @@ test('back faces are culled unless the material is double-sided; a mirroring nod
       doubleBack: seen({ doubleSided: true, mirrored: false }, Math.PI),
       mirroredFront: seen({ doubleSided: false, mirrored: true }, 0),
       mirroredBack: seen({ doubleSided: false, mirrored: true }, Math.PI),
+      skinMirroredFront: seen({ doubleSided: false, mirrored: true, skinned: true }, 0),
+      skinMirroredBack: seen({ doubleSided: false, mirrored: true, skinned: true }, Math.PI),
     };
   });
-  expect(covered.front).toBeGreaterThan(2000);
-  expect(covered.back).toBe(0);
-  expect(covered.doubleBack).toBe(covered.front);
-  expect(covered.mirroredFront).toBe(covered.front);
-  expect(covered.mirroredBack).toBe(0);
+  expect(covered.front.n).toBeGreaterThan(2000);
+  expect(covered.back.n).toBe(0);
+  expect(covered.doubleBack.n).toBe(covered.front.n);
+  expect(covered.mirroredFront.n).toBe(covered.front.n);
+  expect(covered.mirroredBack.n).toBe(0);
+  expect(covered.skinMirroredFront.n).toBe(covered.front.n);
+  expect(covered.skinMirroredBack.n).toBe(0);
+  // The brush and clicks reach exactly the faces drawn: none through the culled back of a single-sided card.
+  expect(Object.fromEntries(Object.entries(covered).map(([k, v]) => [k, v.hit]))).toEqual({
+    front: true,
+    back: false,
+    doubleBack: true,
+    mirroredFront: true,
+    mirroredBack: false,
+    skinMirroredFront: true,
+    skinMirroredBack: false,
+  });
 });
 
 test('bones draw over the mesh in x-ray, the active bone highlighted; frame-selected fits a bone', async () => {

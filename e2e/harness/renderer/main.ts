@@ -92,7 +92,7 @@ const harness = {
   loadBox(): DocumentInfo {
     return use(rigidBox());
   },
-  loadQuad(options: { doubleSided: boolean; mirrored: boolean }): DocumentInfo {
+  loadQuad(options: { doubleSided: boolean; mirrored: boolean; skinned?: boolean }): DocumentInfo {
     return use(quad(options));
   },
   /** Rest pose (clip null) or a clip at a time; keeps the camera. */

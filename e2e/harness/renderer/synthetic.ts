@@ -254,21 +254,34 @@ export function rigidBox(): RigDocument {
  * A unit quad at the origin facing +Z (counter-clockwise seen from +Z), its material single- or double-sided,
  * on a node that may mirror it (scale x −1: the same quad, its triangles now clockwise seen from +Z).
  */
-export function quad(options: { doubleSided: boolean; mirrored: boolean }): RigDocument {
+/**
+ * A unit quad facing +Z under bone Holder. `mirrored` gives Holder the scale (-1, 1, 1); `skinned` binds the
+ * quad to Holder instead, and with `mirrored` the mirror is in its inverse bind matrix (Holder itself is not):
+ * B·IBM places the vertices mirrored while the node's matrix does not mirror.
+ */
+export function quad(options: { doubleSided: boolean; mirrored: boolean; skinned?: boolean }): RigDocument {
+  const skinned = options.skinned ?? false;
   const skeleton = createSkeleton([
     {
       name: 'Holder',
       parent: null,
-      rest: { ...IDENTITY_TRANSFORM, scale: options.mirrored ? [-1, 1, 1] : [1, 1, 1] },
+      rest: { ...IDENTITY_TRANSFORM, scale: options.mirrored && !skinned ? [-1, 1, 1] : [1, 1, 1] },
     },
   ]);
+  const ibm = Float32Array.of(options.mirrored ? -1 : 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1);
   const primitive: Primitive = {
     vertexCount: 4,
     positions: Float32Array.of(-0.5, -0.5, 0, 0.5, -0.5, 0, 0.5, 0.5, 0, -0.5, 0.5, 0),
     normals: Float32Array.of(0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1),
     uvs: null,
     indices: Uint32Array.of(0, 1, 2, 0, 2, 3),
-    skin: null,
+    skin: skinned
+      ? {
+          influences: 4,
+          joints: new Uint16Array(16),
+          weights: Float32Array.of(1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0),
+        }
+      : null,
     morphTargets: [],
     material: 0,
   };
@@ -276,9 +289,9 @@ export function quad(options: { doubleSided: boolean; mirrored: boolean }): RigD
     ...documentOf(
       {
         skeleton,
-        skins: [],
+        skins: skinned ? [{ name: 'quad', joints: ['Holder'], inverseBindMatrices: ibm, skeletonRoot: 'Holder' }] : [],
         meshes: [{ name: 'quad', primitives: [primitive], morphWeights: [] }],
-        instances: [{ node: 'Holder', mesh: 0, skin: -1, morphWeights: null }],
+        instances: [{ node: 'Holder', mesh: 0, skin: skinned ? 0 : -1, morphWeights: null }],
       },
       'quad',
     ),

@@ -4,6 +4,7 @@ import { mat3, mat4, vec3 } from 'gl-matrix';
 import type { Primitive, RigDocument, Skeleton } from '@bonework/skeleton';
 import { OrbitCamera } from './camera';
 import { documentBounds } from './bounds';
+import { placesMirrored } from './facing';
 import { createBoneLayout, updateBoneSegments, type BoneLayout } from './boneLayout';
 import { matricesToDualQuaternions } from './gpu/dualQuaternion';
 import { DocumentGpu, type SyncCounts } from './gpu/documentGpu';
@@ -368,15 +369,14 @@ export class Renderer {
       if (node >= 0) this.scratchModel.set(world.subarray(16 * node, 16 * node + 16));
       else mat4.identity(this.scratchModel);
       mat3.normalFromMat4(this.scratchNormal, this.scratchModel);
-      // glTF: a mirroring node transform (negative determinant) turns the front faces clockwise.
-      gl.frontFace(mat4.determinant(this.scratchModel) < 0 ? gl.CW : gl.CCW);
       u.u_model = this.scratchModel;
       u.u_normalMatrix = this.scratchNormal;
 
       let skinMode = SkinMode.None;
+      let matrices: Float32Array | null = null;
       u.u_joints = gpu.emptyJoints;
       if (inst.matrices && inst.dualQuaternions && runtime.skinMatrices) {
-        const matrices = runtime.skinMatrices(i);
+        matrices = runtime.skinMatrices(i);
         const dq = this.method(view, instance.mesh) === 'dual-quaternion';
         this.drawnMethods[i] = dq ? 'dualQuaternion' : 'linear';
         if (dq) {
@@ -392,6 +392,8 @@ export class Renderer {
           skinMode = SkinMode.Linear;
         }
       }
+      // glTF: a mirroring transform (negative determinant) turns the front faces clockwise.
+      gl.frontFace(placesMirrored(this.scratchModel, matrices) ? gl.CW : gl.CCW);
       const weights = view.weights;
       u.u_weightJoint = weights.mode === 'bone' ? (inst.jointIndex.get(weights.bone) ?? -1) : -1;
       // A rigid mesh moves with its node alone: all its weight is on that bone.

@@ -1,9 +1,10 @@
 // Ray picking on the posed mesh: CPU-skinned positions per primitive (RigRuntime.skinPrimitive), a BVH
 // over each, rebuilt lazily when the runtime, the pose (world matrices or morph weights) or the drawn skinning
 // methods change; a weights-only edit keeps them (the surface of the pose they were built for did not move).
-import type { RigDocument } from '@bonework/skeleton';
+import { boneIndex, type RigDocument } from '@bonework/skeleton';
 import type { MeshHit, RigRuntimeLike } from '../types';
-import { TriangleBvh, createHit, type TriangleHit } from './bvh';
+import { placesMirrored } from '../facing';
+import { TriangleBvh, createHit, type Facing, type TriangleHit } from './bvh';
 import type { Ray } from './ray';
 
 interface PosedPrimitive {
@@ -11,7 +12,13 @@ interface PosedPrimitive {
   readonly primitive: number;
   readonly positions: Float32Array;
   bvh: TriangleBvh | null;
+  /** The side a ray can hit, as drawn: both for a double-sided material, else the front one (see facing.ts). */
+  facing: Facing;
 }
+
+const IDENTITY = new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+/** The side a ray leaves a solid through: the one opposite to where it entered (a card: either). */
+const EXIT: Record<Facing, Facing> = { front: 'back', back: 'front', any: 'back' };
 
 export class MeshPicker {
   private readonly posed: PosedPrimitive[] = [];
@@ -32,6 +39,7 @@ export class MeshPicker {
           primitive: p,
           positions: new Float32Array(3 * primitive.vertexCount),
           bvh: null,
+          facing: 'any',
         });
       });
     });
@@ -94,9 +102,22 @@ export class MeshPicker {
         null,
         methods[entry.instance] ?? 'linear',
       );
-      const primitive = this.doc.meshes[this.doc.instances[entry.instance].mesh].primitives[entry.primitive];
+      const instance = this.doc.instances[entry.instance];
+      const primitive = this.doc.meshes[instance.mesh].primitives[entry.primitive];
       entry.bvh = new TriangleBvh(entry.positions, primitive.indices);
+      // The posed positions carry the mirror in their winding: a mirrored instance shows its geometric back.
+      const material = primitive.material >= 0 ? this.doc.materials[primitive.material] : undefined;
+      entry.facing = material?.doubleSided ? 'any' : this.mirrored(runtime, entry.instance) ? 'back' : 'front';
     }
+  }
+
+  /** Whether the instance is drawn mirrored: its node's world matrix, times T_0 when skinned. */
+  private mirrored(runtime: RigRuntimeLike, index: number): boolean {
+    const instance = this.doc.instances[index];
+    const node = boneIndex(this.doc.skeleton, instance.node);
+    const world = runtime.pose.world;
+    const model = node >= 0 ? world.subarray(16 * node, 16 * node + 16) : IDENTITY;
+    return placesMirrored(model, instance.skin >= 0 ? runtime.skinMatrices(index) : null);
   }
 
   /** Posed world positions of one primitive as of the last pick (for tests and tools). */
@@ -116,7 +137,7 @@ export class MeshPicker {
     hit.t = Infinity;
     let best: PosedPrimitive | null = null;
     for (const entry of this.posed) {
-      if (entry.bvh?.raycast(ox, oy, oz, dx, dy, dz, 0, 'any', hit)) best = entry;
+      if (entry.bvh?.raycast(ox, oy, oz, dx, dy, dz, 0, entry.facing, hit)) best = entry;
     }
     if (!best || !best.bvh) return null;
     const bvh = best.bvh;
@@ -133,12 +154,12 @@ export class MeshPicker {
         nearestVertex = v;
       }
     }
-    // The exit: the nearest back-facing surface of the same instance beyond the entry.
+    // The exit: the nearest surface of the same instance beyond the entry, seen from inside.
     const exit = this.exitHit;
     exit.t = Infinity;
     const tMin = hit.t + 1e-6 * Math.max(1, hit.t);
     for (const entry of this.posed) {
-      if (entry.instance === best.instance) entry.bvh?.raycast(ox, oy, oz, dx, dy, dz, tMin, 'back', exit);
+      if (entry.instance === best.instance) entry.bvh?.raycast(ox, oy, oz, dx, dy, dz, tMin, EXIT[entry.facing], exit);
     }
     const exitPoint: [number, number, number] | null = Number.isFinite(exit.t)
       ? [ox + dx * exit.t, oy + dy * exit.t, oz + dz * exit.t]
