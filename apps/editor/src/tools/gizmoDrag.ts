@@ -126,11 +126,17 @@ export function hoverGizmo(session: ViewportSession, e: ToolPointerEvent): Handl
   return false;
 }
 
-/** A mode's left press on a gizmo handle starts the drag (true), else it is not the gizmo's (false). */
-export function pressGizmo(mode: StateNode, e: ToolPointerEvent): boolean {
+/** The handles in the gizmo's middle, over the bone's head: free move, uniform scale, the trackball. */
+const CENTRE_HANDLES: ReadonlySet<GizmoHandle> = new Set(['view', 'trackball']);
+
+/**
+ * A mode's left press on a gizmo handle starts the drag (true), else it is not the gizmo's (false). With
+ * `yieldCentre` the middle handles are left to what lies under them (an IK handle on the same bone).
+ */
+export function pressGizmo(mode: StateNode, e: ToolPointerEvent, yieldCentre = false): boolean {
   if (e.button !== 0 || !mode.children.has('gizmoDrag') || mode.session.deps.store.getState().draft) return false;
   const hit = handleAt(mode.session, e.x, e.y);
-  if (!hit) return false;
+  if (!hit || (yieldCentre && CENTRE_HANDLES.has(hit.handle))) return false;
   mode.transition('gizmoDrag', { ...hit, e });
   return true;
 }

@@ -17,8 +17,10 @@ export class PoseMode extends ObjectMode {
   }
 
   override onPointerDown(e: ToolPointerEvent): Handled {
-    if (pressGizmo(this, e)) return true;
     const handle = e.button === 0 && !e.alt ? ikHandleAt(this.session, e.x, e.y) : null;
+    // An IK handle under the gizmo's middle (the gizmo on the chain's tip) is the drag meant: the gizmo keeps
+    // its arrows and rings, the handle would otherwise be out of reach.
+    if (pressGizmo(this, e, handle !== null)) return true;
     if (!handle) return super.onPointerDown(e);
     this.transition('ikDrag', { handle, event: e });
     return true;

@@ -7,6 +7,7 @@ import { emptyDocument } from '../../src/model/editState';
 import { ikHandlesOf, ikPinIn, posed } from '../../src/ik/ikPose';
 import { setBonePoseCommand } from '../../src/commands/poseCommands';
 import { shownState } from '../../src/store/documentSlice';
+import { gizmoOptions } from '../../src/viewport/gizmoOptions';
 import { at, fakeSession, key } from './fakes';
 
 const figure = (): RigDocument =>
@@ -163,5 +164,30 @@ describe('IK pins in the editor', () => {
     st().run({ label: 'Unpin', apply: (e) => ikPinIn(e, null, 0, 'Foot.L', false) });
     st().run(setBonePoseCommand('Hips', { ...moved, translation: [0, 0.5, 0] }));
     expect(dist(jointOf(s, 'Foot.L'), left)).toBeGreaterThan(0.1);
+  });
+
+  it('with the move gizmo on the tip bone, a press on its middle drags the IK handle; an arrow still moves', () => {
+    gizmoOptions.getState().setMode('move');
+    try {
+      const s = fakeSession(figure(), 'pose');
+      s.store.getState().select(['Hand.L']);
+      s.flush();
+      const h = handle(s, 'Hand.L', 'tip');
+      s.session.pointerMove(at(h.x, h.y));
+      s.session.pointerDown(at(h.x, h.y), true);
+      expect(s.session.deepest().id).toBe('ikDrag');
+      s.session.pointerMove(at(h.x - 20, h.y + 20));
+      s.session.pointerUp(at(h.x - 20, h.y + 20));
+      expect(s.store.getState().history.past.map((e) => e.label)).toEqual(['IK "Hand.L"']);
+      // Away from the middle, on the X arrow (its handle lies along +X on screen in the front view), the gizmo.
+      s.flush();
+      const tip = handle(s, 'Hand.L', 'tip');
+      s.session.pointerMove(at(tip.x + 45, tip.y));
+      s.session.pointerDown(at(tip.x + 45, tip.y), true);
+      expect(s.session.deepest().id).toBe('gizmoDrag');
+      s.session.pointerUp(at(tip.x + 45, tip.y));
+    } finally {
+      gizmoOptions.getState().setMode('off');
+    }
   });
 });
