@@ -14,7 +14,7 @@ import {
 import type { Command } from '../commands/command';
 import { NumberField } from '../panels/NumberField';
 import { editorStore, useEditor } from '../store/store';
-import { clampRadius, clampUnit, usePaintSettings, type PaintTool } from './paintSettings';
+import { clampRadius, clampUnit, usePaintSettings, type PaintTool, type PenPressure } from './paintSettings';
 import './paint.css';
 
 const TOOLS: readonly [PaintTool, string][] = [
@@ -31,6 +31,12 @@ const FALLOFFS: readonly [Falloff, string][] = [
   ['smooth', 'Smooth'],
   ['linear', 'Linear'],
   ['constant', 'Constant'],
+];
+
+const PEN_PRESSURE: readonly [PenPressure, string][] = [
+  ['strength', 'Strength'],
+  ['radius', 'Radius'],
+  ['off', 'Off'],
 ];
 
 /** Every skinned primitive of the document: what the tools work on. */
@@ -171,6 +177,12 @@ export function PaintPanel() {
       <Choice label="Brush" options={TOOLS} value={p.tool} onChange={(tool) => p.set({ tool })} />
       <Choice label="Blend" options={BLENDS} value={p.blend} onChange={(blend) => p.set({ blend })} />
       <Choice label="Falloff" options={FALLOFFS} value={p.falloff} onChange={(falloff) => p.set({ falloff })} />
+      <Choice
+        label="Pen pressure"
+        options={PEN_PRESSURE}
+        value={p.penPressure}
+        onChange={(penPressure) => p.set({ penPressure })}
+      />
       <div className="vector-row">
         <span className="vector-label">Weight</span>
         <NumberField
@@ -210,7 +222,10 @@ export function PaintPanel() {
           <input type="checkbox" checked={p[key]} onChange={(e) => p.set({ [key]: e.currentTarget.checked })} /> {label}
         </label>
       ))}
-      <p className="hint">F: radius, Shift+F: strength, Ctrl: invert Add/Subtract, Alt+click: inspect a vertex.</p>
+      <p className="hint">
+        F: radius, Shift+F: strength, Ctrl: invert Add/Subtract, Alt+click: inspect a vertex. A pen's eraser end
+        subtracts.
+      </p>
 
       <h3>Tools</h3>
       <div className="paint-tools">

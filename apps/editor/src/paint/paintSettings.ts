@@ -6,6 +6,8 @@ import type { BlendMode, Falloff } from '@bonework/skeleton';
 import type { PaintTarget } from '../commands/paintCommands';
 
 export type PaintTool = 'draw' | 'smooth' | 'sample';
+/** What a pen's pressure scales: the brush's strength, its radius, or nothing. */
+export type PenPressure = 'strength' | 'radius' | 'off';
 
 export interface PaintSettings {
   readonly tool: PaintTool;
@@ -16,6 +18,7 @@ export interface PaintSettings {
   readonly radiusPx: number;
   readonly strength: number;
   readonly falloff: Falloff;
+  readonly penPressure: PenPressure;
   readonly frontFacesOnly: boolean;
   readonly autoNormalize: boolean;
   readonly xMirror: boolean;
@@ -34,6 +37,7 @@ export const DEFAULT_PAINT_SETTINGS: PaintSettings = {
   radiusPx: 40,
   strength: 0.5,
   falloff: 'smooth',
+  penPressure: 'strength',
   frontFacesOnly: true,
   autoNormalize: true,
   xMirror: false,

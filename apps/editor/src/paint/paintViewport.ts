@@ -41,15 +41,23 @@ export function targetOf(session: ViewportSession, instance: number, primitive: 
 }
 
 /** The brush of the settings at `distance` from the eye; `invert` (Ctrl) swaps Add and Subtract. */
-export function brushAt(session: ViewportSession, distance: number, invert: boolean): Brush {
+/** What the pointer adds to the brush: Ctrl's invert, a pen's pressure (1: a mouse or finger) and eraser end. */
+export interface BrushInput {
+  readonly invert: boolean;
+  readonly pressure: number;
+  readonly eraser: boolean;
+}
+
+export function brushAt(session: ViewportSession, distance: number, input: BrushInput): Brush {
   const p = session.deps.paint.getState();
-  const blend = invert && p.blend !== 'mix' ? (p.blend === 'add' ? 'subtract' : 'add') : p.blend;
+  const inverted = input.invert && p.blend !== 'mix' ? (p.blend === 'add' ? 'subtract' : 'add') : p.blend;
+  const pressure = Math.min(1, Math.max(0, input.pressure));
   return {
     tool: p.tool === 'smooth' ? 'smooth' : 'draw',
-    blend,
+    blend: input.eraser ? 'subtract' : inverted,
     weight: p.weight,
-    radius: p.radiusPx * session.worldPerPixel(distance),
-    strength: p.strength,
+    radius: p.radiusPx * session.worldPerPixel(distance) * (p.penPressure === 'radius' ? pressure : 1),
+    strength: p.strength * (p.penPressure === 'strength' ? pressure : 1),
     falloff: p.falloff,
   };
 }

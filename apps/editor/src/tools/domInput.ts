@@ -2,6 +2,7 @@
 // set of DOM listeners that turn pointer, wheel and key events into the session's plain events. A handled event
 // stops here (the keyboard shortcuts and the page do not see it); keys typed into a field never reach the tools.
 import { isTypingInField } from '../keyboard/typing';
+import { touchUi } from '../viewport/touchUi';
 import type { BrushCursor, Surface } from './deps';
 import type { ToolKeyEvent, ToolPointerEvent } from './stateNode';
 import type { ViewportSession } from './viewportSession';
@@ -68,9 +69,17 @@ export function domBrushCursor(): BrushCursor & { remove(): void } {
 export function attachDomInput(session: ViewportSession, canvas: HTMLCanvasElement): () => void {
   const pointer = (e: PointerEvent): ToolPointerEvent => {
     const r = canvas.getBoundingClientRect();
+    const pen = e.pointerType === 'pen';
+    // The pen's eraser end presses button 5 (buttons bit 32): the tools see a left press that subtracts.
+    const eraser = pen && (e.button === 5 || (e.buttons & 32) !== 0);
     return {
       pointerId: e.pointerId,
-      button: e.button,
+      button: eraser ? 0 : e.button,
+      pointerType: pen ? 'pen' : e.pointerType === 'touch' ? 'touch' : 'mouse',
+      // A pen touching down at pressure 0 is still drawing (some report 0 on the first event).
+      pressure: pen ? (e.pressure > 0 ? e.pressure : e.buttons ? 0.5 : 0) : undefined,
+      eraser,
+      time: e.timeStamp,
       clientX: e.clientX,
       clientY: e.clientY,
       x: e.clientX - r.left,
@@ -94,6 +103,7 @@ export function attachDomInput(session: ViewportSession, canvas: HTMLCanvasEleme
 
   // Presses are seen first (capture on the window): a modal tool gets every press, inside the viewport or not.
   const down = (e: PointerEvent) => {
+    if (e.pointerType === 'touch' || e.pointerType === 'pen') touchUi.getState().sawTouch();
     if (session.pointerDown(pointer(e), e.target === canvas)) stop(e);
   };
   const move = (e: PointerEvent) => void session.pointerMove(pointer(e));

@@ -104,6 +104,34 @@ export abstract class ModalTransform extends DraftDrag {
     return this.stateFor(this.transformNow());
   }
 
+  /**
+   * A finger or pen has no hover, so touching down does not confirm (the on-screen ✓ does): the mouse's stand-in
+   * jumps to it with the value kept as it is, and the drag from there goes on with the transform.
+   */
+  override onPointerDown(e: ToolPointerEvent): Handled {
+    if (e.pointerType !== 'touch' && e.pointerType !== 'pen') return super.onPointerDown(e);
+    if (!e.inside) return super.onPointerDown(e);
+    const touch: [number, number] = [e.x, e.y];
+    if (this.kind === 'scale') {
+      // Keep the factor: the start moves to where the touch's distance from the pivot means the same factor.
+      const factor = scaleFactor(this.pivot, this.startCursor, this.cursor);
+      const k = factor > 1e-6 ? 1 / factor : 1;
+      this.startCursor = [
+        this.pivot[0] + (touch[0] - this.pivot[0]) * k,
+        this.pivot[1] + (touch[1] - this.pivot[1]) * k,
+      ];
+    } else {
+      // Keep the offset (grab); a turn keeps its swept angle, which the jump does not add to.
+      this.startCursor = [
+        this.startCursor[0] + touch[0] - this.cursor[0],
+        this.startCursor[1] + touch[1] - this.cursor[1],
+      ];
+    }
+    this.cursor = touch;
+    this.lastRaw = touch;
+    return true;
+  }
+
   override onPointerMove(e: ToolPointerEvent): Handled {
     if (!e.inside) return false;
     const step = e.shift ? PRECISION : 1;

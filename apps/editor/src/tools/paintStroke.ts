@@ -14,11 +14,17 @@ import {
 } from '@bonework/skeleton';
 import { jointOf, locksOf, paintStrokeCommand, setSkinWeightsIn, type PaintTarget } from '../commands/paintCommands';
 import type { EditorStore } from '../store/store';
-import { brushAt, mirrorFor, surfaceFor, targetOf, unboundMessage } from '../paint/paintViewport';
+import { brushAt, mirrorFor, surfaceFor, targetOf, unboundMessage, type BrushInput } from '../paint/paintViewport';
 import { ModalTool } from './modalTool';
 import type { Handled, ToolKeyEvent, ToolPointerEvent } from './stateNode';
 
 const LABEL = 'Paint stroke';
+
+const inputOf = (e: ToolPointerEvent): BrushInput => ({
+  invert: e.ctrl,
+  pressure: e.pressure ?? 1,
+  eraser: e.eraser ?? false,
+});
 
 interface Active {
   readonly target: PaintTarget;
@@ -30,8 +36,8 @@ export class PaintStroke extends ModalTool {
   readonly id = 'paintStroke';
   private pointerId = -1;
   private stroke: Active | null = null;
-  /** Ctrl (⌘) held: Add and Subtract swap. */
-  private invert = false;
+  /** Ctrl (⌘) held: Add and Subtract swap; a pen's pressure and eraser end, as of the last event. */
+  private input: BrushInput = { invert: false, pressure: 1, eraser: false };
   private warnedUnbound = false;
 
   protected begin(info: unknown): void {
@@ -39,7 +45,7 @@ export class PaintStroke extends ModalTool {
     this.pointerId = e.pointerId;
     this.stroke = null;
     this.warnedUnbound = false;
-    this.invert = e.ctrl;
+    this.input = inputOf(e);
     this.session.input.capture(e.pointerId);
     this.strokeAt(e.x, e.y);
   }
@@ -62,7 +68,7 @@ export class PaintStroke extends ModalTool {
     const { first, end } = dab(
       active.stroke,
       active.surface,
-      brushAt(this.session, hit.distance, this.invert),
+      brushAt(this.session, hit.distance, this.input),
       hit.point,
     );
     if (end <= first) return;
@@ -116,7 +122,7 @@ export class PaintStroke extends ModalTool {
 
   override onPointerMove(e: ToolPointerEvent): Handled {
     if (e.pointerId !== this.pointerId) return false;
-    this.invert = e.ctrl;
+    this.input = inputOf(e);
     this.strokeAt(e.x, e.y);
     return false;
   }

@@ -20,6 +20,14 @@ export interface ToolPointerEvent {
   /** Ctrl, or ⌘ on a Mac. */
   readonly ctrl: boolean;
   readonly alt: boolean;
+  /** As DOM `pointerType`; absent means a mouse. */
+  readonly pointerType?: 'mouse' | 'pen' | 'touch';
+  /** A pen's pressure, 0–1 (a mouse or finger: absent, as full). */
+  readonly pressure?: number;
+  /** The pen's eraser end (its button is then the left one). */
+  readonly eraser?: boolean;
+  /** When the input happened (ms, performance.now's clock: DOM `timeStamp`), not when it was handled. */
+  readonly time?: number;
 }
 
 export interface ToolKeyEvent {

@@ -13,8 +13,10 @@ import { advancePlayback, onlyClipsChanged } from '../timeline/playback';
 import type { PoseDragKind } from '../viewport/poseDrag';
 import type { SessionDeps } from './deps';
 import { InputTracker } from './input';
+import { ModalTransform } from './modalTransform';
 import { ModeState } from './modeState';
 import { ViewportRoot } from './viewportRoot';
+import { TouchGestures, type GestureTarget } from './touchGestures';
 import { gizmoSpecOf } from './gizmoDrag';
 import { gizmoOptions } from '../viewport/gizmoOptions';
 import type { Handled, StateNode, ToolKeyEvent, ToolPointerEvent, ToolWheelEvent } from './stateNode';
@@ -68,6 +70,7 @@ function redraws(s: EditorStore, prev: EditorStore): boolean {
 
 export class ViewportSession {
   readonly input: InputTracker;
+  private readonly gestures: TouchGestures;
   readonly root: ViewportRoot;
   /** The document last drawn, and its runtime (null before the first frame or when it cannot be drawn). */
   rig: RigDocument | null = null;
@@ -83,6 +86,33 @@ export class ViewportSession {
   constructor(readonly deps: SessionDeps) {
     this.input = new InputTracker(deps.surface);
     this.root = new ViewportRoot(this, null);
+    this.gestures = new TouchGestures(this.gestureTarget());
+  }
+
+  /** Two-finger pan, pinch, taps and the long press act on the tools, the camera and the history. */
+  private gestureTarget(): GestureTarget {
+    const send = (name: 'onPointerDown' | 'onPointerUp', e: ToolPointerEvent) => {
+      this.input.track(e, name === 'onPointerDown');
+      this.dispatch(name, e);
+      this.input.changed();
+    };
+    const camera = () => this.deps.renderer.camera;
+    return {
+      abandon: () => this.mode?.transition(null),
+      busy: () => this.modal,
+      pointerDown: (e) => send('onPointerDown', e),
+      pointerUp: (e) => send('onPointerUp', e),
+      pan: (dx, dy) => {
+        camera().pan(dx, dy, this.deps.surface.height);
+        this.schedule();
+      },
+      zoom: (factor) => {
+        camera().zoom(1 / factor);
+        this.schedule();
+      },
+      undo: () => this.deps.store.getState().undo(),
+      redo: () => this.deps.store.getState().redo(),
+    };
   }
 
   /** Enters the tool of the current mode and draws the first frame. */
@@ -129,6 +159,11 @@ export class ViewportSession {
     return node;
   }
 
+  /** Whether G / R / S (or E's move) is running: it takes X / Y / Z, typed values, Enter and Esc. */
+  get transforming(): boolean {
+    return this.deepest() instanceof ModalTransform;
+  }
+
   /** Whether a modal tool owns the viewport now. */
   get modal(): boolean {
     for (let node: StateNode | null = this.root; node; node = node.current) if (node.modal) return true;
@@ -151,6 +186,7 @@ export class ViewportSession {
 
   /** A button went down; `onCanvas` says whether it was pressed on the canvas itself (not on a panel over it). */
   pointerDown(e: ToolPointerEvent, onCanvas: boolean): boolean {
+    if ((onCanvas || this.modal) && this.gestures.down(e)) return true;
     this.input.track(e, true);
     if (!this.modal) {
       if (!onCanvas) return false;
@@ -163,6 +199,7 @@ export class ViewportSession {
   }
 
   pointerMove(e: ToolPointerEvent): boolean {
+    if (this.gestures.move(e)) return true;
     this.input.track(e);
     const handled = this.dispatch('onPointerMove', e);
     this.input.changed();
@@ -170,6 +207,7 @@ export class ViewportSession {
   }
 
   pointerUp(e: ToolPointerEvent): boolean {
+    if (this.gestures.up(e)) return true;
     this.input.track(e, false);
     const handled = this.dispatch('onPointerUp', e);
     this.input.changed();

@@ -5,6 +5,7 @@ import { paintSettings } from '../paint/paintSettings';
 import { editorStore } from '../store/store';
 import { attachDomInput, canvasSurface, domBrushCursor } from '../tools/domInput';
 import { ViewportSession } from '../tools/viewportSession';
+import { TouchTransformBar } from './TouchTransformBar';
 import { viewportBridge } from './viewportBridge';
 
 export function Viewport() {
@@ -55,6 +56,7 @@ export function Viewport() {
   return (
     <section className="viewport" aria-label="3D view">
       <canvas ref={canvasRef} role="application" aria-label="Viewport" tabIndex={0} className="viewport-canvas" />
+      <TouchTransformBar />
       {failure && (
         <p className="viewport-failure" role="status">
           The viewport cannot draw: {failure}
