@@ -40,4 +40,9 @@ export interface RigDocument {
   readonly scene: number;
   /** IK chains for posing (absent in documents from before IK: none). */
   readonly ikChains?: readonly IkChainSpec[];
+  /**
+   * Most joint influences per vertex the bind, painting and export keep: 4 (absent: what most engines load)
+   * or 8 (exported as JOINTS_1/WEIGHTS_1). A file with 8 opens with 8. See edit/influenceLimit.ts.
+   */
+  readonly influenceLimit?: 4 | 8;
 }

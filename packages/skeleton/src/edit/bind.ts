@@ -22,7 +22,9 @@ export function bindWeights(
 ): SkinWeights {
   if (method === 'empty') return emptyWeights(target.input.positions.length / 3, target.rootJoint);
   const weights =
-    method === 'automatic' ? computeAutomaticWeights(target.input, options) : computeNearestBoneWeights(target.input);
+    method === 'automatic'
+      ? computeAutomaticWeights(target.input, { ...options, influences: target.influences ?? options.influences })
+      : computeNearestBoneWeights(target.input);
   const map = target.segmentJoint;
   if (map.every((j, k) => j === k)) return weights;
   const joints = new Uint16Array(weights.joints.length);

@@ -8,6 +8,7 @@ import { boneSegmentsFromSkeleton } from '../weights/segments';
 import type { BindInput } from '../weights/weights.types';
 import { deformingJoints } from './deformingJoints';
 import { EditError } from './editError';
+import { influenceLimitOf } from './influenceLimit';
 
 /**
  * - `bind` (the editor's Bind): a new skin bound at the current rest pose, over the instance's skin joints
@@ -32,6 +33,8 @@ export interface BindTarget {
   readonly firstVertex: readonly number[];
   /** The first joint with no joint above it: where an empty bind puts every vertex. */
   readonly rootJoint: number;
+  /** Influences per vertex the automatic bind keeps: the document's limit (absent: 4). */
+  readonly influences?: 4 | 8;
 }
 
 export function bindTarget(doc: RigDocument, instance: number, mode: BindMode = 'bind'): BindTarget {
@@ -69,6 +72,7 @@ export function bindTarget(doc: RigDocument, instance: number, mode: BindMode = 
     segmentJoint,
     firstVertex,
     rootJoint: Math.max(0, parents.indexOf(-1)),
+    influences: influenceLimitOf(doc),
   };
 }
 

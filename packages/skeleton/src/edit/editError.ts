@@ -11,7 +11,9 @@ export type EditErrorCode =
   | 'unknown-ik-chain' // no IK chain ends at that bone
   | 'chain-too-long' // an IK chain longer than the bones above its tip
   | 'zero-length-bone' // an IK chain through a bone with no length
-  | 'bad-ik-chain'; // an IK chain's length, kind, pole or pin is not valid
+  | 'bad-ik-chain' // an IK chain's length, kind, pole or pin is not valid
+  | 'bad-influence-limit' // an influence limit other than 4 or 8
+  | 'bad-weight-fix'; // a weight fix for a bone or threshold that is not valid
 
 /** An edit the document refuses; the document it was given is unchanged. */
 export class EditError extends Error {

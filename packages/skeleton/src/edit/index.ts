@@ -16,6 +16,14 @@ export { bindTarget, bindJoints, type BindMode, type BindTarget } from './bindTa
 export { bind, bindWeights, applyBind, bindableInstances, type BindMethod, type BindOptions } from './bind';
 export { deformingJoints } from './deformingJoints';
 export {
+  influenceLimitOf,
+  influenceLimitOfMeshes,
+  setInfluenceLimit,
+  widenWeights,
+  type InfluenceLimit,
+} from './influenceLimit';
+export { fixWeights, weightFixLabel, type WeightFix } from './weightFixes';
+export {
   addIkChain,
   removeIkChain,
   setIkPin,

@@ -227,5 +227,8 @@ export function readRigDocument(value: unknown, path = ''): RigDocument {
   field(doc, 'scene', path, (v, p) => readInteger(v, p, -1, scenes.length - 1));
   // Optional: documents from before IK have no chains.
   if (doc.ikChains !== undefined) readIkChains(doc.ikChains, at(path, 'ikChains'), bones);
+  // Optional: documents from before the setting have the default of 4.
+  if (doc.influenceLimit !== undefined && doc.influenceLimit !== 4 && doc.influenceLimit !== 8)
+    fail(at(path, 'influenceLimit'), `expected 4 or 8, got ${JSON.stringify(doc.influenceLimit)}`);
   return doc as unknown as RigDocument;
 }

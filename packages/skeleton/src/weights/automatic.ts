@@ -49,7 +49,7 @@ const DEFAULT_REGION_RADIUS = 8;
  * Robustness: a connected part in which no vertex sees a bone copies the weights of the nearest point of the
  * rest (or, when no part sees a bone, takes its heat without the visibility test); a vertex left without
  * weight gets its nearest bone; weights are clamped to ≥ 0, pruned below `minWeight`, limited to the 4
- * largest and renormalized.
+ * (or `influences`) largest and renormalized.
  */
 export function computeAutomaticWeights(given: BindInput, options: AutomaticWeightsOptions = {}): SkinWeights {
   const { input, vertexCount } = prepareBindInput(given);
@@ -123,7 +123,7 @@ export function computeAutomaticWeights(given: BindInput, options: AutomaticWeig
   const workspace = createPcgWorkspace(n);
   const b = new Float64Array(n);
   const x = new Float64Array(n);
-  const top = createTopInfluences(n);
+  const top = createTopInfluences(n, options.influences ?? 4);
   const seeds = heat.seedsByBone(nearest, hidden);
   const signal = options.signal;
   const radius = options.regionRadius ?? DEFAULT_REGION_RADIUS;
@@ -302,10 +302,9 @@ function copyFromNearestHeated(
   for (let v = 0; v < n; v++) {
     if (!hidden[v]) continue;
     const from = nearestVertex(grid, positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
-    for (let k = 0; k < 4; k++) {
-      top.joints[4 * v + k] = top.joints[4 * from + k];
-      top.weights[4 * v + k] = top.weights[4 * from + k];
-    }
+    const k = top.slots;
+    top.joints.copyWithin(k * v, k * from, k * from + k);
+    top.weights.copyWithin(k * v, k * from, k * from + k);
   }
 }
 

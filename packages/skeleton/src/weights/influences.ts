@@ -1,20 +1,21 @@
-// The four strongest influences per vertex, gathered bone by bone, then normalized into SkinWeights.
+// The strongest influences per vertex (4, or 8 under the document's limit of 8), gathered bone by bone, then
+// normalized into SkinWeights.
 import type { SkinWeights } from '../mesh/mesh.types';
 
-const SLOTS = 4;
-
-/** Per vertex, the four largest (joint, weight) pairs offered so far; weights start at 0. */
+/** Per vertex, the `slots` largest (joint, weight) pairs offered so far; weights start at 0. */
 export interface TopInfluences {
+  readonly slots: 4 | 8;
   readonly joints: Uint16Array;
   readonly weights: Float32Array;
 }
 
-export function createTopInfluences(vertexCount: number): TopInfluences {
-  return { joints: new Uint16Array(SLOTS * vertexCount), weights: new Float32Array(SLOTS * vertexCount) };
+export function createTopInfluences(vertexCount: number, slots: 4 | 8 = 4): TopInfluences {
+  return { slots, joints: new Uint16Array(slots * vertexCount), weights: new Float32Array(slots * vertexCount) };
 }
 
-/** Offers weight w of joint j to vertex v; kept when larger than the smallest of its four. */
+/** Offers weight w of joint j to vertex v; kept when larger than the smallest of its slots. */
 export function offerInfluence(top: TopInfluences, v: number, j: number, w: number): void {
+  const SLOTS = top.slots;
   const o = SLOTS * v;
   const weights = top.weights;
   let slot = o;
@@ -38,6 +39,7 @@ export function finishInfluences(
   minWeight: number,
   fallback: ArrayLike<number>,
 ): SkinWeights {
+  const SLOTS = top.slots;
   const joints = new Uint16Array(SLOTS * vertexCount);
   const weights = new Float32Array(SLOTS * vertexCount);
   const gathered = remap ? top.joints.length / SLOTS : vertexCount;
@@ -59,7 +61,7 @@ export function finishInfluences(
       for (let k = 0; k < SLOTS; k++) if (w[k] < minWeight * sum) w[k] = 0;
       sum = 0;
       for (let k = 0; k < SLOTS; k++) sum += w[k];
-      // Strongest first (insertion sort of four).
+      // Strongest first (insertion sort of four or eight).
       for (let i = 1; i < SLOTS; i++) {
         const x = w[i],
           j = jj[i];
@@ -96,5 +98,5 @@ export function finishInfluences(
       weights[SLOTS * v + k] = gW[SLOTS * g + k];
     }
   }
-  return { influences: 4, joints, weights };
+  return { influences: SLOTS, joints, weights };
 }

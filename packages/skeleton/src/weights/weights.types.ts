@@ -43,4 +43,6 @@ export interface AutomaticWeightsOptions {
   regionRadius?: number;
   /** Subdivide a mesh that is coarse next to its bones before solving (default true; see refineForHeat). */
   refine?: boolean;
+  /** Influences kept per vertex: 4 (default) or 8, the document's influence limit. */
+  influences?: 4 | 8;
 }
