@@ -30,3 +30,14 @@ export {
   type BleedOptions,
   type BleedReport,
 } from './bleed';
+export {
+  weightReport,
+  skinnedParts,
+  foreignJointsOf,
+  DEFAULT_CLEAN_THRESHOLD,
+  type WeightReport,
+  type WeightReportOptions,
+  type BoneWeightLine,
+  type VertexSet,
+  type SkinnedPart,
+} from './report';
