@@ -1,4 +1,5 @@
 import { basename, extname } from 'node:path';
+import { edits } from '@bonework/skeleton';
 import { recomputeSkinWeights, type AutoWeightsMethod } from '../autoweights';
 import { exportGltf } from '../export/exportGltf';
 import { importGltfFile, writeExport } from '../node';
@@ -30,7 +31,8 @@ and a root-chain joint outside the mesh (a root bone on the ground). Each mesh i
     if (!METHODS.includes(method)) throw new UsageError(`--method must be heat or nearest, not "${method}"`);
 
     const { document, source, warnings, resources } = await importGltfFile(input);
-    const bound = recomputeSkinWeights(document, { method });
+    // Documented as at most 4 influences: the bind keeps 4 even when IN carries 8.
+    const bound = recomputeSkinWeights(edits.setInfluenceLimit(document, 4), { method });
     if (bound.meshes.length === 0) throw new Error(`${input} has no skinned mesh to weight`);
     const result = await exportGltf(bound.document, source, {
       format,

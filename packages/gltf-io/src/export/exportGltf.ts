@@ -9,8 +9,9 @@ import { writeBack } from './writeBack';
 export interface ExportOptions {
   readonly format?: 'glb' | 'gltf';
   /**
-   * A limit on joint influences per vertex: 4 drops the rest and renormalizes. Absent (default): each
-   * primitive keeps the count it has, 8 as JOINTS_1/WEIGHTS_1 (a file keeps its influences unless asked).
+   * A limit on joint influences per vertex: 4 drops the rest and renormalizes. Absent (default): the
+   * document's influence limit when it has one (the editor's choice), else each primitive keeps the count it
+   * has, 8 as JOINTS_1/WEIGHTS_1 (a file keeps its influences unless asked).
    */
   readonly maxInfluences?: 4 | 8;
   /** File name stem for `.gltf` output and its `.bin` (default "model"). */
@@ -49,7 +50,7 @@ export async function exportGltf(
 ): Promise<ExportResult> {
   const warnings: string[] = [];
   const gltf = await writeBack(document, source, {
-    maxInfluences: options.maxInfluences,
+    maxInfluences: options.maxInfluences ?? document.influenceLimit,
     warn: (message) => warnings.push(message),
     inPlace: options.lastUseOfSource ?? false,
   });

@@ -1,5 +1,14 @@
 import type { Document, Node, Primitive as GltfPrimitive } from '@gltf-transform/core';
-import type { Clip, Image, Material, MeshInstance, RigDocument, Scene, Skin } from '@bonework/skeleton';
+import {
+  edits,
+  type Clip,
+  type Image,
+  type Material,
+  type MeshInstance,
+  type RigDocument,
+  type Scene,
+  type Skin,
+} from '@bonework/skeleton';
 import type { GltfSource, SourceMapping } from '../source';
 import { describeNodes, mapNodes, uniqueNames } from './nodes';
 import { importMesh, type MeshMapping } from './meshes';
@@ -97,6 +106,8 @@ export function convertDocument(
   };
   const ikChains = ikChainsFromExtras(root.getExtras(), document, warn);
   if (ikChains) document = { ...document, ikChains };
+  // A file with 8 influences opens with the limit at 8, so that editing and export keep its second set.
+  if (edits.influenceLimitOfMeshes(document) === 8) document = { ...document, influenceLimit: 8 };
   const mapping: SourceMapping = {
     nodeOfBone,
     nodeNames: nodes.map((node) => node.getName()),

@@ -20,6 +20,7 @@ import type {
   Track,
   TrackPath,
 } from '@bonework/skeleton';
+import { edits } from '@bonework/skeleton';
 import { ikChainsFromExtras } from '../ikExtras';
 import { decodeDataUri, lookupResource, type ResourceLookup } from '../resources';
 import { mapNodes, uniqueNames, type NodeDescription } from './nodes';
@@ -254,6 +255,8 @@ export function readDirectly(
   };
   const ikChains = ikChainsFromExtras(json.extras, document, warn);
   if (ikChains) document = { ...document, ikChains };
+  // A file with 8 influences opens with the limit at 8, so that editing and export keep its second set.
+  if (edits.influenceLimitOfMeshes(document) === 8) document = { ...document, influenceLimit: 8 };
   const mapping: SourceMapping = {
     nodeOfBone,
     nodeNames: file.nodes.map((n) => n.name ?? ''),

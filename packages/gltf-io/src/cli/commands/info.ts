@@ -1,21 +1,27 @@
 import type { RigDocument } from '@bonework/skeleton';
 import { importGltfFile } from '../../node';
 import { parseArgs, UsageError, type Command } from '../args';
+import { formatWeights, summarizeWeights, type WeightsSummary } from './weightsInfo';
 
 export const info: Command = {
   name: 'info',
   summary: 'scenes, nodes, skins, meshes and clips of a glTF/GLB file',
-  usage: `rig info FILE [--json]
+  usage: `rig info FILE [--weights] [--json]
 
 Prints the scenes, the node count, every skin (joints, root), every mesh (vertices, influences per vertex,
-morph targets) and every clip (name, duration, channels, interpolations). --json prints the same as JSON.`,
+morph targets) and every clip (name, duration, channels, interpolations). --json prints the same as JSON.
+--weights adds the weight report: vertices that bleed into other limbs (> 0.05 from a limb that neither is
+nor borders the vertex's own), over the influence limit, unnormalized, unweighted or with tiny weights, the
+bones that deform nothing, and per bone its weighted vertices and its bleed.`,
   async run(argv, output) {
-    const { positional, options } = parseArgs(argv, [], ['json']);
+    const { positional, options } = parseArgs(argv, [], ['json', 'weights']);
     if (positional.length !== 1) throw new UsageError('info needs exactly one FILE');
     const { document, warnings } = await importGltfFile(positional[0]);
     const summary = summarize(document);
-    if (options.has('json')) output.out(JSON.stringify({ ...summary, warnings }, null, 2));
-    else output.out(formatSummary(summary, warnings));
+    const weights = options.has('weights') ? summarizeWeights(document) : undefined;
+    if (options.has('json'))
+      output.out(JSON.stringify({ ...summary, ...(weights ? { weights } : {}), warnings }, null, 2));
+    else output.out(formatSummary(summary, warnings, weights));
     return 0;
   },
 };
@@ -53,7 +59,7 @@ export function summarize(document: RigDocument): Summary {
   };
 }
 
-function formatSummary(s: Summary, warnings: readonly string[]): string {
+function formatSummary(s: Summary, warnings: readonly string[], weights?: WeightsSummary): string {
   const lines: string[] = [];
   const quote = (name: string | null) => (name === null ? '-' : JSON.stringify(name));
   lines.push(`scenes: ${s.scenes.length}`);
@@ -78,6 +84,7 @@ function formatSummary(s: Summary, warnings: readonly string[]): string {
       `  [${i}] ${quote(c.name)}: ${c.duration.toFixed(3)} s, ${c.channels} channel(s), ${c.interpolations.join('/') || '-'}`,
     ),
   );
+  if (weights) lines.push(...formatWeights(weights));
   for (const warning of warnings) lines.push(`warning: ${warning}`);
   return lines.join('\n');
 }
