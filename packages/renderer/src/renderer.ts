@@ -59,6 +59,7 @@ const OUTLINE_PIXELS = 1.5;
 const SELECTED_COLOR = [0.36, 0.62, 1.0] as const;
 const ACTIVE_COLOR = [1.0, 0.72, 0.3] as const;
 const IK_TIP_COLOR = [0.25, 0.9, 0.45] as const;
+const VERTEX_MARK_COLOR = [1, 0.85, 0.1] as const;
 const IK_PINNED_COLOR = [0.95, 0.25, 0.25] as const;
 const IK_POLE_COLOR = [0.75, 0.45, 1.0] as const;
 const BONE_PICK_PIXELS = 10;
@@ -322,6 +323,7 @@ export class Renderer {
     if (this.doc && this.docGpu) this.drawMeshes(gpu, this.doc, this.docGpu, runtime, view, silhouette);
     if (view.bones.visible && !silhouette && this.boneLayout) this.drawBones(gpu, runtime, view);
     if (view.ikHandles?.length && !silhouette) this.drawIkHandles(gpu, view.ikHandles);
+    if (view.vertexMarks?.length && !silhouette) this.drawVertexMarks(gpu, view.vertexMarks);
     const [width, height] = this.cssSize();
     const gizmo = view.gizmo && !silhouette && layoutGizmo(view.gizmo, { ...this.camera, width, height });
     if (gizmo) gpu.gizmo.draw(gizmo, this.camera.viewProjection, mat4.identity(this.scratchModel));
@@ -568,7 +570,6 @@ export class Renderer {
 
   /** IK handles over everything (depth cleared): tips green (pinned: red), poles violet and smaller. */
   private drawIkHandles(gpu: Gpu, handles: readonly IkHandleView[]): void {
-    const gl = this.gl;
     const m = this.scratchBone;
     handles.forEach((h, i) => {
       const radius = (h.kind === 'pole' ? 0.014 : 0.02) * this.sceneRadius;
@@ -581,6 +582,12 @@ export class Renderer {
       const [r, g, b] = h.kind === 'pole' ? IK_POLE_COLOR : h.pinned ? IK_PINNED_COLOR : IK_TIP_COLOR;
       gpu.spheres.set(i, m, r, g, b, 1);
     });
+    this.drawSpheresOnTop(gpu, handles.length);
+  }
+
+  /** The first `count` instanced spheres as set, over everything drawn so far (depth cleared). */
+  private drawSpheresOnTop(gpu: Gpu, count: number): void {
+    const gl = this.gl;
     gl.clear(gl.DEPTH_BUFFER_BIT);
     gl.useProgram(gpu.bone.program);
     const v = this.camera.view;
@@ -590,7 +597,24 @@ export class Renderer {
     bu.u_alpha = 1;
     bu.u_outline = 0; // the bones' rim pass leaves it set
     twgl.setUniforms(gpu.bone, bu);
-    gpu.spheres.draw(handles.length);
+    gpu.spheres.draw(count);
+  }
+
+  /** Vertex marks over everything (depth cleared): small yellow dots, so a selection shows through the mesh. */
+  private drawVertexMarks(gpu: Gpu, marks: Float32Array): void {
+    const m = this.scratchBone;
+    const radius = 0.006 * this.sceneRadius;
+    const count = Math.floor(marks.length / 3);
+    for (let i = 0; i < count; i++) {
+      m.fill(0);
+      m[0] = m[5] = m[10] = radius;
+      m[12] = marks[3 * i];
+      m[13] = marks[3 * i + 1];
+      m[14] = marks[3 * i + 2];
+      m[15] = 1;
+      gpu.spheres.set(i, m, VERTEX_MARK_COLOR[0], VERTEX_MARK_COLOR[1], VERTEX_MARK_COLOR[2], 1);
+    }
+    this.drawSpheresOnTop(gpu, count);
   }
 
   /**

@@ -32,6 +32,8 @@ export interface ViewState {
   readonly silhouette?: boolean;
   /** IK handles (Pose mode): small spheres drawn over everything at world points; a pinned tip is red. */
   readonly ikHandles?: readonly IkHandleView[];
+  /** Vertex marks (Weight Paint's selected vertices): small dots over everything at world points, xyz each. */
+  readonly vertexMarks?: Float32Array;
   /** Addition: clear colour (linear RGBA 0..1); a dark grey by default. */
   readonly background?: readonly [number, number, number, number];
 }

@@ -30,6 +30,14 @@ export * from './fit';
 export * from './paint';
 export { matrixToTransform, rotationOfMatrix } from './math/transform';
 export * as edits from './edit';
-export { EditError, type EditErrorCode, type BindTarget, type BindMethod, type BindMode } from './edit';
+export {
+  EditError,
+  type EditErrorCode,
+  type BindTarget,
+  type BindMethod,
+  type BindMode,
+  type WeightFix,
+  type InfluenceLimit,
+} from './edit';
 export * from './ik';
 export * from './retarget';

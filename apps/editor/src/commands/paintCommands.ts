@@ -2,6 +2,7 @@
 // with new arrays (packages/skeleton caches skins by array identity, so weights are never edited in place
 // in a committed document). History keeps the state before, so undo swaps the old arrays back.
 import {
+  edits,
   buildAdjacency,
   buildPaintMirror,
   cleanWeights,
@@ -55,6 +56,18 @@ export function locksOf(state: EditState, target: PaintTarget, locked: ReadonlyS
   return Uint8Array.from(skin.joints, (name) => (locked.has(name) ? 1 : 0));
 }
 
+/**
+ * The working form of a skin under the document's influence limit, and the skin it writes into (widened to 8
+ * slots when the limit is 8): painting never makes a vertex exceed the limit, and a limit of 8 has room.
+ */
+export function paintableUnderLimit(
+  state: EditState,
+  skin: SkinWeights,
+): { readonly weights: PaintableWeights; readonly current: SkinWeights } {
+  const limit = edits.influenceLimitOf(state.rig);
+  return { weights: paintableFromSkin(skin, limit), current: edits.widenWeights(skin, limit) };
+}
+
 /** An in-place edit of the working weights, recorded as an undo step that keeps untouched vertices byte-identical. */
 export function weightEditCommand(
   target: PaintTarget,
@@ -66,7 +79,8 @@ export function weightEditCommand(
     apply: (state) => {
       const current = state.rig.meshes[target.mesh]?.primitives[target.primitive]?.skin;
       if (!current) return state;
-      const { after } = recordEdit(paintableFromSkin(current), (w) => edit(w, state), current);
+      const under = paintableUnderLimit(state, current);
+      const { after } = recordEdit(under.weights, (w) => edit(w, state), under.current);
       return setSkinWeightsIn(state, target.mesh, target.primitive, after);
     },
   };

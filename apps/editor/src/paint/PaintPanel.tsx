@@ -1,7 +1,7 @@
 // Weight Paint mode's panel: brush, options, the bones with their lock toggles, the weight tools and the
 // vertex inspector. Shown only in Weight Paint mode.
 import { useEffect, useMemo, useRef } from 'react';
-import { paintableFromSkin, vertexInfluences, type BlendMode, type Falloff } from '@bonework/skeleton';
+import { edits, paintableFromSkin, vertexInfluences, type BlendMode, type Falloff } from '@bonework/skeleton';
 import {
   cleanWeightsCommand,
   limitTotalCommand,
@@ -99,7 +99,8 @@ function Inspector() {
     const skin = rig.meshes[inspected.target.mesh]?.primitives[inspected.target.primitive]?.skin;
     const joints = inst ? rig.skins[inst.skin]?.joints : undefined;
     if (!skin || !joints || inspected.vertex >= skin.weights.length / skin.influences) return null;
-    const rows = vertexInfluences(paintableFromSkin(skin), inspected.vertex).map((i) => ({
+    // Every influence the vertex has, even above the document's limit (the weight report flags those).
+    const rows = vertexInfluences(paintableFromSkin(skin, skin.influences), inspected.vertex).map((i) => ({
       bone: joints[i.joint],
       weight: i.weight,
     }));
@@ -155,6 +156,7 @@ export function PaintPanel() {
   const p = usePaintSettings((s) => s);
   const bones = useMemo(() => [...new Set(rig.skins.flatMap((s) => s.joints))], [rig.skins]);
   if (mode !== 'weight-paint') return null;
+  const limit = edits.influenceLimitOf(rig);
   const lockedSet = new Set(p.locked);
 
   return (
@@ -217,7 +219,10 @@ export function PaintPanel() {
         <button type="button" onClick={() => runOnAll('Normalize all', (t) => normalizeAllCommand(t, lockedSet))}>
           Normalize all
         </button>
-        <button type="button" onClick={() => runOnAll('Limit total to 4', (t) => limitTotalCommand(t, 4, lockedSet))}>
+        <button
+          type="button"
+          onClick={() => runOnAll(`Limit total to ${limit}`, (t) => limitTotalCommand(t, limit, lockedSet))}
+        >
           Limit total
         </button>
         <button type="button" onClick={() => runOnAll('Clean weights', (t) => cleanWeightsCommand(t, 0.01, lockedSet))}>

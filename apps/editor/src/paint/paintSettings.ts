@@ -2,7 +2,7 @@
 // document or its history (the strokes they produce are).
 import { createStore } from 'zustand/vanilla';
 import { useStore } from 'zustand';
-import type { BlendMode, Falloff } from '@bonework/skeleton';
+import type { BlendMode, Falloff, VertexSet } from '@bonework/skeleton';
 import type { PaintTarget } from '../commands/paintCommands';
 
 export type PaintTool = 'draw' | 'smooth' | 'sample';
@@ -25,6 +25,15 @@ export interface PaintSettings {
   readonly locked: readonly string[];
   /** The vertex the inspector shows (Alt+click), or null. */
   readonly inspected: { readonly target: PaintTarget; readonly vertex: number } | null;
+  /** Vertices a weight report line selected (drawn as marks in Weight Paint mode), or null. */
+  readonly selection: VertexSelection | null;
+}
+
+/** A weight report line's vertices, per skinned primitive, with the line that chose them. */
+export interface VertexSelection {
+  readonly label: string;
+  readonly parts: VertexSet['parts'];
+  readonly count: number;
 }
 
 export const DEFAULT_PAINT_SETTINGS: PaintSettings = {
@@ -40,6 +49,7 @@ export const DEFAULT_PAINT_SETTINGS: PaintSettings = {
   restPose: false,
   locked: [],
   inspected: null,
+  selection: null,
 };
 
 export const paintSettings = createStore<

@@ -23,6 +23,7 @@ import { BindProgressBar, RigTools } from '../rigging/RigTools';
 import { IkPanel } from './IkPanel';
 import { rigOptions } from '../rigging/rigOptions';
 import { PaintPanel } from '../paint/PaintPanel';
+import { WeightReport } from './WeightReport';
 import { NumberField } from './NumberField';
 
 const AXES = ['X', 'Y', 'Z'] as const;
@@ -172,6 +173,7 @@ export function Properties() {
       </div>
       {/* In Weight Paint mode the brush comes first (it is what the mode is for); in the others PaintPanel is empty. */}
       <PaintPanel />
+      <WeightReport />
       {bone ? (
         <>
           <dl className="bone-facts">

@@ -8,11 +8,17 @@ import {
   dab,
   endStroke,
   frontFacingMask,
-  paintableFromSkin,
   type PaintStroke as Stroke,
   type PaintSurface,
 } from '@bonework/skeleton';
-import { jointOf, locksOf, paintStrokeCommand, setSkinWeightsIn, type PaintTarget } from '../commands/paintCommands';
+import {
+  jointOf,
+  locksOf,
+  paintableUnderLimit,
+  paintStrokeCommand,
+  setSkinWeightsIn,
+  type PaintTarget,
+} from '../commands/paintCommands';
 import type { EditorStore } from '../store/store';
 import { brushAt, mirrorFor, surfaceFor, targetOf, unboundMessage } from '../paint/paintViewport';
 import { ModalTool } from './modalTool';
@@ -99,8 +105,9 @@ export class PaintStroke extends ModalTool {
     const surface = surfaceFor(primitive, posed);
     const skinJoints = s.edit.rig.skins[s.edit.rig.instances[target.instance].skin].joints;
     const eye = this.session.deps.renderer.camera.viewpoint(vec3.create()); // far back in orthographic
+    const under = paintableUnderLimit(s.edit, skin);
     const stroke = beginStroke(
-      paintableFromSkin(skin),
+      under.weights,
       {
         joint,
         locks: locksOf(s.edit, target, new Set(p.locked)),
@@ -108,7 +115,7 @@ export class PaintStroke extends ModalTool {
         mirror: p.xMirror ? mirrorFor(primitive.positions, skinJoints) : null,
         filter: p.frontFacesOnly && normals ? frontFacingMask(posed, normals, eye) : null,
       },
-      skin,
+      under.current,
     );
     s.setDraft(LABEL, setSkinWeightsIn(s.edit, target.mesh, target.primitive, stroke.live));
     return { target, stroke, surface };

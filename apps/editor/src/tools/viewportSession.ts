@@ -6,6 +6,7 @@ import { vec3 } from 'gl-matrix';
 import type { ViewSide, ViewState } from '@bonework/renderer';
 import { RigRuntime, type RigDocument, type Transform, type Vec3 } from '@bonework/skeleton';
 import { ikHandlesOf } from '../ik/ikPose';
+import { vertexMarksOf } from '../paint/vertexMarks';
 import { shownState } from '../store/documentSlice';
 import type { EditorStore } from '../store/store';
 import type { Mode } from '../store/uiSlice';
@@ -97,7 +98,7 @@ export class ViewportSession {
       }),
       gizmoOptions.subscribe(this.schedule),
       paint.subscribe((p, prev) => {
-        if (p.restPose !== prev.restPose) this.schedule();
+        if (p.restPose !== prev.restPose || p.selection !== prev.selection) this.schedule();
       }),
     );
     this.schedule();
@@ -334,7 +335,16 @@ export class ViewportSession {
       this.frameSerial = s.frameRequest.serial;
     }
     const ikHandles = s.mode === 'pose' ? ikHandlesOf(rig, runtime) : undefined; // IK handles: Pose mode only
-    renderer.render(runtime, { ...viewStateOf(s), gizmo: gizmoSpecOf(this), ...(ikHandles ? { ikHandles } : {}) });
+    // A weight report line's vertices: Weight Paint mode only.
+    const selection = s.mode === 'weight-paint' ? paint.getState().selection : null;
+    const method = s.view.skinning === 'linear' ? 'linear' : 'dualQuaternion';
+    const vertexMarks = selection ? vertexMarksOf(rig, runtime, selection, method) : undefined;
+    renderer.render(runtime, {
+      ...viewStateOf(s),
+      gizmo: gizmoSpecOf(this),
+      ...(ikHandles ? { ikHandles } : {}),
+      ...(vertexMarks ? { vertexMarks } : {}),
+    });
     surface.drawn(rig.meshes.length > 0);
     if (playback.playing && clip) this.schedule();
   };
