@@ -47,6 +47,12 @@ const BODY: [string, number][][] = [
     ['Hips', 0.995],
     ['Chest', 0.005],
   ], // 7: a tiny weight
+  // 8: bleeds; the left leg is below 0.05, until renormalized without the hand
+  [
+    ['UpperLeg.R', 0.8],
+    ['Hand.L', 0.155],
+    ['UpperLeg.L', 0.045],
+  ],
 ];
 // Five influences, all of limbs that border the pelvis, summing to 1.
 const WIDE: [string, number][][] = [
@@ -119,10 +125,10 @@ describe('weightReport', () => {
       'Hand.R',
       'UpperLeg.R',
     ]);
-    expect(verticesOf(line('UpperLeg.R').weighted)).toEqual([0, 1, 2, 3, 6]);
+    expect(verticesOf(line('UpperLeg.R').weighted)).toEqual([0, 1, 2, 3, 6, 8]);
     expect(verticesOf(line('UpperLeg.R').weighted, 1)).toEqual([0]);
-    expect(line('UpperLeg.R').weighted.count).toBe(6);
-    expect(verticesOf(line('Hand.L').bleed)).toEqual([1]);
+    expect(line('UpperLeg.R').weighted.count).toBe(7);
+    expect(verticesOf(line('Hand.L').bleed)).toEqual([1, 8]);
     expect(verticesOf(line('UpperLeg.L').bleed)).toEqual([2]);
     expect(line('Hips').bleed.count).toBe(0);
     expect(line('Head').bleed.count).toBe(0);
@@ -130,9 +136,9 @@ describe('weightReport', () => {
   });
 
   it('finds bleed, over-limit, unnormalized, unweighted and tiny vertices, and the bones that deform nothing', () => {
-    expect(report.vertexCount).toBe(10);
-    expect(verticesOf(report.bleeding)).toEqual([1, 2]);
-    expect(report.bleeding.count).toBe(2);
+    expect(report.vertexCount).toBe(11);
+    expect(verticesOf(report.bleeding)).toEqual([1, 2, 8]);
+    expect(report.bleeding.count).toBe(3);
     expect(verticesOf(report.overLimit, 1)).toEqual([0]);
     expect(report.overLimit.count).toBe(1);
     expect(verticesOf(report.unnormalized)).toEqual([4]);
@@ -148,11 +154,13 @@ describe('weightReport', () => {
 });
 
 describe('fixWeights', () => {
-  it('remove bleed zeroes the foreign limb and renormalizes, and leaves every other vertex exactly', () => {
+  it('remove bleed zeroes the foreign limbs and renormalizes, and leaves every other vertex exactly', () => {
     const before = doc();
     const after = edits.fixWeights(before, { kind: 'remove-bleed' });
     expect(row(after, 0, 1)).toEqual([['UpperLeg.R', 1]]);
     expect(row(after, 0, 2)).toEqual([['UpperLeg.R', 1]]);
+    // The left leg's 0.045 goes too: renormalized after the hand alone it would be 0.053, bleed again.
+    expect(row(after, 0, 8)).toEqual([['UpperLeg.R', 1]]);
     for (const v of [0, 3, 4, 5, 6, 7]) expect(row(after, 0, v)).toEqual(row(before, 0, v));
     expect(weightReport(after).bleeding.count).toBe(0);
     expect(after.meshes[0].primitives[1]).toBe(before.meshes[0].primitives[1]);
@@ -162,10 +170,16 @@ describe('fixWeights', () => {
     ]);
   });
 
-  it('remove bleed of one bone leaves the other bones’ bleed', () => {
+  it('remove bleed of one bone zeroes its limb where it bleeds, and leaves the other limbs', () => {
     const after = edits.fixWeights(doc(), { kind: 'remove-bleed', bone: 'Hand.L' });
     expect(row(after, 0, 1)).toEqual([['UpperLeg.R', 1]]);
-    expect(verticesOf(weightReport(after).bleeding)).toEqual([2]);
+    expect(row(after, 0, 2)).toEqual(row(doc(), 0, 2));
+    const [[r, wr], [l, wl]] = row(after, 0, 8);
+    expect([r, l]).toEqual(['UpperLeg.R', 'UpperLeg.L']);
+    expect(wr).toBeCloseTo(0.8 / 0.845, 6);
+    expect(wl).toBeCloseTo(0.045 / 0.845, 6);
+    // Now above 0.05, the left leg's weight on vertex 8 is reported under its own bone.
+    expect(verticesOf(weightReport(after).bones.find((b) => b.bone === 'UpperLeg.L')!.bleed)).toEqual([2, 8]);
   });
 
   it('normalize scales to a sum of 1', () => {

@@ -17,7 +17,7 @@ import { EditError } from './editError';
 import { influenceLimitOf } from './influenceLimit';
 
 export type WeightFix =
-  /** Zero the foreign limb's weights on bleeding vertices (only `bone`'s, when given) and renormalize. */
+  /** Zero the foreign limbs' weights on bleeding vertices (only `bone`'s limb where it bleeds, when given) and renormalize. */
   | { readonly kind: 'remove-bleed'; readonly bone?: string }
   /** Keep the document's limit of largest influences, renormalized. */
   | { readonly kind: 'limit' }
@@ -89,8 +89,11 @@ function removeBleed(
   const out = { influences: skin.influences, joints: skin.joints.slice(), weights: skin.weights.slice() };
   const k = skin.influences;
   for (const v of vertices) {
-    const foreign = foreignJointsOf(skin, v, limbs, threshold).filter((j) => only < 0 || j === only);
-    if (foreign.length === 0) continue;
+    if (only >= 0 && !foreignJointsOf(skin, v, limbs, threshold).includes(only)) continue;
+    // Every weight of the foreign limbs goes, not only those above the threshold: renormalizing would lift a
+    // small one above it, and the vertex would bleed again.
+    const all = foreignJointsOf(skin, v, limbs, 0);
+    const foreign = only < 0 ? all : all.filter((j) => limbs[j] === limbs[only]);
     let sum = 0;
     for (let s = k * v; s < k * v + k; s++) {
       if (foreign.includes(out.joints[s])) {
