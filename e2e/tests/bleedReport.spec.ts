@@ -6,9 +6,15 @@ import { test, expect, type Page } from '@playwright/test';
 import { importGltf } from '@bonework/gltf-io';
 import { weightReport } from '@bonework/skeleton';
 import { EDITOR_PORT } from '../playwright.config';
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
 import { asset, exportAs, openEditor, stablePixels } from './editorHelpers';
 
 const EDITOR = `http://localhost:${EDITOR_PORT}/`;
+/** Blender's export with 8 influences per vertex (scripts/blender/eight-influences.py). */
+const EIGHT = fileURLToPath(
+  new URL('../../packages/gltf-io/test/fixtures/blender/eight-influences.glb', import.meta.url),
+);
 
 /** The vertex count the report's bleed line shows. */
 async function bleedCount(page: Page): Promise<number> {
@@ -63,4 +69,37 @@ test('the bleed line selects its vertices, Remove bleed is one undo step, Undo r
   await undo.click();
   await expect(undo).toHaveAttribute('title', /Bind: automatic weights/);
   await expect.poll(() => bleedCount(page)).toBe(bled);
+});
+
+test('a file with 8 influences opens with 8 and exports them unchanged; choosing 4 limits the export', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  await openEditor(page, EDITOR);
+  const bytes = readFileSync(EIGHT);
+  await page
+    .getByLabel('Import', { exact: true })
+    .setInputFiles({ name: 'eight-influences.glb', mimeType: 'model/gltf-binary', buffer: bytes });
+  await expect(page.getByRole('status').filter({ hasText: 'Opened eight-influences' })).toBeVisible();
+  await page.getByRole('tab', { name: 'Weight Paint' }).click();
+  const report = page.getByRole('region', { name: 'Weight report' });
+  await expect(report.getByRole('radio', { name: '8' })).toHaveAttribute('aria-checked', 'true');
+
+  const original = (await importGltf(new Uint8Array(bytes))).document.meshes[0].primitives[0].skin!;
+  const kept = (await importGltf(new Uint8Array((await exportAs(page, 'Export GLB')).bytes))).document;
+  const skin = kept.meshes[0].primitives[0].skin!;
+  expect(skin.influences).toBe(8);
+  expect([...skin.joints]).toEqual([...original.joints]);
+  expect([...skin.weights]).toEqual([...original.weights]);
+
+  await report.getByRole('radio', { name: '4' }).click();
+  await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('title', /Influences per vertex: 4/);
+  const over = await page
+    .getByRole('list', { name: 'Weight problems' })
+    .getByRole('listitem')
+    .filter({ hasText: 'Over the limit of 4' })
+    .textContent();
+  expect(Number(/: (\d+) vert/.exec(over ?? '')?.[1])).toBeGreaterThan(0);
+  const limited = (await importGltf(new Uint8Array((await exportAs(page, 'Export GLB')).bytes))).document;
+  expect(limited.meshes[0].primitives[0].skin!.influences).toBe(4);
 });
