@@ -127,10 +127,14 @@ export function weightReport(doc: RigDocument, options: WeightReportOptions = {}
   const [bleeding, overLimit, unnormalized, unweighted, tiny] = Array.from({ length: 5 }, () => new VertexSetBuilder());
   let vertexCount = 0;
 
+  // Limbs come from the skeleton's roles (names, else shape): found once per skin, not per primitive.
+  const limbsOfSkin = new Map<number, (Limb | null)[]>();
   for (const part of skinnedParts(doc)) {
     const w = doc.meshes[part.mesh].primitives[part.primitive].skin!;
-    const joints = doc.skins[doc.instances[part.instance].skin].joints;
-    const limbs = limbsOfJoints(doc.skeleton, joints);
+    const skinIndex = doc.instances[part.instance].skin;
+    const joints = doc.skins[skinIndex].joints;
+    let limbs = limbsOfSkin.get(skinIndex);
+    if (!limbs) limbsOfSkin.set(skinIndex, (limbs = limbsOfJoints(doc.skeleton, joints)));
     const k = w.influences;
     const n = w.weights.length / k;
     vertexCount += n;
