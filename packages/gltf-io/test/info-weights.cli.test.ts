@@ -47,7 +47,7 @@ function weightedByHand(path: string): Map<string, number> {
   const read = (index: number): number[] => {
     const a = json.accessors[index];
     const view = json.bufferViews[a.bufferView];
-    const size = { 5121: 1, 5123: 2, 5126: 4 }[a.componentType as 5121 | 5123 | 5126]!;
+    const size = { 5121: 1, 5123: 2, 5126: 4 }[a.componentType as 5121 | 5123 | 5126];
     const per = { SCALAR: 1, VEC4: 4 }[a.type as 'VEC4'];
     const stride = view.byteStride ?? size * per;
     const out: number[] = [];
