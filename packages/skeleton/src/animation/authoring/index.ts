@@ -26,6 +26,22 @@ export {
 } from './keyEdits';
 export type { KeyRef, NewKey, KeyClipboard } from './keyEdits';
 export {
+  HANDLE_TYPES,
+  autoSlope,
+  autoClampedSlope,
+  vectorSlopes,
+  handlesFromSlopes,
+  slopesOf,
+  slopesOfType,
+  withHandleType,
+  handleTypeOf,
+  draggedSlopes,
+  easingSlopes,
+  easeKeys,
+} from './tangents';
+export type { HandleType, Easing, Slopes } from './tangents';
+export { setHandleType, easeSegments, dragHandle } from './handleEdits';
+export {
   simplifyClip,
   cleanClip,
   CLEAN_TOLERANCE,

@@ -137,7 +137,7 @@ function keysOf(clip: Clip, ref: KeyRef): readonly Key[] {
 }
 
 /** The refs grouped by track: track → key indices. */
-function byTrack(clip: Clip, refs: readonly KeyRef[]): Map<number, Set<number>> {
+export function byTrack(clip: Clip, refs: readonly KeyRef[]): Map<number, Set<number>> {
   const groups = new Map<number, Set<number>>();
   for (const ref of refs) {
     keysOf(clip, ref);

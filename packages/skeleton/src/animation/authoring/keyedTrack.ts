@@ -19,6 +19,7 @@
 //    line; for rotations that is a normalized lerp (glTF cannot slerp inside a cubic track).
 import type { Interpolation, Track, TrackPath } from '../clip.types';
 import { trackComponents } from '../clip';
+import { autoClampedSlope } from './tangents';
 
 export type KeyInterpolation = 'constant' | 'linear' | 'bezier';
 
@@ -141,22 +142,9 @@ function decode(track: Track): KeyedTrack {
   return { target: track.target, path: track.path, keys };
 }
 
-/**
- * The automatic tangent (per second) at key k: Catmull-Rom (the slope between the neighbours), flat at the
- * ends and, per component, wherever the key is a local extremum (Blender's "auto clamped": no overshoot).
- */
+/** The automatic tangent (per second) at key k: auto-clamped (see tangents.ts), Blender's default. */
 export function autoTangent(keys: readonly Key[], k: number): number[] {
-  const v = keys[k].value;
-  if (k === 0 || k === keys.length - 1) return v.map(() => 0);
-  const prev = keys[k - 1],
-    next = keys[k + 1];
-  const span = next.time - prev.time;
-  return v.map((x, i) => {
-    const a = prev.value[i],
-      b = next.value[i];
-    if ((x >= a && x >= b) || (x <= a && x <= b)) return 0;
-    return (b - a) / span;
-  });
+  return autoClampedSlope(keys, k);
 }
 
 /** The Bezier control points of segment k → k + 1 (explicit handles, or automatic ones). */
