@@ -97,7 +97,8 @@ async function threeInterpolant(track: Track): Promise<THREE.Interpolant> {
   };
   const loaded = await new GLTFLoader().parseAsync(glb(JSON.stringify(gltf), bin), '');
   const [keyframes] = loaded.animations[0].tracks;
-  return keyframes.createInterpolant();
+  // Set by GLTFLoader to its cubic spline interpolant for CUBICSPLINE samplers (untyped in @types/three).
+  return (keyframes as unknown as { createInterpolant(): THREE.Interpolant }).createInterpolant();
 }
 
 const evaluate = (interpolant: THREE.Interpolant, t: number) => Array.from(interpolant.evaluate(t));
