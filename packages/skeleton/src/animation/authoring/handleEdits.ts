@@ -15,17 +15,22 @@ import {
   type HandleType,
 } from './tangents';
 
-/** Sets the handles of keys to a type (computed from their neighbours now). */
+/**
+ * Sets the handles of keys to a type (computed from their neighbours now). Handles matter on bezier sides
+ * only: a key with none is left as it is, and a clip with no such key comes back as it was.
+ */
 export function setHandleType(clip: Clip, refs: readonly KeyRef[], type: HandleType): Clip {
   const changed = new Map<number, Key[]>();
   for (const [track, picked] of byTrack(clip, refs)) {
     const keys = keyedTrack(clip.tracks[track]).keys;
+    const curved = (k: number) => keys[k].interpolation === 'bezier' || keys[k - 1]?.interpolation === 'bezier';
+    if (![...picked].some(curved)) continue;
     changed.set(
       track,
-      keys.map((key, k) => (picked.has(k) ? withHandleType(keys, k, type) : key)),
+      keys.map((key, k) => (picked.has(k) && curved(k) ? withHandleType(keys, k, type) : key)),
     );
   }
-  return withTracks(clip, changed);
+  return changed.size ? withTracks(clip, changed) : clip;
 }
 
 /** Eases the segments leaving the keys (see easeKeys); a last key has no segment and is left as it is. */
