@@ -3,6 +3,7 @@ import type { Skin } from './skin/skin.types';
 import type { Mesh, Material, Image } from './mesh/mesh.types';
 import type { Clip } from './animation/clip.types';
 import type { IkChainSpec } from './ik/ikChain.types';
+import type { LibraryPose } from './pose/library';
 
 /** A mesh placed in the scene: it hangs under a bone (its node) and may be skinned. */
 export interface MeshInstance {
@@ -40,4 +41,6 @@ export interface RigDocument {
   readonly scene: number;
   /** IK chains for posing (absent in documents from before IK: none). */
   readonly ikChains?: readonly IkChainSpec[];
+  /** Named poses, relative to each bone's rest (absent: none; see pose/library.ts). */
+  readonly poseLibrary?: readonly LibraryPose[];
 }

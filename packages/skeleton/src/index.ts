@@ -10,6 +10,17 @@ export * from './rig/layout';
 export * from './pose/pose';
 export { relativePose, absolutePose } from './pose/relative';
 export { mirrorQuat, mirrorFrameOffset, mirrorRelativePose, mirrorRelativePoses, mirrorTarget } from './pose/mirror';
+export {
+  PoseLibraryError,
+  savePose,
+  findPose,
+  removePose,
+  applyPose,
+  blendTransform,
+  type LibraryPose,
+  type ApplyOptions,
+  type PoseLibraryErrorCode,
+} from './pose/library';
 export * from './skin/skinMatrices';
 export * from './skin/cpuSkinning';
 export { writeDualQuaternion } from './skin/dualQuaternion';
@@ -21,6 +32,7 @@ export * from './serialize/skeleton';
 export * from './serialize/skin';
 export { readRigDocument, readTransform } from './serialize/document';
 export { readIkChains, ikChainsToJson } from './serialize/ikChains';
+export { readPoseLibrary, poseLibraryToJson } from './serialize/poseLibrary';
 /** The readers the file formats are made of (field-path errors), for other stored formats to use. */
 export * as json from './serialize/json';
 export * from './animation';

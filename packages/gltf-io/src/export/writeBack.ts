@@ -16,6 +16,7 @@ import { commonRoot, isAncestorOrSelf } from '../skinRoot';
 import type { GltfSource } from '../source';
 import { AccessorWriter, disposeUnused } from './accessors';
 import { extrasWithIkChains } from '../ikExtras';
+import { extrasWithPoseLibrary } from '../poseExtras';
 
 export interface WriteOptions {
   /** Influences per vertex written at most; absent: as many as the model has (4 or 8). */
@@ -41,7 +42,7 @@ export async function writeBack(doc: RigDocument, source: GltfSource | null, opt
   context.writeMeshes();
   context.writeInstances();
   context.writeClips();
-  gltf.getRoot().setExtras(extrasWithIkChains(gltf.getRoot().getExtras(), doc));
+  gltf.getRoot().setExtras(extrasWithPoseLibrary(extrasWithIkChains(gltf.getRoot().getExtras(), doc), doc));
   disposeUnused(context.replaced);
   return gltf;
 }

@@ -6,6 +6,7 @@ import { importMesh, type MeshMapping } from './meshes';
 import { importAnimation } from './animations';
 import { importSkin } from './skins';
 import { ikChainsFromExtras } from '../ikExtras';
+import { poseLibraryFromExtras } from '../poseExtras';
 import { importImage, importMaterial } from './materials';
 
 export interface ImportResult {
@@ -97,6 +98,8 @@ export function convertDocument(
   };
   const ikChains = ikChainsFromExtras(root.getExtras(), document, warn);
   if (ikChains) document = { ...document, ikChains };
+  const poseLibrary = poseLibraryFromExtras(root.getExtras(), warn);
+  if (poseLibrary) document = { ...document, poseLibrary };
   const mapping: SourceMapping = {
     nodeOfBone,
     nodeNames: nodes.map((node) => node.getName()),

@@ -21,6 +21,7 @@ import type {
   TrackPath,
 } from '@bonework/skeleton';
 import { ikChainsFromExtras } from '../ikExtras';
+import { poseLibraryFromExtras } from '../poseExtras';
 import { decodeDataUri, lookupResource, type ResourceLookup } from '../resources';
 import { mapNodes, uniqueNames, type NodeDescription } from './nodes';
 import { planKeyTimeRepairs, type KeyTimeRepairs } from './keyTimes';
@@ -254,6 +255,8 @@ export function readDirectly(
   };
   const ikChains = ikChainsFromExtras(json.extras, document, warn);
   if (ikChains) document = { ...document, ikChains };
+  const poseLibrary = poseLibraryFromExtras(json.extras, warn);
+  if (poseLibrary) document = { ...document, poseLibrary };
   const mapping: SourceMapping = {
     nodeOfBone,
     nodeNames: file.nodes.map((n) => n.name ?? ''),

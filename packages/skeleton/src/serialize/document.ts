@@ -13,6 +13,7 @@ import type { Bone } from '../rig/skeleton.types';
 import type { Transform } from '../rig/transform';
 import type { Skin } from '../skin/skin.types';
 import { readIkChains } from './ikChains';
+import { readPoseLibrary } from './poseLibrary';
 import {
   at,
   fail,
@@ -227,5 +228,6 @@ export function readRigDocument(value: unknown, path = ''): RigDocument {
   field(doc, 'scene', path, (v, p) => readInteger(v, p, -1, scenes.length - 1));
   // Optional: documents from before IK have no chains.
   if (doc.ikChains !== undefined) readIkChains(doc.ikChains, at(path, 'ikChains'), bones);
+  if (doc.poseLibrary !== undefined) readPoseLibrary(doc.poseLibrary, at(path, 'poseLibrary'));
   return doc as unknown as RigDocument;
 }
