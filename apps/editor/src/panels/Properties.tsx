@@ -21,6 +21,7 @@ import { shownState } from '../store/documentSlice';
 import { editorStore, useEditor } from '../store/store';
 import { BindProgressBar, RigTools } from '../rigging/RigTools';
 import { IkPanel } from './IkPanel';
+import { PoseLibrary } from './PoseLibrary';
 import { rigOptions } from '../rigging/rigOptions';
 import { PaintPanel } from '../paint/PaintPanel';
 import { NumberField } from './NumberField';
@@ -230,6 +231,7 @@ export function Properties() {
       <MeshInfo rig={rig} node={bone?.name ?? null} />
       <RigTools />
       <IkPanel />
+      <PoseLibrary />
     </aside>
   );
 }

@@ -56,7 +56,7 @@ const lerp = (a: readonly number[], b: readonly number[], f: number) => a.map((x
 
 /** From `from` towards `to` by f: locations and scales linearly, rotations by slerp (the short way). */
 export function blendTransform(from: Transform, to: Transform, f: number): Transform {
-  const q = quat.slerp(new Float64Array(4) as unknown as quat, from.rotation, to.rotation, f);
+  const q = quat.slerp(new Float64Array(4), from.rotation, to.rotation, f);
   quat.normalize(q, q);
   return {
     translation: lerp(from.translation, to.translation, f) as Vec3,
