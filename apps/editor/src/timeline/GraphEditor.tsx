@@ -62,6 +62,7 @@ export function GraphEditor() {
   const { fps, range, selectedKeys } = useTimeline((t) => t);
   const clip = clipIndex !== null ? clips[clipIndex] : undefined;
   const ref = useRef<HTMLDivElement>(null);
+  const plotRef = useRef<HTMLDivElement>(null);
   const svgRef = useRef<SVGSVGElement>(null);
   const [{ width, height }, setSize] = useState({ width: 600, height: 160 });
   const [drag, setDrag] = useState<Drag | null>(null);
@@ -71,7 +72,7 @@ export function GraphEditor() {
   const [boxArmed, setBoxArmed] = useState(false);
 
   useEffect(() => {
-    const el = ref.current!;
+    const el = plotRef.current!;
     // The curves fill the panel: a key drawn below its bottom edge could not be clicked.
     const observer = new ResizeObserver(() =>
       setSize({ width: Math.max(100, el.clientWidth), height: Math.max(60, el.clientHeight) }),
@@ -323,10 +324,29 @@ export function GraphEditor() {
       tabIndex={0}
       onKeyDown={onKeyDown}
     >
-      {curves.length === 0 ? (
-        <p className="hint">Select bones that the clip animates to see their curves.</p>
-      ) : (
-        <>
+      {curves.length > 0 && (
+        <div className="graph-bar">
+          <GraphMenus
+            open={menu}
+            onOpen={(m) => {
+              setMenu(m);
+              if (!m) ref.current?.focus();
+            }}
+          />
+          <div className="graph-view-buttons">
+            <button type="button" title="Frame all (Home)" onClick={() => setView(null)}>
+              Frame all
+            </button>
+            <button type="button" title="Frame the selected keys (numpad .)" onClick={frameSelected}>
+              Frame selected
+            </button>
+          </div>
+        </div>
+      )}
+      <div className="graph-plot" ref={plotRef}>
+        {curves.length === 0 ? (
+          <p className="hint">Select bones that the clip animates to see their curves.</p>
+        ) : (
           <svg ref={svgRef} width={width} height={height} onPointerDown={pressBackground}>
             <line className="graph-playhead" x1={s.x(time)} x2={s.x(time)} y1={0} y2={height} />
             {current.v0 < 0 && current.v1 > 0 && (
@@ -393,23 +413,8 @@ export function GraphEditor() {
               />
             )}
           </svg>
-          <GraphMenus
-            open={menu}
-            onOpen={(m) => {
-              setMenu(m);
-              if (!m) ref.current?.focus();
-            }}
-          />
-          <div className="graph-view-buttons">
-            <button type="button" title="Frame all (Home)" onClick={() => setView(null)}>
-              Frame all
-            </button>
-            <button type="button" title="Frame the selected keys (numpad .)" onClick={frameSelected}>
-              Frame selected
-            </button>
-          </div>
-        </>
-      )}
+        )}
+      </div>
     </div>
   );
 }
