@@ -3,6 +3,7 @@ import type { Skin } from './skin/skin.types';
 import type { Mesh, Material, Image } from './mesh/mesh.types';
 import type { Clip } from './animation/clip.types';
 import type { IkChainSpec } from './ik/ikChain.types';
+import type { LibraryPose } from './pose/library';
 
 /** A mesh placed in the scene: it hangs under a bone (its node) and may be skinned. */
 export interface MeshInstance {
@@ -45,4 +46,6 @@ export interface RigDocument {
    * or 8 (exported as JOINTS_1/WEIGHTS_1). A file with 8 opens with 8. See edit/influenceLimit.ts.
    */
   readonly influenceLimit?: 4 | 8;
+  /** Named poses, relative to each bone's rest (absent: none; see pose/library.ts). */
+  readonly poseLibrary?: readonly LibraryPose[];
 }

@@ -15,6 +15,7 @@ import { importMesh, type MeshMapping } from './meshes';
 import { importAnimation } from './animations';
 import { importSkin } from './skins';
 import { ikChainsFromExtras } from '../ikExtras';
+import { poseLibraryFromExtras } from '../poseExtras';
 import { importImage, importMaterial } from './materials';
 
 export interface ImportResult {
@@ -108,6 +109,8 @@ export function convertDocument(
   if (ikChains) document = { ...document, ikChains };
   // A file with 8 influences opens with the limit at 8, so that editing and export keep its second set.
   if (edits.influenceLimitOfMeshes(document) === 8) document = { ...document, influenceLimit: 8 };
+  const poseLibrary = poseLibraryFromExtras(root.getExtras(), warn);
+  if (poseLibrary) document = { ...document, poseLibrary };
   const mapping: SourceMapping = {
     nodeOfBone,
     nodeNames: nodes.map((node) => node.getName()),

@@ -22,6 +22,7 @@ import type {
 } from '@bonework/skeleton';
 import { edits } from '@bonework/skeleton';
 import { ikChainsFromExtras } from '../ikExtras';
+import { poseLibraryFromExtras } from '../poseExtras';
 import { decodeDataUri, lookupResource, type ResourceLookup } from '../resources';
 import { mapNodes, uniqueNames, type NodeDescription } from './nodes';
 import { planKeyTimeRepairs, type KeyTimeRepairs } from './keyTimes';
@@ -257,6 +258,8 @@ export function readDirectly(
   if (ikChains) document = { ...document, ikChains };
   // A file with 8 influences opens with the limit at 8, so that editing and export keep its second set.
   if (edits.influenceLimitOfMeshes(document) === 8) document = { ...document, influenceLimit: 8 };
+  const poseLibrary = poseLibraryFromExtras(json.extras, warn);
+  if (poseLibrary) document = { ...document, poseLibrary };
   const mapping: SourceMapping = {
     nodeOfBone,
     nodeNames: file.nodes.map((n) => n.name ?? ''),

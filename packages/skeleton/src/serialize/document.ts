@@ -13,6 +13,7 @@ import type { Bone } from '../rig/skeleton.types';
 import type { Transform } from '../rig/transform';
 import type { Skin } from '../skin/skin.types';
 import { readIkChains } from './ikChains';
+import { readPoseLibrary } from './poseLibrary';
 import {
   at,
   fail,
@@ -230,5 +231,6 @@ export function readRigDocument(value: unknown, path = ''): RigDocument {
   // Optional: documents from before the setting have the default of 4.
   if (doc.influenceLimit !== undefined && doc.influenceLimit !== 4 && doc.influenceLimit !== 8)
     fail(at(path, 'influenceLimit'), `expected 4 or 8, got ${JSON.stringify(doc.influenceLimit)}`);
+  if (doc.poseLibrary !== undefined) readPoseLibrary(doc.poseLibrary, at(path, 'poseLibrary'));
   return doc as unknown as RigDocument;
 }
