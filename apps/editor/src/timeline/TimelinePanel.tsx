@@ -1,5 +1,7 @@
 // The timeline: clip management, transport (play, frame and key steps, loop, range, frame rate), keying
 // (Insert keyframe menu, Auto key), key interpolation, and the dope sheet with its ruler and playhead.
+import { clampTimelineHeight } from '../panels/panelLayout';
+import { TimelineResizer } from '../panels/TimelineResizer';
 import { useEffect, useRef, useState } from 'react';
 import { keyedTrack, type KeyInterpolation } from '@bonework/skeleton';
 import { renameClipCommand } from '../commands/clipCommands';
@@ -146,10 +148,16 @@ export function TimelinePanel() {
   const frame = playback.time * fps;
   const t = timelineStore.getState();
   const keysShown = useEditor((s) => s.panelLayout.timeline);
+  const timelineHeight = useEditor((s) => s.panelLayout.timelineHeight);
   const setLayout = useEditor((s) => s.setPanelLayout);
 
   return (
-    <section className={`timeline panel${keysShown ? '' : ' keys-hidden'}`} aria-label="Timeline">
+    <section
+      className={`timeline panel${keysShown ? '' : ' keys-hidden'}`}
+      aria-label="Timeline"
+      style={keysShown ? { height: clampTimelineHeight(timelineHeight) } : undefined}
+    >
+      {keysShown && <TimelineResizer height={clampTimelineHeight(timelineHeight)} />}
       <div className="timeline-bar">
         <label className="field">
           <span>Clip</span>
