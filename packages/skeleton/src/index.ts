@@ -9,6 +9,7 @@ export * from './rig/skeleton';
 export * from './rig/layout';
 export * from './pose/pose';
 export { relativePose, absolutePose } from './pose/relative';
+export { sampleMotionPath, type MotionPathEnd } from './pose/motionPath';
 export { mirrorQuat, mirrorFrameOffset, mirrorRelativePose, mirrorRelativePoses, mirrorTarget } from './pose/mirror';
 export * from './skin/skinMatrices';
 export * from './skin/cpuSkinning';

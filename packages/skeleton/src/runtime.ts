@@ -1,6 +1,7 @@
 // The whole chain for one document, compiled once and reused every frame:
 // skeleton layout, skin bindings, one Pose, and per instance the buffers skinning writes into.
 import { compileClip, sampleClip, type ClipBinding } from './animation';
+import { LayeredSampler, type LayerMode } from './animation/layers';
 import type { RigDocument } from './document';
 import { SkeletonError } from './errors';
 import type { Mesh } from './mesh/mesh.types';
@@ -10,6 +11,14 @@ import { applyMorphTargets, skinDualQuaternion, skinLinear, transformRigid } fro
 import { bindSkin, computeSkinMatrices, type SkinBinding } from './skin/skinMatrices';
 
 export type SkinningMethod = 'linear' | 'dualQuaternion';
+
+/** A clip layer of the document (clip by index), as the editor's timeline keeps them. */
+export interface RuntimeLayer {
+  readonly clip: number;
+  readonly mode: LayerMode;
+  readonly weight: number;
+  readonly mask?: readonly string[] | null;
+}
 
 interface PrimitiveCache {
   readonly positionDeltas: readonly (Float32Array | null)[];
@@ -46,6 +55,8 @@ export class RigRuntime {
   private readonly instances: readonly InstanceCache[];
   /** Compiled on first use, one per document clip. */
   private readonly clipBindings: (ClipBinding | undefined)[];
+  /** The layered sampler of the last evaluateLayered, kept while its base and layers stay the same. */
+  private layered: { clip: number | null; layers: readonly RuntimeLayer[]; sampler: LayeredSampler } | null = null;
 
   constructor(readonly doc: RigDocument) {
     this.layout = compileSkeleton(doc.skeleton);
@@ -102,6 +113,24 @@ export class RigRuntime {
   evaluate(clip: number | null, time: number): this {
     this.pose.resetToRest();
     if (clip !== null) sampleClip(this.clipBinding(clip), time, this.pose);
+    this.pose.computeWorld();
+    return this;
+  }
+
+  /**
+   * Like `evaluate`, with `layers` over the base clip (see animation/layers.ts). The layered sampler is compiled
+   * when the base or the layers array changes (by identity), so a frame with the same layers allocates nothing.
+   */
+  evaluateLayered(clip: number | null, layers: readonly RuntimeLayer[], time: number): this {
+    if (layers.length === 0) return this.evaluate(clip, time);
+    if (!this.layered || this.layered.clip !== clip || this.layered.layers !== layers) {
+      for (const c of [clip, ...layers.map((l) => l.clip)]) if (c !== null) this.clipBinding(c); // RangeError naming it
+      const specs = layers.map((l) => ({ ...l, clip: this.doc.clips[l.clip] }));
+      const sampler = new LayeredSampler(this.layout, clip === null ? null : this.doc.clips[clip], specs);
+      this.layered = { clip, layers, sampler };
+    }
+    this.pose.resetToRest();
+    this.layered.sampler.sample(time, this.pose);
     this.pose.computeWorld();
     return this;
   }

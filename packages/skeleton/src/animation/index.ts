@@ -17,6 +17,8 @@ export type {
 } from './compact';
 export { blendPoses, copyPose } from './blend';
 export { Player } from './player';
+export { LayeredSampler, bakeLayers, overrideLayer, additiveLayer } from './layers';
+export type { ClipLayer, LayerMode, BakeLayersOptions } from './layers';
 export type { PlayMode } from './player';
 // Clip files live with the other file formats in serialize/; exported here with the rest of the clip API.
 export { CLIP_FORMAT, CLIP_VERSION, clipToJson, clipFromJson, stringifyClip, parseClip } from '../serialize/clip';
