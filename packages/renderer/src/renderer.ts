@@ -9,14 +9,31 @@ import { matricesToDualQuaternions } from './gpu/dualQuaternion';
 import { DocumentGpu, type SyncCounts } from './gpu/documentGpu';
 import { InstancedShape } from './gpu/boneGpu';
 import { GizmoGpu } from './gpu/gizmoGpu';
+import { GhostGpu } from './gpu/ghostGpu';
+import { MotionPathGpu } from './gpu/motionPathGpu';
 import { layoutGizmo } from './gizmo/layout';
 import { octahedron, sphere, stick } from './gpu/shapes';
 import { MAX_MORPH_TARGETS, MESH_ATTRIBUTES, ShadeMode, SkinMode, type MeshVariant } from './gpu/meshShader';
 import { FULL_VARIANT, MeshPrograms } from './gpu/meshPrograms';
-import { boneFragmentShader, boneVertexShader, lineFragmentShader, lineVertexShader } from './gpu/overlayShaders';
+import {
+  boneFragmentShader,
+  boneVertexShader,
+  lineFragmentShader,
+  lineVertexShader,
+  pointFragmentShader,
+  pointVertexShader,
+} from './gpu/overlayShaders';
 import { MeshPicker } from './picking/meshPicker';
 import { createRay, distanceToSegment2d, projectToCanvas } from './picking/ray';
-import type { IkHandleView, MeshHit, RigRuntimeLike, ViewSkinningMethod, ViewState } from './types';
+import type {
+  GhostView,
+  IkHandleView,
+  MeshHit,
+  MotionPathView,
+  RigRuntimeLike,
+  ViewSkinningMethod,
+  ViewState,
+} from './types';
 
 export interface RendererOptions {
   /** Keep the drawn frame readable after compositing (tests, screenshots). */
@@ -41,12 +58,15 @@ interface Gpu {
   readonly mesh: twgl.ProgramInfo;
   readonly line: twgl.ProgramInfo;
   readonly bone: twgl.ProgramInfo;
+  readonly point: twgl.ProgramInfo;
   readonly grid: twgl.VertexArrayInfo;
   readonly gridVertexCount: number;
   readonly octahedra: InstancedShape;
   readonly sticks: InstancedShape;
   readonly spheres: InstancedShape;
   readonly gizmo: GizmoGpu;
+  readonly ghosts: GhostGpu;
+  readonly motionPaths: MotionPathGpu;
   readonly white: WebGLTexture;
   readonly emptyJoints: WebGLTexture;
   readonly emptyMorphs: WebGLTexture;
@@ -106,6 +126,9 @@ export class Renderer {
   private readonly variant: { -readonly [K in keyof MeshVariant]: MeshVariant[K] } = { ...FULL_VARIANT };
   /** Skinning method per instance of the last frame, so picking hits the surface that was drawn. */
   private drawnMethods: ('linear' | 'dualQuaternion')[] = [];
+  /** Per instance of the ghosts being drawn: dual quaternions (reused, no allocation per frame). */
+  private readonly ghostDq: boolean[] = [];
+  private readonly ghostColor = new Float32Array(4);
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -155,6 +178,7 @@ export class Renderer {
     const mesh = meshes.get(FULL_VARIANT);
     const line = this.program(lineVertexShader, lineFragmentShader);
     const bone = this.program(boneVertexShader, boneFragmentShader);
+    const point = this.program(pointVertexShader, pointFragmentShader);
     const grid = gridLines();
     const gridInfo = twgl.createBufferInfoFromArrays(gl, {
       a_position: { numComponents: 3, data: grid.positions },
@@ -174,12 +198,15 @@ export class Renderer {
       mesh,
       line,
       bone,
+      point,
       grid: twgl.createVertexArrayInfo(gl, line, gridInfo),
       gridVertexCount: grid.positions.length / 3,
       octahedra: new InstancedShape(gl, bone, octahedron(), 64),
       sticks: new InstancedShape(gl, bone, stick(), 64),
       spheres: new InstancedShape(gl, bone, sphere(2), 128),
       gizmo: new GizmoGpu(gl, line),
+      ghosts: new GhostGpu(gl),
+      motionPaths: new MotionPathGpu(gl, line, point),
       white: twgl.createTexture(gl, { src: [255, 255, 255, 255], width: 1, height: 1, minMag: gl.NEAREST }),
       emptyJoints: floatTexture(gl.TEXTURE_2D),
       emptyMorphs: floatTexture(gl.TEXTURE_2D_ARRAY),
@@ -320,7 +347,15 @@ export class Renderer {
 
     if (view.grid && !silhouette) this.drawGrid(gpu);
     if (this.doc && this.docGpu) this.drawMeshes(gpu, this.doc, this.docGpu, runtime, view, silhouette);
-    if (view.bones.visible && !silhouette && this.boneLayout) this.drawBones(gpu, runtime, view);
+    const ghosts = !silhouette && view.onionSkin ? view.onionSkin.ghosts : [];
+    if (view.onionSkin?.bonesOnly) {
+      if (this.boneLayout) ghosts.forEach((ghost) => this.drawBones(gpu, ghost.world, view, ghost));
+    } else if (this.doc && this.docGpu && ghosts.length) {
+      this.drawGhosts(gpu, this.doc, this.docGpu, ghosts, view);
+    }
+    gpu.ghosts.trim(view.onionSkin?.bonesOnly ? 0 : ghosts.length);
+    if (view.bones.visible && !silhouette && this.boneLayout) this.drawBones(gpu, runtime.pose.world, view, null);
+    if (view.motionPaths?.length && !silhouette) this.drawMotionPaths(gpu, view.motionPaths);
     if (view.ikHandles?.length && !silhouette) this.drawIkHandles(gpu, view.ikHandles);
     const [width, height] = this.cssSize();
     const gizmo = view.gizmo && !silhouette && layoutGizmo(view.gizmo, { ...this.camera, width, height });
@@ -455,7 +490,11 @@ export class Renderer {
     return this.selected.has(name) ? SELECTED_COLOR : BONE_COLOR;
   }
 
-  private drawBones(gpu: Gpu, runtime: RigRuntimeLike, view: ViewState): void {
+  /**
+   * The bones of a pose: `world` is the drawn pose's, or an onion-skin ghost's (`ghost`: drawn in its tint,
+   * see-through, without the rim or x-ray).
+   */
+  private drawBones(gpu: Gpu, world: Float32Array, view: ViewState, ghost: GhostView | null): void {
     const gl = this.gl;
     const layout = this.boneLayout!;
     const bones = this.doc!.skeleton.bones;
@@ -463,7 +502,6 @@ export class Renderer {
       this.selectedSource = view.bones.selected;
       this.selected = new Set(view.bones.selected);
     }
-    const world = runtime.pose.world;
     updateBoneSegments(layout, world, this.sceneRadius * 0.1);
     const shapes = view.bones.style === 'stick' ? gpu.sticks : gpu.octahedra;
     const size = view.bones.size ?? 1;
@@ -516,7 +554,7 @@ export class Renderer {
       m[13] = hy;
       m[14] = hz;
       m[15] = 1;
-      const [r, g, bl] = this.boneColor(bones[b].name, view.bones.active);
+      const [r, g, bl] = ghost ? ghost.color : this.boneColor(bones[b].name, view.bones.active);
       shapes.set(s, m, r, g, bl, 1);
       // Joint spheres at the head, and at the tail of bones without a drawn child (not for huge rigs: 128
       // triangles each, 200k of them held a software-rendered page for seconds a frame).
@@ -531,6 +569,10 @@ export class Renderer {
         m[14] = end ? tails[3 * s + 2] : hz;
         gpu.spheres.set(sphereCount++, m, r, g, bl, 1);
       }
+    }
+    if (ghost) {
+      this.drawGhostShapes(gpu, shapes, layout.bones.length, sphereCount, ghost.opacity);
+      return;
     }
     if (view.bones.xray) {
       // Bones over the mesh: forget the mesh depth, and let the mesh show through a little.
@@ -564,6 +606,125 @@ export class Renderer {
     gpu.spheres.draw(sphereCount);
     gl.disable(gl.POLYGON_OFFSET_FILL);
     gl.disable(gl.BLEND);
+  }
+
+  /** Instanced bone shapes of a ghost: blended over the scene, not writing depth, so the drawn pose stays in front. */
+  private drawGhostShapes(gpu: Gpu, shapes: InstancedShape, count: number, spheres: number, opacity: number): void {
+    const gl = this.gl;
+    gl.enable(gl.BLEND);
+    gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+    gl.depthMask(false);
+    gl.useProgram(gpu.bone.program);
+    const v = this.camera.view;
+    const bu = this.boneUniforms;
+    bu.u_viewProjection = this.camera.viewProjection;
+    vec3.set(bu.u_viewDir, v[2], v[6], v[10]);
+    bu.u_alpha = opacity;
+    bu.u_outline = 0;
+    twgl.setUniforms(gpu.bone, bu);
+    shapes.draw(count);
+    gpu.spheres.draw(spheres);
+    gl.depthMask(true);
+    gl.disable(gl.BLEND);
+  }
+
+  /**
+   * Onion-skin ghosts of the meshes: each ghost's own joint texture (GhostGpu) read by the same skinning
+   * shader variants as the model, shaded in one tint and blended, not writing depth.
+   */
+  private drawGhosts(
+    gpu: Gpu,
+    doc: RigDocument,
+    docGpu: DocumentGpu,
+    ghosts: readonly GhostView[],
+    view: ViewState,
+  ): void {
+    const gl = this.gl;
+    const u = this.meshUniforms;
+    const morphWeights = u.u_morphWeights as Float32Array;
+    const dq = this.ghostDq;
+    dq.length = doc.instances.length;
+    for (let i = 0; i < doc.instances.length; i++)
+      dq[i] = this.method(view, doc.instances[i].mesh) === 'dual-quaternion';
+    gl.enable(gl.BLEND);
+    gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+    gl.depthMask(false);
+    u.u_viewProjection = this.camera.viewProjection;
+    u.u_eye = this.camera.eye;
+    u.u_weightJoint = -1;
+    u.u_rigidWeight = 0;
+    const color = this.ghostColor;
+    ghosts.forEach((ghost, g) => {
+      const textures = gpu.ghosts.prepare(g, ghost, docGpu.instances, dq);
+      color[0] = ghost.color[0];
+      color[1] = ghost.color[1];
+      color[2] = ghost.color[2];
+      color[3] = ghost.opacity;
+      u.u_ghostColor = color;
+      for (let i = 0; i < doc.instances.length; i++) {
+        const instance = doc.instances[i];
+        const inst = docGpu.instances[i];
+        const mesh = doc.meshes[instance.mesh];
+        if (!mesh || !inst) continue;
+        const node = inst.node;
+        if (node >= 0) this.scratchModel.set(ghost.world.subarray(16 * node, 16 * node + 16));
+        else mat4.identity(this.scratchModel);
+        mat3.normalFromMat4(this.scratchNormal, this.scratchModel);
+        gl.frontFace(mat4.determinant(this.scratchModel) < 0 ? gl.CW : gl.CCW);
+        u.u_model = this.scratchModel;
+        u.u_normalMatrix = this.scratchNormal;
+        const texture = textures[i];
+        u.u_joints = texture ? texture.texture : gpu.emptyJoints;
+        const skinMode = texture ? (dq[i] ? SkinMode.DualQuaternion : SkinMode.Linear) : SkinMode.None;
+        const source =
+          (node >= 0 ? ghost.morphWeights.get(node) : undefined) ?? instance.morphWeights ?? mesh.morphWeights;
+        morphWeights.fill(0);
+        for (let t = 0; t < Math.min(MAX_MORPH_TARGETS, source.length); t++) morphWeights[t] = source[t];
+        for (let p = 0; p < mesh.primitives.length; p++) {
+          const primitive = mesh.primitives[p];
+          const prim = docGpu.primitives[instance.mesh][p];
+          const material = primitive.material >= 0 ? doc.materials[primitive.material] : undefined;
+          if (material?.doubleSided) gl.disable(gl.CULL_FACE);
+          else gl.enable(gl.CULL_FACE);
+          const variant = this.variant;
+          variant.skin = prim.influences ? skinMode : SkinMode.None;
+          variant.eight = prim.influences === 8;
+          variant.morph = prim.morphCount > 0;
+          variant.shade = ShadeMode.Ghost;
+          variant.flat = view.flatShading || !primitive.normals;
+          variant.texture = false;
+          u.u_morphCount = Math.min(MAX_MORPH_TARGETS, prim.morphCount);
+          u.u_morphs = prim.morphTexture ?? gpu.emptyMorphs;
+          u.u_baseTexture = gpu.white;
+          const program = gpu.meshes.get(variant);
+          gl.useProgram(program.program);
+          twgl.setUniforms(program, u);
+          gl.bindVertexArray(prim.triangles.vertexArrayObject!);
+          twgl.drawBufferInfo(gl, prim.triangles, gl.TRIANGLES);
+        }
+      }
+    });
+    gl.depthMask(true);
+    gl.disable(gl.BLEND);
+    gl.disable(gl.CULL_FACE);
+    gl.frontFace(gl.CCW);
+  }
+
+  /** Motion paths over the model and bones (not hidden by them: a path is read whole, as in Blender's x-ray). */
+  private drawMotionPaths(gpu: Gpu, paths: readonly MotionPathView[]): void {
+    const gl = this.gl;
+    gl.disable(gl.DEPTH_TEST);
+    gl.enable(gl.BLEND);
+    gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+    const dpr = typeof devicePixelRatio === 'number' ? devicePixelRatio : 1;
+    gpu.motionPaths.draw(paths, this.camera.viewProjection, mat4.identity(this.scratchModel) as Float32Array, dpr);
+    gl.disable(gl.BLEND);
+    gl.enable(gl.DEPTH_TEST);
+  }
+
+  /** How many ghost joint textures were uploaded since the renderer was created (re-sampling costs, for tests). */
+  ghostUploads(): number {
+    return this.gpu?.ghosts.uploads ?? 0;
   }
 
   /** IK handles over everything (depth cleared): tips green (pinned: red), poles violet and smaller. */
@@ -697,8 +858,8 @@ export class Renderer {
     if (gpu && !this.contextLost) {
       const gl = this.gl;
       gpu.meshes.dispose();
-      [gpu.line, gpu.bone].forEach((p) => gl.deleteProgram(p.program));
-      [gpu.octahedra, gpu.sticks, gpu.spheres, gpu.gizmo].forEach((s) => s.dispose());
+      [gpu.line, gpu.bone, gpu.point].forEach((p) => gl.deleteProgram(p.program));
+      [gpu.octahedra, gpu.sticks, gpu.spheres, gpu.gizmo, gpu.ghosts, gpu.motionPaths].forEach((s) => s.dispose());
       gl.deleteVertexArray(gpu.grid.vertexArrayObject ?? null);
       [gpu.white, gpu.emptyJoints, gpu.emptyMorphs].forEach((t) => gl.deleteTexture(t));
     }

@@ -34,6 +34,48 @@ export interface ViewState {
   readonly ikHandles?: readonly IkHandleView[];
   /** Addition: clear colour (linear RGBA 0..1); a dark grey by default. */
   readonly background?: readonly [number, number, number, number];
+  /** Onion skin: the model at other times, drawn tinted and see-through over the current pose; none when absent. */
+  readonly onionSkin?: OnionSkinView | null;
+  /** Motion paths of bones, drawn over the model (lines, frame dots, key dots); none when absent. */
+  readonly motionPaths?: readonly MotionPathView[];
+}
+
+/**
+ * One onion-skin ghost: the document posed at another time by the same runtime (its skin matrices copied out),
+ * drawn by the same skinning shader into a joint texture of its own. The renderer uploads the joints only when
+ * `version` changes, so a still playhead costs one draw per ghost and no upload.
+ */
+export interface GhostView {
+  /** World matrix per bone, 16 floats each (mesh node matrices; bones-only ghosts). */
+  readonly world: Float32Array;
+  /** T_j per instance, as `RigRuntimeLike.skinMatrices` gives (empty for a rigid instance). */
+  readonly skinMatrices: readonly Float32Array[];
+  /** Morph weights per mesh node (bone index). */
+  readonly morphWeights: ReadonlyMap<number, Float32Array>;
+  /** Changes whenever the arrays above were rewritten. */
+  readonly version: number;
+  /** Linear RGB 0..1. */
+  readonly color: readonly [number, number, number];
+  /** 0..1. */
+  readonly opacity: number;
+}
+
+export interface OnionSkinView {
+  /** Drawn in order: put the farthest first, so the nearer ghosts blend over them. */
+  readonly ghosts: readonly GhostView[];
+  /** Ghost bones instead of ghost meshes (cheaper on big meshes). */
+  readonly bonesOnly?: boolean;
+}
+
+export interface MotionPathView {
+  /** World xyz per sampled frame, in time order (a line through them). */
+  readonly points: Float32Array;
+  /** World xyz of each key, drawn as larger dots. */
+  readonly keys: Float32Array;
+  /** Index of the sample at the playhead (drawn brighter), or -1. */
+  readonly current?: number;
+  /** Linear RGB 0..1. */
+  readonly color: readonly [number, number, number];
 }
 
 export interface IkHandleView {

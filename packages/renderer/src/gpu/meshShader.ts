@@ -14,6 +14,8 @@ export const enum ShadeMode {
   WeightHeat = 2,
   WeightAll = 3,
   Wire = 4,
+  /** Onion-skin ghost: one tint, lit a little, see-through (u_ghostColor's alpha). */
+  Ghost = 5,
 }
 
 /** Skinning variants (SKIN_MODE). */
@@ -181,6 +183,7 @@ uniform vec4 u_baseColor;
 uniform sampler2D u_baseTexture;
 uniform vec3 u_eye;
 uniform vec4 u_wireColor;
+uniform vec4 u_ghostColor;
 
 out vec4 outColor;
 
@@ -213,7 +216,9 @@ void main() {
   // A head light slightly above the eye plus a sky fill: every visible face gets some light.
   vec3 lightDir = normalize(toEye + vec3(0.0, 0.35, 0.0));
   float diffuse = max(dot(n, lightDir), 0.0);
-#if SHADE == 2 || SHADE == 3
+#if SHADE == 5
+  outColor = vec4(u_ghostColor.rgb * (0.45 + 0.55 * diffuse), u_ghostColor.a);
+#elif SHADE == 2 || SHADE == 3
 #if SHADE == 2
   vec3 c = heat(v_weight);
 #else

@@ -69,3 +69,28 @@ void main() {
   outColor = vec4(v_color.rgb * light, v_color.a * u_alpha);
 }
 `;
+
+/** Round dots of a fixed size in pixels (motion path frames and keys). */
+export const pointVertexShader = /* glsl */ `#version 300 es
+in vec3 a_position;
+in vec4 a_color;
+uniform mat4 u_viewProjection;
+uniform float u_pointSize;
+out vec4 v_color;
+void main() {
+  v_color = a_color;
+  gl_Position = u_viewProjection * vec4(a_position, 1.0);
+  gl_PointSize = u_pointSize;
+}
+`;
+
+export const pointFragmentShader = /* glsl */ `#version 300 es
+precision mediump float;
+in vec4 v_color;
+out vec4 outColor;
+void main() {
+  vec2 d = gl_PointCoord - vec2(0.5);
+  if (dot(d, d) > 0.25) discard;
+  outColor = v_color;
+}
+`;
