@@ -649,6 +649,10 @@ export class Renderer {
     gl.enable(gl.BLEND);
     gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
     gl.depthMask(false);
+    // A ghost where the model already is (the parts that do not move) stays behind it: only what moved shows.
+    gl.depthFunc(gl.LESS);
+    gl.enable(gl.POLYGON_OFFSET_FILL);
+    gl.polygonOffset(1, 4);
     u.u_viewProjection = this.camera.viewProjection;
     u.u_eye = this.camera.eye;
     u.u_weightJoint = -1;
@@ -705,6 +709,8 @@ export class Renderer {
       }
     });
     gl.depthMask(true);
+    gl.depthFunc(gl.LEQUAL);
+    gl.disable(gl.POLYGON_OFFSET_FILL);
     gl.disable(gl.BLEND);
     gl.disable(gl.CULL_FACE);
     gl.frontFace(gl.CCW);

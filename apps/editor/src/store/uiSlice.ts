@@ -34,7 +34,35 @@ export interface ViewOptions {
   readonly orthographic: boolean;
   /** How thick bones are drawn, times their usual width (the view bar's slider). */
   readonly boneSize: number;
+  /** Onion skin: ghosts of the model at frames before and after the playhead (viewport/onionSkin.ts). */
+  readonly onionSkin: OnionSkinOptions;
+  /** Motion paths of the selected bones over the clip (viewport/motionPaths.ts). */
+  readonly motionPaths: boolean;
 }
+
+export interface OnionSkinOptions {
+  readonly enabled: boolean;
+  /** Ghosts before and after the playhead. */
+  readonly before: number;
+  readonly after: number;
+  /** Frames between ghosts. */
+  readonly step: number;
+  /** Ghost bones instead of meshes (cheaper on big meshes). */
+  readonly bonesOnly: boolean;
+  /** CSS hex colours of the ghosts before and after the playhead. */
+  readonly beforeColor: string;
+  readonly afterColor: string;
+}
+
+export const DEFAULT_ONION_SKIN: OnionSkinOptions = {
+  enabled: false,
+  before: 2,
+  after: 2,
+  step: 2,
+  bonesOnly: false,
+  beforeColor: '#ff6a3d',
+  afterColor: '#3da9ff',
+};
 
 export interface Playback {
   /** Index into the document's clips, or null for none (rest pose plus hand-set pose). */
@@ -156,6 +184,8 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
     grid: true,
     orthographic: false,
     boneSize: 1,
+    onionSkin: DEFAULT_ONION_SKIN,
+    motionPaths: false,
   },
   playback: { clip: null, time: 0, playing: false },
   panel: null,

@@ -23,6 +23,7 @@ import {
 import { DopeSheet } from './DopeSheet';
 import { GraphEditor } from './GraphEditor';
 import { KeyToolsMenu } from './KeyToolsMenu';
+import { LayersMenu } from './LayersMenu';
 import { playRange } from './playback';
 import { timelineStore, useTimeline } from './timelineStore';
 import './timeline.css';
@@ -271,6 +272,7 @@ export function TimelinePanel() {
             </label>
             {clip && <Interpolation clipIndex={playback.clip!} />}
             <KeyToolsMenu />
+            <LayersMenu />
             <label className="button file-button" title="Clips of a .glb, .gltf or .bvh, retargeted onto this skeleton">
               Import animations…
               <input

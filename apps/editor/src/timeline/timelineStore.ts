@@ -2,7 +2,7 @@
 // clipboard. Like ui state it is never in the history; it lives in its own small store so that the
 // timeline does not widen the editor's shared slices.
 import { createStore, useStore } from 'zustand';
-import type { KeyClipboard, TrackPath } from '@bonework/skeleton';
+import type { KeyClipboard, RuntimeLayer, TrackPath } from '@bonework/skeleton';
 
 /** A key named by what it is rather than by indices, so that a selection survives edits that renumber keys. */
 export interface KeyId {
@@ -25,6 +25,8 @@ export interface TimelineState {
   readonly insertMenu: boolean;
   /** The dope sheet, or the graph editor (the selected bones' curves) in its place. */
   readonly view: 'dopesheet' | 'graph';
+  /** Clip layers played over the active clip (document clips by index), previewed live; "Bake layers" makes a clip. */
+  readonly layers: readonly RuntimeLayer[];
   set(patch: Partial<Omit<TimelineState, 'set'>>): void;
 }
 
@@ -38,6 +40,7 @@ export const timelineStore = createStore<TimelineState>()((set) => ({
   clipboard: null,
   insertMenu: false,
   view: 'dopesheet',
+  layers: [],
   set: (patch) => set(patch),
 }));
 

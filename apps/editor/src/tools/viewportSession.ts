@@ -4,12 +4,16 @@
 // events arrive as plain objects, so every tool runs in unit tests without a browser.
 import { vec3 } from 'gl-matrix';
 import type { ViewSide, ViewState } from '@bonework/renderer';
-import { RigRuntime, type RigDocument, type Transform, type Vec3 } from '@bonework/skeleton';
+import { RigRuntime, type RigDocument, type RuntimeLayer, type Transform, type Vec3 } from '@bonework/skeleton';
 import { ikHandlesOf } from '../ik/ikPose';
 import { shownState } from '../store/documentSlice';
 import type { EditorStore } from '../store/store';
 import type { Mode } from '../store/uiSlice';
 import { advancePlayback, onlyClipsChanged } from '../timeline/playback';
+import { activeLayers } from '../timeline/layers';
+import { timelineStore } from '../timeline/timelineStore';
+import { MotionPaths } from '../viewport/motionPaths';
+import { OnionSkin } from '../viewport/onionSkin';
 import type { PoseDragKind } from '../viewport/poseDrag';
 import type { SessionDeps } from './deps';
 import { InputTracker } from './input';
@@ -37,6 +41,8 @@ export function viewStateOf(s: EditorStore): ViewState {
     grid: s.view.grid,
   };
 }
+
+const NO_LAYERS: readonly RuntimeLayer[] = [];
 
 /** Writes hand-set local transforms over the sampled pose (bones by name). */
 function applyPose(runtime: RigRuntime, pose: Readonly<Record<string, Transform>>): void {
@@ -79,6 +85,9 @@ export class ViewportSession {
   private readonly unsubscribe: (() => void)[] = [];
   /** A numpad view switched to orthographic: the next orbit switches back (Blender's Auto Perspective). */
   autoPerspective = false;
+  /** Ghosts at other frames and paths of the selected bones: derived like the picture, never in the document. */
+  readonly onionSkin = new OnionSkin();
+  readonly motionPaths = new MotionPaths();
 
   constructor(readonly deps: SessionDeps) {
     this.input = new InputTracker(deps.surface);
@@ -96,6 +105,9 @@ export class ViewportSession {
         if (redraws(s, prev)) this.schedule();
       }),
       gizmoOptions.subscribe(this.schedule),
+      timelineStore.subscribe((t, prev) => {
+        if (t.layers !== prev.layers || t.fps !== prev.fps) this.schedule();
+      }),
       paint.subscribe((p, prev) => {
         if (p.restPose !== prev.restPose) this.schedule();
       }),
@@ -311,8 +323,11 @@ export class ViewportSession {
     }
     // Edit mode shows and edits the rest pose: no clip, no hand-set pose; Weight Paint may paint on it too.
     const editing = s.mode === 'edit' || (s.mode === 'weight-paint' && paint.getState().restPose);
+    const playing = clip && !editing ? playback.clip : null;
+    const timeline = timelineStore.getState();
+    const layers = playing !== null ? activeLayers(rig, timeline.layers) : NO_LAYERS;
     try {
-      runtime.evaluate(clip && !editing ? playback.clip : null, time);
+      runtime.evaluateLayered(playing, layers, time);
     } catch (error) {
       // A clip that cannot play (key times out of order in an old autosave): the rest pose, said once.
       runtime.evaluate(null, time);
@@ -334,7 +349,18 @@ export class ViewportSession {
       this.frameSerial = s.frameRequest.serial;
     }
     const ikHandles = s.mode === 'pose' ? ikHandlesOf(rig, runtime) : undefined; // IK handles: Pose mode only
-    renderer.render(runtime, { ...viewStateOf(s), gizmo: gizmoSpecOf(this), ...(ikHandles ? { ikHandles } : {}) });
+    const onion = s.view.onionSkin;
+    const ghosts = this.onionSkin.update({ rig, clip: playing, layers, time, fps: timeline.fps, options: onion });
+    const paths = s.view.motionPaths
+      ? this.motionPaths.update({ rig, clip: playing, layers, selection: s.selection, fps: timeline.fps }, time)
+      : [];
+    renderer.render(runtime, {
+      ...viewStateOf(s),
+      gizmo: gizmoSpecOf(this),
+      ...(ikHandles ? { ikHandles } : {}),
+      onionSkin: ghosts.length ? { ghosts, bonesOnly: onion.bonesOnly } : null,
+      motionPaths: paths,
+    });
     surface.drawn(rig.meshes.length > 0);
     if (playback.playing && clip) this.schedule();
   };
