@@ -6,7 +6,8 @@ import type { MotionPathView } from '../types';
 const KEY_COLOR = [1, 0.85, 0.35, 1] as const;
 const CURRENT_COLOR = [1, 1, 1, 1] as const;
 const FRAME_DOT_PIXELS = 4;
-const KEY_DOT_PIXELS = 8;
+/** Small enough that a key on every frame (a baked clip) leaves the line between them seen. */
+const KEY_DOT_PIXELS = 6;
 
 interface Range {
   readonly first: number;
