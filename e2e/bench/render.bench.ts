@@ -79,6 +79,54 @@ async function frameTime(engine: 'ours' | 'three', model: string): Promise<numbe
   }
 }
 
+/**
+ * The onion skin's cost on one model: frames with 2 ghosts each side (meshes, or bones only) against the same
+ * frames without, in one page, in interleaved batches (the median of each): the peer is the frame without ghosts.
+ */
+async function onionCost(model: string, bonesOnly: boolean): Promise<{ ghosts: number; plain: number }> {
+  const { browser, base } = await open();
+  const page = await browser.newPage({ viewport: { width: 600, height: 600 } });
+  try {
+    for (let attempt = 0; ; attempt++) {
+      try {
+        await page.goto(`${base}/renderer-bench.html`, { waitUntil: 'networkidle', timeout: 120_000 });
+        await page.waitForFunction(() => document.title === 'renderer bench ready', null, { timeout: 120_000 });
+        await page.evaluate((m) => window.bench.setup('ours', m), model);
+        break;
+      } catch (error) {
+        if (attempt > 0) throw error;
+      }
+    }
+    const ghosts: number[] = [];
+    const plain: number[] = [];
+    for (let batch = 0; batch < 4; batch++) {
+      for (const on of batch % 2 ? [false, true] : [true, false]) {
+        await page.evaluate(([n, b]) => window.bench.onionSkin(n as number, b as boolean), [on ? 2 : 0, bonesOnly]);
+        // From 0.5 s, so the ghosts before the playhead are inside the clip.
+        (on ? ghosts : plain).push(await page.evaluate((frames) => window.bench.run(frames, 0.5), FRAMES));
+      }
+    }
+    const median = (xs: number[]) => xs.sort((a, b) => a - b)[xs.length >> 1];
+    return { ghosts: median(ghosts), plain: median(plain) };
+  } finally {
+    await page.close();
+  }
+}
+
+function onionComparison(name: string, model: string, bonesOnly: boolean, note: string): Benchmark {
+  return {
+    name,
+    async run(): Promise<BenchResult> {
+      try {
+        const { ghosts, plain } = await onionCost(model, bonesOnly);
+        return { ours: ghosts, peer: plain, unit: 'ms/frame', higherIsBetter: false, note };
+      } finally {
+        await close();
+      }
+    },
+  };
+}
+
 function comparison(name: string, model: string, note: string): Benchmark {
   return {
     name,
@@ -111,5 +159,30 @@ export const benchmarks: Benchmark[] = [
     'render.synthetic-100k-200',
     'synthetic',
     `100k verts 200 bones swaying, ${size}; peer three.js SkinnedMesh`,
+  ),
+  // Issue 18: the ghosts of bones-only mode cost ≤ 20 % of a frame (ratio ≤ 1.2).
+  onionComparison(
+    'render.onion.fox-mesh',
+    '/assets/Fox/glTF-Binary/Fox.glb',
+    false,
+    `Fox, 4 mesh ghosts; peer the same frame without`,
+  ),
+  onionComparison(
+    'render.onion.fox-bones',
+    '/assets/Fox/glTF-Binary/Fox.glb',
+    true,
+    `Fox, 4 bone ghosts (target ≤ 1.2); peer without`,
+  ),
+  onionComparison(
+    'render.onion.synthetic-50k-mesh',
+    'synthetic-50k',
+    false,
+    `50k verts 200 bones, 4 mesh ghosts; peer without`,
+  ),
+  onionComparison(
+    'render.onion.synthetic-50k-bones',
+    'synthetic-50k',
+    true,
+    `50k verts, 4 bone ghosts (target ≤ 1.2); peer without`,
   ),
 ];

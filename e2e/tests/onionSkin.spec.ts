@@ -121,11 +121,22 @@ test('onion skin on and off changes the picture and not the document; a still pl
   await page.getByLabel('Current frame').fill('14');
   await page.getByLabel('Current frame').press('Enter');
   const moved = await settled(page);
+  await page.getByRole('checkbox', { name: 'Onion skin' }).uncheck();
+  const plainAt14 = await settled(page);
+  await page.getByRole('checkbox', { name: 'Onion skin' }).check();
+  await settled(page);
   expect((await probe(page)).ghostSamples).toBeGreaterThan(on.ghostSamples);
   expect(difference(ghosted, moved).changed).toBeGreaterThan(100);
 
   // The export is byte for byte what it was without the ghosts.
   expect((await exportAs(page, 'Export GLB')).bytes.equals(exported)).toBe(true);
+
+  // Bones only: the ghosts' bones (lines in the same tint) instead of their meshes.
+  await page.getByRole('checkbox', { name: 'Bones only' }).check();
+  const bones = await settled(page);
+  expect(difference(moved, bones).changed).toBeGreaterThan(50);
+  expect(difference(plainAt14, bones).redOverBlue).toBeGreaterThan(3); // thin lines, blended: a weaker tint
+  await page.getByRole('checkbox', { name: 'Bones only' }).uncheck();
 
   await page.getByLabel('Current frame').fill('10');
   await page.getByLabel('Current frame').press('Enter');
@@ -162,4 +173,34 @@ test('a selected bone’s motion path is drawn over the playing clip', async ({ 
   // Playing moves the playhead dot only: the path is not sampled again.
   expect((await probe(page)).pathSamples).toBe(first.pathSamples);
   expect((await probe(page)).sameDocument).toBe(true);
+});
+
+test('a clip layer previews over the clip without changing the document; Bake layers adds one clip in one undo step', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  await pausedOnWalk(page);
+  const before = await probe(page);
+  const plain = await settled(page);
+  await page.getByRole('button', { name: 'Layers' }).click();
+  await page.getByRole('button', { name: 'Add layer' }).click();
+  await page.getByLabel('Layer 1 clip').selectOption({ label: 'Run' });
+  await page.getByLabel('Layer 1 mode').selectOption({ label: 'Override' });
+  await page.getByLabel('Layer 1 weight', { exact: true }).fill('0.5');
+  await expect(page.getByLabel('Layer 1 weight value')).toHaveText('0.50');
+  const layered = await settled(page);
+  expect(difference(plain, layered).changed).toBeGreaterThan(100);
+  const previewed = await probe(page);
+  expect(previewed.sameDocument).toBe(true);
+  expect(previewed.revision).toBe(before.revision);
+
+  await page.getByRole('button', { name: 'Bake layers' }).click();
+  const clip = page.getByLabel('Clip', { exact: true });
+  await expect(clip.locator('option:checked')).toHaveText('Walk layered');
+  // The baked clip alone draws what the layers drew (the layers are switched off, so they are not added twice).
+  await expect(page.getByRole('button', { name: 'Layers', exact: true })).toBeVisible();
+  expect(difference(layered, await settled(page)).changed).toBeLessThan(40);
+  expect((await probe(page)).revision).toBe(before.revision + 1);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(clip.locator('option', { hasText: 'Walk layered' })).toHaveCount(0);
 });

@@ -2,14 +2,19 @@
 // three.js (the peer: WebGLRenderer, MeshLambertMaterial, AnimationMixer), on the same canvas size.
 // `window.bench.setup(engine, model)` then `window.bench.run(frames)` → mean ms per frame.
 import { importGltf } from '@bonework/gltf-io';
-import { RigRuntime, type RigDocument } from '@bonework/skeleton';
+import { RigRuntime, type Clip, type RigDocument } from '@bonework/skeleton';
 import { DEFAULT_VIEW, Renderer, type ViewState } from '@bonework/renderer';
+import { OnionSkin } from '../../../apps/editor/src/viewport/onionSkin';
+import type { OnionSkinOptions } from '../../../apps/editor/src/store/uiSlice';
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { cylinder } from './synthetic';
 
 type Engine = 'ours' | 'three';
-/** A model URL under /assets, or "synthetic" for the 100k-vertex, 200-bone rig. */
+/**
+ * A model URL under /assets, "synthetic" for the 100k-vertex, 200-bone rig (swayed by hand), or "synthetic-50k"
+ * (50k vertices, the same sway as a clip, so the onion skin can sample it at other times).
+ */
 type Model = string;
 
 const canvas = document.getElementById('viewport') as HTMLCanvasElement;
@@ -26,11 +31,31 @@ function syntheticDocument(): RigDocument {
   return cylinder({ bones: SYNTHETIC_BONES, segments: 100, rings: 999 });
 }
 
+/** 50k vertices, and the sway as a clip (a key every 0.1 s for 2 s). */
+function synthetic50k(): RigDocument {
+  const doc = cylinder({ bones: SYNTHETIC_BONES, segments: 100, rings: 499 });
+  const times = Float32Array.from({ length: 21 }, (_, k) => k / 10);
+  const tracks: Clip['tracks'] = Array.from({ length: SYNTHETIC_BONES - 1 }, (_, i) => {
+    const values = new Float32Array(4 * times.length);
+    times.forEach((t, k) => {
+      const half = swayAngle(i + 1, t) / 2;
+      values.set([0, 0, Math.sin(half), Math.cos(half)], 4 * k);
+    });
+    return { target: `B${i + 1}`, path: 'rotation', interpolation: 'LINEAR', times, values };
+  });
+  return { ...doc, clips: [{ name: 'Sway', duration: 2, tracks }] };
+}
+
+/** The onion skin the editor draws (viewport/onionSkin.ts) with `ghosts` on each side, or none. */
+let onion: { skin: OnionSkin; options: OnionSkinOptions } | null = null;
+
 async function setupOurs(model: Model, viewOverrides: Partial<ViewState>): Promise<void> {
   const doc =
     model === 'synthetic'
       ? syntheticDocument()
-      : (await importGltf(new Uint8Array(await (await fetch(model)).arrayBuffer()))).document;
+      : model === 'synthetic-50k'
+        ? synthetic50k()
+        : (await importGltf(new Uint8Array(await (await fetch(model)).arrayBuffer()))).document;
   const renderer = new Renderer(canvas, { antialias: false });
   const runtime = new RigRuntime(doc);
   renderer.setDocument(doc);
@@ -62,7 +87,14 @@ async function setupOurs(model: Model, viewOverrides: Partial<ViewState>): Promi
     } else {
       runtime.evaluate(0, t % duration);
     }
-    renderer.render(runtime, view);
+    // While a clip plays the ghosts follow the playhead: sampled again every frame, as in the editor.
+    const ghosts = onion
+      ? onion.skin.update({ rig: doc, clip: 0, layers: [], time: t % duration, fps: 30, options: onion.options })
+      : [];
+    renderer.render(
+      runtime,
+      ghosts.length ? { ...view, onionSkin: { ghosts, bonesOnly: onion!.options.bonesOnly } } : view,
+    );
   };
 }
 
@@ -160,18 +192,36 @@ const bench = {
   async setup(engine: Engine, model: Model, view: Partial<ViewState> = {}): Promise<void> {
     await (engine === 'ours' ? setupOurs(model, view) : setupThree(model));
   },
+  /** Onion skin on (`ghosts` on each side, every 2 frames; meshes or bones only) or off (0) for the next frames. */
+  onionSkin(ghosts: number, bonesOnly: boolean): void {
+    onion =
+      ghosts > 0
+        ? {
+            skin: new OnionSkin(),
+            options: {
+              enabled: true,
+              before: ghosts,
+              after: ghosts,
+              step: 2,
+              bonesOnly,
+              beforeColor: '#ff6a3d',
+              afterColor: '#3da9ff',
+            },
+          }
+        : null;
+  },
   /** Mean milliseconds per animated frame (animation + draw + GPU finish), after a warm-up. */
-  run(frames: number): number {
+  run(frames: number, start = 0): number {
     for (let i = 0; i < 5; i++) {
-      frame!(i / 30);
+      frame!(start + i / 30);
       finish();
     }
-    const start = performance.now();
+    const begin = performance.now();
     for (let i = 0; i < frames; i++) {
-      frame!(i / 30);
+      frame!(start + i / 30);
       finish();
     }
-    return (performance.now() - start) / frames;
+    return (performance.now() - begin) / frames;
   },
 };
 

@@ -10,6 +10,7 @@ import { DocumentGpu, type SyncCounts } from './gpu/documentGpu';
 import { InstancedShape } from './gpu/boneGpu';
 import { GizmoGpu } from './gpu/gizmoGpu';
 import { GhostGpu } from './gpu/ghostGpu';
+import { GhostBonesGpu } from './gpu/ghostBonesGpu';
 import { MotionPathGpu } from './gpu/motionPathGpu';
 import { layoutGizmo } from './gizmo/layout';
 import { octahedron, sphere, stick } from './gpu/shapes';
@@ -66,6 +67,7 @@ interface Gpu {
   readonly spheres: InstancedShape;
   readonly gizmo: GizmoGpu;
   readonly ghosts: GhostGpu;
+  readonly ghostBones: GhostBonesGpu;
   readonly motionPaths: MotionPathGpu;
   readonly white: WebGLTexture;
   readonly emptyJoints: WebGLTexture;
@@ -206,6 +208,7 @@ export class Renderer {
       spheres: new InstancedShape(gl, bone, sphere(2), 128),
       gizmo: new GizmoGpu(gl, line),
       ghosts: new GhostGpu(gl),
+      ghostBones: new GhostBonesGpu(gl, line, point),
       motionPaths: new MotionPathGpu(gl, line, point),
       white: twgl.createTexture(gl, { src: [255, 255, 255, 255], width: 1, height: 1, minMag: gl.NEAREST }),
       emptyJoints: floatTexture(gl.TEXTURE_2D),
@@ -349,12 +352,12 @@ export class Renderer {
     if (this.doc && this.docGpu) this.drawMeshes(gpu, this.doc, this.docGpu, runtime, view, silhouette);
     const ghosts = !silhouette && view.onionSkin ? view.onionSkin.ghosts : [];
     if (view.onionSkin?.bonesOnly) {
-      if (this.boneLayout) ghosts.forEach((ghost) => this.drawBones(gpu, ghost.world, view, ghost));
+      if (this.boneLayout && ghosts.length) this.drawGhostBones(gpu, this.boneLayout, ghosts);
     } else if (this.doc && this.docGpu && ghosts.length) {
       this.drawGhosts(gpu, this.doc, this.docGpu, ghosts, view);
     }
     gpu.ghosts.trim(view.onionSkin?.bonesOnly ? 0 : ghosts.length);
-    if (view.bones.visible && !silhouette && this.boneLayout) this.drawBones(gpu, runtime.pose.world, view, null);
+    if (view.bones.visible && !silhouette && this.boneLayout) this.drawBones(gpu, runtime, view);
     if (view.motionPaths?.length && !silhouette) this.drawMotionPaths(gpu, view.motionPaths);
     if (view.ikHandles?.length && !silhouette) this.drawIkHandles(gpu, view.ikHandles);
     const [width, height] = this.cssSize();
@@ -490,11 +493,7 @@ export class Renderer {
     return this.selected.has(name) ? SELECTED_COLOR : BONE_COLOR;
   }
 
-  /**
-   * The bones of a pose: `world` is the drawn pose's, or an onion-skin ghost's (`ghost`: drawn in its tint,
-   * see-through, without the rim or x-ray).
-   */
-  private drawBones(gpu: Gpu, world: Float32Array, view: ViewState, ghost: GhostView | null): void {
+  private drawBones(gpu: Gpu, runtime: RigRuntimeLike, view: ViewState): void {
     const gl = this.gl;
     const layout = this.boneLayout!;
     const bones = this.doc!.skeleton.bones;
@@ -502,6 +501,7 @@ export class Renderer {
       this.selectedSource = view.bones.selected;
       this.selected = new Set(view.bones.selected);
     }
+    const world = runtime.pose.world;
     updateBoneSegments(layout, world, this.sceneRadius * 0.1);
     const shapes = view.bones.style === 'stick' ? gpu.sticks : gpu.octahedra;
     const size = view.bones.size ?? 1;
@@ -554,7 +554,7 @@ export class Renderer {
       m[13] = hy;
       m[14] = hz;
       m[15] = 1;
-      const [r, g, bl] = ghost ? ghost.color : this.boneColor(bones[b].name, view.bones.active);
+      const [r, g, bl] = this.boneColor(bones[b].name, view.bones.active);
       shapes.set(s, m, r, g, bl, 1);
       // Joint spheres at the head, and at the tail of bones without a drawn child (not for huge rigs: 128
       // triangles each, 200k of them held a software-rendered page for seconds a frame).
@@ -569,10 +569,6 @@ export class Renderer {
         m[14] = end ? tails[3 * s + 2] : hz;
         gpu.spheres.set(sphereCount++, m, r, g, bl, 1);
       }
-    }
-    if (ghost) {
-      this.drawGhostShapes(gpu, shapes, layout.bones.length, sphereCount, ghost.opacity);
-      return;
     }
     if (view.bones.xray) {
       // Bones over the mesh: forget the mesh depth, and let the mesh show through a little.
@@ -608,24 +604,17 @@ export class Renderer {
     gl.disable(gl.BLEND);
   }
 
-  /** Instanced bone shapes of a ghost: blended over the scene, not writing depth, so the drawn pose stays in front. */
-  private drawGhostShapes(gpu: Gpu, shapes: InstancedShape, count: number, spheres: number, opacity: number): void {
+  /** Bones-only onion skin: each ghost's bones as tinted lines and joint dots, over the model like x-ray bones. */
+  private drawGhostBones(gpu: Gpu, layout: BoneLayout, ghosts: readonly GhostView[]): void {
     const gl = this.gl;
+    gl.disable(gl.DEPTH_TEST);
     gl.enable(gl.BLEND);
     gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
-    gl.depthMask(false);
-    gl.useProgram(gpu.bone.program);
-    const v = this.camera.view;
-    const bu = this.boneUniforms;
-    bu.u_viewProjection = this.camera.viewProjection;
-    vec3.set(bu.u_viewDir, v[2], v[6], v[10]);
-    bu.u_alpha = opacity;
-    bu.u_outline = 0;
-    twgl.setUniforms(gpu.bone, bu);
-    shapes.draw(count);
-    gpu.spheres.draw(spheres);
-    gl.depthMask(true);
+    const dpr = typeof devicePixelRatio === 'number' ? devicePixelRatio : 1;
+    const model = mat4.identity(this.scratchModel) as Float32Array;
+    gpu.ghostBones.draw(layout, ghosts, this.sceneRadius * 0.1, this.camera.viewProjection, model, dpr);
     gl.disable(gl.BLEND);
+    gl.enable(gl.DEPTH_TEST);
   }
 
   /**
@@ -865,7 +854,9 @@ export class Renderer {
       const gl = this.gl;
       gpu.meshes.dispose();
       [gpu.line, gpu.bone, gpu.point].forEach((p) => gl.deleteProgram(p.program));
-      [gpu.octahedra, gpu.sticks, gpu.spheres, gpu.gizmo, gpu.ghosts, gpu.motionPaths].forEach((s) => s.dispose());
+      [gpu.octahedra, gpu.sticks, gpu.spheres, gpu.gizmo, gpu.ghosts, gpu.ghostBones, gpu.motionPaths].forEach((s) =>
+        s.dispose(),
+      );
       gl.deleteVertexArray(gpu.grid.vertexArrayObject ?? null);
       [gpu.white, gpu.emptyJoints, gpu.emptyMorphs].forEach((t) => gl.deleteTexture(t));
     }

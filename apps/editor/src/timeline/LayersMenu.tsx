@@ -34,7 +34,8 @@ export function LayersMenu() {
     if (base === null) return;
     const s = editorStore.getState();
     const before = s.edit.rig.clips.length;
-    if (s.run(bakeLayersCommand(base, layers, timelineStore.getState().fps)) && s.edit.rig.clips.length > before) {
+    const ran = s.run(bakeLayersCommand(base, layers, timelineStore.getState().fps));
+    if (ran && editorStore.getState().edit.rig.clips.length > before) {
       // The baked clip plays alone: the layers it holds are switched off, so they are not added twice.
       timelineStore.getState().set({ layers: [] });
       editorStore.getState().setPlayback({ clip: before });

@@ -1,0 +1,108 @@
+// Bones-only onion skin: each ghost's bones as lines head to tail with a dot at each joint, in its tint. Lines and
+// dots are a few hundred vertices where the shaded bone shapes fill many pixels (on SwiftShader four ghosts of
+// octahedra cost more than the frame itself), so this is the cheap mode. The vertex data is rebuilt only when a
+// ghost's version changes.
+import * as twgl from 'twgl.js';
+import { updateBoneSegments, type BoneLayout } from '../boneLayout';
+import type { GhostView } from '../types';
+
+const JOINT_PIXELS = 5;
+
+export class GhostBonesGpu {
+  private readonly positions: WebGLBuffer;
+  private readonly colors: WebGLBuffer;
+  private readonly lineVao: WebGLVertexArrayObject;
+  private readonly pointVao: WebGLVertexArrayObject;
+  private builtFor: { layout: BoneLayout; versions: number[] } | null = null;
+  private count = 0;
+
+  constructor(
+    private readonly gl: WebGL2RenderingContext,
+    private readonly line: twgl.ProgramInfo,
+    private readonly point: twgl.ProgramInfo,
+  ) {
+    this.positions = gl.createBuffer()!;
+    this.colors = gl.createBuffer()!;
+    this.lineVao = this.vao(line);
+    this.pointVao = this.vao(point);
+  }
+
+  private vao(program: twgl.ProgramInfo): WebGLVertexArrayObject {
+    const gl = this.gl;
+    const vao = gl.createVertexArray()!;
+    gl.bindVertexArray(vao);
+    for (const [name, buffer, size] of [
+      ['a_position', this.positions, 3],
+      ['a_color', this.colors, 4],
+    ] as const) {
+      const loc = gl.getAttribLocation(program.program, name);
+      if (loc < 0) continue;
+      gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+      gl.enableVertexAttribArray(loc);
+      gl.vertexAttribPointer(loc, size, gl.FLOAT, false, 0, 0);
+    }
+    gl.bindVertexArray(null);
+    return vao;
+  }
+
+  private build(layout: BoneLayout, ghosts: readonly GhostView[], tailLength: number): void {
+    const versions = ghosts.map((g) => g.version);
+    const built = this.builtFor;
+    if (built && built.layout === layout && versions.length === built.versions.length)
+      if (versions.every((v, i) => v === built.versions[i])) return;
+    this.builtFor = { layout, versions };
+    const n = layout.bones.length;
+    const positions = new Float32Array(6 * n * ghosts.length);
+    const colors = new Float32Array(8 * n * ghosts.length);
+    ghosts.forEach((ghost, g) => {
+      updateBoneSegments(layout, ghost.world, tailLength);
+      const [r, gr, b] = ghost.color;
+      for (let s = 0; s < n; s++) {
+        const v = 2 * (g * n + s);
+        positions.set(layout.heads.subarray(3 * s, 3 * s + 3), 3 * v);
+        positions.set(layout.tails.subarray(3 * s, 3 * s + 3), 3 * v + 3);
+        colors.set([r, gr, b, ghost.opacity, r, gr, b, ghost.opacity], 4 * v);
+      }
+    });
+    this.count = 2 * n * ghosts.length;
+    const gl = this.gl;
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.positions);
+    gl.bufferData(gl.ARRAY_BUFFER, positions, gl.DYNAMIC_DRAW);
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.colors);
+    gl.bufferData(gl.ARRAY_BUFFER, colors, gl.DYNAMIC_DRAW);
+  }
+
+  /**
+   * Draws the ghosts' bones (the caller sets blending). `tailLength`: as the drawn bones (leaves' length). Leaves the
+   * layout's heads and tails at the last ghost's pose: whoever reads them next updates them first.
+   */
+  draw(
+    layout: BoneLayout,
+    ghosts: readonly GhostView[],
+    tailLength: number,
+    viewProjection: ArrayLike<number>,
+    model: ArrayLike<number>,
+    pixelRatio: number,
+  ): void {
+    if (ghosts.length === 0 || layout.bones.length === 0) return;
+    this.build(layout, ghosts, tailLength);
+    const gl = this.gl;
+    gl.useProgram(this.line.program);
+    twgl.setUniforms(this.line, { u_viewProjection: viewProjection, u_model: model });
+    gl.bindVertexArray(this.lineVao);
+    gl.drawArrays(gl.LINES, 0, this.count);
+    gl.useProgram(this.point.program);
+    twgl.setUniforms(this.point, { u_viewProjection: viewProjection, u_pointSize: JOINT_PIXELS * pixelRatio });
+    gl.bindVertexArray(this.pointVao);
+    gl.drawArrays(gl.POINTS, 0, this.count);
+    gl.bindVertexArray(null);
+  }
+
+  dispose(): void {
+    const gl = this.gl;
+    gl.deleteVertexArray(this.lineVao);
+    gl.deleteVertexArray(this.pointVao);
+    gl.deleteBuffer(this.positions);
+    gl.deleteBuffer(this.colors);
+  }
+}
