@@ -712,7 +712,7 @@ export class Renderer {
     gl.enable(gl.BLEND);
     gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
     const dpr = typeof devicePixelRatio === 'number' ? devicePixelRatio : 1;
-    gpu.motionPaths.draw(paths, this.camera.viewProjection, mat4.identity(this.scratchModel) as Float32Array, dpr);
+    gpu.motionPaths.draw(paths, this.camera.viewProjection, mat4.identity(this.scratchModel), dpr);
     gl.disable(gl.BLEND);
     gl.enable(gl.DEPTH_TEST);
   }

@@ -16,7 +16,7 @@ const axisAngle = (axis: [number, number, number], deg: number): number[] => {
   const n = Math.hypot(...axis);
   return [...axis.map((a) => (a / n) * Math.sin(h)), Math.cos(h)];
 };
-const mul = (a: number[], b: number[]) => Array.from(quat.multiply(quat.create(), a as quat, b as quat));
+const mul = (a: number[], b: number[]) => Array.from(quat.multiply(quat.create(), a, b));
 /** Equal as rotations (q and −q are one rotation). */
 function expectSameRotation(actual: ArrayLike<number>, expected: number[], digits = 6): void {
   const a = Array.from(actual);

@@ -29,7 +29,7 @@ export class GhostBonesGpu {
 
   private vao(program: twgl.ProgramInfo): WebGLVertexArrayObject {
     const gl = this.gl;
-    const vao = gl.createVertexArray()!;
+    const vao = gl.createVertexArray();
     gl.bindVertexArray(vao);
     for (const [name, buffer, size] of [
       ['a_position', this.positions, 3],

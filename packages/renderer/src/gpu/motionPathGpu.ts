@@ -42,7 +42,7 @@ export class MotionPathGpu {
 
   private vao(program: twgl.ProgramInfo): WebGLVertexArrayObject {
     const gl = this.gl;
-    const vao = gl.createVertexArray()!;
+    const vao = gl.createVertexArray();
     gl.bindVertexArray(vao);
     const bind = (name: string, buffer: WebGLBuffer, size: number) => {
       const loc = gl.getAttribLocation(program.program, name);
