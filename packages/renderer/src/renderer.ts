@@ -10,14 +10,32 @@ import { matricesToDualQuaternions } from './gpu/dualQuaternion';
 import { DocumentGpu, type SyncCounts } from './gpu/documentGpu';
 import { InstancedShape } from './gpu/boneGpu';
 import { GizmoGpu } from './gpu/gizmoGpu';
+import { GhostGpu } from './gpu/ghostGpu';
+import { GhostBonesGpu } from './gpu/ghostBonesGpu';
+import { MotionPathGpu } from './gpu/motionPathGpu';
 import { layoutGizmo } from './gizmo/layout';
 import { octahedron, sphere, stick } from './gpu/shapes';
 import { MAX_MORPH_TARGETS, MESH_ATTRIBUTES, ShadeMode, SkinMode, type MeshVariant } from './gpu/meshShader';
 import { FULL_VARIANT, MeshPrograms } from './gpu/meshPrograms';
-import { boneFragmentShader, boneVertexShader, lineFragmentShader, lineVertexShader } from './gpu/overlayShaders';
+import {
+  boneFragmentShader,
+  boneVertexShader,
+  lineFragmentShader,
+  lineVertexShader,
+  pointFragmentShader,
+  pointVertexShader,
+} from './gpu/overlayShaders';
 import { MeshPicker } from './picking/meshPicker';
 import { createRay, distanceToSegment2d, projectToCanvas } from './picking/ray';
-import type { IkHandleView, MeshHit, RigRuntimeLike, ViewSkinningMethod, ViewState } from './types';
+import type {
+  GhostView,
+  IkHandleView,
+  MeshHit,
+  MotionPathView,
+  RigRuntimeLike,
+  ViewSkinningMethod,
+  ViewState,
+} from './types';
 
 export interface RendererOptions {
   /** Keep the drawn frame readable after compositing (tests, screenshots). */
@@ -42,12 +60,16 @@ interface Gpu {
   readonly mesh: twgl.ProgramInfo;
   readonly line: twgl.ProgramInfo;
   readonly bone: twgl.ProgramInfo;
+  readonly point: twgl.ProgramInfo;
   readonly grid: twgl.VertexArrayInfo;
   readonly gridVertexCount: number;
   readonly octahedra: InstancedShape;
   readonly sticks: InstancedShape;
   readonly spheres: InstancedShape;
   readonly gizmo: GizmoGpu;
+  readonly ghosts: GhostGpu;
+  readonly ghostBones: GhostBonesGpu;
+  readonly motionPaths: MotionPathGpu;
   readonly white: WebGLTexture;
   readonly emptyJoints: WebGLTexture;
   readonly emptyMorphs: WebGLTexture;
@@ -108,6 +130,9 @@ export class Renderer {
   private readonly variant: { -readonly [K in keyof MeshVariant]: MeshVariant[K] } = { ...FULL_VARIANT };
   /** Skinning method per instance of the last frame, so picking hits the surface that was drawn. */
   private drawnMethods: ('linear' | 'dualQuaternion')[] = [];
+  /** Per instance of the ghosts being drawn: dual quaternions (reused, no allocation per frame). */
+  private readonly ghostDq: boolean[] = [];
+  private readonly ghostColor = new Float32Array(4);
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -157,6 +182,7 @@ export class Renderer {
     const mesh = meshes.get(FULL_VARIANT);
     const line = this.program(lineVertexShader, lineFragmentShader);
     const bone = this.program(boneVertexShader, boneFragmentShader);
+    const point = this.program(pointVertexShader, pointFragmentShader);
     const grid = gridLines();
     const gridInfo = twgl.createBufferInfoFromArrays(gl, {
       a_position: { numComponents: 3, data: grid.positions },
@@ -176,12 +202,16 @@ export class Renderer {
       mesh,
       line,
       bone,
+      point,
       grid: twgl.createVertexArrayInfo(gl, line, gridInfo),
       gridVertexCount: grid.positions.length / 3,
       octahedra: new InstancedShape(gl, bone, octahedron(), 64),
       sticks: new InstancedShape(gl, bone, stick(), 64),
       spheres: new InstancedShape(gl, bone, sphere(2), 128),
       gizmo: new GizmoGpu(gl, line),
+      ghosts: new GhostGpu(gl),
+      ghostBones: new GhostBonesGpu(gl, line, point),
+      motionPaths: new MotionPathGpu(gl, line, point),
       white: twgl.createTexture(gl, { src: [255, 255, 255, 255], width: 1, height: 1, minMag: gl.NEAREST }),
       emptyJoints: floatTexture(gl.TEXTURE_2D),
       emptyMorphs: floatTexture(gl.TEXTURE_2D_ARRAY),
@@ -322,7 +352,15 @@ export class Renderer {
 
     if (view.grid && !silhouette) this.drawGrid(gpu);
     if (this.doc && this.docGpu) this.drawMeshes(gpu, this.doc, this.docGpu, runtime, view, silhouette);
+    const ghosts = !silhouette && view.onionSkin ? view.onionSkin.ghosts : [];
+    if (view.onionSkin?.bonesOnly) {
+      if (this.boneLayout && ghosts.length) this.drawGhostBones(gpu, this.boneLayout, ghosts);
+    } else if (this.doc && this.docGpu && ghosts.length) {
+      this.drawGhosts(gpu, this.doc, this.docGpu, ghosts, view);
+    }
+    gpu.ghosts.trim(view.onionSkin?.bonesOnly ? 0 : ghosts.length);
     if (view.bones.visible && !silhouette && this.boneLayout) this.drawBones(gpu, runtime, view);
+    if (view.motionPaths?.length && !silhouette) this.drawMotionPaths(gpu, view.motionPaths);
     if (view.ikHandles?.length && !silhouette) this.drawIkHandles(gpu, view.ikHandles);
     if (view.vertexMarks?.length && !silhouette) this.drawVertexMarks(gpu, view.vertexMarks);
     const [width, height] = this.cssSize();
@@ -570,6 +608,124 @@ export class Renderer {
     gl.disable(gl.BLEND);
   }
 
+  /** Bones-only onion skin: each ghost's bones as tinted lines and joint dots, over the model like x-ray bones. */
+  private drawGhostBones(gpu: Gpu, layout: BoneLayout, ghosts: readonly GhostView[]): void {
+    const gl = this.gl;
+    gl.disable(gl.DEPTH_TEST);
+    gl.enable(gl.BLEND);
+    gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+    const dpr = typeof devicePixelRatio === 'number' ? devicePixelRatio : 1;
+    const model = mat4.identity(this.scratchModel) as Float32Array;
+    gpu.ghostBones.draw(layout, ghosts, this.sceneRadius * 0.1, this.camera.viewProjection, model, dpr);
+    gl.disable(gl.BLEND);
+    gl.enable(gl.DEPTH_TEST);
+  }
+
+  /**
+   * Onion-skin ghosts of the meshes: each ghost's own joint texture (GhostGpu) read by the same skinning
+   * shader variants as the model, shaded in one tint and blended, not writing depth.
+   */
+  private drawGhosts(
+    gpu: Gpu,
+    doc: RigDocument,
+    docGpu: DocumentGpu,
+    ghosts: readonly GhostView[],
+    view: ViewState,
+  ): void {
+    const gl = this.gl;
+    const u = this.meshUniforms;
+    const morphWeights = u.u_morphWeights as Float32Array;
+    const dq = this.ghostDq;
+    dq.length = doc.instances.length;
+    for (let i = 0; i < doc.instances.length; i++)
+      dq[i] = this.method(view, doc.instances[i].mesh) === 'dual-quaternion';
+    gl.enable(gl.BLEND);
+    gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+    gl.depthMask(false);
+    // A ghost where the model already is (the parts that do not move) stays behind it: only what moved shows.
+    gl.depthFunc(gl.LESS);
+    gl.enable(gl.POLYGON_OFFSET_FILL);
+    gl.polygonOffset(1, 4);
+    u.u_viewProjection = this.camera.viewProjection;
+    u.u_eye = this.camera.eye;
+    u.u_weightJoint = -1;
+    u.u_rigidWeight = 0;
+    const color = this.ghostColor;
+    ghosts.forEach((ghost, g) => {
+      const textures = gpu.ghosts.prepare(g, ghost, docGpu.instances, dq);
+      color[0] = ghost.color[0];
+      color[1] = ghost.color[1];
+      color[2] = ghost.color[2];
+      color[3] = ghost.opacity;
+      u.u_ghostColor = color;
+      for (let i = 0; i < doc.instances.length; i++) {
+        const instance = doc.instances[i];
+        const inst = docGpu.instances[i];
+        const mesh = doc.meshes[instance.mesh];
+        if (!mesh || !inst) continue;
+        const node = inst.node;
+        if (node >= 0) this.scratchModel.set(ghost.world.subarray(16 * node, 16 * node + 16));
+        else mat4.identity(this.scratchModel);
+        mat3.normalFromMat4(this.scratchNormal, this.scratchModel);
+        gl.frontFace(mat4.determinant(this.scratchModel) < 0 ? gl.CW : gl.CCW);
+        u.u_model = this.scratchModel;
+        u.u_normalMatrix = this.scratchNormal;
+        const texture = textures[i];
+        u.u_joints = texture ? texture.texture : gpu.emptyJoints;
+        const skinMode = texture ? (dq[i] ? SkinMode.DualQuaternion : SkinMode.Linear) : SkinMode.None;
+        const source =
+          (node >= 0 ? ghost.morphWeights.get(node) : undefined) ?? instance.morphWeights ?? mesh.morphWeights;
+        morphWeights.fill(0);
+        for (let t = 0; t < Math.min(MAX_MORPH_TARGETS, source.length); t++) morphWeights[t] = source[t];
+        for (let p = 0; p < mesh.primitives.length; p++) {
+          const primitive = mesh.primitives[p];
+          const prim = docGpu.primitives[instance.mesh][p];
+          const material = primitive.material >= 0 ? doc.materials[primitive.material] : undefined;
+          if (material?.doubleSided) gl.disable(gl.CULL_FACE);
+          else gl.enable(gl.CULL_FACE);
+          const variant = this.variant;
+          variant.skin = prim.influences ? skinMode : SkinMode.None;
+          variant.eight = prim.influences === 8;
+          variant.morph = prim.morphCount > 0;
+          variant.shade = ShadeMode.Ghost;
+          variant.flat = view.flatShading || !primitive.normals;
+          variant.texture = false;
+          u.u_morphCount = Math.min(MAX_MORPH_TARGETS, prim.morphCount);
+          u.u_morphs = prim.morphTexture ?? gpu.emptyMorphs;
+          u.u_baseTexture = gpu.white;
+          const program = gpu.meshes.get(variant);
+          gl.useProgram(program.program);
+          twgl.setUniforms(program, u);
+          gl.bindVertexArray(prim.triangles.vertexArrayObject!);
+          twgl.drawBufferInfo(gl, prim.triangles, gl.TRIANGLES);
+        }
+      }
+    });
+    gl.depthMask(true);
+    gl.depthFunc(gl.LEQUAL);
+    gl.disable(gl.POLYGON_OFFSET_FILL);
+    gl.disable(gl.BLEND);
+    gl.disable(gl.CULL_FACE);
+    gl.frontFace(gl.CCW);
+  }
+
+  /** Motion paths over the model and bones (not hidden by them: a path is read whole, as in Blender's x-ray). */
+  private drawMotionPaths(gpu: Gpu, paths: readonly MotionPathView[]): void {
+    const gl = this.gl;
+    gl.disable(gl.DEPTH_TEST);
+    gl.enable(gl.BLEND);
+    gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+    const dpr = typeof devicePixelRatio === 'number' ? devicePixelRatio : 1;
+    gpu.motionPaths.draw(paths, this.camera.viewProjection, mat4.identity(this.scratchModel), dpr);
+    gl.disable(gl.BLEND);
+    gl.enable(gl.DEPTH_TEST);
+  }
+
+  /** How many ghost joint textures were uploaded since the renderer was created (re-sampling costs, for tests). */
+  ghostUploads(): number {
+    return this.gpu?.ghosts.uploads ?? 0;
+  }
+
   /** IK handles over everything (depth cleared): tips green (pinned: red), poles violet and smaller. */
   private drawIkHandles(gpu: Gpu, handles: readonly IkHandleView[]): void {
     const m = this.scratchBone;
@@ -723,8 +879,10 @@ export class Renderer {
     if (gpu && !this.contextLost) {
       const gl = this.gl;
       gpu.meshes.dispose();
-      [gpu.line, gpu.bone].forEach((p) => gl.deleteProgram(p.program));
-      [gpu.octahedra, gpu.sticks, gpu.spheres, gpu.gizmo].forEach((s) => s.dispose());
+      [gpu.line, gpu.bone, gpu.point].forEach((p) => gl.deleteProgram(p.program));
+      [gpu.octahedra, gpu.sticks, gpu.spheres, gpu.gizmo, gpu.ghosts, gpu.ghostBones, gpu.motionPaths].forEach((s) =>
+        s.dispose(),
+      );
       gl.deleteVertexArray(gpu.grid.vertexArrayObject ?? null);
       [gpu.white, gpu.emptyJoints, gpu.emptyMorphs].forEach((t) => gl.deleteTexture(t));
     }
