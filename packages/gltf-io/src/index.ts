@@ -12,3 +12,17 @@ export { skinErrors, validateWithKhronos, type KhronosReport } from './validate'
 export { posePrimitives, findClip, type PoseOptions, type PoseReport, type PosedPrimitive } from './pose';
 export { readBvh, type BvhResult } from './bvh/readBvh';
 export { BvhError, checkBvh, type BvhErrorCode } from './bvh/checkBvh';
+export {
+  PRESETS,
+  presetById,
+  BONE_NAMINGS,
+  ExportError,
+  isExportError,
+  VRM_REQUIRED_BONES,
+  type ExportPreset,
+  type PresetId,
+  type BoneNaming,
+  type PresetOptions,
+  type ExportErrorCode,
+  type VrmMeta,
+} from './export/presets';

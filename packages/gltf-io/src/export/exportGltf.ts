@@ -5,6 +5,11 @@ import { gltfIO, WRITABLE_EXTENSIONS } from '../io';
 import type { GltfSource } from '../source';
 import { nameFilesAfter } from './fileNames';
 import { writeBack } from './writeBack';
+import { checkDocument } from './presets/checkDocument';
+import { applyPreset, type PresetOptions } from './presets/applyPreset';
+import { ExportError } from './presets/exportError';
+import { presetById, PRESETS, type PresetId } from './presets/presets';
+import { attachVrm } from './presets/vrm';
 
 export interface ExportOptions {
   readonly format?: 'glb' | 'gltf';
@@ -20,6 +25,9 @@ export interface ExportOptions {
    * copy, which on a 100,000-node file saves seconds. The editor exports the same source many times: not there.
    */
   readonly lastUseOfSource?: boolean;
+  /** What the file is for (presets/presets.ts): 'gltf' (default) keeps everything; engines get what they need. */
+  readonly preset?: PresetId;
+  readonly presetOptions?: PresetOptions;
 }
 
 export type ExportResult =
@@ -48,13 +56,22 @@ export async function exportGltf(
   options: ExportOptions = {},
 ): Promise<ExportResult> {
   const warnings: string[] = [];
-  const gltf = await writeBack(document, source, {
+  const warn = (message: string) => void warnings.push(message);
+  const preset = presetById(options.preset ?? 'gltf');
+  if (!preset)
+    throw new ExportError('bad-option', '', `no preset "${options.preset}" (${PRESETS.map((p) => p.id).join(', ')})`);
+  // Everything that can refuse runs before the write: a refused export writes nothing.
+  const prepared = applyPreset(checkDocument(document, warn), source, preset, options.presetOptions ?? {}, warn);
+  const gltf = await writeBack(prepared.document, source, {
     maxInfluences: options.maxInfluences,
-    warn: (message) => warnings.push(message),
+    warn,
     inPlace: options.lastUseOfSource ?? false,
+    names: prepared.names,
   });
+  if (prepared.vrm) attachVrm(gltf, prepared.vrm.humanoid, prepared.vrm.meta, prepared.vrm.meshBones);
   dropUnusedBuffers(gltf);
   for (const name of source?.extensionsUsed ?? []) {
+    if (prepared.vrm && name === 'VRMC_vrm') continue; // written again from the bone roles
     if (!WRITABLE_EXTENSIONS.has(name))
       warnings.push(`extension "${name}" is not one Bonework can read or write; the export leaves it out`);
   }

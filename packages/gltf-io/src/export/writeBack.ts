@@ -23,6 +23,8 @@ export interface WriteOptions {
   readonly warn: (message: string) => void;
   /** Write into the source's Document itself (its last use) rather than a copy. */
   readonly inPlace?: boolean;
+  /** Bone name → node name written (a preset's unique or engine names); absent: the file's names. */
+  readonly names?: ReadonlyMap<string, string> | null;
 }
 
 /**
@@ -95,7 +97,7 @@ class WriteContext {
       const node = fileIndex >= 0 ? fileNodes[fileIndex] : this.gltf.createNode();
       used.add(node);
       const renamed = from < 0 || importedBones[from].name !== bone.name;
-      const name = renamed ? bone.name : this.source!.nodeNames[fileIndex];
+      const name = this.options.names?.get(bone.name) ?? (renamed ? bone.name : this.source!.nodeNames[fileIndex]);
       if (node.getName() !== name) node.setName(name);
       // A rest the editor did not replace keeps the file's values (and costs no graph event per node).
       if (fileIndex < 0 || bone.rest !== importedBones[from].rest)

@@ -13,5 +13,5 @@ export {
 } from './boneMap';
 export { readBoneName, nameWords } from './names';
 export { rolesByStructure } from './structure';
-export { HUMANOID_ROLES, type Side } from './roles';
+export { HUMANOID_ROLES, CENTRE_ROLES, LIMB_PARTS, FINGERS, fingerRole, limbRole, type Side } from './roles';
 export { RetargetError, type RetargetErrorCode } from './errors';

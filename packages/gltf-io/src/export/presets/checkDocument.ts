@@ -1,0 +1,73 @@
+// Bad input on export, checked before anything is written (every export, whatever the preset): what would
+// make a broken file is an ExportError naming the part; what glTF cannot hold and nothing depends on (a clip
+// with no keys, a track with no keys) is left out with a warning. The document given is never changed.
+import type { Clip, RigDocument } from '@bonework/skeleton';
+import { ExportError } from './exportError';
+
+function firstNotFinite(values: ArrayLike<number>): number {
+  for (let i = 0; i < values.length; i++) if (!Number.isFinite(values[i])) return i;
+  return -1;
+}
+
+function notFinite(part: string, what: string, values: ArrayLike<number>, per: number): void {
+  const at = firstNotFinite(values);
+  if (at < 0) return;
+  const element = Math.floor(at / per);
+  throw new ExportError(
+    'not-finite',
+    part,
+    `${what} ${element} is ${String(values[at])}; every value must be a finite number`,
+  );
+}
+
+/** The document as it can be written, or an ExportError for what cannot; `warn` says what was left out. */
+export function checkDocument(doc: RigDocument, warn: (message: string) => void): RigDocument {
+  const seen = new Set<string>();
+  for (const bone of doc.skeleton.bones) {
+    if (seen.has(bone.name))
+      throw new ExportError(
+        'name-clash',
+        `bone "${bone.name}"`,
+        'two bones have this name; rename one before exporting',
+      );
+    seen.add(bone.name);
+    const { translation, rotation, scale } = bone.rest;
+    notFinite(`bone "${bone.name}"`, 'rest value', [...translation, ...rotation, ...scale], 1);
+  }
+  for (const skin of doc.skins) {
+    if (skin.joints.length === 0)
+      throw new ExportError(
+        'empty-skin',
+        `skin "${skin.name}"`,
+        'has no joints (glTF needs at least one); bind the mesh again',
+      );
+    notFinite(`skin "${skin.name}"`, 'inverse bind matrix of joint', skin.inverseBindMatrices, 16);
+  }
+  doc.meshes.forEach((mesh, m) =>
+    mesh.primitives.forEach((primitive, p) =>
+      notFinite(`mesh "${mesh.name || m}" primitive ${p}`, 'position of vertex', primitive.positions, 3),
+    ),
+  );
+  let changed = false;
+  const clips: Clip[] = [];
+  for (const clip of doc.clips) {
+    const tracks = clip.tracks.filter((track) => {
+      const part = `clip "${clip.name}" track ${track.target}.${track.path}`;
+      if (track.times.length === 0) {
+        warn(`${part} has no keys; left out`);
+        return false;
+      }
+      notFinite(part, 'key time', track.times, 1);
+      notFinite(part, 'value of key', track.values, track.values.length / track.times.length);
+      return true;
+    });
+    if (tracks.length === 0) {
+      warn(`clip "${clip.name}" has no keys (glTF needs at least one channel); left out`);
+      changed = true;
+      continue;
+    }
+    changed ||= tracks.length !== clip.tracks.length;
+    clips.push(tracks.length === clip.tracks.length ? clip : { ...clip, tracks });
+  }
+  return changed ? { ...doc, clips } : doc;
+}
