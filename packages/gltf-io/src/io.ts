@@ -1,6 +1,7 @@
 import { PlatformIO, Logger, Verbosity, type Document, type JSONDocument } from '@gltf-transform/core';
 import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
 import { keepWhatTheWriterDrops } from './fidelity';
+import { VrmExtension } from './export/presets/vrm';
 
 /**
  * An I/O for glTF-Transform that never touches the network or the file system: bytes in, bytes out.
@@ -39,7 +40,8 @@ let shared: MemoryIO | null = null;
 export function gltfIO(): PlatformIO {
   if (!shared) {
     shared = new MemoryIO();
-    shared.setLogger(new Logger(Verbosity.SILENT)).registerExtensions(ALL_EXTENSIONS);
+    // VRMC_vrm is written by the VRM preset only (its read does nothing: a VRM's map is rebuilt from the roles).
+    shared.setLogger(new Logger(Verbosity.SILENT)).registerExtensions([...ALL_EXTENSIONS, VrmExtension]);
   }
   return shared;
 }

@@ -27,7 +27,15 @@ export interface ThreeModel {
  * need a DOM), and every buffer becomes a data: URI so that nothing is read through a file loader.
  */
 export async function loadThree(path: string): Promise<ThreeModel> {
-  const { json, buffers } = readAsJson(path);
+  return loadParsed(readAsJson(path));
+}
+
+/** The same, from GLB bytes in memory. */
+export async function loadThreeBytes(glb: Uint8Array): Promise<ThreeModel> {
+  return loadParsed(glbAsJson(glb));
+}
+
+async function loadParsed({ json, buffers }: { json: any; buffers: Uint8Array[] }): Promise<ThreeModel> {
   delete json.images;
   delete json.textures;
   delete json.samplers;
@@ -67,6 +75,10 @@ function readAsJson(path: string): { json: any; buffers: Uint8Array[] } {
     );
     return { json, buffers };
   }
+  return glbAsJson(bytes);
+}
+
+function glbAsJson(bytes: Uint8Array): { json: any; buffers: Uint8Array[] } {
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const jsonLength = view.getUint32(12, true);
   const json = JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + jsonLength)));

@@ -162,6 +162,8 @@ export class VrmExtension extends Extension {
       specVersion: '1.0',
       meta: this.data.meta,
       humanoid: { humanBones },
+      // No expressions of its own (no blend shapes are made), but the object: viewers look at with it present.
+      expressions: { preset: {}, custom: {} },
       firstPerson: { meshAnnotations: this.data.meshNodes.map((node) => ({ node: index(node), type: 'auto' })) },
       lookAt: {
         type: 'bone',
