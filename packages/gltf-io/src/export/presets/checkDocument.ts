@@ -31,8 +31,15 @@ export function checkDocument(doc: RigDocument, warn: (message: string) => void)
         'two bones have this name; rename one before exporting',
       );
     seen.add(bone.name);
-    const { translation, rotation, scale } = bone.rest;
-    notFinite(`bone "${bone.name}"`, 'rest value', [...translation, ...rotation, ...scale], 1);
+    for (const field of ['translation', 'rotation', 'scale'] as const) {
+      const values = bone.rest[field];
+      if (values.some((v) => !Number.isFinite(v)))
+        throw new ExportError(
+          'not-finite',
+          `bone "${bone.name}"`,
+          `rest ${field} is (${values.join(', ')}); every value must be a finite number`,
+        );
+    }
   }
   for (const skin of doc.skins) {
     if (skin.joints.length === 0)
