@@ -163,17 +163,28 @@ export async function revertToSaved(): Promise<void> {
   await openSet(origin);
 }
 
-export async function exportDocument(format: ExportFormat): Promise<void> {
+/**
+ * Exports and downloads the document, for a preset when one is given (the Export dialog). Resolves to the
+ * refusal's message when the export is refused (then nothing is downloaded), else to null.
+ */
+export async function exportDocument(
+  format: ExportFormat,
+  preset: Parameters<typeof exportFiles>[3] = {},
+  report: 'banner' | 'return' = 'banner',
+): Promise<string | null> {
   const s = store.getState();
   try {
-    const { files, warnings } = await exportFiles(s.edit.rig, s.source, format);
+    const { files, warnings } = await exportFiles(s.edit.rig, s.source, format, preset);
     for (const file of files) download(file);
     store.getState().markSaved();
     store
       .getState()
       .setStatus(`Exported ${files.map((f) => f.name).join(', ')}` + (warnings.length ? ` (${warnings[0]})` : ''));
+    return null;
   } catch (error) {
-    store.getState().showError(`Export failed: ${error instanceof Error ? error.message : String(error)}`);
+    const message = `Export failed: ${error instanceof Error ? error.message : String(error)}`;
+    if (report === 'banner') store.getState().showError(message);
+    return message;
   }
 }
 

@@ -1,6 +1,6 @@
 // The one place the editor talks to @bonework/gltf-io: file sets in, downloads out.
 // gltf-io (with glTF-Transform) is loaded as its own chunk, so that the editor shell draws while it loads.
-import type { GltfInput, GltfSource, ImportResult } from '@bonework/gltf-io';
+import type { ExportOptions, GltfInput, GltfSource, ImportResult } from '@bonework/gltf-io';
 import type { Clip, RigDocument, Skeleton } from '@bonework/skeleton';
 import { documentNameOf, type FileSet, type NamedBytes } from '../model/fileSet';
 import type { SourceMapping } from './importProtocol';
@@ -109,10 +109,11 @@ export async function exportFiles(
   rig: RigDocument,
   source: GltfSource | null,
   format: ExportFormat,
+  preset: Pick<ExportOptions, 'preset' | 'presetOptions'> = {},
 ): Promise<{ files: NamedBytes[]; warnings: readonly string[] }> {
   const { exportGltf } = await loadGltfIo();
   const basename = safeFileName(rig.name);
-  const result = await exportGltf(rig, source, { format, basename });
+  const result = await exportGltf(rig, source, { format, basename, ...preset });
   if (result.format === 'glb')
     return { files: [{ name: `${basename}.glb`, bytes: result.glb }], warnings: result.warnings };
   const json = embedResources(result.files, `${basename}.gltf`);

@@ -1,4 +1,4 @@
-// Modal dialogs: the confirmation before losing unsaved work, the shortcut list, About, and Import animations.
+// Modal dialogs: the confirmation before losing unsaved work, the shortcut list, About, Export and Import animations.
 import { useEffect, useRef, type ReactNode } from 'react';
 import {
   applyAnimationImport,
@@ -7,6 +7,7 @@ import {
   usePendingImport,
 } from '../files/animationImport';
 import { SHORTCUTS } from '../keyboard/shortcuts';
+import { ExportDialogBody } from './ExportDialog';
 import { useEditor } from '../store/store';
 
 function Dialog({
@@ -102,6 +103,13 @@ export function PanelDialogs() {
             Close
           </button>
         </div>
+      </Dialog>
+    );
+  }
+  if (panel === 'export') {
+    return (
+      <Dialog label="Export" onClose={close}>
+        <ExportDialogBody onClose={close} />
       </Dialog>
     );
   }

@@ -74,6 +74,13 @@ export function Toolbar() {
         <button type="button" onClick={() => void revertToSaved()} disabled={!canRevert}>
           Revert to saved
         </button>
+        <button
+          type="button"
+          onClick={() => openPanel('export')}
+          title="Export for an engine: glTF, Godot, Unity, Unreal, VRM"
+        >
+          Export…
+        </button>
         <button type="button" onClick={() => void exportDocument('glb')}>
           Export GLB
         </button>

@@ -43,7 +43,7 @@ export interface Playback {
   readonly playing: boolean;
 }
 
-export type Panel = 'about' | 'shortcuts' | null;
+export type Panel = 'about' | 'shortcuts' | 'export' | null;
 
 export interface AutosaveState {
   /** `full`: the last write failed for want of storage; `elsewhere`: another tab edits and autosaves. */

@@ -1,7 +1,7 @@
 // Engines build one skeleton per skin from its joints and want a single root joint above the rest (Unreal
 // refuses a skin with two; Godot and Unity make up a root of their own otherwise). Where a skin's joints have
 // several top joints, their common ancestor becomes a joint, or a new root bone is put above their trees.
-import { Matrix4 } from 'three';
+import { mat4 } from 'gl-matrix';
 import { edits, restWorldMatrices, type Bone, type RigDocument, type Skin } from '@bonework/skeleton';
 import { commonRoot } from '../../skinRoot';
 
@@ -45,9 +45,10 @@ function inverseBindFor(doc: RigDocument, skin: Skin, bone: number): Float32Arra
   const world = restWorldMatrices(doc.skeleton);
   const index = new Map(doc.skeleton.bones.map((b, i) => [b.name, i]));
   const first = index.get(skin.joints[0])!;
-  const worldOf = (b: number) => new Matrix4().fromArray(world, 16 * b);
-  const bindSpace = worldOf(first).multiply(new Matrix4().fromArray(skin.inverseBindMatrices, 0));
-  return Float32Array.from(worldOf(bone).invert().multiply(bindSpace).elements);
+  const worldOf = (b: number) => world.subarray(16 * b, 16 * b + 16);
+  const bindSpace = mat4.multiply(mat4.create(), worldOf(first), skin.inverseBindMatrices.subarray(0, 16));
+  const inverse = mat4.invert(mat4.create(), worldOf(bone))!;
+  return Float32Array.from(mat4.multiply(mat4.create(), inverse, bindSpace));
 }
 
 /** Every skin with one root joint; `rootName` names the bone added when the joints share no ancestor. */
