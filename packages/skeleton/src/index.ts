@@ -16,7 +16,14 @@ export { writeDualQuaternion } from './skin/dualQuaternion';
 export * from './runtime';
 export * from './skin/skin';
 export * from './skin/unboundBones';
-export { TriangleBvh, createHit, type Facing, type TriangleHit } from './mesh/triangleBvh';
+export {
+  TriangleBvh,
+  createHit,
+  createSurfacePoint,
+  type Facing,
+  type TriangleHit,
+  type SurfacePoint,
+} from './mesh/triangleBvh';
 export * from './serialize/skeleton';
 export * from './serialize/skin';
 export { readRigDocument, readTransform } from './serialize/document';

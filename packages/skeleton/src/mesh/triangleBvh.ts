@@ -20,6 +20,20 @@ export function createHit(): TriangleHit {
   return { t: Infinity, triangle: -1, u: 0, v: 0 };
 }
 
+/** The result of a nearest-point query; reuse one object across queries. */
+export interface SurfacePoint {
+  /** Squared distance from the query point. */
+  distanceSquared: number;
+  triangle: number;
+  /** Barycentric weights of the triangle's 2nd and 3rd vertex (the 1st is 1 − u − v). */
+  u: number;
+  v: number;
+}
+
+export function createSurfacePoint(): SurfacePoint {
+  return { distanceSquared: Infinity, triangle: -1, u: 0, v: 0 };
+}
+
 const LEAF_SIZE = 4;
 const EPSILON = 1e-12;
 
@@ -350,4 +364,107 @@ export class TriangleBvh {
     }
     return false;
   }
+
+  /**
+   * The point of the triangles nearest to (x, y, z), closer than √`point.distanceSquared` (pass Infinity for
+   * no limit). Returns whether it found one; `point` is updated only then. Nodes are visited nearest box
+   * first and skipped once their box is farther than the best point so far.
+   */
+  closestPoint(x: number, y: number, z: number, point: SurfacePoint): boolean {
+    if (this.order.length === 0) return false;
+    const { bounds: b, child, start, count, corners: p, stack } = this;
+    const boxDistance = (node: number): number => {
+      const o = 6 * node;
+      const dx = Math.max(b[o] - x, 0, x - b[o + 3]),
+        dy = Math.max(b[o + 1] - y, 0, y - b[o + 4]),
+        dz = Math.max(b[o + 2] - z, 0, z - b[o + 5]);
+      return dx * dx + dy * dy + dz * dz;
+    };
+    let top = 0;
+    stack[top++] = 0;
+    let found = false;
+    while (top > 0) {
+      const node = stack[--top];
+      if (!(boxDistance(node) < point.distanceSquared)) continue;
+      const first = child[node];
+      if (first >= 0) {
+        // The nearer child last, so that it is searched first and prunes the other.
+        const near = boxDistance(first) <= boxDistance(first + 1) ? first : first + 1;
+        stack[top++] = near === first ? first + 1 : first;
+        stack[top++] = near;
+        continue;
+      }
+      for (let i = start[node], end = start[node] + count[node]; i < end; i++) {
+        closestOnTriangle(p, 9 * i, x, y, z, scratch);
+        const dx = scratch[0] - x,
+          dy = scratch[1] - y,
+          dz = scratch[2] - z;
+        const d = dx * dx + dy * dy + dz * dz;
+        if (!(d < point.distanceSquared)) continue;
+        point.distanceSquared = d;
+        point.triangle = this.order[i];
+        point.u = scratch[3];
+        point.v = scratch[4];
+        found = true;
+      }
+    }
+    return found;
+  }
+}
+
+/** Closest point x, y, z and barycentric u, v (of the 2nd and 3rd corner) of one query. */
+const scratch = new Float64Array(5);
+
+/**
+ * The point of triangle `c[o..o+9]` nearest to p, by the Voronoi regions of its corners and edges (Ericson,
+ * Real-Time Collision Detection, 5.1.5), into out = [x, y, z, u, v].
+ */
+function closestOnTriangle(c: Float64Array, o: number, px: number, py: number, pz: number, out: Float64Array): void {
+  const ax = c[o],
+    ay = c[o + 1],
+    az = c[o + 2];
+  const abx = c[o + 3] - ax,
+    aby = c[o + 4] - ay,
+    abz = c[o + 5] - az;
+  const acx = c[o + 6] - ax,
+    acy = c[o + 7] - ay,
+    acz = c[o + 8] - az;
+  const apx = px - ax,
+    apy = py - ay,
+    apz = pz - az;
+  const set = (u: number, v: number) => {
+    out[0] = ax + u * abx + v * acx;
+    out[1] = ay + u * aby + v * acy;
+    out[2] = az + u * abz + v * acz;
+    out[3] = u;
+    out[4] = v;
+  };
+  const d1 = abx * apx + aby * apy + abz * apz,
+    d2 = acx * apx + acy * apy + acz * apz;
+  if (d1 <= 0 && d2 <= 0) return set(0, 0);
+  const bpx = px - c[o + 3],
+    bpy = py - c[o + 4],
+    bpz = pz - c[o + 5];
+  const d3 = abx * bpx + aby * bpy + abz * bpz,
+    d4 = acx * bpx + acy * bpy + acz * bpz;
+  if (d3 >= 0 && d4 <= d3) return set(1, 0);
+  const vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return set(d1 / (d1 - d3 || 1), 0);
+  const cpx = px - c[o + 6],
+    cpy = py - c[o + 7],
+    cpz = pz - c[o + 8];
+  const d5 = abx * cpx + aby * cpy + abz * cpz,
+    d6 = acx * cpx + acy * cpy + acz * cpz;
+  if (d6 >= 0 && d5 <= d6) return set(0, 1);
+  const vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return set(0, d2 / (d2 - d6 || 1));
+  const va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+    const w = (d4 - d3) / (d4 - d3 + (d5 - d6) || 1);
+    return set(1 - w, w);
+  }
+  const sum = va + vb + vc;
+  // A degenerate (zero-area) triangle that reached here: its first corner stands for it.
+  if (!(sum > 0)) return set(0, 0);
+  return set(vb / sum, vc / sum);
 }

@@ -323,7 +323,7 @@ function hasSurface(triangles: Uint32Array, hidden: Uint8Array): boolean {
 }
 
 /** Area-weighted vertex normals (zero for a vertex without triangles). */
-function vertexNormals(positions: Float64Array, n: number, triangles: Uint32Array): Float64Array {
+export function vertexNormals(positions: Float64Array, n: number, triangles: Uint32Array): Float64Array {
   const normals = new Float64Array(3 * n);
   for (let f = 0; f < triangles.length; f += 3) {
     const a = 3 * triangles[f],

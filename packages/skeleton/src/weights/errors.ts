@@ -16,7 +16,9 @@ export type WeightsInputErrorCode =
   | 'no-bones' // a bind needs at least one bone segment
   | 'too-many-bones' // joint indices are 16-bit
   | 'bad-positions' // positions length is not a multiple of 3 (a coordinate that is not finite is repaired, not refused)
-  | 'bad-indices'; // an index is not below the vertex count, or the length is not a multiple of 3
+  | 'bad-indices' // an index is not below the vertex count, or the length is not a multiple of 3
+  | 'bad-weights' // a weight transfer's source weights are not one set per source vertex
+  | 'no-surface'; // a weight transfer's source has no triangle to take weights from
 
 /** The input of a bind is malformed (a programming error, not a property of the mesh). */
 export class WeightsInputError extends Error {

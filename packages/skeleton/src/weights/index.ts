@@ -20,3 +20,10 @@ export { prepareBindInput, type PreparedBindInput } from './input';
 export { computeAutomaticWeights } from './automatic';
 export { computeNearestBoneWeights, type NearestBoneOptions } from './nearest';
 export { emptyWeights } from './empty';
+export {
+  transferWeights,
+  type TransferSurface,
+  type TransferSource,
+  type TransferOptions,
+  type TransferResult,
+} from './transfer';
