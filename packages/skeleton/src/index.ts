@@ -37,6 +37,13 @@ export * from './fit';
 export * from './paint';
 export { matrixToTransform, rotationOfMatrix } from './math/transform';
 export * as edits from './edit';
-export { EditError, type EditErrorCode, type BindTarget, type BindMethod, type BindMode } from './edit';
+export {
+  EditError,
+  type EditErrorCode,
+  type BindTarget,
+  type BindMethod,
+  type BindMode,
+  type TransferPlan,
+} from './edit';
 export * from './ik';
 export * from './retarget';

@@ -9,15 +9,25 @@ import { pose } from './commands/pose';
 import { autoweights } from './autoweights';
 import { retarget } from './commands/retarget';
 import { autorig } from './commands/autorig';
+import { transferWeights } from './commands/transferWeights';
 
 /** Commands by name. */
-export const COMMANDS: readonly Command[] = [info, validate, convert, pose, autoweights, autorig, retarget];
+export const COMMANDS: readonly Command[] = [
+  info,
+  validate,
+  convert,
+  pose,
+  autoweights,
+  autorig,
+  retarget,
+  transferWeights,
+];
 
 const HELP = `rig: Bonework's glTF tool
 
 usage: rig <command> [options]      rig <command> --help
 
-${COMMANDS.map((c) => `  ${c.name.padEnd(10)} ${c.summary}`).join('\n')}
+${COMMANDS.map((c) => `  ${c.name.padEnd(16)} ${c.summary}`).join('\n')}
 
 Exit codes: 0 success, 1 invalid input, 2 wrong usage. --debug prints stack traces.`;
 

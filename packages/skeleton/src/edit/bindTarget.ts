@@ -80,7 +80,7 @@ export function bindJoints(doc: RigDocument, instance: number): string[] {
 }
 
 /** All primitives as one surface (the triangles of each shifted by its first vertex), so weld and heat cross borders. */
-function mergePrimitives(primitives: readonly Primitive[]): {
+export function mergePrimitives(primitives: readonly Primitive[]): {
   positions: Float32Array;
   indices: Uint32Array;
   firstVertex: number[];
@@ -106,7 +106,7 @@ function mergePrimitives(primitives: readonly Primitive[]): {
 }
 
 /** Places mesh-space positions in the world by the rest matrix N of the node the mesh hangs under. */
-function placeByNode(positions: Float32Array, doc: RigDocument, node: string, world: Float32Array): void {
+export function placeByNode(positions: Float32Array, doc: RigDocument, node: string, world: Float32Array): void {
   const b = boneIndex(doc.skeleton, node);
   if (b < 0) return;
   const n = world.subarray(16 * b, 16 * b + 16);

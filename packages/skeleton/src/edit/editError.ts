@@ -5,6 +5,8 @@ export type EditErrorCode =
   | 'carries-mesh' // a bone that carries a mesh cannot be deleted: the mesh would lose its place
   | 'no-mesh' // a bind needs a mesh with primitives
   | 'no-bones' // a bind needs bones to bind to
+  | 'not-bound' // a weight transfer's source has no skin to take weights from
+  | 'same-mesh' // a weight transfer from a mesh onto itself
   | 'unknown-mesh' // no mesh (or instance) at that index
   | 'unknown-clip' // no clip at that index
   | 'unknown-bone' // no bone of that name

@@ -15,6 +15,9 @@ export { deleteClip } from './deleteClip';
 export { bindTarget, bindJoints, type BindMode, type BindTarget } from './bindTarget';
 export { bind, bindWeights, applyBind, bindableInstances, type BindMethod, type BindOptions } from './bind';
 export { deformingJoints } from './deformingJoints';
+export { restShape } from './restShape';
+export { addMeshes } from './addMeshes';
+export { transferPlan, transferWeights, type TransferPlan } from './transferWeights';
 export {
   addIkChain,
   removeIkChain,

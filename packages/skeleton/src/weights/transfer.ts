@@ -60,6 +60,8 @@ export interface TransferResult {
 }
 
 const DEFAULT_DISTANCE = 0.05;
+/** Closer than this share of the source's diagonal, a vertex lies on the source (float rounding apart). */
+const ON_SURFACE = 1e-5;
 const SMOOTH_FACTOR = 0.5;
 const OFFER_THRESHOLD = 1e-4;
 
@@ -100,6 +102,7 @@ export function transferWeights(
   const maxDistance = options.maxDistance ?? DEFAULT_DISTANCE * diagonal;
   const inner = maxDistance * Math.min(Math.max(options.falloff ?? 0.5, 0), 1);
   const minCos = Math.cos(((options.maxAngle ?? 30) * Math.PI) / 180);
+  const onSurface = ON_SURFACE * diagonal;
   const slots = 3 * inf;
   const tJoints = new Uint16Array(slots * n);
   const tWeights = new Float32Array(slots * n);
@@ -119,7 +122,10 @@ export function transferWeights(
     const nx = normals[3 * v],
       ny = normals[3 * v + 1],
       nz = normals[3 * v + 2];
-    if (c > 0 && nx * nx + ny * ny + nz * nz > 0) {
+    // The normal test guards a match across a gap (the inside of a skirt against the other leg); a vertex on
+    // the source surface itself has no gap to guard, and its normal may differ from the source's smoothed
+    // one at every crease of a coarse mesh.
+    if (c > 0 && d > onSurface && nx * nx + ny * ny + nz * nz > 0) {
       let sx = 0,
         sy = 0,
         sz = 0;
