@@ -1,8 +1,13 @@
 // Messages between the editor and the bind worker. Plain data and typed arrays only (structured clone).
-import type { BindTarget, SkinWeights } from '@bonework/skeleton';
+import type { BindTarget, SkinWeights, TransferPlan } from '@bonework/skeleton';
 
 export interface BindRequest {
   readonly target: BindTarget;
+}
+
+/** A weight transfer (bind/transferWorker.ts); its replies are BindReply's, progress counting joints. */
+export interface TransferRequest {
+  readonly plan: TransferPlan;
 }
 
 export type BindReply =

@@ -5,8 +5,8 @@ export interface BindProgress {
   /** Bones solved so far, over all meshes being bound. */
   readonly done: number;
   readonly total: number;
-  /** A skeleton fit (done/total in per cent) rather than a bind. */
-  readonly task?: 'fit';
+  /** A skeleton fit (done/total in per cent) or a weight transfer (joints inpainted) rather than a bind. */
+  readonly task?: 'fit' | 'transfer';
 }
 
 export interface BindState {

@@ -12,9 +12,10 @@ import {
   type BindTarget,
 } from '../commands/bindCommands';
 import { fitCommand, fitRequestOf, FIT_LABELS, type FitReply } from '../commands/fitCommands';
+import { transferCommand, transferLabel, transferPlanOf } from '../commands/transferCommands';
 import type { EditState } from '../model/editState';
 import { editorStore } from '../store/store';
-import type { BindReply, BindRequest } from './bindProtocol';
+import type { BindReply, BindRequest, TransferRequest } from './bindProtocol';
 import { bindStore } from './bindState';
 
 let cancelRunning: (() => void) | null = null;
@@ -161,4 +162,50 @@ export async function runBind(kind: BindKind): Promise<boolean> {
     label: BIND_LABELS[kind],
     apply: (state: EditState) => targets.reduce((s, t, k) => applyBindIn(s, t, weights[k]), state),
   });
+}
+
+/**
+ * Gives mesh instance `target` the weights of the bound instance `source` (weight transfer, in a worker with
+ * progress and Cancel) as one undo step; bad input shows why and leaves the document as it was. Resolves true
+ * when the transfer was committed.
+ */
+export async function runTransfer(source: number, target: number): Promise<boolean> {
+  const store = editorStore.getState();
+  if (cancelRunning || store.draft) return false;
+  const rig = store.edit.rig;
+  let plan: TransferRequest['plan'];
+  try {
+    plan = transferPlanOf(rig, source, target);
+  } catch (error) {
+    store.showError(`Transfer weights: ${(error as Error).message}`);
+    return false;
+  }
+  const label = transferLabel(rig, source, target);
+  bindStore.setState({ progress: { done: 0, total: 1, task: 'transfer' } });
+  store.setStatus(`${label}…`);
+  let weights: SkinWeights;
+  try {
+    const request: TransferRequest = { plan };
+    const job = inWorker<BindReply, Extract<BindReply, { type: 'done' }>>(
+      () => new Worker(new URL('./transferWorker.ts', import.meta.url), { type: 'module' }),
+      request,
+      (m) => {
+        if (m.type === 'progress')
+          bindStore.setState({ progress: { done: m.bone + 1, total: m.count, task: 'transfer' } });
+      },
+    );
+    cancelRunning = job.cancel;
+    weights = (await job.result).weights;
+  } catch (error) {
+    if (error instanceof BindCancelled) editorStore.getState().setStatus('Transfer cancelled');
+    else {
+      editorStore.getState().showError(`Transfer weights failed: ${(error as Error).message}`);
+      editorStore.getState().setStatus('Transfer failed: the document is as it was');
+    }
+    return false;
+  } finally {
+    cancelRunning = null;
+    bindStore.setState({ progress: null });
+  }
+  return editorStore.getState().run(transferCommand(plan, weights, label));
 }

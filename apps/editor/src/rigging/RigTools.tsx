@@ -9,6 +9,7 @@ import { editorStore, useEditor } from '../store/store';
 import { useBind } from '../bind/bindState';
 import { cancelBind, runBind, runFit } from '../bind/runBind';
 import { rigOptions, useRigOptions } from './rigOptions';
+import { TransferWeights } from './TransferWeights';
 import { snapToCentre } from './rigViewport';
 
 const TEMPLATES: readonly { kind: TemplateKind; label: string }[] = [
@@ -61,6 +62,8 @@ function BindControls() {
   );
 }
 
+const TASK_NAMES = { bind: 'Binding', fit: 'Fitting', transfer: 'Transferring' } as const;
+
 /**
  * The bind in progress with its Cancel button. Pinned to the top of the Properties panel (see styles.css), so
  * it stays in sight however far the panel is scrolled.
@@ -69,18 +72,14 @@ export function BindProgressBar() {
   const progress = useBind((s) => s.progress);
   if (!progress) return null;
   return (
-    <div
-      className="bind-progress"
-      role="group"
-      aria-label={progress.task === 'fit' ? 'Fitting in progress' : 'Binding in progress'}
-    >
-      <span>{progress.task === 'fit' ? 'Fitting' : 'Binding'}</span>
-      <progress
-        aria-label={progress.task === 'fit' ? 'Fitting' : 'Binding'}
-        max={progress.total}
-        value={progress.done}
-      />
-      <span>{progress.task === 'fit' ? `${progress.done} %` : `${progress.done} / ${progress.total} bones`}</span>
+    <div className="bind-progress" role="group" aria-label={`${TASK_NAMES[progress.task ?? 'bind']} in progress`}>
+      <span>{TASK_NAMES[progress.task ?? 'bind']}</span>
+      <progress aria-label={TASK_NAMES[progress.task ?? 'bind']} max={progress.total} value={progress.done} />
+      <span>
+        {progress.task === 'fit'
+          ? `${progress.done} %`
+          : `${progress.done} / ${progress.total} ${progress.task === 'transfer' ? 'joints' : 'bones'}`}
+      </span>
       <button type="button" onClick={cancelBind}>
         Cancel
       </button>
@@ -154,6 +153,7 @@ export function RigTools() {
       )}
       {mode === 'pose' && <PoseTools />}
       <BindControls />
+      <TransferWeights />
     </section>
   );
 }
