@@ -97,8 +97,15 @@ test('Transfer weights: the added shell follows the bent arm in one undo step; U
   });
 
   await test.step('Transfer weights binds the shell to the character’s skeleton as one undo step', async () => {
+    // The pair from the outliner: the shell, then Ctrl+click the body; the bound body is the one copied from.
+    await page.getByRole('treeitem', { name: 'Shell (mesh)' }).click();
+    await page
+      .getByRole('treeitem', { name: /\(mesh\)$/ })
+      .filter({ hasNotText: 'Shell' })
+      .click({ modifiers: ['Control'] });
+    await expect(page.getByRole('treeitem', { name: 'Shell (mesh)' })).toHaveAttribute('aria-selected', 'true');
     await expect(page.getByLabel('Transfer from mesh')).toHaveValue('0');
-    await page.getByLabel('Transfer to mesh').selectOption({ label: 'Shell' });
+    await expect(page.getByLabel('Transfer to mesh')).toHaveValue('1');
     await page.getByRole('button', { name: 'Transfer weights' }).click();
     await expect(undo(page)).toHaveAttribute('title', /Transfer weights from ".*" to "Shell"/, { timeout: 60_000 });
     await expect(page.getByRole('group', { name: 'Transferring in progress' })).toHaveCount(0);

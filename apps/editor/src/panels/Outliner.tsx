@@ -24,6 +24,7 @@ export function Outliner() {
   const rig = useEditor((s) => s.edit.rig);
   const selection = useEditor((s) => s.selection);
   const active = useEditor((s) => s.active);
+  const meshSelection = useEditor((s) => s.meshSelection);
   const renaming = useEditor((s) => s.renaming);
   const [collapsed, setCollapsed] = useState<ReadonlySet<string>>(new Set());
   const [dropTarget, setDropTarget] = useState<string | null>(null);
@@ -175,10 +176,15 @@ export function Outliner() {
               role="treeitem"
               aria-level={row.level}
               aria-label={`${row.label} (mesh)`}
-              aria-selected={false}
-              className="tree-row mesh"
+              aria-selected={meshSelection.includes(row.instance ?? -1)}
+              className={`tree-row mesh${meshSelection.includes(row.instance ?? -1) ? ' selected' : ''}`}
               style={{ paddingLeft: `${indentOf(row.level)}px` }}
-              onClick={() => editorStore.getState().select([row.bone])}
+              onClick={(e) => {
+                // Ctrl/Shift+click adds the mesh to the mesh selection (Transfer weights' pair) and leaves the bones.
+                const extend = e.ctrlKey || e.metaKey || e.shiftKey;
+                if (!extend) editorStore.getState().select([row.bone]);
+                editorStore.getState().selectMesh(row.instance ?? -1, extend);
+              }}
             >
               <span className="icon" aria-hidden="true">
                 ▣

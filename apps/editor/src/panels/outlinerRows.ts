@@ -9,6 +9,8 @@ export interface Row {
   readonly level: number;
   readonly hasChildren: boolean;
   readonly isJoint: boolean;
+  /** For a mesh row: its instance in the document. */
+  readonly instance?: number;
 }
 
 /**
@@ -34,12 +36,12 @@ export function rowsOf(rig: RigDocument, collapsed: ReadonlySet<string>): Row[] 
   const children: number[][] = bones.map(() => []);
   const roots: number[] = [];
   bones.forEach((b, i) => (b.parent < 0 ? roots : children[b.parent]).push(i));
-  const meshesOf = new Map<string, string[]>();
-  for (const inst of rig.instances) {
+  const meshesOf = new Map<string, { label: string; instance: number }[]>();
+  rig.instances.forEach((inst, instance) => {
     const list = meshesOf.get(inst.node) ?? [];
-    list.push(rig.meshes[inst.mesh]?.name || `mesh ${inst.mesh}`);
+    list.push({ label: rig.meshes[inst.mesh]?.name || `mesh ${inst.mesh}`, instance });
     meshesOf.set(inst.node, list);
-  }
+  });
   const joints = new Set(rig.skins.flatMap((s) => s.joints));
   const rows: Row[] = [];
   // Depth first with an explicit stack (a file can nest its nodes 50,000 deep): children are pushed in
@@ -60,7 +62,15 @@ export function rowsOf(rig: RigDocument, collapsed: ReadonlySet<string>): Row[] 
     });
     if (collapsed.has(name)) continue;
     for (const m of meshes)
-      rows.push({ kind: 'mesh', bone: name, label: m, level: level + 1, hasChildren: false, isJoint: false });
+      rows.push({
+        kind: 'mesh',
+        bone: name,
+        label: m.label,
+        level: level + 1,
+        hasChildren: false,
+        isJoint: false,
+        instance: m.instance,
+      });
     for (let c = children[i].length - 1; c >= 0; c--) stack.push({ bone: children[i][c], level: level + 1 });
   }
   return rows;

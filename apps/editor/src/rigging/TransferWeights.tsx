@@ -35,15 +35,28 @@ export function TransferWeights() {
     label: `${rig.meshes[inst.mesh]?.name || `mesh ${inst.mesh}`}${inst.skin >= 0 ? ' (bound)' : ''}`,
     bound: inst.skin >= 0,
   }));
-  const [chosenSource, setSource] = useState<number | null>(null);
-  const [chosenTarget, setTarget] = useState<number | null>(null);
-  // Defaults: from the bound mesh, onto the last mesh that is not it (an added one comes last).
-  const source = meshes[chosenSource ?? -1] ? chosenSource! : (meshes.find((m) => m.bound)?.index ?? -1);
-  const target = meshes[chosenTarget ?? -1]
-    ? chosenTarget!
-    : (meshes.filter((m) => m.index !== source && !m.bound).at(-1)?.index ??
-      meshes.filter((m) => m.index !== source).at(-1)?.index ??
-      -1);
+  // The menus' choice, with the outliner selection it was made under.
+  const [choice, setChoice] = useState({ source: -1, target: -1, under: '' });
+  // Two meshes selected in the outliner choose the pair: from the bound one (both bound: the last clicked, as
+  // Blender's transfer copies from the active object), onto the other; a menu choice made since wins.
+  const picked = useEditor((s) => s.meshSelection).filter((i) => meshes[i]);
+  const pickedKey = picked.join(',');
+  let source: number, target: number;
+  if (picked.length >= 2 && choice.under !== pickedKey) {
+    const [a, b] = picked.slice(-2);
+    source = meshes[b].bound || !meshes[a].bound ? b : a;
+    target = source === a ? b : a;
+  } else {
+    // Defaults: from the bound mesh, onto the last mesh that is not it (an added one comes last).
+    source = meshes[choice.source] ? choice.source : (meshes.find((m) => m.bound)?.index ?? -1);
+    target = meshes[choice.target]
+      ? choice.target
+      : (meshes.filter((m) => m.index !== source && !m.bound).at(-1)?.index ??
+        meshes.filter((m) => m.index !== source).at(-1)?.index ??
+        -1);
+  }
+  const setSource = (i: number) => setChoice({ source: i, target, under: pickedKey });
+  const setTarget = (i: number) => setChoice({ source, target: i, under: pickedKey });
   return (
     <section aria-label="Transfer weights" className="rig-bind">
       <h3>Transfer weights</h3>

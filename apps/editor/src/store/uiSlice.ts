@@ -79,6 +79,8 @@ export interface UiSlice {
   readonly selection: readonly string[];
   /** The bone the properties panel shows; the last one clicked. */
   readonly active: string | null;
+  /** Mesh instances selected in the outliner (Ctrl/Shift+click adds), the last clicked last: Transfer weights' pair. */
+  readonly meshSelection: readonly number[];
   readonly mode: Mode;
   readonly view: ViewOptions;
   readonly playback: Playback;
@@ -114,6 +116,7 @@ export interface UiSlice {
 
   select(bones: readonly string[], active?: string | null): void;
   toggleSelect(bone: string): void;
+  selectMesh(instance: number, extend: boolean): void;
   selectAll(): void;
   setMode(mode: Mode): void;
   setView(patch: Partial<ViewOptions>): void;
@@ -145,6 +148,7 @@ let answerPending: ((ok: boolean) => void) | null = null;
 export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, get) => ({
   selection: [],
   active: null,
+  meshSelection: [],
   mode: 'object',
   view: {
     skinning: 'linear',
@@ -169,6 +173,10 @@ export const createUiSlice: StateCreator<EditorStore, [], [], UiSlice> = (set, g
   setPoseClipboard: (poseClipboard) => set({ poseClipboard }),
 
   select: (bones, active = bones[bones.length - 1] ?? null) => set({ selection: [...bones], active }),
+  selectMesh: (instance, extend) => {
+    const kept = extend ? get().meshSelection.filter((i) => i !== instance) : [];
+    set({ meshSelection: [...kept, instance] });
+  },
   toggleSelect: (bone) => {
     const { selection } = get();
     const next = selection.includes(bone) ? selection.filter((b) => b !== bone) : [...selection, bone];
