@@ -28,7 +28,14 @@ export { writeDualQuaternion } from './skin/dualQuaternion';
 export * from './runtime';
 export * from './skin/skin';
 export * from './skin/unboundBones';
-export { TriangleBvh, createHit, type Facing, type TriangleHit } from './mesh/triangleBvh';
+export {
+  TriangleBvh,
+  createHit,
+  createSurfacePoint,
+  type Facing,
+  type TriangleHit,
+  type SurfacePoint,
+} from './mesh/triangleBvh';
 export * from './serialize/skeleton';
 export * from './serialize/skin';
 export { readRigDocument, readTransform } from './serialize/document';
@@ -51,6 +58,7 @@ export {
   type BindMode,
   type WeightFix,
   type InfluenceLimit,
+  type TransferPlan,
 } from './edit';
 export * from './ik';
 export * from './retarget';

@@ -41,3 +41,10 @@ export {
   type VertexSet,
   type SkinnedPart,
 } from './report';
+export {
+  transferWeights,
+  type TransferSurface,
+  type TransferSource,
+  type TransferOptions,
+  type TransferResult,
+} from './transfer';
