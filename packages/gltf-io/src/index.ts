@@ -12,3 +12,5 @@ export { skinErrors, validateWithKhronos, type KhronosReport } from './validate'
 export { posePrimitives, findClip, type PoseOptions, type PoseReport, type PosedPrimitive } from './pose';
 export { readBvh, type BvhResult } from './bvh/readBvh';
 export { BvhError, checkBvh, type BvhErrorCode } from './bvh/checkBvh';
+export { readFbx, type FbxResult } from './fbx/readFbx';
+export { FbxError, type FbxErrorCode } from './fbx/fbxError';
