@@ -7,7 +7,7 @@ import { fileURLToPath } from 'node:url';
 import { zlibSync } from 'three/examples/jsm/libs/fflate.module.js';
 import { describe, expect, it } from 'vitest';
 import { compileClip, compileSkeleton, findBoneMap, Pose, sampleClip, templateSkeleton } from '@bonework/skeleton';
-import { FbxError, posePrimitives, readFbx } from '../src/index';
+import { exportGltf, FbxError, posePrimitives, readFbx, validateWithKhronos } from '../src/index';
 import { checkFbx } from '../src/fbx/checkFbx';
 
 const FOLDER = fileURLToPath(new URL('./fixtures/fbx/', import.meta.url));
@@ -91,6 +91,14 @@ describe('readFbx on a Blender-made Mixamo-style character', () => {
       ),
     );
     expect(moved).toBeGreaterThan(0.05);
+  });
+
+  it('exports as a glTF the Khronos validator finds no error in', async () => {
+    const { document } = await readFbx(fbx, 'walker');
+    const result = await exportGltf(document, null, { format: 'glb' });
+    if (result.format !== 'glb') throw new Error('not a GLB');
+    const report = await validateWithKhronos(result.glb);
+    expect(report.errors, report.messages.join('\n')).toBe(0);
   });
 
   it('maps every bone of the humanoid template from the Mixamo names', async () => {

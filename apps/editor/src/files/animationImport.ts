@@ -1,4 +1,4 @@
-// "Import animations…": another file's clips (.glb, .gltf, .bvh), retargeted onto the open document's skeleton.
+// "Import animations…": another file's clips (.glb, .gltf, .bvh, .fbx), retargeted onto the open document's skeleton.
 // Choosing a file reads it and finds the bone map; the dialog shows the clips and the map for checking, and
 // Apply appends the retargeted clips as one undo step. A file that cannot be read or mapped shows the error
 // banner and changes nothing.
@@ -10,7 +10,7 @@ import { pickClip } from '../timeline/actions';
 import { readFiles, readMotion, type Motion } from './gltfFiles';
 
 /** What the Import animations… input accepts. */
-export const MOTION_FILE_TYPES = '.glb,.gltf,.bvh,.bin,.png,.jpg,.jpeg,.webp,model/gltf-binary,model/gltf+json';
+export const MOTION_FILE_TYPES = '.glb,.gltf,.bvh,.fbx,.bin,.png,.jpg,.jpeg,.webp,model/gltf-binary,model/gltf+json';
 
 export interface PendingImport {
   readonly motion: Motion;
@@ -34,7 +34,7 @@ function fail(cause: string): false {
 /** Reads the chosen files and opens the dialog with their clips and bone map (or shows why it cannot). */
 export async function chooseAnimationFiles(files: readonly File[]): Promise<boolean> {
   if (files.length === 0) return false;
-  const shown = files.find((f) => /\.(bvh|glb|gltf)$/i.test(f.name))?.name ?? files[0].name;
+  const shown = files.find((f) => /\.(bvh|fbx|glb|gltf)$/i.test(f.name))?.name ?? files[0].name;
   const target = editorStore.getState().edit.rig.skeleton;
   if (target.bones.length === 0)
     return fail(`Cannot import animations from ${shown}: the document has no skeleton (add a template or open a rig)`);

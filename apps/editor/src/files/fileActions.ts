@@ -6,7 +6,6 @@ import { editorStore } from '../store/store';
 import { loadSession } from './autosave';
 import { showDamagedSession } from './damagedSession';
 import { warningTexts } from './messages';
-import type { ImportResult } from '@bonework/gltf-io';
 import { ImportCancelled, importInWorker } from './importInWorker';
 import type { ImportStage } from './importProtocol';
 import {
@@ -16,6 +15,7 @@ import {
   otherModelFiles,
   readFiles,
   type ExportFormat,
+  type OpenedModel,
 } from './gltfFiles';
 
 const store = editorStore;
@@ -43,7 +43,7 @@ const STAGE_PROGRESS: Record<ImportStage, { progress: number; doing: string }> =
 };
 
 /** Imports a file set in the import worker, the progress bar following its stages. */
-async function importWithProgress(set: FileSet): Promise<ImportResult> {
+async function importWithProgress(set: FileSet): Promise<OpenedModel> {
   runningImport?.cancel();
   const job = importInWorker(set, (stage) => {
     if (runningImport !== job) return;
@@ -86,7 +86,7 @@ async function openSet(set: FileSet): Promise<boolean> {
   } catch (error) {
     if (error instanceof ImportCancelled) return false; // a newer open took over, with its own progress
     store.getState().setProgress(null);
-    await showOpenError(error, set.files.find((f) => /\.(glb|gltf)$/i.test(f.name))?.name ?? set.name);
+    await showOpenError(error, set.files.find((f) => /\.(glb|gltf|fbx)$/i.test(f.name))?.name ?? set.name);
     return false;
   }
 }
@@ -123,7 +123,7 @@ export async function openSample(kind: keyof typeof SAMPLES): Promise<boolean> {
   }
 }
 
-/** "Import" / "Open…" / drop: a .glb, or a .gltf with its .bin and images. */
+/** "Import" / "Open…" / drop: a .glb, a .gltf with its .bin and images, or an .fbx. */
 export async function openFiles(files: readonly File[]): Promise<boolean> {
   if (files.length === 0) return false;
   // Files with no model in them open nothing, so there are no changes to discard: say so without asking.

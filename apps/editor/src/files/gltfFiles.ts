@@ -24,6 +24,23 @@ export function otherModelFiles(set: FileSet): string[] {
   return set.files.filter((f) => f !== main && /\.(glb|gltf)$/i.test(f.name)).map((f) => f.name);
 }
 
+/** The FBX file of a set, when it has no .glb or .gltf (a glTF is preferred: it is what export writes back into). */
+export function fbxFileOf(set: FileSet): NamedBytes | undefined {
+  return modelFileOf(set) ? undefined : set.files.find((f) => /\.fbx$/i.test(f.name));
+}
+
+/** An opened model: an FBX has no glTF source to write back into (export writes the document afresh). */
+export type OpenedModel = Omit<ImportResult, 'source'> & { readonly source: GltfSource | null };
+
+/** A model to open: an .fbx (when the set has no glTF), else the glTF (importFileSet). */
+export async function openModelSet(set: FileSet): Promise<OpenedModel> {
+  const fbx = fbxFileOf(set);
+  if (!fbx) return importFileSet(set);
+  const { readFbx } = await loadGltfIo();
+  const { document, warnings } = await readFbx(fbx.bytes, set.name);
+  return { document, source: null, warnings };
+}
+
 /** A .glb, or a .gltf with the files it refers to (matched by file name). */
 export async function importFileSet(set: FileSet): Promise<ImportResult> {
   const { importGltf } = await loadGltfIo();
@@ -63,8 +80,8 @@ export interface Motion {
 }
 
 /**
- * A .bvh (its one clip named after the file), or a .glb / .gltf with its files (every node a bone, as
- * `rig retarget` reads a SOURCE): read on the page, only their skeleton and clips are kept.
+ * A .bvh (its one clip named after the file), an .fbx, or a .glb / .gltf with its files (every node a bone,
+ * as `rig retarget` reads a SOURCE): read on the page, only their skeleton and clips are kept.
  */
 export async function readMotion(set: FileSet): Promise<Motion> {
   const bvh = set.files.find((f) => /\.bvh$/i.test(f.name));
@@ -74,8 +91,15 @@ export async function readMotion(set: FileSet): Promise<Motion> {
     const result = await readBvh(new TextDecoder().decode(bvh.bytes), name);
     return { name: bvh.name, skeleton: result.skeleton, clips: result.clips, warnings: result.warnings };
   }
+  const fbx = fbxFileOf(set);
+  if (fbx) {
+    const { readFbx } = await loadGltfIo();
+    const { document, warnings } = await readFbx(fbx.bytes, baseName(fbx.name));
+    return { name: fbx.name, skeleton: document.skeleton, clips: document.clips, warnings };
+  }
   const main = modelFileOf(set);
-  if (!main) throw new Error(`No .glb, .gltf or .bvh file among ${set.files.map((f) => `"${f.name}"`).join(', ')}`);
+  if (!main)
+    throw new Error(`No .glb, .gltf, .fbx or .bvh file among ${set.files.map((f) => `"${f.name}"`).join(', ')}`);
   const { document, warnings } = await importFileSet(set);
   return { name: main.name, skeleton: document.skeleton, clips: document.clips, warnings };
 }
@@ -90,7 +114,7 @@ export class NoModelError extends Error {
 
 /** The error for files with no .glb or .gltf among them (null when there is one): known before they are read. */
 export function noModelAmong(fileNames: readonly string[]): NoModelError | null {
-  return fileNames.some((n) => /\.(glb|gltf)$/i.test(n)) ? null : new NoModelError(fileNames);
+  return fileNames.some((n) => /\.(glb|gltf|fbx)$/i.test(n)) ? null : new NoModelError(fileNames);
 }
 
 /** What to show for a failed import: gltf-io's one-line message naming the part of the file, and a hint. */

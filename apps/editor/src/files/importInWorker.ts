@@ -1,8 +1,7 @@
 // Opens a file set in the import worker, so that preflight and conversion never block the page, and rebuilds
 // what the worker could not send: the GltfError (for its code and hint) and the source export writes back into.
-import type { ImportResult } from '@bonework/gltf-io';
 import type { FileSet } from '../model/fileSet';
-import { loadGltfIo, NoModelError, sourceOf } from './gltfFiles';
+import { loadGltfIo, NoModelError, sourceOf, type OpenedModel } from './gltfFiles';
 import type { ImportFailure, ImportReply, ImportRequest, ImportStage } from './importProtocol';
 
 export class ImportCancelled extends Error {
@@ -21,7 +20,7 @@ const startWorker = () => new Worker(new URL('./importWorker.ts', import.meta.ur
 export function importInWorker(
   set: FileSet,
   onStage: (stage: ImportStage) => void = () => undefined,
-): { result: Promise<ImportResult>; cancel(): void } {
+): { result: Promise<OpenedModel>; cancel(): void } {
   const worker = idle ?? startWorker();
   idle = null;
   const release = () => {
@@ -30,14 +29,18 @@ export function importInWorker(
     else idle = worker;
   };
   let reject: (e: Error) => void = () => undefined;
-  const result = new Promise<ImportResult>((resolve, fail) => {
+  const result = new Promise<OpenedModel>((resolve, fail) => {
     reject = fail;
     worker.onmessage = (event: MessageEvent<ImportReply>) => {
       const m = event.data;
       if (m.type === 'progress') return onStage(m.stage);
       release();
       if (m.type === 'done')
-        resolve({ document: m.document, source: sourceOf(set, m.document, m.mapping), warnings: m.warnings });
+        resolve({
+          document: m.document,
+          source: m.mapping ? sourceOf(set, m.document, m.mapping) : null,
+          warnings: m.warnings,
+        });
       else void errorOf(m.error).then(fail);
     };
     worker.onerror = (event) => {

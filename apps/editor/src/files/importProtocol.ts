@@ -25,7 +25,8 @@ export type ImportReply =
   | {
       readonly type: 'done';
       readonly document: RigDocument;
-      readonly mapping: SourceMapping;
+      /** Null for a file with no glTF source (FBX). */
+      readonly mapping: SourceMapping | null;
       readonly warnings: readonly string[];
     }
   | { readonly type: 'error'; readonly error: ImportFailure };

@@ -3,7 +3,7 @@
 // cancelling terminates it.
 /// <reference lib="webworker" />
 import type { GltfSource } from '@bonework/gltf-io';
-import { importFileSet, loadGltfIo } from './gltfFiles';
+import { loadGltfIo, openModelSet } from './gltfFiles';
 import { failureOf, transferablesOf, type ImportReply, type ImportRequest, type SourceMapping } from './importProtocol';
 
 const scope = self as unknown as DedicatedWorkerGlobalScope;
@@ -14,10 +14,10 @@ scope.onmessage = async (event: MessageEvent<ImportRequest>) => {
     reply({ type: 'progress', stage: 'loading' });
     await loadGltfIo();
     reply({ type: 'progress', stage: 'reading' });
-    const { document, source, warnings } = await importFileSet(event.data.set);
+    const { document, source, warnings } = await openModelSet(event.data.set);
     reply({ type: 'progress', stage: 'sending' });
     // The model's arrays move to the page instead of being copied (the worker keeps nothing of an import).
-    reply({ type: 'done', document, mapping: mappingOf(source), warnings }, transferablesOf(document));
+    reply({ type: 'done', document, mapping: source ? mappingOf(source) : null, warnings }, transferablesOf(document));
   } catch (error) {
     reply({ type: 'error', error: failureOf(error) });
   }

@@ -52,7 +52,9 @@ export interface OpenError {
 }
 
 export const NO_MODEL_HINT =
-  'Choose a .glb file, or a .gltf together with its .bin and image files. Other formats (FBX, OBJ, BLEND) need converting to glTF first, e.g. by exporting from Blender.';
+  'Choose a .glb or .fbx file, or a .gltf together with its .bin and image files. Other formats (OBJ, BLEND) need converting to glTF first, e.g. by exporting from Blender.';
+const FBX_HINT =
+  'Export the FBX again as a binary FBX 7.4 or later with its armature (Blender: File › Export › FBX), or export it as glTF (.glb) instead.';
 const UNKNOWN_HINT = 'Try exporting the file again; if it still fails, check it with the Khronos glTF Validator.';
 
 export function openErrorOf(
@@ -62,6 +64,8 @@ export function openErrorOf(
 ): OpenError {
   if (isGltfError(error)) return { cause: `${fileName}: ${error.message}`, hint: errorHint(error.code, fileName) };
   if (error instanceof Error && error.name === 'NoModelError') return { cause: error.message, hint: NO_MODEL_HINT };
+  if (error instanceof Error && error.name === 'FbxError')
+    return { cause: `${fileName}: ${error.message}`, hint: FBX_HINT };
   return { cause: `${fileName}: ${error instanceof Error ? error.message : String(error)}`, hint: UNKNOWN_HINT };
 }
 

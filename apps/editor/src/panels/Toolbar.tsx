@@ -4,7 +4,8 @@ import { MODES } from '../store/uiSlice';
 import { useEditor } from '../store/store';
 
 /** What the file inputs accept: a .glb, or a .gltf with its .bin and images. */
-export const MODEL_FILE_TYPES = '.glb,.gltf,.bin,.png,.jpg,.jpeg,.webp,.ktx2,model/gltf-binary,model/gltf+json,image/*';
+export const MODEL_FILE_TYPES =
+  '.glb,.gltf,.fbx,.bin,.png,.jpg,.jpeg,.webp,.ktx2,model/gltf-binary,model/gltf+json,image/*';
 
 export function Toolbar() {
   const mode = useEditor((s) => s.mode);
