@@ -33,3 +33,4 @@ export * as edits from './edit';
 export { EditError, type EditErrorCode, type BindTarget, type BindMethod, type BindMode } from './edit';
 export * from './ik';
 export * from './retarget';
+export * from './library';

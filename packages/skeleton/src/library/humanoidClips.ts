@@ -1,0 +1,342 @@
+// The starter clips, keyed by the project itself on the humanoid template (CC0): each is a pure function of
+// time that poses the template, sampled at 30 fps. Gaits are planned where the feet go, not by turning
+// joints: each foot's path over the ground is laid out first (a stance phase in which it stays put while the
+// hips move on, then a swing forward with a lift), the hips ride as high as both stance legs allow, and the
+// legs reach their feet by the posing tools' two-bone IK. So the feet plant by construction and the walk's
+// stride is what the plan says. Arms, spine and head are plain rotations (the template's rests are identity,
+// so a local rotation is a turn from the T-pose).
+import { quat } from 'gl-matrix';
+import { createClip } from '../animation/clip';
+import type { Clip, Track } from '../animation/clip.types';
+import { createTwoBoneChain, type TwoBoneChain } from '../ik/twoBone';
+import { compileSkeleton, type SkeletonLayout } from '../rig/layout';
+import { Pose } from '../pose/pose';
+import type { Skeleton } from '../rig/skeleton.types';
+import { templateSkeleton } from '../templates';
+
+/** The template the library is keyed on (1.8 m, feet on y = 0, facing +Z). */
+export const LIBRARY_HEIGHT = 1.8;
+export const LIBRARY_FPS = 30;
+
+export function librarySkeleton(): Skeleton {
+  return templateSkeleton('humanoid', { height: LIBRARY_HEIGHT });
+}
+
+const H = LIBRARY_HEIGHT;
+const ANKLE = 0.04 * H;
+const FOOT_X = 0.06 * H;
+const DEG = Math.PI / 180;
+
+type Side = 'L' | 'R';
+const SIDES: readonly Side[] = ['L', 'R'];
+
+/** A pose at one time: what the author sets before the legs are solved. */
+interface Frame {
+  hips: [number, number, number];
+  /** Turns (radians) about X, Y and Z per bone, applied to the rest: Z first, then Y, then X. */
+  turns: Record<string, [number, number, number]>;
+  /** Ankle targets, world; a side left out keeps its leg as turned. */
+  feet: Partial<Record<Side, [number, number, number]>>;
+}
+
+class Rig {
+  readonly layout: SkeletonLayout;
+  readonly pose: Pose;
+  readonly legs: Record<Side, TwoBoneChain>;
+  readonly hipsRestY: number;
+  /** Hip joint below the hips joint, and the leg's reach (thigh + shin). */
+  readonly hipDrop: number;
+  readonly reach: number;
+
+  constructor(skeleton: Skeleton) {
+    this.layout = compileSkeleton(skeleton);
+    this.pose = new Pose(this.layout);
+    const bend = [0, 0, 1];
+    this.legs = {
+      L: createTwoBoneChain(this.layout, this.index('Foot.L'), { bendDirection: bend, softness: 0.02 }),
+      R: createTwoBoneChain(this.layout, this.index('Foot.R'), { bendDirection: bend, softness: 0.02 }),
+    };
+    const w = this.pose.resetToRest().computeWorld().world;
+    const y = (name: string) => w[16 * this.index(name) + 13];
+    this.hipsRestY = y('Hips');
+    this.hipDrop = this.hipsRestY - y('UpperLeg.L');
+    this.reach = y('UpperLeg.L') - y('Foot.L');
+  }
+
+  index(name: string): number {
+    const i = this.layout.indexOf(name);
+    if (i < 0) throw new Error(`the library template has no bone "${name}"`);
+    return i;
+  }
+
+  /** Poses the frame: hips, turns, then each leg onto its foot target with the foot kept flat. */
+  apply(frame: Frame): void {
+    const { pose } = this;
+    pose.resetToRest();
+    const hips = this.index('Hips');
+    pose.translations.set(frame.hips, 3 * hips);
+    const q = quat.create();
+    for (const [name, [x, y, z]] of Object.entries(frame.turns)) {
+      // Z first, then Y, then X (about the parent's axes): an arm is lowered, then swung.
+      quat.fromEuler(q, x / DEG, y / DEG, z / DEG, 'xyz');
+      pose.rotations.set(q, 4 * this.index(name));
+    }
+    pose.computeWorld();
+    for (const side of SIDES) {
+      const target = frame.feet[side];
+      if (!target) continue;
+      this.legs[side].solve(pose, target);
+      // The foot's world rotation back to its rest (flat on the ground): undo what its parents turned.
+      const foot = this.index(`Foot.${side}`);
+      const parent = pose.worldViews[this.layout.parents[foot]];
+      const m = quat.create();
+      quatOfMatrix(m, parent);
+      quat.invert(m, m);
+      pose.rotations.set(m, 4 * foot);
+    }
+    pose.computeWorld();
+  }
+}
+
+function quatOfMatrix(out: quat, m: ArrayLike<number>): quat {
+  // Columns normalised (the template has no scale, but solves may leave 1e-7 of it).
+  const c = (i: number) => Math.hypot(m[i], m[i + 1], m[i + 2]);
+  const [sx, sy, sz] = [c(0), c(4), c(8)];
+  const r = [m[0] / sx, m[1] / sx, m[2] / sx, m[4] / sy, m[5] / sy, m[6] / sy, m[8] / sz, m[9] / sz, m[10] / sz];
+  return quat.normalize(out, quat.fromMat3(out, r as unknown as Float32Array));
+}
+
+/** Samples `at` over `duration` seconds (both ends keyed) into one clip of the template's bones. */
+function bake(rig: Rig, name: string, duration: number, at: (t: number) => Frame): Clip {
+  const frames = Math.round(duration * LIBRARY_FPS) + 1;
+  const n = rig.layout.count;
+  const times = Float32Array.from({ length: frames }, (_, k) => k / LIBRARY_FPS);
+  const rotations = Array.from({ length: n }, () => new Float32Array(4 * frames));
+  const hips = new Float32Array(3 * frames);
+  const hipsIndex = rig.index('Hips');
+  for (let k = 0; k < frames; k++) {
+    rig.apply(at(times[k]));
+    for (let b = 0; b < n; b++) {
+      const r = rig.pose.rotations.subarray(4 * b, 4 * b + 4);
+      // Keep neighbouring keys in one hemisphere, so that linear interpolation takes the short way.
+      if (k > 0) {
+        const prev = rotations[b].subarray(4 * (k - 1), 4 * k);
+        const dot = prev[0] * r[0] + prev[1] * r[1] + prev[2] * r[2] + prev[3] * r[3];
+        if (dot < 0) for (let c = 0; c < 4; c++) r[c] = -r[c];
+      }
+      rotations[b].set(r, 4 * k);
+    }
+    hips.set(rig.pose.translations.subarray(3 * hipsIndex, 3 * hipsIndex + 3), 3 * k);
+  }
+  const tracks: Track[] = [{ target: 'Hips', path: 'translation', interpolation: 'LINEAR', times, values: hips }];
+  rig.layout.names.forEach((bone, b) =>
+    tracks.push({ target: bone, path: 'rotation', interpolation: 'LINEAR', times, values: rotations[b] }),
+  );
+  return createClip(name, tracks);
+}
+
+interface Gait {
+  /** Seconds per cycle (two steps). */
+  readonly period: number;
+  /** Metres the body travels per cycle. */
+  readonly stride: number;
+  /** Share of the cycle a foot is on the ground (> 0.5 walks, < 0.5 runs with a flight phase). */
+  readonly duty: number;
+  readonly lift: number;
+  /** Hips held this far below their rest height at most (a crouch walks low). */
+  readonly crouch: number;
+  readonly armSwing: number;
+  readonly elbow: number;
+  readonly lean: number;
+}
+
+const smooth = (s: number) => s * s * (3 - 2 * s);
+
+/** Where a foot is at cycle phase `phase` (0..1 and on): its ankle in world, and whether it is planted. */
+function footAt(g: Gait, side: Side, phase: number): { at: [number, number, number]; planted: boolean } {
+  const offset = side === 'L' ? 0 : 0.5;
+  const cycle = phase + offset;
+  const n = Math.floor(cycle);
+  const p = cycle - n;
+  const planted = p < g.duty;
+  const s = planted ? 0 : (p - g.duty) / (1 - g.duty);
+  // Under the hips at mid-stance: the hips are at stride · phase.
+  const z = g.stride * (n + (planted ? 0 : smooth(s)) + g.duty / 2 - offset);
+  const y = ANKLE + (planted ? 0 : g.lift * Math.sin(Math.PI * s));
+  return { at: [side === 'L' ? FOOT_X : -FOOT_X, y, z], planted };
+}
+
+function gait(rig: Rig, name: string, g: Gait): Clip {
+  const hipsAt = (t: number) => {
+    const phase = t / g.period;
+    const z = g.stride * phase;
+    // As high as every foot allows (97 % of the leg's reach), and no higher than the gait's height.
+    let y = rig.hipsRestY - g.crouch;
+    for (const side of SIDES) {
+      const { at } = footAt(g, side, phase);
+      const dz = at[2] - z;
+      const room = (0.97 * rig.reach) ** 2 - dz * dz;
+      if (room > 0) y = Math.min(y, at[1] + Math.sqrt(room) + rig.hipDrop);
+    }
+    return { phase, x: 0.012 * H * Math.sin(2 * Math.PI * phase), y, z };
+  };
+  return bake(rig, name, g.period, (t) => {
+    const { phase, x, y, z } = hipsAt(t);
+    const w = 2 * Math.PI * phase;
+    // The left foot swings forward in the second half of its cycle: the right arm with it.
+    const swing = g.armSwing * Math.cos(w);
+    return {
+      hips: [x, y, z],
+      turns: {
+        Hips: [0, 0.08 * Math.sin(w), 0],
+        Spine: [g.lean, -0.06 * Math.sin(w), 0],
+        Chest: [0, -0.06 * Math.sin(w), 0],
+        Head: [-g.lean, 0.04 * Math.sin(w), 0],
+        'UpperArm.L': [swing, 0, -72 * DEG],
+        'UpperArm.R': [-swing, 0, 72 * DEG],
+        'LowerArm.L': [0, -g.elbow, 0],
+        'LowerArm.R': [0, g.elbow, 0],
+      },
+      feet: { L: footAt(g, 'L', phase).at, R: footAt(g, 'R', phase).at },
+    };
+  });
+}
+
+/** Both feet where they stand at rest. */
+const standing = (): Partial<Record<Side, [number, number, number]>> => ({
+  L: [FOOT_X, ANKLE, 0],
+  R: [-FOOT_X, ANKLE, 0],
+});
+
+function idle(rig: Rig): Clip {
+  const period = 3;
+  return bake(rig, 'Idle', period, (t) => {
+    const w = (2 * Math.PI * t) / period;
+    return {
+      hips: [0.01 * H * Math.sin(w), rig.hipsRestY - 0.015 * H - 0.004 * H * Math.cos(2 * w), 0],
+      turns: {
+        Spine: [0.02 * Math.sin(2 * w), 0, 0],
+        Chest: [0.03 * Math.sin(2 * w), 0.03 * Math.sin(w), 0],
+        Head: [-0.04 * Math.sin(2 * w), 0.1 * Math.sin(w), 0],
+        'UpperArm.L': [0.05 * Math.sin(w), 0, -75 * DEG],
+        'UpperArm.R': [-0.05 * Math.sin(w), 0, 75 * DEG],
+        'LowerArm.L': [0, -0.25, 0],
+        'LowerArm.R': [0, 0.25, 0],
+      },
+      feet: standing(),
+    };
+  });
+}
+
+function wave(rig: Rig): Clip {
+  const period = 2;
+  return bake(rig, 'Wave', period, (t) => {
+    const w = (2 * Math.PI * t) / period;
+    return {
+      hips: [0.005 * H * Math.sin(w), rig.hipsRestY - 0.015 * H, 0],
+      turns: {
+        Chest: [0, 0, 0.04],
+        Head: [0, -0.15, 0.05],
+        'UpperArm.L': [0, 0, -75 * DEG],
+        // The right arm up beside the head, the forearm swinging side to side twice a cycle.
+        'UpperArm.R': [0, -0.2, -20 * DEG],
+        'LowerArm.R': [0, 0, -(70 + 25 * Math.sin(2 * w)) * DEG],
+        'LowerArm.L': [0, -0.25, 0],
+      },
+      feet: standing(),
+    };
+  });
+}
+
+function jump(rig: Rig): Clip {
+  const duration = 1.6;
+  const crouch = 0.12 * H;
+  // Crouch (0–0.4 s), push off (to 0.55), flight (to 1.05: a parabola), land and absorb, stand up (to 1.6).
+  const takeoff = 0.55;
+  const landing = 1.05;
+  const flight = landing - takeoff;
+  const g = (8 * 0.15 * H) / (flight * flight); // apex 0.15 H above the push-off height
+  const standY = rig.hipsRestY - 0.01 * H;
+  return bake(rig, 'Jump', duration, (t) => {
+    let y: number;
+    let tuck = 0;
+    if (t < 0.4) y = standY - crouch * smooth(t / 0.4);
+    else if (t < takeoff) y = standY - crouch + crouch * smooth((t - 0.4) / (takeoff - 0.4));
+    else if (t < landing) {
+      const s = t - takeoff;
+      y = standY + (g * flight * s) / 2 - (g * s * s) / 2;
+      tuck = Math.sin((Math.PI * s) / flight);
+    } else if (t < 1.25) y = standY - crouch * smooth((t - landing) / 0.2);
+    else y = standY - crouch + crouch * smooth((t - 1.25) / 0.35);
+    // On the ground the ankles stay put; in the air they hang under the hips, tucked up a little.
+    const airborne = t > takeoff && t < landing;
+    const hang = Math.max(ANKLE, y - rig.hipsRestY + ANKLE + 0.25 * tuck * H * 0.3);
+    const foot = (x: number): [number, number, number] => [x, airborne ? hang : ANKLE, 0.02 * tuck];
+    const arms = t < takeoff ? 0.6 * smooth(Math.min(1, t / 0.4)) : airborne ? -1.2 * tuck : 0.3;
+    return {
+      hips: [0, y, 0],
+      turns: {
+        Spine: [0.25 * (standY - y > 0 ? (standY - y) / crouch : 0), 0, 0],
+        'UpperArm.L': [arms, 0, -70 * DEG],
+        'UpperArm.R': [arms, 0, 70 * DEG],
+        'LowerArm.L': [0, -0.3, 0],
+        'LowerArm.R': [0, 0.3, 0],
+      },
+      feet: { L: foot(FOOT_X), R: foot(-FOOT_X) },
+    };
+  });
+}
+
+/** Every joint in turn bends forward and back, then sideways (0.8 s each): for checking weights. */
+function rangeOfMotion(rig: Rig): Clip {
+  const bones = rig.layout.names.filter((n) => n !== 'Toe.L' && n !== 'Toe.R');
+  const each = 0.8;
+  return bake(rig, 'Range of motion', each * bones.length, (t) => {
+    const i = Math.min(bones.length - 1, Math.floor(t / each));
+    const s = (t - i * each) / each;
+    const bend = 45 * DEG * Math.sin(2 * Math.PI * s) * (s < 0.5 ? 1 : 0);
+    const side = 30 * DEG * Math.sin(2 * Math.PI * s) * (s >= 0.5 ? 1 : 0);
+    return { hips: [0, rig.hipsRestY, 0], turns: { [bones[i]]: [bend, 0, side] }, feet: {} };
+  });
+}
+
+/** The humanoid starter library: Idle, Walk, Run, Crouch walk, Jump, Wave, Range of motion. */
+export function humanoidClips(): Clip[] {
+  const rig = new Rig(librarySkeleton());
+  return [
+    idle(rig),
+    gait(rig, 'Walk', {
+      period: 1.1,
+      stride: 0.36 * 2 * H * 0.85,
+      duty: 0.62,
+      lift: 0.05 * H,
+      crouch: 0.01 * H,
+      armSwing: 0.35,
+      elbow: 0.3,
+      lean: 0.03,
+    }),
+    gait(rig, 'Run', {
+      period: 0.7,
+      stride: 1.0 * H,
+      duty: 0.38,
+      lift: 0.12 * H,
+      crouch: 0.04 * H,
+      armSwing: 0.7,
+      elbow: 1.4,
+      lean: 0.15,
+    }),
+    gait(rig, 'Crouch walk', {
+      period: 1.4,
+      stride: 0.4 * H,
+      duty: 0.65,
+      lift: 0.05 * H,
+      crouch: 0.15 * H,
+      armSwing: 0.2,
+      elbow: 0.6,
+      lean: 0.35,
+    }),
+    jump(rig),
+    wave(rig),
+    rangeOfMotion(rig),
+  ];
+}

@@ -1,0 +1,11 @@
+// The starter clip library: clips keyed by the project on the humanoid template, and their file.
+export { humanoidClips, librarySkeleton, LIBRARY_FPS, LIBRARY_HEIGHT } from './humanoidClips';
+export {
+  clipLibraryFromJson,
+  clipLibraryToJson,
+  parseClipLibrary,
+  CLIP_LIBRARY_FORMAT,
+  CLIP_LIBRARY_VERSION,
+  type ClipLibrary,
+  type ClipLibraryFile,
+} from './libraryFile';
