@@ -103,7 +103,7 @@ function quatOfMatrix(out: quat, m: ArrayLike<number>): quat {
   const c = (i: number) => Math.hypot(m[i], m[i + 1], m[i + 2]);
   const [sx, sy, sz] = [c(0), c(4), c(8)];
   const r = [m[0] / sx, m[1] / sx, m[2] / sx, m[4] / sy, m[5] / sy, m[6] / sy, m[8] / sz, m[9] / sz, m[10] / sz];
-  return quat.normalize(out, quat.fromMat3(out, r as unknown as Float32Array));
+  return quat.normalize(out, quat.fromMat3(out, r));
 }
 
 /** Samples `at` over `duration` seconds (both ends keyed) into one clip of the template's bones. */
