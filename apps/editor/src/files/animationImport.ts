@@ -1,22 +1,39 @@
-// "Import animations…": another file's clips (.glb, .gltf, .bvh, .fbx), retargeted onto the open document's skeleton.
-// Choosing a file reads it and finds the bone map; the dialog shows the clips and the map for checking, and
-// Apply appends the retargeted clips as one undo step. A file that cannot be read or mapped shows the error
-// banner and changes nothing.
+// "Import animations…" and the clip Library: another file's clips (.glb, .gltf, .bvh, .fbx), or the starter
+// library's (public/clips/humanoid.json, fetched when first opened), retargeted onto the open document's
+// skeleton. Choosing a source finds the bone map; the dialog shows the clips and the map, which can be edited
+// pair by pair, saved and loaded as the JSON `rig retarget --map FILE` reads. While the dialog is open the
+// first chosen clip plays on the user's rig as a draft (nothing is recorded); Apply appends the chosen clips,
+// retargeted, as one undo step. A source that cannot be read or mapped shows the error banner, changes nothing.
 import { createStore, useStore } from 'zustand';
-import { findBoneMap, type BoneMapReport } from '@bonework/skeleton';
-import { retargetClipsCommand } from '../commands/retargetCommands';
+import { findBoneMap, parseClipLibrary, readBoneMap, type BoneMap, type BoneMapReport } from '@bonework/skeleton';
+import { retargetClipsCommand, retargetClipsIn } from '../commands/retargetCommands';
 import { editorStore } from '../store/store';
+import type { Playback } from '../store/uiSlice';
 import { pickClip } from '../timeline/actions';
 import { readFiles, readMotion, type Motion } from './gltfFiles';
 
 /** What the Import animations… input accepts. */
 export const MOTION_FILE_TYPES = '.glb,.gltf,.bvh,.fbx,.bin,.png,.jpg,.jpeg,.webp,model/gltf-binary,model/gltf+json';
 
+/** The starter library, relative to the page (any sub-path works). */
+export const LIBRARY_URL = 'clips/humanoid.json';
+
 export interface PendingImport {
   readonly motion: Motion;
+  /** Where the clips come from: a file the user chose, or the starter library. */
+  readonly kind: 'file' | 'library';
+  /** The map found automatically, for showing how each pair was found. */
   readonly report: BoneMapReport;
+  /** The map to apply: target bone → source bone (the report's, as edited). */
+  readonly map: BoneMap;
+  /** Per source clip, whether Apply adds it; the first chosen one is previewed. */
+  readonly chosen: readonly boolean[];
   readonly inPlace: boolean;
   readonly plantFeet: boolean;
+  /** The playback to go back to when the dialog closes (the preview plays a clip of its own). */
+  readonly playback: Playback;
+  /** Why nothing is previewed (no clip chosen, no bone mapped), or null while the preview plays. */
+  readonly previewProblem: string | null;
 }
 
 export const animationImportStore = createStore<{ pending: PendingImport | null }>(() => ({ pending: null }));
@@ -35,8 +52,7 @@ function fail(cause: string): false {
 export async function chooseAnimationFiles(files: readonly File[]): Promise<boolean> {
   if (files.length === 0) return false;
   const shown = files.find((f) => /\.(bvh|fbx|glb|gltf)$/i.test(f.name))?.name ?? files[0].name;
-  const target = editorStore.getState().edit.rig.skeleton;
-  if (target.bones.length === 0)
+  if (editorStore.getState().edit.rig.skeleton.bones.length === 0)
     return fail(`Cannot import animations from ${shown}: the document has no skeleton (add a template or open a rig)`);
   editorStore.getState().setStatus(`Reading animations from ${shown}…`);
   let motion: Motion;
@@ -45,6 +61,35 @@ export async function chooseAnimationFiles(files: readonly File[]): Promise<bool
   } catch (error) {
     return fail(`Cannot import animations from ${shown}: ${(error as Error).message}`);
   }
+  return openImport(motion, 'file', () => true);
+}
+
+/** Opens the starter library in the dialog, the Walk chosen. `load` fetches the library's text. */
+export async function openClipLibrary(load: () => Promise<string> = fetchLibrary): Promise<boolean> {
+  if (editorStore.getState().edit.rig.skeleton.bones.length === 0)
+    return fail('The clip library needs a skeleton: add the humanoid template or open a rig first');
+  editorStore.getState().setStatus('Loading the clip library…');
+  let motion: Motion;
+  try {
+    const library = parseClipLibrary(await load());
+    motion = { name: 'the starter library', skeleton: library.skeleton, clips: library.clips, warnings: [] };
+  } catch (error) {
+    return fail(`Cannot load the clip library: ${(error as Error).message}`);
+  }
+  const walk = Math.max(
+    0,
+    motion.clips.findIndex((c) => c.name === 'Walk'),
+  );
+  return openImport(motion, 'library', (i) => i === walk);
+}
+
+async function fetchLibrary(): Promise<string> {
+  const response = await fetch(new URL(LIBRARY_URL, document.baseURI));
+  if (!response.ok) throw new Error(`HTTP ${response.status} for ${LIBRARY_URL}`);
+  return response.text();
+}
+
+function openImport(motion: Motion, kind: PendingImport['kind'], chosen: (clip: number) => boolean): boolean {
   if (motion.clips.length === 0) return fail(`Cannot import animations from ${motion.name}: it has no animation clips`);
   let report: BoneMapReport;
   try {
@@ -56,34 +101,135 @@ export async function chooseAnimationFiles(files: readonly File[]): Promise<bool
     return fail(
       `Cannot import animations from ${motion.name}: no bone of the document could be mapped to one of its bones (neither names nor shapes match)`,
     );
-  animationImportStore.setState({ pending: { motion, report, inPlace: false, plantFeet: false } });
+  const s = editorStore.getState();
+  // Edit mode shows the rest pose: the preview needs Pose mode.
+  if (s.mode === 'edit') s.setMode('pose');
+  animationImportStore.setState({
+    pending: {
+      motion,
+      kind,
+      report,
+      map: report.map,
+      chosen: motion.clips.map((_, i) => chosen(i)),
+      inPlace: false,
+      plantFeet: false,
+      playback: s.playback,
+      previewProblem: null,
+    },
+  });
+  preview();
   editorStore.getState().setStatus(`${motion.name}: check the bone map, then Apply`);
   return true;
 }
 
-export function setImportOptions(patch: Partial<Pick<PendingImport, 'inPlace' | 'plantFeet'>>): void {
+/** Shows the first chosen clip, retargeted through the current map, playing on the document as a draft. */
+function preview(): void {
   const pending = animationImportStore.getState().pending;
-  if (pending) animationImportStore.setState({ pending: { ...pending, ...patch } });
+  if (!pending) return;
+  const s = editorStore.getState();
+  const first = pending.chosen.indexOf(true);
+  const problem =
+    first < 0 ? 'Choose a clip to preview it' : Object.keys(pending.map).length === 0 ? 'No bone is mapped' : null;
+  let state = null;
+  if (!problem) {
+    try {
+      state = retargetClipsIn(s.edit, pending.motion.skeleton, [pending.motion.clips[first]], pending.map, pending);
+    } catch (error) {
+      animationImportStore.setState({ pending: { ...pending, previewProblem: (error as Error).message } });
+      s.cancelDraft();
+      return;
+    }
+  }
+  animationImportStore.setState({ pending: { ...pending, previewProblem: problem } });
+  if (!state) {
+    s.cancelDraft();
+    s.setPlayback(pending.playback);
+    return;
+  }
+  s.setDraft(`Preview ${pending.motion.clips[first].name}`, state);
+  const clip = s.edit.rig.clips.length;
+  const { playback } = editorStore.getState();
+  editorStore.getState().setPlayback({ clip, playing: true, time: playback.clip === clip ? playback.time : 0 });
+}
+
+function update(patch: Partial<PendingImport>): void {
+  const pending = animationImportStore.getState().pending;
+  if (!pending) return;
+  animationImportStore.setState({ pending: { ...pending, ...patch } });
+  preview();
+}
+
+export function setImportOptions(patch: Partial<Pick<PendingImport, 'inPlace' | 'plantFeet'>>): void {
+  update(patch);
+}
+
+export function chooseClip(index: number, on: boolean): void {
+  const pending = animationImportStore.getState().pending;
+  if (!pending) return;
+  update({ chosen: pending.chosen.map((c, i) => (i === index ? on : c)) });
+}
+
+/**
+ * The target bone follows `source` (null: it keeps its rest pose relative to its parent). A source bone drives
+ * one target bone: the pair it was in before is cleared.
+ */
+export function setBonePair(target: string, source: string | null): void {
+  const pending = animationImportStore.getState().pending;
+  if (!pending) return;
+  const map: Record<string, string> = {};
+  for (const [t, s] of Object.entries(pending.map)) if (t !== target && s !== source) map[t] = s;
+  if (source !== null) map[target] = source;
+  update({ map });
+}
+
+/** The map as JSON: {target bone: source bone}, the file `rig retarget --map FILE` reads. */
+export function boneMapJson(map: BoneMap): string {
+  return JSON.stringify(map, null, 2) + '\n';
+}
+
+/** Reads a saved map (as `rig retarget --map` does); a map that does not fit both skeletons changes nothing. */
+export function loadBoneMap(text: string): boolean {
+  const pending = animationImportStore.getState().pending;
+  if (!pending) return false;
+  let map: BoneMap;
+  try {
+    map = readBoneMap(JSON.parse(text), pending.motion.skeleton, editorStore.getState().edit.rig.skeleton);
+  } catch (error) {
+    editorStore.getState().showError(`Cannot load the bone map: ${(error as Error).message}`);
+    return false;
+  }
+  update({ map });
+  editorStore.getState().setStatus(`Bone map loaded: ${Object.keys(map).length} pairs`);
+  return true;
+}
+
+function close(pending: PendingImport): void {
+  animationImportStore.setState({ pending: null });
+  const s = editorStore.getState();
+  s.cancelDraft();
+  s.setPlayback(pending.playback);
 }
 
 export function cancelAnimationImport(): void {
-  animationImportStore.setState({ pending: null });
+  const pending = animationImportStore.getState().pending;
+  if (pending) close(pending);
   editorStore.getState().setStatus('Import animations cancelled');
 }
 
-/** Appends the retargeted clips (one undo step), makes the first of them the timeline's clip (in Pose mode if in Edit). */
+/** Appends the chosen clips retargeted (one undo step) and makes the first of them the timeline's clip. */
 export function applyAnimationImport(): boolean {
   const pending = animationImportStore.getState().pending;
   if (!pending) return false;
-  animationImportStore.setState({ pending: null });
-  const { motion, report, inPlace, plantFeet } = pending;
+  const clips = pending.motion.clips.filter((_, i) => pending.chosen[i]);
+  if (clips.length === 0) return fail('Choose at least one clip to import');
+  close(pending);
+  const { motion, map, inPlace, plantFeet } = pending;
   const s = editorStore.getState();
   const first = s.edit.rig.clips.length;
-  const command = retargetClipsCommand(motion.skeleton, motion.clips, report.map, { inPlace, plantFeet });
+  const command = retargetClipsCommand(motion.skeleton, clips, map, { inPlace, plantFeet });
   if (!s.run(command)) return false;
   pickClip(first);
-  // Edit mode shows the rest pose: show the imported motion.
   if (editorStore.getState().mode === 'edit') editorStore.getState().setMode('pose');
-  editorStore.getState().setStatus(`${command.label} from ${motion.name}: ${report.mapped.length} bones mapped`);
+  editorStore.getState().setStatus(`${command.label} from ${motion.name}: ${Object.keys(map).length} bones mapped`);
   return true;
 }

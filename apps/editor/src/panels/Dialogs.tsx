@@ -2,7 +2,11 @@
 import { useEffect, useRef, type ReactNode } from 'react';
 import {
   applyAnimationImport,
+  boneMapJson,
   cancelAnimationImport,
+  chooseClip,
+  loadBoneMap,
+  setBonePair,
   setImportOptions,
   usePendingImport,
 } from '../files/animationImport';
@@ -131,62 +135,120 @@ export function PanelDialogs() {
   return null;
 }
 
-/** Import animations…: the file's clips and the bone map found, for checking before Apply. */
+/** Import animations… and the Library: the clips, and the bone map for checking and fixing before Apply. */
 export function ImportAnimationsDialog() {
   const pending = usePendingImport();
+  const targets = useEditor((s) => s.edit.rig.skeleton.bones);
   if (!pending) return null;
-  const { motion, report, inPlace, plantFeet } = pending;
+  const { motion, report, map, chosen, inPlace, plantFeet, kind, previewProblem } = pending;
+  const found = new Map(report.mapped.map((m) => [m.target, m]));
+  const sources = motion.skeleton.bones.map((b) => b.name);
+  const mappedCount = Object.keys(map).length;
+  const title = kind === 'library' ? 'Clip library' : 'Import animations';
   return (
-    <Dialog label="Import animations" onClose={cancelAnimationImport} initialFocus=".apply">
-      <h2>Import animations from {motion.name}</h2>
+    <Dialog label={title} onClose={cancelAnimationImport} initialFocus=".apply">
+      <h2>
+        {kind === 'library'
+          ? 'Clip library: starter clips for humanoids (CC0)'
+          : `Import animations from ${motion.name}`}
+      </h2>
       <h3>Clips</h3>
-      <ul aria-label="Clips to import">
+      <ul aria-label={kind === 'library' ? 'Library clips' : 'Clips to import'} className="clip-choices">
         {motion.clips.map((clip, i) => (
           <li key={i}>
-            {clip.name || `clip ${i}`} <span className="hint">({clip.duration.toFixed(2)} s)</span>
+            <label className="check">
+              <input
+                type="checkbox"
+                checked={chosen[i]}
+                aria-label={`Add ${clip.name || `clip ${i}`}`}
+                onChange={(e) => chooseClip(i, e.currentTarget.checked)}
+              />{' '}
+              {clip.name || `clip ${i}`} <span className="hint">({clip.duration.toFixed(2)} s)</span>
+            </label>
           </li>
         ))}
       </ul>
+      <p className="hint" role="status">
+        {previewProblem ??
+          `Playing ${motion.clips[chosen.indexOf(true)]?.name ?? ''} on your rig (a preview: nothing is added until Apply)`}
+      </p>
       <h3>
-        Bone map: {report.mapped.length} mapped, {report.unmapped.length} unmapped
+        Bone map: {mappedCount} mapped, {targets.length - mappedCount} unmapped
       </h3>
       <div className="bone-map">
         <table aria-label="Mapped bones">
           <thead>
             <tr>
-              <th scope="col">Source bone</th>
               <th scope="col">Target bone</th>
+              <th scope="col">Source bone</th>
               <th scope="col">Found by</th>
+              <th scope="col">
+                <span className="visually-hidden">Clear</span>
+              </th>
             </tr>
           </thead>
           <tbody>
-            {report.mapped.map((m) => (
-              <tr key={m.target}>
-                <td>{m.source}</td>
-                <td>{m.target}</td>
-                <td>{m.role ? `${m.by} (${m.role})` : m.by}</td>
-              </tr>
-            ))}
+            {targets.map(({ name }) => {
+              const auto = found.get(name);
+              const source = map[name] ?? '';
+              const by = !source
+                ? (report.unmapped.find((u) => u.bone === name)?.reason ?? (auto ? 'cleared' : 'unmapped'))
+                : auto && auto.source === source
+                  ? auto.role
+                    ? `${auto.by} (${auto.role})`
+                    : auto.by
+                  : 'edited';
+              return (
+                <tr key={name}>
+                  <th scope="row">{name}</th>
+                  <td>
+                    <select
+                      aria-label={`Source bone for ${name}`}
+                      value={source}
+                      onChange={(e) => setBonePair(name, e.currentTarget.value || null)}
+                    >
+                      <option value="">(none: keeps its rest)</option>
+                      {sources.map((b) => (
+                        <option key={b} value={b}>
+                          {b}
+                        </option>
+                      ))}
+                    </select>
+                  </td>
+                  <td>{by}</td>
+                  <td>
+                    <button
+                      type="button"
+                      aria-label={`Clear ${name}`}
+                      disabled={!source}
+                      onClick={() => setBonePair(name, null)}
+                    >
+                      Clear
+                    </button>
+                  </td>
+                </tr>
+              );
+            })}
           </tbody>
         </table>
-        {report.unmapped.length > 0 && (
-          <table aria-label="Unmapped bones">
-            <thead>
-              <tr>
-                <th scope="col">Unmapped target bone</th>
-                <th scope="col">Why</th>
-              </tr>
-            </thead>
-            <tbody>
-              {report.unmapped.map((u) => (
-                <tr key={u.bone}>
-                  <td>{u.bone}</td>
-                  <td>{u.reason}</td>
-                </tr>
-              ))}
-            </tbody>
-          </table>
-        )}
+      </div>
+      <div className="dialog-row">
+        <button type="button" onClick={() => downloadText('bone-map.json', boneMapJson(map))}>
+          Save map…
+        </button>
+        <label className="button file-button" title="A bone map saved here or written for rig retarget --map">
+          Load map…
+          <input
+            type="file"
+            accept=".json,application/json"
+            aria-label="Load bone map"
+            onChange={(e) => {
+              const file = e.currentTarget.files?.[0];
+              e.currentTarget.value = '';
+              if (file) void file.text().then(loadBoneMap);
+            }}
+          />
+        </label>
       </div>
       {motion.warnings.length > 0 && (
         <ul className="hint" aria-label="Warnings about the file">
@@ -221,6 +283,18 @@ export function ImportAnimationsDialog() {
       </div>
     </Dialog>
   );
+}
+
+/** Saves `text` as a download named `name`. */
+function downloadText(name: string, text: string): void {
+  const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
 export function ErrorBanner() {

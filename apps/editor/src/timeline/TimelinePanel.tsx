@@ -3,7 +3,7 @@
 import { useEffect, useRef, useState } from 'react';
 import { keyedTrack, type KeyInterpolation } from '@bonework/skeleton';
 import { renameClipCommand } from '../commands/clipCommands';
-import { chooseAnimationFiles, MOTION_FILE_TYPES } from '../files/animationImport';
+import { chooseAnimationFiles, MOTION_FILE_TYPES, openClipLibrary } from '../files/animationImport';
 import type { KeyChannels } from '../commands/keyCommands';
 import { NumberField } from '../panels/NumberField';
 import { editorStore, useEditor } from '../store/store';
@@ -271,7 +271,17 @@ export function TimelinePanel() {
             </label>
             {clip && <Interpolation clipIndex={playback.clip!} />}
             <KeyToolsMenu />
-            <label className="button file-button" title="Clips of a .glb, .gltf or .bvh, retargeted onto this skeleton">
+            <button
+              type="button"
+              title="Starter clips (walk, run, idle, jump, wave…), previewed and retargeted onto this skeleton"
+              onClick={() => void openClipLibrary()}
+            >
+              Library…
+            </button>
+            <label
+              className="button file-button"
+              title="Clips of a .glb, .gltf, .bvh or .fbx, retargeted onto this skeleton"
+            >
               Import animations…
               <input
                 type="file"
