@@ -104,6 +104,31 @@ describe('rig retarget', { timeout: 240_000 }, () => {
     expect(existsSync(join(work, 'never.glb'))).toBe(false);
   });
 
+  it('takes an FBX source (Mixamo names) with a map saved as JSON, and refuses a broken FBX', async () => {
+    const fbx = fileURLToPath(new URL('./fixtures/fbx/mixamo_walk.fbx', import.meta.url));
+    const printed = await rigHere('retarget', fbx, figure, join(work, 'figure-fbx.glb'), '--print-map');
+    expect(printed.code, printed.err).toBe(0);
+    const auto = (JSON.parse(printed.out.slice(0, printed.out.lastIndexOf('}') + 1)) as { map: Record<string, string> })
+      .map;
+    expect(Object.values(auto)).toContain('mixamorig:Hips');
+    // The map as the editor saves it (target → source), one pair left out.
+    const map = join(work, 'fbx-map.json');
+    const edited = { ...auto };
+    delete edited[Object.keys(edited).find((t) => auto[t] === 'mixamorig:LeftHand')!];
+    writeFileSync(map, JSON.stringify(edited, null, 2));
+    const out = join(work, 'figure-fbx-map.glb');
+    const given = await rigHere('retarget', fbx, figure, out, '--map', map);
+    expect(given.code, given.err).toBe(0);
+    expect(given.err).toMatch(new RegExp(`${Object.keys(edited).length} bones mapped`));
+    expect((await importGltfFile(out)).document.clips.at(-1)!.name).toMatch(/walk/);
+    const broken = join(work, 'broken.fbx');
+    writeFileSync(broken, 'Kaydara FBX Binary  \0\x1a\0');
+    const refused = await rigHere('retarget', broken, figure, join(work, 'never.glb'));
+    expect(refused.code).toBe(1);
+    expect(refused.err).toMatch(/FBX header/);
+    expect(existsSync(join(work, 'never.glb'))).toBe(false);
+  });
+
   it('refuses a target without a skeleton in a real process: exit 1, one line, nothing written', () => {
     const out = join(work, 'never.glb');
     const { code, err } = rig('retarget', motion, box, out);

@@ -12,6 +12,7 @@ import {
 import { exportGltf } from '../../export/exportGltf';
 import { importGltfFile, writeExport } from '../../node';
 import { readBvh } from '../../bvh/readBvh';
+import { readFbx } from '../../fbx/readFbx';
 import { parseArgs, UsageError, type Command } from '../args';
 
 export const retarget: Command = {
@@ -21,7 +22,7 @@ export const retarget: Command = {
 
 Writes TARGET to OUT with SOURCE's clips retargeted onto TARGET's skeleton and appended after TARGET's own
 clips, named as in SOURCE. TARGET's meshes, skeleton and clips are kept as they are. SOURCE is a glTF/GLB
-with clips or a BVH motion capture file (its one clip named after the file). The bone map is found automatically (by the bones' names in the
+with clips, an FBX (a Mixamo character or animation) or a BVH motion capture file (its one clip named after the file). The bone map is found automatically (by the bones' names in the
 common conventions, else by the skeleton's shape), or read from FILE: a JSON object of TARGET bone name →
 SOURCE bone name (the "map" that --print-map prints is one). --clip NAME retargets that clip only;
 --in-place removes the motion across the ground; --plant-feet holds the feet where the source's rest on the
@@ -87,8 +88,20 @@ interface Motion {
   readonly warnings: readonly string[];
 }
 
-/** A glTF/GLB's skeleton (every node) and clips, or a BVH's (its clip named after the file). */
+/** A glTF/GLB's skeleton (every node) and clips, an FBX's, or a BVH's (its clip named after the file). */
 async function readMotion(path: string): Promise<Motion> {
+  if (extname(path).toLowerCase() === '.fbx') {
+    let bytes: Uint8Array;
+    try {
+      bytes = new Uint8Array(await readFile(path));
+    } catch (error) {
+      throw new Error(`cannot read ${path}: ${(error as NodeJS.ErrnoException).code ?? (error as Error).message}`, {
+        cause: error,
+      });
+    }
+    const { document, warnings } = await readFbx(bytes, basename(path, extname(path)));
+    return { skeleton: document.skeleton, clips: document.clips, warnings };
+  }
   if (extname(path).toLowerCase() === '.bvh') {
     let text: string;
     try {
