@@ -31,7 +31,7 @@ export default defineConfig({
         icons: [{ src: 'icon.svg', sizes: 'any', type: 'image/svg+xml', purpose: 'any' }],
       },
       workbox: {
-        globPatterns: ['**/*.{html,js,css,wasm,glb,svg,png,md}'],
+        globPatterns: ['**/*.{html,js,css,wasm,glb,svg,png,md,json}'], // json: the clip library
         // The editor's chunk and the sample models are larger than Workbox's 2 MiB default allows for.
         maximumFileSizeToCacheInBytes: 16 * 2 ** 20,
         navigateFallback: 'index.html',
