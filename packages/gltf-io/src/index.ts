@@ -26,3 +26,5 @@ export {
   type ExportErrorCode,
   type VrmMeta,
 } from './export/presets';
+export { readFbx, type FbxResult } from './fbx/readFbx';
+export { FbxError, type FbxErrorCode } from './fbx/fbxError';

@@ -62,3 +62,4 @@ export {
 } from './edit';
 export * from './ik';
 export * from './retarget';
+export * from './library';
