@@ -20,3 +20,13 @@ export { prepareBindInput, type PreparedBindInput } from './input';
 export { computeAutomaticWeights } from './automatic';
 export { computeNearestBoneWeights, type NearestBoneOptions } from './nearest';
 export { emptyWeights } from './empty';
+export {
+  limbsOfBones,
+  limbsOfJoints,
+  limbsBorder,
+  measureBleed,
+  LIMBS,
+  type Limb,
+  type BleedOptions,
+  type BleedReport,
+} from './bleed';
