@@ -6,24 +6,35 @@ import type { Primitive, SkinWeights } from '../mesh/mesh.types';
 import { boneIndex, restWorldMatrices } from '../rig/skeleton';
 import { skinFromRest } from '../skin/skin';
 import { computeAutomaticWeights } from '../weights/automatic';
+import { computeChosenWeights, type AutomaticChoiceOptions } from '../weights/automaticChoice';
 import { emptyWeights } from '../weights/empty';
 import { computeNearestBoneWeights } from '../weights/nearest';
-import type { AutomaticWeightsOptions } from '../weights/weights.types';
+import { computeVoxelWeights } from '../weights/voxel';
 import { bindTarget, type BindMode, type BindTarget } from './bindTarget';
 
-/** Bone heat (Blender's automatic weights), every vertex to its nearest bone, or all on the root joint. */
-export type BindMethod = 'automatic' | 'nearest' | 'empty';
+/**
+ * `automatic`: bone heat, with geodesic voxel weights on the parts where heat bleeds across limbs (see
+ * computeChosenWeights); `heat`: bone heat alone (Blender's automatic weights); `voxel`: geodesic voxel binding
+ * alone; `nearest`: every vertex to its nearest bone; `empty`: all on the root joint.
+ */
+export type BindMethod = 'automatic' | 'heat' | 'voxel' | 'nearest' | 'empty';
 
 /** Weights for the merged input of `target`, indexed by its joints (not by its segments). */
-export function bindWeights(
-  target: BindTarget,
-  method: BindMethod,
-  options: AutomaticWeightsOptions = {},
-): SkinWeights {
+export function bindWeights(target: BindTarget, method: BindMethod, options: AutomaticChoiceOptions = {}): SkinWeights {
   if (method === 'empty') return emptyWeights(target.input.positions.length / 3, target.rootJoint);
-  const weights =
-    method === 'automatic' ? computeAutomaticWeights(target.input, options) : computeNearestBoneWeights(target.input);
   const map = target.segmentJoint;
+  const weights =
+    method === 'automatic'
+      ? computeChosenWeights(
+          target.input,
+          map.map((j) => target.jointLimbs?.[j] ?? null),
+          options,
+        )
+      : method === 'heat'
+        ? computeAutomaticWeights(target.input, options)
+        : method === 'voxel'
+          ? computeVoxelWeights(target.input, { ...options.voxel, ...options })
+          : computeNearestBoneWeights(target.input);
   if (map.every((j, k) => j === k)) return weights;
   const joints = new Uint16Array(weights.joints.length);
   for (let k = 0; k < joints.length; k++) joints[k] = map[weights.joints[k]];
@@ -78,8 +89,8 @@ export interface BindOptions {
   readonly mode?: BindMode;
   /** Instances to bind; default: every instance with a mesh (`bind`) or with a skin (`reweight`). */
   readonly instances?: readonly number[];
-  /** For the automatic method. */
-  readonly heat?: AutomaticWeightsOptions;
+  /** For the automatic, heat and voxel methods. */
+  readonly heat?: AutomaticChoiceOptions;
 }
 
 /** The whole pipeline in one call, synchronously (the CLI, tests). Targets are planned on the given document. */

@@ -4,6 +4,7 @@ import type { RigDocument } from '../document';
 import type { Primitive } from '../mesh/mesh.types';
 import { boneIndex, restWorldMatrices } from '../rig/skeleton';
 import { unboundBones } from '../skin/unboundBones';
+import { limbsOfJoints, type Limb } from '../weights/bleed';
 import { boneSegmentsFromSkeleton } from '../weights/segments';
 import type { BindInput } from '../weights/weights.types';
 import { deformingJoints } from './deformingJoints';
@@ -32,6 +33,8 @@ export interface BindTarget {
   readonly firstVertex: readonly number[];
   /** The first joint with no joint above it: where an empty bind puts every vertex. */
   readonly rootJoint: number;
+  /** The limb of each joint (see limbsOfBones), for the bleed check of the automatic bind; absent: none known. */
+  readonly jointLimbs?: readonly (Limb | null)[];
 }
 
 export function bindTarget(doc: RigDocument, instance: number, mode: BindMode = 'bind'): BindTarget {
@@ -69,6 +72,7 @@ export function bindTarget(doc: RigDocument, instance: number, mode: BindMode = 
     segmentJoint,
     firstVertex,
     rootJoint: Math.max(0, parents.indexOf(-1)),
+    jointLimbs: limbsOfJoints(doc.skeleton, joints),
   };
 }
 

@@ -1,4 +1,4 @@
-// Binds: automatic (bone heat), nearest bone and empty weights, as pure functions over typed arrays.
+// Binds: automatic (bone heat, geodesic voxels where heat bleeds), nearest bone and empty weights, as pure functions over typed arrays.
 export type { BoneSegment, BindInput, CancelSignal, AutomaticWeightsOptions } from './weights.types';
 export { CancelledError, WeightsInputError, type WeightsInputErrorCode } from './errors';
 export { boneSegmentsFromSkeleton, type BoneSegmentOptions } from './segments';
@@ -18,6 +18,9 @@ export {
 } from './pcg';
 export { prepareBindInput, type PreparedBindInput } from './input';
 export { computeAutomaticWeights } from './automatic';
+export { computeVoxelWeights, type VoxelWeightsOptions } from './voxel';
+export { voxelizeSolid, type VoxelSolid } from './voxelSolid';
+export { computeChosenWeights, type AutomaticChoiceOptions } from './automaticChoice';
 export { computeNearestBoneWeights, type NearestBoneOptions } from './nearest';
 export { emptyWeights } from './empty';
 export {

@@ -1,0 +1,99 @@
+// The automatic bind: bone heat, and geodesic voxel weights for the parts where heat's result is bad. Heat
+// deforms best on clean skins (it beats Blender's on the Khronos characters), but on a messy mesh (a jacket
+// shell, a belt through the waist, hands on the hips) its weights bleed across limbs; the voxel bind is made
+// for those. Each connected part keeps heat's weights unless the voxel bind bleeds on fewer of its vertices.
+import type { SkinWeights } from '../mesh/mesh.types';
+import { boundingDiagonal } from '../mesh/bounds';
+import { computeAutomaticWeights } from './automatic';
+import { measureBleed, type Limb } from './bleed';
+import { prepareBindInput } from './input';
+import { computeVoxelWeights, type VoxelWeightsOptions } from './voxel';
+import { weldByPosition } from './weld';
+import type { AutomaticWeightsOptions, BindInput } from './weights.types';
+
+/** Heat's result is good enough when at most this share of the vertices bleeds (issue 19's target). */
+const GOOD_BLEED = 0.005;
+
+export interface AutomaticChoiceOptions extends AutomaticWeightsOptions {
+  /** For the voxel bind, where it runs (progress and cancel come from the options above). */
+  readonly voxel?: Omit<VoxelWeightsOptions, 'onProgress' | 'signal'>;
+  /** Told which parts (vertex count of each) took the voxel weights; none when heat was kept throughout. */
+  onChoice?(voxelParts: number, parts: number): void;
+}
+
+/**
+ * Bone heat, then, when more than 0.5 % of the vertices bleed (see measureBleed; `limbs[j]` is the limb of
+ * bone j of `input.bones`), the voxel bind too, and per connected part (welded by position) the one of the two
+ * that bleeds on fewer of its vertices (heat on a tie). Progress counts both binds: heat's bones are the first
+ * half, the voxel bind's the second; when heat is kept, the last call is still (2B − 1, 2B).
+ */
+export function computeChosenWeights(
+  input: BindInput,
+  limbs: readonly (Limb | null)[],
+  options: AutomaticChoiceOptions = {},
+): SkinWeights {
+  const boneCount = input.bones.length;
+  const report = options.onProgress;
+  const heat = computeAutomaticWeights(input, {
+    ...options,
+    onProgress: report && ((j, n) => report(j, 2 * n)),
+  });
+  const heatBleed = measureBleed(heat, limbs);
+  if (heatBleed.share <= GOOD_BLEED) {
+    report?.(2 * boneCount - 1, 2 * boneCount);
+    options.onChoice?.(0, 0);
+    return heat;
+  }
+  const voxel = computeVoxelWeights(input, {
+    ...options.voxel,
+    weldEpsilon: options.weldEpsilon,
+    minWeight: options.minWeight,
+    signal: options.signal,
+    onProgress: report && ((j, n) => report(n + j, 2 * n)),
+  });
+  const voxelBleed = measureBleed(voxel, limbs);
+
+  const part = connectedParts(input, options.weldEpsilon);
+  const score = new Int32Array(part.count); // voxel bleeding − heat bleeding, per part
+  for (const v of heatBleed.bleeding) score[part.of[v]]--;
+  for (const v of voxelBleed.bleeding) score[part.of[v]]++;
+  let switched = 0;
+  const k = heat.influences;
+  const joints = heat.joints.slice();
+  const weights = heat.weights.slice();
+  for (let v = 0; v < part.of.length; v++) {
+    if (score[part.of[v]] >= 0) continue;
+    joints.set(voxel.joints.subarray(k * v, k * v + k), k * v);
+    weights.set(voxel.weights.subarray(k * v, k * v + k), k * v);
+  }
+  for (let p = 0; p < part.count; p++) if (score[p] < 0) switched++;
+  options.onChoice?.(switched, part.count);
+  return { influences: k, joints, weights };
+}
+
+/** The connected part of every vertex, through triangles, with vertices at the same place joined. */
+function connectedParts(given: BindInput, weldEpsilon?: number): { of: Int32Array; count: number } {
+  const { input, vertexCount } = prepareBindInput(given);
+  const scale = boundingDiagonal(input.positions) || 1;
+  const mesh = weldByPosition(input.positions, input.indices, weldEpsilon ?? 1e-6 * scale);
+  const parent = Int32Array.from({ length: mesh.count }, (_, i) => i);
+  const find = (a: number): number => {
+    while (parent[a] !== a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  const t = mesh.triangles;
+  for (let i = 0; i < t.length; i += 3) {
+    const a = find(t[i]);
+    parent[find(t[i + 1])] = a;
+    parent[find(t[i + 2])] = a;
+  }
+  const id = new Int32Array(mesh.count).fill(-1);
+  let count = 0;
+  const of = new Int32Array(vertexCount);
+  for (let v = 0; v < vertexCount; v++) {
+    const root = find(mesh.remap[v]);
+    if (id[root] < 0) id[root] = count++;
+    of[v] = id[root];
+  }
+  return { of, count };
+}
