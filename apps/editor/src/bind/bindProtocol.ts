@@ -1,8 +1,12 @@
 // Messages between the editor and the bind worker. Plain data and typed arrays only (structured clone).
 import type { BindTarget, SkinWeights } from '@bonework/skeleton';
 
+/** The methods of Automatic weights (see edits.bindWeights): heat with voxels where it bleeds, or either alone. */
+export type WeightsMethod = 'automatic' | 'heat' | 'voxel';
+
 export interface BindRequest {
   readonly target: BindTarget;
+  readonly method: WeightsMethod;
 }
 
 export type BindReply =

@@ -1,4 +1,4 @@
-// The automatic bind (bone heat, packages/skeleton's bind pipeline) off the main thread, so the editor stays
+// The automatic bind (bone heat and/or geodesic voxels, packages/skeleton's bind pipeline) off the main thread, so the editor stays
 // responsive. One request per worker; cancelling terminates the worker (the solver is synchronous in here).
 /// <reference lib="webworker" />
 import { edits } from '@bonework/skeleton';
@@ -9,7 +9,7 @@ const reply = (message: BindReply, transfer: Transferable[] = []) => scope.postM
 
 scope.onmessage = (event: MessageEvent<BindRequest>) => {
   try {
-    const weights = edits.bindWeights(event.data.target, 'automatic', {
+    const weights = edits.bindWeights(event.data.target, event.data.method, {
       onProgress: (bone, count) => reply({ type: 'progress', bone, count }),
     });
     reply({ type: 'done', weights }, [weights.joints.buffer, weights.weights.buffer]);

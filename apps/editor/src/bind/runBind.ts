@@ -14,7 +14,8 @@ import {
 import { fitCommand, fitRequestOf, FIT_LABELS, type FitReply } from '../commands/fitCommands';
 import type { EditState } from '../model/editState';
 import { editorStore } from '../store/store';
-import type { BindReply, BindRequest } from './bindProtocol';
+import { rigOptionsStore } from '../rigging/rigOptions';
+import type { BindReply, BindRequest, WeightsMethod } from './bindProtocol';
 import { bindStore } from './bindState';
 
 let cancelRunning: (() => void) | null = null;
@@ -65,13 +66,19 @@ function inWorker<Reply extends { readonly type: string }, Done extends Reply>(
   };
 }
 
-/** Automatic weights of one target in a fresh worker; `onBone` after every bone solved. */
-function automaticInWorker(target: BindTarget, onBone: () => void): { result: Promise<SkinWeights>; cancel(): void } {
-  const request: BindRequest = { target };
+/** Automatic weights of one target in a fresh worker; `onBone(k, count)` after its k-th of `count` steps. */
+function automaticInWorker(
+  target: BindTarget,
+  method: WeightsMethod,
+  onBone: (done: number, count: number) => void,
+): { result: Promise<SkinWeights>; cancel(): void } {
+  const request: BindRequest = { target, method };
   const job = inWorker<BindReply, Extract<BindReply, { type: 'done' }>>(
     () => new Worker(new URL('./bindWorker.ts', import.meta.url), { type: 'module' }),
     request,
-    onBone,
+    (m) => {
+      if (m.type === 'progress') onBone(m.bone + 1, m.count);
+    },
   );
   return { result: job.result.then((m) => m.weights), cancel: job.cancel };
 }
@@ -135,15 +142,20 @@ export async function runBind(kind: BindKind): Promise<boolean> {
   if (kind !== 'automatic') {
     for (const t of targets) weights.push(quickWeights(t, kind));
   } else {
-    const total = targets.reduce((n, t) => n + t.input.bones.length, 0);
-    let done = 0;
-    bindStore.setState({ progress: { done, total } });
-    editorStore.getState().setStatus(`Binding ${total} bones…`);
+    const method = rigOptionsStore.getState().weightsMethod;
+    // The automatic choice may run both binds, so its progress counts each bone twice (see computeChosenWeights).
+    const steps = (t: BindTarget) => (method === 'automatic' ? 2 : 1) * t.input.bones.length;
+    const total = targets.reduce((n, t) => n + steps(t), 0);
+    const bones = targets.reduce((n, t) => n + t.input.bones.length, 0);
+    let before = 0;
+    bindStore.setState({ progress: { done: 0, total } });
+    editorStore.getState().setStatus(`Binding ${bones} bones…`);
     try {
       for (const t of targets) {
-        const job = automaticInWorker(t, () => bindStore.setState({ progress: { done: ++done, total } }));
+        const job = automaticInWorker(t, method, (k) => bindStore.setState({ progress: { done: before + k, total } }));
         cancelRunning = job.cancel;
         weights.push(await job.result);
+        before += steps(t);
       }
     } catch (error) {
       if (error instanceof BindCancelled) editorStore.getState().setStatus('Bind cancelled');

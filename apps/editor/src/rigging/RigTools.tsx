@@ -8,7 +8,8 @@ import { shownState } from '../store/documentSlice';
 import { editorStore, useEditor } from '../store/store';
 import { useBind } from '../bind/bindState';
 import { cancelBind, runBind, runFit } from '../bind/runBind';
-import { rigOptions, useRigOptions } from './rigOptions';
+import type { WeightsMethod } from '../bind/bindProtocol';
+import { rigOptions, rigOptionsStore, useRigOptions } from './rigOptions';
 import { snapToCentre } from './rigViewport';
 
 const TEMPLATES: readonly { kind: TemplateKind; label: string }[] = [
@@ -43,9 +44,23 @@ function FitButtons() {
 function BindControls() {
   const progress = useBind((s) => s.progress);
   const hasMesh = useEditor((s) => s.edit.rig.meshes.length > 0);
+  const method = useRigOptions((s) => s.weightsMethod);
   return (
     <section aria-label="Bind" className="rig-bind">
       <h3>Bind</h3>
+      <label title="Geodesic voxels bind messy meshes (clothes, separate eyes, touching limbs) without bleed">
+        Weights method{' '}
+        <select
+          aria-label="Weights method"
+          value={method}
+          disabled={progress !== null}
+          onChange={(e) => rigOptionsStore.getState().setWeightsMethod(e.target.value as WeightsMethod)}
+        >
+          <option value="automatic">Automatic (bone heat, voxels where it bleeds)</option>
+          <option value="heat">Bone heat</option>
+          <option value="voxel">Geodesic voxels</option>
+        </select>
+      </label>
       <div className="button-row">
         <button type="button" disabled={!hasMesh || progress !== null} onClick={() => void runBind('automatic')}>
           Automatic weights

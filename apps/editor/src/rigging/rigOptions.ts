@@ -2,17 +2,23 @@
 // its history.
 import { createStore, useStore } from 'zustand';
 import type { RigEditOptions } from '../commands/rigCommands';
+import type { WeightsMethod } from '../bind/bindProtocol';
 
 interface RigOptionsState extends RigEditOptions {
+  /** How Automatic weights binds: bone heat with voxels where it bleeds (default), or one of the two alone. */
+  weightsMethod: WeightsMethod;
   setMirror(on: boolean): void;
   setWithChildren(on: boolean): void;
+  setWeightsMethod(method: WeightsMethod): void;
 }
 
 export const rigOptionsStore = createStore<RigOptionsState>()((set) => ({
   mirror: false,
   withChildren: false,
+  weightsMethod: 'automatic',
   setMirror: (mirror) => set({ mirror }),
   setWithChildren: (withChildren) => set({ withChildren }),
+  setWeightsMethod: (weightsMethod) => set({ weightsMethod }),
 }));
 
 export function useRigOptions<T>(selector: (s: RigOptionsState) => T): T {
