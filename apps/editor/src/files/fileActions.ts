@@ -106,6 +106,12 @@ export const SAMPLES = {
     name: 'unrigged-humanoid',
     file: 'unrigged-humanoid.glb',
   },
+  layered: {
+    label: 'Layered sample (body, jacket, eyes)',
+    url: 'models/layered-humanoid.glb',
+    name: 'layered-humanoid',
+    file: 'layered-humanoid.glb',
+  },
 } as const;
 
 /** "Open sample": fetches a shipped sample and opens it like a file. */
