@@ -213,7 +213,7 @@ function quality(
 
 // ---- Blender ----------------------------------------------------------------------------------------
 
-interface BlenderReport {
+export interface BlenderReport {
   readonly parentSetSeconds: number;
   readonly meshes: {
     mesh: string;
@@ -227,7 +227,7 @@ interface BlenderReport {
 }
 
 /** Blender's automatic weights on `file` (cached under the temp dir by input and script hash), or why not. */
-function runBlender(file: string): BlenderReport | string {
+export function runBlender(file: string): BlenderReport | string {
   const hash = createHash('sha256')
     .update(readFileSync(file))
     .update(readFileSync(BLENDER_SCRIPT))
@@ -265,7 +265,7 @@ function runBlender(file: string): BlenderReport | string {
  * space for some imports and the glTF scene's rest pose for others: both are tried, the one that finds more
  * vertices wins. A vertex Blender left without any weight, or that has no counterpart, counts as unweighted.
  */
-function blenderWeights(
+export function blenderWeights(
   document: RigDocument,
   report: BlenderReport,
   rest: Float32Array[],
