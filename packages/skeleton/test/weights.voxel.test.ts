@@ -115,6 +115,30 @@ describe('computeVoxelWeights', () => {
     expect(checked).toBeGreaterThan(500);
   });
 
+  it("measures in units of each bone's depth: a thin arm resting on a thick torso owns none of its skin", () => {
+    // A torso 15 cm thick round its bone and an arm 3 cm thick round its own, touching the torso's side at
+    // x = 0.15. Through the solid the torso's skin 6 cm from the contact is nearer the arm's bone (≈ 9 cm) than
+    // its own (15 cm); in units of depth it is 1 from the spine and about 3 from the arm.
+    const torso = capsule([0, 0, 0], [0, 0.6, 0], 0.15);
+    const arm = capsule([0.18, 0.05, 0], [0.18, 0.55, 0], 0.03);
+    const body = mesh(union(torso, arm), [-0.2, -0.2, -0.2], [0.25, 0.8, 0.2], 0.01);
+    const bones: BoneSegment[] = [
+      { name: 'spine', head: [0, 0, 0], tail: [0, 0.6, 0] },
+      { name: 'arm', head: [0.18, 0.05, 0], tail: [0.18, 0.55, 0] },
+    ];
+    const w = computeVoxelWeights(input([body], bones));
+    const P = body.positions;
+    let checked = 0;
+    for (let v = 0; v < P.length / 3; v++) {
+      const [x, y, z] = [P[3 * v], P[3 * v + 1], P[3 * v + 2]];
+      if (y < 0.1 || y > 0.5 || Math.abs(torso(x, y, z)) > 0.01) continue; // the torso's skin, clear of the caps
+      if (Math.hypot(x - 0.15, z) < 0.06) continue; // the contact and 6 cm round it
+      expect(weightOf(w, v, 1)).toBeLessThan(0.05);
+      checked++;
+    }
+    expect(checked).toBeGreaterThan(300);
+  });
+
   it('binds an eye sunk into the head rigid to the head, and a sleeve around an arm like the arm under it', () => {
     const head = mesh(
       union(capsule([0, 0.8, 0], [0, 0.95, 0], 0.04), capsule([0, 1, 0], [0, 1, 0], 0.1)),

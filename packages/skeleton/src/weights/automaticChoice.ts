@@ -1,7 +1,9 @@
 // The automatic bind: bone heat, and geodesic voxel weights for the parts where heat's result is bad. Heat
 // deforms best on clean skins (it beats Blender's on the Khronos characters), but on a messy mesh (a jacket
 // shell, a belt through the waist, hands on the hips) its weights bleed across limbs; the voxel bind is made
-// for those. Each connected part keeps heat's weights unless the voxel bind bleeds on fewer of its vertices.
+// for those. Each connected part keeps heat's weights unless heat bleeds badly there and voxels at most half as
+// much: on the Khronos characters heat deforms closer to the artist, and a part that bleeds a little (CesiumMan's
+// 6 %) keeps it.
 import type { SkinWeights } from '../mesh/mesh.types';
 import { boundingDiagonal } from '../mesh/bounds';
 import { computeAutomaticWeights } from './automatic';
@@ -13,6 +15,10 @@ import type { AutomaticWeightsOptions, BindInput } from './weights.types';
 
 /** Heat's result is good enough when at most this share of the vertices bleeds (issue 19's target). */
 const GOOD_BLEED = 0.005;
+/** A part takes the voxel weights when heat bleeds on more than this share of it … */
+const BAD_PART_BLEED = 0.1;
+/** … and the voxel bind on at most this share of heat's bleeding vertices there. */
+const VOXEL_GAIN = 0.5;
 
 export interface AutomaticChoiceOptions extends AutomaticWeightsOptions {
   /** For the voxel bind, where it runs (progress and cancel come from the options above). */
@@ -23,8 +29,8 @@ export interface AutomaticChoiceOptions extends AutomaticWeightsOptions {
 
 /**
  * Bone heat, then, when more than 0.5 % of the vertices bleed (see measureBleed; `limbs[j]` is the limb of
- * bone j of `input.bones`), the voxel bind too, and per connected part (welded by position) the one of the two
- * that bleeds on fewer of its vertices (heat on a tie). Progress counts both binds: heat's bones are the first
+ * bone j of `input.bones`), the voxel bind too; a connected part (welded by position) takes the voxel weights
+ * where heat bleeds on more than 10 % of it and the voxel bind on at most half as many of its vertices. Progress counts both binds: heat's bones are the first
  * half, the voxel bind's the second; when heat is kept, the last call is still (2B − 1, 2B).
  */
 export function computeChosenWeights(
@@ -54,19 +60,26 @@ export function computeChosenWeights(
   const voxelBleed = measureBleed(voxel, limbs);
 
   const part = connectedParts(input, options.weldEpsilon);
-  const score = new Int32Array(part.count); // voxel bleeding − heat bleeding, per part
-  for (const v of heatBleed.bleeding) score[part.of[v]]--;
-  for (const v of voxelBleed.bleeding) score[part.of[v]]++;
+  const size = new Int32Array(part.count);
+  const heatCount = new Int32Array(part.count);
+  const voxelCount = new Int32Array(part.count);
+  for (const p of part.of) size[p]++;
+  for (const v of heatBleed.bleeding) heatCount[part.of[v]]++;
+  for (const v of voxelBleed.bleeding) voxelCount[part.of[v]]++;
+  const useVoxel = new Uint8Array(part.count);
   let switched = 0;
+  for (let p = 0; p < part.count; p++) {
+    useVoxel[p] = heatCount[p] > BAD_PART_BLEED * size[p] && voxelCount[p] <= VOXEL_GAIN * heatCount[p] ? 1 : 0;
+    switched += useVoxel[p];
+  }
   const k = heat.influences;
   const joints = heat.joints.slice();
   const weights = heat.weights.slice();
   for (let v = 0; v < part.of.length; v++) {
-    if (score[part.of[v]] >= 0) continue;
+    if (!useVoxel[part.of[v]]) continue;
     joints.set(voxel.joints.subarray(k * v, k * v + k), k * v);
     weights.set(voxel.weights.subarray(k * v, k * v + k), k * v);
   }
-  for (let p = 0; p < part.count; p++) if (score[p] < 0) switched++;
   options.onChoice?.(switched, part.count);
   return { influences: k, joints, weights };
 }

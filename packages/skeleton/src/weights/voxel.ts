@@ -24,7 +24,7 @@ export interface VoxelWeightsOptions {
   alpha?: number;
   falloff?: number;
   /**
-   * Bones farther than (1 + margin)·d_nearest take no weight, fading in from there to d_nearest (default 0.2).
+   * Bones farther than (1 + margin)·d_nearest take no weight, fading in from there to d_nearest (default 0.3).
    * This is what keeps a thick torso's surface from taking a hand resting on it: distances alone fall off too
    * slowly where every bone is far (the spine 17 cm in, the hand 20 cm around).
    */
@@ -72,9 +72,18 @@ export function computeVoxelWeights(given: BindInput, options: VoxelWeightsOptio
   const distance = new Float32Array(slots * boneCount).fill(Infinity);
 
   const search = new GeodesicSearch(grid);
+  // How deep in the solid each bone lies (in voxels): distances are measured in units of it, so that a thick
+  // torso's surface, 15 cm from the spine, is as near to the spine as a hand's, 3 cm from its bone, is to the
+  // hand. Without it a hand resting on the hip was nearer to the hip's skin than the hips' own bone.
+  const depth = depthInSolid(grid);
+  const thickness = new Float64Array(boneCount);
   for (let j = 0; j < boneCount; j++) {
     if (options.signal?.aborted) throw new CancelledError(j);
-    search.run(seedVoxels(grid, segments, j), options.signal, j);
+    const seeds = seedVoxels(grid, segments, j);
+    let depthSum = 0;
+    for (const v of seeds) depthSum += depth[v];
+    thickness[j] = Math.max(1, seeds.length ? depthSum / seeds.length : 1);
+    search.run(seeds, options.signal, j);
     const d = search.distance;
     for (let s = 0; s < slots; s++) distance[s * boneCount + j] = d[slotVoxel[s]];
     options.onProgress?.(j, boneCount);
@@ -84,7 +93,7 @@ export function computeVoxelWeights(given: BindInput, options: VoxelWeightsOptio
   const weights = new Float32Array(n * boneCount);
   const reached = new Uint8Array(n);
   const h = grid.size;
-  const margin = options.margin ?? 0.2;
+  const margin = options.margin ?? 0.3;
   const vertexDistance = new Float64Array(boneCount);
   for (let v = 0; v < n; v++) {
     let sum = 0;
@@ -98,7 +107,7 @@ export function computeVoxelWeights(given: BindInput, options: VoxelWeightsOptio
         d += cornerWeight[8 * v + c] * x;
         wsum += cornerWeight[8 * v + c];
       }
-      vertexDistance[j] = wsum === 0 ? Infinity : Math.max(0.5, d / wsum / h);
+      vertexDistance[j] = wsum === 0 ? Infinity : Math.max(0.5, d / wsum / h) / thickness[j];
       nearestDistance = Math.min(nearestDistance, vertexDistance[j]);
     }
     for (let j = 0; j < boneCount; j++) {
@@ -332,6 +341,25 @@ class GeodesicSearch {
   }
 }
 
+/** Per solid voxel, its distance in voxels (6-connected steps) to the nearest voxel outside the solid. */
+function depthInSolid(grid: VoxelSolid): Uint16Array {
+  const { solid, nx, ny } = grid;
+  const depth = new Uint16Array(solid.length);
+  const queue = new Int32Array(solid.length);
+  let tail = 0;
+  for (let v = 0; v < solid.length; v++) if (!solid[v]) queue[tail++] = v;
+  const sz = nx * ny;
+  for (let head = 0; head < tail; head++) {
+    const v = queue[head];
+    for (const u of [v - 1, v + 1, v - nx, v + nx, v - sz, v + sz]) {
+      if (u < 0 || u >= solid.length || !solid[u] || depth[u]) continue;
+      depth[u] = depth[v] + 1;
+      queue[tail++] = u;
+    }
+  }
+  return depth;
+}
+
 /** Vertices no bone reaches through the solid take the weights of the nearest vertex one does. */
 function followNearestReached(weights: Float32Array, boneCount: number, P: Float64Array, reached: Uint8Array): void {
   const n = reached.length;
@@ -347,7 +375,7 @@ function followNearestReached(weights: Float32Array, boneCount: number, P: Float
   }
 }
 
-/** `rounds` of w ← ½·w + ½·(mean of the edge neighbours' w), per bone; sums stay 1. */
+/** `rounds` of w ← ½·w + ½·(mean of the edge neighbours' w), per bone the vertex has, renormalized. */
 function smooth(weights: Float32Array, boneCount: number, n: number, triangles: Uint32Array, rounds: number): void {
   if (rounds <= 0) return;
   const start = new Int32Array(n + 1);
@@ -370,11 +398,20 @@ function smooth(weights: Float32Array, boneCount: number, n: number, triangles: 
         next.set(weights.subarray(o, o + boneCount), o);
         continue;
       }
+      let total = 0;
       for (let j = 0; j < boneCount; j++) {
+        // Only bones the vertex already has: averaging across a place where two parts touch (a hand on the
+        // hip, the thighs) would otherwise carry each part's bones onto the other.
+        if (weights[o + j] === 0) {
+          next[o + j] = 0;
+          continue;
+        }
         let s = 0;
         for (let e = start[v]; e < start[v + 1]; e++) s += weights[neighbours[e] * boneCount + j];
         next[o + j] = 0.5 * weights[o + j] + (0.5 * s) / count;
+        total += next[o + j];
       }
+      if (total > 0) for (let j = 0; j < boneCount; j++) next[o + j] /= total;
     }
     weights.set(next);
   }
