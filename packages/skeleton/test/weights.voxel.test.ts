@@ -230,12 +230,19 @@ describe('the automatic choice (edits.bindWeights "automatic")', () => {
   const limbs = limbsOfJoints(character.document.skeleton, target.joints);
   const bleed = (w: SkinWeights) => measureBleed(w, limbs).bleeding.length;
 
-  it('bleeds on no more vertices than bone heat or voxels alone, and far less than heat on a messy character', () => {
+  it('takes voxels on the parts where heat bleeds badly: far less bleed than heat, the jacket as voxels bind it', () => {
     const heat = edits.bindWeights(target, 'heat');
     const voxel = edits.bindWeights(target, 'voxel');
     const chosen = edits.bindWeights(target, 'automatic');
-    expect(bleed(chosen)).toBeLessThanOrEqual(Math.min(bleed(heat), bleed(voxel)));
+    expect(bleed(voxel)).toBeLessThan(0.2 * bleed(heat));
     expect(bleed(chosen)).toBeLessThan(0.6 * bleed(heat));
+    const jacket = character.parts.find((p) => p.name === 'jacket')!;
+    const inJacket = (w: SkinWeights) =>
+      measureBleed(w, limbs).bleeding.filter(
+        (v) => v >= jacket.firstVertex && v < jacket.firstVertex + jacket.vertexCount,
+      ).length;
+    expect(inJacket(heat)).toBeGreaterThan(0.3 * jacket.vertexCount);
+    expect(inJacket(chosen)).toBe(inJacket(voxel));
     expect(measureBleed(chosen, limbs).unweighted).toBe(0);
   });
 

@@ -2,8 +2,8 @@
 // deforms best on clean skins (it beats Blender's on the Khronos characters), but on a messy mesh (a jacket
 // shell, a belt through the waist, hands on the hips) its weights bleed across limbs; the voxel bind is made
 // for those. Each connected part keeps heat's weights unless heat bleeds badly there and voxels at most half as
-// much: on the Khronos characters heat deforms closer to the artist, and a part that bleeds a little (CesiumMan's
-// 6 %) keeps it.
+// much: on the Khronos characters heat's weights are closer to the artist's, and parts that bleed less than 30 %
+// by this measure (CesiumMan 6 %, RiggedFigure 28 %, whose weight error grew from 0.29 to 0.41 with voxels) keep it.
 import type { SkinWeights } from '../mesh/mesh.types';
 import { boundingDiagonal } from '../mesh/bounds';
 import { computeAutomaticWeights } from './automatic';
@@ -16,7 +16,7 @@ import type { AutomaticWeightsOptions, BindInput } from './weights.types';
 /** Heat's result is good enough when at most this share of the vertices bleeds (issue 19's target). */
 const GOOD_BLEED = 0.005;
 /** A part takes the voxel weights when heat bleeds on more than this share of it … */
-const BAD_PART_BLEED = 0.1;
+const BAD_PART_BLEED = 0.3;
 /** … and the voxel bind on at most this share of heat's bleeding vertices there. */
 const VOXEL_GAIN = 0.5;
 
@@ -30,7 +30,7 @@ export interface AutomaticChoiceOptions extends AutomaticWeightsOptions {
 /**
  * Bone heat, then, when more than 0.5 % of the vertices bleed (see measureBleed; `limbs[j]` is the limb of
  * bone j of `input.bones`), the voxel bind too; a connected part (welded by position) takes the voxel weights
- * where heat bleeds on more than 10 % of it and the voxel bind on at most half as many of its vertices. Progress counts both binds: heat's bones are the first
+ * where heat bleeds on more than 30 % of it and the voxel bind on at most half as many of its vertices. Progress counts both binds: heat's bones are the first
  * half, the voxel bind's the second; when heat is kept, the last call is still (2B − 1, 2B).
  */
 export function computeChosenWeights(
