@@ -4,6 +4,7 @@ import type { RigDocument } from '../document';
 import type { Primitive } from '../mesh/mesh.types';
 import { boneIndex, restWorldMatrices } from '../rig/skeleton';
 import { unboundBones } from '../skin/unboundBones';
+import { limbsOfJoints, type Limb } from '../weights/bleed';
 import { boneSegmentsFromSkeleton } from '../weights/segments';
 import type { BindInput } from '../weights/weights.types';
 import { deformingJoints } from './deformingJoints';
@@ -35,6 +36,8 @@ export interface BindTarget {
   readonly rootJoint: number;
   /** Influences per vertex the automatic bind keeps: the document's limit (absent: 4). */
   readonly influences?: 4 | 8;
+  /** The limb of each joint (see limbsOfBones), for the bleed check of the automatic bind; absent: none known. */
+  readonly jointLimbs?: readonly (Limb | null)[];
 }
 
 export function bindTarget(doc: RigDocument, instance: number, mode: BindMode = 'bind'): BindTarget {
@@ -73,6 +76,7 @@ export function bindTarget(doc: RigDocument, instance: number, mode: BindMode = 
     firstVertex,
     rootJoint: Math.max(0, parents.indexOf(-1)),
     influences: influenceLimitOf(doc),
+    jointLimbs: limbsOfJoints(doc.skeleton, joints),
   };
 }
 
