@@ -3,6 +3,7 @@
 // by surface nets. Random height, proportions, thickness, T- to A-pose, stance, slight bends, position and a
 // small turn about the up axis; the joint centres are the truth the fit is scored against.
 import type { Primitive } from '../src/mesh/mesh.types';
+import { fingersOf } from '../src/templates/humanoid';
 
 export type V3 = [number, number, number];
 
@@ -17,6 +18,8 @@ export interface CharacterOptions {
   readonly height?: number;
   /** Kind of character; humanoid by default. */
   readonly kind?: 'humanoid' | 'quadruped';
+  /** Humanoid fingers per hand (0: a mitten; 1–5 as the template names them, spread apart). Default 0. */
+  readonly fingers?: number;
 }
 
 export interface Character {
@@ -59,7 +62,7 @@ const lerp = (p: V3, q: V3, t: number): V3 => [
 ];
 
 /** A humanoid 1 unit tall in canonical space: feet on y = 0, facing +Z, left on +X. */
-function humanoid(rand: (lo: number, hi: number) => number, armDrop: number) {
+function humanoid(rand: (lo: number, hi: number) => number, armDrop: number, fingers = 0) {
   const k = rand(0.85, 1.2); // thickness
   const hipY = rand(0.47, 0.52);
   const hipX = rand(0.05, 0.058);
@@ -115,10 +118,6 @@ function humanoid(rand: (lo: number, hi: number) => number, armDrop: number) {
     ['Foot', foot],
     ['Toe', toe],
   ];
-  for (const [name, at] of left) {
-    joints.set(`${name}.L`, at);
-    joints.set(`${name}.R`, mirrorX(at));
-  }
 
   const heel = add(foot, [0, -foot[1] + 0.024 * k, -0.035]);
   const sideCapsules: Capsule[] = [
@@ -126,18 +125,100 @@ function humanoid(rand: (lo: number, hi: number) => number, armDrop: number) {
     { a: shoulder, b: upperArm, ra: 0.045 * k, rb: 0.045 * k },
     { a: upperArm, b: lowerArm, ra: 0.042 * k, rb: 0.032 * k },
     { a: lowerArm, b: handJoint, ra: 0.032 * k, rb: 0.022 * k },
-    { a: add(handJoint, scale(foreDir, 0.025)), b: add(handTip, scale(foreDir, -0.025)), ra: 0.027, rb: 0.024 },
     { a: add(upperLeg, [0, 0.03, 0]), b: lowerLeg, ra: 0.058 * k, rb: 0.042 * k },
     { a: lowerLeg, b: foot, ra: 0.042 * k, rb: 0.03 * k },
     { a: heel, b: add(toe, [0, 0.004, 0.015]), ra: 0.024 * k, rb: 0.018 * k },
   ];
+  // The hand: a mitten, or a palm with fingers (their truth joints added to the left list).
+  const hands = fingers > 0 ? fingeredHand(handJoint, foreDir, hand, fingers) : null;
+  if (hands) {
+    sideCapsules.push(...hands.palm);
+    for (const [name, at] of hands.joints) left.push([name, at]);
+  } else
+    sideCapsules.push({
+      a: add(handJoint, scale(foreDir, 0.025)),
+      b: add(handTip, scale(foreDir, -0.025)),
+      ra: 0.027,
+      rb: 0.024,
+    });
+  for (const [name, at] of left) {
+    joints.set(`${name}.L`, at);
+    joints.set(`${name}.R`, mirrorX(at));
+  }
   const capsules: Capsule[] = [
     ...sideCapsules,
     ...sideCapsules.map((c) => ({ ...c, a: mirrorX(c.a), b: mirrorX(c.b) })),
     { a: [0, neckY - 0.03, 0], b: head, ra: 0.032 * k, rb: 0.03 * k },
     { a: add(head, [0, 0.05, 0.01]), b: add(head, [0, 0.055, 0.015]), ra: headRadius, rb: headRadius },
   ];
-  return { joints, capsules, crown };
+  const fine = hands
+    ? [...hands.fingers, ...hands.fingers.map((c) => ({ ...c, a: mirrorX(c.a), b: mirrorX(c.b) }))]
+    : [];
+  return { joints, capsules, fine, crown };
+}
+
+const unit = (p: V3): V3 => scale(p, 1 / Math.hypot(p[0], p[1], p[2]));
+const dot = (p: V3, q: V3) => p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
+const cross = (p: V3, q: V3): V3 => [p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]];
+
+/**
+ * A left hand with `count` fingers (as the template's `fingersOf` names them), the wrist at `wrist`, pointing
+ * along `along`, `length` from the wrist to the longest finger's tip. Palm down, thumb forward; the fingers
+ * spread 12° apart so that a mesh can tell them apart. Each finger's joints: its root (the knuckle, or the
+ * thumb's metacarpal base), then 0.45 and 0.75 of the way to its tip.
+ */
+function fingeredHand(wrist: V3, along: V3, length: number, count: number) {
+  const side = unit(add([0, 0, 1], scale(along, -dot([0, 0, 1], along))));
+  const back = cross(side, along);
+  const names = fingersOf(count);
+  const long = names.filter((n) => n !== 'Thumb');
+  const palmLength = 0.5 * length;
+  const spacing = 0.018,
+    radius = 0.0065;
+  const palm: Capsule[] = [];
+  const fingers: Capsule[] = [];
+  const joints: [string, V3][] = [];
+  const segments = (name: string, root: V3, dir: V3, reach: number) => {
+    for (const [s, share] of [0, 0.45, 0.75].entries())
+      joints.push([`${name}${s + 1}`, add(root, scale(dir, share * reach))]);
+  };
+  const mid = (long.length - 1) / 2;
+  const share: Record<string, number> = { Index: 0.95, Middle: 1, Ring: 0.95, Little: 0.8 };
+  long.forEach((name, i) => {
+    const offset = (mid - i) * spacing;
+    const knuckle = add(
+      add(wrist, scale(along, palmLength * (1 - (0.15 * Math.abs(mid - i)) / 2))),
+      scale(side, offset),
+    );
+    const angle = ((mid - i) * 12 * Math.PI) / 180;
+    const dir = add(scale(along, Math.cos(angle)), scale(side, Math.sin(angle)));
+    const reach = (length - palmLength) * share[name];
+    palm.push({
+      a: add(add(wrist, scale(along, 0.12 * length)), scale(side, 0.4 * offset)),
+      b: knuckle,
+      ra: 0.012,
+      rb: 0.01,
+    });
+    fingers.push({ a: knuckle, b: add(knuckle, scale(dir, reach - radius)), ra: radius, rb: 0.9 * radius });
+    segments(name, knuckle, dir, reach);
+  });
+  if (names[0] === 'Thumb') {
+    const root = add(
+      add(add(wrist, scale(along, 0.12 * length)), scale(side, mid * spacing + 0.006)),
+      scale(back, -0.004),
+    );
+    const dir = unit(add(add(scale(along, Math.cos(0.75)), scale(side, Math.sin(0.75))), scale(back, -0.15)));
+    const reach = 0.55 * length;
+    palm.push({ a: root, b: add(root, scale(dir, 0.45 * reach)), ra: 0.011, rb: 0.009 });
+    fingers.push({
+      a: add(root, scale(dir, 0.45 * reach)),
+      b: add(root, scale(dir, reach - 0.007)),
+      ra: 0.0075,
+      rb: 0.007,
+    });
+    segments('Thumb', root, dir, reach);
+  }
+  return { palm, fingers, joints };
 }
 
 /** A quadruped 1 unit long (nose to tail root) in canonical space: feet on y = 0, facing +Z, left on +X. */
@@ -186,7 +267,7 @@ function quadruped(rand: (lo: number, hi: number) => number) {
     { a: head, b: add(head, [0, -0.02, 0.12]), ra: 0.065 * k, rb: 0.03 * k },
     { a: [0, backY - 0.02, -0.35], b: [0, backY - 0.1, -0.7], ra: 0.035 * k, rb: 0.015 },
   ];
-  return { joints, capsules, crown: 0 };
+  return { joints, capsules, fine: [] as Capsule[], crown: 0 };
 }
 
 /** Polynomial smooth minimum (Quílez): a blend of width `k` between the capsules. */
@@ -286,18 +367,21 @@ export function makeCharacter(options: CharacterOptions = {}): Character {
   const rand = random(options.seed ?? 1);
   const kind = options.kind ?? 'humanoid';
   const armDrop = options.armDrop ?? rand(0, 45);
-  const built = kind === 'humanoid' ? humanoid(rand, armDrop) : quadruped(rand);
+  const built = kind === 'humanoid' ? humanoid(rand, armDrop, options.fingers ?? 0) : quadruped(rand);
   const { capsules } = built;
+  const { fine } = built;
   const blend = 0.02;
   const field = (x: number, y: number, z: number) => {
     let d = Infinity;
     for (const c of capsules) d = smoothMin(d === Infinity ? 1e9 : d, capsuleDistance(c, x, y, z), blend);
+    // Fingers join with a narrow blend: a wide one would web them together.
+    for (const c of fine) d = smoothMin(d, capsuleDistance(c, x, y, z), 0.003);
     return d;
   };
   // Bounds of the union, a cell of margin around it.
   const lo: V3 = [Infinity, Infinity, Infinity],
     hi: V3 = [-Infinity, -Infinity, -Infinity];
-  for (const c of capsules)
+  for (const c of [...capsules, ...fine])
     for (const [p, r] of [
       [c.a, c.ra],
       [c.b, c.rb],

@@ -7,6 +7,8 @@ import { placeQuadruped } from './quadruped';
 import { distanceToOutside, voxelize, type FitSurface } from './voxels';
 import { pullInside } from './inside';
 import { FitError } from './errors';
+import { placeFingers } from './fingers';
+import { humanoidJoints, type HumanoidOptions } from '../templates/humanoid';
 
 export { FitError };
 
@@ -24,7 +26,7 @@ export interface FitMarkers {
   readonly kneeR?: Vec3;
 }
 
-export interface FitOptions {
+export interface FitOptions extends HumanoidOptions {
   /** Which way the character faces; by default the side of the mirror plane nearer +Z. */
   readonly facing?: FitFacing;
   /** Grid cells along the height (default 96): finer is slower and a little more exact. */
@@ -52,22 +54,7 @@ export interface SkeletonFit {
   readonly height: number;
 }
 
-/** The template's bones: centre bones, then each left bone and its right twin (`.L`, `.R`). */
-const HUMANOID: readonly [string, string | null, boolean][] = [
-  ['Hips', null, false],
-  ['Spine', 'Hips', false],
-  ['Chest', 'Spine', false],
-  ['Neck', 'Chest', false],
-  ['Head', 'Neck', false],
-  ['Shoulder', 'Chest', true],
-  ['UpperArm', 'Shoulder', true],
-  ['LowerArm', 'UpperArm', true],
-  ['Hand', 'LowerArm', true],
-  ['UpperLeg', 'Hips', true],
-  ['LowerLeg', 'UpperLeg', true],
-  ['Foot', 'LowerLeg', true],
-  ['Toe', 'Foot', true],
-];
+/** The quadruped template's bones: centre bones, then each left bone and its right twin (`.L`, `.R`). */
 const QUADRUPED: readonly [string, string | null, boolean][] = [
   ['Hips', null, false],
   ['Spine', 'Hips', false],
@@ -123,12 +110,36 @@ export function fitSkeleton(surfaces: readonly FitSurface[], kind: FitKind, opti
   for (const s of voxels.solid) solidCells += s;
   if (solidCells < 50) throw new FitError('flat', 'the mesh encloses almost no volume');
   const placed =
-    kind === 'humanoid' ? placeHumanoid(voxels, distance, height) : placeQuadruped(voxels, distance, height);
-  progress(0.9);
+    kind === 'humanoid'
+      ? placeHumanoid(voxels, distance, height, options.spine)
+      : placeQuadruped(voxels, distance, height);
+  progress(0.8);
   pullInside(placed, voxels, distance);
   applyMarkers(placed, frame, options.markers);
+  // Fingers on a grid of their own, from the (possibly marked) wrist: the body's grid is too coarse for them.
+  if (kind === 'humanoid' && placed.handTip && (options.fingers ?? 0) > 0) {
+    // Each hand on its own: a mirror plane a fraction of a degree off puts a mirrored finger beside the real
+    // one. The right hand is read in the mirrored frame, where it is a left hand at the same place.
+    const mirrored: CharacterFrame = { ...frame, x: [-frame.x[0], -frame.x[1], -frame.x[2]] };
+    const wrist = placed.at.get('Hand')!;
+    placed.ownSide = new Map();
+    for (const [suffix, sideFrame] of [
+      ['.L', frame],
+      ['.R', mirrored],
+    ] as const) {
+      const fingers = placeFingers(parts, sideFrame, wrist, placed.handTip, options.fingers!, height);
+      for (const [name, p] of fingers.at) {
+        placed.at.set(name, p);
+        placed.ownSide.set(name + suffix, fromFrame(sideFrame, p));
+      }
+      for (const [name, c] of fingers.confidence)
+        placed.confidence.set(name, Math.min(c, placed.confidence.get(name) ?? 1));
+    }
+  }
+  progress(0.95);
 
-  const bones = kind === 'humanoid' ? HUMANOID : QUADRUPED;
+  const bones: readonly [string, string | null, boolean][] =
+    kind === 'humanoid' ? humanoidJoints(options).map((j) => [j.name, j.parent, j.sided]) : QUADRUPED;
   const joints: FittedJoint[] = [];
   for (const [name, parent, sided] of bones) {
     const local = placed.at.get(name);
@@ -143,7 +154,7 @@ export function fitSkeleton(surfaces: readonly FitSurface[], kind: FitKind, opti
       ['.R', -1],
     ] as const) {
       const parentName = parent === null ? null : bones.find((b) => b[0] === parent)![2] ? parent + suffix : parent;
-      const marked = placed.marked?.get(name + suffix);
+      const marked = placed.marked?.get(name + suffix) ?? placed.ownSide?.get(name + suffix);
       joints.push({
         name: name + suffix,
         parent: parentName,

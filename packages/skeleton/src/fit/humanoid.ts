@@ -12,6 +12,7 @@ import { pathTo, shortestPaths, medialWeight } from './paths';
 import { cellCentre, voxelIndex, type Voxels } from './voxels';
 import type { Vec3 } from './frame';
 import { FitError } from './errors';
+import { SPINE_SHARES, humanoidJoints, spineCount } from '../templates/humanoid';
 
 export interface PlacedJoints {
   /** Centre and left joints by template name without side, in the character's frame. */
@@ -19,6 +20,10 @@ export interface PlacedJoints {
   readonly confidence: Map<string, number>;
   /** Joints a marker placed (world space, with side): kept exactly where the marker is. */
   marked?: Map<string, Vec3>;
+  /** Joints each side places on its own (world space, with side): the fingers, too fine to mirror. */
+  ownSide?: Map<string, Vec3>;
+  /** The left hand's farthest tip (humanoid), where the fingers are looked for. */
+  handTip?: Vec3;
 }
 
 interface Slice {
@@ -107,7 +112,8 @@ function alongPolyline(points: readonly Vec3[], t: number): Vec3 {
 const HIP_ABOVE_CROTCH = 0.005;
 const HIPS_ABOVE_HIP = 0.03;
 
-export function placeHumanoid(v: Voxels, distance: Float32Array, height: number): PlacedJoints {
+/** `spine`: the bones between hips and neck (2–4), named as the template names them. */
+export function placeHumanoid(v: Voxels, distance: Float32Array, height: number, spine = 2): PlacedJoints {
   const at = new Map<string, Vec3>();
   const confidence = new Map<string, number>();
   const h = v.cell;
@@ -230,15 +236,25 @@ export function placeHumanoid(v: Voxels, distance: Float32Array, height: number)
   const neck = centre(neckNarrow - 0.022 * height);
   const head = centre(neckNarrow + 0.03 * height);
   at.set('Hips', hips);
-  at.set('Spine', centre(hips[1] + 0.3 * (neck[1] - hips[1])));
-  at.set('Chest', centre(hips[1] + 0.63 * (neck[1] - hips[1])));
+  // The spine joints at the template's shares of the way from hips to neck, on the centre line.
+  const count = spineCount({ spine });
+  const spineNames = humanoidJoints({ spine: count })
+    .filter((j) => !j.sided)
+    .map((j) => j.name)
+    .slice(1, 1 + count);
+  spineNames.forEach((name, i) => {
+    at.set(name, centre(hips[1] + SPINE_SHARES[count][i] * (neck[1] - hips[1])));
+    confidence.set(name, legConfidence);
+  });
+  // The chest as the arms see it: where the two-bone spine puts it, whatever the count.
+  const chestPoint = centre(hips[1] + SPINE_SHARES[2][1] * (neck[1] - hips[1]));
   at.set('Neck', neck);
   at.set('Head', head);
-  for (const name of ['Hips', 'Spine', 'Chest']) confidence.set(name, legConfidence);
+  confidence.set('Hips', legConfidence);
   for (const name of ['Neck', 'Head']) confidence.set(name, narrowest < Infinity ? 0.8 : 0.3);
 
   // Arms: the chest's middle cell is the source of the paths.
-  const chestRow = row(at.get('Chest')![1]);
+  const chestRow = row(chestPoint[1]);
   let source = -1;
   for (let k = 0; k < v.nz; k++) {
     const q = voxelIndex(v, i0, chestRow, k);
@@ -317,8 +333,7 @@ export function placeHumanoid(v: Voxels, distance: Float32Array, height: number)
     smooth[shoulder][2],
   ];
   at.set('UpperArm', upperArm);
-  const chest = at.get('Chest')!;
-  at.set('Shoulder', [0.25 * upperArm[0], upperArm[1] - 0.01 * height, chest[2]]);
+  at.set('Shoulder', [0.25 * upperArm[0], upperArm[1] - 0.01 * height, chestPoint[2]]);
   for (const name of ['Hand', 'LowerArm', 'UpperArm', 'Shoulder']) confidence.set(name, 0.8);
-  return { at, confidence };
+  return { at, confidence, handTip: points[0] };
 }

@@ -4,10 +4,11 @@
 import { createSkeleton, type BoneSpec } from '../rig/skeleton';
 import type { Skeleton } from '../rig/skeleton.types';
 import { IDENTITY_TRANSFORM, type Vec3 } from '../rig/transform';
+import { humanoidJoints, type HumanoidOptions } from './humanoid';
 
 export type TemplateKind = 'humanoid' | 'quadruped' | 'chain';
 
-export interface TemplateOptions {
+export interface TemplateOptions extends HumanoidOptions {
   /** Humanoid: standing height (feet to crown). Default 1.8. */
   readonly height?: number;
   /** Quadruped: body length along Z (tail root to nose); chain: total length along +Y. Default 1. */
@@ -24,25 +25,6 @@ interface Joint {
   readonly parent: string | null;
   readonly at: Vec3;
 }
-
-// A humanoid 1 unit tall, feet on y = 0, arms in a T-pose along ±X.
-const HUMANOID_CENTRE: readonly Joint[] = [
-  { name: 'Hips', parent: null, at: [0, 0.53, 0] },
-  { name: 'Spine', parent: 'Hips', at: [0, 0.62, 0] },
-  { name: 'Chest', parent: 'Spine', at: [0, 0.72, 0] },
-  { name: 'Neck', parent: 'Chest', at: [0, 0.83, 0] },
-  { name: 'Head', parent: 'Neck', at: [0, 0.88, 0] },
-];
-const HUMANOID_LEFT: readonly Joint[] = [
-  { name: 'Shoulder', parent: 'Chest', at: [0.04, 0.8, 0] },
-  { name: 'UpperArm', parent: 'Shoulder', at: [0.11, 0.8, 0] },
-  { name: 'LowerArm', parent: 'UpperArm', at: [0.27, 0.8, 0] },
-  { name: 'Hand', parent: 'LowerArm', at: [0.42, 0.8, 0] },
-  { name: 'UpperLeg', parent: 'Hips', at: [0.06, 0.5, 0] },
-  { name: 'LowerLeg', parent: 'UpperLeg', at: [0.06, 0.27, 0] },
-  { name: 'Foot', parent: 'LowerLeg', at: [0.06, 0.04, 0] },
-  { name: 'Toe', parent: 'Foot', at: [0.06, 0.01, 0.08] },
-];
 
 // A quadruped 1 unit long (tail root at z = -0.5, nose at z = +0.5), back at y = 0.55, feet on y = 0.
 const QUADRUPED_CENTRE: readonly Joint[] = [
@@ -91,8 +73,18 @@ function build(joints: readonly Joint[], scale: number, origin: Vec3): Skeleton 
 export function templateSkeleton(kind: TemplateKind, options: TemplateOptions = {}): Skeleton {
   const origin = options.origin ?? [0, 0, 0];
   switch (kind) {
-    case 'humanoid':
-      return build(mirrored(HUMANOID_CENTRE, HUMANOID_LEFT), options.height ?? 1.8, origin);
+    case 'humanoid': {
+      const joints = humanoidJoints(options);
+      const centre = joints.filter((j) => !j.sided);
+      return build(
+        mirrored(
+          centre,
+          joints.filter((j) => j.sided),
+        ),
+        options.height ?? 1.8,
+        origin,
+      );
+    }
     case 'quadruped':
       return build(mirrored(QUADRUPED_CENTRE, QUADRUPED_LEFT), options.length ?? 1, origin);
     case 'chain': {
@@ -109,3 +101,11 @@ export function templateSkeleton(kind: TemplateKind, options: TemplateOptions = 
 }
 
 export { templateIkChains } from './ikChains';
+export {
+  humanoidJoints,
+  fingersOf,
+  FINGER_NAMES,
+  type FingerName,
+  type HumanoidOptions,
+  type TemplateJoint,
+} from './humanoid';
