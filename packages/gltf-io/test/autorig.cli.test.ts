@@ -95,6 +95,31 @@ describe('rig autorig', () => {
     }
   }, 120_000);
 
+  it("--fingers 3 --spine 3 --no-toes: the template with those options, its fingers on the character's", async () => {
+    const c = makeCharacter({ seed: 29, armDrop: 40, fingers: 3, resolution: 130 });
+    const input = join(work, 'fingers.glb'),
+      output = join(work, 'fingers-rigged.glb');
+    await writeMesh(input, c.primitive.positions, c.primitive.indices!);
+    const run = rig(input, output, '--fingers', '3', '--spine', '3', '--no-toes');
+    expect(run.stderr).toBe('');
+    expect(run.status).toBe(0);
+    const { document } = await importGltfFile(output);
+    const names = templateSkeleton('humanoid', { fingers: 3, spine: 3, toes: false }).bones.map((b) => b.name);
+    expect([...document.skins[0].joints].sort()).toEqual([...names].sort());
+    expect(names).toContain('Middle3.R');
+    expect(names).toContain('UpperChest');
+    const world = restWorldMatrices(document.skeleton);
+    for (const name of ['Thumb1.L', 'Index2.R', 'Middle3.L']) {
+      const b = document.skeleton.bones.findIndex((bone) => bone.name === name);
+      const t = c.joints.get(name)!;
+      const d = Math.hypot(world[16 * b + 12] - t[0], world[16 * b + 13] - t[1], world[16 * b + 14] - t[2]);
+      expect(d).toBeLessThan(0.03 * c.height);
+    }
+    expect(rig(input, output, '--fingers', '7').status).toBe(2);
+    expect(rig(input, output, '--spine', '5').status).toBe(2);
+    expect(rig(input, output, '--facing', 'up').status).toBe(2);
+  }, 240_000);
+
   it('refuses a skinned input unless --replace, and then replaces its skin keeping the vertices', async () => {
     const input = sampleFile('CesiumMan').path;
     const refused = rig(input, join(work, 'cesium.glb'));

@@ -5,6 +5,7 @@ import {
   fitSkeleton,
   fitSurfaces,
   RigRuntime,
+  type FitFacing,
   type FitKind,
   type FitMarkers,
   type RigDocument,
@@ -14,6 +15,7 @@ import { importGltfFile, writeExport } from '../../node';
 import { parseArgs, UsageError, type Command } from '../args';
 
 const TEMPLATES: readonly FitKind[] = ['humanoid', 'quadruped'];
+const FACINGS: readonly FitFacing[] = ['auto', '+Z', '-Z', '+X', '-X'];
 const MARKERS: readonly (keyof FitMarkers)[] = [
   'chin',
   'groin',
@@ -28,7 +30,8 @@ const MARKERS: readonly (keyof FitMarkers)[] = [
 export const autorig: Command = {
   name: 'autorig',
   summary: 'fit the humanoid or quadruped skeleton to a mesh and bind it with automatic weights',
-  usage: `rig autorig IN OUT [--template humanoid|quadruped] [--markers FILE] [--replace] [--debug]
+  usage: `rig autorig IN OUT [--template humanoid|quadruped] [--fingers N] [--no-toes] [--spine N]
+                  [--facing auto|+Z|-Z|+X|-X] [--markers FILE] [--replace]
 
 Fits the template's skeleton inside the character of IN (all its meshes, in their rest pose; the figure
 stands on +Y and faces +Z, its mirror plane is found from the mesh) and binds every mesh to it with the
@@ -37,14 +40,23 @@ template's names (Hips, Spine, Chest, Neck, Head, Shoulder.L, UpperArm.L, LowerA
 LowerLeg.L, Foot.L, Toe.L and the .R twins; see the skeleton README for the quadruped's); a bone's joint is
 its node's world-space origin. Vertex order and count are kept.
   --template T     humanoid (default) or quadruped
-  --fingers N      fingers per hand: only 0 (a mitten hand bone) for now
+  --fingers N      fingers per hand, 0 (a mitten hand bone, default) to 5: Thumb1–3.L, Index1–3.L, Middle,
+                   Ring, Little (2: thumb and index, 3: + middle …; 1: an index alone), found from the
+                   hand's shape; a finger the hand does not show is placed by proportion (low confidence)
+  --no-toes        no Toe bones
+  --spine N        bones between hips and neck: 2 (Spine, Chest; default), 3 (+ UpperChest), 4 (+ Spine1)
+  --facing F       which way the character faces: auto (default: from its feet, else the side nearer +Z)
   --markers FILE   JSON {"chin": [x, y, z], "groin": …, "wristL", "wristR", "elbowL", "elbowR", "kneeL",
                    "kneeR"}: the marked joints go exactly there (either side; the other is mirrored)
   --replace        refit a model that already has a skin: its skins are replaced, its old joints dropped
 Without --replace a skinned IN is refused. A mesh that cannot be fitted (no mesh, a flat plane, a blob with
 no limbs) exits 1 naming why. The fitted joints and their confidence are reported on stdout.`,
   async run(argv, output) {
-    const { positional, options } = parseArgs(argv, ['template', 'fingers', 'markers'], ['replace']);
+    const { positional, options } = parseArgs(
+      argv,
+      ['template', 'fingers', 'spine', 'facing', 'markers'],
+      ['replace', 'no-toes'],
+    );
     if (positional.length !== 2) throw new UsageError('autorig needs IN and OUT');
     const [input, out] = positional;
     const ext = extname(out).toLowerCase();
@@ -53,9 +65,16 @@ no limbs) exits 1 naming why. The fitted joints and their confidence are reporte
     const template = (options.get('template') ?? 'humanoid') as FitKind;
     if (!TEMPLATES.includes(template))
       throw new UsageError(`--template must be humanoid or quadruped, not "${String(template)}"`);
-    const fingers = options.get('fingers') ?? '0';
-    if (fingers !== '0')
-      throw new UsageError(`--fingers ${String(fingers)}: only 0 (a mitten hand bone) is supported for now`);
+    const fingers = Number(options.get('fingers') ?? '0');
+    if (!Number.isInteger(fingers) || fingers < 0 || fingers > 5)
+      throw new UsageError(`--fingers must be a whole number from 0 to 5, not "${String(options.get('fingers'))}"`);
+    const spine = Number(options.get('spine') ?? '2');
+    if (![2, 3, 4].includes(spine))
+      throw new UsageError(`--spine must be 2, 3 or 4, not "${String(options.get('spine'))}"`);
+    const facing = (options.get('facing') ?? 'auto') as FitFacing;
+    if (!FACINGS.includes(facing))
+      throw new UsageError(`--facing must be one of ${FACINGS.join(', ')}, not "${String(facing)}"`);
+    const toes = !options.has('no-toes');
     const markers = options.has('markers') ? readMarkers(String(options.get('markers'))) : undefined;
 
     const { document, source, warnings, resources } = await importGltfFile(input);
@@ -71,7 +90,7 @@ no limbs) exits 1 naming why. The fitted joints and their confidence are reporte
       throw new Error(`${input} has no mesh to fit a skeleton to`);
 
     const t0 = performance.now();
-    const fit = fitSkeleton(fitSurfaces(doc), template, { markers });
+    const fit = fitSkeleton(fitSurfaces(doc), template, { markers, fingers, spine, toes, facing });
     const fitMs = performance.now() - t0;
     doc = edits.applyFit(doc, fit);
     const t1 = performance.now();
