@@ -122,3 +122,37 @@ describe('template options', () => {
     ]);
   });
 });
+
+describe('fitSkeleton facing', () => {
+  // The generated character turned about the vertical through its mirror plane: it faces +X, -Z, -X.
+  const c = makeCharacter({ seed: 22, armDrop: 10 });
+  const turn = (p: ArrayLike<number>, angle: number): [number, number, number] => {
+    const o = c.mirrorPoint;
+    const x = p[0] - o[0],
+      z = p[2] - o[2];
+    const cs = Math.cos(angle),
+      sn = Math.sin(angle);
+    return [o[0] + cs * x + sn * z, p[1], o[2] - sn * x + cs * z];
+  };
+  const forward = (): [number, number, number] => [-c.mirrorNormal[2], 0, c.mirrorNormal[0]];
+  for (const degrees of [90, 180, -90]) {
+    it(`turned ${degrees}°: the feet tell which way it faces, and the fit lands within the targets`, () => {
+      const angle = (degrees * Math.PI) / 180;
+      const positions = new Float32Array(c.primitive.positions.length);
+      for (let v = 0; v < positions.length; v += 3)
+        positions.set(turn(c.primitive.positions.subarray(v, v + 3), angle), v);
+      const fit = fitSkeleton([{ positions, indices: c.primitive.indices }], 'humanoid');
+      // The turned forward: a point one unit ahead of the mirror point, turned with the character.
+      const o = c.mirrorPoint;
+      const tip = turn([o[0] + forward()[0], o[1], o[2] + forward()[2]], angle);
+      const dir = [tip[0] - o[0], 0, tip[2] - o[2]];
+      expect(fit.frame.z[0] * dir[0] + fit.frame.z[2] * dir[2]).toBeGreaterThan(0.99);
+      const shares = fit.joints.map((j) => {
+        const t = turn(c.joints.get(j.name)!, angle);
+        return Math.hypot(j.at[0] - t[0], j.at[1] - t[1], j.at[2] - t[2]) / c.height;
+      });
+      expect(shares.reduce((a, b) => a + b, 0) / shares.length).toBeLessThanOrEqual(0.02);
+      expect(Math.max(...shares)).toBeLessThanOrEqual(0.05);
+    });
+  }
+});

@@ -35,7 +35,7 @@ export function fromFrame(frame: CharacterFrame, p: readonly number[]): Vec3 {
   ];
 }
 
-/** The turn of the frame about up, from the world's +Z: 'auto' keeps the forward that is nearer +Z. */
+/** Which way the character faces: 'auto' reads it from the feet, else keeps the forward nearer +Z. */
 export type FitFacing = 'auto' | '+Z' | '-Z' | '+X' | '-X';
 
 export function findFrame(
@@ -104,7 +104,11 @@ export function findFrame(
     '+X': [1, 0, 0],
     '-X': [-1, 0, 0],
   };
-  const target = facing === 'auto' ? wanted['+Z'] : wanted[facing];
+  // Auto: the way the feet point (the floor's slice of the solid reaches farther forward than the shins
+  // above it: toes lead, heels barely trail), else the side nearer +Z.
+  const feet = facing === 'auto' ? feetLead(centres, -nz, nx, min[1], height) : 0;
+  const target =
+    facing === 'auto' ? (feet !== 0 ? ([-nz * feet, 0, nx * feet] as Vec3) : wanted['+Z']) : wanted[facing];
   if (-nz * target[0] + nx * target[2] < 0) {
     nx = -nx;
     nz = -nz;
@@ -119,6 +123,32 @@ export function findFrame(
     z: [-nz, 0, nx],
     symmetry: best.score,
   };
+}
+
+/**
+ * Which way along the horizontal direction (fx, 0, fz) the feet point: +1, -1, or 0 when the solid does not
+ * say (no clear feet: a robe, a blob). The floor slice's centre against the shins' centre, as a share of the
+ * height; a foot puts it a few per cent ahead.
+ */
+function feetLead(centres: readonly Vec3[], fx: number, fz: number, floor: number, height: number): number {
+  let footSum = 0,
+    footCount = 0,
+    shinSum = 0,
+    shinCount = 0;
+  for (const p of centres) {
+    const y = (p[1] - floor) / height;
+    const along = p[0] * fx + p[2] * fz;
+    if (y < 0.035) {
+      footSum += along;
+      footCount++;
+    } else if (y > 0.1 && y < 0.2) {
+      shinSum += along;
+      shinCount++;
+    }
+  }
+  if (footCount < 4 || shinCount < 4) return 0;
+  const lead = (footSum / footCount - shinSum / shinCount) / height;
+  return Math.abs(lead) < 0.008 ? 0 : Math.sign(lead);
 }
 
 /** The same frame turned half a turn about up (the character faces the other way). */
