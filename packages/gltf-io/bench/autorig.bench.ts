@@ -28,6 +28,8 @@ interface Model {
   /** Truth by template bone name. */
   readonly truth: Map<string, V3>;
   readonly vertices: number;
+  /** Fingers per hand fitted (and in the truth). */
+  readonly fingers: number;
 }
 
 /** The world positions of every primitive at the rest pose, and the rest joints, with the rig dropped. */
@@ -57,7 +59,7 @@ function unrigged(document: RigDocument, names: Record<string, string>, kind: Fi
     if (!m) throw new Error(`no joint ${theirs}`);
     truth.set(ours, [m[12], m[13], m[14]]);
   }
-  return { kind, surfaces, truth, vertices };
+  return { kind, surfaces, truth, vertices, fingers: 0 };
 }
 
 const sides = (pairs: Record<string, string>, left: string, right: string) =>
@@ -125,15 +127,18 @@ function withNumbers(document: RigDocument, names: Record<string, string>): Reco
   );
 }
 
-function generated(seed: number, armDrop: number, kind: FitKind = 'humanoid'): Model {
-  const c = makeCharacter({ seed, armDrop, kind, resolution: kind === 'humanoid' ? 175 : 110 });
+function generated(seed: number, armDrop: number, kind: FitKind = 'humanoid', fingers = 0): Model {
+  const c = makeCharacter({ seed, armDrop, kind, fingers, resolution: kind === 'humanoid' ? 175 : 110 });
   return {
     kind,
     surfaces: [{ positions: c.primitive.positions, indices: c.primitive.indices }],
     truth: new Map([...c.joints].map(([n, p]) => [n, p as V3])),
     vertices: c.primitive.vertexCount,
+    fingers,
   };
 }
+
+const isFinger = (name: string) => /^(Thumb|Index|Middle|Ring|Little)\d/.test(name);
 
 /** The proportion chart: the template scaled into the bounding box, as "Add template" places it. */
 function chart(model: Model): Map<string, V3> {
@@ -148,13 +153,14 @@ function chart(model: Model): Map<string, V3> {
   const origin: [number, number, number] = [(min[0] + max[0]) / 2, min[1], (min[2] + max[2]) / 2];
   const skeleton =
     model.kind === 'humanoid'
-      ? templateSkeleton('humanoid', { height: max[1] - min[1], origin })
+      ? templateSkeleton('humanoid', { height: max[1] - min[1], origin, fingers: model.fingers })
       : templateSkeleton('quadruped', { length: max[2] - min[2], origin });
   const world = restWorldMatrices(skeleton);
   return new Map(skeleton.bones.map((b, i) => [b.name, [world[16 * i + 12], world[16 * i + 13], world[16 * i + 14]]]));
 }
 
-function score(model: Model, joints: ReadonlyMap<string, V3>) {
+/** Mean and worst error of the scored joints `which` picks (the body's by default, fingers apart). */
+function score(model: Model, joints: ReadonlyMap<string, V3>, which = (name: string) => !isFinger(name)) {
   const ys = model.surfaces.flatMap((s) => {
     let lo = Infinity,
       hi = -Infinity;
@@ -166,15 +172,18 @@ function score(model: Model, joints: ReadonlyMap<string, V3>) {
   });
   const height = Math.max(...ys) - Math.min(...ys);
   let sum = 0,
-    worst = 0;
+    worst = 0,
+    count = 0;
   for (const [name, truth] of model.truth) {
+    if (!which(name)) continue;
+    count++;
     const at = joints.get(name);
     if (!at) throw new Error(`${name} was not placed`);
     const d = Math.hypot(at[0] - truth[0], at[1] - truth[1], at[2] - truth[2]) / height;
     sum += d;
     worst = Math.max(worst, d);
   }
-  return { mean: (100 * sum) / model.truth.size, worst: 100 * worst };
+  return { mean: (100 * sum) / Math.max(1, count), worst: 100 * worst };
 }
 
 function cpuMs(run: () => void): number {
@@ -184,9 +193,16 @@ function cpuMs(run: () => void): number {
   return (t.user + t.system) / 1000;
 }
 
+interface Scored {
+  readonly mean: number;
+  readonly worst: number;
+  readonly ms: number;
+  readonly fingers: { mean: number; worst: number };
+}
+
 interface Measured {
-  readonly ours: { mean: number; worst: number; ms: number };
-  readonly peer: { mean: number; worst: number; ms: number };
+  readonly ours: Scored;
+  readonly peer: Scored;
   readonly vertices: number;
 }
 
@@ -205,7 +221,7 @@ function measure(name: string, load: () => Model | Promise<Model>): Promise<Meas
       for (let round = 0; round < 3; round++) {
         ours = Math.min(
           ours,
-          cpuMs(() => (fit = fitSkeleton(model.surfaces, model.kind))),
+          cpuMs(() => (fit = fitSkeleton(model.surfaces, model.kind, { fingers: model.fingers }))),
         );
         peer = Math.min(
           peer,
@@ -218,8 +234,8 @@ function measure(name: string, load: () => Model | Promise<Model>): Promise<Meas
       if ([...fitted.keys()].sort().join() !== chartNames)
         throw new Error('the fit and the chart name different bones');
       return {
-        ours: { ...score(model, fitted), ms: ours },
-        peer: { ...score(model, placed!), ms: peer },
+        ours: { ...score(model, fitted), ms: ours, fingers: score(model, fitted, isFinger) },
+        peer: { ...score(model, placed!), ms: peer, fingers: score(model, placed!, isFinger) },
         vertices: model.vertices,
       };
     })();
@@ -228,12 +244,13 @@ function measure(name: string, load: () => Model | Promise<Model>): Promise<Meas
   return result;
 }
 
-export const MODELS: [string, () => Model | Promise<Model>][] = [
-  ['generated-t1', () => generated(11, 0)],
+/** Name, loader, and whether its hands have fingers (scored in a row of their own). */
+export const MODELS: [string, () => Model | Promise<Model>, boolean?][] = [
+  ['generated-t1', () => generated(11, 0, 'humanoid', 5), true],
   ['generated-t2', () => generated(12, 5)],
-  ['generated-a1', () => generated(13, 40)],
+  ['generated-a1', () => generated(13, 40, 'humanoid', 5), true],
   ['generated-a2', () => generated(14, 45)],
-  ['generated-mid', () => generated(15, 25)],
+  ['generated-mid', () => generated(15, 25, 'humanoid', 3), true],
   ['CesiumMan', () => fileModel('CesiumMan/glTF-Binary/CesiumMan.glb', CESIUM_MAN, 'humanoid')],
   ['RiggedFigure', () => fileModel('RiggedFigure/glTF-Binary/RiggedFigure.glb', RIGGED_FIGURE, 'humanoid')],
   [
@@ -246,7 +263,7 @@ export const MODELS: [string, () => Model | Promise<Model>][] = [
   ['generated-quadruped', () => generated(16, 0, 'quadruped')],
 ];
 
-export const benchmarks: Benchmark[] = MODELS.flatMap(([name, load]): Benchmark[] => [
+export const benchmarks: Benchmark[] = MODELS.flatMap(([name, load, fingers]): Benchmark[] => [
   {
     name: `autorig.${name}.mean`,
     async run(): Promise<BenchResult> {
@@ -273,6 +290,23 @@ export const benchmarks: Benchmark[] = MODELS.flatMap(([name, load]): Benchmark[
       };
     },
   },
+  ...(fingers
+    ? [
+        {
+          name: `autorig.${name}.fingers`,
+          async run(): Promise<BenchResult> {
+            const m = await measure(name, load);
+            return {
+              ours: m.ours.fingers.mean,
+              peer: m.peer.fingers.mean,
+              unit: '% of height',
+              higherIsBetter: false,
+              note: `mean finger joint error (worst ${m.ours.fingers.worst.toFixed(2)} %, chart ${m.peer.fingers.worst.toFixed(2)} %)`,
+            };
+          },
+        },
+      ]
+    : []),
   {
     name: `autorig.${name}.time`,
     async run(): Promise<BenchResult> {

@@ -172,12 +172,13 @@ function seeFingers(
   length: number,
   height: number,
 ) {
-  const margin = 0.6 * length;
+  // Wide enough for a thumb spread at right angles to the hand (it reaches about 0.55 of the hand's length).
+  const margin = 0.85 * length;
   const lo: Vec3 = [0, 1, 2].map((a) => Math.min(wrist[a], tip[a]) - margin) as Vec3;
   const hi: Vec3 = [0, 1, 2].map((a) => Math.max(wrist[a], tip[a]) + margin) as Vec3;
-  // About 40 cells along the hand, and never more than ~600k cells.
+  // About 36 cells along the hand, and never more than ~600k cells.
   const volume = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
-  const cell = Math.max(length / 40, height / 1000, Math.cbrt(volume / 6e5));
+  const cell = Math.max(length / 36, height / 1000, Math.cbrt(volume / 6e5));
   const grid = voxelize(surfaces, lo, hi, cell, (x, y, z, out) => toFrame(frame, x, y, z, out));
   const distance = distanceToOutside(grid);
   // The source: the deepest inside cell near the wrist.
@@ -186,12 +187,14 @@ function seeFingers(
   const geodesic = shortestPaths(grid, source);
   const medial = shortestPaths(grid, source, medialWeight(distance));
   const cost = geodesic.cost;
-  // Only the hand beyond the wrist: the forearm cut by the grid's box would be one more peak.
+  // Only the hand ahead of the wrist's cross-section through the source: the forearm cut by the grid's box
+  // would be one more peak, and a cut ahead of the source could sever the thumb's root from the hand.
   const along = norm(sub(tip, wrist));
-  const hand = new Uint8Array(cost.length);
   const c: Vec3 = [0, 0, 0];
+  const cut = Math.min(0, dot(sub(cellCentre(grid, source, c), wrist), along)) - 1.5 * cell;
+  const hand = new Uint8Array(cost.length);
   for (let q = 0; q < cost.length; q++)
-    if (grid.solid[q] && Number.isFinite(cost[q]) && dot(sub(cellCentre(grid, q, c), wrist), along) > 0) hand[q] = 1;
+    if (grid.solid[q] && Number.isFinite(cost[q]) && dot(sub(cellCentre(grid, q, c), wrist), along) > cut) hand[q] = 1;
   const fingers = mergeTree(hand, cost, Math.max(3, (0.08 * length) / cell), grid);
   // Geodesic costs are in cells; the web levels compare with them.
   const towardWrist = (from: Vec3, distanceIn: number): Vec3 => {

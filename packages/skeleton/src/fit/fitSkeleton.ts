@@ -84,7 +84,7 @@ export function fitSkeleton(surfaces: readonly FitSurface[], kind: FitKind, opti
   if (!(largest > 0) || Math.min(...size) < 1e-3 * largest)
     throw new FitError('flat', 'the mesh is flat: a skeleton needs a body with volume');
 
-  const frame = findFrame(parts, min, max, options.facing ?? 'auto');
+  const frame = findFrame(parts, min, max, options.facing ?? 'auto', kind);
   progress(0.2);
   // The box in the frame, then the solid on a finer grid there.
   const lo = [Infinity, Infinity, Infinity],

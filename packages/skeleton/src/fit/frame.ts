@@ -43,6 +43,7 @@ export function findFrame(
   min: Vec3,
   max: Vec3,
   facing: FitFacing = 'auto',
+  kind: 'humanoid' | 'quadruped' = 'humanoid',
 ): CharacterFrame {
   const height = max[1] - min[1];
   const extent = Math.max(max[0] - min[0], max[2] - min[2], height);
@@ -104,9 +105,11 @@ export function findFrame(
     '+X': [1, 0, 0],
     '-X': [-1, 0, 0],
   };
-  // Auto: the way the feet point (the floor's slice of the solid reaches farther forward than the shins
-  // above it: toes lead, heels barely trail), else the side nearer +Z.
-  const feet = facing === 'auto' ? feetLead(centres, -nz, nx, min[1], height) : 0;
+  // Auto: a humanoid faces the way its feet point (the floor's slice of the solid reaches farther forward
+  // than the shins above it: toes lead, heels barely trail), a quadruped the way its head is (the higher end);
+  // else the side nearer +Z.
+  const lead = kind === 'humanoid' ? feetLead : headLead;
+  const feet = facing === 'auto' ? lead(centres, -nz, nx, min[1], height) : 0;
   const target =
     facing === 'auto' ? (feet !== 0 ? ([-nz * feet, 0, nx * feet] as Vec3) : wanted['+Z']) : wanted[facing];
   if (-nz * target[0] + nx * target[2] < 0) {
@@ -149,6 +152,29 @@ function feetLead(centres: readonly Vec3[], fx: number, fz: number, floor: numbe
   if (footCount < 4 || shinCount < 4) return 0;
   const lead = (footSum / footCount - shinSum / shinCount) / height;
   return Math.abs(lead) < 0.008 ? 0 : Math.sign(lead);
+}
+
+/**
+ * Which end of a quadruped along (fx, 0, fz) is its head: the end whose top stands clearly higher (the head
+ * is carried above the back, a tail hangs at or below it); 0 when the ends are about as high.
+ */
+function headLead(centres: readonly Vec3[], fx: number, fz: number, floor: number, height: number): number {
+  let lo = Infinity,
+    hi = -Infinity;
+  for (const p of centres) {
+    const along = p[0] * fx + p[2] * fz;
+    lo = Math.min(lo, along);
+    hi = Math.max(hi, along);
+  }
+  let front = floor,
+    back = floor;
+  for (const p of centres) {
+    const t = (p[0] * fx + p[2] * fz - lo) / (hi - lo || 1);
+    if (t > 0.8) front = Math.max(front, p[1]);
+    else if (t < 0.2) back = Math.max(back, p[1]);
+  }
+  const lead = (front - back) / height;
+  return Math.abs(lead) < 0.1 ? 0 : Math.sign(lead);
 }
 
 /** The same frame turned half a turn about up (the character faces the other way). */
