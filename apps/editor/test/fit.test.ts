@@ -1,6 +1,6 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { boneIndex, type RigDocument } from '@bonework/skeleton';
-import { fitRequestOf, handleFit, type FitReply, type FitRequest } from '../src/commands/fitCommands';
+import { fitRequestOf, handleFit, lowConfidence, type FitReply, type FitRequest } from '../src/commands/fitCommands';
 import { meshBounds } from '../src/commands/rigCommands';
 import { bindStore } from '../src/bind/bindState';
 import { cancelBind, runFit } from '../src/bind/runBind';
@@ -113,5 +113,19 @@ describe('runFit', () => {
     expect(await running).toBe(false);
     expect(s().edit).toBe(before);
     expect(s().status).toBe('Fit cancelled');
+  });
+});
+
+describe('the fit’s options in the editor', () => {
+  it('fingers per hand cross to the worker: the fit brings each hand’s finger bones, and says which it guessed', () => {
+    const doc = unriggedHumanoid();
+    const reply = handleFit(structuredClone(fitRequestOf(doc, 'humanoid', { fingers: 3 })));
+    if (reply.type !== 'done') throw new Error(`expected a fit, got ${JSON.stringify(reply)}`);
+    const names = reply.fit.joints.map((j) => j.name);
+    for (const n of ['Thumb1.L', 'Index3.R', 'Middle2.L']) expect(names).toContain(n);
+    expect(names).not.toContain('Ring1.L');
+    // Every listed guess is a joint the fit gave a confidence under a half.
+    for (const name of lowConfidence(reply.fit))
+      expect(reply.fit.joints.find((j) => j.name === name)!.confidence).toBeLessThan(0.5);
   });
 });

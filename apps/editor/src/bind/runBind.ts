@@ -11,7 +11,14 @@ import {
   type BindKind,
   type BindTarget,
 } from '../commands/bindCommands';
-import { fitCommand, fitRequestOf, FIT_LABELS, type FitReply } from '../commands/fitCommands';
+import {
+  fitCommand,
+  fitRequestOf,
+  FIT_LABELS,
+  lowConfidence,
+  type FitChoices,
+  type FitReply,
+} from '../commands/fitCommands';
 import type { EditState } from '../model/editState';
 import { editorStore } from '../store/store';
 import type { BindReply, BindRequest } from './bindProtocol';
@@ -80,10 +87,10 @@ function automaticInWorker(target: BindTarget, onBone: () => void): { result: Pr
  * Fits the template of `kind` to the document's meshes in a worker and adds its bones and IK chains as one undo
  * step; a fit that fails shows why and leaves the document as it was. Resolves true when the fit was committed.
  */
-export async function runFit(kind: FitKind): Promise<boolean> {
+export async function runFit(kind: FitKind, options: FitChoices = {}): Promise<boolean> {
   const store = editorStore.getState();
   if (cancelRunning || store.draft) return false;
-  const request = fitRequestOf(store.edit.rig, kind);
+  const request = fitRequestOf(store.edit.rig, kind, options);
   bindStore.setState({ progress: { done: 0, total: 100, task: 'fit' } });
   store.setStatus(`${FIT_LABELS[kind]}…`);
   let reply: Extract<FitReply, { type: 'done' }>;
@@ -110,10 +117,14 @@ export async function runFit(kind: FitKind): Promise<boolean> {
     bindStore.setState({ progress: null });
   }
   const committed = editorStore.getState().run(fitCommand(reply.fit));
-  if (committed && reply.outside.length > 0)
-    editorStore
-      .getState()
-      .showWarnings([`${reply.outside.length} fitted joint(s) outside the mesh: ${reply.outside.join(', ')}`]);
+  const low = lowConfidence(reply.fit);
+  const warnings = [
+    ...(reply.outside.length > 0
+      ? [`${reply.outside.length} fitted joint(s) outside the mesh: ${reply.outside.join(', ')}`]
+      : []),
+    ...(low.length > 0 ? [`${low.length} joint(s) placed by proportion, not seen in the mesh: ${low.join(', ')}`] : []),
+  ];
+  if (committed && warnings.length > 0) editorStore.getState().showWarnings(warnings);
   return committed;
 }
 

@@ -6,6 +6,7 @@ import {
   fitSurfaces,
   jointsOutside,
   type FitKind,
+  type FitOptions,
   type FitSurface,
   type RigDocument,
   type SkeletonFit,
@@ -13,10 +14,14 @@ import {
 import type { EditState } from '../model/editState';
 import type { Command } from './command';
 
+/** The fit's template options the editor offers (plain data: they cross to the worker). */
+export type FitChoices = Pick<FitOptions, 'fingers' | 'toes' | 'spine'>;
+
 export interface FitRequest {
   readonly kind: FitKind;
   /** Every primitive of the document at rest, in world space. */
   readonly surfaces: readonly FitSurface[];
+  readonly options?: FitChoices;
 }
 
 export type FitReply =
@@ -26,14 +31,19 @@ export type FitReply =
 
 export const FIT_LABELS: Record<FitKind, string> = { humanoid: 'Fit humanoid', quadruped: 'Fit quadruped' };
 
-export function fitRequestOf(rig: RigDocument, kind: FitKind): FitRequest {
-  return { kind, surfaces: fitSurfaces(rig) };
+export function fitRequestOf(rig: RigDocument, kind: FitKind, options: FitChoices = {}): FitRequest {
+  return { kind, surfaces: fitSurfaces(rig), options };
+}
+
+/** Joints the fit guessed rather than saw (confidence under a half): the ones to check or mark by hand. */
+export function lowConfidence(fit: SkeletonFit): string[] {
+  return fit.joints.filter((j) => j.confidence < 0.5).map((j) => j.name);
 }
 
 /** What the fit worker does with one request: the fit and its joints outside the mesh, or why it failed. */
 export function handleFit(request: FitRequest, onProgress: (done: number) => void = () => {}): FitReply {
   try {
-    const fit = fitSkeleton(request.surfaces, request.kind, { onProgress });
+    const fit = fitSkeleton(request.surfaces, request.kind, { ...request.options, onProgress });
     return { type: 'done', fit, outside: jointsOutside(request.surfaces, fit.joints) };
   } catch (error) {
     return { type: 'error', message: error instanceof Error ? error.message : String(error) };

@@ -1,5 +1,6 @@
 // The rigging panel: Edit-mode tools (X-mirror, templates, snap, roll), the binds, and the pose tools in Pose
 // mode (copy, paste, clear, Reset pose); and the bind's progress bar, which the Properties panel pins at its top.
+import { useState } from 'react';
 import { boneIndex, type TemplateKind } from '@bonework/skeleton';
 import { addTemplateCommand, boneRoll, meshBounds, setRollCommand } from '../commands/rigCommands';
 import { NumberField } from '../panels/NumberField';
@@ -23,16 +24,40 @@ function addTemplate(kind: TemplateKind): void {
   s.run(addTemplateCommand(kind, bounds));
 }
 
-/** The automatic skeleton fit: the template's bones placed inside the open document's meshes. */
+/**
+ * The automatic skeleton fit: the template's bones placed inside the open document's meshes. The fingers per
+ * hand are a choice of the panel (UI state), sent with the fit.
+ */
 function FitButtons() {
   const busy = useBind((s) => s.progress !== null);
   const hasMesh = useEditor((s) => s.edit.rig.meshes.length > 0);
+  const [fingers, setFingers] = useState(0);
   const title = "Place the template's bones inside the mesh automatically (one undo step)";
   return (
     <div className="button-row">
-      <button type="button" title={title} disabled={!hasMesh || busy} onClick={() => void runFit('humanoid')}>
+      <button
+        type="button"
+        title={title}
+        disabled={!hasMesh || busy}
+        onClick={() => void runFit('humanoid', { fingers })}
+      >
         Fit humanoid
       </button>
+      <label title="Finger bones per hand for Fit humanoid, found from the hand's shape">
+        <span className="visually-hidden">Fingers per hand</span>
+        <select
+          aria-label="Fingers per hand"
+          value={fingers}
+          onChange={(e) => setFingers(Number(e.currentTarget.value))}
+        >
+          <option value={0}>Mitten hands</option>
+          {[1, 2, 3, 4, 5].map((n) => (
+            <option key={n} value={n}>
+              {n} finger{n > 1 ? 's' : ''}
+            </option>
+          ))}
+        </select>
+      </label>
       <button type="button" title={title} disabled={!hasMesh || busy} onClick={() => void runFit('quadruped')}>
         Fit quadruped
       </button>
