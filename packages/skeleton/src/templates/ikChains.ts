@@ -51,7 +51,6 @@ export function templateIkChains(
     for (let k = 0; k < length; k++) bones.unshift(skeleton.bones[bones[0]].parent);
     let pole: Vec3 | null = null;
     if (bend) {
-      // Template rest rotations are identity: the parent's frame is its joint, translated.
       const root = at(bones[0]),
         middle = at(bones[1]),
         end = at(t);
@@ -59,8 +58,9 @@ export function templateIkChains(
         Math.hypot(middle[0] - root[0], middle[1] - root[1], middle[2] - root[2]) +
         Math.hypot(end[0] - middle[0], end[1] - middle[1], end[2] - middle[2]);
       const parent = skeleton.bones[bones[0]].parent;
-      const origin = parent >= 0 ? at(parent) : [0, 0, 0];
-      pole = [0, 1, 2].map((i) => middle[i] + bend[i] * size - origin[i]) as Vec3;
+      const p = [0, 1, 2].map((i) => middle[i] + bend[i] * size);
+      // Into the parent's frame (rotated when the bones carry rolls): its rest world matrix inverted.
+      pole = parent >= 0 ? intoFrame(world.subarray(16 * parent, 16 * parent + 16), p) : (p as Vec3);
     }
     return {
       tip: rename(tip),
@@ -73,4 +73,16 @@ export function templateIkChains(
       pin: null,
     };
   });
+}
+
+/** A world point in the frame of a rigid (rotation and translation; uniform scale) world matrix. */
+function intoFrame(m: ArrayLike<number>, p: readonly number[]): Vec3 {
+  const d = [p[0] - m[12], p[1] - m[13], p[2] - m[14]];
+  const out: number[] = [];
+  for (let c = 0; c < 3; c++) {
+    const axis = [m[4 * c], m[4 * c + 1], m[4 * c + 2]];
+    const s2 = axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2] || 1;
+    out.push((d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2]) / s2);
+  }
+  return out as Vec3;
 }
