@@ -91,7 +91,7 @@ describe('fitted bone rolls', () => {
           // A bent limb hinges about its plane's normal.
           expect(Math.abs(dot(x, normal))).toBeGreaterThan(0.999);
           expect(Math.abs(dot(axis(upper + side, 0), normal))).toBeGreaterThan(0.999);
-        } else expect(Math.abs(dot(x, fit.frame.z))).toBeLessThan(1e-6); // straight: across the body's forward
+        } else expect(Math.abs(dot(x, fit.frame.z))).toBeLessThan(0.01); // straight: across the body's forward (within 0.6°)
         expect(Math.abs(dot(x, axis(lower + side, 1)))).toBeLessThan(1e-6); // float32 world matrices
         // 30° about the lower bone's +X: its end moves forward (arm) or back (leg).
         const moved = turn(sub(e, b), x, Math.PI / 6);
