@@ -100,7 +100,7 @@ describe('rig autorig', () => {
     const input = join(work, 'fingers.glb'),
       output = join(work, 'fingers-rigged.glb');
     await writeMesh(input, c.primitive.positions, c.primitive.indices!);
-    const run = rig(input, output, '--fingers', '3', '--spine', '3', '--no-toes');
+    const run = rig(input, output, '--fingers', '3', '--spine', '3', '--no-toes', '--rolls');
     expect(run.stderr).toBe('');
     expect(run.status).toBe(0);
     const { document } = await importGltfFile(output);
@@ -115,6 +115,14 @@ describe('rig autorig', () => {
       const d = Math.hypot(world[16 * b + 12] - t[0], world[16 * b + 13] - t[1], world[16 * b + 14] - t[2]);
       expect(d).toBeLessThan(0.03 * c.height);
     }
+    // --rolls: the forearm's +Y points along it, to the wrist.
+    const arm = document.skeleton.bones.findIndex((bone) => bone.name === 'LowerArm.L');
+    const hand = document.skeleton.bones.findIndex((bone) => bone.name === 'Hand.L');
+    const bone = [0, 1, 2].map((a) => world[16 * hand + 12 + a] - world[16 * arm + 12 + a]);
+    const y = [0, 1, 2].map((a) => world[16 * arm + 4 + a]);
+    expect((bone[0] * y[0] + bone[1] * y[1] + bone[2] * y[2]) / Math.hypot(...bone) / Math.hypot(...y)).toBeGreaterThan(
+      0.999,
+    );
     expect(rig(input, output, '--fingers', '7').status).toBe(2);
     expect(rig(input, output, '--spine', '5').status).toBe(2);
     expect(rig(input, output, '--facing', 'up').status).toBe(2);

@@ -31,7 +31,7 @@ export const autorig: Command = {
   name: 'autorig',
   summary: 'fit the humanoid or quadruped skeleton to a mesh and bind it with automatic weights',
   usage: `rig autorig IN OUT [--template humanoid|quadruped] [--fingers N] [--no-toes] [--spine N]
-                  [--facing auto|+Z|-Z|+X|-X] [--markers FILE] [--replace]
+                  [--facing auto|+Z|-Z|+X|-X] [--rolls] [--markers FILE] [--replace]
 
 Fits the template's skeleton inside the character of IN (all its meshes, in their rest pose; the figure
 stands on +Y and faces +Z, its mirror plane is found from the mesh) and binds every mesh to it with the
@@ -46,6 +46,8 @@ its node's world-space origin. Vertex order and count are kept.
   --no-toes        no Toe bones
   --spine N        bones between hips and neck: 2 (Spine, Chest; default), 3 (+ UpperChest), 4 (+ Spine1)
   --facing F       which way the character faces: auto (default: from its feet, else the side nearer +Z)
+  --rolls          bone rolls as Blender's Recalculate Roll: +Y along each bone, elbows and knees hinging
+                   about +X, mirrored (default: identity rest rotations, as the templates have)
   --markers FILE   JSON {"chin": [x, y, z], "groin": …, "wristL", "wristR", "elbowL", "elbowR", "kneeL",
                    "kneeR"}: the marked joints go exactly there (either side; the other is mirrored)
   --replace        refit a model that already has a skin: its skins are replaced, its old joints dropped
@@ -55,7 +57,7 @@ no limbs) exits 1 naming why. The fitted joints and their confidence are reporte
     const { positional, options } = parseArgs(
       argv,
       ['template', 'fingers', 'spine', 'facing', 'markers'],
-      ['replace', 'no-toes'],
+      ['replace', 'no-toes', 'rolls'],
     );
     if (positional.length !== 2) throw new UsageError('autorig needs IN and OUT');
     const [input, out] = positional;
@@ -92,7 +94,7 @@ no limbs) exits 1 naming why. The fitted joints and their confidence are reporte
     const t0 = performance.now();
     const fit = fitSkeleton(fitSurfaces(doc), template, { markers, fingers, spine, toes, facing });
     const fitMs = performance.now() - t0;
-    doc = edits.applyFit(doc, fit);
+    doc = edits.applyFit(doc, fit, { rolls: options.has('rolls') });
     const t1 = performance.now();
     doc = edits.bind(doc, { method: 'automatic' });
     const bindMs = performance.now() - t1;
