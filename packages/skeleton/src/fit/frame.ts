@@ -35,7 +35,7 @@ export function fromFrame(frame: CharacterFrame, p: readonly number[]): Vec3 {
   ];
 }
 
-/** The turn of the frame about up, from the world's +Z: 'auto' keeps the forward that is nearer +Z. */
+/** Which way the character faces: 'auto' reads it from the feet, else keeps the forward nearer +Z. */
 export type FitFacing = 'auto' | '+Z' | '-Z' | '+X' | '-X';
 
 export function findFrame(
@@ -43,6 +43,7 @@ export function findFrame(
   min: Vec3,
   max: Vec3,
   facing: FitFacing = 'auto',
+  kind: 'humanoid' | 'quadruped' = 'humanoid',
 ): CharacterFrame {
   const height = max[1] - min[1];
   const extent = Math.max(max[0] - min[0], max[2] - min[2], height);
@@ -104,7 +105,13 @@ export function findFrame(
     '+X': [1, 0, 0],
     '-X': [-1, 0, 0],
   };
-  const target = facing === 'auto' ? wanted['+Z'] : wanted[facing];
+  // Auto: a humanoid faces the way its feet point (the floor's slice of the solid reaches farther forward
+  // than the shins above it: toes lead, heels barely trail), a quadruped the way its head is (the higher end);
+  // else the side nearer +Z.
+  const lead = kind === 'humanoid' ? feetLead : headLead;
+  const feet = facing === 'auto' ? lead(centres, -nz, nx, min[1], height) : 0;
+  const target =
+    facing === 'auto' ? (feet !== 0 ? ([-nz * feet, 0, nx * feet] as Vec3) : wanted['+Z']) : wanted[facing];
   if (-nz * target[0] + nx * target[2] < 0) {
     nx = -nx;
     nz = -nz;
@@ -119,6 +126,55 @@ export function findFrame(
     z: [-nz, 0, nx],
     symmetry: best.score,
   };
+}
+
+/**
+ * Which way along the horizontal direction (fx, 0, fz) the feet point: +1, -1, or 0 when the solid does not
+ * say (no clear feet: a robe, a blob). The floor slice's centre against the shins' centre, as a share of the
+ * height; a foot puts it a few per cent ahead.
+ */
+function feetLead(centres: readonly Vec3[], fx: number, fz: number, floor: number, height: number): number {
+  let footSum = 0,
+    footCount = 0,
+    shinSum = 0,
+    shinCount = 0;
+  for (const p of centres) {
+    const y = (p[1] - floor) / height;
+    const along = p[0] * fx + p[2] * fz;
+    if (y < 0.035) {
+      footSum += along;
+      footCount++;
+    } else if (y > 0.1 && y < 0.2) {
+      shinSum += along;
+      shinCount++;
+    }
+  }
+  if (footCount < 4 || shinCount < 4) return 0;
+  const lead = (footSum / footCount - shinSum / shinCount) / height;
+  return Math.abs(lead) < 0.008 ? 0 : Math.sign(lead);
+}
+
+/**
+ * Which end of a quadruped along (fx, 0, fz) is its head: the end whose top stands clearly higher (the head
+ * is carried above the back, a tail hangs at or below it); 0 when the ends are about as high.
+ */
+function headLead(centres: readonly Vec3[], fx: number, fz: number, floor: number, height: number): number {
+  let lo = Infinity,
+    hi = -Infinity;
+  for (const p of centres) {
+    const along = p[0] * fx + p[2] * fz;
+    lo = Math.min(lo, along);
+    hi = Math.max(hi, along);
+  }
+  let front = floor,
+    back = floor;
+  for (const p of centres) {
+    const t = (p[0] * fx + p[2] * fz - lo) / (hi - lo || 1);
+    if (t > 0.8) front = Math.max(front, p[1]);
+    else if (t < 0.2) back = Math.max(back, p[1]);
+  }
+  const lead = (front - back) / height;
+  return Math.abs(lead) < 0.1 ? 0 : Math.sign(lead);
 }
 
 /** The same frame turned half a turn about up (the character faces the other way). */
