@@ -3,6 +3,7 @@
 // octahedra cost more than the frame itself), so this is the cheap mode. The vertex data is rebuilt only when a
 // ghost's version changes.
 import * as twgl from 'twgl.js';
+import { colorVertexArray } from './colorVertices';
 import { updateBoneSegments, type BoneLayout } from '../boneLayout';
 import type { GhostView } from '../types';
 
@@ -23,26 +24,8 @@ export class GhostBonesGpu {
   ) {
     this.positions = gl.createBuffer()!;
     this.colors = gl.createBuffer()!;
-    this.lineVao = this.vao(line);
-    this.pointVao = this.vao(point);
-  }
-
-  private vao(program: twgl.ProgramInfo): WebGLVertexArrayObject {
-    const gl = this.gl;
-    const vao = gl.createVertexArray();
-    gl.bindVertexArray(vao);
-    for (const [name, buffer, size] of [
-      ['a_position', this.positions, 3],
-      ['a_color', this.colors, 4],
-    ] as const) {
-      const loc = gl.getAttribLocation(program.program, name);
-      if (loc < 0) continue;
-      gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-      gl.enableVertexAttribArray(loc);
-      gl.vertexAttribPointer(loc, size, gl.FLOAT, false, 0, 0);
-    }
-    gl.bindVertexArray(null);
-    return vao;
+    this.lineVao = colorVertexArray(gl, line, this.positions, this.colors);
+    this.pointVao = colorVertexArray(gl, point, this.positions, this.colors);
   }
 
   private build(layout: BoneLayout, ghosts: readonly GhostView[], tailLength: number): void {

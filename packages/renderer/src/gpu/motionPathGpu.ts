@@ -1,6 +1,7 @@
 // Motion paths on the GPU: each path a line strip through its frames, a small dot per frame, a larger dot per key
 // and one at the playhead. The vertex data is rebuilt only when a path's arrays or playhead index change.
 import * as twgl from 'twgl.js';
+import { colorVertexArray } from './colorVertices';
 import type { MotionPathView } from '../types';
 
 const KEY_COLOR = [1, 0.85, 0.35, 1] as const;
@@ -36,25 +37,8 @@ export class MotionPathGpu {
   ) {
     this.positions = gl.createBuffer()!;
     this.colors = gl.createBuffer()!;
-    this.lineVao = this.vao(line);
-    this.pointVao = this.vao(point);
-  }
-
-  private vao(program: twgl.ProgramInfo): WebGLVertexArrayObject {
-    const gl = this.gl;
-    const vao = gl.createVertexArray();
-    gl.bindVertexArray(vao);
-    const bind = (name: string, buffer: WebGLBuffer, size: number) => {
-      const loc = gl.getAttribLocation(program.program, name);
-      if (loc < 0) return;
-      gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-      gl.enableVertexAttribArray(loc);
-      gl.vertexAttribPointer(loc, size, gl.FLOAT, false, 0, 0);
-    };
-    bind('a_position', this.positions, 3);
-    bind('a_color', this.colors, 4);
-    gl.bindVertexArray(null);
-    return vao;
+    this.lineVao = colorVertexArray(gl, line, this.positions, this.colors);
+    this.pointVao = colorVertexArray(gl, point, this.positions, this.colors);
   }
 
   /** What the vertex data depends on: every path's arrays, colour and playhead. */
