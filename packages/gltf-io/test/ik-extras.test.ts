@@ -1,7 +1,7 @@
 // IK chains in the exported glTF's extras: Bonework reopens them; the file stays valid; files without them,
 // or with chains that no longer fit, open with none (and a warning).
 import { describe, expect, it } from 'vitest';
-import { edits, type RigDocument } from '@bonework/skeleton';
+import { edits, type RigDocument, type Transform } from '@bonework/skeleton';
 import { exportGltf, importGltf, validateWithKhronos } from '../src/index';
 
 function figure(): RigDocument {
@@ -70,5 +70,22 @@ describe('IK chains in glTF extras', () => {
     const broken = await importGltf({ json, resources: glb.files });
     expect(broken.document.ikChains).toBeUndefined();
     expect(broken.warnings.join('\n')).toMatch(/IK chains cannot be read/);
+  });
+
+  it('name their bones as a preset writes the nodes (Unity names), so they reopen; saved poses too', async () => {
+    const pose: Transform = { translation: [0, 0, 0], rotation: [0, 0, 0.3826834, 0.9238795], scale: [1, 1, 1] };
+    const doc: RigDocument = { ...figure(), poseLibrary: [{ name: 'Wave', bones: { 'Hand.L': pose } }] };
+    const result = await exportGltf(doc, null, { format: 'glb', preset: 'unity', presetOptions: { naming: 'unity' } });
+    if (result.format !== 'glb') throw new Error('glb expected');
+    const json = glbJson(result.glb);
+    const nodeNames = new Set((json.nodes as { name: string }[]).map((n) => n.name));
+    const back = await importGltf(result.glb);
+    expect(back.warnings.filter((w) => /IK|pose/i.test(w))).toEqual([]);
+    expect(back.document.ikChains).toHaveLength(doc.ikChains!.length);
+    for (const chain of back.document.ikChains!) expect(nodeNames.has(chain.tip)).toBe(true);
+    expect(back.document.ikChains!.map((c) => c.tip)).not.toContain('Hand.L'); // renamed, as the node
+    const [saved] = back.document.poseLibrary!;
+    expect(Object.keys(saved.bones).every((bone) => nodeNames.has(bone))).toBe(true);
+    expect(Object.keys(saved.bones)).not.toContain('Hand.L');
   });
 });

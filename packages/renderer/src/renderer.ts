@@ -667,7 +667,8 @@ export class Renderer {
         if (node >= 0) this.scratchModel.set(ghost.world.subarray(16 * node, 16 * node + 16));
         else mat4.identity(this.scratchModel);
         mat3.normalFromMat4(this.scratchNormal, this.scratchModel);
-        gl.frontFace(mat4.determinant(this.scratchModel) < 0 ? gl.CW : gl.CCW);
+        const skin = ghost.skinMatrices[i];
+        gl.frontFace(placesMirrored(this.scratchModel, skin?.length ? skin : null) ? gl.CW : gl.CCW);
         u.u_model = this.scratchModel;
         u.u_normalMatrix = this.scratchNormal;
         const texture = textures[i];

@@ -16,6 +16,7 @@ export {
   savePose,
   findPose,
   removePose,
+  renamePoseLibraryBones,
   applyPose,
   blendTransform,
   type LibraryPose,

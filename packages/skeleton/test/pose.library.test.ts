@@ -100,6 +100,14 @@ describe('pose library', () => {
     flipped.get('UpperArm.R')!.rotation.forEach((x, i) => expect(x).toBeCloseTo([q[0], -q[1], -q[2], q[3]][i], 9));
   });
 
+  it('follows a renamed bone: the saved pose still applies to it', () => {
+    const doc = { ...humanoid(), poseLibrary: savePose([], { name: 'Wave', bones: { 'Hand.L': delta(30) } }) };
+    const renamed = edits.renameBone(doc, 'Hand.L', 'LeftHand');
+    expect(Object.keys(renamed.poseLibrary![0].bones)).toEqual(['LeftHand']);
+    const posed = applyPose(renamed.skeleton, renamed.poseLibrary![0], (bone) => restOf(renamed, bone));
+    expect([...posed.keys()]).toEqual(['LeftHand']);
+  });
+
   it('reads stored libraries back exactly, and names the first wrong field', () => {
     const lib = savePose([], { name: 'Nod', bones: { Head: delta(30, [1, 2, 3]) } });
     expect(readPoseLibrary(JSON.parse(JSON.stringify(poseLibraryToJson(lib))), 'x')).toEqual(lib);

@@ -133,6 +133,26 @@ describe('transferWeights', () => {
       for (let j = 0; j < 5; j++) expect(weight(weights, v, j)).toBeCloseTo(weight(source, v, j), 6);
   });
 
+  it('keeps 8 influences when asked (the document limit), 4 by default', () => {
+    const mesh = merge(grid(0, 1, 0, 6, 5));
+    const n = mesh.positions.length / 3;
+    // Six joints at 1/6 each: 8 slots keep all six, 4 keep the strongest four (renormalized to 1/4).
+    const joints = new Uint16Array(8 * n);
+    const w = new Float32Array(8 * n);
+    for (let v = 0; v < n; v++)
+      for (let k = 0; k < 6; k++) {
+        joints[8 * v + k] = k;
+        w[8 * v + k] = 1 / 6;
+      }
+    const source = { ...mesh, weights: { influences: 8 as const, joints, weights: w } };
+    const eight = transferWeights(source, mesh, { influences: 8 }).weights;
+    expect(eight.influences).toBe(8);
+    for (let v = 0; v < n; v++) for (let j = 0; j < 6; j++) expect(weight(eight, v, j)).toBeCloseTo(1 / 6, 6);
+    const four = transferWeights(source, mesh).weights;
+    expect(four.influences).toBe(4);
+    expectNormalized(four);
+  });
+
   it('interpolates the weights of the nearest point barycentrically across its triangle', () => {
     // One source triangle with a joint per corner; each target vertex lies on it at known barycentric coordinates.
     const source = {

@@ -9,8 +9,9 @@ const reply = (message: BindReply, transfer: Transferable[] = []) => scope.postM
 
 scope.onmessage = (event: MessageEvent<TransferRequest>) => {
   try {
-    const { source, target } = event.data.plan;
+    const { source, target, bind } = event.data.plan;
     const { weights } = transferWeights(source, target, {
+      influences: bind.influences, // the document's limit
       onProgress: (done, total) => reply({ type: 'progress', bone: done, count: total }),
     });
     reply({ type: 'done', weights }, [weights.joints.buffer, weights.weights.buffer]);

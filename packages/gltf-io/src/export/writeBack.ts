@@ -10,7 +10,15 @@ import {
   type Primitive as GltfPrimitive,
   type Texture,
 } from '@gltf-transform/core';
-import { limitInfluences, type Clip, type Primitive, type RigDocument, type Skin } from '@bonework/skeleton';
+import {
+  edits,
+  limitInfluences,
+  renamePoseLibraryBones,
+  type Clip,
+  type Primitive,
+  type RigDocument,
+  type Skin,
+} from '@bonework/skeleton';
 import { cloneKeepingFileFacts } from '../fidelity';
 import { commonRoot, isAncestorOrSelf } from '../skinRoot';
 import type { GltfSource } from '../source';
@@ -44,7 +52,16 @@ export async function writeBack(doc: RigDocument, source: GltfSource | null, opt
   context.writeMeshes();
   context.writeInstances();
   context.writeClips();
-  gltf.getRoot().setExtras(extrasWithPoseLibrary(extrasWithIkChains(gltf.getRoot().getExtras(), doc), doc));
+  // The chains and poses name bones as the nodes are written (a preset's engine names), so they reopen.
+  const names = options.names;
+  const named = names
+    ? {
+        ...doc,
+        ikChains: edits.renameIkChainBones(doc.ikChains, (n) => names.get(n) ?? n),
+        poseLibrary: renamePoseLibraryBones(doc.poseLibrary, (n) => names.get(n) ?? n),
+      }
+    : doc;
+  gltf.getRoot().setExtras(extrasWithPoseLibrary(extrasWithIkChains(gltf.getRoot().getExtras(), named), named));
   disposeUnused(context.replaced);
   return gltf;
 }

@@ -35,7 +35,7 @@ export function bindWeights(target: BindTarget, method: BindMethod, options: Aut
       : method === 'heat'
         ? computeAutomaticWeights(target.input, given)
         : method === 'voxel'
-          ? computeVoxelWeights(target.input, { ...given.voxel, ...given })
+          ? computeVoxelWeights(target.input, { ...given, ...given.voxel, influences: given.influences })
           : computeNearestBoneWeights(target.input);
   if (map.every((j, k) => j === k)) return weights;
   const joints = new Uint16Array(weights.joints.length);

@@ -133,10 +133,15 @@ export function pruneIkChains(doc: RigDocument): RigDocument {
 
 /** The chains with bone `from` called `to`. */
 export function renameInIkChains(chains: readonly IkChainSpec[] | undefined, from: string, to: string) {
+  return renameIkChainBones(chains, (name) => (name === from ? to : name));
+}
+
+/** The chains with every bone name passed through `rename` (a rename, or the names an export writes). */
+export function renameIkChainBones(chains: readonly IkChainSpec[] | undefined, rename: (name: string) => string) {
   if (!chains) return chains;
-  return chains.map((c) =>
-    c.tip === from || c.poleBone === from
-      ? { ...c, tip: c.tip === from ? to : c.tip, poleBone: c.poleBone === from ? to : c.poleBone }
-      : c,
-  );
+  return chains.map((c) => {
+    const tip = rename(c.tip);
+    const poleBone = c.poleBone && rename(c.poleBone);
+    return tip === c.tip && poleBone === c.poleBone ? c : { ...c, tip, poleBone };
+  });
 }

@@ -34,5 +34,6 @@ export {
   setIkMode,
   pruneIkChains,
   ikChainProblem,
+  renameIkChainBones,
   type NewIkChain,
 } from './ikChains';

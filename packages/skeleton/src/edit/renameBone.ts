@@ -1,6 +1,8 @@
-// Rename a bone everywhere the document names it: skeleton, skin joints and roots, mesh nodes, clip targets, scenes.
+// Rename a bone everywhere the document names it: skeleton, skin joints and roots, mesh nodes, clip targets, scenes,
+// IK chains and saved poses.
 import type { RigDocument } from '../document';
 import { renameBone as renameInSkeleton } from '../rig/skeleton';
+import { renamePoseLibraryBones } from '../pose/library';
 import { renameInIkChains } from './ikChains';
 
 /** Throws SkeletonError for an unknown bone or a name that is taken; the same document when `from === to`. */
@@ -26,5 +28,6 @@ export function renameBone(doc: RigDocument, from: string, to: string): RigDocum
       scene.roots.includes(from) ? { ...scene, roots: scene.roots.map(rename) } : scene,
     ),
     ...(doc.ikChains ? { ikChains: renameInIkChains(doc.ikChains, from, to) } : {}),
+    ...(doc.poseLibrary ? { poseLibrary: renamePoseLibraryBones(doc.poseLibrary, rename) } : {}),
   };
 }

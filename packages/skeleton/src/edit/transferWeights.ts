@@ -13,6 +13,7 @@ import {
 import { applyBind } from './bind';
 import { mergePrimitives, placeByNode, type BindTarget } from './bindTarget';
 import { EditError } from './editError';
+import { influenceLimitOf } from './influenceLimit';
 import { restShape } from './restShape';
 
 /** What a transfer works on, in world space at the rest pose; plain data and typed arrays only. */
@@ -79,6 +80,7 @@ export function transferPlan(doc: RigDocument, source: number, target: number): 
       segmentJoint: [],
       firstVertex: placed.firstVertex,
       rootJoint: rootJoint(doc, joints, skin.skeletonRoot),
+      influences: influenceLimitOf(doc),
     },
   };
 }
@@ -91,7 +93,8 @@ export function transferWeights(
   options: TransferOptions = {},
 ): RigDocument {
   const plan = transferPlan(doc, source, target);
-  return applyBind(doc, plan.bind, transferSkinWeights(plan.source, plan.target, options).weights);
+  const given = { influences: plan.bind.influences, ...options };
+  return applyBind(doc, plan.bind, transferSkinWeights(plan.source, plan.target, given).weights);
 }
 
 /** The source skin's named root when it is a joint, else the first joint with no joint above it. */

@@ -52,6 +52,19 @@ export function removePose(library: readonly LibraryPose[], name: string): Libra
   return library.filter((p) => p.name !== name);
 }
 
+/** The library with every bone name passed through `rename` (a bone renamed, or the names an export writes). */
+export function renamePoseLibraryBones(
+  library: readonly LibraryPose[] | undefined,
+  rename: (name: string) => string,
+): readonly LibraryPose[] | undefined {
+  if (!library) return library;
+  return library.map((pose) => {
+    const names = Object.keys(pose.bones);
+    if (names.every((n) => rename(n) === n)) return pose;
+    return { ...pose, bones: Object.fromEntries(names.map((n) => [rename(n), pose.bones[n]])) };
+  });
+}
+
 const lerp = (a: readonly number[], b: readonly number[], f: number) => a.map((x, i) => x + (b[i] - x) * f);
 
 /** From `from` towards `to` by f: locations and scales linearly, rotations by slerp (the short way). */

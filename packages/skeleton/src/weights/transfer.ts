@@ -4,7 +4,7 @@
 // of the source surface (barycentric across its triangle) when that point is near and faces the same way;
 // the vertices that fail get weights inpainted from the ones that passed (harmonic, so the weights flow
 // across a gap smoothly instead of jumping to whatever surface happens to be nearest: an arm's weights onto
-// a skirt), then the seam is smoothed and every vertex normalized to its four strongest influences.
+// a skirt), then the seam is smoothed and every vertex normalized to its strongest influences (4, or the document's 8).
 import { boundingDiagonal } from '../mesh/bounds';
 import type { SkinWeights } from '../mesh/mesh.types';
 import { createSurfacePoint, TriangleBvh } from '../mesh/triangleBvh';
@@ -44,6 +44,8 @@ export interface TransferOptions {
   smoothIterations?: number;
   /** Influences below this share of a vertex's total are dropped before normalizing (default 0). */
   minWeight?: number;
+  /** Influences kept per target vertex: 4 (default) or 8 (the document's limit). */
+  influences?: 4 | 8;
   /** Called after each joint's inpainting: (joint done, 0-based; joints to inpaint). */
   onProgress?(done: number, total: number): void;
   /** Checked before each joint's inpainting; when set, the transfer stops with a {@link CancelledError}. */
@@ -51,7 +53,7 @@ export interface TransferOptions {
 }
 
 export interface TransferResult {
-  /** Four influences per target vertex, joint indices as in the source, each vertex summing to 1. */
+  /** The chosen number of influences per target vertex, joint indices as in the source, each summing to 1. */
   readonly weights: SkinWeights;
   /** Target vertices that took the source's weights fully (near, same facing). */
   readonly matched: number;
@@ -142,7 +144,7 @@ export function transferWeights(
     confidence[v] = c;
   }
 
-  const top = createTopInfluences(n);
+  const top = createTopInfluences(n, options.influences ?? 4);
   const unknown = new Uint8Array(n);
   let anyUnknown = false;
   for (let v = 0; v < n; v++) {
