@@ -12,6 +12,7 @@ export {
   type OnionSkinView,
   type MotionPathView,
   type MeshHit,
+  type PickSides,
   type ViewSkinningMethod,
   type RigRuntimeLike,
 } from './types';

@@ -32,6 +32,7 @@ import type {
   IkHandleView,
   MeshHit,
   MotionPathView,
+  PickSides,
   RigRuntimeLike,
   ViewSkinningMethod,
   ViewState,
@@ -811,13 +812,16 @@ export class Renderer {
     return [this.canvas.clientWidth || this.canvas.width / dpr, this.canvas.clientHeight || this.canvas.height / dpr];
   }
 
-  /** The posed mesh under canvas point (x, y) in CSS pixels, or null. */
-  pick(x: number, y: number, runtime: RigRuntimeLike): MeshHit | null {
+  /**
+   * The posed mesh under canvas point (x, y) in CSS pixels, or null: the faces drawn there (`sides` 'drawn', what
+   * a brush may touch) or any face (`'both'`: the solid the ray crosses, seen or not, for placing a bone in it).
+   */
+  pick(x: number, y: number, runtime: RigRuntimeLike, sides: PickSides = 'drawn'): MeshHit | null {
     if (!this.picker) return null;
     this.syncAspect();
     const [width, height] = this.cssSize();
     const ray = this.camera.rayAt(x, y, width, height, this.ray);
-    return this.picker.pick(ray, runtime, this.drawnMethods);
+    return this.picker.pick(ray, runtime, this.drawnMethods, sides);
   }
 
   /** The drawn bone whose projected head–tail segment passes nearest (within 10 CSS pixels) to (x, y). */

@@ -117,6 +117,9 @@ export interface MeshHit {
  * The part of @bonework/skeleton's `RigRuntime` the renderer reads. Declared structurally so the
  * renderer stays decoupled from how the runtime is built (and tests can pass a runtime of their own).
  */
+/** Which faces a pick may hit: those drawn (culled back faces are not), or every face of the solid. */
+export type PickSides = 'drawn' | 'both';
+
 export interface RigRuntimeLike {
   readonly pose: {
     /** World matrices, 16 floats per bone, in skeleton bone order. */

@@ -22,7 +22,8 @@ export const MIRROR_SNAP_PIXELS = 8;
 export function limbCentreAt(session: ViewportSession, x: number, y: number): Vec3 | null {
   const runtime = session.runtime;
   if (!runtime) return null;
-  const hit = session.deps.picker.pick(x, y, runtime);
+  // Any face: the bone goes into the solid the ray crosses, also from inside it (zoomed in, back faces unseen).
+  const hit = session.deps.picker.pick(x, y, runtime, 'both');
   if (!hit) return null;
   const exit = hit.exitPoint ?? hit.point;
   return [(hit.point[0] + exit[0]) / 2, (hit.point[1] + exit[1]) / 2, (hit.point[2] + exit[2]) / 2];

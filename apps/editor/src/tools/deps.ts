@@ -1,6 +1,6 @@
 // What a viewport session is given: everything outside it is passed in, so the tools run in unit tests with a
 // fake renderer, picker, surface and clock (apps/editor/test/tools/) and in the app with the real ones.
-import type { MeshHit, OrbitCamera, RigRuntimeLike, ViewState } from '@bonework/renderer';
+import type { MeshHit, OrbitCamera, PickSides, RigRuntimeLike, ViewState } from '@bonework/renderer';
 import type { RigDocument } from '@bonework/skeleton';
 import type { StoreApi } from 'zustand/vanilla';
 import type { EditorStore } from '../store/store';
@@ -8,7 +8,7 @@ import type { paintSettings } from '../paint/paintSettings';
 
 /** What the viewport asks of the scene under a canvas point (CSS pixels). */
 export interface Picker {
-  pick(x: number, y: number, runtime: RigRuntimeLike): MeshHit | null;
+  pick(x: number, y: number, runtime: RigRuntimeLike, sides?: PickSides): MeshHit | null;
   pickBone(x: number, y: number, runtime: RigRuntimeLike): string | null;
   /** The bone whose joint (head) is within `radius` CSS pixels. */
   pickJoint(x: number, y: number, runtime: RigRuntimeLike, radius?: number): string | null;

@@ -2,7 +2,7 @@
 // over each, rebuilt lazily when the runtime, the pose (world matrices or morph weights) or the drawn skinning
 // methods change; a weights-only edit keeps them (the surface of the pose they were built for did not move).
 import { boneIndex, type RigDocument } from '@bonework/skeleton';
-import type { MeshHit, RigRuntimeLike } from '../types';
+import type { MeshHit, PickSides, RigRuntimeLike } from '../types';
 import { placesMirrored } from '../facing';
 import { TriangleBvh, createHit, type Facing, type TriangleHit } from './bvh';
 import type { Ray } from './ray';
@@ -129,7 +129,12 @@ export class MeshPicker {
    * Nearest hit of `ray` on any primitive, and where the ray leaves that instance again. `methods` is the
    * skinning method per instance (as drawn), so the picked surface is the one on screen.
    */
-  pick(ray: Ray, runtime: RigRuntimeLike, methods: readonly ('linear' | 'dualQuaternion')[] = []): MeshHit | null {
+  pick(
+    ray: Ray,
+    runtime: RigRuntimeLike,
+    methods: readonly ('linear' | 'dualQuaternion')[] = [],
+    sides: PickSides = 'drawn',
+  ): MeshHit | null {
     this.update(runtime, methods);
     const [ox, oy, oz] = ray.origin;
     const [dx, dy, dz] = ray.direction;
@@ -137,7 +142,8 @@ export class MeshPicker {
     hit.t = Infinity;
     let best: PosedPrimitive | null = null;
     for (const entry of this.posed) {
-      if (entry.bvh?.raycast(ox, oy, oz, dx, dy, dz, 0, entry.facing, hit)) best = entry;
+      const facing = sides === 'both' ? 'any' : entry.facing;
+      if (entry.bvh?.raycast(ox, oy, oz, dx, dy, dz, 0, facing, hit)) best = entry;
     }
     if (!best || !best.bvh) return null;
     const bvh = best.bvh;
@@ -159,7 +165,8 @@ export class MeshPicker {
     exit.t = Infinity;
     const tMin = hit.t + 1e-6 * Math.max(1, hit.t);
     for (const entry of this.posed) {
-      if (entry.instance === best.instance) entry.bvh?.raycast(ox, oy, oz, dx, dy, dz, tMin, EXIT[entry.facing], exit);
+      if (entry.instance === best.instance)
+        entry.bvh?.raycast(ox, oy, oz, dx, dy, dz, tMin, sides === 'both' ? 'back' : EXIT[entry.facing], exit);
     }
     const exitPoint: [number, number, number] | null = Number.isFinite(exit.t)
       ? [ox + dx * exit.t, oy + dy * exit.t, oz + dz * exit.t]
