@@ -155,19 +155,21 @@ export async function runBind(kind: BindKind): Promise<boolean> {
     for (const t of targets) weights.push(quickWeights(t, kind));
   } else {
     const method = rigOptionsStore.getState().weightsMethod;
-    // The automatic choice may run both binds, so its progress counts each bone twice (see computeChosenWeights).
-    const steps = (t: BindTarget) => (method === 'automatic' ? 2 : 1) * t.input.bones.length;
-    const total = targets.reduce((n, t) => n + steps(t), 0);
+    // The automatic choice may run both binds, so its worker counts each bone twice (see computeChosenWeights);
+    // the bar still counts bones, a step per bone, halves for each of the two passes.
+    const passes = method === 'automatic' ? 2 : 1;
     const bones = targets.reduce((n, t) => n + t.input.bones.length, 0);
     let before = 0;
-    bindStore.setState({ progress: { done: 0, total } });
+    bindStore.setState({ progress: { done: 0, total: bones } });
     editorStore.getState().setStatus(`Binding ${bones} bones…`);
     try {
       for (const t of targets) {
-        const job = automaticInWorker(t, method, (k) => bindStore.setState({ progress: { done: before + k, total } }));
+        const job = automaticInWorker(t, method, (k) =>
+          bindStore.setState({ progress: { done: before + k / passes, total: bones } }),
+        );
         cancelRunning = job.cancel;
         weights.push(await job.result);
-        before += steps(t);
+        before += t.input.bones.length;
       }
     } catch (error) {
       if (error instanceof BindCancelled) editorStore.getState().setStatus('Bind cancelled');

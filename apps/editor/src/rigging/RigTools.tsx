@@ -118,7 +118,7 @@ export function BindProgressBar() {
       <span>
         {progress.task === 'fit'
           ? `${progress.done} %`
-          : `${progress.done} / ${progress.total} ${progress.task === 'transfer' ? 'joints' : 'bones'}`}
+          : `${Math.floor(progress.done)} / ${progress.total} ${progress.task === 'transfer' ? 'joints' : 'bones'}`}
       </span>
       <button type="button" onClick={cancelBind}>
         Cancel
