@@ -19,6 +19,7 @@ import { Timeline } from './panels/Timeline';
 import { Toolbar } from './panels/Toolbar';
 import { ViewOptions } from './panels/ViewOptions';
 import { GizmoOptions } from './panels/GizmoOptions';
+import { OnionSkinOptions } from './panels/OnionSkinOptions';
 import { editorStore, useEditor } from './store/store';
 import { Viewport } from './viewport/Viewport';
 
@@ -98,7 +99,13 @@ export function App() {
           {layout.outliner ? <Outliner /> : <HiddenPanelStrip panel="outliner" />}
           <div className="center" id="viewport-panel" role="tabpanel" aria-label="Viewport area">
             <ViewOptions />
-            <GizmoOptions />
+            {/* One row for the transform gizmo and the animation aids: every row of bars is height the view loses. */}
+            <div className="view-options-row">
+              <GizmoOptions />
+              <div className="view-options" role="group" aria-label="Animation aids">
+                <OnionSkinOptions />
+              </div>
+            </div>
             <Viewport />
           </div>
           {layout.properties ? <Properties /> : <HiddenPanelStrip panel="properties" />}

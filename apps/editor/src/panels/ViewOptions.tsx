@@ -2,7 +2,6 @@ import type { ViewSide } from '@bonework/renderer';
 import { useEditor } from '../store/store';
 import type { ViewOptions as Options } from '../store/uiSlice';
 import { viewportBridge } from '../viewport/viewportBridge';
-import { OnionSkinOptions } from './OnionSkinOptions';
 
 const TOGGLES: readonly [keyof Options, string][] = [
   ['bonesVisible', 'Bones'],
@@ -36,7 +35,6 @@ export function ViewOptions() {
           {label}
         </label>
       ))}
-      <OnionSkinOptions />
       <label className="field">
         <span>Skinning</span>
         <select
