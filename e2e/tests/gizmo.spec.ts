@@ -186,7 +186,9 @@ test('a drag on the Z ring rotates about Z by the angle swept; Esc during a drag
 
   // Esc while dragging: back exactly as it was, no undo step; the release afterwards does nothing.
   const title = await undo(page).getAttribute('title');
-  await page.mouse.move(at(40).x, at(40).y);
+  // Pressed on the ring where it is drawn now (a pixel of it, not a point of the circle fitted to the pixels:
+  // a pixel or two off that circle can be off the ring's hit band), hovered first as a user's pointer is.
+  await page.mouse.move(start.x, start.y, { steps: 3 });
   await page.mouse.down();
   for (let d = 35; d >= 0; d -= 5) await page.mouse.move(at(d).x, at(d).y);
   await expect.poll(() => draftLabel(page)).toBe(`Rotate "${BONE}"`);

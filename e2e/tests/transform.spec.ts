@@ -179,9 +179,13 @@ test('bones have a dark rim over a light mesh, and the bone-size slider makes th
     if (Math.abs(lightness(withBones, i) - lightness(without, i)) > 20) changed++;
   }
   expect(rim).toBeGreaterThan(40);
-  const big = await imageAfter(() => page.getByLabel('Bone size').fill('2.5'));
-  let changedBig = 0;
-  for (let i = 0; i < without.length / 4; i++)
-    if (Math.abs(lightness(big, i) - lightness(without, i)) > 20) changedBig++;
-  expect(changedBig).toBeGreaterThan(1.5 * changed);
+  await page.getByLabel('Bone size').fill('2.5');
+  // The frame that shows the new size (a frame already asked for may come first): one that never comes fails.
+  const changedBig = async () => {
+    const big = (await viewportImage(page, { scale: 1 })).data;
+    let n = 0;
+    for (let i = 0; i < without.length / 4; i++) if (Math.abs(lightness(big, i) - lightness(without, i)) > 20) n++;
+    return n;
+  };
+  await expect.poll(changedBig).toBeGreaterThan(1.5 * changed);
 });
