@@ -64,6 +64,8 @@ export abstract class ModalTransform extends DraftDrag {
   private startCursor: [number, number] = [0, 0];
   private cursor: [number, number] = [0, 0];
   private lastRaw: [number, number] = [0, 0];
+  /** When the transform began (performance.now's clock, as pointer events' `time`). */
+  private beganAt = 0;
   /** Radians swept around the pivot so far (whole turns count). */
   private swept = 0;
   private snapping = false;
@@ -89,6 +91,7 @@ export abstract class ModalTransform extends DraftDrag {
     this.worldPerPixel = session.worldPerPixelAt(subject.pivot);
     this.pivot = session.toScreen(subject.pivot);
     const { x, y } = session.input.pointer;
+    this.beganAt = performance.now();
     this.startCursor = [x, y];
     this.cursor = [x, y];
     this.lastRaw = [x, y];
@@ -134,6 +137,14 @@ export abstract class ModalTransform extends DraftDrag {
 
   override onPointerMove(e: ToolPointerEvent): Handled {
     if (!e.inside) return false;
+    // A move made before the key was pressed but handed over after it (Chromium delivers moves once per frame,
+    // a key at once): the pointer was there when the transform began. It is the start, not part of the drag.
+    if (e.time !== undefined && e.time < this.beganAt) {
+      this.startCursor = [e.x, e.y];
+      this.cursor = [e.x, e.y];
+      this.lastRaw = [e.x, e.y];
+      return false;
+    }
     const step = e.shift ? PRECISION : 1;
     const before = this.cursor;
     this.cursor = [before[0] + (e.x - this.lastRaw[0]) * step, before[1] + (e.y - this.lastRaw[1]) * step];

@@ -56,6 +56,20 @@ describe('ModalTransform (Blender G / R / S)', () => {
     expect(f.store.getState().history.past.map((e) => e.label)).toEqual(['Rotate "Spine"']);
   });
 
+  it('R: a move made before the key but handed over after it is where R began, not a sweep', () => {
+    const f = posing();
+    const before = worldRotation(f);
+    f.session.pointerMove(at(f.px - 300, f.py + 200)); // where the tracker last saw the pointer
+    const pressed = performance.now();
+    f.session.startTransform('rotate');
+    // The browser delivers the move to beside the pivot late: its time is before the key press.
+    f.session.pointerMove(at(f.px + 100, f.py, { time: pressed - 5 }));
+    f.session.pointerMove(at(f.px + 100, f.py - 50, { time: pressed + 20 }));
+    f.session.pointerMove(at(f.px + 100, f.py - 100, { time: pressed + 40 }));
+    const { angle } = turnBetween(before, worldRotation(f));
+    expect(angle).toBeCloseTo(Math.PI / 4, 4);
+  });
+
   it('R Z 45 Enter: exactly 45° about world Z; the header shows the typed value', () => {
     const f = posing();
     // Seen from the side, so that the typed value, not the view, decides the axis.
