@@ -1,22 +1,11 @@
 // IK chains in the exported glTF's extras: Bonework reopens them; the file stays valid; files without them,
 // or with chains that no longer fit, open with none (and a warning).
 import { describe, expect, it } from 'vitest';
-import { edits, type RigDocument, type Transform } from '@bonework/skeleton';
+import { edits, emptyRigDocument, type RigDocument, type Transform } from '@bonework/skeleton';
 import { exportGltf, importGltf, validateWithKhronos } from '../src/index';
 
 function figure(): RigDocument {
-  const empty: RigDocument = {
-    name: 'Figure',
-    skeleton: { bones: [] },
-    skins: [],
-    meshes: [],
-    instances: [],
-    materials: [],
-    images: [],
-    clips: [],
-    scenes: [{ name: 'Scene', roots: [] }],
-    scene: 0,
-  };
+  const empty: RigDocument = emptyRigDocument('Figure');
   let doc = edits.applyTemplate(empty, 'humanoid', { min: [-1, 0, -1], max: [1, 1.8, 1] });
   doc = edits.setIkPin(doc, 'Foot.L', { position: [0.1, 0.07, 0.02], rotation: [0, 0, 0, 1] });
   return edits.setIkMode(doc, 'Hand.R', false);

@@ -1,22 +1,11 @@
 // The pose library in the exported glTF's extras: Bonework reopens it exactly, the file stays valid, a
 // document without poses writes none, and an unreadable library opens as none with a warning.
 import { describe, expect, it } from 'vitest';
-import { edits, savePose, type RigDocument } from '@bonework/skeleton';
+import { edits, emptyRigDocument, savePose, type RigDocument } from '@bonework/skeleton';
 import { exportGltf, importGltf, validateWithKhronos } from '../src/index';
 
 function figure(): RigDocument {
-  const empty: RigDocument = {
-    name: 'Figure',
-    skeleton: { bones: [] },
-    skins: [],
-    meshes: [],
-    instances: [],
-    materials: [],
-    images: [],
-    clips: [],
-    scenes: [{ name: 'Scene', roots: [] }],
-    scene: 0,
-  };
+  const empty: RigDocument = emptyRigDocument('Figure');
   const doc = edits.applyTemplate(empty, 'humanoid', { min: [-1, 0, -1], max: [1, 1.8, 1] });
   const nod = {
     translation: [0, 0.01, 0],

@@ -4,6 +4,7 @@ export type * from './rig/skeleton.types';
 export type * from './skin/skin.types';
 export type * from './mesh/mesh.types';
 export type * from './document';
+export { emptyRigDocument } from './emptyDocument';
 export * from './errors';
 export * from './rig/skeleton';
 export * from './rig/layout';

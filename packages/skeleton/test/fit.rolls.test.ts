@@ -6,22 +6,12 @@ import { describe, expect, it } from 'vitest';
 import { applyFit } from '../src/edit/applyFit';
 import { ikChainProblem } from '../src/edit/ikChains';
 import { fitSkeleton } from '../src/fit';
-import { boneIndex, createSkeleton, restWorldMatrices } from '../src/rig/skeleton';
+import { boneIndex, restWorldMatrices } from '../src/rig/skeleton';
 import type { RigDocument } from '../src/document';
+import { emptyRigDocument } from '../src/emptyDocument';
 import { makeCharacter } from './characters';
 
-const empty: RigDocument = {
-  name: 'Test',
-  skeleton: createSkeleton([]),
-  skins: [],
-  meshes: [],
-  instances: [],
-  materials: [],
-  images: [],
-  clips: [],
-  scenes: [{ name: 'Scene', roots: [] }],
-  scene: 0,
-};
+const empty: RigDocument = emptyRigDocument('Test');
 
 type V = [number, number, number];
 const sub = (a: readonly number[], b: readonly number[]): V => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];

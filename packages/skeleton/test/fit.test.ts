@@ -11,6 +11,7 @@ import { makeCharacter, surfaceNets, type Character } from './characters';
 import { cellAt, voxelize } from '../src/fit/voxels';
 import { createSkeleton } from '../src/rig/skeleton';
 import type { RigDocument } from '../src/document';
+import { emptyRigDocument } from '../src/emptyDocument';
 import { fitSurfaces } from '../src/fit';
 
 const surface = (c: Character) => [{ positions: c.primitive.positions, indices: c.primitive.indices }];
@@ -213,21 +214,7 @@ describe('applyFit', () => {
 
   it("carries the template's IK chains, each fitting the fitted bones (the second fit's on its renamed bones)", () => {
     const fit = fitSkeleton(surface(CHARACTERS[1][1]), 'humanoid');
-    const empty = applyFit(
-      {
-        name: 'Test',
-        skeleton: createSkeleton([]),
-        skins: [],
-        meshes: [],
-        instances: [],
-        materials: [],
-        images: [],
-        clips: [],
-        scenes: [{ name: 'Scene', roots: [] }],
-        scene: 0,
-      },
-      fit,
-    );
+    const empty = applyFit(emptyRigDocument('Test'), fit);
     const tips = (empty.ikChains ?? []).map((c) => c.tip);
     expect(tips).toEqual(expect.arrayContaining(['Hand.L', 'Hand.R', 'Foot.L', 'Foot.R']));
     const twice = applyFit(empty, fit);

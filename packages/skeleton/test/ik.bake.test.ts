@@ -1,6 +1,7 @@
 // Bake IK: a pinned foot stays planted through a hips animation once the pins are baked into rotation keys.
 import { describe, expect, it } from 'vitest';
 import {
+  emptyRigDocument,
   bakeIk,
   BakeIkError,
   createClip,
@@ -12,18 +13,7 @@ import {
 } from '../src/index';
 
 function walkingHips(): { doc: RigDocument; planted: number[] } {
-  const empty: RigDocument = {
-    name: 'Figure',
-    skeleton: { bones: [] },
-    skins: [],
-    meshes: [],
-    instances: [],
-    materials: [],
-    images: [],
-    clips: [],
-    scenes: [{ name: 'Scene', roots: [] }],
-    scene: 0,
-  };
+  const empty: RigDocument = emptyRigDocument('Figure');
   let doc = edits.applyTemplate(empty, 'humanoid', { min: [-1, 0, -1], max: [1, 1.8, 1] });
   const layout = compileSkeleton(doc.skeleton);
   const rest = new Pose(layout);

@@ -1,6 +1,7 @@
 // IK chains as document data: template chains, edits with clear refusals, the stored form, solving them.
 import { describe, expect, it } from 'vitest';
 import {
+  emptyRigDocument,
   compileSkeleton,
   createSkeleton,
   edits,
@@ -13,18 +14,7 @@ import {
 } from '../src/index';
 
 function empty(): RigDocument {
-  return {
-    name: 'Test',
-    skeleton: { bones: [] },
-    skins: [],
-    meshes: [],
-    instances: [],
-    materials: [],
-    images: [],
-    clips: [],
-    scenes: [{ name: 'Scene', roots: [] }],
-    scene: 0,
-  };
+  return emptyRigDocument('Test');
 }
 
 const humanoid = () => edits.applyTemplate(empty(), 'humanoid', { min: [-1, 0, -1], max: [1, 1.8, 1] });

@@ -2,6 +2,7 @@
 // document with a bad value is refused naming the field, and widening keeps every weight.
 import { describe, expect, it } from 'vitest';
 import {
+  emptyRigDocument,
   EditError,
   SerializeError,
   computeAutomaticWeights,
@@ -13,18 +14,7 @@ import {
   type SkinWeights,
 } from '../src/index';
 
-const emptyDocument = (): RigDocument => ({
-  name: 'empty',
-  skeleton: { bones: [] },
-  skins: [],
-  meshes: [],
-  instances: [],
-  materials: [],
-  images: [],
-  clips: [],
-  scenes: [{ name: 'Scene', roots: [] }],
-  scene: 0,
-});
+const emptyDocument = (): RigDocument => emptyRigDocument('empty');
 
 /** A closed tube of radius 0.1 along +Y from 0 to 1 and ten bones of 0.1 along its axis: joints close together. */
 function tightChain(): BindInput {

@@ -3,6 +3,7 @@
 // quaternion), and read back field by field from stored JSON.
 import { describe, expect, it } from 'vitest';
 import {
+  emptyRigDocument,
   PoseLibraryError,
   SerializeError,
   applyPose,
@@ -30,18 +31,7 @@ const delta = (deg: number, t: [number, number, number] = [0, 0, 0]): Transform 
 });
 
 function humanoid(): RigDocument {
-  const empty: RigDocument = {
-    name: 'Figure',
-    skeleton: { bones: [] },
-    skins: [],
-    meshes: [],
-    instances: [],
-    materials: [],
-    images: [],
-    clips: [],
-    scenes: [{ name: 'Scene', roots: [] }],
-    scene: 0,
-  };
+  const empty: RigDocument = emptyRigDocument('Figure');
   return edits.applyTemplate(empty, 'humanoid', { min: [-1, 0, -1], max: [1, 1.8, 1] });
 }
 

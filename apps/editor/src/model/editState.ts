@@ -16,17 +16,4 @@ export function editStateOf(rig: RigDocument): EditState {
 }
 
 /** An empty document, for "New". */
-export function emptyDocument(name = 'Untitled'): RigDocument {
-  return {
-    name,
-    skeleton: { bones: [] },
-    skins: [],
-    meshes: [],
-    instances: [],
-    materials: [],
-    images: [],
-    clips: [],
-    scenes: [{ name: 'Scene', roots: [] }],
-    scene: 0,
-  };
-}
+export { emptyRigDocument as emptyDocument } from '@bonework/skeleton';
