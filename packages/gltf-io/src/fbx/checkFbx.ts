@@ -8,6 +8,8 @@
 import { unzlibSync } from 'three/examples/jsm/libs/fflate.module.js';
 import { FbxError } from './fbxError';
 
+const UTF8 = new TextDecoder();
+
 export interface FbxLayout {
   readonly format: 'binary' | 'ascii';
   /** 7400 for FBX 7.4. */
@@ -116,7 +118,7 @@ function checkBinary(bytes: Uint8Array): FbxLayout {
         if (room < 4) throw new FbxError('bad-structure', part, `property ${k} is cut`);
         const length = view.getUint32(p, true);
         if (length > room - 4) throw new FbxError('bad-structure', part, `property ${k} runs past its property list`);
-        if (type === 'S') strings.push(new TextDecoder().decode(bytes.subarray(p + 4, p + 4 + length)));
+        if (type === 'S') strings.push(UTF8.decode(bytes.subarray(p + 4, p + 4 + length)));
         p += 4 + length;
       } else if (type in ELEMENT_SIZE) {
         if (room < 12) throw new FbxError('bad-structure', part, `array property ${k} is cut`);
@@ -186,7 +188,7 @@ function inflatesTo(data: Uint8Array, length: number): boolean {
 }
 
 function checkAscii(bytes: Uint8Array): FbxLayout {
-  const text = new TextDecoder().decode(bytes);
+  const text = UTF8.decode(bytes);
   const head = text.slice(0, 4096);
   if (!/^\uFEFF?\s*;\s*FBX\s/.test(head) && !/FBXHeaderExtension\s*:/.test(head))
     throw new FbxError('bad-magic', 'header', 'neither a binary FBX nor an ASCII FBX ("; FBX …" / FBXHeaderExtension)');

@@ -21,6 +21,7 @@ import {
 } from 'three';
 import {
   createClip,
+  edits,
   createSkeleton,
   matrixToTransform,
   type BoneSpec,
@@ -79,8 +80,7 @@ export function documentOfFbxScene(scene: Group, modelNames: readonly string[], 
     const s = scale ?? Math.cbrt(Math.abs(world.determinant()));
     world.multiply(new Matrix4().makeScale(1 / s, 1 / s, 1 / s));
     const base = original.get(object.name) ?? object.name;
-    let unique = base;
-    for (let n = 1; taken.has(unique); n++) unique = `${base}.${String(n).padStart(3, '0')}`;
+    const unique = edits.uniqueBoneName(taken, base);
     taken.add(unique);
     index.set(object, bones.length);
     bones.push({ object: object as ThreeBone, name: unique, parent, world, scale: s });
@@ -236,12 +236,15 @@ function primitivesOf(
     for (let k = 0; k < n; k++) {
       const i = index ? index.getX(group.start + k) : group.start + k;
       v.fromBufferAttribute(position, i).applyMatrix4(placement);
-      positions.set([v.x, v.y, v.z], 3 * k);
+      v.toArray(positions, 3 * k);
       if (normal && normals) {
         v.fromBufferAttribute(normal, i).applyMatrix3(normalMatrix).normalize();
-        normals.set([v.x, v.y, v.z], 3 * k);
+        v.toArray(normals, 3 * k);
       }
-      if (uv && uvs) uvs.set([uv.getX(i), uv.getY(i)], 2 * k);
+      if (uv && uvs) {
+        uvs[2 * k] = uv.getX(i);
+        uvs[2 * k + 1] = uv.getY(i);
+      }
       if (jointOf && joints && weights) {
         let sum = 0;
         for (let c = 0; c < 4; c++) {

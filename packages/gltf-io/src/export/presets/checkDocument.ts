@@ -2,15 +2,11 @@
 // make a broken file is an ExportError naming the part; what glTF cannot hold and nothing depends on (a clip
 // with no keys, a track with no keys) is left out with a warning. The document given is never changed.
 import type { Clip, RigDocument } from '@bonework/skeleton';
+import { firstNonFinite } from '../../preflight/accessors';
 import { ExportError } from './exportError';
 
-function firstNotFinite(values: ArrayLike<number>): number {
-  for (let i = 0; i < values.length; i++) if (!Number.isFinite(values[i])) return i;
-  return -1;
-}
-
 function notFinite(part: string, what: string, values: ArrayLike<number>, per: number): void {
-  const at = firstNotFinite(values);
+  const at = firstNonFinite(values);
   if (at < 0) return;
   const element = Math.floor(at / per);
   throw new ExportError(
