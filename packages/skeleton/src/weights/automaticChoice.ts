@@ -50,6 +50,19 @@ export function computeChosenWeights(
     options.onChoice?.(0, 0);
     return heat;
   }
+  // Only a part where heat bleeds on more than BAD_PART_BLEED of it can switch: known before any voxel is solved.
+  const part = connectedParts(input, options.weldEpsilon);
+  const size = new Int32Array(part.count);
+  const heatCount = new Int32Array(part.count);
+  for (const p of part.of) size[p]++;
+  for (const v of heatBleed.bleeding) heatCount[part.of[v]]++;
+  let candidates = 0;
+  for (let p = 0; p < part.count; p++) if (heatCount[p] > BAD_PART_BLEED * size[p]) candidates++;
+  if (candidates === 0) {
+    report?.(2 * boneCount - 1, 2 * boneCount);
+    options.onChoice?.(0, part.count);
+    return heat;
+  }
   const voxel = computeVoxelWeights(input, {
     ...options.voxel,
     weldEpsilon: options.weldEpsilon,
@@ -59,13 +72,7 @@ export function computeChosenWeights(
     onProgress: report && ((j, n) => report(n + j, 2 * n)),
   });
   const voxelBleed = measureBleed(voxel, limbs);
-
-  const part = connectedParts(input, options.weldEpsilon);
-  const size = new Int32Array(part.count);
-  const heatCount = new Int32Array(part.count);
   const voxelCount = new Int32Array(part.count);
-  for (const p of part.of) size[p]++;
-  for (const v of heatBleed.bleeding) heatCount[part.of[v]]++;
   for (const v of voxelBleed.bleeding) voxelCount[part.of[v]]++;
   const useVoxel = new Uint8Array(part.count);
   let switched = 0;
