@@ -7,6 +7,7 @@ import { createClip } from './clip';
 import type { Clip, Track, TrackPath } from './clip.types';
 import { AnimationError } from './errors';
 import { slerpBetween } from './interpolate';
+import { continuousRotations } from './continuity';
 
 export type LayerMode = 'override' | 'additive';
 
@@ -248,14 +249,7 @@ export function bakeLayers(
       if (v.rotation) {
         const q = pose.rotations.subarray(4 * bone, 4 * bone + 4);
         const length = Math.hypot(q[0], q[1], q[2], q[3]) || 1;
-        // Keep each key in the hemisphere of the one before, so no engine turns the long way between them.
-        let sign = 1 / length;
-        if (k > 0) {
-          const p = 4 * (k - 1);
-          const r = v.rotation;
-          if (r[p] * q[0] + r[p + 1] * q[1] + r[p + 2] * q[2] + r[p + 3] * q[3] < 0) sign = -sign;
-        }
-        for (let c = 0; c < 4; c++) v.rotation[4 * k + c] = q[c] * sign;
+        for (let c = 0; c < 4; c++) v.rotation[4 * k + c] = q[c] / length;
       }
     });
   });
@@ -264,6 +258,7 @@ export function bakeLayers(
   animated.forEach(([bone], a) => {
     for (const path of ['translation', 'rotation', 'scale'] as const) {
       const data = values[a][path];
+      if (data && path === 'rotation') continuousRotations(data);
       if (data)
         tracks.push({ target: layout.names[bone], path, interpolation: 'LINEAR', times: keyTimes, values: data });
     }

@@ -11,6 +11,8 @@ import type { Clip, Track } from '../animation/clip.types';
 import { createTwoBoneChain, type TwoBoneChain } from '../ik/twoBone';
 import { compileSkeleton, type SkeletonLayout } from '../rig/layout';
 import { Pose } from '../pose/pose';
+import { rotationOfMatrix } from '../math/transform';
+import { continuousRotations } from '../animation/continuity';
 import type { Skeleton } from '../rig/skeleton.types';
 import { templateSkeleton } from '../templates';
 
@@ -89,21 +91,13 @@ class Rig {
       // The foot's world rotation back to its rest (flat on the ground): undo what its parents turned.
       const foot = this.index(`Foot.${side}`);
       const parent = pose.worldViews[this.layout.parents[foot]];
-      const m = quat.create();
-      quatOfMatrix(m, parent);
+      const m = new Float32Array(4);
+      rotationOfMatrix(m, parent); // columns normalised: solves may leave 1e-7 of scale
       quat.invert(m, m);
       pose.rotations.set(m, 4 * foot);
     }
     pose.computeWorld();
   }
-}
-
-function quatOfMatrix(out: quat, m: ArrayLike<number>): quat {
-  // Columns normalised (the template has no scale, but solves may leave 1e-7 of it).
-  const c = (i: number) => Math.hypot(m[i], m[i + 1], m[i + 2]);
-  const [sx, sy, sz] = [c(0), c(4), c(8)];
-  const r = [m[0] / sx, m[1] / sx, m[2] / sx, m[4] / sy, m[5] / sy, m[6] / sy, m[8] / sz, m[9] / sz, m[10] / sz];
-  return quat.normalize(out, quat.fromMat3(out, r));
 }
 
 /** Samples `at` over `duration` seconds (both ends keyed) into one clip of the template's bones. */
@@ -117,20 +111,19 @@ function bake(rig: Rig, name: string, duration: number, at: (t: number) => Frame
   for (let k = 0; k < frames; k++) {
     rig.apply(at(times[k]));
     for (let b = 0; b < n; b++) {
-      const r = rig.pose.rotations.subarray(4 * b, 4 * b + 4);
-      // Keep neighbouring keys in one hemisphere, so that linear interpolation takes the short way.
-      if (k > 0) {
-        const prev = rotations[b].subarray(4 * (k - 1), 4 * k);
-        const dot = prev[0] * r[0] + prev[1] * r[1] + prev[2] * r[2] + prev[3] * r[3];
-        if (dot < 0) for (let c = 0; c < 4; c++) r[c] = -r[c];
-      }
-      rotations[b].set(r, 4 * k);
+      rotations[b].set(rig.pose.rotations.subarray(4 * b, 4 * b + 4), 4 * k);
     }
     hips.set(rig.pose.translations.subarray(3 * hipsIndex, 3 * hipsIndex + 3), 3 * k);
   }
   const tracks: Track[] = [{ target: 'Hips', path: 'translation', interpolation: 'LINEAR', times, values: hips }];
   rig.layout.names.forEach((bone, b) =>
-    tracks.push({ target: bone, path: 'rotation', interpolation: 'LINEAR', times, values: rotations[b] }),
+    tracks.push({
+      target: bone,
+      path: 'rotation',
+      interpolation: 'LINEAR',
+      times,
+      values: continuousRotations(rotations[b]),
+    }),
   );
   return createClip(name, tracks);
 }

@@ -17,6 +17,7 @@ import { rotationOfMatrix } from '../math/transform';
 import { humanoidRoles, type BoneMap } from './boneMap';
 import { RetargetError } from './errors';
 import { FootPlanter, legChain, type Leg } from './footPlanting';
+import { continuousRotations } from '../animation/continuity';
 
 export interface RetargetOptions {
   /** Name of the clip made (default: the source clip's). */
@@ -198,7 +199,7 @@ export class Retargeter {
       path: 'rotation',
       interpolation: 'LINEAR',
       times: keyTimesArray,
-      values: continuous(rotations[k]),
+      values: continuousRotations(rotations[k]),
     }));
     tracks.push({
       target: target.names[this.hips],
@@ -298,13 +299,4 @@ function keyTimes(clip: Clip): number[] {
   for (const track of clip.tracks) for (const t of track.times) all.add(t);
   if (all.size === 0) all.add(0);
   return [...all].sort((a, b) => a - b);
-}
-
-/** Each key on the same hemisphere as the one before, so linear keys interpolate the short way. */
-function continuous(q: Float32Array): Float32Array {
-  for (let o = 4; o < q.length; o += 4) {
-    if (q[o] * q[o - 4] + q[o + 1] * q[o - 3] + q[o + 2] * q[o - 2] + q[o + 3] * q[o - 1] < 0)
-      for (let k = 0; k < 4; k++) q[o + k] = -q[o + k];
-  }
-  return q;
 }
