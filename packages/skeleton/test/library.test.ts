@@ -2,6 +2,7 @@
 // stays put on the ground while it carries the body, and the stride is the distance the hips travel), no
 // foot goes through the ground, loops are seamless, and every clip maps fully onto another humanoid.
 import { readFileSync } from 'node:fs';
+import { clipLibraryText } from '../../../scripts/clipLibrary';
 import { describe, expect, it } from 'vitest';
 import {
   compileClip,
@@ -58,6 +59,9 @@ describe('the starter library', () => {
     const fresh = humanoidClips();
     expect(library.clips.map((c) => c.name)).toEqual(fresh.map((c) => c.name));
     for (const c of fresh) expect(clip(c.name).duration).toBeCloseTo(c.duration, 4);
+    // Byte for byte what the script writes (a template change without a regenerated file fails here).
+    const shipped = readFileSync(new URL('../../../public/clips/humanoid.json', import.meta.url), 'utf8');
+    expect(shipped === clipLibraryText()).toBe(true);
   });
 
   describe('the walk', () => {
