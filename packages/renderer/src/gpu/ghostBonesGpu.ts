@@ -29,11 +29,13 @@ export class GhostBonesGpu {
   }
 
   private build(layout: BoneLayout, ghosts: readonly GhostView[], tailLength: number): void {
-    const versions = ghosts.map((g) => g.version);
     const built = this.builtFor;
-    if (built && built.layout === layout && versions.length === built.versions.length)
-      if (versions.every((v, i) => v === built.versions[i])) return;
-    this.builtFor = { layout, versions };
+    if (built && built.layout === layout && built.versions.length === ghosts.length) {
+      let same = true;
+      for (let i = 0; i < ghosts.length && same; i++) same = ghosts[i].version === built.versions[i];
+      if (same) return; // checked every frame: no allocation until something changed
+    }
+    this.builtFor = { layout, versions: ghosts.map((g) => g.version) };
     const n = layout.bones.length;
     const positions = new Float32Array(6 * n * ghosts.length);
     const colors = new Float32Array(8 * n * ghosts.length);
@@ -44,7 +46,12 @@ export class GhostBonesGpu {
         const v = 2 * (g * n + s);
         positions.set(layout.heads.subarray(3 * s, 3 * s + 3), 3 * v);
         positions.set(layout.tails.subarray(3 * s, 3 * s + 3), 3 * v + 3);
-        colors.set([r, gr, b, ghost.opacity, r, gr, b, ghost.opacity], 4 * v);
+        for (let k = 0; k < 8; k += 4) {
+          colors[4 * v + k] = r;
+          colors[4 * v + k + 1] = gr;
+          colors[4 * v + k + 2] = b;
+          colors[4 * v + k + 3] = ghost.opacity;
+        }
       }
     });
     this.count = 2 * n * ghosts.length;

@@ -26,9 +26,12 @@ export class MotionPathGpu {
   private readonly colors: WebGLBuffer;
   private readonly lineVao: WebGLVertexArrayObject;
   private readonly pointVao: WebGLVertexArrayObject;
-  private built: readonly MotionPathView[] | null = null;
-  private builtKey: unknown[] = [];
+  /** What the vertex data was built from: each path's points, keys and colour (the playhead is not in it). */
+  private builtFrom: unknown[] = [];
   private ranges: PathRanges[] = [];
+  /** The playhead index each path's dot was last written for (-1: none). */
+  private currents: number[] = [];
+  private readonly dot = new Float32Array(3);
 
   constructor(
     private readonly gl: WebGL2RenderingContext,
@@ -41,47 +44,80 @@ export class MotionPathGpu {
     this.pointVao = colorVertexArray(gl, point, this.positions, this.colors);
   }
 
-  /** What the vertex data depends on: every path's arrays, colour and playhead. */
-  private key(paths: readonly MotionPathView[]): unknown[] {
-    return paths.flatMap((p) => [p.points, p.keys, p.current ?? -1, p.color]);
+  /** Whether the paths are the ones the buffers hold (by identity; allocates nothing). */
+  private same(paths: readonly MotionPathView[]): boolean {
+    const from = this.builtFrom;
+    if (from.length !== 3 * paths.length) return false;
+    for (let i = 0; i < paths.length; i++) {
+      const p = paths[i];
+      if (from[3 * i] !== p.points || from[3 * i + 1] !== p.keys || from[3 * i + 2] !== p.color) return false;
+    }
+    return true;
   }
 
+  /**
+   * The lines, frame dots and key dots of every path, then one playhead dot per path at the end; rebuilt only
+   * when a path's arrays or colour change. The playhead moving only rewrites its dot (see placeCurrent).
+   */
   private build(paths: readonly MotionPathView[]): void {
-    const key = this.key(paths);
-    if (this.built && key.length === this.builtKey.length && key.every((k, i) => k === this.builtKey[i])) return;
-    this.built = paths;
-    this.builtKey = key;
-    let total = 0;
-    for (const p of paths) total += p.points.length / 3 + p.keys.length / 3 + 1;
+    if (this.same(paths)) return;
+    this.builtFrom = paths.flatMap((p) => [p.points, p.keys, p.color]);
+    let dots = 0; // where the playhead dots start: after every line and key dot
+    for (const p of paths) dots += p.points.length / 3 + p.keys.length / 3;
+    const total = dots + paths.length;
     const positions = new Float32Array(3 * total);
     const colors = new Float32Array(4 * total);
     let at = 0;
-    const push = (x: number, y: number, z: number, c: readonly number[]) => {
-      positions.set([x, y, z], 3 * at);
-      colors.set(c, 4 * at);
+    const put = (source: ArrayLike<number>, i: number, c0: number, c1: number, c2: number, c3: number) => {
+      positions[3 * at] = source[3 * i];
+      positions[3 * at + 1] = source[3 * i + 1];
+      positions[3 * at + 2] = source[3 * i + 2];
+      colors[4 * at] = c0;
+      colors[4 * at + 1] = c1;
+      colors[4 * at + 2] = c2;
+      colors[4 * at + 3] = c3;
       at++;
     };
-    this.ranges = paths.map((p) => {
+    const [kr, kg, kb, ka] = KEY_COLOR;
+    this.ranges = paths.map((p, index) => {
       const n = p.points.length / 3;
       const lineFirst = at;
-      for (let i = 0; i < n; i++) push(p.points[3 * i], p.points[3 * i + 1], p.points[3 * i + 2], [...p.color, 0.9]);
+      for (let i = 0; i < n; i++) put(p.points, i, p.color[0], p.color[1], p.color[2], 0.9);
       const keyFirst = at;
-      for (let i = 0; i < p.keys.length / 3; i++) push(p.keys[3 * i], p.keys[3 * i + 1], p.keys[3 * i + 2], KEY_COLOR);
-      const currentFirst = at;
-      const c = p.current ?? -1;
-      const hasCurrent = c >= 0 && c < n;
-      if (hasCurrent) push(p.points[3 * c], p.points[3 * c + 1], p.points[3 * c + 2], CURRENT_COLOR);
+      for (let i = 0; i < p.keys.length / 3; i++) put(p.keys, i, kr, kg, kb, ka);
       return {
         line: { first: lineFirst, count: n },
         keys: { first: keyFirst, count: p.keys.length / 3 },
-        current: { first: currentFirst, count: hasCurrent ? 1 : 0 },
+        current: { first: dots + index, count: 0 },
       };
     });
+    for (let i = 0; i < paths.length; i++) colors.set(CURRENT_COLOR, 4 * (dots + i));
+    this.currents = paths.map(() => -1);
     const gl = this.gl;
     gl.bindBuffer(gl.ARRAY_BUFFER, this.positions);
-    gl.bufferData(gl.ARRAY_BUFFER, positions.subarray(0, 3 * at), gl.DYNAMIC_DRAW);
+    gl.bufferData(gl.ARRAY_BUFFER, positions, gl.DYNAMIC_DRAW);
     gl.bindBuffer(gl.ARRAY_BUFFER, this.colors);
-    gl.bufferData(gl.ARRAY_BUFFER, colors.subarray(0, 4 * at), gl.DYNAMIC_DRAW);
+    gl.bufferData(gl.ARRAY_BUFFER, colors, gl.DYNAMIC_DRAW);
+  }
+
+  /** Moves each path's playhead dot to its current frame's point (a path without one draws no dot). */
+  private placeCurrent(paths: readonly MotionPathView[]): void {
+    const gl = this.gl;
+    let bound = false;
+    for (let i = 0; i < paths.length; i++) {
+      const p = paths[i];
+      const c = p.current ?? -1;
+      const valid = c >= 0 && c < p.points.length / 3 ? c : -1;
+      if (valid === this.currents[i]) continue;
+      this.currents[i] = valid;
+      const range = this.ranges[i];
+      this.ranges[i] = { ...range, current: { first: range.current.first, count: valid < 0 ? 0 : 1 } };
+      if (valid < 0) continue;
+      this.dot.set(p.points.subarray(3 * valid, 3 * valid + 3));
+      if (!bound) gl.bindBuffer(gl.ARRAY_BUFFER, this.positions);
+      bound = true;
+      gl.bufferSubData(gl.ARRAY_BUFFER, 12 * range.current.first, this.dot);
+    }
   }
 
   /** Draws the paths with `viewProjection`, over what is drawn already (the caller sets depth and blending). */
@@ -93,6 +129,7 @@ export class MotionPathGpu {
   ): void {
     if (paths.length === 0) return;
     this.build(paths);
+    this.placeCurrent(paths);
     const gl = this.gl;
     gl.useProgram(this.line.program);
     twgl.setUniforms(this.line, { u_viewProjection: viewProjection, u_model: model });
