@@ -229,7 +229,6 @@ export function applyAnimationImport(): boolean {
   const command = retargetClipsCommand(motion.skeleton, clips, map, { inPlace, plantFeet });
   if (!s.run(command)) return false;
   pickClip(first);
-  if (editorStore.getState().mode === 'edit') editorStore.getState().setMode('pose');
   editorStore.getState().setStatus(`${command.label} from ${motion.name}: ${Object.keys(map).length} bones mapped`);
   return true;
 }

@@ -3,6 +3,7 @@ import { editorStore } from '../store/store';
 import type { DamagedSession } from './autosave';
 import { recordToJson } from './sessionRecord';
 import { readAside } from './sessionStorage';
+import { downloadBlob } from './download';
 
 /** The records of a session that could not even be set aside, kept here for the download. */
 let unsaved: Readonly<Record<string, unknown>> | undefined;
@@ -19,16 +20,9 @@ export async function downloadDamagedSession(): Promise<void> {
   try {
     const record = notice.key ? await readAside(notice.key) : { problem: notice.problem, records: unsaved };
     if (!record) throw new Error('it is no longer in the browser storage');
-    const blob = new Blob([recordToJson(record)], { type: 'application/json' });
-    const url = URL.createObjectURL(blob);
-    const a = document.createElement('a');
-    a.href = url;
-    a.download = `bonework-autosave-set-aside-${new Date().toISOString().slice(0, 19).replace(/[:T]/g, '-')}.json`;
-    document.body.append(a);
-    a.click();
-    a.remove();
-    setTimeout(() => URL.revokeObjectURL(url), 10_000);
-    editorStore.getState().setStatus(`Downloaded the session set aside (${a.download})`);
+    const name = `bonework-autosave-set-aside-${new Date().toISOString().slice(0, 19).replace(/[:T]/g, '-')}.json`;
+    downloadBlob(name, recordToJson(record), 'application/json');
+    editorStore.getState().setStatus(`Downloaded the session set aside (${name})`);
   } catch (error) {
     editorStore.getState().showError(`Could not download the session set aside: ${(error as Error).message}`);
   }

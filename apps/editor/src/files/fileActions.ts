@@ -17,6 +17,7 @@ import {
   type ExportFormat,
   type OpenedModel,
 } from './gltfFiles';
+import { downloadBlob } from './download';
 
 const store = editorStore;
 
@@ -200,14 +201,7 @@ function download(file: NamedBytes): void {
     : file.name.endsWith('.gltf')
       ? 'model/gltf+json'
       : 'application/octet-stream';
-  const url = URL.createObjectURL(new Blob([file.bytes as Uint8Array<ArrayBuffer>], { type }));
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = file.name;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+  downloadBlob(file.name, file.bytes as Uint8Array<ArrayBuffer>, type);
 }
 
 /** First start opens the sample; a reload (or a crash) restores the autosaved session instead. */

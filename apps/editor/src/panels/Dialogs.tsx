@@ -13,6 +13,7 @@ import {
 import { SHORTCUTS } from '../keyboard/shortcuts';
 import { ExportDialogBody } from './ExportDialog';
 import { useEditor } from '../store/store';
+import { downloadBlob } from '../files/download';
 
 function Dialog({
   label,
@@ -245,7 +246,7 @@ export function ImportAnimationsDialog() {
         </table>
       </div>
       <div className="dialog-row">
-        <button type="button" onClick={() => downloadText('bone-map.json', boneMapJson(map))}>
+        <button type="button" onClick={() => downloadBlob('bone-map.json', boneMapJson(map), 'application/json')}>
           Save map…
         </button>
         <label className="button file-button" title="A bone map saved here or written for rig retarget --map">
@@ -295,18 +296,6 @@ export function ImportAnimationsDialog() {
       </div>
     </Dialog>
   );
-}
-
-/** Saves `text` as a download named `name`. */
-function downloadText(name: string, text: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
 export function ErrorBanner() {
