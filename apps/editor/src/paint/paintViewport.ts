@@ -12,6 +12,7 @@ import {
 } from '@bonework/skeleton';
 import type { PaintTarget } from '../commands/paintCommands';
 import type { ViewportSession } from '../tools/viewportSession';
+import { clampUnit } from './paintSettings';
 
 /** The last surface built, kept for its adjacency (it does not depend on the pose). */
 let surfaceCache: { positions: Float32Array; surface: PaintSurface } | null = null;
@@ -51,7 +52,7 @@ export interface BrushInput {
 export function brushAt(session: ViewportSession, distance: number, input: BrushInput): Brush {
   const p = session.deps.paint.getState();
   const inverted = input.invert && p.blend !== 'mix' ? (p.blend === 'add' ? 'subtract' : 'add') : p.blend;
-  const pressure = Math.min(1, Math.max(0, input.pressure));
+  const pressure = clampUnit(input.pressure);
   return {
     tool: p.tool === 'smooth' ? 'smooth' : 'draw',
     blend: input.eraser ? 'subtract' : inverted,

@@ -111,10 +111,11 @@ const TASK_NAMES = { bind: 'Binding', fit: 'Fitting', transfer: 'Transferring' }
 export function BindProgressBar() {
   const progress = useBind((s) => s.progress);
   if (!progress) return null;
+  const name = TASK_NAMES[progress.task ?? 'bind'];
   return (
-    <div className="bind-progress" role="group" aria-label={`${TASK_NAMES[progress.task ?? 'bind']} in progress`}>
-      <span>{TASK_NAMES[progress.task ?? 'bind']}</span>
-      <progress aria-label={TASK_NAMES[progress.task ?? 'bind']} max={progress.total} value={progress.done} />
+    <div className="bind-progress" role="group" aria-label={`${name} in progress`}>
+      <span>{name}</span>
+      <progress aria-label={name} max={progress.total} value={progress.done} />
       <span>
         {progress.task === 'fit'
           ? `${progress.done} %`
