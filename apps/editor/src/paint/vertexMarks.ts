@@ -1,6 +1,6 @@
 // Where the vertices a weight report line selected are drawn: their posed world positions, as the renderer's
-// vertex marks (small dots over the mesh). Posed on the CPU for the selected primitives only, each frame, so
-// the dots follow the clip; capped, since each is one instanced sphere.
+// vertex marks (small dots over the mesh). Posed on the CPU for the selected primitives only, again whenever the
+// pose drawn changes (so the dots follow the clip), not on every frame; capped, since each is one instanced sphere.
 import type { RigDocument, RigRuntime } from '@bonework/skeleton';
 import type { VertexSelection } from './paintSettings';
 
@@ -27,4 +27,28 @@ export function vertexMarksOf(
     }
   }
   return Float32Array.from(out);
+}
+
+/**
+ * The marks of the last frame, kept while the document, selection and skinning stay the same and the pose is
+ * made from the same things (`posedBy`: clip, time, layers, hand-set pose: what the session poses from).
+ */
+export class VertexMarks {
+  private key: readonly unknown[] = [];
+  private marks: Float32Array = new Float32Array(0);
+
+  update(
+    rig: RigDocument,
+    runtime: RigRuntime,
+    selection: VertexSelection,
+    method: 'linear' | 'dualQuaternion',
+    posedBy: readonly unknown[],
+  ): Float32Array {
+    const key = [rig, runtime, selection, method, ...posedBy];
+    if (key.length !== this.key.length || key.some((k, i) => k !== this.key[i])) {
+      this.key = key;
+      this.marks = vertexMarksOf(rig, runtime, selection, method);
+    }
+    return this.marks;
+  }
 }

@@ -6,7 +6,7 @@ import { vec3 } from 'gl-matrix';
 import type { ViewSide, ViewState } from '@bonework/renderer';
 import { RigRuntime, type RigDocument, type RuntimeLayer, type Transform, type Vec3 } from '@bonework/skeleton';
 import { ikHandlesOf } from '../ik/ikPose';
-import { vertexMarksOf } from '../paint/vertexMarks';
+import { VertexMarks } from '../paint/vertexMarks';
 import { shownState } from '../store/documentSlice';
 import type { EditorStore } from '../store/store';
 import type { Mode } from '../store/uiSlice';
@@ -92,6 +92,7 @@ export class ViewportSession {
   /** Ghosts at other frames and paths of the selected bones: derived like the picture, never in the document. */
   readonly onionSkin = new OnionSkin();
   readonly motionPaths = new MotionPaths();
+  private readonly vertexMarks = new VertexMarks();
 
   constructor(readonly deps: SessionDeps) {
     this.input = new InputTracker(deps.surface);
@@ -391,7 +392,8 @@ export class ViewportSession {
     // A weight report line's vertices: Weight Paint mode only.
     const selection = s.mode === 'weight-paint' ? paint.getState().selection : null;
     const method = s.view.skinning === 'linear' ? 'linear' : 'dualQuaternion';
-    const vertexMarks = selection ? vertexMarksOf(rig, runtime, selection, method) : undefined;
+    const posedBy = [playing, time, layers, editing ? null : shown.pose];
+    const vertexMarks = selection ? this.vertexMarks.update(rig, runtime, selection, method, posedBy) : undefined;
     const onion = s.view.onionSkin;
     const ghosts = this.onionSkin.update({ rig, clip: playing, layers, time, fps: timeline.fps, options: onion });
     const paths = s.view.motionPaths
