@@ -2,7 +2,8 @@
 // Every `rig` command reads and writes through these two, so that each stays inside the folders it is given:
 // it reads only files inside the input's folder and writes only OUT and the files named after it beside it.
 import { randomUUID } from 'node:crypto';
-import { lstat, mkdir, readFile, realpath, rename, rm, stat, writeFile } from 'node:fs/promises';
+import { constants } from 'node:fs';
+import { lstat, mkdir, open, readFile, realpath, rename, rm, writeFile } from 'node:fs/promises';
 import { basename, dirname, extname, isAbsolute, join, relative, resolve, sep } from 'node:path';
 import { GltfError } from './errors';
 import { importGltf, type ImportOptions } from './import/importGltf';
@@ -29,7 +30,7 @@ export interface GltfFile {
 export async function readGltfFile(path: string): Promise<GltfFile> {
   let bytes: Uint8Array;
   try {
-    bytes = new Uint8Array(await readFile(path));
+    bytes = await readRegularFile(path);
   } catch (error) {
     throw new GltfError(
       'missing-resource',
@@ -55,15 +56,28 @@ export async function readGltfFile(path: string): Promise<GltfFile> {
     if (real === null) continue; // missing: reported by the import, with the part that names it
     if (!isInside(folder, real)) throw outsideFolder(part, uri, 'through a symlink', name);
     try {
-      // Only regular files: a folder, a device or a named pipe (which would block the read forever) is missing.
-      if (!(await stat(real)).isFile()) continue;
-      resources.set(uri, new Uint8Array(await readFile(real)));
+      resources.set(uri, await readRegularFile(real));
       read.push(real);
     } catch {
-      // unreadable: reported by the import as missing
+      // unreadable, or not a regular file: reported by the import as missing
     }
   }
   return { input: { json, resources }, bytes, resources: read };
+}
+
+/**
+ * The bytes of a regular file. A folder, a device or a named pipe is refused: reading a pipe would block forever.
+ * The file is opened without blocking and checked through its handle, so it cannot be swapped between the check
+ * and the read.
+ */
+export async function readRegularFile(path: string): Promise<Uint8Array> {
+  const handle = await open(path, constants.O_RDONLY | constants.O_NONBLOCK);
+  try {
+    if (!(await handle.stat()).isFile()) throw new Error('not a regular file');
+    return new Uint8Array(await handle.readFile());
+  } finally {
+    await handle.close();
+  }
 }
 
 /** readGltfFile's input alone. */

@@ -1,7 +1,7 @@
 // The `rig` commands stay inside the folders they are given: they read only files inside the input's folder
 // (no `../`, `%2e%2e/`, or symlink out of it), write only the output and files named after it inside the
 // output's folder, never over a file that is not their own output. The editor's lookup names only chosen files.
-import { spawnSync } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import {
   existsSync,
   lstatSync,
@@ -81,6 +81,20 @@ async function rig(...argv: string[]) {
   const err: string[] = [];
   const code = await runRig(argv, { out: (t) => out.push(t), err: (t) => err.push(t) });
   return { code, out: out.join('\n'), err: err.join('\n') };
+}
+
+/** The rig bin in a process group of its own, killed (with the tsx process it starts) after `deadline` ms. */
+function rigProcess(argv: string[], deadline: number) {
+  return new Promise<{ code: number | null; signal: string | null; stderr: string }>((done) => {
+    const child = spawn(process.execPath, [BIN, ...argv], { stdio: ['ignore', 'ignore', 'pipe'], detached: true });
+    const timer = setTimeout(() => process.kill(-child.pid!, 'SIGKILL'), deadline);
+    let stderr = '';
+    child.stderr.on('data', (chunk) => (stderr += chunk));
+    child.on('close', (code, signal) => {
+      clearTimeout(timer);
+      done({ code, signal, stderr });
+    });
+  });
 }
 
 /** The bytes of every file under a folder, by path (to show that nothing was written there). */
@@ -288,6 +302,33 @@ describe('every command reads only inside the input folder', () => {
     expect(code).toBe(1);
     expect(err).toMatch(/buffers\[0\].*pipe\.bin.*missing/);
   }, 20_000);
+
+  it('does not hang on a named pipe given as a file: the model, a BVH, an FBX, a bone map or markers', async () => {
+    const dir = folder();
+    for (const name of ['pipe.glb', 'pipe.bvh', 'pipe.fbx', 'pipe.json']) {
+      expect(spawnSync('mkfifo', [join(dir, name)]).status).toBe(0);
+    }
+    const target = model(join(dir, 'model.gltf'), 'data.bin');
+    writeFileSync(join(dir, 'data.bin'), TRIANGLE);
+    const out = join(dir, 'out.glb');
+    const runs = [
+      ['info', join(dir, 'pipe.glb')],
+      ['retarget', join(dir, 'pipe.bvh'), target, out],
+      ['retarget', join(dir, 'pipe.fbx'), target, out],
+      ['retarget', target, target, out, '--map', join(dir, 'pipe.json')],
+      ['autorig', target, out, '--markers', join(dir, 'pipe.json')],
+    ];
+    // Each in its own process with a deadline: a read blocked on a pipe would otherwise hang the test runner.
+    const results = await Promise.all(runs.map((argv) => rigProcess(argv, 30_000)));
+    results.forEach((run, i) => {
+      expect(run.signal, runs[i].join(' ')).toBeNull();
+      expect(run.code, runs[i].join(' ')).toBe(1);
+    });
+    expect(results[0].stderr).toMatch(/pipe\.glb: not a regular file/);
+    expect(results[1].stderr).toMatch(/pipe\.bvh: not a regular file/);
+    expect(results[2].stderr).toMatch(/pipe\.fbx: not a regular file/);
+    expect(existsSync(out)).toBe(false);
+  }, 60_000);
 
   it('keeps refusing absolute paths, file: and network URIs', async () => {
     const dir = besideSecret();

@@ -1,4 +1,3 @@
-import { readFileSync } from 'node:fs';
 import { basename, extname } from 'node:path';
 import {
   edits,
@@ -11,7 +10,7 @@ import {
   type RigDocument,
 } from '@bonework/skeleton';
 import { exportGltf } from '../../export/exportGltf';
-import { importGltfFile, writeExport } from '../../node';
+import { importGltfFile, readRegularFile, writeExport } from '../../node';
 import { parseArgs, UsageError, type Command } from '../args';
 
 const TEMPLATES: readonly FitKind[] = ['humanoid', 'quadruped'];
@@ -77,7 +76,7 @@ no limbs) exits 1 naming why. The fitted joints and their confidence are reporte
     if (!FACINGS.includes(facing))
       throw new UsageError(`--facing must be one of ${FACINGS.join(', ')}, not "${String(facing)}"`);
     const toes = !options.has('no-toes');
-    const markers = options.has('markers') ? readMarkers(String(options.get('markers'))) : undefined;
+    const markers = options.has('markers') ? await readMarkers(String(options.get('markers'))) : undefined;
 
     const { document, source, warnings, resources } = await importGltfFile(input);
     let doc = document;
@@ -119,10 +118,10 @@ no limbs) exits 1 naming why. The fitted joints and their confidence are reporte
   },
 };
 
-function readMarkers(file: string): FitMarkers {
+async function readMarkers(file: string): Promise<FitMarkers> {
   let data: unknown;
   try {
-    data = JSON.parse(readFileSync(file, 'utf8'));
+    data = JSON.parse(new TextDecoder().decode(await readRegularFile(file)));
   } catch (error) {
     throw new Error(`--markers ${file}: ${(error as Error).message}`, { cause: error });
   }

@@ -1,4 +1,3 @@
-import { readFile } from 'node:fs/promises';
 import { basename, extname } from 'node:path';
 import {
   findBoneMap,
@@ -10,7 +9,7 @@ import {
   type Skeleton,
 } from '@bonework/skeleton';
 import { exportGltf } from '../../export/exportGltf';
-import { importGltfFile, writeExport } from '../../node';
+import { importGltfFile, readRegularFile, writeExport } from '../../node';
 import { readBvh } from '../../bvh/readBvh';
 import { readFbx } from '../../fbx/readFbx';
 import { parseArgs, UsageError, type Command } from '../args';
@@ -53,7 +52,7 @@ ground; --print-map prints the map used, what was left unmapped and why, as JSON
     if (mapOption !== 'auto') {
       let json: unknown;
       try {
-        json = JSON.parse(await readFile(mapOption, 'utf8'));
+        json = JSON.parse(new TextDecoder().decode(await readRegularFile(mapOption)));
       } catch (error) {
         throw new Error(`--map ${mapOption}: ${(error as Error).message}; nothing written`, { cause: error });
       }
@@ -90,28 +89,20 @@ interface Motion {
 
 /** A glTF/GLB's skeleton (every node) and clips, an FBX's, or a BVH's (its clip named after the file). */
 async function readMotion(path: string): Promise<Motion> {
-  if (extname(path).toLowerCase() === '.fbx') {
+  const kind = extname(path).toLowerCase();
+  if (kind === '.fbx' || kind === '.bvh') {
     let bytes: Uint8Array;
     try {
-      bytes = new Uint8Array(await readFile(path));
+      bytes = await readRegularFile(path);
     } catch (error) {
       throw new Error(`cannot read ${path}: ${(error as NodeJS.ErrnoException).code ?? (error as Error).message}`, {
         cause: error,
       });
     }
-    const { document, warnings } = await readFbx(bytes, basename(path, extname(path)));
+    const name = basename(path, extname(path));
+    if (kind === '.bvh') return readBvh(new TextDecoder().decode(bytes), name);
+    const { document, warnings } = await readFbx(bytes, name);
     return { skeleton: document.skeleton, clips: document.clips, warnings };
-  }
-  if (extname(path).toLowerCase() === '.bvh') {
-    let text: string;
-    try {
-      text = await readFile(path, 'utf8');
-    } catch (error) {
-      throw new Error(`cannot read ${path}: ${(error as NodeJS.ErrnoException).code ?? (error as Error).message}`, {
-        cause: error,
-      });
-    }
-    return readBvh(text, basename(path, extname(path)));
   }
   const { document, warnings } = await importGltfFile(path);
   return { skeleton: document.skeleton, clips: document.clips, warnings };
