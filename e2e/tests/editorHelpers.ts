@@ -28,6 +28,21 @@ export async function openEditor(page: Page, url: string): Promise<void> {
   await expect(page.getByRole('application', { name: 'Viewport' })).toHaveAttribute('data-frames', /^[1-9]/);
 }
 
+/**
+ * Runs `change` and returns once the viewport has drawn a frame that shows it. Counting frames is not enough:
+ * a frame asked for before the change (by a click just before) can be drawn between reading the count and the
+ * change. The change asks for its frame with requestAnimationFrame as it happens, so a callback asked for after
+ * it runs in that frame or a later one.
+ */
+export async function drawnAfter(page: Page, change: () => Promise<unknown>): Promise<void> {
+  const viewport = page.getByRole('application', { name: 'Viewport' });
+  const frames = async () => Number(await viewport.getAttribute('data-frames'));
+  const before = await frames();
+  await change();
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => done(null))));
+  await expect.poll(frames).toBeGreaterThan(before);
+}
+
 /** The viewport's pixels (RGBA rows), scaled to `width`×`height` or by `scale` of its CSS size through a 2D canvas in the page. */
 export async function viewportImage(
   page: Page,

@@ -4,7 +4,7 @@
 import { test, expect, type Page } from '@playwright/test';
 import { mat4, quat, vec3 } from 'gl-matrix';
 import { STATIC_BASE, STATIC_PORT } from '../playwright.config';
-import { openEditor, viewportImage } from './editorHelpers';
+import { drawnAfter, openEditor, viewportImage } from './editorHelpers';
 
 const APP = `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`;
 const BONE = 'b_Neck_04';
@@ -68,10 +68,7 @@ async function ready(page: Page, gizmo: 'move' | 'rotate'): Promise<void> {
 
 /** Sets the gizmo choice and waits until a frame with it is drawn. */
 async function showGizmo(page: Page, choice: string): Promise<void> {
-  const frames = async () => Number(await viewport(page).getAttribute('data-frames'));
-  const before = await frames();
-  await page.getByLabel('Gizmo', { exact: true }).selectOption(choice);
-  await expect.poll(frames).toBeGreaterThan(before);
+  await drawnAfter(page, () => page.getByLabel('Gizmo', { exact: true }).selectOption(choice));
 }
 
 /** The viewport pixels of `colour` that the gizmo drew (they differ with the gizmo off), in page coordinates. */

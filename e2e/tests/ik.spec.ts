@@ -10,7 +10,7 @@ import { join } from 'node:path';
 import { mat4, vec3 } from 'gl-matrix';
 import { AnimationMixer, LoopOnce, Vector3, type Object3D } from 'three';
 import { STATIC_BASE, STATIC_PORT } from '../playwright.config';
-import { exportAs, insertKey, openEditor, setField, validate, viewportImage } from './editorHelpers';
+import { drawnAfter, exportAs, insertKey, openEditor, setField, validate, viewportImage } from './editorHelpers';
 import { REPO } from './journeyHelpers';
 import { loadThree, type ThreeModel } from '../../packages/gltf-io/test/support/three-oracle';
 
@@ -133,12 +133,9 @@ test('drag the left hand by IK, key, 12 frames on drag again, key, export: three
   );
 
   // Pose in the front view (numpad 1: orthographic), as an animator would.
-  const frames = async () =>
-    Number(await page.getByRole('application', { name: 'Viewport' }).getAttribute('data-frames'));
-  const framesBefore = await frames();
-  await page.keyboard.press('Numpad1');
+  // The handle's pixel is read from the front view's frame.
+  await drawnAfter(page, () => page.keyboard.press('Numpad1'));
   await expect(page.getByRole('button', { name: 'Orthographic' })).toHaveAttribute('aria-pressed', 'true');
-  await expect.poll(frames).toBeGreaterThan(framesBefore); // the handle's pixel is read from the front view's frame
   const rest = await viewOf(page, ['Hand.L', 'UpperArm.L', 'Head', 'Toe.L']);
   // The hand's handle is drawn: green over everything at its joint.
   const image = await viewportImage(page, { scale: 1 });

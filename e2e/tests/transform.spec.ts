@@ -4,7 +4,7 @@
 import { test, expect, type Page } from '@playwright/test';
 import { mat3, mat4, quat } from 'gl-matrix';
 import { STATIC_BASE, STATIC_PORT } from '../playwright.config';
-import { openEditor, viewportImage } from './editorHelpers';
+import { drawnAfter, openEditor, viewportImage } from './editorHelpers';
 
 const APP = `http://127.0.0.1:${STATIC_PORT}${STATIC_BASE}`;
 const BONE = 'b_Neck_04';
@@ -156,12 +156,9 @@ test('bones have a dark rim over a light mesh, and the bone-size slider makes th
   await viewport(page).focus();
   await page.keyboard.press('Numpad1');
   const bones = page.getByRole('checkbox', { name: 'Bones' });
-  const frames = async () => Number(await viewport(page).getAttribute('data-frames'));
   /** The viewport once a frame is drawn after `change`. */
   const imageAfter = async (change: () => Promise<void>) => {
-    const before = await frames();
-    await change();
-    await expect.poll(frames).toBeGreaterThan(before);
+    await drawnAfter(page, change);
     return (await viewportImage(page, { scale: 1 })).data;
   };
   const lightness = (d: Buffer, i: number) => Math.max(d[4 * i], d[4 * i + 1], d[4 * i + 2]);
