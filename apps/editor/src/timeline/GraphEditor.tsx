@@ -4,6 +4,7 @@
 // select; the selected keys' bezier handles are drawn and dragged. Wheel zooms, Ctrl+wheel / Shift+wheel
 // pan in time / value, the middle button drags the view; Home frames all, numpad . the selected keys;
 // T and V open the interpolation and handle-type menus; X / Delete deletes. Every edit is one undo step.
+// Normalize draws each curve scaled to −1..1 (graphNormalize.ts); drags there are mapped back to the curve's units.
 import {
   useEffect,
   useMemo,
@@ -21,6 +22,7 @@ import { isMarkedFree } from './graphActions';
 import { channelCurves, keyValueWith, type Curve } from './graphCurves';
 import { handlePoints, keySlopeWith, type HandlePoint, type Side } from './graphHandles';
 import { GraphMenus, type GraphMenu } from './GraphMenus';
+import { IDENTITY, fromShown, normalizeCurve, normalizerOf, toShown, type Normalizer } from './graphNormalize';
 import { fitView, panView, screenOf, zoomView, type GraphPoint, type GraphView } from './graphView';
 import { EMPTY_CLIP_SPAN, playRange, snapToFrame } from './playback';
 import { sameKey, timelineStore, useTimeline, type KeyId } from './timelineStore';
@@ -59,7 +61,7 @@ export function GraphEditor() {
   const clipIndex = useEditor((s) => s.playback.clip);
   const time = useEditor((s) => s.playback.time);
   const selection = useEditor((s) => s.selection);
-  const { fps, range, selectedKeys } = useTimeline((t) => t);
+  const { fps, range, selectedKeys, graphNormalized } = useTimeline((t) => t);
   const clip = clipIndex !== null ? clips[clipIndex] : undefined;
   const ref = useRef<HTMLDivElement>(null);
   const plotRef = useRef<HTMLDivElement>(null);
@@ -81,8 +83,24 @@ export function GraphEditor() {
     return () => observer.disconnect();
   }, []);
 
-  const curves = useMemo(() => (clip ? channelCurves(clip, new Set(selection), fps) : []), [clip, selection, fps]);
-  const shown = useMemo(() => shownValues(curves), [curves]);
+  const sourceCurves = useMemo(
+    () => (clip ? channelCurves(clip, new Set(selection), fps) : []),
+    [clip, selection, fps],
+  );
+  /** The shown values of every key, in the curves' own units (what handles and edits start from). */
+  const shown = useMemo(() => shownValues(sourceCurves), [sourceCurves]);
+  /** The curves as drawn, each with the normalizer that maps its values to the view (identity unless normalized). */
+  const [curves, norms] = useMemo(() => {
+    const norms = new Map<Curve, Normalizer>();
+    const drawn = sourceCurves.map((c) => {
+      const n = graphNormalized ? normalizerOf(c.samples) : IDENTITY;
+      const d = normalizeCurve(c, n);
+      norms.set(d, n);
+      return d;
+    });
+    return [drawn, norms] as const;
+  }, [sourceCurves, graphNormalized]);
+  const normOf = (curve: Curve) => norms.get(curve) ?? IDENTITY;
   const span = playRange(clip, { range });
   const viewEnd = Math.max(span.end, clip?.duration ?? 0, EMPTY_CLIP_SPAN) * 1.08;
   const all = useMemo((): GraphView => {
@@ -118,12 +136,13 @@ export function GraphEditor() {
         if (!selectedKeys.some((id) => sameKey(id, { target: curve.target, path: curve.path, time: p.time }))) return;
         const values = shown.get(channelId(curve))?.[k];
         if (!values) return;
+        const n = norms.get(curve) ?? IDENTITY;
         for (const point of handlePoints(curve.path, found.keys, k, curve.axis, values))
-          out.push({ curve, key: k, point });
+          out.push({ curve, key: k, point: { ...point, value: toShown(n, point.value) } });
       });
     }
     return out;
-  }, [clip, curves, shown, selectedKeys]);
+  }, [clip, curves, norms, shown, selectedKeys]);
 
   const hasCurves = curves.length > 0;
   // The wheel needs a listener that may prevent the page's scrolling (React's is passive).
@@ -193,7 +212,8 @@ export function GraphEditor() {
     let value: number[] | null = null;
     if (Math.abs(dy) >= 1) {
       const values = shown.get(channelId(curve))![key];
-      value = keyValueWith(curve.path, found.keys[key].value, values, curve.axis, point.value - dy * s.perY);
+      const to = fromShown(normOf(curve), point.value - dy * s.perY);
+      value = keyValueWith(curve.path, found.keys[key].value, values, curve.axis, to);
     }
     const command = editKeyCommand(clipIndex, { track: found.track, key }, value, moved ? dt : 0);
     if (editorStore.getState().run(command) && moved) {
@@ -229,7 +249,7 @@ export function GraphEditor() {
     const least = 2 * s.perX; // two pixels: a vertical handle has no slope
     let dt = s.time(at.x) - point.time;
     dt = side === 'out' ? Math.max(dt, least) : Math.min(dt, -least);
-    const slope = (s.value(at.y) - point.value) / dt;
+    const slope = ((s.value(at.y) - point.value) / dt) * normOf(curve).scale;
     const keySlope = keySlopeWith(curve.path, found.keys, key, side, values, curve.axis, slope);
     if (!keySlope) return;
     const id = { target: curve.target, path: curve.path, time: point.time };
@@ -334,6 +354,17 @@ export function GraphEditor() {
             }}
           />
           <div className="graph-view-buttons">
+            <button
+              type="button"
+              aria-pressed={graphNormalized}
+              title="Normalize: draw each curve scaled to −1..1 (the keys keep their values)"
+              onClick={() => {
+                timelineStore.getState().set({ graphNormalized: !graphNormalized });
+                setView(null); // a view in one scale's units means nothing in the other's
+              }}
+            >
+              Normalize
+            </button>
             <button type="button" title="Frame all (Home)" onClick={() => setView(null)}>
               Frame all
             </button>

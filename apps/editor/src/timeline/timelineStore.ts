@@ -25,6 +25,8 @@ export interface TimelineState {
   readonly insertMenu: boolean;
   /** The dope sheet, or the graph editor (the selected bones' curves) in its place. */
   readonly view: 'dopesheet' | 'graph';
+  /** The graph editor draws each curve scaled to −1..1 (Blender's Normalize); the keys keep their values. */
+  readonly graphNormalized: boolean;
   /** Clip layers played over the active clip (document clips by index), previewed live; "Bake layers" makes a clip. */
   readonly layers: readonly RuntimeLayer[];
   set(patch: Partial<Omit<TimelineState, 'set'>>): void;
@@ -40,6 +42,7 @@ export const timelineStore = createStore<TimelineState>()((set) => ({
   clipboard: null,
   insertMenu: false,
   view: 'dopesheet',
+  graphNormalized: false,
   layers: [],
   set: (patch) => set(patch),
 }));
