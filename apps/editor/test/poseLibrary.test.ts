@@ -79,4 +79,21 @@ describe('pose library commands', () => {
     const { session } = await loadSession();
     expect(session?.edit.rig.poseLibrary).toEqual(s().edit.rig.poseLibrary);
   });
+
+  it('keeps the thumbnail taken at save with the pose, through undo and the autosave', async () => {
+    const store = opened();
+    const s = () => store.getState();
+    const png =
+      'data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8DwHwAFBQIAX8jx0gAAAABJRU5ErkJggg==';
+    s().run(savePoseCommand('Wave', ['Head'], null, 0, png));
+    expect(s().edit.rig.poseLibrary![0].thumbnail).toBe(png);
+    s().run(savePoseCommand('Still', ['Head'], null, 0));
+    expect(s().edit.rig.poseLibrary![1].thumbnail).toBeUndefined();
+    await saveSession({ edit: s().edit, origin: null, lastOpened: null, dirty: true });
+    const { session } = await loadSession();
+    expect(session?.edit.rig.poseLibrary![0].thumbnail).toBe(png);
+    s().undo();
+    s().undo();
+    expect(s().edit.rig.poseLibrary).toBeUndefined();
+  });
 });

@@ -51,3 +51,17 @@ describe('pose library in glTF extras', () => {
     expect(back.warnings.join('\n')).toMatch(/poseLibrary\[0\]\.bones\.Head\.rotation/);
   });
 });
+
+describe('pose thumbnails in glTF extras', () => {
+  it('a saved pose’s thumbnail reopens with it', async () => {
+    const png =
+      'data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8DwHwAFBQIAX8jx0gAAAABJRU5ErkJggg==';
+    const doc = figure();
+    const withPicture = { ...doc, poseLibrary: doc.poseLibrary!.map((p) => ({ ...p, thumbnail: png })) };
+    const glb = await exportGltf(withPicture, null, { format: 'glb' });
+    if (glb.format !== 'glb') throw new Error('glb expected');
+    const back = await importGltf(glb.glb);
+    expect(back.document.poseLibrary![0].thumbnail).toBe(png);
+    expect((await validateWithKhronos(glb.glb)).errors).toBe(0);
+  });
+});

@@ -125,4 +125,30 @@ describe('pose library', () => {
     const doc = { ...humanoid(), poseLibrary: [{ name: 7, bones: {} }] };
     expect(() => readRigDocument(doc, 'rig')).toThrow(/rig\.poseLibrary\[0\]\.name/);
   });
+
+  it('keeps a pose’s thumbnail through save, stored JSON and a bone rename; refuses one that is no image', () => {
+    // A 1×1 PNG, as a canvas's toDataURL gives it.
+    const png =
+      'data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8DwHwAFBQIAX8jx0gAAAABJRU5ErkJggg==';
+    const lib = savePose([], { name: 'Nod', bones: { Head: delta(30) }, thumbnail: png });
+    expect(lib[0].thumbnail).toBe(png);
+    const stored = JSON.parse(JSON.stringify(poseLibraryToJson(lib)));
+    expect(readPoseLibrary(stored, 'x')).toEqual(lib);
+    const doc = { ...humanoid(), poseLibrary: lib };
+    expect(edits.renameBone(doc, 'Head', 'Skull').poseLibrary![0].thumbnail).toBe(png);
+    // Saved again without a picture: the old one does not linger beside a pose it no longer shows.
+    expect(savePose(lib, { name: 'Nod', bones: { Head: delta(10) } })[0].thumbnail).toBeUndefined();
+    const path = (thumbnail: unknown) => {
+      try {
+        readPoseLibrary([{ name: 'A', bones: {}, thumbnail }], 'rig.poseLibrary');
+      } catch (e) {
+        return e instanceof SerializeError ? e.path : 'other';
+      }
+      return 'none';
+    };
+    expect(path('javascript:alert(1)')).toBe('rig.poseLibrary[0].thumbnail');
+    expect(path('data:text/html;base64,PGI+')).toBe('rig.poseLibrary[0].thumbnail');
+    expect(path(42)).toBe('rig.poseLibrary[0].thumbnail');
+    expect(path('data:image/png;base64,' + 'A'.repeat(300_000))).toBe('rig.poseLibrary[0].thumbnail');
+  });
 });

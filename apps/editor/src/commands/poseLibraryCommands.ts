@@ -21,12 +21,20 @@ const withLibrary = (state: EditState, poseLibrary: RigDocument['poseLibrary']):
   rig: { ...state.rig, poseLibrary },
 });
 
-export function savePoseCommand(name: string, bones: readonly string[], clip: number | null, time: number): Command {
+/** `thumbnail`: the picture of the pose as the viewport shows it (a data: URL), kept with it. */
+export function savePoseCommand(
+  name: string,
+  bones: readonly string[],
+  clip: number | null,
+  time: number,
+  thumbnail: string | null = null,
+): Command {
   return {
     label: `Save pose "${name.trim()}"`,
     apply: (s) => {
       const { poses } = copyPoseOf(s, bones, clip, time);
-      return withLibrary(s, savePose(s.rig.poseLibrary ?? [], { name, bones: poses }));
+      const pose = thumbnail ? { name, bones: poses, thumbnail } : { name, bones: poses };
+      return withLibrary(s, savePose(s.rig.poseLibrary ?? [], pose));
     },
   };
 }

@@ -1,11 +1,14 @@
 // The pose library (Pose mode): save the shown pose of the selected bones (or of every bone) under a name;
 // apply a saved pose to the selection (or to every bone it has), optionally flipped onto the .L/.R twins and
 // blended from the pose shown; delete one. Each is one undo step; a refusal shows in the error banner.
+// Saving takes a thumbnail from the viewport (the pose as it is drawn), shown in the list beside the name.
 import { useState } from 'react';
 import type { LibraryPose } from '@bonework/skeleton';
 import { applyPoseCommand, deletePoseCommand, savePoseCommand } from '../commands/poseLibraryCommands';
 import { shownState } from '../store/documentSlice';
 import { editorStore, useEditor } from '../store/store';
+import { viewportBridge } from '../viewport/viewportBridge';
+import { THUMBNAIL_SIZE } from '../viewport/thumbnail';
 
 /** One empty list, so that the selector's answer stays the same object without a library. */
 const NONE: readonly LibraryPose[] = [];
@@ -26,7 +29,8 @@ export function PoseLibrary() {
   const save = () => {
     const s = store();
     const bones = selected().length ? selected() : s.edit.rig.skeleton.bones.map((b) => b.name);
-    if (s.run(savePoseCommand(name, bones, s.playback.clip, s.playback.time))) setName('');
+    const thumbnail = viewportBridge.thumbnail();
+    if (s.run(savePoseCommand(name, bones, s.playback.clip, s.playback.time, thumbnail))) setName('');
   };
   const apply = (pose: string) => {
     const s = store();
@@ -87,6 +91,17 @@ export function PoseLibrary() {
           <ul className="pose-library-list">
             {library.map((pose) => (
               <li key={pose.name}>
+                {pose.thumbnail ? (
+                  <img
+                    className="pose-thumbnail"
+                    src={pose.thumbnail}
+                    alt={`Thumbnail of pose ${pose.name}`}
+                    width={THUMBNAIL_SIZE / 2}
+                    height={THUMBNAIL_SIZE / 2}
+                  />
+                ) : (
+                  <span className="pose-thumbnail" aria-hidden="true" />
+                )}
                 <span>{pose.name}</span>
                 <button
                   type="button"

@@ -41,7 +41,7 @@ export function Viewport() {
       session.schedule();
     });
     observer.observe(canvas);
-    viewportBridge.attach(session);
+    viewportBridge.attach(session, canvas);
     session.start();
     return () => {
       viewportBridge.attach(null);

@@ -4,12 +4,19 @@ import type { ViewSide } from '@bonework/renderer';
 import { editorStore, type EditorStore } from '../store/store';
 import type { PoseDragKind } from './poseDrag';
 import type { ViewportSession } from '../tools/viewportSession';
+import { captureThumbnail } from './thumbnail';
 
 let current: ViewportSession | null = null;
+let canvas: HTMLCanvasElement | null = null;
 
 export const viewportBridge = {
-  attach(session: ViewportSession | null): void {
+  attach(session: ViewportSession | null, drawnOn: HTMLCanvasElement | null = null): void {
     current = session;
+    canvas = session ? drawnOn : null;
+  },
+  /** The pose library's thumbnail: the picture the viewport shows now (null without a viewport). */
+  thumbnail(): string | null {
+    return canvas ? captureThumbnail(canvas) : null;
   },
   get session(): ViewportSession | null {
     return current;

@@ -13,6 +13,8 @@ export interface LibraryPose {
   readonly name: string;
   /** Bone name → pose relative to that bone's rest. */
   readonly bones: Readonly<Record<string, Transform>>;
+  /** A small picture of the pose taken when it was saved (a data: URL, PNG or JPEG); absent when none was. */
+  readonly thumbnail?: string;
 }
 
 export type PoseLibraryErrorCode =
@@ -36,7 +38,9 @@ export function savePose(library: readonly LibraryPose[], pose: LibraryPose): Li
   const name = pose.name.trim();
   if (!name) throw new PoseLibraryError('empty-name', 'give the pose a name');
   if (Object.keys(pose.bones).length === 0) throw new PoseLibraryError('no-bones', `pose "${name}" has no bones`);
-  const entry = { name, bones: pose.bones };
+  const entry: LibraryPose = pose.thumbnail
+    ? { name, bones: pose.bones, thumbnail: pose.thumbnail }
+    : { name, bones: pose.bones };
   const at = library.findIndex((p) => p.name === name);
   return at < 0 ? [...library, entry] : library.map((p, i) => (i === at ? entry : p));
 }

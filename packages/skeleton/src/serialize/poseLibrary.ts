@@ -15,6 +15,17 @@ function readPoseTransform(value: unknown, path: string): Transform {
   };
 }
 
+/** The longest thumbnail kept: a few kilobytes are a thumbnail; more is not one, and would bloat every save. */
+export const MAX_THUMBNAIL_CHARS = 200_000;
+const THUMBNAIL = /^data:image\/(png|jpeg|webp);base64,[A-Za-z0-9+/]+=*$/;
+
+function readThumbnail(value: unknown, path: string): string {
+  const url = readString(value, path);
+  if (url.length > MAX_THUMBNAIL_CHARS) fail(path, `a thumbnail is at most ${MAX_THUMBNAIL_CHARS} characters`);
+  if (!THUMBNAIL.test(url)) fail(path, 'a thumbnail is a data: URL of a PNG, JPEG or WebP image in base64');
+  return url;
+}
+
 /** Library poses; bones are kept by name whether or not the skeleton has them (applying skips missing ones). */
 export function readPoseLibrary(value: unknown, path: string): LibraryPose[] {
   const names = new Set<string>();
@@ -29,13 +40,15 @@ export function readPoseLibrary(value: unknown, path: string): LibraryPose[] {
     const bones = readObject(member(o, 'bones', p), bonesAt);
     const read: Record<string, Transform> = {};
     for (const [bone, t] of Object.entries(bones)) read[bone] = readPoseTransform(t, at(bonesAt, bone));
-    return { name, bones: read };
+    const thumbnail = o.thumbnail === undefined ? undefined : readThumbnail(o.thumbnail, at(p, 'thumbnail'));
+    return thumbnail ? { name, bones: read, thumbnail } : { name, bones: read };
   });
 }
 
 export function poseLibraryToJson(library: readonly LibraryPose[]): unknown[] {
   return library.map((pose) => ({
     name: pose.name,
+    ...(pose.thumbnail ? { thumbnail: pose.thumbnail } : {}),
     bones: Object.fromEntries(
       Object.entries(pose.bones).map(([bone, t]) => [
         bone,
