@@ -10,6 +10,7 @@ const EDITOR = `http://127.0.0.1:${EDITOR_PORT}/`;
 interface Probe {
   readonly revision: number;
   readonly sameDocument: boolean;
+  readonly sameRig: boolean;
   readonly ghostSamples: number;
   readonly pathSamples: number;
 }
@@ -19,16 +20,17 @@ function probe(page: Page): Promise<Probe> {
   return page.evaluate(() => {
     const w = window as unknown as {
       bonework: {
-        store: { getState(): { edit: unknown; revision: number } };
+        store: { getState(): { edit: { rig: unknown }; revision: number } };
         viewport: { session: { onionSkin: { samples: number }; motionPaths: { samples: number } } };
       };
-      firstEdit?: unknown;
+      firstEdit?: { rig: unknown };
     };
     const s = w.bonework.store.getState();
     w.firstEdit ??= s.edit;
     return {
       revision: s.revision,
       sameDocument: w.firstEdit === s.edit,
+      sameRig: w.firstEdit.rig === s.edit.rig,
       ghostSamples: w.bonework.viewport.session.onionSkin.samples,
       pathSamples: w.bonework.viewport.session.motionPaths.samples,
     };
@@ -191,8 +193,9 @@ test('a clip layer previews over the clip without changing the document; Bake la
   const layered = await settled(page);
   expect(difference(plain, layered).changed).toBeGreaterThan(100);
   const previewed = await probe(page);
-  expect(previewed.sameDocument).toBe(true);
-  expect(previewed.revision).toBe(before.revision);
+  // The layers are the user's work (undone and autosaved: four edits), the rig and its clips stay as they were.
+  expect(previewed.sameRig).toBe(true);
+  expect(previewed.revision).toBe(before.revision + 4);
 
   await page.getByRole('button', { name: 'Bake layers' }).click();
   const clip = page.getByLabel('Clip', { exact: true });
@@ -200,7 +203,12 @@ test('a clip layer previews over the clip without changing the document; Bake la
   // The baked clip alone draws what the layers drew (the layers are switched off, so they are not added twice).
   await expect(page.getByRole('button', { name: 'Layers', exact: true })).toBeVisible();
   expect(difference(layered, await settled(page)).changed).toBeLessThan(40);
-  expect((await probe(page)).revision).toBe(before.revision + 1);
+  expect((await probe(page)).revision).toBe(previewed.revision + 1);
   await page.getByRole('button', { name: 'Undo' }).click();
   await expect(clip.locator('option', { hasText: 'Walk layered' })).toHaveCount(0);
+  // The bake's undo gives the layer back; four more undo steps take it away (weight, mode, clip, add).
+  await expect(page.getByRole('button', { name: 'Layers (1)' })).toBeVisible();
+  for (let i = 0; i < 4; i++) await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.getByRole('button', { name: 'Layers', exact: true })).toBeVisible();
+  expect((await probe(page)).sameDocument).toBe(true);
 });

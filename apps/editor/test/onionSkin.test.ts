@@ -3,7 +3,7 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import type { GhostView, MotionPathView, ViewState } from '@bonework/renderer';
 import { clipFromCompact, RigRuntime, type RigDocument } from '@bonework/skeleton';
-import { bakeLayersCommand } from '../src/timeline/layers';
+import { bakeLayersCommand, setLayersCommand } from '../src/timeline/layers';
 import { timelineStore } from '../src/timeline/timelineStore';
 import { DEFAULT_ONION_SKIN } from '../src/store/uiSlice';
 import { ghostOffsets, hexColor } from '../src/viewport/onionSkin';
@@ -34,7 +34,7 @@ function playingAt(rig: RigDocument, time: number) {
   return f;
 }
 
-afterEach(() => timelineStore.getState().set({ layers: [], fps: 24 }));
+afterEach(() => timelineStore.getState().set({ fps: 24 }));
 
 describe('onion skin', () => {
   it('gives the renderer ghosts posed at the frames around the playhead, farthest first, fading, tinted per side', () => {
@@ -133,7 +133,7 @@ describe('clip layers', () => {
     const rig = rigWithNod();
     const f = playingAt(rig, 0.5);
     const layers = [{ clip: 1, mode: 'additive' as const, weight: 0.5 }];
-    timelineStore.getState().set({ layers });
+    f.store.getState().run(setLayersCommand('Add layer', layers));
     f.flush();
     const oracle = new RigRuntime(rig).evaluateLayered(0, layers, 0.5);
     expect(Array.from(f.session.runtime!.pose.rotations)).toEqual(Array.from(oracle.pose.rotations));

@@ -56,5 +56,14 @@ export const duplicateClipCommand = (index: number): Command => ({
 
 export const deleteClipCommand = (index: number): Command => ({
   label: 'Delete clip',
-  apply: (s) => (s.rig.clips[index] ? { ...s, rig: edits.deleteClip(s.rig, index) } : s),
+  apply: (s) => {
+    if (!s.rig.clips[index]) return s;
+    const rig = edits.deleteClip(s.rig, index);
+    if (!s.layers) return { ...s, rig };
+    // Clip layers name clips by index: the deleted clip's layers go, and the later clips' move down with them.
+    const layers = s.layers
+      .filter((l) => l.clip !== index)
+      .map((l) => (l.clip > index ? { ...l, clip: l.clip - 1 } : l));
+    return { ...s, rig, layers };
+  },
 });

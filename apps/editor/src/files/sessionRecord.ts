@@ -5,6 +5,7 @@
 import { json, readRigDocument, readTransform, SerializeError } from '@bonework/skeleton';
 import type { EditState, PoseEdits } from '../model/editState';
 import type { FileSet } from '../model/fileSet';
+import { readLayers } from '../timeline/layersRecord';
 
 /**
  * Bumped when the records change shape: a record of a newer version is set aside, never misread. Version 2
@@ -82,6 +83,7 @@ export function readSessionRecords(document: unknown, files: unknown): SavedSess
   const edit = readObject(member(doc, 'edit', ''), 'edit');
   readRigDocument(member(edit, 'rig', 'edit'), 'edit.rig');
   readPose(member(edit, 'pose', 'edit'), 'edit.pose');
+  if (edit.layers !== undefined) readLayers(edit.layers, 'edit.layers');
   const dirty = member(doc, 'dirty', '');
   if (typeof dirty !== 'boolean') return fail('dirty', `expected true or false, got ${kindOf(dirty)}`);
   const savedAt = doc.savedAt === undefined || doc.savedAt === null ? null : readNumber(doc.savedAt, 'savedAt');

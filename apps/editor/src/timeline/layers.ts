@@ -1,7 +1,9 @@
-// Clip layers of the timeline: which of them apply to a document (a clip index that no longer exists drops out),
-// kept as one array while nothing changes so the runtime's layered sampler is compiled once, and the bake command.
+// Clip layers of the timeline (EditState.layers: undone and autosaved with the document, never exported): which of
+// them apply to a document (a clip index that no longer exists drops out), kept as one array while nothing changes
+// so the runtime's layered sampler is compiled once; the edit that sets them, and the bake command.
 import { bakeLayers, compileSkeleton, type RigDocument, type RuntimeLayer } from '@bonework/skeleton';
 import type { Command } from '../commands/command';
+import type { EditState } from '../model/editState';
 import { uniqueClipName } from '../commands/clipCommands';
 
 let memo: { clips: RigDocument['clips']; layers: readonly RuntimeLayer[]; valid: readonly RuntimeLayer[] } | null =
@@ -14,6 +16,17 @@ export function activeLayers(rig: RigDocument, layers: readonly RuntimeLayer[]):
   memo = { clips: rig.clips, layers, valid: valid.length === layers.length ? layers : valid };
   return memo.valid;
 }
+
+const NONE: readonly RuntimeLayer[] = [];
+
+/** The state's layers (none in a state made before layers were kept there). */
+export const layersOf = (s: EditState): readonly RuntimeLayer[] => s.layers ?? NONE;
+
+/** The layer list replaced, one undo step (none when it is the same list). */
+export const setLayersCommand = (label: string, layers: readonly RuntimeLayer[]): Command => ({
+  label,
+  apply: (s) => (layers === layersOf(s) ? s : { ...s, layers }),
+});
 
 /**
  * Bakes the base clip with its layers into a new clip (appended, named "<base> layered"), one undo step: glTF has
@@ -32,6 +45,6 @@ export const bakeLayersCommand = (base: number, layers: readonly RuntimeLayer[],
       valid.map((l) => ({ ...l, clip: s.rig.clips[l.clip] })),
       { fps, name: uniqueClipName(s.rig.clips, `${clip.name} layered`) },
     );
-    return { ...s, rig: { ...s.rig, clips: [...s.rig.clips, baked] } };
+    return { ...s, rig: { ...s.rig, clips: [...s.rig.clips, baked] }, layers: NONE };
   },
 });

@@ -2,7 +2,7 @@
 // clipboard. Like ui state it is never in the history; it lives in its own small store so that the
 // timeline does not widen the editor's shared slices.
 import { createStore, useStore } from 'zustand';
-import type { KeyClipboard, RuntimeLayer, TrackPath } from '@bonework/skeleton';
+import type { KeyClipboard, TrackPath } from '@bonework/skeleton';
 
 /** A key named by what it is rather than by indices, so that a selection survives edits that renumber keys. */
 export interface KeyId {
@@ -27,8 +27,6 @@ export interface TimelineState {
   readonly view: 'dopesheet' | 'graph';
   /** The graph editor draws each curve scaled to −1..1 (Blender's Normalize); the keys keep their values. */
   readonly graphNormalized: boolean;
-  /** Clip layers played over the active clip (document clips by index), previewed live; "Bake layers" makes a clip. */
-  readonly layers: readonly RuntimeLayer[];
   set(patch: Partial<Omit<TimelineState, 'set'>>): void;
 }
 
@@ -43,7 +41,6 @@ export const timelineStore = createStore<TimelineState>()((set) => ({
   insertMenu: false,
   view: 'dopesheet',
   graphNormalized: false,
-  layers: [],
   set: (patch) => set(patch),
 }));
 

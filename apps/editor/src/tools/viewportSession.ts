@@ -11,7 +11,7 @@ import { shownState } from '../store/documentSlice';
 import type { EditorStore } from '../store/store';
 import type { Mode } from '../store/uiSlice';
 import { advancePlayback, onlyClipsChanged } from '../timeline/playback';
-import { activeLayers } from '../timeline/layers';
+import { activeLayers, layersOf } from '../timeline/layers';
 import { timelineStore } from '../timeline/timelineStore';
 import { MotionPaths } from '../viewport/motionPaths';
 import { OnionSkin } from '../viewport/onionSkin';
@@ -138,7 +138,7 @@ export class ViewportSession {
       }),
       gizmoOptions.subscribe(this.schedule),
       timelineStore.subscribe((t, prev) => {
-        if (t.layers !== prev.layers || t.fps !== prev.fps) this.schedule();
+        if (t.fps !== prev.fps) this.schedule();
       }),
       paint.subscribe((p, prev) => {
         if (p.restPose !== prev.restPose || p.selection !== prev.selection) this.schedule();
@@ -365,7 +365,7 @@ export class ViewportSession {
     const editing = s.mode === 'edit' || (s.mode === 'weight-paint' && paint.getState().restPose);
     const playing = clip && !editing ? playback.clip : null;
     const timeline = timelineStore.getState();
-    const layers = playing !== null ? activeLayers(rig, timeline.layers) : NO_LAYERS;
+    const layers = playing !== null ? activeLayers(rig, layersOf(shown)) : NO_LAYERS;
     try {
       runtime.evaluateLayered(playing, layers, time);
     } catch (error) {
