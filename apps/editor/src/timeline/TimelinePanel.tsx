@@ -26,6 +26,7 @@ import { DopeSheet } from './DopeSheet';
 import { GraphEditor } from './GraphEditor';
 import { KeyToolsMenu } from './KeyToolsMenu';
 import { LayersMenu } from './LayersMenu';
+import { CrossfadeMenu } from './CrossfadeMenu';
 import { playRange } from './playback';
 import { timelineStore, useTimeline } from './timelineStore';
 import './timeline.css';
@@ -281,6 +282,7 @@ export function TimelinePanel() {
             {clip && <Interpolation clipIndex={playback.clip!} />}
             <KeyToolsMenu />
             <LayersMenu />
+            <CrossfadeMenu />
             <button
               type="button"
               title="Starter clips (walk, run, idle, jump, wave…), previewed and retargeted onto this skeleton"

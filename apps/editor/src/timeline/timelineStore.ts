@@ -3,6 +3,7 @@
 // timeline does not widen the editor's shared slices.
 import { createStore, useStore } from 'zustand';
 import type { KeyClipboard, TrackPath } from '@bonework/skeleton';
+import type { Crossfade } from './crossfade';
 
 /** A key named by what it is rather than by indices, so that a selection survives edits that renumber keys. */
 export interface KeyId {
@@ -27,6 +28,8 @@ export interface TimelineState {
   readonly view: 'dopesheet' | 'graph';
   /** The graph editor draws each curve scaled to −1..1 (Blender's Normalize); the keys keep their values. */
   readonly graphNormalized: boolean;
+  /** A crossfade previewed from one clip into the playing one (crossfade.ts); null when none runs. */
+  readonly crossfade: Crossfade | null;
   set(patch: Partial<Omit<TimelineState, 'set'>>): void;
 }
 
@@ -41,6 +44,7 @@ export const timelineStore = createStore<TimelineState>()((set) => ({
   insertMenu: false,
   view: 'dopesheet',
   graphNormalized: false,
+  crossfade: null,
   set: (patch) => set(patch),
 }));
 

@@ -12,6 +12,7 @@ import type { EditorStore } from '../store/store';
 import type { Mode } from '../store/uiSlice';
 import { advancePlayback, onlyClipsChanged } from '../timeline/playback';
 import { activeLayers, layersOf } from '../timeline/layers';
+import { CrossfadePreview } from '../timeline/crossfade';
 import { timelineStore } from '../timeline/timelineStore';
 import { MotionPaths } from '../viewport/motionPaths';
 import { OnionSkin } from '../viewport/onionSkin';
@@ -92,6 +93,8 @@ export class ViewportSession {
   /** Ghosts at other frames and paths of the selected bones: derived like the picture, never in the document. */
   readonly onionSkin = new OnionSkin();
   readonly motionPaths = new MotionPaths();
+  /** The crossfade previewed in the viewport (timelineStore.crossfade), with its own player. */
+  readonly crossfade = new CrossfadePreview();
   private readonly vertexMarks = new VertexMarks();
 
   constructor(readonly deps: SessionDeps) {
@@ -352,8 +355,9 @@ export class ViewportSession {
     const { playback } = s;
     const clip = playback.clip !== null ? rig.clips[playback.clip] : undefined;
     let time = playback.time;
+    let dt = 0;
     if (playback.playing && clip) {
-      const dt = this.lastNow === null ? 0 : Math.min(0.1, (now - this.lastNow) / 1000);
+      dt = this.lastNow === null ? 0 : Math.min(0.1, (now - this.lastNow) / 1000);
       this.lastNow = now;
       const next = advancePlayback(clip, time, dt); // the timeline's play range and loop
       time = next.time;
@@ -366,8 +370,12 @@ export class ViewportSession {
     const playing = clip && !editing ? playback.clip : null;
     const timeline = timelineStore.getState();
     const layers = playing !== null ? activeLayers(rig, layersOf(shown)) : NO_LAYERS;
+    // A crossfade previewed into the clip playing poses the runtime itself until it ends (the layers wait).
+    const fade = timeline.crossfade && timeline.crossfade.to === playing ? timeline.crossfade : null;
+    const fading = this.crossfade.pose(runtime, fade, dt, time, timeline.loop);
+    if (!fading && timeline.crossfade) timelineStore.getState().set({ crossfade: null });
     try {
-      runtime.evaluateLayered(playing, layers, time);
+      if (!fading) runtime.evaluateLayered(playing, layers, time);
     } catch (error) {
       // A clip that cannot play (key times out of order in an old autosave): the rest pose, said once.
       runtime.evaluate(null, time);
