@@ -53,6 +53,7 @@ export function CrossfadeMenu() {
           ) : (
             <form
               className="clip-layer"
+              noValidate // a bad duration gets the editor's own message (the banner), not the browser's bubble
               onSubmit={(e) => {
                 e.preventDefault();
                 if (target !== null) startCrossfade(target, Number(duration));
