@@ -2,7 +2,8 @@
 // clipboard. Like ui state it is never in the history; it lives in its own small store so that the
 // timeline does not widen the editor's shared slices.
 import { createStore, useStore } from 'zustand';
-import type { KeyClipboard, RuntimeLayer, TrackPath } from '@bonework/skeleton';
+import type { KeyClipboard, TrackPath } from '@bonework/skeleton';
+import type { Crossfade } from './crossfade';
 
 /** A key named by what it is rather than by indices, so that a selection survives edits that renumber keys. */
 export interface KeyId {
@@ -25,8 +26,10 @@ export interface TimelineState {
   readonly insertMenu: boolean;
   /** The dope sheet, or the graph editor (the selected bones' curves) in its place. */
   readonly view: 'dopesheet' | 'graph';
-  /** Clip layers played over the active clip (document clips by index), previewed live; "Bake layers" makes a clip. */
-  readonly layers: readonly RuntimeLayer[];
+  /** The graph editor draws each curve scaled to −1..1 (Blender's Normalize); the keys keep their values. */
+  readonly graphNormalized: boolean;
+  /** A crossfade previewed from one clip into the playing one (crossfade.ts); null when none runs. */
+  readonly crossfade: Crossfade | null;
   set(patch: Partial<Omit<TimelineState, 'set'>>): void;
 }
 
@@ -40,7 +43,8 @@ export const timelineStore = createStore<TimelineState>()((set) => ({
   clipboard: null,
   insertMenu: false,
   view: 'dopesheet',
-  layers: [],
+  graphNormalized: false,
+  crossfade: null,
   set: (patch) => set(patch),
 }));
 
