@@ -46,6 +46,17 @@ function track(c: Clip, bones: readonly string[], skeleton = library.skeleton) {
   return out;
 }
 
+/** World rest joint positions of `bones` on the library's skeleton (nothing of the clips). */
+function restJoints(bones: readonly string[]): Record<string, [number, number, number]> {
+  const pose = new Pose(layout).resetToRest().computeWorld();
+  const at: Record<string, [number, number, number]> = {};
+  for (const b of bones) {
+    const i = 16 * layout.indexOf(b);
+    at[b] = [pose.world[i + 12], pose.world[i + 13], pose.world[i + 14]];
+  }
+  return at;
+}
+
 describe('the starter library', () => {
   it('has the clips the issue asks for, CC0, keyed on the humanoid template', () => {
     expect(library.license).toBe('CC0-1.0');
@@ -125,6 +136,49 @@ describe('the starter library', () => {
       expect(both.length).toBeGreaterThan(0);
       const step = Math.max(...both.map((s) => Math.abs(s.at['Foot.L'][2] - s.at['Foot.R'][2])));
       expect(step).toBeCloseTo(travel / 2, 1);
+    });
+  });
+
+  describe('the sit down', () => {
+    const sit = clip('Sit down');
+    const legs = ['UpperLeg.L', 'UpperLeg.R', 'LowerLeg.L', 'LowerLeg.R', 'Foot.L', 'Foot.R', 'Toe.L', 'Toe.R'];
+    const samples = track(sit, ['Hips', ...legs]);
+    // The closed form, from the template's rest joints: the seat is at knee height, and sitting with level thighs
+    // over upright shins puts the hip joints on it, a thigh's length behind the knees, which are over the ankles.
+    const rest = restJoints(legs);
+    const seat = rest['LowerLeg.L'][1];
+    const thigh = rest['UpperLeg.L'][1] - rest['LowerLeg.L'][1];
+
+    it('keeps both feet planted where they stand: no slide over 2 mm, none lifted, toes on the ground', () => {
+      for (const s of samples)
+        for (const side of ['L', 'R']) {
+          const foot = s.at[`Foot.${side}`];
+          const home = rest[`Foot.${side}`];
+          expect(Math.hypot(foot[0] - home[0], foot[2] - home[2]), `t = ${s.t}`).toBeLessThan(2e-3);
+          expect(Math.abs(foot[1] - home[1]), `t = ${s.t}`).toBeLessThan(2e-3);
+          expect(s.at[`Toe.${side}`][1]).toBeGreaterThan(GROUND_TOE - 2e-3);
+        }
+    });
+
+    it('ends seated: the hip joints at the seat height, a thigh behind the knees, the shins upright', () => {
+      const end = samples[samples.length - 1];
+      for (const side of ['L', 'R']) {
+        const hip = end.at[`UpperLeg.${side}`];
+        const knee = end.at[`LowerLeg.${side}`];
+        const ankle = end.at[`Foot.${side}`];
+        expect(Math.abs(hip[1] - seat), side).toBeLessThan(1e-3);
+        expect(Math.abs(hip[2] - (rest[`UpperLeg.${side}`][2] - thigh)), side).toBeLessThan(1e-3);
+        expect(Math.hypot(knee[0] - ankle[0], knee[2] - ankle[2]), side).toBeLessThan(1e-3);
+        expect(Math.abs(knee[1] - seat), side).toBeLessThan(1e-3);
+      }
+      // Lowered all the way from standing: the hips come down by the leg's height above the seat.
+      const drop = samples[0].at.Hips[1] - end.at.Hips[1];
+      expect(drop).toBeGreaterThan(0.8 * (rest['UpperLeg.L'][1] - seat));
+    });
+
+    it('goes down without bobbing: the hips never rise on the way', () => {
+      for (let k = 1; k < samples.length; k++)
+        expect(samples[k].at.Hips[1], `t = ${samples[k].t}`).toBeLessThan(samples[k - 1].at.Hips[1] + 1e-4);
     });
   });
 

@@ -49,6 +49,9 @@ class Rig {
   /** Hip joint below the hips joint, and the leg's reach (thigh + shin). */
   readonly hipDrop: number;
   readonly reach: number;
+  /** The knee's rest height and the thigh's length (a seat's height, and how far behind the knees it is). */
+  readonly kneeY: number;
+  readonly thigh: number;
 
   constructor(skeleton: Skeleton) {
     this.layout = compileSkeleton(skeleton);
@@ -63,6 +66,8 @@ class Rig {
     this.hipsRestY = y('Hips');
     this.hipDrop = this.hipsRestY - y('UpperLeg.L');
     this.reach = y('UpperLeg.L') - y('Foot.L');
+    this.kneeY = y('LowerLeg.L');
+    this.thigh = y('UpperLeg.L') - this.kneeY;
   }
 
   index(name: string): number {
@@ -280,6 +285,38 @@ function jump(rig: Rig): Clip {
   });
 }
 
+/**
+ * Sits down onto a seat at knee height behind the feet, which stay where they stand: the hips go back and
+ * down until the thighs are level (the hip joints at the knees' rest height, a thigh's length behind them),
+ * so the shins end upright. The body leans forward over the feet on the way down and sits up at the end.
+ */
+function sitDown(rig: Rig): Clip {
+  const duration = 2.4;
+  const start = rig.hipsRestY - 0.015 * H; // the Idle's standing height
+  const seated = rig.kneeY + rig.hipDrop;
+  // Stand (to 0.3 s), lower (to 1.7 s), then sit still.
+  return bake(rig, 'Sit down', duration, (t) => {
+    const s = smooth(Math.min(1, Math.max(0, (t - 0.3) / 1.4)));
+    // The hips go back a little ahead of going down, as one reaches for a seat.
+    const back = smooth(Math.min(1, Math.max(0, (t - 0.3) / 1.2)));
+    const lean = 0.5 * Math.sin(Math.PI * s);
+    const arms = 0.6 * Math.sin(Math.PI * s);
+    return {
+      hips: [0, start + (seated - start) * s, -rig.thigh * back],
+      turns: {
+        Spine: [lean, 0, 0],
+        Chest: [0.4 * lean, 0, 0],
+        Head: [-0.6 * lean, 0, 0],
+        'UpperArm.L': [arms, 0, -75 * DEG],
+        'UpperArm.R': [arms, 0, 75 * DEG],
+        'LowerArm.L': [0, -0.25, 0],
+        'LowerArm.R': [0, 0.25, 0],
+      },
+      feet: standing(),
+    };
+  });
+}
+
 /** Every joint in turn bends forward and back, then sideways (0.8 s each): for checking weights. */
 function rangeOfMotion(rig: Rig): Clip {
   const bones = rig.layout.names.filter((n) => n !== 'Toe.L' && n !== 'Toe.R');
@@ -293,7 +330,7 @@ function rangeOfMotion(rig: Rig): Clip {
   });
 }
 
-/** The humanoid starter library: Idle, Walk, Run, Crouch walk, Jump, Wave, Range of motion. */
+/** The humanoid starter library: Idle, Walk, Run, Crouch walk, Jump, Wave, Sit down, Range of motion. */
 export function humanoidClips(): Clip[] {
   const rig = new Rig(librarySkeleton());
   return [
@@ -330,6 +367,7 @@ export function humanoidClips(): Clip[] {
     }),
     jump(rig),
     wave(rig),
+    sitDown(rig),
     rangeOfMotion(rig),
   ];
 }
