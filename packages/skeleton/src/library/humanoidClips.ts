@@ -1,24 +1,17 @@
 // The starter clips, keyed by the project itself on the humanoid template (CC0): each is a pure function of
-// time that poses the template, sampled at 30 fps. Gaits are planned where the feet go, not by turning
-// joints: each foot's path over the ground is laid out first (a stance phase in which it stays put while the
-// hips move on, then a swing forward with a lift), the hips ride as high as both stance legs allow, and the
-// legs reach their feet by the posing tools' two-bone IK. So the feet plant by construction and the walk's
-// stride is what the plan says. Arms, spine and head are plain rotations (the template's rests are identity,
-// so a local rotation is a turn from the T-pose).
-import { quat } from 'gl-matrix';
-import { createClip } from '../animation/clip';
-import type { Clip, Track } from '../animation/clip.types';
-import { createTwoBoneChain, type TwoBoneChain } from '../ik/twoBone';
-import { compileSkeleton, type SkeletonLayout } from '../rig/layout';
-import { Pose } from '../pose/pose';
-import { rotationOfMatrix } from '../math/transform';
-import { continuousRotations } from '../animation/continuity';
+// time that poses the template, sampled at 30 fps (libraryRig.ts). Gaits are planned where the feet go, not
+// by turning joints: each foot's path over the ground is laid out first (a stance phase in which it stays put
+// while the hips move on, then a swing forward with a lift), the hips ride as high as both stance legs allow,
+// and the legs reach their feet by the posing tools' two-bone IK. So the feet plant by construction and the
+// walk's stride is what the plan says. Arms, spine and head are plain rotations (the template's rests are
+// identity, so a local rotation is a turn from the T-pose).
+import type { Clip } from '../animation/clip.types';
 import type { Skeleton } from '../rig/skeleton.types';
 import { templateSkeleton } from '../templates';
+import { bake, DEG, footAt, LibraryRig, smooth, type Frame, type FootPlan, type Vec3 } from './libraryRig';
 
 /** The template the library is keyed on (1.8 m, feet on y = 0, facing +Z). */
 export const LIBRARY_HEIGHT = 1.8;
-export const LIBRARY_FPS = 30;
 
 export function librarySkeleton(): Skeleton {
   return templateSkeleton('humanoid', { height: LIBRARY_HEIGHT });
@@ -27,24 +20,20 @@ export function librarySkeleton(): Skeleton {
 const H = LIBRARY_HEIGHT;
 const ANKLE = 0.04 * H;
 const FOOT_X = 0.06 * H;
-const DEG = Math.PI / 180;
 
 type Side = 'L' | 'R';
 const SIDES: readonly Side[] = ['L', 'R'];
 
-/** A pose at one time: what the author sets before the legs are solved. */
-interface Frame {
-  hips: [number, number, number];
-  /** Turns (radians) about X, Y and Z per bone, applied to the rest: Z first, then Y, then X. */
-  turns: Record<string, [number, number, number]>;
-  /** Ankle targets, world; a side left out keeps its leg as turned. */
-  feet: Partial<Record<Side, [number, number, number]>>;
+/** The humanoid's frame: hips and turns as any template's, the ankles by side. */
+interface HumanoidFrame {
+  hips: Vec3;
+  turns: Frame['turns'];
+  feet: Partial<Record<Side, Vec3>>;
 }
 
 class Rig {
-  readonly layout: SkeletonLayout;
-  readonly pose: Pose;
-  readonly legs: Record<Side, TwoBoneChain>;
+  readonly rig: LibraryRig;
+  readonly layout: LibraryRig['layout'];
   readonly hipsRestY: number;
   /** Hip joint below the hips joint, and the leg's reach (thigh + shin). */
   readonly hipDrop: number;
@@ -54,83 +43,26 @@ class Rig {
   readonly thigh: number;
 
   constructor(skeleton: Skeleton) {
-    this.layout = compileSkeleton(skeleton);
-    this.pose = new Pose(this.layout);
     const bend = [0, 0, 1];
-    this.legs = {
-      L: createTwoBoneChain(this.layout, this.index('Foot.L'), { bendDirection: bend, softness: 0.02 }),
-      R: createTwoBoneChain(this.layout, this.index('Foot.R'), { bendDirection: bend, softness: 0.02 }),
-    };
-    const w = this.pose.resetToRest().computeWorld().world;
-    const y = (name: string) => w[16 * this.index(name) + 13];
+    this.rig = new LibraryRig(skeleton, [
+      { foot: 'Foot.L', bend },
+      { foot: 'Foot.R', bend },
+    ]);
+    this.layout = this.rig.layout;
+    const y = (name: string) => this.rig.restJoint(name)[1];
     this.hipsRestY = y('Hips');
     this.hipDrop = this.hipsRestY - y('UpperLeg.L');
     this.reach = y('UpperLeg.L') - y('Foot.L');
     this.kneeY = y('LowerLeg.L');
     this.thigh = y('UpperLeg.L') - this.kneeY;
   }
-
-  index(name: string): number {
-    const i = this.layout.indexOf(name);
-    if (i < 0) throw new Error(`the library template has no bone "${name}"`);
-    return i;
-  }
-
-  /** Poses the frame: hips, turns, then each leg onto its foot target with the foot kept flat. */
-  apply(frame: Frame): void {
-    const { pose } = this;
-    pose.resetToRest();
-    const hips = this.index('Hips');
-    pose.translations.set(frame.hips, 3 * hips);
-    const q = quat.create();
-    for (const [name, [x, y, z]] of Object.entries(frame.turns)) {
-      // Z first, then Y, then X (about the parent's axes): an arm is lowered, then swung.
-      quat.fromEuler(q, x / DEG, y / DEG, z / DEG, 'xyz');
-      pose.rotations.set(q, 4 * this.index(name));
-    }
-    pose.computeWorld();
-    for (const side of SIDES) {
-      const target = frame.feet[side];
-      if (!target) continue;
-      this.legs[side].solve(pose, target);
-      // The foot's world rotation back to its rest (flat on the ground): undo what its parents turned.
-      const foot = this.index(`Foot.${side}`);
-      const parent = pose.worldViews[this.layout.parents[foot]];
-      const m = new Float32Array(4);
-      rotationOfMatrix(m, parent); // columns normalised: solves may leave 1e-7 of scale
-      quat.invert(m, m);
-      pose.rotations.set(m, 4 * foot);
-    }
-    pose.computeWorld();
-  }
 }
 
-/** Samples `at` over `duration` seconds (both ends keyed) into one clip of the template's bones. */
-function bake(rig: Rig, name: string, duration: number, at: (t: number) => Frame): Clip {
-  const frames = Math.round(duration * LIBRARY_FPS) + 1;
-  const n = rig.layout.count;
-  const times = Float32Array.from({ length: frames }, (_, k) => k / LIBRARY_FPS);
-  const rotations = Array.from({ length: n }, () => new Float32Array(4 * frames));
-  const hips = new Float32Array(3 * frames);
-  const hipsIndex = rig.index('Hips');
-  for (let k = 0; k < frames; k++) {
-    rig.apply(at(times[k]));
-    for (let b = 0; b < n; b++) {
-      rotations[b].set(rig.pose.rotations.subarray(4 * b, 4 * b + 4), 4 * k);
-    }
-    hips.set(rig.pose.translations.subarray(3 * hipsIndex, 3 * hipsIndex + 3), 3 * k);
-  }
-  const tracks: Track[] = [{ target: 'Hips', path: 'translation', interpolation: 'LINEAR', times, values: hips }];
-  rig.layout.names.forEach((bone, b) =>
-    tracks.push({
-      target: bone,
-      path: 'rotation',
-      interpolation: 'LINEAR',
-      times,
-      values: continuousRotations(rotations[b]),
-    }),
-  );
-  return createClip(name, tracks);
+function bakeHumanoid(rig: Rig, name: string, duration: number, at: (t: number) => HumanoidFrame): Clip {
+  return bake(rig.rig, name, duration, (t) => {
+    const { hips, turns, feet } = at(t);
+    return { root: hips, turns, feet: { 'Foot.L': feet.L, 'Foot.R': feet.R } };
+  });
 }
 
 interface Gait {
@@ -148,21 +80,11 @@ interface Gait {
   readonly lean: number;
 }
 
-const smooth = (s: number) => s * s * (3 - 2 * s);
-
-/** Where a foot is at cycle phase `phase` (0..1 and on): its ankle in world, and whether it is planted. */
-function footAt(g: Gait, side: Side, phase: number): { at: [number, number, number]; planted: boolean } {
-  const offset = side === 'L' ? 0 : 0.5;
-  const cycle = phase + offset;
-  const n = Math.floor(cycle);
-  const p = cycle - n;
-  const planted = p < g.duty;
-  const s = planted ? 0 : (p - g.duty) / (1 - g.duty);
-  // Under the hips at mid-stance: the hips are at stride · phase.
-  const z = g.stride * (n + (planted ? 0 : smooth(s)) + g.duty / 2 - offset);
-  const y = ANKLE + (planted ? 0 : g.lift * Math.sin(Math.PI * s));
-  return { at: [side === 'L' ? FOOT_X : -FOOT_X, y, z], planted };
-}
+/** The two feet of a biped gait: the right half a cycle after the left, each under its hip at mid-stance. */
+const FEET: Record<Side, FootPlan> = {
+  L: { offset: 0, x: FOOT_X, z: 0, y: ANKLE },
+  R: { offset: 0.5, x: -FOOT_X, z: 0, y: ANKLE },
+};
 
 function gait(rig: Rig, name: string, g: Gait): Clip {
   const hipsAt = (t: number) => {
@@ -171,14 +93,14 @@ function gait(rig: Rig, name: string, g: Gait): Clip {
     // As high as every foot allows (97 % of the leg's reach), and no higher than the gait's height.
     let y = rig.hipsRestY - g.crouch;
     for (const side of SIDES) {
-      const { at } = footAt(g, side, phase);
+      const { at } = footAt(g, FEET[side], phase);
       const dz = at[2] - z;
       const room = (0.97 * rig.reach) ** 2 - dz * dz;
       if (room > 0) y = Math.min(y, at[1] + Math.sqrt(room) + rig.hipDrop);
     }
     return { phase, x: 0.012 * H * Math.sin(2 * Math.PI * phase), y, z };
   };
-  return bake(rig, name, g.period, (t) => {
+  return bakeHumanoid(rig, name, g.period, (t) => {
     const { phase, x, y, z } = hipsAt(t);
     const w = 2 * Math.PI * phase;
     // The left foot swings forward in the second half of its cycle: the right arm with it.
@@ -195,20 +117,20 @@ function gait(rig: Rig, name: string, g: Gait): Clip {
         'LowerArm.L': [0, -g.elbow, 0],
         'LowerArm.R': [0, g.elbow, 0],
       },
-      feet: { L: footAt(g, 'L', phase).at, R: footAt(g, 'R', phase).at },
+      feet: { L: footAt(g, FEET.L, phase).at, R: footAt(g, FEET.R, phase).at },
     };
   });
 }
 
 /** Both feet where they stand at rest. */
-const standing = (): Partial<Record<Side, [number, number, number]>> => ({
+const standing = (): Partial<Record<Side, Vec3>> => ({
   L: [FOOT_X, ANKLE, 0],
   R: [-FOOT_X, ANKLE, 0],
 });
 
 function idle(rig: Rig): Clip {
   const period = 3;
-  return bake(rig, 'Idle', period, (t) => {
+  return bakeHumanoid(rig, 'Idle', period, (t) => {
     const w = (2 * Math.PI * t) / period;
     return {
       hips: [0.01 * H * Math.sin(w), rig.hipsRestY - 0.015 * H - 0.004 * H * Math.cos(2 * w), 0],
@@ -228,7 +150,7 @@ function idle(rig: Rig): Clip {
 
 function wave(rig: Rig): Clip {
   const period = 2;
-  return bake(rig, 'Wave', period, (t) => {
+  return bakeHumanoid(rig, 'Wave', period, (t) => {
     const w = (2 * Math.PI * t) / period;
     return {
       hips: [0.005 * H * Math.sin(w), rig.hipsRestY - 0.015 * H, 0],
@@ -255,7 +177,7 @@ function jump(rig: Rig): Clip {
   const flight = landing - takeoff;
   const g = (8 * 0.15 * H) / (flight * flight); // apex 0.15 H above the push-off height
   const standY = rig.hipsRestY - 0.01 * H;
-  return bake(rig, 'Jump', duration, (t) => {
+  return bakeHumanoid(rig, 'Jump', duration, (t) => {
     let y: number;
     let tuck = 0;
     if (t < 0.4) y = standY - crouch * smooth(t / 0.4);
@@ -269,7 +191,7 @@ function jump(rig: Rig): Clip {
     // On the ground the ankles stay put; in the air they hang under the hips, tucked up a little.
     const airborne = t > takeoff && t < landing;
     const hang = Math.max(ANKLE, y - rig.hipsRestY + ANKLE + 0.25 * tuck * H * 0.3);
-    const foot = (x: number): [number, number, number] => [x, airborne ? hang : ANKLE, 0.02 * tuck];
+    const foot = (x: number): Vec3 => [x, airborne ? hang : ANKLE, 0.02 * tuck];
     const arms = t < takeoff ? 0.6 * smooth(Math.min(1, t / 0.4)) : airborne ? -1.2 * tuck : 0.3;
     return {
       hips: [0, y, 0],
@@ -295,7 +217,7 @@ function sitDown(rig: Rig): Clip {
   const start = rig.hipsRestY - 0.015 * H; // the Idle's standing height
   const seated = rig.kneeY + rig.hipDrop;
   // Stand (to 0.3 s), lower (to 1.7 s), then sit still.
-  return bake(rig, 'Sit down', duration, (t) => {
+  return bakeHumanoid(rig, 'Sit down', duration, (t) => {
     const s = smooth(Math.min(1, Math.max(0, (t - 0.3) / 1.4)));
     // The hips go back a little ahead of going down, as one reaches for a seat.
     const back = smooth(Math.min(1, Math.max(0, (t - 0.3) / 1.2)));
@@ -321,7 +243,7 @@ function sitDown(rig: Rig): Clip {
 function rangeOfMotion(rig: Rig): Clip {
   const bones = rig.layout.names.filter((n) => n !== 'Toe.L' && n !== 'Toe.R');
   const each = 0.8;
-  return bake(rig, 'Range of motion', each * bones.length, (t) => {
+  return bakeHumanoid(rig, 'Range of motion', each * bones.length, (t) => {
     const i = Math.min(bones.length - 1, Math.floor(t / each));
     const s = (t - i * each) / each;
     const bend = 45 * DEG * Math.sin(2 * Math.PI * s) * (s < 0.5 ? 1 : 0);

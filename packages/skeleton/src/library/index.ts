@@ -1,5 +1,6 @@
 // The starter clip library: clips keyed by the project on the humanoid template, and their file.
-export { humanoidClips, librarySkeleton, LIBRARY_FPS, LIBRARY_HEIGHT } from './humanoidClips';
+export { humanoidClips, librarySkeleton, LIBRARY_HEIGHT } from './humanoidClips';
+export { LIBRARY_FPS } from './libraryRig';
 export {
   clipLibraryFromJson,
   clipLibraryToJson,
