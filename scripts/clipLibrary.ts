@@ -1,16 +1,28 @@
-// The starter clip library as the editor ships it (public/clips/humanoid.json), made from the humanoid template
-// (packages/skeleton/src/library): the script writes it, a test checks the committed file is what this makes.
-// The keys are thinned within 0.05° and 0.1 mm of the baked ones (simplifyClip), their values rounded to 6 decimals.
-import { clipLibraryToJson, humanoidClips, librarySkeleton, simplifyClip } from '@bonework/skeleton';
+// The starter clip libraries as the editor ships them (public/clips/humanoid.json and quadruped.json), made
+// from the templates (packages/skeleton/src/library): the script writes them, a test checks each committed
+// file is what this makes. The keys are thinned within 0.05° and 0.1 mm of the baked ones (simplifyClip),
+// their values rounded to 6 decimals.
+import {
+  clipLibraryToJson,
+  humanoidClips,
+  librarySkeleton,
+  quadrupedClips,
+  quadrupedLibrarySkeleton,
+  simplifyClip,
+} from '@bonework/skeleton';
 
-export function clipLibraryText(): string {
-  const clips = humanoidClips().map(
+export type LibraryKind = 'humanoid' | 'quadruped';
+
+export const LIBRARY_KINDS: readonly LibraryKind[] = ['humanoid', 'quadruped'];
+
+export function clipLibraryText(kind: LibraryKind = 'humanoid'): string {
+  const clips = (kind === 'humanoid' ? humanoidClips() : quadrupedClips()).map(
     (clip) => simplifyClip(clip, { tolerance: { rotation: 0.05, translation: 1e-4 } }).clip,
   );
   const file = clipLibraryToJson({
-    name: 'Bonework starter clips (humanoid)',
+    name: `Bonework starter clips (${kind})`,
     license: 'CC0-1.0',
-    skeleton: librarySkeleton(),
+    skeleton: kind === 'humanoid' ? librarySkeleton() : quadrupedLibrarySkeleton(),
     clips,
   });
   // Key values to 6 decimals (a hundredth of what the clips are held to); times stay exact (float32 as written).
