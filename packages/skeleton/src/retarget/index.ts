@@ -11,6 +11,7 @@ export {
   type FoundBy,
   type RoleAssignment,
 } from './boneMap';
+export { bodyPlan, type BodyPlan } from './bodyPlan';
 export { readBoneName, nameWords } from './names';
 export { rolesByStructure } from './structure';
 export { HUMANOID_ROLES, CENTRE_ROLES, LIMB_PARTS, FINGERS, fingerRole, limbRole, type Side } from './roles';
