@@ -19,6 +19,17 @@ import { editorStore } from '../src/store/store';
 import { makeRig } from './fixtures';
 
 const libraryText = readFileSync(new URL('../../../public/clips/humanoid.json', import.meta.url), 'utf8');
+const quadrupedText = readFileSync(new URL('../../../public/clips/quadruped.json', import.meta.url), 'utf8');
+/** Serves the shipped libraries by URL, as the app's fetch does, and keeps the URLs asked for. */
+function served() {
+  const asked: string[] = [];
+  const files: Record<string, string> = { 'clips/humanoid.json': libraryText, 'clips/quadruped.json': quadrupedText };
+  const load = (url: string) => {
+    asked.push(url);
+    return url in files ? Promise.resolve(files[url]) : Promise.reject(new Error(`HTTP 404 for ${url}`));
+  };
+  return { asked, load };
+}
 const load = () => Promise.resolve(libraryText);
 const s = () => editorStore.getState();
 const pending = () => animationImportStore.getState().pending!;
@@ -131,5 +142,49 @@ describe('the clip Library', () => {
     );
     expect(s().error).toMatch(/Cannot load the clip library: .*version/);
     expect(animationImportStore.getState().pending).toBeNull();
+  });
+});
+
+describe('the clip Library for the rig it is opened on', () => {
+  beforeEach(() => cancelAnimationImport());
+
+  it('offers a four-legged rig the quadruped library: Idle, Walk, Trot, Sit, every bone mapped, the Walk playing', async () => {
+    const skeleton = templateSkeleton('quadruped', { length: 1.3 });
+    s().load({ ...makeRig(), skins: [], meshes: [], instances: [], clips: [], skeleton }, null, null);
+    const { asked, load } = served();
+    expect(await openClipLibrary(load)).toBe(true);
+    expect(asked).toEqual(['clips/quadruped.json']);
+    expect(pending().library).toBe('quadruped');
+    expect(pending().motion.clips.map((c) => c.name)).toEqual(['Idle', 'Walk', 'Trot', 'Sit']);
+    expect(pending().motion.clips[pending().chosen.indexOf(true)].name).toBe('Walk');
+    expect(pending().report.unmapped).toEqual([]);
+    expect(shownState(s()).rig.clips.map((c) => c.name)).toEqual(['Walk']);
+    // Applied, the rig's own feet stay on its ground through the trot.
+    chooseClip(
+      pending().motion.clips.findIndex((c) => c.name === 'Trot'),
+      true,
+    );
+    expect(applyAnimationImport()).toBe(true);
+    expect(s().edit.rig.clips.map((c) => c.name)).toEqual(['Walk', 'Trot']);
+    expect(s().history.past).toHaveLength(1);
+    const layout = compileSkeleton(skeleton);
+    const trot = compileClip(s().edit.rig.clips[1], layout);
+    const pose = new Pose(layout);
+    const feet = ['FrontFoot.L', 'FrontFoot.R', 'BackFoot.L', 'BackFoot.R'].map((f) => layout.indexOf(f));
+    for (let t = 0; t <= s().edit.rig.clips[1].duration; t += 1 / 60) {
+      sampleClip(trot, t, pose.resetToRest());
+      pose.computeWorld();
+      const lowest = Math.min(...feet.map((f) => pose.world[16 * f + 13]));
+      expect(Math.abs(lowest - 0.04 * 1.3), `t = ${t}`).toBeLessThan(0.01 * 1.3);
+    }
+  });
+
+  it('offers a two-legged rig the humanoid library', async () => {
+    open();
+    const { asked, load } = served();
+    expect(await openClipLibrary(load)).toBe(true);
+    expect(asked).toEqual(['clips/humanoid.json']);
+    expect(pending().library).toBe('humanoid');
+    expect(pending().motion.clips.map((c) => c.name)).toContain('Sit down');
   });
 });

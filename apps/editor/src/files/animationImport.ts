@@ -1,11 +1,19 @@
-// "Import animations…" and the clip Library: another file's clips (.glb, .gltf, .bvh, .fbx), or the starter
-// library's (public/clips/humanoid.json, fetched when first opened), retargeted onto the open document's
-// skeleton. Choosing a source finds the bone map; the dialog shows the clips and the map, which can be edited
+// "Import animations…" and the clip Library: another file's clips (.glb, .gltf, .bvh, .fbx), or a starter
+// library's (public/clips/humanoid.json, or quadruped.json for a four-legged rig as bodyPlan reads it; fetched
+// when first opened), retargeted onto the open document's skeleton. Choosing a source finds the bone map; the dialog shows the clips and the map, which can be edited
 // pair by pair, saved and loaded as the JSON `rig retarget --map FILE` reads. While the dialog is open the
 // first chosen clip plays on the user's rig as a draft (nothing is recorded); Apply appends the chosen clips,
 // retargeted, as one undo step. A source that cannot be read or mapped shows the error banner, changes nothing.
 import { createStore, useStore } from 'zustand';
-import { findBoneMap, parseClipLibrary, readBoneMap, type BoneMap, type BoneMapReport } from '@bonework/skeleton';
+import {
+  bodyPlan,
+  findBoneMap,
+  parseClipLibrary,
+  readBoneMap,
+  type BodyPlan,
+  type BoneMap,
+  type BoneMapReport,
+} from '@bonework/skeleton';
 import { retargetClipsCommand, retargetClipsIn } from '../commands/retargetCommands';
 import { editorStore } from '../store/store';
 import type { Playback } from '../store/uiSlice';
@@ -15,13 +23,18 @@ import { readFiles, readMotion, type Motion } from './gltfFiles';
 /** What the Import animations… input accepts. */
 export const MOTION_FILE_TYPES = '.glb,.gltf,.bvh,.fbx,.bin,.png,.jpg,.jpeg,.webp,model/gltf-binary,model/gltf+json';
 
-/** The starter library, relative to the page (any sub-path works). */
-export const LIBRARY_URL = 'clips/humanoid.json';
+/** The starter libraries, relative to the page (any sub-path works), by the body plan they are keyed on. */
+export const LIBRARY_URLS: Readonly<Record<BodyPlan, string>> = {
+  humanoid: 'clips/humanoid.json',
+  quadruped: 'clips/quadruped.json',
+};
 
 export interface PendingImport {
   readonly motion: Motion;
   /** Where the clips come from: a file the user chose, or the starter library. */
   readonly kind: 'file' | 'library';
+  /** Which starter library (the rig's body plan), or null for a file. */
+  readonly library: BodyPlan | null;
   /** The map found automatically, for showing how each pair was found. */
   readonly report: BoneMapReport;
   /** The map to apply: target bone → source bone (the report's, as edited). */
@@ -61,18 +74,24 @@ export async function chooseAnimationFiles(files: readonly File[]): Promise<bool
   } catch (error) {
     return fail(`Cannot import animations from ${shown}: ${(error as Error).message}`);
   }
-  return openImport(motion, 'file', () => true);
+  return openImport(motion, 'file', null, () => true);
 }
 
-/** Opens the starter library in the dialog, the Walk chosen. `load` fetches the library's text. */
-export async function openClipLibrary(load: () => Promise<string> = fetchLibrary): Promise<boolean> {
-  if (editorStore.getState().edit.rig.skeleton.bones.length === 0)
+/**
+ * Opens the starter library for the rig's body plan (two legs or four) in the dialog, the Walk chosen.
+ * `load` fetches a library's text from its URL.
+ */
+export async function openClipLibrary(load: (url: string) => Promise<string> = fetchLibrary): Promise<boolean> {
+  const { skeleton } = editorStore.getState().edit.rig;
+  if (skeleton.bones.length === 0)
     return fail('The clip library needs a skeleton: add the humanoid template or open a rig first');
   editorStore.getState().setStatus('Loading the clip library…');
+  const plan = bodyPlan(skeleton);
   let motion: Motion;
   try {
-    const library = parseClipLibrary(await load());
-    motion = { name: 'the starter library', skeleton: library.skeleton, clips: library.clips, warnings: [] };
+    const library = parseClipLibrary(await load(LIBRARY_URLS[plan]));
+    const name = plan === 'quadruped' ? 'the quadruped starter library' : 'the starter library';
+    motion = { name, skeleton: library.skeleton, clips: library.clips, warnings: [] };
   } catch (error) {
     return fail(`Cannot load the clip library: ${(error as Error).message}`);
   }
@@ -80,16 +99,21 @@ export async function openClipLibrary(load: () => Promise<string> = fetchLibrary
     0,
     motion.clips.findIndex((c) => c.name === 'Walk'),
   );
-  return openImport(motion, 'library', (i) => i === walk);
+  return openImport(motion, 'library', plan, (i) => i === walk);
 }
 
-async function fetchLibrary(): Promise<string> {
-  const response = await fetch(new URL(LIBRARY_URL, document.baseURI));
-  if (!response.ok) throw new Error(`HTTP ${response.status} for ${LIBRARY_URL}`);
+async function fetchLibrary(url: string): Promise<string> {
+  const response = await fetch(new URL(url, document.baseURI));
+  if (!response.ok) throw new Error(`HTTP ${response.status} for ${url}`);
   return response.text();
 }
 
-function openImport(motion: Motion, kind: PendingImport['kind'], chosen: (clip: number) => boolean): boolean {
+function openImport(
+  motion: Motion,
+  kind: PendingImport['kind'],
+  library: BodyPlan | null,
+  chosen: (clip: number) => boolean,
+): boolean {
   if (motion.clips.length === 0) return fail(`Cannot import animations from ${motion.name}: it has no animation clips`);
   let report: BoneMapReport;
   try {
@@ -108,6 +132,7 @@ function openImport(motion: Motion, kind: PendingImport['kind'], chosen: (clip: 
     pending: {
       motion,
       kind,
+      library,
       report,
       map: report.map,
       chosen: motion.clips.map((_, i) => chosen(i)),

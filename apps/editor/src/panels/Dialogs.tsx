@@ -161,9 +161,11 @@ export function ImportAnimationsDialog() {
   return (
     <Dialog label={title} onClose={cancelAnimationImport} initialFocus=".apply">
       <h2>
-        {kind === 'library'
-          ? 'Clip library: starter clips for humanoids (CC0)'
-          : `Import animations from ${motion.name}`}
+        {kind !== 'library'
+          ? `Import animations from ${motion.name}`
+          : pending.library === 'quadruped'
+            ? 'Clip library: starter clips for quadrupeds (CC0)'
+            : 'Clip library: starter clips for humanoids (CC0)'}
       </h2>
       <h3>Clips</h3>
       <ul aria-label={kind === 'library' ? 'Library clips' : 'Clips to import'} className="clip-choices">
