@@ -1,15 +1,24 @@
-// Fuzzes the glTF importer with mutated sample files: `npx tsx scripts/fuzz-gltf.ts [--count N] [--seed S]`
-// (also `npm run fuzz`). Each case runs the preflight, glTF-Transform's reader when the preflight passes, and
-// importGltf, in a worker thread with a time limit per stage (2 s of CPU time), so a hang is detected and
-// reported instead of blocking. Exit code 1 when any case crashed (an exception that is not a GltfError, or a glTF-Transform
-// exception the preflight let through) or hung. Replay one case with `--only INDEX` (same seed).
+// Fuzzes the importers with mutated files: `npx tsx scripts/fuzz-gltf.ts [--count N] [--seed S] [--formats
+// gltf,fbx,bvh]` (also `npm run fuzz`). The cases take the formats in turn (case i: the (i mod n)th format).
+// A glTF case (Khronos samples) runs the preflight, glTF-Transform's reader when the preflight passes, and
+// importGltf; an FBX or BVH case (the Blender-made test files) runs readFbx / readBvh and checks what it read
+// is finite and plays. Each runs in a worker thread with a time limit per stage (2 s of CPU time), so a hang is
+// detected and reported instead of blocking. Exit code 1 when any case crashed (an exception that is not a
+// GltfError / FbxError / BvhError, a glTF-Transform exception the preflight let through, a loader's complaint
+// about a file our checks passed, or an unusable model read) or hung. Replay one case with `--only INDEX` (same
+// seed and formats).
 import { Worker, isMainThread, parentPort, workerData } from 'node:worker_threads';
 import { pathToFileURL } from 'node:url';
 import type { Outcome, Stage } from '../packages/gltf-io/test/fixtures/broken/fuzz-case';
 
+export type FuzzFormat = 'gltf' | 'fbx' | 'bvh';
+export const FUZZ_FORMATS: readonly FuzzFormat[] = ['gltf', 'fbx', 'bvh'];
+
 export interface FuzzOptions {
   readonly count: number;
   readonly seed: number;
+  /** The formats the cases take in turn (default all three). */
+  readonly formats?: readonly FuzzFormat[];
   /** A stage using more CPU time than this is a hang (after one retry in a fresh worker). */
   readonly timeLimitMs?: number;
   readonly onProgress?: (done: number, count: number) => void;
@@ -31,7 +40,7 @@ export interface FuzzReport {
   readonly seed: number;
   readonly cases: number;
   readonly accepted: number;
-  /** GltfError codes and how often each came out. */
+  /** Error codes (glTF's bare, FBX's and BVH's as fbx:code, bvh:code) and how often each came out. */
   readonly rejected: Readonly<Record<string, number>>;
   readonly crashes: readonly FuzzFailure[];
   readonly hangs: readonly FuzzFailure[];
@@ -74,7 +83,9 @@ export async function runFuzz(options: FuzzOptions): Promise<FuzzReport> {
   const rssTimer = setInterval(sampleRss, 50);
 
   const started = performance.now();
-  const start = () => startWorker(seed, { hang: options.sabotageHang ?? -1, crash: options.sabotageCrash ?? -1 });
+  const formats = options.formats ?? FUZZ_FORMATS;
+  const start = () =>
+    startWorker(seed, formats, { hang: options.sabotageHang ?? -1, crash: options.sabotageCrash ?? -1 });
   let worker = await start();
   const baselineRss = process.memoryUsage().rss;
   try {
@@ -196,14 +207,14 @@ interface Sabotage {
   readonly crash: number;
 }
 
-function startWorker(seed: number, sabotage: Sabotage): Promise<Worker> {
+function startWorker(seed: number, formats: readonly FuzzFormat[], sabotage: Sabotage): Promise<Worker> {
   // The worker runs this TypeScript file: it registers tsx first, as the main thread was started with it.
   const bootstrap = `const { register } = await import(${JSON.stringify(import.meta.resolve('tsx/esm/api'))});
     register();
     await import(${JSON.stringify(import.meta.url)});`;
   const worker = new Worker(bootstrap, {
     eval: true,
-    workerData: { fuzzSeed: seed, sabotage },
+    workerData: { fuzzSeed: seed, formats, sabotage },
     // Bounded heap: an importer that allocates absurdly dies here (reported as a crash) instead of swapping.
     resourceLimits: { maxOldGenerationSizeMb: 1536 },
   });
@@ -215,43 +226,70 @@ function startWorker(seed: number, sabotage: Sabotage): Promise<Worker> {
   });
 }
 
-async function workerMain(seed: number, sabotage: Sabotage): Promise<void> {
+/** The mutant of case `index` and how to run it, for the formats in turn. */
+async function caseMaker(formats: readonly FuzzFormat[]) {
   const { loadSample, sampleNames } = await import('../packages/gltf-io/test/fixtures/broken/samples');
   const { mutant } = await import('../packages/gltf-io/test/fixtures/broken/mutate');
   const { runCase } = await import('../packages/gltf-io/test/fixtures/broken/fuzz-case');
-  const samples = sampleNames().map(loadSample);
-  // Warm up the code paths so the first cases are not timed with a cold JIT.
-  for (const sample of samples) {
-    await runCase(
-      sample.kind === 'glb'
-        ? { kind: 'glb', bytes: sample.bytes }
-        : { kind: 'gltf', text: sample.bytes, resources: new Map(sample.resources) },
-    );
-  }
+  const { motionMutant, motionSamples } = await import('../packages/gltf-io/test/fixtures/broken/mutateMotion');
+  const { runMotionCase } = await import('../packages/gltf-io/test/fixtures/broken/motion-case');
+  const gltf = formats.includes('gltf') ? sampleNames().map(loadSample) : [];
+  const motion = {
+    fbx: formats.includes('fbx') ? motionSamples('fbx') : [],
+    bvh: formats.includes('bvh') ? motionSamples('bvh') : [],
+  };
+  return {
+    /** Reads every sample unchanged, so that the first cases are not timed with a cold JIT. */
+    async warmUp() {
+      for (const sample of gltf)
+        await runCase(
+          sample.kind === 'glb'
+            ? { kind: 'glb', bytes: sample.bytes }
+            : { kind: 'gltf', text: sample.bytes, resources: new Map(sample.resources) },
+        );
+      for (const sample of [...motion.fbx, ...motion.bvh])
+        await runMotionCase(
+          sample.format === 'fbx'
+            ? { kind: 'fbx', bytes: sample.bytes }
+            : { kind: 'bvh', text: new TextDecoder().decode(sample.bytes) },
+        );
+    },
+    make(seed: number, index: number) {
+      const format = formats[index % formats.length];
+      if (format === 'gltf') {
+        const m = mutant(gltf, seed, index);
+        return { ...m, run: (onStage?: (stage: Stage) => void) => runCase(m.input, onStage) };
+      }
+      const m = motionMutant(motion[format], seed, index);
+      return { ...m, run: (onStage?: (stage: Stage) => void) => runMotionCase(m.input, onStage) };
+    },
+  };
+}
+
+async function workerMain(seed: number, formats: readonly FuzzFormat[], sabotage: Sabotage): Promise<void> {
+  const cases = await caseMaker(formats);
+  await cases.warmUp();
   const port = parentPort!;
   // A throw here must stay unhandled: it ends the worker, which the parent reports as the case's crash.
   port.on('message', ({ index }: ToWorker) => void runOne(index));
   async function runOne(index: number): Promise<void> {
     const t = performance.now();
-    const m = mutant(samples, seed, index);
+    const m = cases.make(seed, index);
     port.postMessage({ type: 'start', index, sample: m.sample, op: m.op, bytes: m.bytes } satisfies FromWorker);
     const onStage = (stage: Stage) => port.postMessage({ type: 'stage', index, stage } satisfies FromWorker);
     if (index === sabotage.hang) for (;;);
     if (index === sabotage.crash) throw new TypeError('sabotaged case');
-    const outcome = await runCase(m.input, onStage);
+    const outcome = await m.run(onStage);
     port.postMessage({ type: 'done', index, outcome, ms: performance.now() - t } satisfies FromWorker);
   }
   port.postMessage({ type: 'ready' } satisfies FromWorker);
 }
 
 /** Replays one case in this thread, printing what it did and what came out. */
-async function replay(seed: number, index: number): Promise<void> {
-  const { loadSample, sampleNames } = await import('../packages/gltf-io/test/fixtures/broken/samples');
-  const { mutant } = await import('../packages/gltf-io/test/fixtures/broken/mutate');
-  const { runCase } = await import('../packages/gltf-io/test/fixtures/broken/fuzz-case');
-  const m = mutant(sampleNames().map(loadSample), seed, index);
+async function replay(seed: number, index: number, formats: readonly FuzzFormat[]): Promise<void> {
+  const m = (await caseMaker(formats)).make(seed, index);
   console.log(`case ${index} (seed ${seed}): ${m.sample}: ${m.op}`);
-  console.log(JSON.stringify(await runCase(m.input, (stage) => console.log(`  ${stage}…`)), null, 2));
+  console.log(JSON.stringify(await m.run((stage) => console.log(`  ${stage}…`)), null, 2));
 }
 
 /** Checks the harness itself: a looping case is reported as a hang, a throwing one as a crash, the rest run. */
@@ -275,21 +313,34 @@ function flag(args: string[], name: string, fallback: number): number {
   return value;
 }
 
+function formatsFlag(args: string[]): readonly FuzzFormat[] {
+  const i = args.indexOf('--formats');
+  if (i < 0) return FUZZ_FORMATS;
+  const list = (args[i + 1] ?? '').split(',');
+  if (list.length === 0 || !list.every((f): f is FuzzFormat => (FUZZ_FORMATS as readonly string[]).includes(f))) {
+    console.error(`--formats takes a comma-separated list of ${FUZZ_FORMATS.join(', ')}`);
+    process.exit(2);
+  }
+  return list;
+}
+
 async function main(): Promise<void> {
   const args = process.argv.slice(2);
   if (args.includes('--help')) {
     console.log(
-      'usage: npx tsx scripts/fuzz-gltf.ts [--count N=1000] [--seed S=1] [--time-limit MS=2000] [--only INDEX] [--selftest]',
+      'usage: npx tsx scripts/fuzz-gltf.ts [--count N=1000] [--seed S=1] [--formats gltf,fbx,bvh] [--time-limit MS=2000] [--only INDEX] [--selftest]',
     );
     return;
   }
   const seed = flag(args, '--seed', 1);
-  if (args.includes('--only')) return replay(seed, flag(args, '--only', 0));
+  const formats = formatsFlag(args);
+  if (args.includes('--only')) return replay(seed, flag(args, '--only', 0), formats);
   if (args.includes('--selftest')) return selftest(seed);
   const count = flag(args, '--count', 1000);
   const report = await runFuzz({
     count,
     seed,
+    formats,
     timeLimitMs: flag(args, '--time-limit', 2000),
     onProgress: (done) => {
       if (done % 100 === 0) process.stderr.write(`  ${done}/${count}\n`);
@@ -300,10 +351,10 @@ async function main(): Promise<void> {
     .map(([code, n]) => `${code} ${n}`)
     .join(', ');
   console.log(
-    `fuzz-gltf: seed ${report.seed}, ${report.cases} cases in ${report.seconds.toFixed(1)} s (slowest ${report.slowestMs.toFixed(0)} ms)`,
+    `fuzz-gltf: seed ${report.seed}, ${report.cases} cases (${formats.join(', ')}) in ${report.seconds.toFixed(1)} s (slowest ${report.slowestMs.toFixed(0)} ms)`,
   );
   console.log(
-    `  accepted ${report.accepted}; rejected with GltfError ${report.cases - report.accepted - report.crashes.length - report.hangs.length} (${codes})`,
+    `  accepted ${report.accepted}; rejected with a typed error ${report.cases - report.accepted - report.crashes.length - report.hangs.length} (${codes})`,
   );
   console.log(`  crashes ${report.crashes.length}, hangs ${report.hangs.length}`);
   console.log(
@@ -313,14 +364,16 @@ async function main(): Promise<void> {
     console.log(
       `  ${report.crashes.includes(f) ? 'CRASH' : 'HANG'} case ${f.index} (${f.sample}: ${f.op}) in ${f.stage}: ${f.message}`,
     );
-    console.log(`    replay: npx tsx scripts/fuzz-gltf.ts --seed ${report.seed} --only ${f.index}`);
+    console.log(
+      `    replay: npx tsx scripts/fuzz-gltf.ts --seed ${report.seed} --formats ${formats.join()} --only ${f.index}`,
+    );
   }
   process.exitCode = report.crashes.length + report.hangs.length > 0 ? 1 : 0;
 }
 
 if (!isMainThread && (workerData as { fuzzSeed?: number } | null)?.fuzzSeed !== undefined) {
-  const data = workerData as { fuzzSeed: number; sabotage: Sabotage };
-  await workerMain(data.fuzzSeed, data.sabotage);
+  const data = workerData as { fuzzSeed: number; formats: readonly FuzzFormat[]; sabotage: Sabotage };
+  await workerMain(data.fuzzSeed, data.formats, data.sabotage);
 } else if (isMainThread && process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {
   await main();
 }

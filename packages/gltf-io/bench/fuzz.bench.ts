@@ -1,6 +1,7 @@
-// gltf.fuzz: 1,000 mutated sample files through preflight, glTF-Transform and importGltf, each supervised in a
-// worker with a 2 s limit per stage. `ours` is crashes + hangs (failures, lower is better; 0 is the target);
-// there is no peer. The note carries cases/s and the peak RSS growth.
+// gltf.fuzz: 1,000 mutated files (the glTF samples through preflight, glTF-Transform and importGltf; the FBX and
+// BVH test files through readFbx / readBvh; in turn), each supervised in a worker with a 2 s limit per stage.
+// `ours` is crashes + hangs (failures, lower is better; 0 is the target); there is no peer. The note carries
+// cases/s and the peak RSS growth.
 import type { Benchmark } from '../../../scripts/bench-types';
 import { runFuzz } from '../../../scripts/fuzz-gltf';
 

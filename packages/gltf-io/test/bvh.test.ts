@@ -106,6 +106,13 @@ describe('readBvh', () => {
     ['absurd frame count', good.replace('Frames: 31', 'Frames: 99999999999'), /too many|more than|ends after/],
     ['negative frame time', good.replace('Frame Time: 0.033333', 'Frame Time: -1'), /Frame Time/],
     ['a row too short', good.replace(/\n(0\.000000 95\.000000) /, '\n'), /MOTION frame 0 .*values, the joints have/],
+    // Two braces on one line: three.js's BVHLoader compares whole lines, and took "} }" for a joint (a TypeError).
+    ['two closing braces on one line', good.replace(/\}\n(\s*)\}/, '} }'), /HIERARCHY line \d+: expected "}" alone/],
+    [
+      'two opening braces on one line',
+      good.replace('JOINT Spine\n\t{', 'JOINT Spine\n\t{ {'),
+      /joint "Spine": .*"\{" alone/,
+    ],
   ];
   for (const [label, bvh, message] of broken) {
     it(`refuses ${label}, naming the part`, async () => {

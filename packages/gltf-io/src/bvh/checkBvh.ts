@@ -41,6 +41,8 @@ const MAX_VALUES = 100_000_000;
 const MAX_MAGNITUDE = 1e7;
 const sane = (v: number) => Number.isFinite(v) && Math.abs(v) <= MAX_MAGNITUDE;
 
+const isAlone = (words: readonly string[], word: string) => words.length === 1 && words[0] === word;
+
 /** Checks the whole file; returns its hierarchy and counts, or throws a BvhError naming the part. */
 export function checkBvh(text: string): BvhLayout {
   const lines = text.split(/\r\n|\r|\n/);
@@ -59,7 +61,7 @@ export function checkBvh(text: string): BvhLayout {
     return line;
   };
 
-  if (expectLine('header', '"HIERARCHY"').words[0] !== 'HIERARCHY')
+  if (!isAlone(expectLine('header', '"HIERARCHY"').words, 'HIERARCHY'))
     throw new BvhError('bad-structure', 'header', 'the file does not start with HIERARCHY');
   const joints: BvhJoint[] = [];
   const open: number[] = [];
@@ -90,8 +92,9 @@ export function checkBvh(text: string): BvhLayout {
     const part = name === null ? `End Site (line ${line})` : `joint "${name}"`;
     if (joints.length >= MAX_JOINTS) throw new BvhError('too-large', part, `more than ${MAX_JOINTS} joints`);
     if (open.length >= MAX_DEPTH) throw new BvhError('too-large', part, `nested deeper than ${MAX_DEPTH}`);
-    if (expectLine(part, '"{"').words[0] !== '{')
-      throw new BvhError('bad-structure', part, 'expected "{" on the line after its name');
+    // Braces stand alone on their lines, as BVH readers (three.js's among them) compare whole lines.
+    if (!isAlone(expectLine(part, '"{"').words, '{'))
+      throw new BvhError('bad-structure', part, 'expected "{" alone on the line after its name');
     const offsetLine = expectLine(part, 'OFFSET');
     if (offsetLine.words[0] !== 'OFFSET' || offsetLine.words.length !== 4)
       throw new BvhError('bad-structure', part, 'expected "OFFSET x y z"');
@@ -123,6 +126,8 @@ export function checkBvh(text: string): BvhLayout {
     // Close every block that ends here; stop at the next child, or at MOTION once the root is closed.
     let line2 = expectLine(part, 'a JOINT, End Site or "}"');
     while (line2.words[0] === '}') {
+      if (!isAlone(line2.words, '}'))
+        throw new BvhError('bad-structure', `HIERARCHY line ${line2.line}`, 'expected "}" alone on its line');
       open.pop();
       if (open.length === 0) break;
       line2 = expectLine('HIERARCHY', '"}"');
@@ -132,7 +137,7 @@ export function checkBvh(text: string): BvhLayout {
   }
 
   const motion = expectLine('MOTION', 'MOTION');
-  if (motion.words[0] !== 'MOTION')
+  if (!isAlone(motion.words, 'MOTION'))
     throw new BvhError('bad-structure', `line ${motion.line}`, `expected MOTION, found "${motion.words[0]}"`);
   const framesLine = expectLine('MOTION', '"Frames: N"').words;
   const frames = Number(framesLine[1]);
