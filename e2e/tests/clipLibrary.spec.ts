@@ -113,3 +113,31 @@ test('the Library walk on the bound humanoid template: previewed, applied, expor
     rmSync(dir, { recursive: true, force: true });
   }
 });
+
+test('the Library on a quadruped template offers the quadruped clips, and Apply adds the trot', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openEditor(page, APP);
+  await page.getByLabel('Open sample').selectOption({ label: 'Unrigged sample' });
+  await expect(page.getByRole('status').filter({ hasText: 'Opened unrigged-humanoid' })).toBeVisible();
+  await page.getByLabel('Add template…').selectOption({ label: 'Quadruped' });
+  const undo = page.getByRole('button', { name: 'Undo' });
+  await expect(undo).toHaveAttribute('title', /Add quadruped template/);
+
+  await page.getByRole('button', { name: 'Library…' }).click();
+  const dialog = page.getByRole('dialog', { name: 'Clip library' });
+  await expect(dialog.getByRole('heading', { name: 'Clip library: starter clips for quadrupeds (CC0)' })).toBeVisible();
+  const clips = dialog.getByRole('list', { name: 'Library clips' });
+  for (const name of ['Idle', 'Walk', 'Trot', 'Sit']) await expect(clips).toContainText(name);
+  await expect(clips).not.toContainText('Wave');
+  await expect(dialog.getByLabel('Add Walk')).toBeChecked();
+  // Every bone of the template is mapped (the mesh's own node stays unmapped).
+  await expect(dialog.getByRole('heading', { name: /Bone map: 19 mapped, 1 unmapped/ })).toBeVisible();
+  await expect(dialog.getByRole('status')).toContainText('Playing Walk on your rig');
+  await dialog.getByLabel('Add Walk').uncheck();
+  await dialog.getByLabel('Add Trot').check();
+  await expect(dialog.getByRole('status')).toContainText('Playing Trot on your rig');
+  await dialog.getByRole('button', { name: 'Apply' }).click();
+  await expect(dialog).toHaveCount(0);
+  await expect(undo).toHaveAttribute('title', /Import animation "Trot"/);
+  await expect(page.getByLabel('Clip', { exact: true }).locator('option:checked')).toHaveText('Trot');
+});
