@@ -83,6 +83,56 @@ test('8 influences (two JOINTS/WEIGHTS sets) skin like the CPU, LBS and DQS', as
   expect(r.dqs.iou).toBeGreaterThanOrEqual(0.99);
 });
 
+test('the skinning shader reads only the weight slots the data uses (1, 2, 4 or 8), and skins like the CPU', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    const bend = () => {
+      for (let b = 1; b < 6; b++) h.rotateBone(`B${b}`, [0, 0, 1], 20);
+      h.frame();
+      return { lbs: h.silhouetteIoU('linear').iou, dqs: h.silhouetteIoU('dualQuaternion').iou };
+    };
+    const cases: Record<string, { slots: number[][]; lbs: number; dqs: number }> = {};
+    const run = (name: string, load: () => void) => {
+      load();
+      cases[name] = { ...bend(), slots: h.shaderInfluences() };
+    };
+    // Hard weights: every vertex on one bone, the weight in the first slot.
+    run('one', () => h.loadCylinder({ bones: 6, blend: 0 }));
+    // Blends between the two nearest bones.
+    run('two', () => h.loadCylinder({ bones: 6 }));
+    // The same blend with the first slot's weight moved to the fourth: the shader must read 4 slots.
+    run('fourth', () => h.loadCylinderInSlot({ bones: 6 }, 3));
+    run('eight', () => h.loadCylinder({ bones: 6, influences: 8 }));
+    // 8 slots in the file, the weight on the second set alone.
+    run('fifth', () => h.loadCylinderInSlot({ bones: 6, influences: 8, blend: 0 }, 4));
+    return cases;
+  });
+  expect(r.one.slots).toEqual([[1]]);
+  expect(r.two.slots).toEqual([[2]]);
+  expect(r.fourth.slots).toEqual([[4]]);
+  expect(r.eight.slots).toEqual([[8]]);
+  expect(r.fifth.slots).toEqual([[8]]);
+  for (const c of Object.values(r)) {
+    expect(c.lbs).toBeGreaterThanOrEqual(0.99);
+    expect(c.dqs).toBeGreaterThanOrEqual(0.99);
+  }
+});
+
+test('a rig of more joints than one block of the joint texture (1,500) skins like the CPU', async () => {
+  const r = await page.evaluate(() => {
+    const h = window.harness;
+    h.loadCylinder({ bones: 1500, rings: 600, segments: 10 });
+    for (let b = 1; b < 1500; b++) h.rotateBone(`B${b}`, [0, 0, 1], 0.18);
+    h.frame();
+    return { lbs: h.silhouetteIoU('linear'), dqs: h.silhouetteIoU('dualQuaternion'), error: h.glError() };
+  });
+  // Joints 1,024 and above are in the texture's second block of columns.
+  expect(r.lbs.a).toBeGreaterThan(1500);
+  expect(r.lbs.iou).toBeGreaterThanOrEqual(0.99);
+  expect(r.dqs.iou).toBeGreaterThanOrEqual(0.99);
+  expect(r.error).toBe(0);
+});
+
 test('8 morph targets deform on the GPU as on the CPU', async () => {
   const r = await page.evaluate(() => {
     const h = window.harness;

@@ -89,6 +89,32 @@ const harness = {
   loadCylinder(options: CylinderOptions = {}): DocumentInfo {
     return use(cylinder(options));
   },
+  /**
+   * The cylinder with each vertex's first joint and weight moved to weight slot `slot` (the slot it had there
+   * moved to the first): the same skin in other slots, so the picture must not change.
+   */
+  loadCylinderInSlot(options: CylinderOptions, slot: number): DocumentInfo {
+    const base = cylinder(options);
+    const meshes = base.meshes.map((mesh) => ({
+      ...mesh,
+      primitives: mesh.primitives.map((p) => {
+        if (!p.skin) return p;
+        const k = p.skin.influences;
+        const joints = p.skin.joints.slice();
+        const weights = p.skin.weights.slice();
+        for (let v = 0; v < p.vertexCount; v++) {
+          [joints[k * v], joints[k * v + slot]] = [joints[k * v + slot], joints[k * v]];
+          [weights[k * v], weights[k * v + slot]] = [weights[k * v + slot], weights[k * v]];
+        }
+        return { ...p, skin: { ...p.skin, joints, weights } };
+      }),
+    }));
+    return use({ ...base, meshes });
+  },
+  /** The weight slots the renderer's skinning shader reads, per mesh and primitive. */
+  shaderInfluences(): number[][] {
+    return renderer.shaderInfluences();
+  },
   loadBox(): DocumentInfo {
     return use(rigidBox());
   },

@@ -17,6 +17,7 @@ import { layoutGizmo } from './gizmo/layout';
 import { octahedron, sphere, stick } from './gpu/shapes';
 import { MAX_MORPH_TARGETS, MESH_ATTRIBUTES, ShadeMode, SkinMode, type MeshVariant } from './gpu/meshShader';
 import { FULL_VARIANT, MeshPrograms } from './gpu/meshPrograms';
+import { matricesToAffine } from './gpu/skinTexture';
 import {
   boneFragmentShader,
   boneVertexShader,
@@ -426,9 +427,8 @@ export class Renderer {
           u.u_joints = inst.dualQuaternions.texture;
           skinMode = SkinMode.DualQuaternion;
         } else {
-          inst.matrices.upload(
-            matrices.length === 16 * inst.jointCount ? matrices : matrices.subarray(0, 16 * inst.jointCount),
-          );
+          matricesToAffine(matrices, inst.jointCount, inst.affineScratch);
+          inst.matrices.upload(inst.affineScratch);
           u.u_joints = inst.matrices.texture;
           skinMode = SkinMode.Linear;
         }
@@ -464,7 +464,7 @@ export class Renderer {
         else gl.enable(gl.CULL_FACE);
         const variant = this.variant;
         variant.skin = prim.influences ? skinMode : SkinMode.None;
-        variant.eight = prim.influences === 8;
+        variant.influences = prim.influences ? prim.usedInfluences : 1;
         variant.morph = prim.morphCount > 0;
         variant.shade = !prim.influences && mode === ShadeMode.WeightAll ? ShadeMode.Lit : mode;
         variant.flat = view.flatShading || !primitive.normals;
@@ -687,7 +687,7 @@ export class Renderer {
           else gl.enable(gl.CULL_FACE);
           const variant = this.variant;
           variant.skin = prim.influences ? skinMode : SkinMode.None;
-          variant.eight = prim.influences === 8;
+          variant.influences = prim.influences ? prim.usedInfluences : 1;
           variant.morph = prim.morphCount > 0;
           variant.shade = ShadeMode.Ghost;
           variant.flat = view.flatShading || !primitive.normals;
@@ -721,6 +721,11 @@ export class Renderer {
     gpu.motionPaths.draw(paths, this.camera.viewProjection, mat4.identity(this.scratchModel), dpr);
     gl.disable(gl.BLEND);
     gl.enable(gl.DEPTH_TEST);
+  }
+
+  /** The weight slots the skinning shader reads, per mesh and primitive (0: not skinned), for tests. */
+  shaderInfluences(): number[][] {
+    return (this.docGpu?.primitives ?? []).map((mesh) => mesh.map((p) => (p.influences ? p.usedInfluences : 0)));
   }
 
   /** How many ghost joint textures were uploaded since the renderer was created (re-sampling costs, for tests). */

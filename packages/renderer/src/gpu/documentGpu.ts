@@ -5,7 +5,7 @@ import type * as twgl from 'twgl.js';
 import type { Image, Primitive, RigDocument, Skin } from '@bonework/skeleton';
 import { DUAL_QUATERNION_FLOATS } from './dualQuaternion';
 import { PrimitiveGpu } from './primitiveGpu';
-import { SkinTexture } from './skinTexture';
+import { AFFINE_TEXELS, SkinTexture } from './skinTexture';
 
 /** GPU state of one skinned instance. */
 export interface InstanceGpu {
@@ -15,6 +15,8 @@ export interface InstanceGpu {
   readonly matrices: SkinTexture | null;
   readonly dualQuaternions: SkinTexture | null;
   readonly dqScratch: Float32Array;
+  /** The skin matrices as 3×4 affine rows, as the linear shader reads them (reused every frame). */
+  readonly affineScratch: Float32Array;
   readonly jointIndex: ReadonlyMap<string, number>;
 }
 
@@ -227,9 +229,10 @@ function createInstanceGpu(gl: WebGL2RenderingContext, skin: Skin | null, node: 
     node,
     skin,
     jointCount,
-    matrices: skin ? new SkinTexture(gl, 4 * jointCount) : null,
-    dualQuaternions: skin ? new SkinTexture(gl, (DUAL_QUATERNION_FLOATS / 4) * jointCount) : null,
+    matrices: skin ? new SkinTexture(gl, jointCount, AFFINE_TEXELS) : null,
+    dualQuaternions: skin ? new SkinTexture(gl, jointCount, DUAL_QUATERNION_FLOATS / 4) : null,
     dqScratch: new Float32Array(DUAL_QUATERNION_FLOATS * jointCount),
+    affineScratch: new Float32Array(4 * AFFINE_TEXELS * jointCount),
     jointIndex: new Map(skin ? skin.joints.map((name, j) => [name, j]) : []),
   };
 }

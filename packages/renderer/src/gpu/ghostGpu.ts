@@ -4,13 +4,14 @@
 import type { GhostView } from '../types';
 import { DUAL_QUATERNION_FLOATS, matricesToDualQuaternions } from './dualQuaternion';
 import type { InstanceGpu } from './documentGpu';
-import { SkinTexture } from './skinTexture';
+import { AFFINE_TEXELS, matricesToAffine, SkinTexture } from './skinTexture';
 
 interface Slot {
   /** The document's instances the textures were made for. */
   instances: readonly InstanceGpu[];
   textures: (SkinTexture | null)[];
   dqScratch: Float32Array[];
+  affineScratch: Float32Array[];
   version: number;
   /** Dual quaternions uploaded, per instance (the view's skinning method). */
   dq: boolean[];
@@ -38,9 +39,10 @@ export class GhostGpu {
       if (slot) disposeSlot(slot);
       slot = this.slots[g] = {
         instances,
-        // 5 texels per joint hold a dual quaternion and its stretch, or a matrix in 4 of them.
-        textures: instances.map((inst) => (inst.jointCount > 0 ? new SkinTexture(this.gl, 5 * inst.jointCount) : null)),
+        // Made on the first upload, with the layout of the skinning method (3 or 5 texels per joint).
+        textures: instances.map(() => null),
         dqScratch: instances.map((inst) => new Float32Array(DUAL_QUATERNION_FLOATS * inst.jointCount)),
+        affineScratch: instances.map((inst) => new Float32Array(4 * AFFINE_TEXELS * inst.jointCount)),
         version: Number.NaN,
         dq: [],
       };
@@ -50,14 +52,20 @@ export class GhostGpu {
       slot.version = ghost.version;
       slot.dq = [...dq];
       instances.forEach((inst, i) => {
-        const texture = slot.textures[i];
         const matrices = ghost.skinMatrices[i];
-        if (!texture || !matrices || matrices.length < 16 * inst.jointCount) return;
+        if (inst.jointCount === 0 || !matrices || matrices.length < 16 * inst.jointCount) return;
+        const texels = dq[i] ? DUAL_QUATERNION_FLOATS / 4 : AFFINE_TEXELS;
+        let texture = slot.textures[i];
+        if (texture?.texelsPerJoint !== texels) {
+          texture?.dispose();
+          texture = slot.textures[i] = new SkinTexture(this.gl, inst.jointCount, texels);
+        }
         if (dq[i]) {
           matricesToDualQuaternions(matrices, inst.jointCount, slot.dqScratch[i]);
           texture.upload(slot.dqScratch[i]);
         } else {
-          texture.upload(matrices.subarray(0, 16 * inst.jointCount));
+          matricesToAffine(matrices, inst.jointCount, slot.affineScratch[i]);
+          texture.upload(slot.affineScratch[i]);
         }
         this.uploads++;
       });

@@ -5,7 +5,7 @@ import { MESH_ATTRIBUTES, meshShaderSources, ShadeMode, SkinMode, type MeshVaria
 /** Uses every attribute, so VAOs made with it bind all of a primitive's buffers. */
 export const FULL_VARIANT: MeshVariant = {
   skin: SkinMode.Linear,
-  eight: true,
+  influences: 8,
   morph: true,
   shade: ShadeMode.Lit,
   flat: false,
@@ -18,7 +18,8 @@ export class MeshPrograms {
   constructor(private readonly gl: WebGL2RenderingContext) {}
 
   get(v: MeshVariant): twgl.ProgramInfo {
-    const key = v.skin | (+v.eight << 2) | (+v.morph << 3) | (v.shade << 4) | (+v.flat << 7) | (+v.texture << 8);
+    const slots = v.influences === 1 ? 0 : v.influences === 2 ? 1 : v.influences === 4 ? 2 : 3;
+    const key = v.skin | (slots << 2) | (+v.morph << 4) | (v.shade << 5) | (+v.flat << 8) | (+v.texture << 9);
     let program = this.cache.get(key);
     if (!program) {
       let log = '';

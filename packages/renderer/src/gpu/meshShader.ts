@@ -1,6 +1,8 @@
 // The skinned-mesh program: morph targets, then linear or dual-quaternion skinning, then the node matrix.
 // One source, compiled into variants by #define (see MeshPrograms): SwiftShader, and GPUs generally, run
 // both sides of a branch on a uniform, so a variant per feature set is much faster than uniform switches.
+import { JOINT_ROW_SHIFT, JOINT_ROWS } from './skinTexture';
+
 export const MAX_MORPH_TARGETS = 64;
 
 /** Fixed attribute locations, shared by every variant so one VAO per primitive serves them all. */
@@ -42,8 +44,8 @@ in vec4 a_weights1;
 uniform mat4 u_model;          // N: world matrix of the mesh's node
 uniform mat3 u_normalMatrix;   // inverse transpose of N
 uniform mat4 u_viewProjection;
-uniform sampler2D u_joints;    // matrices (4 texels each) or dual quaternion + stretch (5 texels each)
-uniform int u_morphCount;       // SKIN_MODE 0 none, 1 linear, 2 dual quaternion; EIGHT: 8 influences; MORPH
+uniform sampler2D u_joints;    // 3×4 affine matrices (3 texels each) or dual quaternion + stretch (5 texels each)
+uniform int u_morphCount;       // SKIN_MODE 0 none, 1 linear, 2 dual quaternion; INFLUENCES 1, 2, 4 or 8; MORPH
 uniform float u_morphWeights[${MAX_MORPH_TARGETS}];
 uniform sampler2DArray u_morphs; // layer 2t: position deltas of target t, 2t+1: normal deltas
 uniform int u_weightJoint;     // joint whose weight the heat-map shows (-1: none)
@@ -55,13 +57,13 @@ out vec2 v_uv;
 out float v_weight;
 out vec3 v_boneColor;
 
-vec4 jointTexel(int i) {
-  return texelFetch(u_joints, ivec2(i % 1024, i / 1024), 0);
+// Joint j's first texel (see SkinTexture): a shift and a mask, computed once per influence.
+ivec2 jointAddress(uint j, int texels) {
+  return ivec2(int(j >> ${JOINT_ROW_SHIFT}u) * texels, int(j & ${JOINT_ROWS - 1}u));
 }
 
-mat4 jointMatrix(uint j) {
-  int i = int(j) * 4;
-  return mat4(jointTexel(i), jointTexel(i + 1), jointTexel(i + 2), jointTexel(i + 3));
+vec4 jointTexel(ivec2 address, int k) {
+  return texelFetch(u_joints, address + ivec2(k, 0), 0);
 }
 
 vec3 boneColor(uint j) {
@@ -71,17 +73,27 @@ vec3 boneColor(uint j) {
   return mix(vec3(1.0), k, 0.85);
 }
 
-void accumulateLinear(uvec4 joints, vec4 weights, inout mat4 m) {
-  m += jointMatrix(joints.x) * weights.x + jointMatrix(joints.y) * weights.y
-     + jointMatrix(joints.z) * weights.z + jointMatrix(joints.w) * weights.w;
+// Linear skinning blends the 3×4 affine rows of the joints' matrices (3 texels each).
+void accumulateLinear(uint j, float w, inout vec4 r0, inout vec4 r1, inout vec4 r2) {
+  ivec2 a = jointAddress(j, 3);
+  r0 += jointTexel(a, 0) * w;
+  r1 += jointTexel(a, 1) * w;
+  r2 += jointTexel(a, 2) * w;
+}
+
+void accumulateLinear4(uvec4 joints, vec4 weights, inout vec4 r0, inout vec4 r1, inout vec4 r2) {
+  accumulateLinear(joints.x, weights.x, r0, r1, r2);
+  accumulateLinear(joints.y, weights.y, r0, r1, r2);
+  accumulateLinear(joints.z, weights.z, r0, r1, r2);
+  accumulateLinear(joints.w, weights.w, r0, r1, r2);
 }
 
 void accumulateDual(uint j, float w, vec4 pivot, inout vec4 real, inout vec4 dual, inout mat3 stretch) {
   if (w == 0.0) return;
-  int i = int(j) * 5;
-  vec4 r = jointTexel(i);
-  vec4 d = jointTexel(i + 1);
-  stretch += mat3(jointTexel(i + 2).xyz, jointTexel(i + 3).xyz, jointTexel(i + 4).xyz) * w;
+  ivec2 a = jointAddress(j, 5);
+  vec4 r = jointTexel(a, 0);
+  vec4 d = jointTexel(a, 1);
+  stretch += mat3(jointTexel(a, 2).xyz, jointTexel(a, 3).xyz, jointTexel(a, 4).xyz) * w;
   // Antipodality: q and -q are the same rotation; blend along the shorter arc from the pivot.
   float wq = dot(r, pivot) < 0.0 ? -w : w;
   real += r * wq;
@@ -123,34 +135,50 @@ void main() {
   v_weight = u_rigidWeight;
 #elif SHADE == 2
   v_weight = jointWeight(a_joints0, a_weights0);
-#if EIGHT
+#if INFLUENCES == 8
   v_weight += jointWeight(a_joints1, a_weights1);
 #endif
 #elif SHADE == 3
   v_boneColor = boneColor(a_joints0.x) * a_weights0.x + boneColor(a_joints0.y) * a_weights0.y
               + boneColor(a_joints0.z) * a_weights0.z + boneColor(a_joints0.w) * a_weights0.w;
-#if EIGHT
+#if INFLUENCES == 8
   v_boneColor += boneColor(a_joints1.x) * a_weights1.x + boneColor(a_joints1.y) * a_weights1.y
                + boneColor(a_joints1.z) * a_weights1.z + boneColor(a_joints1.w) * a_weights1.w;
 #endif
 #endif
 
 #if SKIN_MODE == 1
-  mat4 m = mat4(0.0);
-  accumulateLinear(a_joints0, a_weights0, m);
-#if EIGHT
-  accumulateLinear(a_joints1, a_weights1, m);
+  // Only the slots the primitive's data uses (INFLUENCES, see usedInfluences): the others weigh exactly 0.
+  vec4 r0 = vec4(0.0), r1 = vec4(0.0), r2 = vec4(0.0);
+#if INFLUENCES == 1
+  accumulateLinear(a_joints0.x, a_weights0.x, r0, r1, r2);
+#elif INFLUENCES == 2
+  accumulateLinear(a_joints0.x, a_weights0.x, r0, r1, r2);
+  accumulateLinear(a_joints0.y, a_weights0.y, r0, r1, r2);
+#else
+  accumulateLinear4(a_joints0, a_weights0, r0, r1, r2);
 #endif
-  position = (m * vec4(position, 1.0)).xyz;
-  normal = mat3(m) * normal;
+#if INFLUENCES == 8
+  accumulateLinear4(a_joints1, a_weights1, r0, r1, r2);
+#endif
+  vec4 p = vec4(position, 1.0);
+  position = vec3(dot(r0, p), dot(r1, p), dot(r2, p));
+  normal = vec3(dot(r0.xyz, normal), dot(r1.xyz, normal), dot(r2.xyz, normal));
 #elif SKIN_MODE == 2
   // Stretch (scale/shear) blended linearly and applied first, then the blended rigid motion.
-  vec4 pivot = jointTexel(int(a_joints0.x) * 5);
+  vec4 pivot = jointTexel(jointAddress(a_joints0.x, 5), 0);
   vec4 real = vec4(0.0);
   vec4 dual = vec4(0.0);
   mat3 stretch = mat3(0.0);
+#if INFLUENCES == 1
+  accumulateDual(a_joints0.x, a_weights0.x, pivot, real, dual, stretch);
+#elif INFLUENCES == 2
+  accumulateDual(a_joints0.x, a_weights0.x, pivot, real, dual, stretch);
+  accumulateDual(a_joints0.y, a_weights0.y, pivot, real, dual, stretch);
+#else
   accumulateDual4(a_joints0, a_weights0, pivot, real, dual, stretch);
-#if EIGHT
+#endif
+#if INFLUENCES == 8
   accumulateDual4(a_joints1, a_weights1, pivot, real, dual, stretch);
 #endif
   float len = length(real);
@@ -241,7 +269,8 @@ void main() {
 
 export interface MeshVariant {
   readonly skin: SkinMode;
-  readonly eight: boolean;
+  /** Weight slots the primitive's data uses: 1, 2, 4 or 8 (see usedInfluences). */
+  readonly influences: 1 | 2 | 4 | 8;
   readonly morph: boolean;
   readonly shade: ShadeMode;
   readonly flat: boolean;
@@ -251,7 +280,7 @@ export interface MeshVariant {
 /** Vertex and fragment sources of one variant. */
 export function meshShaderSources(v: MeshVariant): [string, string] {
   const defines =
-    `#version 300 es\n#define SKIN_MODE ${v.skin}\n#define EIGHT ${+v.eight}\n#define MORPH ${+v.morph}\n` +
+    `#version 300 es\n#define SKIN_MODE ${v.skin}\n#define INFLUENCES ${v.influences}\n#define MORPH ${+v.morph}\n` +
     `#define SHADE ${v.shade}\n#define FLAT ${+v.flat}\n#define TEXTURE ${+v.texture}\n`;
   return [defines + meshVertexShader, defines + meshFragmentShader];
 }

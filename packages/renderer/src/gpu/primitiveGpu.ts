@@ -2,6 +2,7 @@
 import * as twgl from 'twgl.js';
 import type { Primitive, SkinWeights } from '@bonework/skeleton';
 import { MORPH_TEXTURE_WIDTH } from './meshShader';
+import { usedInfluences, type InfluenceCount } from './influences';
 
 export class PrimitiveGpu {
   readonly triangles: twgl.VertexArrayInfo;
@@ -10,6 +11,8 @@ export class PrimitiveGpu {
   readonly morphTexture: WebGLTexture | null;
   readonly morphCount: number;
   readonly influences: 0 | 4 | 8;
+  /** The weight slots the shader reads (see usedInfluences): grows when painting weighs a higher slot. */
+  usedInfluences: InfluenceCount;
   /** The skin weights the buffers hold (replaced, never edited in place: see @bonework/skeleton). */
   skin: SkinWeights | null;
   private readonly jointBuffer: WebGLBuffer | null;
@@ -24,6 +27,7 @@ export class PrimitiveGpu {
     const n = primitive.vertexCount;
     const skin = primitive.skin;
     this.influences = skin ? skin.influences : 0;
+    this.usedInfluences = skin ? usedInfluences(skin) : 1;
     this.skin = skin;
     const arrays: twgl.Arrays = {
       a_position: { numComponents: 3, data: primitive.positions },
@@ -111,6 +115,10 @@ export class PrimitiveGpu {
     const gl = this.gl;
     const skin = primitive.skin;
     if (!skin || !this.jointBuffer || !this.weightBuffer) return;
+    // A whole new skin may use fewer slots; a range only adds to what the rest of the vertices use.
+    const whole = first === 0 && count >= primitive.vertexCount;
+    const used = usedInfluences(skin, first, count);
+    this.usedInfluences = whole ? used : (Math.max(this.usedInfluences, used) as InfluenceCount);
     this.skin = skin;
     const k = skin.influences;
     gl.bindBuffer(gl.ARRAY_BUFFER, this.jointBuffer);
