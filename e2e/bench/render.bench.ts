@@ -1,7 +1,7 @@
 // Renderer frame times in headless Chromium (SwiftShader, the flags of e2e/playwright.config.ts):
 // Fox and BrainStem animated, and a 100k-vertex 200-bone synthetic rig, ours vs three.js in the same run.
 // SwiftShader rasterizes on the CPU, so these figures are dominated by it, not by a real GPU.
-import { chromium, type Browser } from '@playwright/test';
+import { chromium, type Browser, type CDPSession, type Page } from '@playwright/test';
 import { createServer, type ViteDevServer } from 'vite';
 import { fileURLToPath } from 'node:url';
 import type { AddressInfo } from 'node:net';
@@ -9,6 +9,7 @@ import config from '../playwright.config';
 import type { Benchmark, BenchResult } from '../../scripts/bench-types';
 
 const FRAMES = 40;
+const BATCHES = 7;
 
 interface Session {
   readonly server: ViteDevServer;
@@ -57,25 +58,63 @@ async function close(): Promise<void> {
   await server.close();
 }
 
-/** Mean frame time of one engine on one model, in a fresh page. */
-async function frameTime(engine: 'ours' | 'three', model: string): Promise<number> {
+/** A fresh bench page set up for one engine and model. */
+async function benchPage(engine: 'ours' | 'three', model: string): Promise<Page> {
   const { browser, base } = await open();
   const page = await browser.newPage({ viewport: { width: 600, height: 600 } });
-  try {
-    // A first load may be cut short by Vite re-optimizing dependencies (it reloads the page): retry once.
-    for (let attempt = 0; ; attempt++) {
-      try {
-        await page.goto(`${base}/renderer-bench.html`, { waitUntil: 'networkidle', timeout: 120_000 }); // Vite transforms on first load: slow on a loaded machine
-        await page.waitForFunction(() => document.title === 'renderer bench ready', null, { timeout: 120_000 });
-        await page.evaluate(([e, m]) => window.bench.setup(e as 'ours' | 'three', m), [engine, model]);
-        break;
-      } catch (error) {
-        if (attempt > 0) throw error;
+  // A first load may be cut short by Vite re-optimizing dependencies (it reloads the page): retry once.
+  for (let attempt = 0; ; attempt++) {
+    try {
+      await page.goto(`${base}/renderer-bench.html`, { waitUntil: 'networkidle', timeout: 120_000 }); // Vite transforms on first load: slow on a loaded machine
+      await page.waitForFunction(() => document.title === 'renderer bench ready', null, { timeout: 120_000 });
+      await page.evaluate(([e, m]) => window.bench.setup(e as 'ours' | 'three', m), [engine, model]);
+      return page;
+    } catch (error) {
+      if (attempt > 0) {
+        await page.close();
+        throw error;
       }
     }
-    return await page.evaluate((frames) => window.bench.run(frames), FRAMES);
+  }
+}
+
+/**
+ * CPU seconds so far of the browser's renderer and GPU processes (SwiftShader draws in the GPU process), from
+ * Chromium's own process accounting (10 ms resolution): what a frame costs the machine, whatever else runs on it.
+ */
+async function drawingCpuSeconds(cdp: CDPSession): Promise<number> {
+  const { processInfo } = (await cdp.send('SystemInfo.getProcessInfo')) as {
+    processInfo: { type: string; cpuTime: number }[];
+  };
+  return processInfo.filter((p) => p.type === 'renderer' || p.type === 'GPU').reduce((sum, p) => sum + p.cpuTime, 0);
+}
+
+const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
+
+/**
+ * Ours and three.js on one model, each in its own page of one browser, in interleaved batches (who goes first
+ * alternates): the median CPU and wall milliseconds per frame of each. The idle page costs next to nothing
+ * while the other draws.
+ */
+async function frameTimes(model: string): Promise<{ cpu: [number, number]; wall: [number, number] }> {
+  const { browser } = await open();
+  const pages = [await benchPage('ours', model), await benchPage('three', model)];
+  const cdp = await browser.newBrowserCDPSession();
+  try {
+    const cpu: number[][] = [[], []];
+    const wall: number[][] = [[], []];
+    for (const page of pages) await page.evaluate((frames) => window.bench.run(frames), 5);
+    for (let batch = 0; batch < BATCHES; batch++) {
+      for (const k of batch % 2 ? [1, 0] : [0, 1]) {
+        const before = await drawingCpuSeconds(cdp);
+        wall[k].push(await pages[k].evaluate((frames) => window.bench.run(frames), FRAMES));
+        cpu[k].push(((await drawingCpuSeconds(cdp)) - before) * (1000 / FRAMES));
+      }
+    }
+    return { cpu: [median(cpu[0]), median(cpu[1])], wall: [median(wall[0]), median(wall[1])] };
   } finally {
-    await page.close();
+    await cdp.detach();
+    for (const page of pages) await page.close();
   }
 }
 
@@ -84,19 +123,8 @@ async function frameTime(engine: 'ours' | 'three', model: string): Promise<numbe
  * frames without, in one page, in interleaved batches (the median of each): the peer is the frame without ghosts.
  */
 async function onionCost(model: string, bonesOnly: boolean): Promise<{ ghosts: number; plain: number }> {
-  const { browser, base } = await open();
-  const page = await browser.newPage({ viewport: { width: 600, height: 600 } });
+  const page = await benchPage('ours', model);
   try {
-    for (let attempt = 0; ; attempt++) {
-      try {
-        await page.goto(`${base}/renderer-bench.html`, { waitUntil: 'networkidle', timeout: 120_000 });
-        await page.waitForFunction(() => document.title === 'renderer bench ready', null, { timeout: 120_000 });
-        await page.evaluate((m) => window.bench.setup('ours', m), model);
-        break;
-      } catch (error) {
-        if (attempt > 0) throw error;
-      }
-    }
     const ghosts: number[] = [];
     const plain: number[] = [];
     for (let batch = 0; batch < 4; batch++) {
@@ -106,7 +134,6 @@ async function onionCost(model: string, bonesOnly: boolean): Promise<{ ghosts: n
         (on ? ghosts : plain).push(await page.evaluate((frames) => window.bench.run(frames, 0.5), FRAMES));
       }
     }
-    const median = (xs: number[]) => xs.sort((a, b) => a - b)[xs.length >> 1];
     return { ghosts: median(ghosts), plain: median(plain) };
   } finally {
     await page.close();
@@ -132,9 +159,14 @@ function comparison(name: string, model: string, note: string): Benchmark {
     name,
     async run(): Promise<BenchResult> {
       try {
-        const ours = await frameTime('ours', model);
-        const peer = await frameTime('three', model);
-        return { ours, peer, unit: 'ms/frame', higherIsBetter: false, note };
+        const { cpu, wall } = await frameTimes(model);
+        return {
+          ours: cpu[0],
+          peer: cpu[1],
+          unit: 'CPU ms/frame',
+          higherIsBetter: false,
+          note: `${note}; CPU of the renderer + GPU processes, median of ${BATCHES} interleaved batches of ${FRAMES} frames; wall ${wall[0].toFixed(1)} vs ${wall[1].toFixed(1)} ms`,
+        };
       } finally {
         // Each benchmark may run alone (name filter), so each leaves nothing running; the next one restarts.
         await close();

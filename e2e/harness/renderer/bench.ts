@@ -146,12 +146,13 @@ async function setupThree(model: Model): Promise<void> {
     sway = bones;
   } else {
     const gltf = await new GLTFLoader().parseAsync(await (await fetch(model)).arrayBuffer(), '');
-    // A comparable material: Lambert with the file's base colour and texture.
+    // A comparable material: Lambert with the file's base colour, texture and sidedness (GLTFLoader culls back
+    // faces unless the material is double-sided, as glTF says and as ours does).
     gltf.scene.traverse((o) => {
       const mesh = o as THREE.Mesh;
       if (!mesh.isMesh) return;
       const old = mesh.material as THREE.MeshStandardMaterial;
-      mesh.material = new THREE.MeshLambertMaterial({ color: old.color, map: old.map, side: THREE.DoubleSide });
+      mesh.material = new THREE.MeshLambertMaterial({ color: old.color, map: old.map, side: old.side });
       mesh.frustumCulled = false;
     });
     scene.add(gltf.scene);
