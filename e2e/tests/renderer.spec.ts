@@ -133,6 +133,18 @@ test('a rig of more joints than one block of the joint texture (1,500) skins lik
   expect(r.error).toBe(0);
 });
 
+test('programs compile without the page waiting: only what a frame draws, the status read when first drawn', async () => {
+  const [made, shown, drawn, ghosts] = await page.evaluate(() => window.harness.programLinks());
+  // Made: the grid's line and the bones' programs start compiling; nothing waits for them.
+  expect(made).toEqual({ links: 2, waits: 0 });
+  // A document shown: the one mesh variant it draws starts too (no program with every feature, no points).
+  expect(shown).toEqual({ links: 3, waits: 0 });
+  // The first frame waits for the three it draws with, once each.
+  expect(drawn).toEqual({ links: 3, waits: 3 });
+  // Bones-only ghosts bring the point program, when first drawn.
+  expect(ghosts).toEqual({ links: 4, waits: 4 });
+});
+
 test('8 morph targets deform on the GPU as on the CPU', async () => {
   const r = await page.evaluate(() => {
     const h = window.harness;

@@ -6,6 +6,7 @@ import {
   DEFAULT_VIEW,
   Renderer,
   attachCameraControls,
+  type GhostView,
   type MeshHit,
   type SyncCounts,
   type ViewState,
@@ -110,6 +111,49 @@ const harness = {
       }),
     }));
     return use({ ...base, meshes });
+  },
+  /**
+   * A fresh renderer on a canvas of its own, counting the programs its context links and the times the page
+   * asked the driver whether one linked (each ask waits for the compile): after construction, after a document
+   * is shown, after the first frame, and after a frame with bones-only ghosts.
+   */
+  programLinks(): { links: number; waits: number }[] {
+    const fresh = document.createElement('canvas');
+    fresh.width = fresh.height = 64;
+    const gl = fresh.getContext('webgl2', { preserveDrawingBuffer: true, antialias: false })!;
+    const counts = { links: 0, waits: 0 };
+    const link = gl.linkProgram.bind(gl);
+    const parameter = gl.getProgramParameter.bind(gl);
+    gl.linkProgram = (program) => {
+      counts.links++;
+      link(program);
+    };
+    gl.getProgramParameter = (program, name) => {
+      if (name === gl.LINK_STATUS) counts.waits++;
+      return parameter(program, name) as unknown;
+    };
+    const steps: { links: number; waits: number }[] = [];
+    const r = new Renderer(fresh, { preserveDrawingBuffer: true, antialias: false });
+    steps.push({ ...counts });
+    const d = cylinder({ bones: 3 });
+    const rt = new RigRuntime(d);
+    r.setDocument(d);
+    steps.push({ ...counts });
+    rt.evaluate(null, 0);
+    r.render(rt, DEFAULT_VIEW);
+    steps.push({ ...counts });
+    const ghost: GhostView = {
+      world: rt.pose.world,
+      skinMatrices: [],
+      morphWeights: new Map(),
+      color: [1, 0, 0],
+      opacity: 0.5,
+      version: 1,
+    };
+    r.render(rt, { ...DEFAULT_VIEW, onionSkin: { ghosts: [ghost], bonesOnly: true } });
+    steps.push({ ...counts });
+    r.dispose();
+    return steps;
   },
   /** The weight slots the renderer's skinning shader reads, per mesh and primitive. */
   shaderInfluences(): number[][] {

@@ -16,7 +16,8 @@ import { MotionPathGpu } from './gpu/motionPathGpu';
 import { layoutGizmo } from './gizmo/layout';
 import { octahedron, sphere, stick } from './gpu/shapes';
 import { MAX_MORPH_TARGETS, MESH_ATTRIBUTES, ShadeMode, SkinMode, type MeshVariant } from './gpu/meshShader';
-import { FULL_VARIANT, MeshPrograms } from './gpu/meshPrograms';
+import { MeshPrograms } from './gpu/meshPrograms';
+import { LazyProgram } from './gpu/lazyProgram';
 import { matricesToAffine } from './gpu/skinTexture';
 import {
   boneFragmentShader,
@@ -56,13 +57,19 @@ export class RendererError extends Error {
   }
 }
 
+/** The programs of a context, compiling from the renderer's start (see LazyProgram); the point program on first use. */
+interface Programs {
+  readonly meshes: MeshPrograms;
+  readonly line: LazyProgram;
+  readonly bone: LazyProgram;
+  point: LazyProgram | null;
+}
+
+/** What the first frame needs made, built then (it waits for the line and bone programs to link). */
 interface Gpu {
   readonly meshes: MeshPrograms;
-  /** The variant using every attribute: primitives' VAOs are made with it. */
-  readonly mesh: twgl.ProgramInfo;
   readonly line: twgl.ProgramInfo;
   readonly bone: twgl.ProgramInfo;
-  readonly point: twgl.ProgramInfo;
   readonly grid: twgl.VertexArrayInfo;
   readonly gridVertexCount: number;
   readonly octahedra: InstancedShape;
@@ -70,8 +77,9 @@ interface Gpu {
   readonly spheres: InstancedShape;
   readonly gizmo: GizmoGpu;
   readonly ghosts: GhostGpu;
-  readonly ghostBones: GhostBonesGpu;
-  readonly motionPaths: MotionPathGpu;
+  /** Made when first drawn, with the point program. */
+  ghostBones: GhostBonesGpu | null;
+  motionPaths: MotionPathGpu | null;
   readonly white: WebGLTexture;
   readonly emptyJoints: WebGLTexture;
   readonly emptyMorphs: WebGLTexture;
@@ -96,6 +104,7 @@ const WIRE_COLOR = [0.05, 0.05, 0.06, 1];
 export class Renderer {
   readonly camera = new OrbitCamera();
   readonly gl: WebGL2RenderingContext;
+  private programs: Programs | null = null;
   private gpu: Gpu | null = null;
   private doc: RigDocument | null = null;
   private docGpu: DocumentGpu | null = null;
@@ -129,7 +138,14 @@ export class Renderer {
   };
   private readonly listeners: [string, EventListener][] = [];
   /** The shader variant of the primitive being drawn (reused, no allocation per draw). */
-  private readonly variant: { -readonly [K in keyof MeshVariant]: MeshVariant[K] } = { ...FULL_VARIANT };
+  private readonly variant: { -readonly [K in keyof MeshVariant]: MeshVariant[K] } = {
+    skin: SkinMode.None,
+    influences: 1,
+    morph: false,
+    shade: ShadeMode.Lit,
+    flat: false,
+    texture: false,
+  };
   /** Skinning method per instance of the last frame, so picking hits the surface that was drawn. */
   private drawnMethods: ('linear' | 'dualQuaternion')[] = [];
   /** Per instance of the ghosts being drawn: dual quaternions (reused, no allocation per frame). */
@@ -151,17 +167,21 @@ export class Renderer {
     const lost = (event: Event) => {
       event.preventDefault(); // allows the browser to restore the context
       this.contextLost = true;
+      this.programs = null;
       this.gpu = null;
     };
     const restored = () => {
       this.contextLost = false;
-      this.createGpu();
+      this.programs = this.startPrograms();
       // The GL objects are gone, the decoded images are not: upload again from them.
-      if (this.doc && this.docGpu) this.docGpu.restore(this.gpu!.mesh, this.doc, this.nodeIndex);
+      if (this.doc && this.docGpu) {
+        this.docGpu.restore(this.doc, this.nodeIndex);
+        this.prepareDocumentPrograms(this.docGpu);
+      }
     };
     this.listen('webglcontextlost', lost);
     this.listen('webglcontextrestored', restored);
-    this.createGpu();
+    this.programs = this.startPrograms();
     this.resize();
   }
 
@@ -170,21 +190,63 @@ export class Renderer {
     this.listeners.push([type, listener]);
   }
 
-  private program(vs: string, fs: string): twgl.ProgramInfo {
-    let log = '';
-    const info = twgl.createProgramInfo(this.gl, [vs, fs], (message: string) => (log += message));
-    if (!info) throw new RendererError('shader', `shader failed to compile: ${log}`);
-    return info;
+  /**
+   * Starts compiling what every frame draws with (the grid's lines, the bones), without waiting: the renderer is
+   * made before the document arrives, and the driver compiles while it loads. The mesh variants start once the
+   * document says which (prepareDocumentPrograms); the point program when ghosts or paths first need it.
+   */
+  private startPrograms(): Programs {
+    const gl = this.gl;
+    // Where present, this lets the driver compile on threads of its own (enabling it is enough).
+    gl.getExtension('KHR_parallel_shader_compile');
+    const failure = (log: string) => new RendererError('shader', `shader failed to compile: ${log}`);
+    return {
+      meshes: new MeshPrograms(gl),
+      line: new LazyProgram(gl, [lineVertexShader, lineFragmentShader], [], failure),
+      bone: new LazyProgram(gl, [boneVertexShader, boneFragmentShader], [], failure),
+      point: null,
+    };
   }
 
-  /** Programs and document-independent buffers; again after a context restore. */
-  private createGpu(): void {
+  private pointProgram(programs: Programs): twgl.ProgramInfo {
+    const failure = (log: string) => new RendererError('shader', `shader failed to compile: ${log}`);
+    programs.point ??= new LazyProgram(this.gl, [pointVertexShader, pointFragmentShader], [], failure);
+    return programs.point.info;
+  }
+
+  /** The mesh variants `docGpu`'s primitives draw with in the default view, started without waiting. */
+  private prepareDocumentPrograms(docGpu: DocumentGpu): void {
+    const programs = this.programs;
+    const doc = this.doc;
+    if (!programs || !doc) return;
+    doc.meshes.forEach((mesh, m) =>
+      mesh.primitives.forEach((primitive, p) => {
+        const prim = docGpu.primitives[m]?.[p];
+        if (!prim) return;
+        const material = primitive.material >= 0 ? doc.materials[primitive.material] : undefined;
+        programs.meshes.prepare({
+          skin: prim.influences ? SkinMode.Linear : SkinMode.None,
+          influences: prim.influences ? prim.usedInfluences : 1,
+          morph: prim.morphCount > 0,
+          shade: ShadeMode.Lit,
+          flat: !primitive.normals,
+          texture: !!material && material.baseColorTexture >= 0,
+        });
+      }),
+    );
+  }
+
+  /** The GPU objects every frame uses, made on the first frame (null while the context is lost). */
+  private readyGpu(): Gpu | null {
+    if (this.contextLost || !this.programs || this.gl.isContextLost()) return null;
+    this.gpu ??= this.createGpu(this.programs);
+    return this.gpu;
+  }
+
+  private createGpu(programs: Programs): Gpu {
     const gl = this.gl;
-    const meshes = new MeshPrograms(gl);
-    const mesh = meshes.get(FULL_VARIANT);
-    const line = this.program(lineVertexShader, lineFragmentShader);
-    const bone = this.program(boneVertexShader, boneFragmentShader);
-    const point = this.program(pointVertexShader, pointFragmentShader);
+    const line = programs.line.info;
+    const bone = programs.bone.info;
     const grid = gridLines();
     const gridInfo = twgl.createBufferInfoFromArrays(gl, {
       a_position: { numComponents: 3, data: grid.positions },
@@ -199,12 +261,10 @@ export class Renderer {
       gl.texParameteri(target, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
       return texture;
     };
-    this.gpu = {
-      meshes,
-      mesh,
+    const gpu: Gpu = {
+      meshes: programs.meshes,
       line,
       bone,
-      point,
       grid: twgl.createVertexArrayInfo(gl, line, gridInfo),
       gridVertexCount: grid.positions.length / 3,
       octahedra: new InstancedShape(gl, bone, octahedron(), 64),
@@ -212,9 +272,9 @@ export class Renderer {
       spheres: new InstancedShape(gl, bone, sphere(2), 128),
       gizmo: new GizmoGpu(gl, line),
       ghosts: new GhostGpu(gl),
-      ghostBones: new GhostBonesGpu(gl, line, point),
-      motionPaths: new MotionPathGpu(gl, line, point),
-      white: twgl.createTexture(gl, { src: [255, 255, 255, 255], width: 1, height: 1, minMag: gl.NEAREST }),
+      ghostBones: null,
+      motionPaths: null,
+      white: whiteTexture(gl),
       emptyJoints: floatTexture(gl.TEXTURE_2D),
       emptyMorphs: floatTexture(gl.TEXTURE_2D_ARRAY),
     };
@@ -231,6 +291,7 @@ export class Renderer {
     }
     const uv = attrib('a_uv');
     if (uv >= 0) gl.vertexAttrib4f(uv, 0, 0, 0, 0);
+    return gpu;
   }
 
   /**
@@ -248,9 +309,10 @@ export class Renderer {
     else this.picker = new MeshPicker(doc);
     this.drawnMethods = doc.instances.map(() => 'linear');
     this.updateSceneRadius(doc);
-    if (this.gpu && !this.contextLost) {
-      this.docGpu ??= new DocumentGpu(this.gl, this.gpu.mesh);
+    if (this.programs && !this.contextLost) {
+      this.docGpu ??= new DocumentGpu(this.gl);
       this.imagesReady = this.docGpu.sync(doc, this.nodeIndex);
+      this.prepareDocumentPrograms(this.docGpu);
     }
   }
 
@@ -337,8 +399,8 @@ export class Renderer {
 
   /** Draws one frame of `runtime`'s current pose. */
   render(runtime: RigRuntimeLike, view: ViewState): void {
-    const gpu = this.gpu;
-    if (!gpu || this.contextLost || this.gl.isContextLost()) return;
+    const gpu = this.readyGpu();
+    if (!gpu) return;
     const gl = this.gl;
     this.syncAspect();
     gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
@@ -617,6 +679,7 @@ export class Renderer {
     gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
     const dpr = typeof devicePixelRatio === 'number' ? devicePixelRatio : 1;
     const model = mat4.identity(this.scratchModel) as Float32Array;
+    gpu.ghostBones ??= new GhostBonesGpu(gl, gpu.line, this.pointProgram(this.programs!));
     gpu.ghostBones.draw(layout, ghosts, this.sceneRadius * 0.1, this.camera.viewProjection, model, dpr);
     gl.disable(gl.BLEND);
     gl.enable(gl.DEPTH_TEST);
@@ -718,6 +781,7 @@ export class Renderer {
     gl.enable(gl.BLEND);
     gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
     const dpr = typeof devicePixelRatio === 'number' ? devicePixelRatio : 1;
+    gpu.motionPaths ??= new MotionPathGpu(gl, gpu.line, this.pointProgram(this.programs!));
     gpu.motionPaths.draw(paths, this.camera.viewProjection, mat4.identity(this.scratchModel), dpr);
     gl.disable(gl.BLEND);
     gl.enable(gl.DEPTH_TEST);
@@ -886,17 +950,21 @@ export class Renderer {
     this.docGpu = null;
     for (const [type, listener] of this.listeners) this.canvas.removeEventListener(type, listener);
     const gpu = this.gpu;
+    const programs = this.programs;
+    if (programs && !this.contextLost) {
+      programs.meshes.dispose();
+      [programs.line, programs.bone, programs.point].forEach((p) => p?.dispose());
+    }
     if (gpu && !this.contextLost) {
       const gl = this.gl;
-      gpu.meshes.dispose();
-      [gpu.line, gpu.bone, gpu.point].forEach((p) => gl.deleteProgram(p.program));
       [gpu.octahedra, gpu.sticks, gpu.spheres, gpu.gizmo, gpu.ghosts, gpu.ghostBones, gpu.motionPaths].forEach((s) =>
-        s.dispose(),
+        s?.dispose(),
       );
       gl.deleteVertexArray(gpu.grid.vertexArrayObject ?? null);
       [gpu.white, gpu.emptyJoints, gpu.emptyMorphs].forEach((t) => gl.deleteTexture(t));
     }
     this.gpu = null;
+    this.programs = null;
     this.doc = null;
     this.picker = null;
   }
@@ -921,6 +989,19 @@ function gridLines(): { positions: Float32Array; colors: Float32Array } {
     }
   }
   return { positions: new Float32Array(positions), colors: new Float32Array(colors) };
+}
+
+/**
+ * A 1×1 white texture (untextured materials sample it). Plain GL rather than twgl.createTexture, which would
+ * bring twgl's whole texture module (formats, cube maps, image loading) into the first-load bundle for one pixel.
+ */
+function whiteTexture(gl: WebGL2RenderingContext): WebGLTexture {
+  const texture = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_2D, texture);
+  gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, 1, 1, 0, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array([255, 255, 255, 255]));
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  return texture;
 }
 
 /** Same instances of the same meshes with the same vertex arrays: the picker can keep its entries. */

@@ -1,7 +1,6 @@
 // The GPU copy of a document, kept in step with edits by identity (as gltf-io's export does): a primitive,
 // skin or image object seen before keeps what was uploaded for it, so a rename uploads nothing, a joint move
 // only the skeleton's matrices (every frame anyway), and a paint stroke only its weights.
-import type * as twgl from 'twgl.js';
 import type { Image, Primitive, RigDocument, Skin } from '@bonework/skeleton';
 import { DUAL_QUATERNION_FLOATS } from './dualQuaternion';
 import { PrimitiveGpu } from './primitiveGpu';
@@ -45,10 +44,7 @@ export class DocumentGpu {
   private doc: RigDocument | null = null;
   readonly counts: SyncCounts = { primitivesUploaded: 0, skinsReuploaded: 0, imagesDecoded: 0 };
 
-  constructor(
-    private readonly gl: WebGL2RenderingContext,
-    private program: twgl.ProgramInfo,
-  ) {}
+  constructor(private readonly gl: WebGL2RenderingContext) {}
 
   /** Makes the GPU copy match `doc`, re-creating only what `doc` does not share with the previous one. */
   sync(doc: RigDocument, nodeIndex: ReadonlyMap<string, number>): Promise<void> {
@@ -76,7 +72,7 @@ export class DocumentGpu {
               this.counts.skinsReuploaded++;
             }
           } else {
-            gpu = new PrimitiveGpu(this.gl, this.program, primitive);
+            gpu = new PrimitiveGpu(this.gl, primitive);
             this.counts.primitivesUploaded++;
           }
         }
@@ -164,7 +160,7 @@ export class DocumentGpu {
     this.doc = doc;
     if (influencesOf(primitive) !== gpu.influences) {
       // Influence count changed (4 ↔ 8, or a skin appeared): the vertex layout changes, so re-create.
-      const fresh = new PrimitiveGpu(this.gl, this.program, primitive);
+      const fresh = new PrimitiveGpu(this.gl, primitive);
       this.counts.primitivesUploaded++;
       gpu.dispose();
       this.primitives[mesh][index] = fresh;
@@ -192,8 +188,7 @@ export class DocumentGpu {
    * After a lost context: the GL objects are gone, the decoded bitmaps are not. Forgets the GL objects and
    * uploads `doc` again, textures straight from the kept bitmaps.
    */
-  restore(program: twgl.ProgramInfo, doc: RigDocument, nodeIndex: ReadonlyMap<string, number>): void {
-    this.program = program;
+  restore(doc: RigDocument, nodeIndex: ReadonlyMap<string, number>): void {
     this.byPrimitive.clear();
     this.primitives = [];
     this.instances = [];

@@ -1,42 +1,37 @@
-// Mesh program variants, compiled on first use and cached per context.
-import * as twgl from 'twgl.js';
-import { MESH_ATTRIBUTES, meshShaderSources, ShadeMode, SkinMode, type MeshVariant } from './meshShader';
-
-/** Uses every attribute, so VAOs made with it bind all of a primitive's buffers. */
-export const FULL_VARIANT: MeshVariant = {
-  skin: SkinMode.Linear,
-  influences: 8,
-  morph: true,
-  shade: ShadeMode.Lit,
-  flat: false,
-  texture: true,
-};
+// Mesh program variants, compiled when first asked for (or prepared ahead, without waiting) and cached per context.
+import type * as twgl from 'twgl.js';
+import { MESH_ATTRIBUTES, meshShaderSources, type MeshVariant } from './meshShader';
+import { LazyProgram } from './lazyProgram';
 
 export class MeshPrograms {
-  private readonly cache = new Map<number, twgl.ProgramInfo>();
+  private readonly cache = new Map<number, LazyProgram>();
 
   constructor(private readonly gl: WebGL2RenderingContext) {}
 
-  get(v: MeshVariant): twgl.ProgramInfo {
+  /** Starts compiling variant `v` (if it is not already), without waiting for it. */
+  prepare(v: MeshVariant): LazyProgram {
     const slots = v.influences === 1 ? 0 : v.influences === 2 ? 1 : v.influences === 4 ? 2 : 3;
     const key = v.skin | (slots << 2) | (+v.morph << 4) | (v.shade << 5) | (+v.flat << 8) | (+v.texture << 9);
     let program = this.cache.get(key);
     if (!program) {
-      let log = '';
-      program = twgl.createProgramInfo(
+      program = new LazyProgram(
         this.gl,
         meshShaderSources(v),
         MESH_ATTRIBUTES,
-        (message: string) => (log += message),
+        (log) => new Error(`mesh shader variant ${JSON.stringify(v)} failed: ${log}`),
       );
-      if (!program) throw new Error(`mesh shader variant ${JSON.stringify(v)} failed: ${log}`);
       this.cache.set(key, program);
     }
     return program;
   }
 
+  /** Variant `v`, linked (waits for the driver the first time). */
+  get(v: MeshVariant): twgl.ProgramInfo {
+    return this.prepare(v).info;
+  }
+
   dispose(): void {
-    for (const p of this.cache.values()) this.gl.deleteProgram(p.program);
+    for (const p of this.cache.values()) p.dispose();
     this.cache.clear();
   }
 }

@@ -1,7 +1,7 @@
 // GPU copy of one primitive: vertex buffers, triangle and edge index buffers, morph target texture.
 import * as twgl from 'twgl.js';
 import type { Primitive, SkinWeights } from '@bonework/skeleton';
-import { MORPH_TEXTURE_WIDTH } from './meshShader';
+import { MESH_ATTRIBUTES, MORPH_TEXTURE_WIDTH } from './meshShader';
 import { usedInfluences, type InfluenceCount } from './influences';
 
 export class PrimitiveGpu {
@@ -21,7 +21,6 @@ export class PrimitiveGpu {
 
   constructor(
     private readonly gl: WebGL2RenderingContext,
-    program: twgl.ProgramInfo,
     primitive: Primitive,
   ) {
     const n = primitive.vertexCount;
@@ -52,13 +51,13 @@ export class PrimitiveGpu {
     }
     const triangleIndices = primitive.indices ?? sequence(n);
     const triangleInfo = twgl.createBufferInfoFromArrays(gl, { ...arrays, indices: triangleIndices });
-    this.triangles = twgl.createVertexArrayInfo(gl, program, triangleInfo);
+    this.triangles = meshVertexArray(gl, triangleInfo);
     const edgeInfo = twgl.createBufferInfoFromArrays(
       gl,
       { indices: uniqueEdges(triangleIndices) },
       { ...triangleInfo, indices: undefined },
     );
-    this.edges = twgl.createVertexArrayInfo(gl, program, edgeInfo);
+    this.edges = meshVertexArray(gl, edgeInfo);
     for (const info of [triangleInfo, edgeInfo]) {
       if (info.indices) this.buffers.push(info.indices);
       for (const attrib of Object.values(info.attribs ?? {})) if (attrib.buffer) this.buffers.push(attrib.buffer);
@@ -134,6 +133,30 @@ export class PrimitiveGpu {
     for (const buffer of new Set(this.buffers)) gl.deleteBuffer(buffer);
     if (this.morphTexture) gl.deleteTexture(this.morphTexture);
   }
+}
+
+/**
+ * A vertex array of `info`'s buffers at the mesh shader's fixed attribute locations (MESH_ATTRIBUTES, bound in
+ * every variant), so it is made without a linked program: no mesh program is compiled before the first frame
+ * asks for the variant it draws.
+ */
+function meshVertexArray(gl: WebGL2RenderingContext, info: twgl.BufferInfo): twgl.VertexArrayInfo {
+  const vao = gl.createVertexArray();
+  gl.bindVertexArray(vao);
+  for (const [name, a] of Object.entries(info.attribs ?? {})) {
+    const location = MESH_ATTRIBUTES.indexOf(name);
+    if (location < 0 || !a.buffer) continue;
+    gl.bindBuffer(gl.ARRAY_BUFFER, a.buffer);
+    gl.enableVertexAttribArray(location);
+    const size = a.numComponents ?? 4;
+    // The joint indices are integers in the shader (uvec4): they need the integer pointer.
+    if (name.startsWith('a_joints'))
+      gl.vertexAttribIPointer(location, size, a.type ?? gl.UNSIGNED_SHORT, a.stride ?? 0, a.offset ?? 0);
+    else gl.vertexAttribPointer(location, size, a.type ?? gl.FLOAT, a.normalize ?? false, a.stride ?? 0, a.offset ?? 0);
+  }
+  if (info.indices) gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, info.indices);
+  gl.bindVertexArray(null);
+  return { numElements: info.numElements, elementType: info.elementType, vertexArrayObject: vao };
 }
 
 function sequence(n: number): Uint32Array {
