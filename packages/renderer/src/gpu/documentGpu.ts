@@ -1,11 +1,10 @@
 // The GPU copy of a document, kept in step with edits by identity (as gltf-io's export does): a primitive,
 // skin or image object seen before keeps what was uploaded for it, so a rename uploads nothing, a joint move
 // only the skeleton's matrices (every frame anyway), and a paint stroke only its weights.
-import type * as twgl from 'twgl.js';
 import type { Image, Primitive, RigDocument, Skin } from '@bonework/skeleton';
 import { DUAL_QUATERNION_FLOATS } from './dualQuaternion';
 import { PrimitiveGpu } from './primitiveGpu';
-import { SkinTexture } from './skinTexture';
+import { AFFINE_TEXELS, SkinTexture } from './skinTexture';
 
 /** GPU state of one skinned instance. */
 export interface InstanceGpu {
@@ -15,6 +14,8 @@ export interface InstanceGpu {
   readonly matrices: SkinTexture | null;
   readonly dualQuaternions: SkinTexture | null;
   readonly dqScratch: Float32Array;
+  /** The skin matrices as 3×4 affine rows, as the linear shader reads them (reused every frame). */
+  readonly affineScratch: Float32Array;
   readonly jointIndex: ReadonlyMap<string, number>;
 }
 
@@ -43,10 +44,7 @@ export class DocumentGpu {
   private doc: RigDocument | null = null;
   readonly counts: SyncCounts = { primitivesUploaded: 0, skinsReuploaded: 0, imagesDecoded: 0 };
 
-  constructor(
-    private readonly gl: WebGL2RenderingContext,
-    private program: twgl.ProgramInfo,
-  ) {}
+  constructor(private readonly gl: WebGL2RenderingContext) {}
 
   /** Makes the GPU copy match `doc`, re-creating only what `doc` does not share with the previous one. */
   sync(doc: RigDocument, nodeIndex: ReadonlyMap<string, number>): Promise<void> {
@@ -74,7 +72,7 @@ export class DocumentGpu {
               this.counts.skinsReuploaded++;
             }
           } else {
-            gpu = new PrimitiveGpu(this.gl, this.program, primitive);
+            gpu = new PrimitiveGpu(this.gl, primitive);
             this.counts.primitivesUploaded++;
           }
         }
@@ -162,7 +160,7 @@ export class DocumentGpu {
     this.doc = doc;
     if (influencesOf(primitive) !== gpu.influences) {
       // Influence count changed (4 ↔ 8, or a skin appeared): the vertex layout changes, so re-create.
-      const fresh = new PrimitiveGpu(this.gl, this.program, primitive);
+      const fresh = new PrimitiveGpu(this.gl, primitive);
       this.counts.primitivesUploaded++;
       gpu.dispose();
       this.primitives[mesh][index] = fresh;
@@ -190,8 +188,7 @@ export class DocumentGpu {
    * After a lost context: the GL objects are gone, the decoded bitmaps are not. Forgets the GL objects and
    * uploads `doc` again, textures straight from the kept bitmaps.
    */
-  restore(program: twgl.ProgramInfo, doc: RigDocument, nodeIndex: ReadonlyMap<string, number>): void {
-    this.program = program;
+  restore(doc: RigDocument, nodeIndex: ReadonlyMap<string, number>): void {
     this.byPrimitive.clear();
     this.primitives = [];
     this.instances = [];
@@ -227,9 +224,10 @@ function createInstanceGpu(gl: WebGL2RenderingContext, skin: Skin | null, node: 
     node,
     skin,
     jointCount,
-    matrices: skin ? new SkinTexture(gl, 4 * jointCount) : null,
-    dualQuaternions: skin ? new SkinTexture(gl, (DUAL_QUATERNION_FLOATS / 4) * jointCount) : null,
+    matrices: skin ? new SkinTexture(gl, jointCount, AFFINE_TEXELS) : null,
+    dualQuaternions: skin ? new SkinTexture(gl, jointCount, DUAL_QUATERNION_FLOATS / 4) : null,
     dqScratch: new Float32Array(DUAL_QUATERNION_FLOATS * jointCount),
+    affineScratch: new Float32Array(4 * AFFINE_TEXELS * jointCount),
     jointIndex: new Map(skin ? skin.joints.map((name, j) => [name, j]) : []),
   };
 }

@@ -1,7 +1,8 @@
 // GPU copy of one primitive: vertex buffers, triangle and edge index buffers, morph target texture.
 import * as twgl from 'twgl.js';
 import type { Primitive, SkinWeights } from '@bonework/skeleton';
-import { MORPH_TEXTURE_WIDTH } from './meshShader';
+import { MESH_ATTRIBUTES, MORPH_TEXTURE_WIDTH } from './meshShader';
+import { usedInfluences, type InfluenceCount } from './influences';
 
 export class PrimitiveGpu {
   readonly triangles: twgl.VertexArrayInfo;
@@ -10,6 +11,8 @@ export class PrimitiveGpu {
   readonly morphTexture: WebGLTexture | null;
   readonly morphCount: number;
   readonly influences: 0 | 4 | 8;
+  /** The weight slots the shader reads (see usedInfluences): grows when painting weighs a higher slot. */
+  usedInfluences: InfluenceCount;
   /** The skin weights the buffers hold (replaced, never edited in place: see @bonework/skeleton). */
   skin: SkinWeights | null;
   private readonly jointBuffer: WebGLBuffer | null;
@@ -18,12 +21,12 @@ export class PrimitiveGpu {
 
   constructor(
     private readonly gl: WebGL2RenderingContext,
-    program: twgl.ProgramInfo,
     primitive: Primitive,
   ) {
     const n = primitive.vertexCount;
     const skin = primitive.skin;
     this.influences = skin ? skin.influences : 0;
+    this.usedInfluences = skin ? usedInfluences(skin) : 1;
     this.skin = skin;
     const arrays: twgl.Arrays = {
       a_position: { numComponents: 3, data: primitive.positions },
@@ -48,13 +51,13 @@ export class PrimitiveGpu {
     }
     const triangleIndices = primitive.indices ?? sequence(n);
     const triangleInfo = twgl.createBufferInfoFromArrays(gl, { ...arrays, indices: triangleIndices });
-    this.triangles = twgl.createVertexArrayInfo(gl, program, triangleInfo);
+    this.triangles = meshVertexArray(gl, triangleInfo);
     const edgeInfo = twgl.createBufferInfoFromArrays(
       gl,
       { indices: uniqueEdges(triangleIndices) },
       { ...triangleInfo, indices: undefined },
     );
-    this.edges = twgl.createVertexArrayInfo(gl, program, edgeInfo);
+    this.edges = meshVertexArray(gl, edgeInfo);
     for (const info of [triangleInfo, edgeInfo]) {
       if (info.indices) this.buffers.push(info.indices);
       for (const attrib of Object.values(info.attribs ?? {})) if (attrib.buffer) this.buffers.push(attrib.buffer);
@@ -111,6 +114,10 @@ export class PrimitiveGpu {
     const gl = this.gl;
     const skin = primitive.skin;
     if (!skin || !this.jointBuffer || !this.weightBuffer) return;
+    // A whole new skin may use fewer slots; a range only adds to what the rest of the vertices use.
+    const whole = first === 0 && count >= primitive.vertexCount;
+    const used = usedInfluences(skin, first, count);
+    this.usedInfluences = whole ? used : (Math.max(this.usedInfluences, used) as InfluenceCount);
     this.skin = skin;
     const k = skin.influences;
     gl.bindBuffer(gl.ARRAY_BUFFER, this.jointBuffer);
@@ -126,6 +133,30 @@ export class PrimitiveGpu {
     for (const buffer of new Set(this.buffers)) gl.deleteBuffer(buffer);
     if (this.morphTexture) gl.deleteTexture(this.morphTexture);
   }
+}
+
+/**
+ * A vertex array of `info`'s buffers at the mesh shader's fixed attribute locations (MESH_ATTRIBUTES, bound in
+ * every variant), so it is made without a linked program: no mesh program is compiled before the first frame
+ * asks for the variant it draws.
+ */
+function meshVertexArray(gl: WebGL2RenderingContext, info: twgl.BufferInfo): twgl.VertexArrayInfo {
+  const vao = gl.createVertexArray();
+  gl.bindVertexArray(vao);
+  for (const [name, a] of Object.entries(info.attribs ?? {})) {
+    const location = MESH_ATTRIBUTES.indexOf(name);
+    if (location < 0 || !a.buffer) continue;
+    gl.bindBuffer(gl.ARRAY_BUFFER, a.buffer);
+    gl.enableVertexAttribArray(location);
+    const size = a.numComponents ?? 4;
+    // The joint indices are integers in the shader (uvec4): they need the integer pointer.
+    if (name.startsWith('a_joints'))
+      gl.vertexAttribIPointer(location, size, a.type ?? gl.UNSIGNED_SHORT, a.stride ?? 0, a.offset ?? 0);
+    else gl.vertexAttribPointer(location, size, a.type ?? gl.FLOAT, a.normalize ?? false, a.stride ?? 0, a.offset ?? 0);
+  }
+  if (info.indices) gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, info.indices);
+  gl.bindVertexArray(null);
+  return { numElements: info.numElements, elementType: info.elementType, vertexArrayObject: vao };
 }
 
 function sequence(n: number): Uint32Array {
