@@ -12,15 +12,24 @@
 // synthetic mesh, skinLinear against our own JS loop skinLinearJs, for 4 and 8 influences with and
 // without normals; the 8-influence skin adds a second set of 4 small weights to every vertex.
 //
+// skinning.kernel.wasm-vs-c.* is the kernel's reference: the wasm kernel on resident arrays (ResidentSkin:
+// inputs and outputs in wasm memory, only the matrices copied per call), relaxed SIMD's fused multiply-add
+// turned on (Node 20 has it behind a V8 flag, Chromium 114+ by default), against the same algorithm in C with
+// 128-bit FMA intrinsics (bench/c/lbs128.c, gcc -O3 -march=native), built and run in the same bench run and
+// interleaved batch by batch; both outputs are compared. Skipped with a note where no C compiler is found.
+//
 // Allocation check (skinning.alloc.*): with no GC between two readings, the growth of
 // process.memoryUsage().heapUsed over many frames bounds what a frame allocates. A PerformanceObserver
 // counts GCs during the loop; if one ran, the reading is discarded and the loop retried shorter.
 // The peer is three.js doing the same frame (AnimationMixer + getVertexPosition), measured the same way.
 // Our figure settles at one of two levels from run to run (56 or ~3,100 B/frame on the 100k mesh, 56–73 or
 // ~585 on CesiumMan), with GC-free windows either way: what the JIT makes of the frame, not a missed GC.
-import { readFileSync, existsSync } from 'node:fs';
-import { resolve } from 'node:path';
+import { spawnSync } from 'node:child_process';
+import { readFileSync, existsSync, mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
 import { PerformanceObserver } from 'node:perf_hooks';
+import { setFlagsFromString } from 'node:v8';
 import { quat, vec3 } from 'gl-matrix';
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
@@ -39,6 +48,7 @@ import {
   skinLinearJs,
   type Track,
 } from '../src/index';
+import { WasmSkinner } from '../src/skin/wasm/wasmSkinner';
 
 const ASSETS = resolve(import.meta.dirname, '../../..', '../shared/assets/gltf');
 const FRAME = 1 / 60;
@@ -552,6 +562,89 @@ function kernelBenchmark(influences: 4 | 8, withNormals: boolean): Benchmark {
   };
 }
 
+/** The first C compiler found (gcc, then cc), or null. */
+function cCompiler(): string | null {
+  for (const cc of ['gcc', 'cc']) if (!spawnSync(cc, ['--version']).error) return cc;
+  return null;
+}
+
+/**
+ * Resident wasm kernel (relaxed SIMD where the engine has it) against bench/c/lbs128.c, positions only,
+ * 5 interleaved batches of CPU time each, after checking both put every vertex in the same place.
+ */
+function wasmVsCBenchmark(influences: 4 | 8): Benchmark {
+  return {
+    name: `skinning.kernel.wasm-vs-c.lbs${influences}.synthetic-100k`,
+    run(): BenchResult {
+      const unit = 'vertices/s';
+      const cc = cCompiler();
+      if (!cc)
+        return { ours: NaN, peer: null, unit, higherIsBetter: true, note: 'skipped: no C compiler (gcc or cc) found' };
+      synthetic ??= syntheticDocument();
+      const primitive = synthetic.meshes[0].primitives[0];
+      const skin = influences === 4 ? primitive.skin! : eightInfluences(primitive.skin!);
+      const matrices = new RigRuntime(synthetic).evaluate(0, 0.5).skinMatrices(0);
+      const n = primitive.vertexCount;
+
+      const dir = mkdtempSync(join(tmpdir(), 'bonework-lbs128-'));
+      const exe = join(dir, 'lbs128');
+      const build = spawnSync(cc, ['-O3', '-march=native', '-o', exe, resolve(import.meta.dirname, 'c/lbs128.c')], {
+        encoding: 'utf8',
+      });
+      if (build.status !== 0) throw new Error(`${cc} failed on lbs128.c: ${build.stderr.trim()}`);
+      const bytes = (a: Float32Array | Uint16Array) => new Uint8Array(a.buffer, a.byteOffset, a.byteLength);
+      writeFileSync(join(dir, 'matrices.bin'), bytes(matrices));
+      writeFileSync(join(dir, 'joints.bin'), bytes(skin.joints));
+      writeFileSync(join(dir, 'weights.bin'), bytes(skin.weights));
+      writeFileSync(join(dir, 'positions.bin'), bytes(primitive.positions));
+      const runC = (ms: number): number => {
+        const run = spawnSync(exe, [dir, String(influences), String(ms)], { encoding: 'utf8' });
+        if (run.status !== 0) throw new Error(`lbs128 failed: ${run.stderr.trim()}`);
+        return Number(run.stdout);
+      };
+
+      setFlagsFromString('--experimental-wasm-relaxed-simd');
+      const skinner = WasmSkinner.create()!;
+      const resident = skinner.residentSkin(skin, n)!;
+      resident.positions.set(primitive.positions);
+      resident.skin(matrices, false);
+      runC(1);
+      const c = new Float32Array(readFileSync(join(dir, 'out.bin')).buffer.slice(0));
+      let difference = 0;
+      const ourOut = resident.outPositions;
+      for (let i = 0; i < 3 * n; i++) difference = Math.max(difference, Math.abs(ourOut[i] - c[i]));
+      if (!(difference < 1e-4)) throw new Error(`wasm and C differ by ${difference}`);
+
+      const ours: number[] = [];
+      const peer: number[] = [];
+      for (let batch = 0; batch < 5; batch++) {
+        ours.push(framesPerSecond(() => resident.skin(matrices, false), 600) * n);
+        peer.push(runC(600));
+      }
+      // The copying call (skinLinear's contract) and the plain-SIMD build, for the note.
+      const out = new Float32Array(3 * n);
+      const copying = framesPerSecond(
+        () => skinner.skinLinear(primitive.positions, null, skin, matrices, out, null),
+        600,
+      );
+      const plain = WasmSkinner.create({ relaxed: false })!.residentSkin(skin, n)!;
+      plain.positions.set(primitive.positions);
+      const plainRate = framesPerSecond(() => plain.skin(matrices, false), 600);
+      return {
+        ours: median(ours),
+        peer: median(peer),
+        unit,
+        higherIsBetter: true,
+        note:
+          `${n} vertices, ${influences} influences, positions; ours resident wasm, ${skinner.relaxed ? 'relaxed SIMD FMA' : 'plain SIMD (no relaxed SIMD here)'}; ` +
+          `peer C 128-bit FMA (${cc} -O3 -march=native); max difference ${difference.toExponential(1)}; ` +
+          `plain SIMD resident ${((plainRate * n) / 1e6).toFixed(0)} M/s, copying skinLinear ${((copying * n) / 1e6).toFixed(0)} M/s; ` +
+          '5 interleaved batches, CPU time; target ≥ 0.9×',
+      };
+    },
+  };
+}
+
 /** The 4-influence skin with a second set of 4 small weights per vertex on other joints, renormalized. */
 function eightInfluences(skin: SkinWeights): SkinWeights {
   let seed = 7;
@@ -599,6 +692,8 @@ export const benchmarks: Benchmark[] = [
   kernelBenchmark(4, true),
   kernelBenchmark(8, false),
   kernelBenchmark(8, true),
+  wasmVsCBenchmark(4),
+  wasmVsCBenchmark(8),
   ...[syntheticCase, modelCase('CesiumMan'), modelCase('BrainStem')].map((c): Benchmark => ({
     name: `skinning.alloc.${c.label.toLowerCase()}`,
     async run() {

@@ -1,63 +1,11 @@
 // The WebAssembly SIMD kernel of skinLinear against the JS loop (skinLinearJs), the dispatcher
 // between them, and the committed kernel module against a fresh assembly of its .wat source.
 import { readFileSync } from 'node:fs';
-import { mat4, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { linearSkinningKernel, skinLinear, skinLinearJs, WASM_MIN_VERTICES, type SkinWeights } from '../src/index';
+import { linearSkinningKernel, skinLinear, skinLinearJs, WASM_MIN_VERTICES } from '../src/index';
 import { WasmSkinner } from '../src/skin/wasm/wasmSkinner';
 import { assembleLbsKernel, MODULE_FILE, renderKernelModule } from '../../../scripts/build-wasm-skinning';
-import { random, randomTransform } from './fixtures';
-
-interface Skin {
-  positions: Float32Array;
-  normals: Float32Array;
-  weights: SkinWeights;
-  matrices: Float32Array;
-}
-
-/**
- * Random vertices in [-2, 2]³ and unit normals; per vertex a random number of non-zero influences
- * (1 to all) in random slots, with repeated joints; every 50th vertex has all weights zero. The
- * matrices are TRS with non-uniform scale on every other joint.
- */
-function randomSkin(seed: number, vertexCount: number, influences: 4 | 8, jointCount: number): Skin {
-  const rand = random(seed);
-  const matrices = new Float32Array(16 * jointCount);
-  for (let j = 0; j < jointCount; j++) {
-    const t = randomTransform(rand, j % 2 === 0);
-    mat4.fromRotationTranslationScale(matrices.subarray(16 * j, 16 * j + 16), t.rotation, t.translation, t.scale);
-  }
-  const positions = Float32Array.from({ length: 3 * vertexCount }, () => rand() * 4 - 2);
-  const normals = new Float32Array(3 * vertexCount);
-  const joints = new Uint16Array(influences * vertexCount);
-  const weights = new Float32Array(influences * vertexCount);
-  for (let v = 0; v < vertexCount; v++) {
-    normals.set(vec3.normalize(vec3.create(), [rand() - 0.5, rand() - 0.5, rand() - 0.5]), 3 * v);
-    if (v % 50 === 49) continue;
-    const used = 1 + Math.floor(rand() * influences);
-    let sum = 0;
-    for (let k = 0; k < influences; k++) {
-      joints[influences * v + k] = Math.floor(rand() * jointCount);
-      if (k < used) sum += weights[influences * v + k] = rand() + 0.01;
-    }
-    for (let k = 0; k < influences; k++) weights[influences * v + k] /= sum;
-    // Move the weights to random slots so that zeros sit anywhere, the first slot included.
-    for (let k = influences - 1; k > 0; k--) {
-      const s = Math.floor(rand() * (k + 1));
-      const o = influences * v;
-      [weights[o + k], weights[o + s]] = [weights[o + s], weights[o + k]];
-      [joints[o + k], joints[o + s]] = [joints[o + s], joints[o + k]];
-    }
-  }
-  return { positions, normals, weights: { influences, joints, weights }, matrices };
-}
-
-/** Largest |a - b| / max(1, |b|): relative error, absolute near zero. */
-function maxRelDiff(a: Float32Array, b: Float32Array): number {
-  let d = 0;
-  for (let i = 0; i < b.length; i++) d = Math.max(d, Math.abs(a[i] - b[i]) / Math.max(1, Math.abs(b[i])));
-  return d;
-}
+import { maxRelDiff, randomSkin, type Skin } from './randomSkin';
 
 function skinWith(kernel: 'js' | WasmSkinner, s: Skin, withNormals: boolean) {
   const n = s.positions.length / 3;

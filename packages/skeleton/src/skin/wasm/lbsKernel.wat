@@ -1,9 +1,12 @@
 ;; Linear blend skinning with 128-bit SIMD (f32x4), the kernel behind skinLinear (cpuSkinning.ts).
-;; Assembled by scripts/build-wasm-skinning.ts into lbsKernel.wasm.ts; edit this file, not that one.
+;; Assembled by scripts/build-wasm-skinning.ts twice: as written into lbsKernelRelaxed.wasm.ts (relaxed
+;; SIMD's fused multiply-add, one instruction where the CPU has FMA), and with every relaxed_madd a b c
+;; lowered to an add of (a · b) and c into lbsKernel.wasm.ts, the
+;; fallback for engines without relaxed SIMD. Edit this file, not those.
 ;;
 ;; The skin matrices arrive column-major and are first transposed in place, so that a joint's three
 ;; top rows are three f32x4 (the fourth row of an affine matrix is 0 0 0 1 and is not needed). Per
-;; vertex the blended rows R = Σ w_k · rows(T_jk) take 3 multiplies and 3 adds per influence; then
+;; vertex the blended rows R = Σ w_k · rows(T_jk) take 3 multiply-adds per influence; then
 ;; p' = (R0·p, R1·p, R2·p) with p = (x, y, z, 1), three lane-wise products summed across lanes by
 ;; shuffles, and for normals n' the same with (nx, ny, nz, 0). Normals are made unit length in a
 ;; second pass four at a time: sqrt and division are the slow part, and one f32x4.sqrt and f32x4.div
@@ -66,24 +69,24 @@
           (then
             (local.set $s (i8x16.shuffle 0 1 2 3 0 1 2 3 0 1 2 3 0 1 2 3 (local.get $w) (local.get $w)))
             (local.set $m (i32.add (local.get $mat) (i32.shl (i32.load16_u offset=0 (local.get $joints)) (i32.const 6))))
-            (local.set $r0 (f32x4.add (local.get $r0) (f32x4.mul (local.get $s) (v128.load offset=0 (local.get $m)))))
-            (local.set $r1 (f32x4.add (local.get $r1) (f32x4.mul (local.get $s) (v128.load offset=16 (local.get $m)))))
-            (local.set $r2 (f32x4.add (local.get $r2) (f32x4.mul (local.get $s) (v128.load offset=32 (local.get $m)))))
+            (local.set $r0 (f32x4.relaxed_madd (local.get $s) (v128.load offset=0 (local.get $m)) (local.get $r0)))
+            (local.set $r1 (f32x4.relaxed_madd (local.get $s) (v128.load offset=16 (local.get $m)) (local.get $r1)))
+            (local.set $r2 (f32x4.relaxed_madd (local.get $s) (v128.load offset=32 (local.get $m)) (local.get $r2)))
             (local.set $s (i8x16.shuffle 4 5 6 7 4 5 6 7 4 5 6 7 4 5 6 7 (local.get $w) (local.get $w)))
             (local.set $m (i32.add (local.get $mat) (i32.shl (i32.load16_u offset=2 (local.get $joints)) (i32.const 6))))
-            (local.set $r0 (f32x4.add (local.get $r0) (f32x4.mul (local.get $s) (v128.load offset=0 (local.get $m)))))
-            (local.set $r1 (f32x4.add (local.get $r1) (f32x4.mul (local.get $s) (v128.load offset=16 (local.get $m)))))
-            (local.set $r2 (f32x4.add (local.get $r2) (f32x4.mul (local.get $s) (v128.load offset=32 (local.get $m)))))
+            (local.set $r0 (f32x4.relaxed_madd (local.get $s) (v128.load offset=0 (local.get $m)) (local.get $r0)))
+            (local.set $r1 (f32x4.relaxed_madd (local.get $s) (v128.load offset=16 (local.get $m)) (local.get $r1)))
+            (local.set $r2 (f32x4.relaxed_madd (local.get $s) (v128.load offset=32 (local.get $m)) (local.get $r2)))
             (local.set $s (i8x16.shuffle 8 9 10 11 8 9 10 11 8 9 10 11 8 9 10 11 (local.get $w) (local.get $w)))
             (local.set $m (i32.add (local.get $mat) (i32.shl (i32.load16_u offset=4 (local.get $joints)) (i32.const 6))))
-            (local.set $r0 (f32x4.add (local.get $r0) (f32x4.mul (local.get $s) (v128.load offset=0 (local.get $m)))))
-            (local.set $r1 (f32x4.add (local.get $r1) (f32x4.mul (local.get $s) (v128.load offset=16 (local.get $m)))))
-            (local.set $r2 (f32x4.add (local.get $r2) (f32x4.mul (local.get $s) (v128.load offset=32 (local.get $m)))))
+            (local.set $r0 (f32x4.relaxed_madd (local.get $s) (v128.load offset=0 (local.get $m)) (local.get $r0)))
+            (local.set $r1 (f32x4.relaxed_madd (local.get $s) (v128.load offset=16 (local.get $m)) (local.get $r1)))
+            (local.set $r2 (f32x4.relaxed_madd (local.get $s) (v128.load offset=32 (local.get $m)) (local.get $r2)))
             (local.set $s (i8x16.shuffle 12 13 14 15 12 13 14 15 12 13 14 15 12 13 14 15 (local.get $w) (local.get $w)))
             (local.set $m (i32.add (local.get $mat) (i32.shl (i32.load16_u offset=6 (local.get $joints)) (i32.const 6))))
-            (local.set $r0 (f32x4.add (local.get $r0) (f32x4.mul (local.get $s) (v128.load offset=0 (local.get $m)))))
-            (local.set $r1 (f32x4.add (local.get $r1) (f32x4.mul (local.get $s) (v128.load offset=16 (local.get $m)))))
-            (local.set $r2 (f32x4.add (local.get $r2) (f32x4.mul (local.get $s) (v128.load offset=32 (local.get $m)))))))
+            (local.set $r0 (f32x4.relaxed_madd (local.get $s) (v128.load offset=0 (local.get $m)) (local.get $r0)))
+            (local.set $r1 (f32x4.relaxed_madd (local.get $s) (v128.load offset=16 (local.get $m)) (local.get $r1)))
+            (local.set $r2 (f32x4.relaxed_madd (local.get $s) (v128.load offset=32 (local.get $m)) (local.get $r2)))))
         (local.set $joints (i32.add (local.get $joints) (i32.const 8)))
         (local.set $weights (i32.add (local.get $weights) (i32.const 16)))
         (br_if $group (local.tee $g (i32.sub (local.get $g) (i32.const 1)))))

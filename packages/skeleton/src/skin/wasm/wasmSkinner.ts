@@ -1,11 +1,18 @@
 // Owns the WebAssembly memory and instance of the SIMD LBS kernel (lbsKernel.wat) and moves data in
 // and out of it. Wasm can only read its own memory, so per skin (SkinWeights) the joints and weights
-// are copied in once and stay resident, keyed by the weights array's identity; per call the skin
-// matrices and the rest positions/normals are copied in (positions may be a morphed buffer that is
-// rewritten in place every frame) and the results copied out. Views on the memory are made once per
-// skin and per memory growth, so a steady-state call allocates nothing.
+// are copied in once and stay resident, keyed by the weights array's identity. Two ways to call it:
+// - skinLinear (skinLinear's contract in cpuSkinning.ts) copies the skin matrices and the rest
+//   positions/normals in per call (positions may be a morphed buffer rewritten in place every frame) and
+//   the results out;
+// - residentSkin hands out a ResidentSkin whose input and output arrays are views on wasm memory: the
+//   caller writes positions there (or leaves them) and reads the results there, so a call copies only the
+//   skin matrices (64 bytes per joint). At 100k vertices the two copies cost about as much as the kernel.
+// The relaxed-SIMD build (fused multiply-add) is used where the engine validates it, else plain SIMD.
+// Views on the memory are made once per skin and per memory growth, so a steady-state call allocates
+// nothing.
 import type { SkinWeights } from '../../mesh/mesh.types';
 import { lbsKernelBase64 } from './lbsKernel.wasm';
+import { lbsKernelRelaxedBase64 } from './lbsKernelRelaxed.wasm';
 
 type LbsKernel = (
   count: number,
@@ -39,6 +46,8 @@ interface Resident {
   readonly outPositionsAt: number;
   readonly outNormalsAt: number;
   buffer: ArrayBuffer | null;
+  /** False once clear() has given its memory back: a ResidentSkin on it refuses to run. */
+  alive: boolean;
   positions: Float32Array;
   normals: Float32Array;
   outPositions: Float32Array;
@@ -54,15 +63,67 @@ function decodeBase64(text: string): Uint8Array<ArrayBuffer> {
   return bytes;
 }
 
+/** Which kernel build to instantiate: relaxed SIMD where valid (the default), or plain SIMD. */
+export interface WasmSkinnerOptions {
+  readonly relaxed?: boolean;
+}
+
+/**
+ * One skin's vertex arrays living in wasm memory. Write rest (or morphed) positions and normals into
+ * `positions`/`normals` once or whenever they change, call skin(), read `outPositions`/`outNormals`.
+ * The views are fresh on each read of the property (memory growth detaches old views): do not keep them
+ * across a call that may add another skin.
+ */
+export class ResidentSkin {
+  /** @internal */
+  constructor(
+    private readonly skinner: WasmSkinner,
+    private readonly r: Resident,
+    readonly influences: 4 | 8,
+  ) {}
+
+  get vertexCount(): number {
+    return this.r.vertexCount;
+  }
+  get positions(): Float32Array {
+    return this.skinner.views(this.r).positions;
+  }
+  get normals(): Float32Array {
+    return this.skinner.views(this.r).normals;
+  }
+  get outPositions(): Float32Array {
+    return this.skinner.views(this.r).outPositions;
+  }
+  get outNormals(): Float32Array {
+    return this.skinner.views(this.r).outNormals;
+  }
+
+  /**
+   * Skins the resident positions (and normals when `withNormals`) by `skinMatrices` into the resident
+   * outputs. False, having written nothing, when the skin was dropped (WasmSkinner.clear) or the
+   * matrices are too many.
+   */
+  skin(skinMatrices: Float32Array, withNormals: boolean): boolean {
+    if (!this.r.alive || skinMatrices.length > MATRIX_SLOTS * 16) return false;
+    this.skinner.run(this.r, skinMatrices, withNormals);
+    return true;
+  }
+}
+
 export class WasmSkinner {
+  /** Whether this instance runs the relaxed-SIMD (fused multiply-add) build. */
+  readonly relaxed: boolean;
   private readonly memory: WebAssembly.Memory;
   private readonly kernel: LbsKernel;
   private residents = new WeakMap<Float32Array, Resident>();
+  /** Every live resident, so that clear() can mark them dropped. */
+  private all: Resident[] = [];
   private top = MATRIX_BYTES;
   private buffer: ArrayBuffer;
   private heap: Float32Array;
 
-  private constructor(instance: WebAssembly.Instance) {
+  private constructor(instance: WebAssembly.Instance, relaxed: boolean) {
+    this.relaxed = relaxed;
     this.memory = instance.exports.memory as WebAssembly.Memory;
     this.kernel = instance.exports.skinLinear as LbsKernel;
     this.memory.grow(MATRIX_BYTES / PAGE);
@@ -73,17 +134,33 @@ export class WasmSkinner {
   /**
    * A skinner, or null where WebAssembly or its SIMD proposal is unavailable or compiling is forbidden
    * (a Content-Security-Policy without 'wasm-unsafe-eval'). The module is under 1 KB, small enough
-   * for synchronous compilation on a browser's main thread.
+   * for synchronous compilation on a browser's main thread. Relaxed SIMD is tried first (Chromium 114+,
+   * Node 22+), unless `options.relaxed` is false.
    */
-  static create(): WasmSkinner | null {
+  static create(options: WasmSkinnerOptions = {}): WasmSkinner | null {
     if (typeof WebAssembly === 'undefined') return null;
-    try {
-      const bytes = decodeBase64(lbsKernelBase64);
-      if (!WebAssembly.validate(bytes)) return null;
-      return new WasmSkinner(new WebAssembly.Instance(new WebAssembly.Module(bytes)));
-    } catch {
-      return null;
+    const builds = options.relaxed === false ? [false] : [true, false];
+    for (const relaxed of builds) {
+      try {
+        const bytes = decodeBase64(relaxed ? lbsKernelRelaxedBase64 : lbsKernelBase64);
+        if (!WebAssembly.validate(bytes)) continue;
+        return new WasmSkinner(new WebAssembly.Instance(new WebAssembly.Module(bytes)), relaxed);
+      } catch {
+        // This build cannot be compiled here (CSP, or no SIMD): try the next one.
+      }
     }
+    return null;
+  }
+
+  /**
+   * The resident arrays of `weights`' skin over `vertexCount` vertices (made on first use; its positions
+   * and normals hold whatever was there: write them before the first skin()), or null when the weights do not fit `vertexCount` or memory cannot grow.
+   */
+  residentSkin(weights: SkinWeights, vertexCount: number): ResidentSkin | null {
+    if (weights.weights.length !== vertexCount * weights.influences || weights.joints.length !== weights.weights.length)
+      return null;
+    const r = this.resident(weights, vertexCount);
+    return r && new ResidentSkin(this, r, weights.influences);
   }
 
   /**
@@ -104,14 +181,22 @@ export class WasmSkinner {
     if (skinMatrices.length > MATRIX_SLOTS * 16) return false;
     const r = this.resident(weights, vertexCount);
     if (!r) return false;
-    if (r.buffer !== this.buffer) this.makeViews(r);
+    this.views(r);
     const withNormals = normals !== null && outNormals !== null;
-    this.heap.set(skinMatrices, 0);
     r.positions.set(positions);
     if (withNormals) r.normals.set(normals);
+    this.run(r, skinMatrices, withNormals);
+    outPositions.set(r.outPositions);
+    if (withNormals) outNormals.set(r.outNormals);
+    return true;
+  }
+
+  /** @internal The kernel over `r`'s resident arrays; the matrices are copied to slot 0. */
+  run(r: Resident, skinMatrices: Float32Array, withNormals: boolean): void {
+    this.heap.set(skinMatrices, 0);
     this.kernel(
-      vertexCount,
-      weights.influences >> 2,
+      r.vertexCount,
+      r.influences >> 2,
       0,
       skinMatrices.length >> 4,
       r.jointsAt,
@@ -121,13 +206,12 @@ export class WasmSkinner {
       r.outPositionsAt,
       r.outNormalsAt,
     );
-    outPositions.set(r.outPositions);
-    if (withNormals) outNormals.set(r.outNormals);
-    return true;
   }
 
   /** Drops every resident skin (the next call per skin copies its joints and weights in again). */
   clear(): void {
+    for (const r of this.all) r.alive = false;
+    this.all = [];
     this.residents = new WeakMap();
     this.top = MATRIX_BYTES;
   }
@@ -169,6 +253,7 @@ export class WasmSkinner {
       outPositionsAt: offsets[4],
       outNormalsAt: offsets[5],
       buffer: null,
+      alive: true,
       positions: this.heap,
       normals: this.heap,
       outPositions: this.heap,
@@ -177,6 +262,7 @@ export class WasmSkinner {
     new Uint16Array(this.buffer, r.jointsAt, weights.joints.length).set(weights.joints);
     this.heap.set(weights.weights, r.weightsAt >> 2);
     this.residents.set(weights.weights, r);
+    this.all.push(r);
     return r;
   }
 
@@ -197,12 +283,15 @@ export class WasmSkinner {
     return true;
   }
 
-  private makeViews(r: Resident): void {
+  /** @internal `r` with its views on the current memory buffer (remade after growth). */
+  views(r: Resident): Resident {
+    if (r.buffer === this.buffer) return r;
     const n = 3 * r.vertexCount;
     r.positions = new Float32Array(this.buffer, r.positionsAt, n);
     r.normals = new Float32Array(this.buffer, r.normalsAt, n);
     r.outPositions = new Float32Array(this.buffer, r.outPositionsAt, n);
     r.outNormals = new Float32Array(this.buffer, r.outNormalsAt, n);
     r.buffer = this.buffer;
+    return r;
   }
 }
