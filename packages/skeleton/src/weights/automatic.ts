@@ -9,12 +9,19 @@ import { CancelledError } from './errors';
 import { createTopInfluences, finishInfluences, offerInfluence, type TopInfluences } from './influences';
 import { prepareBindInput } from './input';
 import { cotangentLaplacian } from './laplacian';
-import { createPcgWorkspace, IncompleteCholesky, inverseDiagonal, solvePcg, type Preconditioner } from './pcg';
+import {
+  createPcgWorkspace,
+  IncompleteCholesky,
+  inverseDiagonal,
+  solvePcg,
+  type PcgWorkspace,
+  type Preconditioner,
+} from './pcg';
 import { refineForHeat } from './refine';
 import { BoneRegion } from './region';
 import { closestOnSegment, packSegments } from './segments';
 import { weldByPosition } from './weld';
-import type { AutomaticWeightsOptions, BindInput } from './weights.types';
+import type { AutomaticWeightsOptions, BindInput, CancelSignal } from './weights.types';
 
 /** Bones within this relative distance of the nearest share a vertex's heat (Blender's DISTANCE_EPSILON). */
 const TIE_EPSILON = 1e-4;
@@ -52,6 +59,58 @@ const DEFAULT_REGION_RADIUS = 8;
  * (or `influences`) largest and renormalized.
  */
 export function computeAutomaticWeights(given: BindInput, options: AutomaticWeightsOptions = {}): SkinWeights {
+  const { systems, finish } = prepareHeatSystems(given, options);
+  const solver = new HeatBoneSolver(systems);
+  const signal = options.signal;
+  const solutions: BoneSolution[] = [];
+  for (let j = 0; j < systems.boneCount; j++) {
+    if (signal?.aborted) throw new CancelledError(j);
+    solutions.push(solver.solve(j, signal));
+    options.onProgress?.(j, systems.boneCount);
+  }
+  return finish(solutions);
+}
+
+/**
+ * Everything the per-bone solves of a bone-heat bind need, as plain data (typed arrays and numbers), so that
+ * it can be posted to workers that solve some of the bones each (see heatPool.ts). Bone j's system is
+ * `system` restricted to the region its seeds' heat reaches.
+ */
+export interface HeatSystems {
+  readonly boneCount: number;
+  /** K + diag(A·H), over the (welded, refined) vertices. */
+  readonly system: CsrMatrix;
+  readonly positions: Float64Array;
+  /** √H per vertex: the screening length's inverse, which bounds each bone's region. */
+  readonly inverseLength: Float64Array;
+  /** Bones heating each vertex (0: none). */
+  readonly heatCount: Uint8Array;
+  /** A·H per vertex (1 on rows fixed to their nearest bone): the right-hand side's scale. */
+  readonly rhsScale: Float64Array;
+  /** Per bone, in CSR form, the vertices its solve starts from and the bone's share there. */
+  readonly seedStart: Int32Array;
+  readonly seedVertex: Int32Array;
+  readonly seedShare: Float64Array;
+  readonly regionRadius: number;
+  readonly tolerance: number;
+}
+
+/** One bone's solved weights: the vertices (of HeatSystems) where they exceed the offer threshold. */
+export interface BoneSolution {
+  readonly bone: number;
+  readonly vertices: Int32Array;
+  readonly values: Float64Array;
+}
+
+/**
+ * The bind up to its per-bone solves: the systems, and `finish`, which turns every bone's solution (all of
+ * them, in bone order) into the skin weights. However the bones were solved (here one after another, or
+ * in a pool of workers), the same solutions give the same weights.
+ */
+export function prepareHeatSystems(
+  given: BindInput,
+  options: AutomaticWeightsOptions = {},
+): { systems: HeatSystems; finish(solutions: readonly BoneSolution[]): SkinWeights } {
   const { input, vertexCount } = prepareBindInput(given);
   const boneCount = input.bones.length;
   const scale = boundingDiagonal(input.positions) || 1;
@@ -111,53 +170,106 @@ export function computeAutomaticWeights(given: BindInput, options: AutomaticWeig
   }
   const inverseLength = new Float64Array(n);
   for (let v = 0; v < n; v++) inverseLength[v] = Math.sqrt(heat.strength[v]);
-  const region = new BoneRegion(system, positions, inverseLength);
-  const incomplete = new IncompleteCholesky(n, system.val.length);
-  const invDiagonal = new Float64Array(n);
-  let regionSize = 0;
-  const jacobi: Preconditioner = {
-    apply(r, z) {
-      for (let i = 0; i < regionSize; i++) z[i] = r[i] * invDiagonal[i];
-    },
-  };
-  const workspace = createPcgWorkspace(n);
-  const b = new Float64Array(n);
-  const x = new Float64Array(n);
-  const top = createTopInfluences(n, options.influences ?? 4);
   const seeds = heat.seedsByBone(nearest, hidden);
-  const signal = options.signal;
-  const radius = options.regionRadius ?? DEFAULT_REGION_RADIUS;
-  const pcgOptions = {
+  const systems: HeatSystems = {
+    boneCount,
+    system,
+    positions,
+    inverseLength,
+    heatCount: heat.count,
+    rhsScale,
+    seedStart: seeds.start,
+    seedVertex: seeds.vertex,
+    seedShare: seeds.share,
+    regionRadius: options.regionRadius ?? DEFAULT_REGION_RADIUS,
     tolerance: options.tolerance ?? 1e-5,
-    maxIterations: MAX_ITERATIONS,
-    shouldStop: signal ? () => signal.aborted : undefined,
   };
+  const finish = (solutions: readonly BoneSolution[]): SkinWeights => {
+    if (solutions.length !== boneCount)
+      throw new RangeError(`${solutions.length} bone solutions for ${boneCount} bones`);
+    const top = createTopInfluences(n, options.influences ?? 4);
+    // In bone order: offerInfluence keeps the first of equal weights, so the order is part of the result.
+    solutions.forEach((solution, j) => {
+      if (solution.bone !== j) throw new RangeError(`bone solution ${j} is bone ${solution.bone}'s`);
+      const { vertices, values } = solution;
+      for (let i = 0; i < vertices.length; i++) offerInfluence(top, vertices[i], j, values[i]);
+    });
+    if (copyHidden) copyFromNearestHeated(top, positions, hidden, triangles);
+    return finishInfluences(top, mesh.remap, vertexCount, options.minWeight ?? 0.01, nearest);
+  };
+  return { systems, finish };
+}
 
-  for (let j = 0; j < boneCount; j++) {
-    if (signal?.aborted) throw new CancelledError(j);
-    const first = seeds.start[j],
-      seedCount = seeds.start[j + 1] - first;
-    region.grow(seeds.vertex.subarray(first, first + seedCount), seedCount, radius);
+/**
+ * Solves single bones of one HeatSystems, with buffers allocated once (none per bone or iteration): each
+ * system is restricted to the region its heat reaches (see {@link BoneRegion}) and solved there by
+ * conjugate gradients with an incomplete Cholesky preconditioner (Jacobi where it breaks down), starting
+ * from the nearest-bone indicator. A bone's solution depends on nothing but the systems and the bone.
+ */
+export class HeatBoneSolver {
+  private readonly region: BoneRegion;
+  private readonly incomplete: IncompleteCholesky;
+  private readonly invDiagonal: Float64Array<ArrayBuffer>;
+  private readonly workspace: PcgWorkspace;
+  private readonly b: Float64Array;
+  private readonly x: Float64Array;
+  private readonly picked: Int32Array;
+  private regionSize = 0;
+  private readonly jacobi: Preconditioner;
+
+  constructor(private readonly systems: HeatSystems) {
+    const { system, positions, inverseLength } = systems;
+    const n = system.n;
+    this.region = new BoneRegion(system, positions, inverseLength);
+    this.incomplete = new IncompleteCholesky(n, system.val.length);
+    this.invDiagonal = new Float64Array(n);
+    this.workspace = createPcgWorkspace(n);
+    this.b = new Float64Array(n);
+    this.x = new Float64Array(n);
+    this.picked = new Int32Array(n);
+    const invDiagonal = this.invDiagonal;
+    this.jacobi = {
+      apply: (r, z) => {
+        for (let i = 0; i < this.regionSize; i++) z[i] = r[i] * invDiagonal[i];
+      },
+    };
+  }
+
+  /** Bone j's weights where they exceed OFFER_THRESHOLD; a {@link CancelledError} when `signal` stops it. */
+  solve(j: number, signal?: CancelSignal): BoneSolution {
+    const { systems, region, b, x, invDiagonal } = this;
+    const first = systems.seedStart[j],
+      seedCount = systems.seedStart[j + 1] - first;
+    region.grow(systems.seedVertex.subarray(first, first + seedCount), seedCount, systems.regionRadius);
     const sub = region.submatrix();
-    regionSize = sub.n;
+    const regionSize = (this.regionSize = sub.n);
     inverseDiagonal(sub, invDiagonal);
-    const preconditioner = incomplete.factor(sub) ? incomplete : jacobi;
+    const preconditioner = this.incomplete.factor(sub) ? this.incomplete : this.jacobi;
     b.fill(0, 0, regionSize);
     x.fill(0, 0, regionSize);
     for (let k = first; k < first + seedCount; k++) {
-      const v = seeds.vertex[k],
+      const v = systems.seedVertex[k],
         i = region.localIndex(v);
       // Start from the nearest-bone indicator: the bone's share where it heats, 1 where an unheated vertex is nearest to it.
-      x[i] = seeds.share[k];
-      b[i] = heat.count[v] > 0 ? rhsScale[v] * seeds.share[k] : 0;
+      x[i] = systems.seedShare[k];
+      b[i] = systems.heatCount[v] > 0 ? systems.rhsScale[v] * systems.seedShare[k] : 0;
     }
-    const result = solvePcg(sub, b, x, preconditioner, invDiagonal, workspace, pcgOptions);
+    const result = solvePcg(sub, b, x, preconditioner, invDiagonal, this.workspace, {
+      tolerance: systems.tolerance,
+      maxIterations: MAX_ITERATIONS,
+      shouldStop: signal ? () => signal.aborted : undefined,
+    });
     if (result.stopped) throw new CancelledError(j);
-    for (let i = 0; i < regionSize; i++) if (x[i] > OFFER_THRESHOLD) offerInfluence(top, region.vertices[i], j, x[i]);
-    options.onProgress?.(j, boneCount);
+    let count = 0;
+    for (let i = 0; i < regionSize; i++) if (x[i] > OFFER_THRESHOLD) this.picked[count++] = i;
+    const vertices = new Int32Array(count);
+    const values = new Float64Array(count);
+    for (let k = 0; k < count; k++) {
+      vertices[k] = region.vertices[this.picked[k]];
+      values[k] = x[this.picked[k]];
+    }
+    return { bone: j, vertices, values };
   }
-  if (copyHidden) copyFromNearestHeated(top, positions, hidden, triangles);
-  return finishInfluences(top, mesh.remap, vertexCount, options.minWeight ?? 0.01, nearest);
 }
 
 /** Per vertex, the bones it takes heat from (up to MAX_TIES), and its heat strength H = c·k/d² (c = HEAT_WEIGHT included). */

@@ -17,7 +17,16 @@ export {
   type PcgResult,
 } from './pcg';
 export { prepareBindInput, type PreparedBindInput } from './input';
-export { computeAutomaticWeights } from './automatic';
+export {
+  computeAutomaticWeights,
+  prepareHeatSystems,
+  HeatBoneSolver,
+  type HeatSystems,
+  type BoneSolution,
+} from './automatic';
+export { HeatSolvePool, computeAutomaticWeightsInPool, defaultHeatPoolSize, type HeatSolveOptions } from './heatPool';
+export type { HeatRequest, HeatReply, HeatWorker } from './heatProtocol';
+export { createHeatWorkerHandler } from './heatWorker';
 export { computeVoxelWeights, type VoxelWeightsOptions } from './voxel';
 export { voxelizeSolid, type VoxelSolid } from './voxelSolid';
 export { computeChosenWeights, type AutomaticChoiceOptions } from './automaticChoice';
