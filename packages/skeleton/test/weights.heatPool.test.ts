@@ -1,6 +1,6 @@
 // The heat-solve pool's scheduling, with in-process workers (createHeatWorkerHandler behind a macrotask, so
 // replies arrive out of order across workers): held to the single-threaded computeAutomaticWeights, bit for
-// bit, which solves the same bones one after another. Real threads: gltf-io/test/heatPool.node.test.ts.
+// bit, which solves the same bones one after another. Real threads: gltf-io/test/nodeHeatPool.test.ts.
 import { describe, expect, it } from 'vitest';
 import {
   CancelledError,

@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { computeAutomaticWeights, computeAutomaticWeightsInPool } from '@bonework/skeleton';
 import { starfish } from '../../skeleton/bench/autoweights.bench';
-import { createNodeHeatPool } from '../src/workers/heatPool.node';
+import { createNodeHeatPool } from '../src/workers/nodeHeatPool';
 
 describe('createNodeHeatPool', () => {
   it('binds on two worker threads exactly as on one', async () => {

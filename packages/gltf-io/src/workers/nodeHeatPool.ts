@@ -4,7 +4,7 @@ import { cpus } from 'node:os';
 import { Worker } from 'node:worker_threads';
 import { HeatSolvePool, type HeatReply, type HeatWorker } from '@bonework/skeleton';
 
-const ENTRY = new URL('./heatSolveWorker.boot.mjs', import.meta.url);
+const ENTRY = new URL('./nodeHeatWorker.boot.mjs', import.meta.url);
 
 function spawnNodeHeatWorker(): HeatWorker {
   const worker = new Worker(ENTRY);

@@ -3,4 +3,4 @@
 import { register } from 'tsx/esm/api';
 
 register();
-await import('./heatSolveWorker.node.ts');
+await import('./nodeHeatWorker.ts');
