@@ -1,6 +1,6 @@
 // The inside of a heat-solve worker: keeps the problems it was sent and solves the bones asked for. The
 // worker's entry file (one per environment: apps/editor/src/bind/heatSolveWorker.ts, and
-// packages/gltf-io/src/weights/nodeHeatWorker.ts for Node) only wires messages to this.
+// packages/gltf-io/src/workers/nodeHeatWorker.ts for Node) only wires messages to this.
 import { HeatBoneSolver } from './automatic';
 import type { HeatReply, HeatRequest } from './heatProtocol';
 
