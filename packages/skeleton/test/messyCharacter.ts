@@ -3,7 +3,7 @@
 // the hem, neck and sleeves), two separate eyes sunk into the head, a hair cap (one open sheet) and a belt that
 // intersects the waist. Deterministic: the same options give the same mesh. 1.8 tall, feet on y = 0, facing
 // +Z, its left on +X, bones named as the humanoid template names them.
-import { createSkeleton, type BoneSpec, type Primitive, type RigDocument, type Vec3 } from '../src/index';
+import { createSkeleton, type BoneSpec, type Limb, type Primitive, type RigDocument, type Vec3 } from '../src/index';
 import { surfaceNets, type V3 } from './characters';
 
 export interface MessyOptions {
@@ -19,6 +19,12 @@ export interface MessyCharacter {
   readonly document: RigDocument;
   /** The parts in primitive order, and where each starts in the merged bind input. */
   readonly parts: readonly { readonly name: string; readonly firstVertex: number; readonly vertexCount: number }[];
+  /**
+   * The limb a point of the character belongs to by construction (the limb of the nearest capsule it was built
+   * from; eyes and hair are the head's, the belt the lower torso's), and how much nearer that capsule is than
+   * the nearest capsule of any limb that does not border it: an oracle independent of every bind.
+   */
+  readonly limbAt: (p: V3) => { readonly limb: Limb; readonly clearance: number };
 }
 
 interface Capsule {
@@ -232,6 +238,46 @@ function skeleton() {
   return createSkeleton(specs);
 }
 
+/** The body's capsules, each with the limb it is part of (the belly split at the chest joint, y = 1.28). */
+function limbCapsules(): { capsule: Capsule; limb: (p: V3) => Limb }[] {
+  const chest = j('Chest')[1];
+  const torso = (p: V3): Limb => (p[1] < chest ? 'lowerTorso' : 'upperTorso');
+  const side = (s: '.L' | '.R') =>
+    sideCapsules(s).map((capsule, i) => ({
+      capsule,
+      limb: (): Limb => (i < 4 ? (s === '.L' ? 'leftArm' : 'rightArm') : s === '.L' ? 'leftLeg' : 'rightLeg'),
+    }));
+  return [
+    { capsule: TORSO[0], limb: () => 'lowerTorso' },
+    { capsule: TORSO[1], limb: torso },
+    { capsule: TORSO[2], limb: () => 'upperTorso' },
+    ...NECK_HEAD.map((capsule) => ({ capsule, limb: (): Limb => 'head' })),
+    ...side('.L'),
+    ...side('.R'),
+  ];
+}
+
+const BORDERING: Record<Limb, readonly Limb[]> = {
+  leftArm: ['upperTorso'],
+  rightArm: ['upperTorso'],
+  leftLeg: ['lowerTorso'],
+  rightLeg: ['lowerTorso'],
+  head: ['upperTorso'],
+  upperTorso: ['leftArm', 'rightArm', 'head', 'lowerTorso'],
+  lowerTorso: ['leftLeg', 'rightLeg', 'upperTorso'],
+};
+
+function limbOracle(): MessyCharacter['limbAt'] {
+  const capsules = limbCapsules();
+  return (p: V3) => {
+    const d = capsules.map((c) => ({ d: capsuleDistance(c.capsule, p[0], p[1], p[2]), limb: c.limb(p) }));
+    const best = d.reduce((a, b) => (b.d < a.d ? b : a));
+    let other = Infinity;
+    for (const e of d) if (e.limb !== best.limb && !BORDERING[best.limb].includes(e.limb)) other = Math.min(other, e.d);
+    return { limb: best.limb, clearance: other - best.d };
+  };
+}
+
 export function makeMessyCharacter(options: MessyOptions = {}): MessyCharacter {
   place(options.arms ?? 'hips');
   const cell = 1.8 / (options.resolution ?? 64);
@@ -277,5 +323,5 @@ export function makeMessyCharacter(options: MessyOptions = {}): MessyCharacter {
     scenes: [{ name: 'Scene', roots: ['Armature'] }],
     scene: 0,
   };
-  return { document, parts };
+  return { document, parts, limbAt: limbOracle() };
 }

@@ -8,6 +8,7 @@ import { skinFromRest } from '../skin/skin';
 import { computeAutomaticWeights } from '../weights/automatic';
 import { computeChosenWeights, type AutomaticChoiceOptions } from '../weights/automaticChoice';
 import { emptyWeights } from '../weights/empty';
+import { keepToOwnLimb } from '../weights/limbConstraint';
 import { computeNearestBoneWeights } from '../weights/nearest';
 import { computeVoxelWeights } from '../weights/voxel';
 import { bindTarget, type BindMode, type BindTarget } from './bindTarget';
@@ -15,7 +16,8 @@ import { bindTarget, type BindMode, type BindTarget } from './bindTarget';
 /**
  * `automatic`: bone heat, with geodesic voxel weights on the parts where heat bleeds across limbs (see
  * computeChosenWeights); `heat`: bone heat alone (Blender's automatic weights); `voxel`: geodesic voxel binding
- * alone; `nearest`: every vertex to its nearest bone; `empty`: all on the root joint.
+ * alone, each vertex kept to its own limb and the limbs meeting it where the joints' limbs are known
+ * (keepToOwnLimb); `nearest`: every vertex to its nearest bone; `empty`: all on the root joint.
  */
 export type BindMethod = 'automatic' | 'heat' | 'voxel' | 'nearest' | 'empty';
 
@@ -35,7 +37,10 @@ export function bindWeights(target: BindTarget, method: BindMethod, options: Aut
       : method === 'heat'
         ? computeAutomaticWeights(target.input, given)
         : method === 'voxel'
-          ? computeVoxelWeights(target.input, { ...given, ...given.voxel, influences: given.influences })
+          ? keepToOwnLimb(
+              computeVoxelWeights(target.input, { ...given, ...given.voxel, influences: given.influences }),
+              map.map((j) => target.jointLimbs?.[j] ?? null),
+            )
           : computeNearestBoneWeights(target.input);
   if (map.every((j, k) => j === k)) return weights;
   const joints = new Uint16Array(weights.joints.length);

@@ -8,6 +8,7 @@ import type { SkinWeights } from '../mesh/mesh.types';
 import { boundingDiagonal } from '../mesh/bounds';
 import { computeAutomaticWeights } from './automatic';
 import { measureBleed, type Limb } from './bleed';
+import { keepToOwnLimb } from './limbConstraint';
 import { prepareBindInput } from './input';
 import { computeVoxelWeights, type VoxelWeightsOptions } from './voxel';
 import { weldByPosition } from './weld';
@@ -63,7 +64,8 @@ export function computeChosenWeights(
     options.onChoice?.(0, part.count);
     return heat;
   }
-  const voxel = computeVoxelWeights(input, {
+  // The voxel weights are held to the limbs (see keepToOwnLimb) before they are compared with heat's.
+  const solved = computeVoxelWeights(input, {
     ...options.voxel,
     weldEpsilon: options.weldEpsilon,
     minWeight: options.minWeight,
@@ -71,6 +73,7 @@ export function computeChosenWeights(
     signal: options.signal,
     onProgress: report && ((j, n) => report(n + j, 2 * n)),
   });
+  const voxel = keepToOwnLimb(solved, limbs);
   const voxelBleed = measureBleed(voxel, limbs);
   const voxelCount = new Int32Array(part.count);
   for (const v of voxelBleed.bleeding) voxelCount[part.of[v]]++;

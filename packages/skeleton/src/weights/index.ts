@@ -21,6 +21,7 @@ export { computeAutomaticWeights } from './automatic';
 export { computeVoxelWeights, type VoxelWeightsOptions } from './voxel';
 export { voxelizeSolid, type VoxelSolid } from './voxelSolid';
 export { computeChosenWeights, type AutomaticChoiceOptions } from './automaticChoice';
+export { keepToOwnLimb } from './limbConstraint';
 export { computeNearestBoneWeights, type NearestBoneOptions } from './nearest';
 export { emptyWeights } from './empty';
 export {
