@@ -2,7 +2,8 @@
 // belt through the waist, thighs touching and hands on the hips. One row per method, ours = the share of
 // vertices that bleed (bleed.ts: > 0.05 of their weight from a limb that neither is nor borders their own), peer =
 // Blender's automatic weights on the same mesh and skeleton in the same run (where Blender runs). And the voxel
-// bind's time for 50k vertices / 60 bones on one core, against bone heat's on the same mesh.
+// bind's time for 50k vertices / 60 bones on one core, against bone heat's on the same mesh. Each row also says on
+// how many vertices the strongest bone is of a limb the vertex was not built from (the character's limbAt).
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -10,8 +11,10 @@ import {
   computeAutomaticWeights,
   computeVoxelWeights,
   edits,
+  limbsBorder,
   limbsOfJoints,
   measureBleed,
+  type Limb,
   type BindMethod,
   type RigDocument,
   type SkinWeights,
@@ -28,6 +31,8 @@ const TARGET = '≤ 0.5 %';
 
 interface Measured {
   readonly share: number;
+  /** Per cent of the vertices clear of a contact whose strongest bone is of a limb they were not built from. */
+  readonly wrongLimb: number;
   readonly unweighted: number;
   readonly vertices: number;
   readonly cpu?: number;
@@ -45,12 +50,31 @@ function cpuOf<T>(run: () => T): { value: T; cpu: number } {
 /** Every method once on the same character (Blender's from its cache when the mesh has not changed). */
 function measureAll() {
   character ??= (async () => {
-    const { document } = makeMessyCharacter({ resolution: RESOLUTION });
+    const { document, limbAt } = makeMessyCharacter({ resolution: RESOLUTION });
     const target = edits.bindTarget(document, 0);
     const limbs = limbsOfJoints(document.skeleton, target.joints);
+    // The limbs by construction: no bleed is easy (one bone per vertex), the right limb per vertex is the other half.
+    const P = target.input.positions;
+    const truth = Array.from({ length: P.length / 3 }, (_, v) => limbAt([P[3 * v], P[3 * v + 1], P[3 * v + 2]]));
+    const wrongLimb = (w: SkinWeights) => {
+      let counted = 0,
+        wrong = 0;
+      truth.forEach((t, v) => {
+        if (t.clearance < 0.01) return; // where two limbs touch, either may be meant
+        counted++;
+        let own: Limb | null = null,
+          best = 0;
+        for (let s = w.influences * v; s < w.influences * (v + 1); s++) {
+          const limb = limbs[w.joints[s]];
+          if (limb && w.weights[s] > best) [best, own] = [w.weights[s], limb];
+        }
+        if (!own || !limbsBorder(own, t.limb)) wrong++;
+      });
+      return (100 * wrong) / counted;
+    };
     const measure = (w: SkinWeights, cpu?: number): Measured => {
       const r = measureBleed(w, limbs);
-      return { share: 100 * r.share, unweighted: r.unweighted, vertices: r.vertexCount, cpu };
+      return { share: 100 * r.share, wrongLimb: wrongLimb(w), unweighted: r.unweighted, vertices: r.vertexCount, cpu };
     };
     const rows = new Map<string, Measured>();
     for (const method of ['voxel', 'heat', 'automatic', 'nearest'] as BindMethod[]) {
@@ -86,7 +110,7 @@ function measureAll() {
         ...blender,
         unweighted: set.unweighted.reduce((s, u) => s + u.reduce((a, b) => a + b, 0), 0),
       });
-    } else rows.set('blender-missing', { share: NaN, unweighted: 0, vertices: 0, cpu: undefined });
+    } else rows.set('blender-missing', { share: NaN, wrongLimb: NaN, unweighted: 0, vertices: 0, cpu: undefined });
     return { target, bound, rows };
   })();
   return character;
@@ -114,7 +138,8 @@ function bleedBench(method: string): Benchmark {
         unit: '% bleeding',
         higherIsBetter: false,
         note:
-          `${LABELS[method]}; ${row.vertices} vertices, ${row.unweighted} unweighted` +
+          `${LABELS[method]}; ${row.vertices} vertices, ${row.unweighted} unweighted, ` +
+          `${row.wrongLimb.toFixed(2)} % on a limb they were not built from` +
           (row.cpu === undefined ? '' : `, ${row.cpu.toFixed(0)} ms CPU`) +
           `; peer Blender; target ${TARGET}`,
       };

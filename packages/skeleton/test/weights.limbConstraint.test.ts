@@ -99,3 +99,25 @@ describe('the voxel bind held to the limbs, on the messy character', () => {
     expect(wrong / counted).toBeLessThan(0.02);
   });
 });
+
+describe('the automatic choice held to the legs, on the messy character', () => {
+  it('leaves no weight of a leg off the leg and pelvis, nor of another limb on a leg (the thighs, a hand on the thigh)', () => {
+    const character = makeMessyCharacter({ resolution: 48 });
+    const target = edits.bindTarget(character.document, 0);
+    const limbs = limbsOfJoints(character.document.skeleton, target.joints);
+    const weights = edits.bindWeights(target, 'automatic');
+    const isLeg = (l: Limb | null) => l === 'leftLeg' || l === 'rightLeg';
+    const k = weights.influences;
+    let legPairs = 0;
+    for (let v = 0; v < weights.joints.length / k; v++) {
+      // The vertex's own limb is that of its strongest bone (slots are strongest first), as bleed.ts has it.
+      const own = limbs[weights.joints[k * v]]!;
+      for (let s = k * v + 1; s < k * v + k; s++) {
+        const limb = limbs[weights.joints[s]];
+        if (limb && weights.weights[s] > 0 && !limbsBorder(limb, own) && (isLeg(limb) || isLeg(own))) legPairs++;
+      }
+    }
+    expect(legPairs).toBe(0);
+    expect(measureBleed(weights, limbs).unweighted).toBe(0);
+  });
+});

@@ -29,9 +29,10 @@ export interface AutomaticChoiceOptions extends AutomaticWeightsOptions {
 }
 
 /**
- * Bone heat, then, when more than 0.5 % of the vertices bleed (see measureBleed; `limbs[j]` is the limb of
+ * Bone heat with no leg sharing weight across limbs (keepToOwnLimb 'legs'), then, when more than 0.5 % of the vertices bleed (see measureBleed; `limbs[j]` is the limb of
  * bone j of `input.bones`), the voxel bind too; a connected part (welded by position) takes the voxel weights
- * where heat bleeds on more than 30 % of it and the voxel bind on at most half as many of its vertices. Progress counts both binds: heat's bones are the first
+ * where heat bleeds on more than 30 % of it and the voxel bind (held to every limb) on at most half as many of its
+ * vertices. Progress counts both binds: heat's bones are the first
  * half, the voxel bind's the second; when heat is kept, the last call is still (2B − 1, 2B).
  */
 export function computeChosenWeights(
@@ -41,10 +42,14 @@ export function computeChosenWeights(
 ): SkinWeights {
   const boneCount = input.bones.length;
   const report = options.onProgress;
-  const heat = computeAutomaticWeights(input, {
-    ...options,
-    onProgress: report && ((j, n) => report(j, 2 * n)),
-  });
+  const heat = keepToOwnLimb(
+    computeAutomaticWeights(input, {
+      ...options,
+      onProgress: report && ((j, n) => report(j, 2 * n)),
+    }),
+    limbs,
+    'legs',
+  );
   const heatBleed = measureBleed(heat, limbs);
   if (heatBleed.share <= GOOD_BLEED) {
     report?.(2 * boneCount - 1, 2 * boneCount);

@@ -1,22 +1,38 @@
-// The anatomical constraint of the voxel bind: a vertex is moved only by its own limb and the limbs that meet it
+// The anatomical constraint of the automatic bind: a vertex is moved only by its own limb and the limbs that meet it
 // (bleed.ts's borders). Why: where two limbs touch (the thighs, a hand resting on the hip, an arm hanging against
 // the torso, a sleeve over the chest) the distances through the solid cross the contact, and the far limb's share
 // there is a few per cent to a third: enough to drag the skin when that limb moves. The strongest bone decides
 // the limb: on the messy character it is the limb the vertex was built from on 99 % of the vertices
 // (weights.limbConstraint.test.ts), while the secondary weights are what bleeds.
-// Not applied to bone heat: on the Khronos characters the artists blend an arm with the spine below the chest and
-// the shoulder with the neck, which this measure calls bleed, and heat's weights there are what keeps its
-// deformation close to theirs (held to the limbs, RiggedFigure's max error rose from 1.36 to 2.29 %).
+// Bone heat is held only where a leg is one of the two limbs (the thighs, a hand on the thigh): on the Khronos
+// characters the artists blend an arm with the spine below the chest and the shoulder with the neck, which the
+// measure calls bleed, and heat's weights there are what keeps its deformation close to theirs (held to every
+// limb, RiggedFigure's max deformation error rose from 1.36 to 2.29 % and CesiumMan's from 3.23 to 4.41 %; held
+// to the legs, all four Khronos figures are unchanged).
 import type { SkinWeights } from '../mesh/mesh.types';
 import { limbsBorder, type Limb } from './bleed';
 
 /**
+ * Which foreign limbs go: `all` (the voxel bind), or `legs`: only where a leg is one of the two (bone heat). A
+ * leg shares weight with the pelvis alone in any rig; the other pairs this measure calls bleed (an arm and the
+ * spine below the chest, the shoulder and the neck) are blended by artists too (see the note at the top).
+ */
+export type LimbPairs = 'all' | 'legs';
+
+const touchesLeg = (a: Limb, b: Limb) => a === 'leftLeg' || a === 'rightLeg' || b === 'leftLeg' || b === 'rightLeg';
+
+/**
  * `weights` (joint-indexed, `limbs[j]` the limb of joint j) with every influence of a limb that neither is nor
- * borders the vertex's own limb (the limb of its strongest joint of known limb) removed, the rest renormalized and
+ * borders the vertex's own limb (the limb of its strongest joint of known limb; of the pairs `pairs` names) removed, the rest renormalized and
  * kept strongest first. Joints of unknown limb (an armature root) stay; a vertex with no known limb is unchanged.
  * Returns `weights` itself when nothing is removed.
  */
-export function keepToOwnLimb(weights: SkinWeights, limbs: readonly (Limb | null)[]): SkinWeights {
+export function keepToOwnLimb(
+  weights: SkinWeights,
+  limbs: readonly (Limb | null)[],
+  pairs: LimbPairs = 'all',
+): SkinWeights {
+  const removes = pairs === 'all' ? () => true : touchesLeg;
   const k = weights.influences;
   const n = weights.joints.length / k;
   let out: SkinWeights | null = null;
@@ -35,7 +51,7 @@ export function keepToOwnLimb(weights: SkinWeights, limbs: readonly (Limb | null
     let foreign = false;
     for (let s = o; s < o + k; s++) {
       const limb = limbs[weights.joints[s]] ?? null;
-      if (weights.weights[s] > 0 && limb !== null && !limbsBorder(limb, own)) foreign = true;
+      if (weights.weights[s] > 0 && limb !== null && !limbsBorder(limb, own) && removes(own, limb)) foreign = true;
     }
     if (!foreign) continue;
     out ??= { influences: weights.influences, joints: weights.joints.slice(), weights: weights.weights.slice() };
@@ -44,7 +60,7 @@ export function keepToOwnLimb(weights: SkinWeights, limbs: readonly (Limb | null
     for (let s = o; s < o + k; s++) {
       const limb = limbs[weights.joints[s]] ?? null;
       const w = weights.weights[s];
-      if (!(w > 0) || (limb !== null && !limbsBorder(limb, own))) continue;
+      if (!(w > 0) || (limb !== null && !limbsBorder(limb, own) && removes(own!, limb))) continue;
       out.joints[o + kept] = weights.joints[s];
       out.weights[o + kept] = w;
       sum += w;
