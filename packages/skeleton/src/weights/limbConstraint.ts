@@ -60,7 +60,7 @@ export function keepToOwnLimb(
     for (let s = o; s < o + k; s++) {
       const limb = limbs[weights.joints[s]] ?? null;
       const w = weights.weights[s];
-      if (!(w > 0) || (limb !== null && !limbsBorder(limb, own) && removes(own!, limb))) continue;
+      if (!(w > 0) || (limb !== null && !limbsBorder(limb, own) && removes(own, limb))) continue;
       out.joints[o + kept] = weights.joints[s];
       out.weights[o + kept] = w;
       sum += w;
