@@ -56,6 +56,7 @@ export {
   EditError,
   type EditErrorCode,
   type BindTarget,
+  type BindGroup,
   type BindMethod,
   type BindMode,
   type WeightFix,

@@ -1,13 +1,14 @@
-// Runs a bind for every mesh of the document and commits the result as one undo step.
+// Runs one bind over every mesh of the document together and commits the result as one undo step.
 // Automatic weights run in a Web Worker with progress per bone and can be cancelled; the fast binds run here.
 // The automatic skeleton fit (runFit) runs the same way, in its own worker, with the same progress bar and Cancel.
 import type { FitKind, SkinWeights } from '@bonework/skeleton';
 import {
-  applyBindIn,
+  applyBindGroupIn,
   bindableInstances,
   BIND_LABELS,
-  bindTargetOf,
+  bindGroupOf,
   quickWeights,
+  type BindGroup,
   type BindKind,
   type BindTarget,
 } from '../commands/bindCommands';
@@ -136,41 +137,42 @@ export async function runFit(kind: FitKind, options: FitChoices = {}): Promise<b
   return committed;
 }
 
-/** Binds every mesh of the document with `kind`; resolves true when the bind was committed. */
+/**
+ * Binds every mesh of the document with `kind`, all together (one solid, one set of distances: a separate jacket
+ * binds with the body under it); resolves true when the bind was committed, as one undo step.
+ */
 export async function runBind(kind: BindKind): Promise<boolean> {
   const store = editorStore.getState();
   if (cancelRunning || store.draft) return false;
   const start = store.edit;
-  let targets: BindTarget[];
+  let group: BindGroup;
   try {
     const instances = bindableInstances(start.rig);
     if (instances.length === 0) throw new Error('There is no mesh to bind');
-    targets = instances.map((i) => bindTargetOf(start.rig, i));
+    group = bindGroupOf(start.rig, instances);
   } catch (error) {
     store.showError((error as Error).message);
     return false;
   }
-  const weights: SkinWeights[] = [];
-  if (kind !== 'automatic') {
-    for (const t of targets) weights.push(quickWeights(t, kind));
-  } else {
+  let weights: SkinWeights;
+  if (kind !== 'automatic') weights = quickWeights(group.target, kind);
+  else {
     const method = rigOptionsStore.getState().weightsMethod;
     // The automatic choice may run both binds, so its worker counts each bone twice (see computeChosenWeights);
     // the bar still counts bones, a step per bone, halves for each of the two passes.
     const passes = method === 'automatic' ? 2 : 1;
-    const bones = targets.reduce((n, t) => n + t.input.bones.length, 0);
-    let before = 0;
+    const bones = group.target.input.bones.length;
+    const meshes = group.members.length;
     bindStore.setState({ progress: { done: 0, total: bones } });
-    editorStore.getState().setStatus(`Binding ${bones} bones…`);
+    editorStore
+      .getState()
+      .setStatus(meshes > 1 ? `Binding ${meshes} meshes together, ${bones} bones…` : `Binding ${bones} bones…`);
     try {
-      for (const t of targets) {
-        const job = automaticInWorker(t, method, (k) =>
-          bindStore.setState({ progress: { done: before + k / passes, total: bones } }),
-        );
-        cancelRunning = job.cancel;
-        weights.push(await job.result);
-        before += t.input.bones.length;
-      }
+      const job = automaticInWorker(group.target, method, (k) =>
+        bindStore.setState({ progress: { done: k / passes, total: bones } }),
+      );
+      cancelRunning = job.cancel;
+      weights = await job.result;
     } catch (error) {
       if (error instanceof BindCancelled) editorStore.getState().setStatus('Bind cancelled');
       else {
@@ -185,7 +187,7 @@ export async function runBind(kind: BindKind): Promise<boolean> {
   }
   return editorStore.getState().run({
     label: BIND_LABELS[kind],
-    apply: (state: EditState) => targets.reduce((s, t, k) => applyBindIn(s, t, weights[k]), state),
+    apply: (state: EditState) => applyBindGroupIn(state, group, weights),
   });
 }
 

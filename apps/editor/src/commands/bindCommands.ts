@@ -1,11 +1,18 @@
 // Bind commands: give a mesh a skin over the document's bones, with weights from a bind (automatic,
 // nearest bone or empty). The pipeline is packages/skeleton's (`edits.bindTarget` → `edits.bindWeights` →
 // `edits.applyBind`), the same one `rig autoweights` runs; these label it and keep the editor's names.
-import { EditError, edits, type BindTarget, type RigDocument, type SkinWeights } from '@bonework/skeleton';
+import {
+  EditError,
+  edits,
+  type BindGroup,
+  type BindTarget,
+  type RigDocument,
+  type SkinWeights,
+} from '@bonework/skeleton';
 import type { EditState } from '../model/editState';
 import type { Command } from './command';
 
-export type { BindTarget };
+export type { BindGroup, BindTarget };
 
 export type BindKind = 'automatic' | 'nearest' | 'empty';
 
@@ -33,8 +40,20 @@ export const bindJoints = (rig: RigDocument, instance: number): string[] => edit
 
 /** The merged bind input of one mesh instance (world space), with segments whose leaves fit the mesh. */
 export function bindTargetOf(rig: RigDocument, instance: number): BindTarget {
+  return asBindError(() => edits.bindTarget(rig, instance, 'bind'));
+}
+
+/**
+ * The instances as one bind (world space): a separate jacket, eyes or hair bind with the body under them, in one
+ * solid and one set of distances (see edits.bindGroup).
+ */
+export function bindGroupOf(rig: RigDocument, instances: readonly number[]): BindGroup {
+  return asBindError(() => edits.bindGroup(rig, instances));
+}
+
+function asBindError<T>(plan: () => T): T {
   try {
-    return edits.bindTarget(rig, instance, 'bind');
+    return plan();
   } catch (error) {
     if (error instanceof EditError && (error.code === 'no-mesh' || error.code === 'no-bones'))
       throw new BindError(error.code, error.message);
@@ -53,6 +72,11 @@ export function quickWeights(target: BindTarget, kind: 'nearest' | 'empty'): Ski
  */
 export function applyBindIn(state: EditState, target: BindTarget, weights: SkinWeights): EditState {
   return { ...state, rig: edits.applyBind(state.rig, target, weights) };
+}
+
+/** The document with every instance of `group` bound with its part of `weights` (for `group.target`). */
+export function applyBindGroupIn(state: EditState, group: BindGroup, weights: SkinWeights): EditState {
+  return { ...state, rig: edits.applyBindGroup(state.rig, group, weights, edits.applyBind) };
 }
 
 /** One undo step that applies weights computed for `target`. */

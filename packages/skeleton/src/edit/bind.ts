@@ -11,6 +11,7 @@ import { emptyWeights } from '../weights/empty';
 import { keepToOwnLimb } from '../weights/limbConstraint';
 import { computeNearestBoneWeights } from '../weights/nearest';
 import { computeVoxelWeights } from '../weights/voxel';
+import { applyBindGroup, bindGroup } from './bindGroup';
 import { bindTarget, type BindMode, type BindTarget } from './bindTarget';
 
 /**
@@ -100,10 +101,18 @@ export interface BindOptions {
   readonly heat?: AutomaticChoiceOptions;
 }
 
-/** The whole pipeline in one call, synchronously (the CLI, tests). Targets are planned on the given document. */
+/**
+ * The whole pipeline in one call, synchronously (the CLI, tests). Targets are planned on the given document. A
+ * `bind` binds the instances together (bindGroup: one solid, one set of distances); `reweight` each in its own
+ * skin's space.
+ */
 export function bind(doc: RigDocument, options: BindOptions): RigDocument {
   const mode = options.mode ?? 'bind';
   const instances = options.instances ?? bindableInstances(doc, mode);
+  if (mode === 'bind') {
+    const group = bindGroup(doc, instances);
+    return applyBindGroup(doc, group, bindWeights(group.target, options.method, options.heat), applyBind);
+  }
   const targets = instances.map((i) => bindTarget(doc, i, mode));
   return targets.reduce((d, t) => applyBind(d, t, bindWeights(t, options.method, options.heat)), doc);
 }

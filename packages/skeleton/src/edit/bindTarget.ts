@@ -40,13 +40,19 @@ export interface BindTarget {
   readonly jointLimbs?: readonly (Limb | null)[];
 }
 
-export function bindTarget(doc: RigDocument, instance: number, mode: BindMode = 'bind'): BindTarget {
+/** `given`: in `bind` mode, the joints to bind to instead of bindJoints' (a bind group's, see bindGroup). */
+export function bindTarget(
+  doc: RigDocument,
+  instance: number,
+  mode: BindMode = 'bind',
+  given?: readonly string[],
+): BindTarget {
   const inst = doc.instances[instance];
   const mesh = inst && doc.meshes[inst.mesh];
   if (!mesh || mesh.primitives.length === 0) throw new EditError('no-mesh', 'There is no mesh to bind');
   if (mode === 'reweight' && inst.skin < 0)
     throw new EditError('no-bones', `mesh "${mesh.name}" has no skin to reweight`);
-  const joints = mode === 'reweight' ? [...doc.skins[inst.skin].joints] : bindJoints(doc, instance);
+  const joints = mode === 'reweight' ? [...doc.skins[inst.skin].joints] : [...(given ?? bindJoints(doc, instance))];
   if (joints.length === 0)
     throw new EditError('no-bones', 'Add bones first: click on the mesh in Edit mode, or add a template');
 
@@ -58,11 +64,7 @@ export function bindTarget(doc: RigDocument, instance: number, mode: BindMode = 
   } else {
     const world = restWorldMatrices(doc.skeleton);
     placeByNode(positions, doc, inst.node, world);
-    jointWorld = new Float32Array(16 * joints.length);
-    joints.forEach((name, j) => {
-      const b = boneIndex(doc.skeleton, name);
-      jointWorld.set(world.subarray(16 * b, 16 * b + 16), 16 * j);
-    });
+    jointWorld = restJointWorld(doc, joints, world);
   }
   const deforming = mode === 'reweight' ? deformingJoints(jointWorld, parents, { positions, indices }) : undefined;
   const bones = boneSegmentsFromSkeleton(jointWorld, parents, joints, { deforming, fitLeavesTo: positions });
@@ -126,8 +128,18 @@ export function placeByNode(positions: Float32Array, doc: RigDocument, node: str
   }
 }
 
+/** Each joint's world matrix at rest (`world`: restWorldMatrices of the skeleton). */
+export function restJointWorld(doc: RigDocument, joints: readonly string[], world: Float32Array): Float32Array {
+  const jointWorld = new Float32Array(16 * joints.length);
+  joints.forEach((name, j) => {
+    const b = boneIndex(doc.skeleton, name);
+    jointWorld.set(world.subarray(16 * b, 16 * b + 16), 16 * j);
+  });
+  return jointWorld;
+}
+
 /** Per joint, the index of its nearest ancestor bone that is also one of `joints`, or -1. */
-function jointParents(doc: RigDocument, joints: readonly string[]): number[] {
+export function jointParents(doc: RigDocument, joints: readonly string[]): number[] {
   const bones = doc.skeleton.bones;
   const jointOfBone = new Map(joints.map((name, j) => [boneIndex(doc.skeleton, name), j]));
   return joints.map((name) => {

@@ -13,6 +13,7 @@ export { applyFit } from './applyFit';
 export { deleteMesh } from './deleteMesh';
 export { deleteClip } from './deleteClip';
 export { bindTarget, bindJoints, type BindMode, type BindTarget } from './bindTarget';
+export { bindGroup, splitGroupWeights, applyBindGroup, type BindGroup } from './bindGroup';
 export { bind, bindWeights, applyBind, bindableInstances, type BindMethod, type BindOptions } from './bind';
 export { deformingJoints } from './deformingJoints';
 export { restShape } from './restShape';
