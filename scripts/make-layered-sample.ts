@@ -1,6 +1,7 @@
 // Writes public/models/layered-humanoid.glb: an unrigged A-posed humanoid in layers, as characters come from
 // the wild: a closed body, a jacket shell over it (open at the hem, neck and sleeves) and two separate eyes sunk
-// into the head, as three primitives of one mesh. For binding messy meshes (issue 19). Our own work, CC0.
+// into the head, as three meshes on nodes of their own (Body, Jacket, Eyes), as a modelling tool exports separate
+// objects. For binding messy meshes (issue 19): the editor binds them together. Our own work, CC0.
 // Run: npx tsx scripts/make-layered-sample.ts
 import { writeFileSync } from 'node:fs';
 import { exportGltf } from '@bonework/gltf-io';
@@ -49,12 +50,16 @@ export function layeredHumanoid(): RigDocument {
     normals: normals(p.positions, p.indices!),
     material: i,
   }));
+  const names = ['Body', 'Jacket', 'Eyes'];
   return {
     name: 'Layered humanoid',
-    skeleton: createSkeleton([{ name: 'LayeredHumanoid', parent: null }]),
+    skeleton: createSkeleton([
+      { name: 'LayeredHumanoid', parent: null },
+      ...names.map((name) => ({ name, parent: 'LayeredHumanoid' })),
+    ]),
     skins: [],
-    meshes: [{ name: 'LayeredHumanoid', primitives, morphWeights: [] }],
-    instances: [{ node: 'LayeredHumanoid', mesh: 0, skin: -1, morphWeights: null }],
+    meshes: primitives.map((p, i) => ({ name: names[i], primitives: [p], morphWeights: [] })),
+    instances: names.map((node, mesh) => ({ node, mesh, skin: -1, morphWeights: null })),
     materials: [
       { name: 'Skin', baseColorFactor: [0.85, 0.68, 0.55, 1], baseColorTexture: -1, doubleSided: false },
       { name: 'Jacket', baseColorFactor: [0.3, 0.4, 0.6, 1], baseColorTexture: -1, doubleSided: true },
@@ -73,7 +78,7 @@ async function main(): Promise<void> {
   const result = await exportGltf(doc, null, { format: 'glb', basename: 'layered-humanoid' });
   if (result.format !== 'glb') throw new Error('expected a GLB');
   writeFileSync(out, result.glb);
-  const vertices = doc.meshes[0].primitives.reduce((n, p) => n + p.vertexCount, 0);
+  const vertices = doc.meshes.reduce((n, m) => n + m.primitives[0].vertexCount, 0);
   console.log(`wrote ${out.pathname}: ${vertices} vertices, ${result.glb.length} bytes`);
 }
 
