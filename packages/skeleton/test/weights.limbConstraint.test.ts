@@ -100,24 +100,27 @@ describe('the voxel bind held to the limbs, on the messy character', () => {
   });
 });
 
-describe('the automatic choice held to the legs, on the messy character', () => {
-  it('leaves no weight of a leg off the leg and pelvis, nor of another limb on a leg (the thighs, a hand on the thigh)', () => {
+describe('the automatic choice held to the limb pairs no rig blends, on the messy character', () => {
+  it('leaves no leg weighted off the leg and pelvis nor a limb on a leg (the thighs, a hand on the thigh), no arm on the other arm or the head', () => {
     const character = makeMessyCharacter({ resolution: 48 });
     const target = edits.bindTarget(character.document, 0);
     const limbs = limbsOfJoints(character.document.skeleton, target.joints);
     const weights = edits.bindWeights(target, 'automatic');
     const isLeg = (l: Limb | null) => l === 'leftLeg' || l === 'rightLeg';
+    const isArm = (l: Limb | null) => l === 'leftArm' || l === 'rightArm';
+    const apart = (a: Limb, b: Limb) =>
+      isLeg(a) || isLeg(b) || (isArm(a) && isArm(b)) || (isArm(a) && b === 'head') || (a === 'head' && isArm(b));
     const k = weights.influences;
-    let legPairs = 0;
+    let apartPairs = 0;
     for (let v = 0; v < weights.joints.length / k; v++) {
       // The vertex's own limb is that of its strongest bone (slots are strongest first), as bleed.ts has it.
       const own = limbs[weights.joints[k * v]]!;
       for (let s = k * v + 1; s < k * v + k; s++) {
         const limb = limbs[weights.joints[s]];
-        if (limb && weights.weights[s] > 0 && !limbsBorder(limb, own) && (isLeg(limb) || isLeg(own))) legPairs++;
+        if (limb && weights.weights[s] > 0 && !limbsBorder(limb, own) && apart(own, limb)) apartPairs++;
       }
     }
-    expect(legPairs).toBe(0);
+    expect(apartPairs).toBe(0);
     expect(measureBleed(weights, limbs).unweighted).toBe(0);
   });
 });

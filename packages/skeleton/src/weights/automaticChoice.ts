@@ -29,7 +29,7 @@ export interface AutomaticChoiceOptions extends AutomaticWeightsOptions {
 }
 
 /**
- * Bone heat with no leg sharing weight across limbs (keepToOwnLimb 'legs'), then, when more than 0.5 % of the vertices bleed (see measureBleed; `limbs[j]` is the limb of
+ * Bone heat without the limb pairs no rig blends (keepToOwnLimb 'apart'), then, when more than 0.5 % of the vertices bleed (see measureBleed; `limbs[j]` is the limb of
  * bone j of `input.bones`), the voxel bind too; a connected part (welded by position) takes the voxel weights
  * where heat bleeds on more than 30 % of it and the voxel bind (held to every limb) on at most half as many of its
  * vertices. Progress counts both binds: heat's bones are the first
@@ -42,15 +42,14 @@ export function computeChosenWeights(
 ): SkinWeights {
   const boneCount = input.bones.length;
   const report = options.onProgress;
-  const heat = keepToOwnLimb(
-    computeAutomaticWeights(input, {
-      ...options,
-      onProgress: report && ((j, n) => report(j, 2 * n)),
-    }),
-    limbs,
-    'legs',
-  );
-  const heatBleed = measureBleed(heat, limbs);
+  const raw = computeAutomaticWeights(input, {
+    ...options,
+    onProgress: report && ((j, n) => report(j, 2 * n)),
+  });
+  // Where heat bleeds is measured on heat as it is: held to the limbs first, a jacket whose heat took the
+  // wrong limb outright (a sleeve's hem on the torso given to the arm) would look clean and keep it.
+  const heatBleed = measureBleed(raw, limbs);
+  const heat = keepToOwnLimb(raw, limbs, 'apart');
   if (heatBleed.share <= GOOD_BLEED) {
     report?.(2 * boneCount - 1, 2 * boneCount);
     options.onChoice?.(0, 0);

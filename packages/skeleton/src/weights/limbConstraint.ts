@@ -4,22 +4,24 @@
 // there is a few per cent to a third: enough to drag the skin when that limb moves. The strongest bone decides
 // the limb: on the messy character it is the limb the vertex was built from on 99 % of the vertices
 // (weights.limbConstraint.test.ts), while the secondary weights are what bleeds.
-// Bone heat is held only where a leg is one of the two limbs (the thighs, a hand on the thigh): on the Khronos
-// characters the artists blend an arm with the spine below the chest and the shoulder with the neck, which the
-// measure calls bleed, and heat's weights there are what keeps its deformation close to theirs (held to every
-// limb, RiggedFigure's max deformation error rose from 1.36 to 2.29 % and CesiumMan's from 3.23 to 4.41 %; held
-// to the legs, all four Khronos figures are unchanged).
+// Bone heat is held only to the pairs no rig blends (see LimbPairs): on the Khronos characters the artists blend
+// an arm with the spine below the chest, which the measure calls bleed, and heat's weights there are what keeps
+// its deformation close to theirs (held to every limb, RiggedFigure's max deformation error rose from 1.36 to
+// 2.29 % and CesiumMan's from 3.23 to 4.41 %; held to the pairs that never blend, the four are unchanged).
 import type { SkinWeights } from '../mesh/mesh.types';
 import { limbsBorder, type Limb } from './bleed';
 
 /**
- * Which foreign limbs go: `all` (the voxel bind), or `legs`: only where a leg is one of the two (bone heat). A
- * leg shares weight with the pelvis alone in any rig; the other pairs this measure calls bleed (an arm and the
- * spine below the chest, the shoulder and the neck) are blended by artists too (see the note at the top).
+ * Which foreign limbs go: `all` (the voxel bind), or `apart` (bone heat): those no rig blends, where a leg is one
+ * of the two (a leg shares weight with the pelvis alone), an arm on the other arm, and an arm and the head. What
+ * is left, an arm and the spine below the chest, artists blend too (see the note at the top).
  */
-export type LimbPairs = 'all' | 'legs';
+export type LimbPairs = 'all' | 'apart';
 
-const touchesLeg = (a: Limb, b: Limb) => a === 'leftLeg' || a === 'rightLeg' || b === 'leftLeg' || b === 'rightLeg';
+const isLeg = (l: Limb) => l === 'leftLeg' || l === 'rightLeg';
+const isArm = (l: Limb) => l === 'leftArm' || l === 'rightArm';
+const apart = (a: Limb, b: Limb) =>
+  isLeg(a) || isLeg(b) || (isArm(a) && isArm(b)) || (isArm(a) && b === 'head') || (a === 'head' && isArm(b));
 
 /**
  * `weights` (joint-indexed, `limbs[j]` the limb of joint j) with every influence of a limb that neither is nor
@@ -32,7 +34,7 @@ export function keepToOwnLimb(
   limbs: readonly (Limb | null)[],
   pairs: LimbPairs = 'all',
 ): SkinWeights {
-  const removes = pairs === 'all' ? () => true : touchesLeg;
+  const removes = pairs === 'all' ? () => true : apart;
   const k = weights.influences;
   const n = weights.joints.length / k;
   let out: SkinWeights | null = null;
