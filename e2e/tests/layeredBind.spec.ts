@@ -39,8 +39,23 @@ test('the layered sample binds its meshes together: no jacket vertex on a leg, a
 
   await page.getByRole('button', { name: 'Fit humanoid' }).click();
   await expect(undoTitle(page)).toHaveAttribute('title', /Fit humanoid/, { timeout: 60_000 });
+  // One bind for the three meshes: the progress bar counts the bones once, not once per mesh. The bar may come and
+  // go between two polls: its total is recorded while it is there.
+  await page.evaluate(() => {
+    const seen = window as unknown as { bindProgressMax?: string | null };
+    seen.bindProgressMax = null;
+    const observer = new MutationObserver(() => {
+      const progress = document.querySelector('progress[aria-label="Binding"]');
+      if (progress) seen.bindProgressMax = progress.getAttribute('max');
+      else if (seen.bindProgressMax !== null) observer.disconnect();
+    });
+    observer.observe(document.body, { childList: true, subtree: true, attributes: true, attributeFilter: ['max'] });
+  });
   await page.getByRole('button', { name: 'Automatic weights' }).click();
   await expect(undoTitle(page)).toHaveAttribute('title', /Bind: automatic weights/, { timeout: 180_000 });
+  const progressMax = await page.evaluate(
+    () => (window as unknown as { bindProgressMax?: string | null }).bindProgressMax,
+  );
   await expect(page.getByRole('alert')).toHaveCount(0);
 
   // Bend the left elbow by 70° and key it, so that the exported file carries the pose.
@@ -58,6 +73,9 @@ test('the layered sample binds its meshes together: no jacket vertex on a leg, a
   const body = instanceOf('Body');
   expect(jacket.skin, 'the jacket is skinned').toBeGreaterThanOrEqual(0);
   expect(body.skin, 'the body is skinned').toBeGreaterThanOrEqual(0);
+  expect(Number(progressMax), 'a step per bone, for all meshes at once').toBe(
+    document.skins[jacket.skin].joints.length,
+  );
 
   await test.step('no jacket vertex has weight on a leg bone', async () => {
     const joints = document.skins[jacket.skin].joints;
