@@ -8,14 +8,17 @@ import { skinFromRest } from '../skin/skin';
 import { computeAutomaticWeights } from '../weights/automatic';
 import { computeChosenWeights, type AutomaticChoiceOptions } from '../weights/automaticChoice';
 import { emptyWeights } from '../weights/empty';
+import { keepToOwnLimb } from '../weights/limbConstraint';
 import { computeNearestBoneWeights } from '../weights/nearest';
 import { computeVoxelWeights } from '../weights/voxel';
+import { applyBindGroup, bindGroup } from './bindGroup';
 import { bindTarget, type BindMode, type BindTarget } from './bindTarget';
 
 /**
  * `automatic`: bone heat, with geodesic voxel weights on the parts where heat bleeds across limbs (see
  * computeChosenWeights); `heat`: bone heat alone (Blender's automatic weights); `voxel`: geodesic voxel binding
- * alone; `nearest`: every vertex to its nearest bone; `empty`: all on the root joint.
+ * alone, each vertex kept to its own limb and the limbs meeting it where the joints' limbs are known
+ * (keepToOwnLimb); `nearest`: every vertex to its nearest bone; `empty`: all on the root joint.
  */
 export type BindMethod = 'automatic' | 'heat' | 'voxel' | 'nearest' | 'empty';
 
@@ -35,7 +38,10 @@ export function bindWeights(target: BindTarget, method: BindMethod, options: Aut
       : method === 'heat'
         ? computeAutomaticWeights(target.input, given)
         : method === 'voxel'
-          ? computeVoxelWeights(target.input, { ...given, ...given.voxel, influences: given.influences })
+          ? keepToOwnLimb(
+              computeVoxelWeights(target.input, { ...given, ...given.voxel, influences: given.influences }),
+              map.map((j) => target.jointLimbs?.[j] ?? null),
+            )
           : computeNearestBoneWeights(target.input);
   if (map.every((j, k) => j === k)) return weights;
   const joints = new Uint16Array(weights.joints.length);
@@ -95,10 +101,18 @@ export interface BindOptions {
   readonly heat?: AutomaticChoiceOptions;
 }
 
-/** The whole pipeline in one call, synchronously (the CLI, tests). Targets are planned on the given document. */
+/**
+ * The whole pipeline in one call, synchronously (the CLI, tests). Targets are planned on the given document. A
+ * `bind` binds the instances together (bindGroup: one solid, one set of distances); `reweight` each in its own
+ * skin's space.
+ */
 export function bind(doc: RigDocument, options: BindOptions): RigDocument {
   const mode = options.mode ?? 'bind';
   const instances = options.instances ?? bindableInstances(doc, mode);
+  if (mode === 'bind') {
+    const group = bindGroup(doc, instances);
+    return applyBindGroup(doc, group, bindWeights(group.target, options.method, options.heat), applyBind);
+  }
   const targets = instances.map((i) => bindTarget(doc, i, mode));
   return targets.reduce((d, t) => applyBind(d, t, bindWeights(t, options.method, options.heat)), doc);
 }

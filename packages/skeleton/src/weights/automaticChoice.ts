@@ -8,6 +8,7 @@ import type { SkinWeights } from '../mesh/mesh.types';
 import { boundingDiagonal } from '../mesh/bounds';
 import { computeAutomaticWeights } from './automatic';
 import { measureBleed, type Limb } from './bleed';
+import { keepToOwnLimb } from './limbConstraint';
 import { prepareBindInput } from './input';
 import { computeVoxelWeights, type VoxelWeightsOptions } from './voxel';
 import { weldByPosition } from './weld';
@@ -28,9 +29,10 @@ export interface AutomaticChoiceOptions extends AutomaticWeightsOptions {
 }
 
 /**
- * Bone heat, then, when more than 0.5 % of the vertices bleed (see measureBleed; `limbs[j]` is the limb of
+ * Bone heat without the limb pairs no rig blends (keepToOwnLimb 'apart'), then, when more than 0.5 % of the vertices bleed (see measureBleed; `limbs[j]` is the limb of
  * bone j of `input.bones`), the voxel bind too; a connected part (welded by position) takes the voxel weights
- * where heat bleeds on more than 30 % of it and the voxel bind on at most half as many of its vertices. Progress counts both binds: heat's bones are the first
+ * where heat bleeds on more than 30 % of it and the voxel bind (held to every limb) on at most half as many of its
+ * vertices. Progress counts both binds: heat's bones are the first
  * half, the voxel bind's the second; when heat is kept, the last call is still (2B − 1, 2B).
  */
 export function computeChosenWeights(
@@ -40,11 +42,14 @@ export function computeChosenWeights(
 ): SkinWeights {
   const boneCount = input.bones.length;
   const report = options.onProgress;
-  const heat = computeAutomaticWeights(input, {
+  const raw = computeAutomaticWeights(input, {
     ...options,
     onProgress: report && ((j, n) => report(j, 2 * n)),
   });
-  const heatBleed = measureBleed(heat, limbs);
+  // Where heat bleeds is measured on heat as it is: held to the limbs first, a jacket whose heat took the
+  // wrong limb outright (a sleeve's hem on the torso given to the arm) would look clean and keep it.
+  const heatBleed = measureBleed(raw, limbs);
+  const heat = keepToOwnLimb(raw, limbs, 'apart');
   if (heatBleed.share <= GOOD_BLEED) {
     report?.(2 * boneCount - 1, 2 * boneCount);
     options.onChoice?.(0, 0);
@@ -63,7 +68,8 @@ export function computeChosenWeights(
     options.onChoice?.(0, part.count);
     return heat;
   }
-  const voxel = computeVoxelWeights(input, {
+  // The voxel weights are held to the limbs (see keepToOwnLimb) before they are compared with heat's.
+  const solved = computeVoxelWeights(input, {
     ...options.voxel,
     weldEpsilon: options.weldEpsilon,
     minWeight: options.minWeight,
@@ -71,6 +77,7 @@ export function computeChosenWeights(
     signal: options.signal,
     onProgress: report && ((j, n) => report(n + j, 2 * n)),
   });
+  const voxel = keepToOwnLimb(solved, limbs);
   const voxelBleed = measureBleed(voxel, limbs);
   const voxelCount = new Int32Array(part.count);
   for (const v of voxelBleed.bleeding) voxelCount[part.of[v]]++;

@@ -30,6 +30,7 @@ export { createHeatWorkerHandler } from './heatWorker';
 export { computeVoxelWeights, type VoxelWeightsOptions } from './voxel';
 export { voxelizeSolid, type VoxelSolid } from './voxelSolid';
 export { computeChosenWeights, type AutomaticChoiceOptions } from './automaticChoice';
+export { keepToOwnLimb } from './limbConstraint';
 export { computeNearestBoneWeights, type NearestBoneOptions } from './nearest';
 export { emptyWeights } from './empty';
 export {
