@@ -61,6 +61,11 @@ function leftPieces(v: Voxels, j: number, i0: number): Piece[] {
   return out;
 }
 
+/** The template's leg top over its back height (0.48 / 0.55). */
+const LEG_TOP_SHARE = 0.875;
+/** The neck joint's share of the way from the chest to the skull base. */
+const NECK_SHARE = 0.55;
+
 export function placeQuadruped(v: Voxels, distance: Float32Array, height: number): PlacedJoints {
   const at = new Map<string, Vec3>();
   const confidence = new Map<string, number>();
@@ -101,16 +106,22 @@ export function placeQuadruped(v: Voxels, distance: Float32Array, height: number
   const kOf = (z: number) => Math.min(v.nz - 1, Math.max(0, Math.floor((z - v.min[2]) / h)));
   const names = ['Front', 'Back'] as const;
   const shoulders: Vec3[] = [];
+  const pieceAt = (track: Piece[], y: number) => track[Math.max(0, Math.min(track.length - 1, row(y) - start))];
   legs.forEach((leg, n) => {
     const topPiece = leg.track[leg.track.length - 1];
     const body = bodyMiddle(kOf(topPiece.z));
-    // The leg's top joint sits inside the body, halfway up from where the leg joins it to the spine.
-    const upperY = body ? Math.max(yOf(leg.top), (yOf(leg.top) + body.y) / 2) : yOf(leg.top);
+    // The leg's top joint (shoulder or hip) at the template's share of the back's height above the ground
+    // (0.48 of 0.55): a leg meets the body at its underside, but the joint sits deep inside it (the Fox's
+    // artist put it there too), whatever the body's depth.
+    const upperY = body ? Math.max(yOf(leg.top), LEG_TOP_SHARE * body.y) : yOf(leg.top);
     const upper: Vec3 = [topPiece.x, upperY, topPiece.z];
     const footPiece = leg.track[Math.min(leg.track.length - 1, 1)];
     const foot: Vec3 = [footPiece.x, 0.06 * height, footPiece.z];
-    const mid = leg.track[Math.floor(leg.track.length / 2)];
-    const lower: Vec3 = [mid.x, (upper[1] + foot[1]) / 2, mid.z];
+    // The knee halfway down, on the leg's own centre line at that height (a hind leg slants, so the middle
+    // of its tracked piece is not at the knee's height).
+    const kneeY = (upper[1] + foot[1]) / 2;
+    const knee = pieceAt(leg.track, kneeY);
+    const lower: Vec3 = [knee.x, kneeY, knee.z];
     at.set(`${names[n]}UpperLeg`, upper);
     at.set(`${names[n]}LowerLeg`, lower);
     at.set(`${names[n]}Foot`, foot);
@@ -130,9 +141,20 @@ export function placeQuadruped(v: Voxels, distance: Float32Array, height: number
   for (let k = noseK; k < v.nz; k++) if (bodyMiddle(k)) noseK = k;
   for (let k = tailK; k >= 0; k--) if (bodyMiddle(k)) tailK = k;
   const zOf = (k: number) => v.min[2] + (k + 0.5) * h;
-  const reach = zOf(noseK) - chest[2];
-  const headZ = chest[2] + 0.5 * reach;
-  const neckZ = chest[2] + 0.3 * reach;
+  // The skull base under the crown: the first slice ahead of the chest where the centre line is as high as it
+  // gets (a long snout or ears put a fixed share of the reach too far forward); the neck between it and the
+  // chest, a little nearer the head.
+  let crownK = kOf(chest[2]),
+    crown = -Infinity;
+  for (let k = crownK; k <= noseK; k++) {
+    const top = bodyMiddle(k)?.top ?? -Infinity;
+    if (top > crown + 0.5 * h) {
+      crown = top;
+      crownK = k;
+    }
+  }
+  const headZ = zOf(crownK);
+  const neckZ = chest[2] + NECK_SHARE * (headZ - chest[2]);
   at.set('Neck', [0, bodyMiddle(kOf(neckZ))?.y ?? chest[1], neckZ]);
   at.set('Head', [0, bodyMiddle(kOf(headZ))?.y ?? chest[1], headZ]);
   const tailReach = hips[2] - zOf(tailK);
