@@ -1,5 +1,6 @@
 // Writes public/models/unrigged-humanoid.glb: a low-poly humanoid with no skeleton and no skin, for the
-// Edit-mode → Bind flow. Our own work, CC0. Run: npx tsx scripts/make-unrigged-sample.ts
+// Edit-mode → Bind flow, and unrigged-humanoid-apose.glb, the same figure with its arms lowered 45° (the
+// A-pose the automatic fit must handle). Our own work, CC0. Run: npx tsx scripts/make-unrigged-sample.ts
 //
 // Each part is a capsule (a cylinder with hemispherical caps). Every ring repeats its first vertex at
 // the end (a seam with split normals, as a UV seam would make), and the parts overlap without sharing
@@ -83,18 +84,24 @@ function primitive(parts: readonly Part[], material: number): Primitive {
   };
 }
 
-/** A T-posed figure 1.8 units tall, feet on y = 0, facing +Z, its left on +X. */
-export function unriggedHumanoid(): RigDocument {
+/** The arm from the shoulder `from`, `length` long, lowered by `drop` degrees from the horizontal. */
+function arm(from: V3, length: number, drop: number): V3 {
+  const a = (drop * Math.PI) / 180;
+  return [from[0] + Math.sign(from[0]) * length * Math.cos(a), from[1] - length * Math.sin(a), from[2]];
+}
+
+/** A figure 1.8 units tall, feet on y = 0, facing +Z, its left on +X; T-posed, or its arms lowered `armDrop`°. */
+export function unriggedHumanoid(armDrop = 0): RigDocument {
   const body: Part[] = [
     { from: [0, 0.95, 0], to: [0, 1.4, 0], radius: 0.17 }, // torso
     { from: [0.1, 0.08, 0], to: [0.1, 0.88, 0], radius: 0.075 }, // left leg
     { from: [-0.1, 0.08, 0], to: [-0.1, 0.88, 0], radius: 0.075 }, // right leg
-    { from: [0.2, 1.42, 0], to: [0.85, 1.42, 0], radius: 0.055 }, // left arm
-    { from: [-0.2, 1.42, 0], to: [-0.85, 1.42, 0], radius: 0.055 }, // right arm
+    { from: [0.2, 1.42, 0], to: arm([0.2, 1.42, 0], 0.65, armDrop), radius: 0.055 }, // left arm
+    { from: [-0.2, 1.42, 0], to: arm([-0.2, 1.42, 0], 0.65, armDrop), radius: 0.055 }, // right arm
   ];
   const head: Part[] = [{ from: [0, 1.6, 0], to: [0, 1.68, 0], radius: 0.11 }];
   return {
-    name: 'Unrigged humanoid',
+    name: armDrop ? 'Unrigged A-pose humanoid' : 'Unrigged humanoid',
     skeleton: createSkeleton([{ name: 'Humanoid', parent: null }]),
     skins: [],
     meshes: [{ name: 'Humanoid', primitives: [primitive(body, 0), primitive(head, 1)], morphWeights: [] }],
@@ -110,14 +117,22 @@ export function unriggedHumanoid(): RigDocument {
   };
 }
 
+/** The A-pose sample's arm drop: 45°, the issue's "arms down to 45°". */
+export const A_POSE_DROP = 45;
+
 async function main(): Promise<void> {
-  const out = new URL('../public/models/unrigged-humanoid.glb', import.meta.url);
-  const result = await exportGltf(unriggedHumanoid(), null, { format: 'glb', basename: 'unrigged-humanoid' });
-  if (result.format !== 'glb') throw new Error('expected a GLB');
-  writeFileSync(out, result.glb);
-  const doc = unriggedHumanoid();
-  const vertices = doc.meshes[0].primitives.reduce((n, p) => n + p.vertexCount, 0);
-  console.log(`wrote ${out.pathname}: ${vertices} vertices, ${result.glb.length} bytes`);
+  for (const [basename, armDrop] of [
+    ['unrigged-humanoid', 0],
+    ['unrigged-humanoid-apose', A_POSE_DROP],
+  ] as const) {
+    const out = new URL(`../public/models/${basename}.glb`, import.meta.url);
+    const doc = unriggedHumanoid(armDrop);
+    const result = await exportGltf(doc, null, { format: 'glb', basename });
+    if (result.format !== 'glb') throw new Error('expected a GLB');
+    writeFileSync(out, result.glb);
+    const vertices = doc.meshes[0].primitives.reduce((n, p) => n + p.vertexCount, 0);
+    console.log(`wrote ${out.pathname}: ${vertices} vertices, ${result.glb.length} bytes`);
+  }
 }
 
 if (process.argv[1] && import.meta.url.endsWith(process.argv[1].replace(/^.*\//, ''))) await main();

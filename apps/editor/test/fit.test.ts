@@ -58,6 +58,35 @@ describe('the fit worker’s handler', () => {
     expect(Array.isArray(reply.outside)).toBe(true);
   });
 
+  it('fits the A-pose sample (arms lowered 45°): each arm joint on its own arm, the legs left and right', () => {
+    // The sample's arms by construction: from (±0.2, 1.42, 0), 0.65 long, 45° down, radius 0.055. The figure is
+    // as symmetric front to back as left to right, so the mirror plane must be told by the body's width.
+    const reply = handleFit(fitRequestOf(unriggedHumanoid(45), 'humanoid'));
+    if (reply.type !== 'done') throw new Error(`expected a fit, got ${JSON.stringify(reply)}`);
+    const at = (name: string) => reply.fit.joints.find((j) => j.name === name)!.at;
+    for (const [suffix, side] of [
+      ['.L', 1],
+      ['.R', -1],
+    ] as const) {
+      const from = [0.2 * side, 1.42, 0],
+        axis = [side * Math.SQRT1_2, -Math.SQRT1_2, 0];
+      for (const [bone, lo, hi] of [
+        ['UpperArm', 0, 0.25],
+        ['LowerArm', 0.3, 0.7],
+        ['Hand', 0.75, 1],
+      ] as const) {
+        const p = at(bone + suffix);
+        const d = [0, 1, 2].map((a) => p[a] - from[a]);
+        const along = (d[0] * axis[0] + d[1] * axis[1]) / 0.65;
+        const off = Math.hypot(d[0] - along * 0.65 * axis[0], d[1] - along * 0.65 * axis[1], d[2]);
+        expect(along, `${bone}${suffix} along its arm`).toBeGreaterThanOrEqual(lo - 0.1);
+        expect(along, `${bone}${suffix} along its arm`).toBeLessThanOrEqual(hi);
+        expect(off, `${bone}${suffix} off its arm's axis`).toBeLessThan(0.055);
+      }
+      expect(Math.sign(at('UpperLeg' + suffix)[0])).toBe(side);
+    }
+  });
+
   it('names why a mesh cannot be fitted: a flat plane, no mesh at all', () => {
     const flat = handleFit(fitRequestOf(flatHumanoid(), 'humanoid'));
     expect(flat).toEqual({ type: 'error', message: expect.stringMatching(/flat/) });

@@ -82,19 +82,28 @@ export function findFrame(
     }
     return inside / sample.length;
   };
-  let best = { angle: 0, offset: 0, score: -1 };
-  const consider = (angle: number, offset = cx * Math.cos(angle) + cz * Math.sin(angle)) => {
-    const s = score(angle, offset);
-    if (s > best.score) best = { angle, offset, score: s };
+  // Each principal axis is refined in angle and offset before they are compared: an unrefined mirror lands a
+  // fraction of a cell off, which on thin slanted arms (an A-pose) loses more than a front-to-back mirror does.
+  const refine = (start: number) => {
+    let best = { angle: start, offset: 0, score: -1 };
+    const consider = (angle: number, offset = cx * Math.cos(angle) + cz * Math.sin(angle)) => {
+      const s = score(angle, offset);
+      if (s > best.score) best = { angle, offset, score: s };
+    };
+    consider(start);
+    for (let i = 0; i < 2; i++) {
+      const around = best.angle;
+      for (let a = -6; a <= 6; a++) consider(around + (a * Math.PI) / 180 / (i + 1));
+    }
+    const around = best.offset;
+    for (let d = -4; d <= 4; d++) consider(best.angle, around + (d * voxels.cell) / 4);
+    return best;
   };
-  consider(principal);
-  consider(principal + Math.PI / 2);
-  for (let i = 0; i < 2; i++) {
-    const around = best.angle;
-    for (let a = -6; a <= 6; a++) consider(around + (a * Math.PI) / 180 / (i + 1));
-  }
-  const around = best.offset;
-  for (let d = -4; d <= 4; d++) consider(best.angle, around + (d * voxels.cell) / 4);
+  // A body is wider than it is deep: the major axis is the mirror normal unless the other mirrors the solid
+  // clearly better (a character symmetric front to back as well, as capsule figures are, ties).
+  const major = refine(principal),
+    minor = refine(principal + Math.PI / 2);
+  const best = minor.score > major.score + 0.02 ? minor : major;
 
   let nx = Math.cos(best.angle),
     nz = Math.sin(best.angle);

@@ -47,8 +47,8 @@ export function cellCentre(v: Voxels, c: number, out: [number, number, number] =
 }
 
 /**
- * Voxelizes the surfaces on a grid of cubic cells of edge `cell` over the box `min`..`max` (one cell of
- * margin is added). Positions are read through `map` (e.g. into the fit's canonical frame).
+ * Voxelizes the surfaces on a grid of cubic cells of edge `cell` over the box `min`..`max` (at least one cell of
+ * margin on every side, the grid centred on the box). Positions are read through `map` (e.g. into the fit's canonical frame).
  */
 export function voxelize(
   surfaces: readonly FitSurface[],
@@ -61,8 +61,10 @@ export function voxelize(
     out[2] = z;
   },
 ): Voxels {
-  const lo: [number, number, number] = [min[0] - cell, min[1] - cell, min[2] - cell];
   const n = [0, 1, 2].map((a) => Math.max(1, Math.ceil((max[a] - min[a]) / cell) + 2));
+  // The grid is centred on the box, so a body symmetric about its box's middle is cut into mirror-image cells
+  // (off-centre, its two arms would be cut differently, and the mirror would seem worse than it is).
+  const lo = [0, 1, 2].map((a) => (min[a] + max[a]) / 2 - (n[a] * cell) / 2) as [number, number, number];
   const [nx, ny, nz] = n;
   const grid: Voxels = { nx, ny, nz, min: lo, cell, solid: new Uint8Array(nx * ny * nz) };
   const p = [0, 0, 0];
