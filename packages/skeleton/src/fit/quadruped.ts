@@ -141,18 +141,13 @@ export function placeQuadruped(v: Voxels, distance: Float32Array, height: number
   for (let k = noseK; k < v.nz; k++) if (bodyMiddle(k)) noseK = k;
   for (let k = tailK; k >= 0; k--) if (bodyMiddle(k)) tailK = k;
   const zOf = (k: number) => v.min[2] + (k + 0.5) * h;
-  // The skull base under the crown: the first slice ahead of the chest where the centre line is as high as it
-  // gets (a long snout or ears put a fixed share of the reach too far forward); the neck between it and the
-  // chest, a little nearer the head.
-  let crownK = kOf(chest[2]),
-    crown = -Infinity;
-  for (let k = crownK; k <= noseK; k++) {
-    const top = bodyMiddle(k)?.top ?? -Infinity;
-    if (top > crown + 0.5 * h) {
-      crown = top;
-      crownK = k;
-    }
-  }
+  // The skull base under the crown: the first slice ahead of the chest whose top is within a cell of the
+  // highest (a long snout or ears put a fixed share of the reach too far forward); the neck between it and
+  // the chest, a little nearer the head.
+  let crown = -Infinity;
+  for (let k = kOf(chest[2]); k <= noseK; k++) crown = Math.max(crown, bodyMiddle(k)?.top ?? -Infinity);
+  let crownK = kOf(chest[2]);
+  while (crownK < noseK && (bodyMiddle(crownK)?.top ?? -Infinity) < crown - h) crownK++;
   const headZ = zOf(crownK);
   const neckZ = chest[2] + NECK_SHARE * (headZ - chest[2]);
   at.set('Neck', [0, bodyMiddle(kOf(neckZ))?.y ?? chest[1], neckZ]);
