@@ -25,6 +25,7 @@ import { editorStore } from '../store/store';
 import { rigOptionsStore } from '../rigging/rigOptions';
 import type { BindReply, BindRequest, TransferRequest, WeightsMethod } from './bindProtocol';
 import { bindStore } from './bindState';
+import { markersStore } from '../fit/markersState';
 
 let cancelRunning: (() => void) | null = null;
 
@@ -94,8 +95,9 @@ function automaticInWorker(
 /**
  * Fits the template of `kind` to the document's meshes in a worker and adds its bones and IK chains as one undo
  * step; a fit that fails shows why and leaves the document as it was. Resolves true when the fit was committed.
+ * `replaceLastFit`: when the last undo step is a fit of the same kind, the new fit takes its place (markers mode).
  */
-export async function runFit(kind: FitKind, options: FitChoices = {}): Promise<boolean> {
+export async function runFit(kind: FitKind, options: FitChoices = {}, replaceLastFit = false): Promise<boolean> {
   const store = editorStore.getState();
   if (cancelRunning || store.draft) return false;
   const request = fitRequestOf(store.edit.rig, kind, options);
@@ -124,7 +126,11 @@ export async function runFit(kind: FitKind, options: FitChoices = {}): Promise<b
     cancelRunning = null;
     bindStore.setState({ progress: null });
   }
+  // Fitting again with markers replaces the fit just made: the fit stays one undo step.
+  if (replaceLastFit && editorStore.getState().history.past.at(-1)?.label === FIT_LABELS[kind])
+    editorStore.getState().undo();
   const committed = editorStore.getState().run(fitCommand(reply.fit));
+  if (committed) markersStore.getState().fitted(reply.fit);
   const low = lowConfidence(reply.fit);
   const warnings = [
     ...(reply.outside.length > 0

@@ -14,8 +14,8 @@ import {
 import type { EditState } from '../model/editState';
 import type { Command } from './command';
 
-/** The fit's template options the editor offers (plain data: they cross to the worker). */
-export type FitChoices = Pick<FitOptions, 'fingers' | 'toes' | 'spine'>;
+/** The fit's template options the editor offers, and the markers placed (plain data: they cross to the worker). */
+export type FitChoices = Pick<FitOptions, 'fingers' | 'toes' | 'spine' | 'markers'>;
 
 export interface FitRequest {
   readonly kind: FitKind;

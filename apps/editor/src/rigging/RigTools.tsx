@@ -13,6 +13,7 @@ import type { WeightsMethod } from '../bind/bindProtocol';
 import { rigOptions, rigOptionsStore, useRigOptions } from './rigOptions';
 import { TransferWeights } from './TransferWeights';
 import { snapToCentre } from './rigViewport';
+import { FitMarkersPanel } from '../fit/FitMarkersPanel';
 
 const TEMPLATES: readonly { kind: TemplateKind; label: string }[] = [
   { kind: 'humanoid', label: 'Humanoid' },
@@ -63,6 +64,7 @@ function FitButtons() {
       <button type="button" title={title} disabled={!hasMesh || busy} onClick={() => void runFit('quadruped')}>
         Fit quadruped
       </button>
+      {hasMesh && <FitMarkersPanel fingers={fingers} />}
     </div>
   );
 }

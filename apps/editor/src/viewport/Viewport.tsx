@@ -5,6 +5,7 @@ import { paintSettings } from '../paint/paintSettings';
 import { editorStore } from '../store/store';
 import { attachDomInput, canvasSurface, domBrushCursor } from '../tools/domInput';
 import { ViewportSession } from '../tools/viewportSession';
+import { MarkersOverlay } from '../fit/MarkersOverlay';
 import { TouchTransformBar } from './TouchTransformBar';
 import { viewportBridge } from './viewportBridge';
 
@@ -57,6 +58,7 @@ export function Viewport() {
     <section className="viewport" aria-label="3D view">
       <canvas ref={canvasRef} role="application" aria-label="Viewport" tabIndex={0} className="viewport-canvas" />
       <TouchTransformBar />
+      <MarkersOverlay />
       {failure && (
         <p className="viewport-failure" role="status">
           The viewport cannot draw: {failure}
