@@ -99,16 +99,18 @@ test('A-pose sample: Fit humanoid, Automatic weights, a 60° arm raise stretches
   }
   expect(triangles).toBeGreaterThan(200);
   expect(worst, `worst chest stretch, at vertex ${worstAt}`).toBeLessThanOrEqual(1.5);
-  // The arm bent as a limb: its tip (the rest vertex farthest to +X) went where a 60° turn about the sample's
-  // shoulder, (0.2, 1.42, 0) by construction, puts it, within 2 % of the height.
+  // The arm bent as a limb: its tip (the rest vertex farthest to +X) went where a 60° turn about Z around the
+  // upper arm's joint (as three.js places it) puts it, within 1 % of the height.
   let tip = 0;
   for (let v = 0; v < rest.length; v += 3) if (rest[v] > rest[tip]) tip = v;
-  const [sx, sy] = [0.2, 1.42],
+  threePose(model, null, 0);
+  const shoulder = new Vector3().setFromMatrixPosition(named.get('UpperArm.L')!.matrixWorld);
+  const [sx, sy] = [shoulder.x, shoulder.y],
     turn = Math.PI / 3;
   const [dx, dy] = [rest[tip] - sx, rest[tip + 1] - sy];
   const expected = [sx + Math.cos(turn) * dx - Math.sin(turn) * dy, sy + Math.sin(turn) * dx + Math.cos(turn) * dy];
   const miss = Math.hypot(posed[tip] - expected[0], posed[tip + 1] - expected[1], posed[tip + 2] - rest[tip + 2]);
-  expect(miss / 1.8, 'the arm tip’s miss as a share of the height').toBeLessThan(0.02);
+  expect(miss / 1.8, 'the arm tip’s miss as a share of the height').toBeLessThan(0.01);
   console.log(
     `chest: ${triangles} triangles, worst edge stretch ${worst.toFixed(3)}×; arm tip off by ${miss.toFixed(4)}`,
   );
