@@ -140,7 +140,8 @@ export function findFrame(
 /**
  * Which way along the horizontal direction (fx, 0, fz) the feet point: +1, -1, or 0 when the solid does not
  * say (no clear feet: a robe, a blob). The floor slice's centre against the shins' centre, as a share of the
- * height; a foot puts it a few per cent ahead.
+ * height; a foot puts it a few per cent ahead (half a per cent is enough: the box-centred grid can cut a
+ * foot a cell shorter than the next grid phase would).
  */
 function feetLead(centres: readonly Vec3[], fx: number, fz: number, floor: number, height: number): number {
   let footSum = 0,
@@ -160,7 +161,7 @@ function feetLead(centres: readonly Vec3[], fx: number, fz: number, floor: numbe
   }
   if (footCount < 4 || shinCount < 4) return 0;
   const lead = (footSum / footCount - shinSum / shinCount) / height;
-  return Math.abs(lead) < 0.008 ? 0 : Math.sign(lead);
+  return Math.abs(lead) < 0.005 ? 0 : Math.sign(lead);
 }
 
 /**
