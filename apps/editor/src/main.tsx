@@ -1,5 +1,6 @@
 import { StrictMode } from 'react';
 import { createRoot } from 'react-dom/client';
+import './i18n/i18n'; // the catalogue and the language, before anything renders
 import { App } from './App';
 import { flushAutosave, startEditor } from './files/session';
 import { registerOfflineApp } from './offline/serviceWorker';
