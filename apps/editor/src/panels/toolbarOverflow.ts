@@ -41,12 +41,13 @@ export function useToolbarOverflow(
   useEffect(() => {
     const el = bar.current;
     if (!el || typeof ResizeObserver === 'undefined') return;
-    let width = el.clientWidth;
+    // A new width, or a second row (a text that grew, a font that loaded late): measure again from the start.
+    let size = [el.clientWidth, el.clientHeight];
     const observer = new ResizeObserver(() => {
-      if (el.clientWidth === width) return;
-      width = el.clientWidth;
+      if (el.clientWidth === size[0] && el.clientHeight === size[1]) return;
       // Start from everything in place; the layout effect then moves controls out until the row fits.
       flushSync(() => setFit((f) => ({ ...f, count: 0, pass: f.pass + 1 })));
+      size = [el.clientWidth, el.clientHeight];
     });
     observer.observe(el);
     return () => observer.disconnect();
