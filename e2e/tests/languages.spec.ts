@@ -10,7 +10,8 @@ test('switched to German in About: labels, accessible names and an error are Ger
   browser,
 }) => {
   test.setTimeout(240_000); // two loads of the editor on a shared machine
-  const context = await browser.newContext({ locale: 'en-US', viewport: { width: 1280, height: 800 } });
+  // Wide enough for the German toolbar to show About without the More menu (toolbarOverflow.spec tests that).
+  const context = await browser.newContext({ locale: 'en-US', viewport: { width: 1920, height: 1080 } });
   const page = await context.newPage();
   await openEditor(page, EDITOR);
   await expect(page.locator('html')).toHaveAttribute('lang', 'en');
@@ -36,6 +37,11 @@ test('switched to German in About: labels, accessible names and an error are Ger
   await expect(toolbar.getByRole('combobox', { name: 'Beispiel öffnen' })).toBeVisible();
   await expect(page.getByRole('button', { name: 'New', exact: true })).toHaveCount(0);
   await expect(page.locator('html')).toHaveAttribute('lang', 'de');
+  // Numbers and units as German writes them: the Fox's 1,728 vertices are 1.728 Eckpunkte.
+  const statusBar = page.locator('footer.statusbar');
+  await expect(statusBar).toContainText('1.728 Eckpunkte');
+  await expect(statusBar).toContainText('Objekt-Modus');
+  await expect(page.getByRole('button', { name: 'Gliederung ausblenden' })).toBeVisible();
 
   // A file that is not a GLB: gltf-io's exact message (with its code, bad-magic) and the German hint for that code.
   await page.getByLabel('Importieren', { exact: true }).setInputFiles({

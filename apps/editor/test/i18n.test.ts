@@ -25,7 +25,7 @@ const english = flatten(en);
 const german = flatten(de);
 
 /** What a translation must keep: the {{placeholders}} and the <0>tags</0> it is filled with. */
-const slots = (text: string) => [...text.matchAll(/\{\{\s*(\w+)\s*\}\}|<\/?(\d+)>/g)].map((m) => m[0]).sort();
+const slots = (text: string) => [...text.matchAll(/\{\{\s*\w+[^}]*\}\}|<\/?\d+>/g)].map((m) => m[0]).sort();
 
 /** The keys the editor's code names literally: t('a.b'), t("a.b"), t(`a.b`) and i18nKey="a.b". */
 function keysUsedInCode(): Map<string, string> {
@@ -103,6 +103,21 @@ describe('the language', () => {
       expect(formatNumber(1234.5, 1)).toBe('1.234,5');
       expect(formatUnit(0.8333, 'second')).toBe('0,83 Sek.');
       expect(formatUnit(12.5, 'millimeter', 1)).toBe('12,5 mm');
+    } finally {
+      setLanguage('en');
+    }
+  });
+});
+
+describe('counts in the status bar', () => {
+  it('take the plural form of the count and write the number as the language does', () => {
+    expect(t('status.vertices', { count: 1728 })).toBe('1,728 vertices');
+    expect(t('status.vertices', { count: 1 })).toBe('1 vertex');
+    expect(t('status.nodes', { count: 0 })).toBe('0 nodes');
+    setLanguage('de');
+    try {
+      expect(t('status.vertices', { count: 1728 })).toBe('1.728 Eckpunkte');
+      expect(t('status.vertices', { count: 1 })).toBe('1 Eckpunkt');
     } finally {
       setLanguage('en');
     }

@@ -69,6 +69,28 @@ export const de: Catalogue = {
     layered:
       '<0>Humanoid in Schichten</0> (Körper, Jacke, Augen) — von Bonework erzeugt (<1>scripts/make-layered-sample.ts</1>), CC0 1.0. Siehe <2>models/layered-humanoid.LICENSE.md</2>.',
   },
+  status: {
+    mode: '{{mode}}-Modus',
+    nodes_one: '{{count, number}} Knoten',
+    nodes_other: '{{count, number}} Knoten',
+    vertices_one: '{{count, number}} Eckpunkt',
+    vertices_other: '{{count, number}} Eckpunkte',
+    clips_one: '{{count, number}} Clip',
+    clips_other: '{{count, number}} Clips',
+    autosaveTitle: 'Deine Arbeit wird nach jeder Änderung in diesem Browser (IndexedDB) gespeichert',
+    notExported: ' · nicht exportiert',
+  },
+  panels: {
+    outliner: 'Gliederung',
+    properties: 'Eigenschaften',
+    hide: '{{panel}} ausblenden',
+    hideTitle: '{{panel}} ausblenden (die Ansicht bekommt den Platz)',
+    show: '{{panel}} einblenden',
+  },
+  shortcutsDialog: {
+    title: 'Tastenkürzel',
+    viewport: 'Ansicht: Ziehen mit links dreht, mit rechts verschiebt, das Mausrad zoomt, ein Klick wählt aus.',
+  },
   errors: {
     fileCause: '{{file}}: {{message}}',
     gltf: {

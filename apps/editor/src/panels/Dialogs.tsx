@@ -65,6 +65,7 @@ function Dialog({
 }
 
 export function ConfirmDialog() {
+  const { t } = useTranslation();
   const question = useEditor((s) => s.confirmation);
   const answer = useEditor((s) => s.answer);
   if (!question) return null;
@@ -74,7 +75,7 @@ export function ConfirmDialog() {
       <p>{question.message}</p>
       <div className="dialog-buttons">
         <button type="button" className="cancel" onClick={() => answer(false)}>
-          Cancel
+          {t('dialog.cancel')}
         </button>
         <button type="button" className="danger" onClick={() => answer(true)}>
           {question.confirmLabel}
@@ -91,8 +92,8 @@ export function PanelDialogs() {
   const close = () => openPanel(null);
   if (panel === 'shortcuts') {
     return (
-      <Dialog label="Keyboard shortcuts" onClose={close}>
-        <h2>Keyboard shortcuts</h2>
+      <Dialog label={t('shortcutsDialog.title')} onClose={close}>
+        <h2>{t('shortcutsDialog.title')}</h2>
         <table className="shortcuts">
           <tbody>
             {SHORTCUTS.map((s) => (
@@ -105,10 +106,10 @@ export function PanelDialogs() {
             ))}
           </tbody>
         </table>
-        <p className="hint">Viewport: left-drag orbits, right-drag pans, the wheel zooms, a click selects.</p>
+        <p className="hint">{t('shortcutsDialog.viewport')}</p>
         <div className="dialog-buttons">
           <button type="button" onClick={close}>
-            Close
+            {t('dialog.close')}
           </button>
         </div>
       </Dialog>

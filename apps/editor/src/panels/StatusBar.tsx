@@ -1,8 +1,9 @@
-import { MODES } from '../store/uiSlice';
+import { useTranslation } from 'react-i18next';
 import { useEditor } from '../store/store';
 import { autosaveText } from './autosaveText';
 
 export function StatusBar() {
+  const { t } = useTranslation();
   const status = useEditor((s) => s.status);
   const mode = useEditor((s) => s.mode);
   const rig = useEditor((s) => s.edit.rig);
@@ -18,17 +19,18 @@ export function StatusBar() {
         {rig.name}
         {dirty ? ' •' : ''}
       </span>
-      <span>{MODES.find((m) => m.id === mode)!.label} mode</span>
+      <span>{t('status.mode', { mode: t(`modes.${mode}`) })}</span>
       <span>
-        {count(rig.skeleton.bones.length, 'node')} · {count(vertices, 'vertex', 'vertices')} ·{' '}
-        {count(rig.clips.length, 'clip')}
+        {t('status.nodes', count(rig.skeleton.bones.length))} · {t('status.vertices', count(vertices))} ·{' '}
+        {t('status.clips', count(rig.clips.length))}
       </span>
-      <span title="Your work is kept in this browser (IndexedDB) after every edit">
+      <span title={t('status.autosaveTitle')}>
         {autosaveText(autosave)}
-        {dirty ? ' · not exported' : ''}
+        {dirty ? t('status.notExported') : ''}
       </span>
     </footer>
   );
 }
 
-const count = (n: number, one: string, many = `${one}s`) => `${n.toLocaleString('en')} ${n === 1 ? one : many}`;
+/** The plural form follows the count, and `{{count, number}}` writes it as the language does (1,728 / 1.728). */
+const count = (n: number) => ({ count: n });
