@@ -45,11 +45,16 @@ test('the layered sample binds its meshes together: no jacket vertex on a leg, a
     const seen = window as unknown as { bindProgressMax?: string | null };
     seen.bindProgressMax = null;
     const observer = new MutationObserver(() => {
-      const progress = document.querySelector('progress[aria-label="Binding"]');
+      const progress = window.document.querySelector('progress[aria-label="Binding"]');
       if (progress) seen.bindProgressMax = progress.getAttribute('max');
       else if (seen.bindProgressMax !== null) observer.disconnect();
     });
-    observer.observe(document.body, { childList: true, subtree: true, attributes: true, attributeFilter: ['max'] });
+    observer.observe(window.document.body, {
+      childList: true,
+      subtree: true,
+      attributes: true,
+      attributeFilter: ['max'],
+    });
   });
   await page.getByRole('button', { name: 'Automatic weights' }).click();
   await expect(undoTitle(page)).toHaveAttribute('title', /Bind: automatic weights/, { timeout: 180_000 });
