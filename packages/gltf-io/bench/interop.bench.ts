@@ -13,11 +13,14 @@ import type { Benchmark, BenchResult } from '../../../scripts/bench-types';
 import { runRig } from '../src/cli/rig';
 import { sampleFile, sampleFiles } from '../test/support/assets';
 import { loadInBonework } from '../test/support/scenePoses';
+import { compareWithBlender, type BlenderRigReport } from '../test/support/blenderRig';
 
 const ROOT = resolve(import.meta.dirname, '../../..');
 const SCRIPT = join(ROOT, 'scripts/blender/pose.py');
+const RIG_SCRIPT = join(ROOT, 'scripts/blender/rig-to-bonework.py');
 const TOLERANCE = 1e-3;
 const FRACTIONS = [0.13, 0.5, 0.87];
+const SKIPPED = 'skipped: Blender is not installed (apt-get install blender python3-numpy)';
 
 interface BlenderPoses {
   readonly fps: number;
@@ -127,7 +130,7 @@ function interopBench(model: string): Benchmark {
           peer: null,
           unit,
           higherIsBetter: false,
-          note: 'skipped: Blender is not installed (apt-get install blender python3-numpy)',
+          note: SKIPPED,
         };
       work ??= mkdtempSync(join(tmpdir(), 'bonework-interop-'));
       const exported = join(work, `${model}.glb`);
@@ -186,4 +189,46 @@ function interopBench(model: string): Benchmark {
   };
 }
 
-export const benchmarks: Benchmark[] = [...new Set(sampleFiles().map((f) => f.model))].map(interopBench);
+/**
+ * The other way round: a rig Blender builds and exports (scripts/blender/rig-to-bonework.py, run afresh here;
+ * its committed output is what the unit test blender-rig.test.ts reads) opens in Bonework and poses as Blender
+ * evaluated it in its own scene, at three frames.
+ */
+const blenderRigBench: Benchmark = {
+  name: 'interop.blender-rig',
+  async run(): Promise<BenchResult> {
+    const unit = '‰ of diagonal';
+    if (!blenderAvailable()) return { ours: NaN, peer: null, unit, higherIsBetter: false, note: SKIPPED };
+    work ??= mkdtempSync(join(tmpdir(), 'bonework-interop-'));
+    const [glbPath, reportPath] = [join(work, 'rig-to-bonework.glb'), join(work, 'rig-to-bonework.json')];
+    const run = spawnSync('blender', ['-b', '--factory-startup', '--python', RIG_SCRIPT, '--', glbPath, reportPath], {
+      encoding: 'utf8',
+      timeout: 5 * 60 * 1000,
+    });
+    if (run.status !== 0)
+      throw new Error(
+        `Blender failed (exit ${run.status}): ${(run.stderr || run.stdout).trim().split('\n').slice(-1)[0]}`,
+      );
+    const report = JSON.parse(readFileSync(reportPath, 'utf8')) as BlenderRigReport;
+    const result = await compareWithBlender(new Uint8Array(readFileSync(glbPath)), report);
+    if (result.paired !== result.ourVertices || result.reached !== result.blenderVertices)
+      throw new Error(
+        `only ${result.paired} of our ${result.ourVertices} vertices and ${result.reached} of Blender's ${result.blenderVertices} pair up at rest`,
+      );
+    const worst = Math.max(...result.deviations);
+    if (worst > TOLERANCE)
+      throw new Error(`Blender's rig poses ${(worst * 1000).toFixed(2)}‰ of the diagonal from ours (over 1‰)`);
+    return {
+      ours: worst * 1000,
+      peer: null,
+      unit,
+      higherIsBetter: false,
+      note: `Blender ${report.blender} built and exported the rig; its evaluated meshes at frames ${report.frames.join(', ')}; ≤ 1 passes`,
+    };
+  },
+};
+
+export const benchmarks: Benchmark[] = [
+  ...[...new Set(sampleFiles().map((f) => f.model))].map(interopBench),
+  blenderRigBench,
+];
