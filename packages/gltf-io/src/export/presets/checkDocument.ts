@@ -16,6 +16,22 @@ function notFinite(part: string, what: string, values: ArrayLike<number>, per: n
   );
 }
 
+/**
+ * glTF says a skinned mesh's own node transform is ignored (only the joints move it); we, three.js and the
+ * validator follow that, but Babylon.js moves the mesh with its keyed node (its quirk, held by a test in
+ * babylon-oracle.test.ts). The file is valid, so it is written, with a warning naming what will play apart.
+ */
+function warnSkinnedNodeKeys(doc: RigDocument, warn: (message: string) => void): void {
+  const skinnedNodes = new Set(doc.instances.filter((i) => i.skin >= 0).map((i) => i.node));
+  for (const clip of doc.clips) {
+    const keyed = [...new Set(clip.tracks.filter((t) => skinnedNodes.has(t.target)).map((t) => t.target))];
+    for (const node of keyed)
+      warn(
+        `clip "${clip.name}" keys "${node}", the node of a skinned mesh: glTF ignores its transform for the mesh (three.js and Bonework do), but Babylon.js moves the mesh with it; key a joint instead to play the same everywhere`,
+      );
+  }
+}
+
 /** The document as it can be written, or an ExportError for what cannot; `warn` says what was left out. */
 export function checkDocument(doc: RigDocument, warn: (message: string) => void): RigDocument {
   const seen = new Set<string>();
@@ -51,6 +67,7 @@ export function checkDocument(doc: RigDocument, warn: (message: string) => void)
       notFinite(`mesh "${mesh.name || m}" primitive ${p}`, 'position of vertex', primitive.positions, 3),
     ),
   );
+  warnSkinnedNodeKeys(doc, warn);
   let changed = false;
   const clips: Clip[] = [];
   for (const clip of doc.clips) {
