@@ -4,6 +4,7 @@ import type { Mesh, Material, Image } from './mesh/mesh.types';
 import type { Clip } from './animation/clip.types';
 import type { IkChainSpec } from './ik/ikChain.types';
 import type { LibraryPose } from './pose/library';
+import type { SpringChainSpec } from './spring/springChain.types';
 
 /** A mesh placed in the scene: it hangs under a bone (its node) and may be skinned. */
 export interface MeshInstance {
@@ -48,4 +49,6 @@ export interface RigDocument {
   readonly influenceLimit?: 4 | 8;
   /** Named poses, relative to each bone's rest (absent: none; see pose/library.ts). */
   readonly poseLibrary?: readonly LibraryPose[];
+  /** Chains marked as spring bones (hair, tails; absent: none; see spring/springChain.types.ts). */
+  readonly springChains?: readonly SpringChainSpec[];
 }

@@ -43,6 +43,8 @@ export * from './serialize/skin';
 export { readRigDocument, readTransform } from './serialize/document';
 export { readIkChains, ikChainsToJson } from './serialize/ikChains';
 export { readPoseLibrary, poseLibraryToJson } from './serialize/poseLibrary';
+export { readSpringChains, springChainsToJson } from './serialize/springChains';
+export * from './spring';
 /** The readers the file formats are made of (field-path errors), for other stored formats to use. */
 export * as json from './serialize/json';
 export * from './animation';

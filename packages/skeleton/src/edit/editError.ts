@@ -14,6 +14,8 @@ export type EditErrorCode =
   | 'chain-too-long' // an IK chain longer than the bones above its tip
   | 'zero-length-bone' // an IK chain through a bone with no length
   | 'bad-ik-chain' // an IK chain's length, kind, pole or pin is not valid
+  | 'bad-spring-chain' // a spring chain that is not a line of bones down the skeleton, or bad settings
+  | 'unknown-spring-chain' // no spring chain of that name
   | 'bad-influence-limit' // an influence limit other than 4 or 8
   | 'bad-weight-fix'; // a weight fix for a bone or threshold that is not valid
 

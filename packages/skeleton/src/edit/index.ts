@@ -37,3 +37,14 @@ export {
   renameIkChainBones,
   type NewIkChain,
 } from './ikChains';
+export {
+  addSpringChain,
+  removeSpringChain,
+  setSpringSettings,
+  pruneSpringChains,
+  springChainProblem,
+  springChainBones,
+  springChainDown,
+  renameSpringChainBones,
+  type NewSpringChain,
+} from './springChains';

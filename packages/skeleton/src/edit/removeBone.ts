@@ -5,7 +5,7 @@ import type { RigDocument } from '../document';
 import type { Mesh, SkinWeights } from '../mesh/mesh.types';
 import { boneIndex, removeBone as removeFromSkeleton } from '../rig/skeleton';
 import { EditError } from './editError';
-import { pruneIkChains } from './ikChains';
+import { pruneChains } from './pruneChains';
 import { replaceAt, scenesAfter } from './shared';
 
 /**
@@ -65,7 +65,7 @@ export function removeBone(doc: RigDocument, name: string): RigDocument {
     return { ...skin, joints: skin.joints.filter((n) => n !== name), inverseBindMatrices, skeletonRoot };
   });
 
-  return pruneIkChains({
+  return pruneChains({
     ...doc,
     skeleton,
     skins,

@@ -1,9 +1,10 @@
 // Rename a bone everywhere the document names it: skeleton, skin joints and roots, mesh nodes, clip targets, scenes,
-// IK chains and saved poses.
+// IK chains, spring chains and saved poses.
 import type { RigDocument } from '../document';
 import { renameBone as renameInSkeleton } from '../rig/skeleton';
 import { renamePoseLibraryBones } from '../pose/library';
 import { renameInIkChains } from './ikChains';
+import { renameSpringChainBones } from './springChains';
 
 /** Throws SkeletonError for an unknown bone or a name that is taken; the same document when `from === to`. */
 export function renameBone(doc: RigDocument, from: string, to: string): RigDocument {
@@ -29,5 +30,6 @@ export function renameBone(doc: RigDocument, from: string, to: string): RigDocum
     ),
     ...(doc.ikChains ? { ikChains: renameInIkChains(doc.ikChains, from, to) } : {}),
     ...(doc.poseLibrary ? { poseLibrary: renamePoseLibraryBones(doc.poseLibrary, rename) } : {}),
+    ...(doc.springChains ? { springChains: renameSpringChainBones(doc.springChains, rename) } : {}),
   };
 }

@@ -14,6 +14,7 @@ import type { Transform } from '../rig/transform';
 import type { Skin } from '../skin/skin.types';
 import { readIkChains } from './ikChains';
 import { readPoseLibrary } from './poseLibrary';
+import { readSpringChains } from './springChains';
 import {
   at,
   fail,
@@ -205,7 +206,8 @@ export function readRigDocument(value: unknown, path = ''): RigDocument {
   const doc = readObject(value, path);
   field(doc, 'name', path, readString);
   const skeleton = field(doc, 'skeleton', path, readObject);
-  const bones = new Set(field(skeleton, 'bones', at(path, 'skeleton'), readBones).map((b) => b.name));
+  const boneList = field(skeleton, 'bones', at(path, 'skeleton'), readBones);
+  const bones = new Set(boneList.map((b) => b.name));
   const skins = list(doc, 'skins', path, readSkin(bones));
   const images = list(doc, 'images', path, readImage);
   const materials = list(doc, 'materials', path, readMaterial(images.length));
@@ -232,5 +234,6 @@ export function readRigDocument(value: unknown, path = ''): RigDocument {
   if (doc.influenceLimit !== undefined && doc.influenceLimit !== 4 && doc.influenceLimit !== 8)
     fail(at(path, 'influenceLimit'), `expected 4 or 8, got ${JSON.stringify(doc.influenceLimit)}`);
   if (doc.poseLibrary !== undefined) readPoseLibrary(doc.poseLibrary, at(path, 'poseLibrary'));
+  if (doc.springChains !== undefined) readSpringChains(doc.springChains, at(path, 'springChains'), { bones: boneList });
   return doc as unknown as RigDocument;
 }
