@@ -2,6 +2,7 @@ import { PlatformIO, Logger, Verbosity, type Document, type JSONDocument } from 
 import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
 import { keepWhatTheWriterDrops } from './fidelity';
 import { VrmExtension } from './export/presets/vrm';
+import { VrmSpringBoneExtension } from './export/presets/vrmSpringBone';
 
 /**
  * An I/O for glTF-Transform that never touches the network or the file system: bytes in, bytes out.
@@ -41,7 +42,9 @@ export function gltfIO(): PlatformIO {
   if (!shared) {
     shared = new MemoryIO();
     // VRMC_vrm is written by the VRM preset only (its read does nothing: a VRM's map is rebuilt from the roles).
-    shared.setLogger(new Logger(Verbosity.SILENT)).registerExtensions([...ALL_EXTENSIONS, VrmExtension]);
+    shared
+      .setLogger(new Logger(Verbosity.SILENT))
+      .registerExtensions([...ALL_EXTENSIONS, VrmExtension, VrmSpringBoneExtension]);
   }
   return shared;
 }

@@ -9,7 +9,8 @@ import { checkDocument } from './presets/checkDocument';
 import { applyPreset, type PresetOptions } from './presets/applyPreset';
 import { ExportError } from './presets/exportError';
 import { presetById, PRESETS, type PresetId } from './presets/presets';
-import { attachVrm } from './presets/vrm';
+import { attachVrm, VrmExtension } from './presets/vrm';
+import { attachVrmSpringBones, VrmSpringBoneExtension } from './presets/vrmSpringBone';
 
 export interface ExportOptions {
   readonly format?: 'glb' | 'gltf';
@@ -69,10 +70,22 @@ export async function exportGltf(
     inPlace: options.lastUseOfSource ?? false,
     names: prepared.names,
   });
-  if (prepared.vrm) attachVrm(gltf, prepared.vrm.humanoid, prepared.vrm.meta, prepared.vrm.meshBones);
+  if (prepared.vrm) {
+    attachVrm(gltf, prepared.vrm.humanoid, prepared.vrm.meta, prepared.vrm.meshBones);
+    attachVrmSpringBones(gltf, prepared.vrm.springChains);
+  }
   dropUnusedBuffers(gltf);
+  // A VRM read back carries our write-only VRM extensions, empty; unless this export fills them, they go, or
+  // extensionsUsed would name extensions the file does not have.
+  for (const extension of gltf.getRoot().listExtensionsUsed())
+    if (
+      (extension instanceof VrmExtension && !extension.data) ||
+      (extension instanceof VrmSpringBoneExtension && extension.springs.length === 0)
+    )
+      extension.dispose();
   for (const name of source?.extensionsUsed ?? []) {
-    if (prepared.vrm && name === 'VRMC_vrm') continue; // written again from the bone roles
+    // Written again: VRMC_vrm from the bone roles, VRMC_springBone from the marked chains.
+    if (prepared.vrm && (name === 'VRMC_vrm' || name === 'VRMC_springBone')) continue;
     if (!WRITABLE_EXTENSIONS.has(name))
       warnings.push(`extension "${name}" is not one Bonework can read or write; the export leaves it out`);
   }

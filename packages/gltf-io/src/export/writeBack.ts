@@ -25,6 +25,7 @@ import type { GltfSource } from '../source';
 import { AccessorWriter, disposeUnused } from './accessors';
 import { extrasWithIkChains } from '../ikExtras';
 import { extrasWithPoseLibrary } from '../poseExtras';
+import { extrasWithSpringChains } from '../springExtras';
 
 export interface WriteOptions {
   /** Influences per vertex written at most; absent: as many as the model has (4 or 8). */
@@ -59,9 +60,11 @@ export async function writeBack(doc: RigDocument, source: GltfSource | null, opt
         ...doc,
         ikChains: edits.renameIkChainBones(doc.ikChains, (n) => names.get(n) ?? n),
         poseLibrary: renamePoseLibraryBones(doc.poseLibrary, (n) => names.get(n) ?? n),
+        springChains: edits.renameSpringChainBones(doc.springChains, (n) => names.get(n) ?? n),
       }
     : doc;
-  gltf.getRoot().setExtras(extrasWithPoseLibrary(extrasWithIkChains(gltf.getRoot().getExtras(), named), named));
+  const extras = extrasWithPoseLibrary(extrasWithIkChains(gltf.getRoot().getExtras(), named), named);
+  gltf.getRoot().setExtras(extrasWithSpringChains(extras, named));
   disposeUnused(context.replaced);
   return gltf;
 }

@@ -16,6 +16,7 @@ import { importAnimation } from './animations';
 import { importSkin } from './skins';
 import { ikChainsFromExtras } from '../ikExtras';
 import { poseLibraryFromExtras } from '../poseExtras';
+import { springChainsFromExtras } from '../springExtras';
 import { importImage, importMaterial } from './materials';
 
 export interface ImportResult {
@@ -111,6 +112,8 @@ export function convertDocument(
   if (edits.influenceLimitOfMeshes(document) === 8) document = { ...document, influenceLimit: 8 };
   const poseLibrary = poseLibraryFromExtras(root.getExtras(), warn);
   if (poseLibrary) document = { ...document, poseLibrary };
+  const springChains = springChainsFromExtras(root.getExtras(), document, warn);
+  if (springChains) document = { ...document, springChains };
   const mapping: SourceMapping = {
     nodeOfBone,
     nodeNames: nodes.map((node) => node.getName()),

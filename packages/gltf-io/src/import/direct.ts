@@ -23,6 +23,7 @@ import type {
 import { edits } from '@bonework/skeleton';
 import { ikChainsFromExtras } from '../ikExtras';
 import { poseLibraryFromExtras } from '../poseExtras';
+import { springChainsFromExtras } from '../springExtras';
 import { decodeDataUri, lookupResource, type ResourceLookup } from '../resources';
 import { mapNodes, uniqueNames, type NodeDescription } from './nodes';
 import { planKeyTimeRepairs, type KeyTimeRepairs } from './keyTimes';
@@ -260,6 +261,8 @@ export function readDirectly(
   if (edits.influenceLimitOfMeshes(document) === 8) document = { ...document, influenceLimit: 8 };
   const poseLibrary = poseLibraryFromExtras(json.extras, warn);
   if (poseLibrary) document = { ...document, poseLibrary };
+  const springChains = springChainsFromExtras(json.extras, document, warn);
+  if (springChains) document = { ...document, springChains };
   const mapping: SourceMapping = {
     nodeOfBone,
     nodeNames: file.nodes.map((n) => n.name ?? ''),

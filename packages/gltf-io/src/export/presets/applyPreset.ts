@@ -1,6 +1,6 @@
 // A preset carried out on the model before it is written: each step is a plain RigDocument → RigDocument
 // function of its own file; what a step changes is said in a warning, what cannot be done is an ExportError.
-import type { RigDocument } from '@bonework/skeleton';
+import { edits, type RigDocument, type SpringChainSpec } from '@bonework/skeleton';
 import type { GltfSource } from '../../source';
 import { bakeBoneScale } from './bakeBoneScale';
 import { BONE_NAMINGS, type BoneNaming } from './boneNames';
@@ -33,6 +33,8 @@ export interface PreparedExport {
     readonly meta: Record<string, unknown>;
     /** Written names of the bones that carry meshes (first-person annotations). */
     readonly meshBones: readonly string[];
+    /** The document's spring chains, by written names (VRMC_springBone). */
+    readonly springChains: readonly SpringChainSpec[];
   } | null;
 }
 
@@ -67,6 +69,7 @@ export function applyPreset(
           humanoid: new Map([...vrmHumanoid(doc, warn)].map(([role, bone]) => [role, written(bone)])),
           meta,
           meshBones: doc.instances.map((instance) => written(instance.node)),
+          springChains: edits.renameSpringChainBones(doc.springChains, written) ?? [],
         }
       : null;
   return { document: doc, names, vrm };

@@ -13,6 +13,8 @@ export type ExportErrorCode =
   | 'vrm-missing-bones'
   /** A VRM humanoid bone map that breaks the spec's rules (a bone used twice, a child above its parent). */
   | 'vrm-bad-humanoid'
+  /** A marked spring chain names a bone the VRM file does not have. */
+  | 'vrm-bad-spring'
   /** Limiting the influences would change the deformation by more than the preset's tolerance. */
   | 'influence-loss'
   /** An option the preset does not take (an unknown preset or bone naming). */
