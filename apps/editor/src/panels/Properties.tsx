@@ -21,6 +21,7 @@ import { shownState } from '../store/documentSlice';
 import { editorStore, useEditor } from '../store/store';
 import { BindProgressBar, RigTools } from '../rigging/RigTools';
 import { IkPanel } from './IkPanel';
+import { SpringBonesPanel } from './SpringBonesPanel';
 import { PoseLibrary } from './PoseLibrary';
 import { rigOptions } from '../rigging/rigOptions';
 import { PaintPanel } from '../paint/PaintPanel';
@@ -233,6 +234,7 @@ export function Properties() {
       <MeshInfo rig={rig} node={bone?.name ?? null} />
       <RigTools />
       <IkPanel />
+      <SpringBonesPanel />
       <PoseLibrary />
     </aside>
   );
