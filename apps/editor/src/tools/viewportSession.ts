@@ -14,6 +14,7 @@ import { advancePlayback, onlyClipsChanged } from '../timeline/playback';
 import { activeLayers } from '../timeline/layers';
 import { timelineStore } from '../timeline/timelineStore';
 import { MotionPaths } from '../viewport/motionPaths';
+import { SpringPreview } from '../viewport/springPreview';
 import { OnionSkin } from '../viewport/onionSkin';
 import type { PoseDragKind } from '../viewport/poseDrag';
 import type { SessionDeps } from './deps';
@@ -92,6 +93,7 @@ export class ViewportSession {
   /** Ghosts at other frames and paths of the selected bones: derived like the picture, never in the document. */
   readonly onionSkin = new OnionSkin();
   readonly motionPaths = new MotionPaths();
+  readonly springPreview = new SpringPreview();
   private readonly vertexMarks = new VertexMarks();
 
   constructor(readonly deps: SessionDeps) {
@@ -352,8 +354,9 @@ export class ViewportSession {
     const { playback } = s;
     const clip = playback.clip !== null ? rig.clips[playback.clip] : undefined;
     let time = playback.time;
+    let dt = 0;
     if (playback.playing && clip) {
-      const dt = this.lastNow === null ? 0 : Math.min(0.1, (now - this.lastNow) / 1000);
+      dt = this.lastNow === null ? 0 : Math.min(0.1, (now - this.lastNow) / 1000);
       this.lastNow = now;
       const next = advancePlayback(clip, time, dt); // the timeline's play range and loop
       time = next.time;
@@ -378,6 +381,7 @@ export class ViewportSession {
     }
     if (!editing) applyPose(runtime, shown.pose);
     runtime.pose.computeWorld();
+    this.springPreview.update(runtime, rig.springChains, playback.playing && playing !== null, dt);
 
     if (renderer.camera.orthographic !== s.view.orthographic) {
       renderer.camera.orthographic = s.view.orthographic;
