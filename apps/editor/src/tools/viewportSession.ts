@@ -15,6 +15,7 @@ import { activeLayers, layersOf } from '../timeline/layers';
 import { CrossfadePreview } from '../timeline/crossfade';
 import { timelineStore } from '../timeline/timelineStore';
 import { MotionPaths } from '../viewport/motionPaths';
+import { SpringPreview } from '../viewport/springPreview';
 import { OnionSkin } from '../viewport/onionSkin';
 import type { PoseDragKind } from '../viewport/poseDrag';
 import type { SessionDeps } from './deps';
@@ -95,6 +96,7 @@ export class ViewportSession {
   readonly motionPaths = new MotionPaths();
   /** The crossfade previewed in the viewport (timelineStore.crossfade), with its own player. */
   readonly crossfade = new CrossfadePreview();
+  readonly springPreview = new SpringPreview();
   private readonly vertexMarks = new VertexMarks();
 
   constructor(readonly deps: SessionDeps) {
@@ -386,6 +388,7 @@ export class ViewportSession {
     }
     if (!editing) applyPose(runtime, shown.pose);
     runtime.pose.computeWorld();
+    this.springPreview.update(runtime, rig.springChains, playback.playing && playing !== null, dt);
 
     if (renderer.camera.orthographic !== s.view.orthographic) {
       renderer.camera.orthographic = s.view.orthographic;
