@@ -107,6 +107,12 @@ export const SAMPLES = {
     name: 'unrigged-humanoid',
     file: 'unrigged-humanoid.glb',
   },
+  apose: {
+    label: 'Unrigged sample in A-pose',
+    url: 'models/unrigged-humanoid-apose.glb',
+    name: 'unrigged-humanoid-apose',
+    file: 'unrigged-humanoid-apose.glb',
+  },
   layered: {
     label: 'Layered sample (body, jacket, eyes)',
     url: 'models/layered-humanoid.glb',

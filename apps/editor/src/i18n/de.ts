@@ -48,6 +48,7 @@ export const de: Catalogue = {
   samples: {
     fox: 'Geriggtes Beispiel (Fuchs)',
     unrigged: 'Beispiel ohne Rig',
+    apose: 'Beispiel ohne Rig in A-Pose',
     layered: 'Beispiel in Schichten (Körper, Jacke, Augen)',
   },
   dialog: {
@@ -66,6 +67,8 @@ export const de: Catalogue = {
     fox: '<0>Fuchs</0> — Low-Poly-Fuchs von PixelMannen (CC0 1.0); Rig und Animation von @tomkranis (CC BY 4.0); glTF-Umwandlung von @AsoboStudio und @scurest. Aus den Khronos glTF Sample Models. Siehe <1>models/Fox.LICENSE.md</1>.',
     unrigged:
       '<0>Humanoid ohne Rig</0> — von Bonework erzeugt (<1>scripts/make-unrigged-sample.ts</1>), CC0 1.0. Siehe <2>models/unrigged-humanoid.LICENSE.md</2>.',
+    apose:
+      '<0>Humanoid ohne Rig in A-Pose</0> (Arme um 45° gesenkt) — von Bonework erzeugt (<1>scripts/make-unrigged-sample.ts</1>), CC0 1.0. Siehe <2>models/unrigged-humanoid-apose.LICENSE.md</2>.',
     layered:
       '<0>Humanoid in Schichten</0> (Körper, Jacke, Augen) — von Bonework erzeugt (<1>scripts/make-layered-sample.ts</1>), CC0 1.0. Siehe <2>models/layered-humanoid.LICENSE.md</2>.',
   },

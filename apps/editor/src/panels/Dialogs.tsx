@@ -141,6 +141,12 @@ export function PanelDialogs() {
         </p>
         <p>
           <Trans
+            i18nKey="about.apose"
+            components={[<strong key="name" />, <code key="script" />, <code key="license" />]}
+          />
+        </p>
+        <p>
+          <Trans
             i18nKey="about.layered"
             components={[<strong key="name" />, <code key="script" />, <code key="license" />]}
           />
