@@ -3,6 +3,11 @@
 // oracle is the runtime's own layered evaluation, set up by hand, and a plain evaluation where they are gone.
 import 'fake-indexeddb/auto';
 import { describe, expect, it } from 'vitest';
+import { createClip, edits } from '@bonework/skeleton';
+import { deleteBoneIn, renameBoneIn } from '../src/commands/boneCommands';
+import { bakeIkIn } from '../src/commands/ikCommands';
+import { ikPinIn, ikPoseIn } from '../src/ik/ikPose';
+import { editStateOf, emptyDocument } from '../src/model/editState';
 import { clipFromCompact, RigRuntime, SerializeError, type RigDocument, type RuntimeLayer } from '@bonework/skeleton';
 import { deleteClipCommand } from '../src/commands/clipCommands';
 import { loadSession, saveSession } from '../src/files/autosave';
@@ -112,5 +117,23 @@ describe('clip layers', () => {
     expect(s().history.past.length).toBe(steps + 1);
     s().undo();
     expect(layersOf(s().edit)).toEqual([{ ...LAYER, clip: 1 }]);
+  });
+
+  it('survive the bone and IK edits, and a bone rename renames them in a layer mask', () => {
+    const figure = edits.applyTemplate(emptyDocument('Figure'), 'humanoid', { min: [-1, 0, -0.3], max: [1, 1.8, 0.3] });
+    const rig = { ...figure, clips: [createClip('Still', [], 1), createClip('Wave', [], 1)] };
+    const masked: RuntimeLayer = { clip: 1, mode: 'override', weight: 1, mask: ['UpperArm.L', 'LowerArm.L'] };
+    const state = { ...editStateOf(rig), layers: [LAYER, masked] };
+
+    const renamed = renameBoneIn(state, 'UpperArm.L', 'Arm.L');
+    expect(layersOf(renamed)).toEqual([LAYER, { ...masked, mask: ['Arm.L', 'LowerArm.L'] }]);
+    expect(layersOf(renameBoneIn(state, 'Head', 'Skull'))).toBe(state.layers); // no mask names it: the same list
+    expect(layersOf(deleteBoneIn(state, 'Toe.L'))).toBe(state.layers);
+    const dragged = ikPoseIn(state, 0, 0, 'Hand.L', [0.45, 1.1, 0.25]);
+    expect(dragged).not.toBe(state);
+    expect(layersOf(dragged)).toBe(state.layers);
+    const pinned = ikPinIn(state, 0, 0, 'Foot.L', true);
+    expect(layersOf(pinned)).toBe(state.layers);
+    expect(layersOf(bakeIkIn(pinned, 0, 0, 1, 24))).toBe(state.layers);
   });
 });

@@ -11,7 +11,13 @@ export function renameBoneIn(state: EditState, from: string, to: string): EditSt
   if (from === to) return state;
   const pose: Record<string, Transform> = {};
   for (const [bone, t] of Object.entries(state.pose)) pose[bone === from ? to : bone] = t;
-  return { rig: edits.renameBone(state.rig, from, to), pose };
+  const renamed = { ...state, rig: edits.renameBone(state.rig, from, to), pose };
+  // A clip layer's bone mask names bones too.
+  if (!state.layers?.some((l) => l.mask?.includes(from))) return renamed;
+  const layers = state.layers.map((l) =>
+    l.mask?.includes(from) ? { ...l, mask: l.mask.map((bone) => (bone === from ? to : bone)) } : l,
+  );
+  return { ...renamed, layers };
 }
 
 /** Moves a bone under a new parent (null: make it a root), keeping its world rest transform. */
@@ -36,7 +42,7 @@ export function deleteBoneIn(state: EditState, name: string): EditState {
   }
   const pose: Record<string, Transform> = { ...state.pose };
   delete pose[name];
-  return { rig, pose };
+  return { ...state, rig, pose };
 }
 
 /**

@@ -36,7 +36,7 @@ export function bakeIkIn(state: EditState, clip: number, from: number, to: numbe
   clips[clip] = baked;
   const bakedBones = new Set(baked.tracks.map((t) => t.target));
   const pose = Object.fromEntries(Object.entries(state.pose).filter(([bone]) => !bakedBones.has(bone)));
-  return { rig: { ...state.rig, clips }, pose };
+  return { ...state, rig: { ...state.rig, clips }, pose };
 }
 
 export const bakeIkCommand = (clip: number, from: number, to: number, fps: number): Command => ({

@@ -102,7 +102,7 @@ export function ikPoseIn(
   p.ik.solve(p.runtime.pose, chain, target);
   const pose = writeBones(state, p.runtime, chain.bones, before);
   const rig = chain.spec.pin ? edits.setIkPin(state.rig, tip, tipPin(p.runtime, chain.tip)) : state.rig;
-  return pose === state.pose && rig === state.rig ? state : { rig, pose };
+  return pose === state.pose && rig === state.rig ? state : { ...state, rig, pose };
 }
 
 /** The pole of the chain at `tip` moved to `world`; the chain turns toward it with its tip where it was. */
