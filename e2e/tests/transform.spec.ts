@@ -61,7 +61,9 @@ async function ready(page: Page): Promise<void> {
   await expect(page.getByRole('treeitem', { name: BONE })).toHaveAttribute('aria-selected', 'true');
   await viewport(page).focus();
   await page.keyboard.press('Numpad1');
-  await page.keyboard.press('NumpadDecimal');
+  // The camera frames the bone in the next frame: read before it, the bone's head on screen is where it was, and a
+  // sweep "around the head" goes around another point (the 13.8°-for-45° failure).
+  await drawnAfter(page, () => page.keyboard.press('NumpadDecimal'));
   await expect(page.getByRole('button', { name: 'Orthographic' })).toHaveAttribute('aria-pressed', 'true');
 }
 
