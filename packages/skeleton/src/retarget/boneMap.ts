@@ -3,7 +3,8 @@
 // then bones of the same name; what stays unmapped is reported with the reason.
 import type { Skeleton } from '../rig/skeleton.types';
 import { restWorldMatrices } from '../rig/skeleton';
-import { namesThumbMetacarpal, readBoneName } from './names';
+import { namesThumbMetacarpal, readBoneName, withoutRunningIndex } from './names';
+import { tailRole } from './roles';
 import { rolesByStructure } from './structure';
 import { RetargetError } from './errors';
 
@@ -50,7 +51,7 @@ export function restPositions(skeleton: Skeleton): Float64Array {
 /** The humanoid role of the bones of one skeleton: role → bone. */
 export function humanoidRoles(skeleton: Skeleton): Map<string, RoleAssignment> {
   const { bones } = skeleton;
-  const names = bones.map((b) => b.name);
+  const names = withoutRunningIndex(bones.map((b) => b.name));
   const metacarpal = namesThumbMetacarpal(names);
   const readings = names.map((name) => readBoneName(name, metacarpal));
   const roles = new Map<string, RoleAssignment>();
@@ -85,6 +86,10 @@ export function humanoidRoles(skeleton: Skeleton): Map<string, RoleAssignment> {
     if (column.length >= 2) roles.set(order[order.length - 1], { bone: column[column.length - 1], by: 'name' });
     if (column.length >= 3) roles.set('chest', { bone: column[column.length - 2], by: 'name' });
   }
+  // A tail: the tail-named bones from the hips out, parents first, numbered by their place in that chain.
+  const tail = readings.flatMap((r, bone) => (r.tail && !taken.has(bone) ? [bone] : []));
+  const depth = (bone: number) => tail.filter((other) => isBelow(parents, bone, other)).length;
+  for (const bone of tail) roles.set(tailRole(depth(bone)), { bone, by: 'name' });
   return roles;
 }
 

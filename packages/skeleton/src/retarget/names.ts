@@ -1,6 +1,7 @@
 // What a bone's name says: its humanoid role in the common conventions (Mixamo with or without the
 // `mixamorig:` namespace, Blender/Rigify with DEF-/ORG- prefixes, Unreal, Unity/VRM, Bonework's templates,
-// generic names with side markers). Names that say nothing usable give null; the structure pass decides those.
+// generic names with side markers, animal rigs such as the Khronos Fox's `b_LeftUpperArm_09`). Names that say
+// nothing usable give null; the structure pass decides those.
 import { fingerRole, limbRole, type Finger, type LimbPart, type Side } from './roles';
 
 /** What a name says: a role (limbs, fingers, hips, neck, head), or that the bone is a spine segment. */
@@ -8,6 +9,8 @@ export interface NameReading {
   readonly role: string | null;
   /** A segment of the spine column (spine, chest …): which one is decided by its place between hips and neck. */
   readonly spine: boolean;
+  /** A segment of a tail: which one is decided by its place from the hips out. */
+  readonly tail: boolean;
   /** Preference among bones claiming one role: 0 for deform bones (DEF-), 1 plain, 2 for Rigify's ORG- copies. */
   readonly priority: number;
 }
@@ -83,6 +86,7 @@ const NOISE_WORDS = new Set([
   'finger',
   'f',
   'hand',
+  'b',
 ]);
 
 /** Splits a name into lower-case words: at separators, case changes and digit runs. */
@@ -105,7 +109,7 @@ export function nameWords(name: string): string[] {
 export function readBoneName(name: string, thumbMetacarpal = false): NameReading {
   const bare = name.replace(/^.*[:|]/, '');
   const priority = /^DEF[-_.]/i.test(bare) ? 0 : /^ORG[-_.]/i.test(bare) ? 2 : 1;
-  const none: NameReading = { role: null, spine: false, priority };
+  const none: NameReading = { role: null, spine: false, tail: false, priority };
   let side: Side | null = null;
   const numbers: number[] = [];
   const words: string[] = [];
@@ -124,20 +128,37 @@ export function readBoneName(name: string, thumbMetacarpal = false): NameReading
     let segment = named ?? (numbers.length > 0 ? numbers[0] - 1 : -1);
     // VRM/Unity name the thumb's segments metacarpal, proximal, distal; the others proximal, intermediate, distal.
     if (finger === 'Thumb' && thumbMetacarpal && words.includes('proximal')) segment = 1;
-    return segment >= 0 && segment <= 2 ? { role: fingerRole(side, finger, segment), spine: false, priority } : none;
+    return segment >= 0 && segment <= 2 ? { ...none, role: fingerRole(side, finger, segment) } : none;
   }
   const core = words.filter((w) => !NOISE_WORDS.has(w)).join('');
   const part = LIMB_WORDS[core] ?? (core === '' && words.includes('hand') ? 'Hand' : undefined);
   if (part) {
     // A numbered limb bone is a second segment (Rigify's upper_arm.L.001) or a generic chain: not a role by name.
     if (side === null || numbers.length > 0) return none;
-    return { role: limbRole(side, part), spine: false, priority };
+    return { ...none, role: limbRole(side, part) };
   }
   if (side !== null) return none;
-  if (CENTRE_WORDS[core])
-    return numbers.length > 0 && core !== 'neck' ? none : { role: CENTRE_WORDS[core], spine: false, priority };
-  if (SPINE_WORDS.has(core)) return { role: null, spine: true, priority };
+  if (CENTRE_WORDS[core]) return numbers.length > 0 && core !== 'neck' ? none : { ...none, role: CENTRE_WORDS[core] };
+  if (SPINE_WORDS.has(core)) return { ...none, spine: true };
+  if (core === 'tail') return { ...none, tail: true };
   return none;
+}
+
+/**
+ * The names with a running index taken off their ends: some exporters number every bone (`b_Hip_01`,
+ * `b_LeftUpperArm_09` … `b_RightFoot02_022`), and that number is not a segment number (`Left_leg_2`,
+ * `upper_arm.L.001`, which a left and a right share). Taken off only where at least half the bones carry one
+ * and no two carry the same.
+ */
+export function withoutRunningIndex(names: readonly string[]): string[] {
+  const index = names.map((n) => /[_.-](\d+)$/.exec(n)?.[1]);
+  const numbered = index.filter((i) => i !== undefined);
+  const distinct = new Set(numbered.map(Number)).size === numbered.length;
+  if (!distinct || numbered.length < 2 || 2 * numbered.length < names.length) return [...names];
+  return names.map((n, k) => {
+    const digits = index[k];
+    return digits === undefined ? n : n.slice(0, n.length - digits.length - 1);
+  });
 }
 
 /** True if any name says metacarpal (VRM 1.0's thumb). */

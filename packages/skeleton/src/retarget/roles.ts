@@ -23,6 +23,14 @@ export function limbRole(side: Side, part: LimbPart): string {
   return side + part;
 }
 
+/**
+ * The k-th segment of a tail from the hips out (0 the root): animals' bones beyond the humanoid set, so a
+ * quadruped's tail follows another's. Not in HUMANOID_ROLES.
+ */
+export function tailRole(segment: number): string {
+  return segment === 0 ? 'tail' : `tail${segment}`;
+}
+
 /** Every role, centre first, then each side's limbs and fingers. */
 export const HUMANOID_ROLES: readonly string[] = [
   ...CENTRE_ROLES,

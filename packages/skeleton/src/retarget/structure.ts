@@ -86,7 +86,13 @@ export function rolesByStructure(shape: SkeletonShape): Map<string, number> {
 
   // Legs: the foot is the first joint near the ground, with the thigh and shin above it and the toes after.
   const legChains = legs.map((root) => mainChain(root, () => false));
-  const feet = legChains.map((chain) => chain.findIndex((b, k) => k >= 2 && y(b) - groundY < 0.25 * hipHeight));
+  // A leg that stands on its toes (a dog's or a fox's hind leg) has its ankle, the hock, well above the ground:
+  // when the joint before the first low one is below 40 % of the leg's top, that joint is the foot.
+  const feet = legChains.map((chain) => {
+    const f = chain.findIndex((b, k) => k >= 2 && y(b) - groundY < 0.25 * hipHeight);
+    const digitigrade = f >= 3 && y(chain[f - 1]) - groundY < 0.4 * (y(chain[0]) - groundY);
+    return digitigrade ? f - 1 : f;
+  });
   // The front: where the toes point from the feet (else +Z, glTF's convention for characters).
   let fx = 0,
     fz = 0;
