@@ -7,8 +7,14 @@ import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import {
   bodyPlan,
+  compileClip,
+  compileSkeleton,
   createSkeleton,
   findBoneMap,
+  parseClipLibrary,
+  Pose,
+  Retargeter,
+  sampleClip,
   readBoneName,
   templateSkeleton,
   type BoneSpec,
@@ -43,8 +49,9 @@ function readFoxSkeleton(): Skeleton {
 
 /**
  * Fox bone → template bone, by reading the file: the fore legs are UpperArm → ForeArm → Hand; the hind legs
- * Leg01 (thigh) → Leg02 (shin) → Foot01 (the hock, a digitigrade's ankle) → Foot02 (the toes, which the
- * template does not have); two spine bones, neck, head; three tail bones against the template's two.
+ * Leg01 (thigh) → Leg02 (shin) → Foot01 (the hock, 16 cm up) → Foot02 (the paw, on the ground). The template's
+ * hind leg runs hip → knee → the joint on the ground, so its BackFoot is the paw and the hock, which the template
+ * does not have, rides with the shin. Two spine bones, neck, head; three tail bones against the template's two.
  */
 const EXPECTED: Record<string, string> = {
   b_Hip_01: 'Hips',
@@ -62,10 +69,10 @@ const EXPECTED: Record<string, string> = {
   b_Tail02_013: 'Tail.001',
   b_LeftLeg01_015: 'BackUpperLeg.L',
   b_LeftLeg02_016: 'BackLowerLeg.L',
-  b_LeftFoot01_017: 'BackFoot.L',
+  b_LeftFoot02_018: 'BackFoot.L',
   b_RightLeg01_019: 'BackUpperLeg.R',
   b_RightLeg02_020: 'BackLowerLeg.R',
-  b_RightFoot01_021: 'BackFoot.R',
+  b_RightFoot02_022: 'BackFoot.R',
 };
 
 describe('the automatic bone map on the Fox', () => {
@@ -79,13 +86,45 @@ describe('the automatic bone map on the Fox', () => {
     const used = new Set(Object.values(report.map));
     expect(template.bones.filter((b) => used.has(b.name)).length / template.bones.length).toBeGreaterThanOrEqual(0.95);
     expect(report.unmapped.map((u) => u.bone).sort()).toEqual(
-      ['_rootJoint', 'b_Root_00', 'b_Tail03_014', 'b_LeftFoot02_018', 'b_RightFoot02_022'].sort(),
+      ['_rootJoint', 'b_Root_00', 'b_Tail03_014', 'b_LeftFoot01_017', 'b_RightFoot01_021'].sort(),
     );
   });
 
   it('maps the Fox back onto the template the same way', () => {
     const inverse = Object.fromEntries(Object.entries(EXPECTED).map(([f, t]) => [t, f]));
     expect(findBoneMap(fox, template).map).toEqual(inverse);
+  });
+});
+
+describe('the quadruped library on the Fox', () => {
+  it('trots with its paws on its ground: the lowest paw within 4 % of its height of where the paws rest', () => {
+    const fox = readFoxSkeleton();
+    const library = parseClipLibrary(
+      readFileSync(new URL('../../../public/clips/quadruped.json', import.meta.url), 'utf8'),
+    );
+    const trot = library.clips.find((c) => c.name === 'Trot')!;
+    const map = findBoneMap(library.skeleton, fox).map;
+    const clip = new Retargeter(library.skeleton, fox, map).retarget(trot);
+    const layout = compileSkeleton(fox);
+    const binding = compileClip(clip, layout);
+    const pose = new Pose(layout);
+    const paws = ['b_LeftHand_011', 'b_RightHand_08', 'b_LeftFoot02_018', 'b_RightFoot02_022'].map((p) =>
+      layout.indexOf(p),
+    );
+    const height = (p: number) => pose.world[16 * p + 13];
+    pose.resetToRest().computeWorld();
+    const rest = paws.map(height);
+    const standing = height(layout.indexOf('b_Head_05'));
+    const lowest = paws.map(() => Infinity);
+    for (let t = 0; t <= clip.duration; t += 1 / 60) {
+      sampleClip(binding, t, pose.resetToRest());
+      pose.computeWorld();
+      const y = paws.map(height);
+      y.forEach((v, k) => (lowest[k] = Math.min(lowest[k], v)));
+      expect(Math.abs(Math.min(...y) - Math.min(...rest)), `t = ${t}`).toBeLessThan(0.04 * standing);
+    }
+    // Every paw comes down to where it rests at some time in the cycle.
+    lowest.forEach((v, k) => expect(Math.abs(v - rest[k]), layout.names[paws[k]]).toBeLessThan(0.04 * standing));
   });
 });
 

@@ -77,8 +77,10 @@ export class Retargeter {
     const tLeg = legLength(targetRoles, tPos);
     const sLeg = legLength(sourceRoles, sPos);
     this.scale = tLeg > 0 && sLeg > 0 ? tLeg / sLeg : 1;
-    this.sourceGround = Float64Array.of(sPos(this.sourceHips)[0], 0, sPos(this.sourceHips)[2]);
-    this.targetGround = Float64Array.of(tPos(this.hips)[0], 0, tPos(this.hips)[2]);
+    // The hips keep their own rest height and rise and fall by the source's, scaled: where the hip joint sits in
+    // the body is the build (the Fox's is below its legs' tops), so its height is not the source's scaled.
+    this.sourceGround = Float64Array.from(sPos(this.sourceHips));
+    this.targetGround = Float64Array.from(tPos(this.hips));
 
     // Rest rotations relative to the parent, and the reference pose, parents first.
     const restRelative = (this.restRelative = new Float64Array(4 * target.count));
@@ -88,6 +90,7 @@ export class Retargeter {
     const q = new Float64Array(4);
     const swing = new Float64Array(4);
     const directChildren = mappedChildren(target, driver);
+    const roleOf = new Map([...targetRoles].map(([role, { bone }]) => [bone, role]));
     for (let t = 0; t < target.count; t++) {
       const p = target.parents[t];
       const rel = restRelative.subarray(4 * t, 4 * t + 4);
@@ -100,6 +103,13 @@ export class Retargeter {
       if (s < 0) continue;
       // Where the mapped child joints are in the reference so far: the rest offsets, turned with this bone.
       quat.multiply(q, ref, quat.invert(inv, tRot.subarray(4 * t, 4 * t + 4)));
+      // Where limbs branch off in a mirror pair (the hips, the chest), where the children's joints are is the
+      // build, not a pose (the Fox's hip joint sits below its spine's root, its fore legs hang well forward of
+      // its last spine joint): such a bone keeps its rest and only turns as its source does.
+      if (branchesLimbs(directChildren[t], roleOf)) {
+        quat.multiply(offset.subarray(4 * t, 4 * t + 4), quat.invert(inv, sRot.subarray(4 * s, 4 * s + 4)), ref);
+        continue;
+      }
       const kids = directChildren[t];
       const from = kids.map((c) => vec3.transformQuat(vec3.create(), vec3.sub(vec3.create(), tPos(c), tPos(t)), q));
       const to = kids.map((c) => vec3.sub(vec3.create(), sPos(driver[c]), sPos(s)));
@@ -246,6 +256,14 @@ function mappedChildren(layout: SkeletonLayout, driver: Int32Array): number[][] 
   }
   for (const list of out) list.sort((a, b) => size[b] - size[a]);
   return out;
+}
+
+/** True if a left and a right limb (not fingers) hang from the bone: its mapped children include both sides. */
+function branchesLimbs(children: readonly number[], roleOf: ReadonlyMap<number, string>): boolean {
+  const sides = new Set(
+    children.map((c) => /^(left|right)(Shoulder|UpperArm|UpperLeg)$/.exec(roleOf.get(c) ?? '')?.[1]),
+  );
+  return sides.has('left') && sides.has('right');
 }
 
 /**

@@ -85,13 +85,13 @@ export function rolesByStructure(shape: SkeletonShape): Map<string, number> {
   const hipHeight = y(hips) - groundY;
 
   // Legs: the foot is the first joint near the ground, with the thigh and shin above it and the toes after.
+  // A leg that stands on its toes (a fox's or a dog's hind leg) has a joint between the knee and the ground,
+  // the hock, below 40 % of the leg's top: it rides with the shin, and the foot is still the joint on the ground.
   const legChains = legs.map((root) => mainChain(root, () => false));
-  // A leg that stands on its toes (a dog's or a fox's hind leg) has its ankle, the hock, well above the ground:
-  // when the joint before the first low one is below 40 % of the leg's top, that joint is the foot.
-  const feet = legChains.map((chain) => {
-    const f = chain.findIndex((b, k) => k >= 2 && y(b) - groundY < 0.25 * hipHeight);
-    const digitigrade = f >= 3 && y(chain[f - 1]) - groundY < 0.4 * (y(chain[0]) - groundY);
-    return digitigrade ? f - 1 : f;
+  const feet = legChains.map((chain) => chain.findIndex((b, k) => k >= 2 && y(b) - groundY < 0.25 * hipHeight));
+  const hocks = legChains.map((chain, k) => {
+    const f = feet[k];
+    return f >= 3 && y(chain[f - 1]) - groundY < 0.4 * (y(chain[0]) - groundY) ? 1 : 0;
   });
   // The front: where the toes point from the feet (else +Z, glTF's convention for characters).
   let fx = 0,
@@ -114,8 +114,8 @@ export function rolesByStructure(shape: SkeletonShape): Map<string, number> {
     const f = feet[k];
     if (f < 2) return;
     const side = sideOf(chain[0], hips);
-    found.set(limbRole(side, 'UpperLeg'), chain[f - 2]);
-    found.set(limbRole(side, 'LowerLeg'), chain[f - 1]);
+    found.set(limbRole(side, 'UpperLeg'), chain[f - 2 - hocks[k]]);
+    found.set(limbRole(side, 'LowerLeg'), chain[f - 1 - hocks[k]]);
     found.set(limbRole(side, 'Foot'), chain[f]);
     if (f + 1 < chain.length) found.set(limbRole(side, 'Toes'), chain[f + 1]);
   });
