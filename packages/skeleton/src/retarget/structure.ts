@@ -85,8 +85,14 @@ export function rolesByStructure(shape: SkeletonShape): Map<string, number> {
   const hipHeight = y(hips) - groundY;
 
   // Legs: the foot is the first joint near the ground, with the thigh and shin above it and the toes after.
+  // A leg that stands on its toes (a fox's or a dog's hind leg) has a joint between the knee and the ground,
+  // the hock, below 40 % of the leg's top: it rides with the shin, and the foot is still the joint on the ground.
   const legChains = legs.map((root) => mainChain(root, () => false));
   const feet = legChains.map((chain) => chain.findIndex((b, k) => k >= 2 && y(b) - groundY < 0.25 * hipHeight));
+  const hocks = legChains.map((chain, k) => {
+    const f = feet[k];
+    return f >= 3 && y(chain[f - 1]) - groundY < 0.4 * (y(chain[0]) - groundY) ? 1 : 0;
+  });
   // The front: where the toes point from the feet (else +Z, glTF's convention for characters).
   let fx = 0,
     fz = 0;
@@ -108,8 +114,8 @@ export function rolesByStructure(shape: SkeletonShape): Map<string, number> {
     const f = feet[k];
     if (f < 2) return;
     const side = sideOf(chain[0], hips);
-    found.set(limbRole(side, 'UpperLeg'), chain[f - 2]);
-    found.set(limbRole(side, 'LowerLeg'), chain[f - 1]);
+    found.set(limbRole(side, 'UpperLeg'), chain[f - 2 - hocks[k]]);
+    found.set(limbRole(side, 'LowerLeg'), chain[f - 1 - hocks[k]]);
     found.set(limbRole(side, 'Foot'), chain[f]);
     if (f + 1 < chain.length) found.set(limbRole(side, 'Toes'), chain[f + 1]);
   });
