@@ -10,6 +10,7 @@ import {
   frontFacingMask,
   type PaintStroke as Stroke,
   type PaintSurface,
+  type RigRuntime,
 } from '@bonework/skeleton';
 import {
   jointOf,
@@ -34,6 +35,12 @@ const inputOf = (e: ToolPointerEvent): BrushInput => ({
 
 interface Active {
   readonly target: PaintTarget;
+  /**
+   * The runtime of the pose the stroke began on. The stroke's draft makes the viewport build a new runtime, and
+   * the picker rebuilds its BVH for a new runtime (0.5–3 s at 100k vertices): picking on this one keeps it, and
+   * hits the very surface the stroke paints on.
+   */
+  readonly runtime: RigRuntime;
   readonly stroke: Stroke;
   readonly surface: PaintSurface;
 }
@@ -58,7 +65,7 @@ export class PaintStroke extends ModalTool {
 
   /** Dabs at a canvas point; a press that started off the mesh begins its stroke at the first hit. */
   private strokeAt(x: number, y: number): void {
-    const { runtime } = this.session;
+    const runtime = this.stroke?.runtime ?? this.session.runtime;
     const { picker, renderer } = this.session.deps;
     if (!runtime) return;
     const hit = picker.pick(x, y, runtime);
@@ -124,7 +131,7 @@ export class PaintStroke extends ModalTool {
       under.current,
     );
     s.setDraft(LABEL, setSkinWeightsIn(s.edit, target.mesh, target.primitive, stroke.live));
-    return { target, stroke, surface };
+    return { target, stroke, surface, runtime };
   }
 
   override onPointerMove(e: ToolPointerEvent): Handled {

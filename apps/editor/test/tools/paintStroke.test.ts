@@ -38,6 +38,21 @@ describe('PaintStroke and the other left-button tools of Weight Paint mode', () 
     expect(f.surface.releasePointer).toHaveBeenCalledWith(1);
   });
 
+  it('a stroke picks on the runtime of the pose it began on, not the one its draft makes the viewport build', () => {
+    const f = painting();
+    const start = f.session.runtime;
+    f.flush(); // the frame showing the draft builds a runtime of its own
+    expect(f.session.runtime).not.toBe(start);
+    f.session.pointerMove(at(404, 300));
+    f.session.pointerMove(at(406, 300));
+    const runtimes = f.picker.pick.mock.calls.map((call) => call[2]);
+    expect(runtimes.length).toBeGreaterThanOrEqual(4);
+    // The picker keeps its BVH while the runtime is the same one (a new runtime rebuilds it).
+    for (const runtime of runtimes) expect(runtime).toBe(start);
+    f.session.pointerUp(at(406, 300));
+    expect(f.store.getState().history.past.map((e) => e.label)).toEqual(['Paint stroke']);
+  });
+
   it('Esc, Tab or a mode switch drop the stroke: nothing is recorded', () => {
     for (const end of [
       (f: ReturnType<typeof painting>) => f.session.keyDown(key('Escape')),
