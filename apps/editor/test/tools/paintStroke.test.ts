@@ -45,7 +45,7 @@ describe('PaintStroke and the other left-button tools of Weight Paint mode', () 
     expect(f.session.runtime).not.toBe(start);
     f.session.pointerMove(at(404, 300));
     f.session.pointerMove(at(406, 300));
-    const runtimes = f.picker.pick.mock.calls.map((call) => call[2]);
+    const runtimes = f.picker.pick.mock.calls.map((call) => (call as unknown[])[2]);
     expect(runtimes.length).toBeGreaterThanOrEqual(4);
     // The picker keeps its BVH while the runtime is the same one (a new runtime rebuilds it).
     for (const runtime of runtimes) expect(runtime).toBe(start);
