@@ -50,13 +50,13 @@ test('exports the Fox for Unity from the Export dialog, remembers the preset, re
   await expect(dialog.getByLabel('Bone names')).toHaveValue('unity');
   await expect(dialog.getByLabel('In-place clips', { exact: false })).toBeChecked();
 
-  // The Fox is no humanoid: VRM says what is missing, in the dialog, and downloads nothing.
+  // The Fox is no humanoid: VRM says why, in the dialog, and downloads nothing.
   let downloads = 0;
   page.on('download', () => downloads++);
   await dialog.getByLabel('Export preset').selectOption('vrm');
   await dialog.getByLabel('Authors (comma-separated)').fill('A. Student');
   await dialog.getByRole('button', { name: 'Export', exact: true }).click();
-  await expect(dialog.getByRole('alert')).toContainText('VRM humanoid: no bone reads as');
+  await expect(dialog.getByRole('alert')).toContainText('VRM humanoid: the rig stands on four legs');
   await expect(dialog).toBeVisible();
   expect(downloads).toBe(0);
   await dialog.getByRole('button', { name: 'Cancel' }).click();

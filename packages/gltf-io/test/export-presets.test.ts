@@ -457,6 +457,14 @@ describe('VRM 1.0 preset', () => {
     );
   });
 
+  it('the Fox is refused: it stands on four legs, though its fore legs read as arms', async () => {
+    const { document } = await importGltf(new Uint8Array(readFileSync(sampleFile('Fox').path)));
+    await expect(glbOf(document, null, 'vrm', { vrm: { authors: ['me'] } })).rejects.toMatchObject({
+      code: 'vrm-not-humanoid',
+      message: expect.stringContaining('VRM humanoid: the rig stands on four legs'),
+    });
+  });
+
   it('asks for an author', async () => {
     await expect(glbOf(await avatar(), null, 'vrm')).rejects.toMatchObject({
       code: 'bad-option',

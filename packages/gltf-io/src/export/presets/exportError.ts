@@ -11,6 +11,8 @@ export type ExportErrorCode =
   | 'name-clash'
   /** A VRM avatar lacks humanoid bones VRM 1.0 requires. */
   | 'vrm-missing-bones'
+  /** A VRM avatar of a rig that stands on four legs: VRM 1.0 avatars are humanoids. */
+  | 'vrm-not-humanoid'
   /** A VRM humanoid bone map that breaks the spec's rules (a bone used twice, a child above its parent). */
   | 'vrm-bad-humanoid'
   /** A marked spring chain names a bone the VRM file does not have. */

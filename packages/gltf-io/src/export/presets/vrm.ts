@@ -3,7 +3,7 @@
 // list of what is missing), each bone lies below the nearest humanoid bone its parent role allows. Meta (name,
 // authors, licence fields) is the user's; look-at and first person get defaults a VRM viewer accepts.
 import { Extension, type Document, type Node, type ReaderContext, type WriterContext } from '@gltf-transform/core';
-import { humanoidRoles, restWorldMatrices, type RigDocument } from '@bonework/skeleton';
+import { bodyPlan, humanoidRoles, restWorldMatrices, type RigDocument } from '@bonework/skeleton';
 import { ExportError } from './exportError';
 
 /** VRM 1.0's required humanoid bones (humanoid.md). */
@@ -71,6 +71,13 @@ export interface VrmMeta {
 export function vrmHumanoid(doc: RigDocument, warn: (message: string) => void): Map<string, string> {
   const roles = humanoidRoles(doc.skeleton);
   const bones = doc.skeleton.bones;
+  // The role finder reads a quadruped's fore legs as arms (so that clips retarget onto it): a fox would pass.
+  if (bodyPlan(doc.skeleton) === 'quadruped')
+    throw new ExportError(
+      'vrm-not-humanoid',
+      'VRM humanoid',
+      'the rig stands on four legs (its fore legs reach the ground as its feet do), and VRM 1.0 avatars are humanoids; export with another preset',
+    );
   const missing = VRM_REQUIRED_BONES.filter((role) => !roles.has(role));
   if (missing.length > 0)
     throw new ExportError(
