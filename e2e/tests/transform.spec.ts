@@ -67,18 +67,6 @@ async function ready(page: Page): Promise<void> {
   await expect(page.getByRole('button', { name: 'Orthographic' })).toHaveAttribute('aria-pressed', 'true');
 }
 
-/** Waits for the frame after a change: the drawn world matrix of BONE differs from `before`. */
-async function changed(page: Page, before: number[]): Promise<Seen> {
-  let now!: Seen;
-  await expect
-    .poll(async () => {
-      now = await seen(page);
-      return now.world.some((v, k) => Math.abs(v - before[k]) > 1e-6);
-    })
-    .toBe(true);
-  return now;
-}
-
 test('numpad 1 looks from the front, orthographic; Ctrl+numpad 1 from the back; numpad 5 toggles', async ({ page }) => {
   await ready(page);
   await expect.poll(async () => (await seen(page)).camera.orthographic).toBe(true); // from the next frame on
@@ -145,9 +133,11 @@ test('R Z 45 Enter turns the bone 45° about Z; R Enter without moving adds no u
   await expect(page.getByRole('status').filter({ hasText: 'Rot: [45|]° about global Z' })).toBeVisible();
   await page.keyboard.press('Enter');
   await expect(undo(page)).toHaveAttribute('title', `Undo Rotate "${BONE}" (Ctrl+Z)`);
-  const after = await changed(page, before.world);
-  const turn = turnBetween(before.world, after.world);
+  // The status line changes at once, the picture at the next frame: a frame drawn after "4" but before "5" shows 4°.
   const half = Math.PI / 8;
+  const turnSeen = async () => turnBetween(before.world, (await seen(page)).world);
+  await expect.poll(async () => (await turnSeen())[2]).toBeCloseTo(Math.sin(half), 4);
+  const turn = await turnSeen();
   [0, 0, Math.sin(half), Math.cos(half)].forEach((v, k) => expect(turn[k]).toBeCloseTo(v, 4));
 });
 
